@@ -1,0 +1,16 @@
+// Per-frame data shared by every draw: camera and lights, in one std140 uniform block.
+// The TS and C++ renderers fill it at the offsets documented in render/frame-uniforms.
+
+#define MAX_LIGHTS 8
+
+layout(std140) uniform Frame {
+  mat4 uView;
+  mat4 uProjection;
+  vec4 uCameraPosition;          // xyz; w = 1 for orthographic projection
+  vec4 uAmbient;                 // rgb = sum of ambient lights (ia); a = 1 to encode output as sRGB
+  ivec4 uLightCount;             // directional, point, spot
+  vec4 uDirectional[MAX_LIGHTS * 2]; // direction of travel, colour * intensity
+  vec4 uPoint[MAX_LIGHTS * 3];       // position, colour * intensity, attenuation (c, l, q)
+  vec4 uSpot[MAX_LIGHTS * 5];        // position, direction, colour * intensity, attenuation, cone (cos inner, cos outer)
+  vec4 uWireframe;               // rgb edge colour, a = edge width in pixels
+};

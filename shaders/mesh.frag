@@ -1,0 +1,101 @@
+#include "modes.glsl"
+#include "frame.glsl"
+#include "lighting.glsl"
+
+in vec3 vWorldPosition;
+in vec3 vNormal;
+in vec2 vUv;
+in vec4 vColor;
+in vec3 vBarycentric;
+in vec3 vDiffuseLight;
+in vec3 vSpecularLight;
+
+uniform vec3 uAmbientColor;
+uniform vec3 uDiffuseColor;
+uniform vec3 uSpecularColor;
+uniform vec3 uEmissiveColor;
+uniform float uShininess;
+uniform float uOpacity;
+uniform int uMaps;      // bits: 1 diffuse, 2 normal, 4 specular, 8 emissive, 16 opacity
+uniform int uDoubleSided;
+
+uniform sampler2D uDiffuseMap;
+uniform sampler2D uNormalMap;
+uniform sampler2D uSpecularMap;
+uniform sampler2D uEmissiveMap;
+uniform sampler2D uOpacityMap;
+
+out vec4 fragColor;
+
+// Images are stored top row first; UVs have v up, as in FBX and OpenGL.
+vec4 sampleMap(sampler2D map) {
+  return texture(map, vec2(vUv.x, 1.0 - vUv.y));
+}
+
+vec3 linearToSrgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+// Tangent frame from screen-space derivatives, so normal maps need no tangent attribute.
+vec3 perturbNormal(vec3 N, vec3 P) {
+  vec3 dp1 = dFdx(P);
+  vec3 dp2 = dFdy(P);
+  vec2 duv1 = dFdx(vUv);
+  vec2 duv2 = dFdy(vUv);
+  vec3 dp2perp = cross(dp2, N);
+  vec3 dp1perp = cross(N, dp1);
+  vec3 T = dp2perp * duv1.x + dp1perp * duv2.x;
+  vec3 B = dp2perp * duv1.y + dp1perp * duv2.y;
+  float invmax = inversesqrt(max(dot(T, T), dot(B, B)));
+  if (!(invmax < 1e30)) return N;
+  vec3 m = sampleMap(uNormalMap).xyz * 2.0 - 1.0;
+  return normalize(mat3(T * invmax, B * invmax, N) * m);
+}
+
+float edgeFactor() {
+  vec3 d = fwidth(vBarycentric);
+  vec3 a = smoothstep(vec3(0.0), d * uWireframe.a, vBarycentric);
+  return 1.0 - min(min(a.x, a.y), a.z);
+}
+
+void main() {
+  vec3 N = normalize(vNormal);
+  if (uDoubleSided != 0 && !gl_FrontFacing) N = -N;
+  vec4 base = vec4(uDiffuseColor, uOpacity) * vColor;
+  if ((uMaps & 1) != 0) base *= sampleMap(uDiffuseMap);
+  if ((uMaps & 16) != 0) base.a *= sampleMap(uOpacityMap).g;
+  vec3 ks = uSpecularColor;
+  if ((uMaps & 4) != 0) ks *= sampleMap(uSpecularMap).rgb;
+  vec3 emissive = uEmissiveColor;
+  if ((uMaps & 8) != 0) emissive *= sampleMap(uEmissiveMap).rgb;
+  vec3 ka = uAmbientColor * vColor.rgb;
+
+  vec3 color;
+  bool encode = uAmbient.a > 0.5;
+#if MODE == MODE_PHONG || MODE == MODE_BLINN
+  if ((uMaps & 2) != 0) N = perturbNormal(N, vWorldPosition);
+  vec3 diffuse;
+  vec3 specular;
+  accumulateLights(vWorldPosition, N, viewDirection(vWorldPosition), uShininess, diffuse, specular);
+  color = combineLighting(ka, base.rgb, ks, emissive, diffuse, specular);
+#elif MODE == MODE_GOURAUD
+  color = combineLighting(ka, base.rgb, ks, emissive, vDiffuseLight, vSpecularLight);
+#elif MODE == MODE_UNLIT
+  color = clamp(base.rgb + emissive, 0.0, 1.0);
+#elif MODE == MODE_NORMALS
+  color = N * 0.5 + 0.5;
+  encode = false;
+  base.a = 1.0;
+#else
+  float check = mod(floor(vUv.x * 8.0) + floor(vUv.y * 8.0), 2.0);
+  color = mix(vec3(0.18), vec3(0.92), check) * vec3(0.55 + 0.45 * fract(vUv), 1.0);
+  encode = false;
+  base.a = 1.0;
+#endif
+  if (encode) color = linearToSrgb(color);
+#if WIREFRAME
+  color = mix(color, uWireframe.rgb, edgeFactor());
+#endif
+  fragColor = vec4(color, base.a);
+}

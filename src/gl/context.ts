@@ -1,0 +1,148 @@
+import { ValoError } from '../errors.js';
+import { StateCache } from './state.js';
+import type { GLStats } from './stats.js';
+
+/** Something that owns GL objects and can rebuild them from what it kept after a context loss. */
+export interface GLResource {
+  /** Recreate the GL objects; called in creation order once the context is back. */
+  restore(): void;
+  dispose(): void;
+}
+
+export interface GLCapabilities {
+  maxTextureSize: number;
+  maxAnisotropy: number;
+  maxTextureUnits: number;
+  maxUniformBlockSize: number;
+  /** KHR_parallel_shader_compile is there: programs can compile while the page works. */
+  parallelCompile: boolean;
+  anisotropic: boolean;
+  /** Tessellation and geometry stages in hardware. Never on WebGL2. */
+  tessellation: boolean;
+  geometry: boolean;
+}
+
+export type CanvasLike = HTMLCanvasElement | OffscreenCanvas;
+
+export interface ContextOptions {
+  antialias?: boolean;
+  alpha?: boolean;
+  /** Keep the canvas contents after compositing, so snapshots can be read at any time. */
+  preserveDrawingBuffer?: boolean;
+  /** Where warnings go (downscaled textures, fallbacks). Defaults to console.warn. */
+  onWarning?: (message: string) => void;
+}
+
+/**
+ * One WebGL2 context, its state cache, and every resource made on it. On
+ * `webglcontextlost` / `webglcontextrestored` it rebuilds them all (PicoGL.js does the same),
+ * so callers keep their objects and the next frame matches the last one.
+ */
+export class GLContext {
+  gl: WebGL2RenderingContext;
+  readonly state: StateCache;
+  caps!: GLCapabilities;
+  private resources = new Set<GLResource>();
+  private listeners = { lost: new Set<() => void>(), restored: new Set<() => void>() };
+  private lost = false;
+  private anisotropyExt: EXT_texture_filter_anisotropic | null = null;
+  parallelExt: KHR_parallel_shader_compile | null = null;
+  readonly warn: (message: string) => void;
+
+  constructor(
+    readonly canvas: CanvasLike,
+    options: ContextOptions = {},
+  ) {
+    const attrs: WebGLContextAttributes = {
+      antialias: options.antialias ?? false,
+      alpha: options.alpha ?? true,
+      depth: true,
+      stencil: true,
+      premultipliedAlpha: false,
+      preserveDrawingBuffer: options.preserveDrawingBuffer ?? false,
+    };
+    const gl = canvas.getContext('webgl2', attrs) as WebGL2RenderingContext | null;
+    if (!gl) {
+      throw new ValoError(
+        'WEBGL2_UNAVAILABLE',
+        'This browser or device gave no WebGL2 context. Enable hardware acceleration, or try a current Chrome, Firefox or Safari.',
+      );
+    }
+    this.gl = gl;
+    this.state = new StateCache(gl);
+    this.warn = options.onWarning ?? ((m) => console.warn(`valo: ${m}`));
+    this.readCapabilities();
+    canvas.addEventListener('webglcontextlost', this.onLost as EventListener);
+    canvas.addEventListener('webglcontextrestored', this.onRestored as EventListener);
+  }
+
+  get stats(): GLStats {
+    return this.state.stats;
+  }
+
+  get isLost(): boolean {
+    return this.lost || this.gl.isContextLost();
+  }
+
+  private readCapabilities(): void {
+    const gl = this.gl;
+    this.anisotropyExt = gl.getExtension('EXT_texture_filter_anisotropic');
+    this.parallelExt = gl.getExtension('KHR_parallel_shader_compile');
+    // Needed for float render targets used by later stages; harmless if absent.
+    gl.getExtension('EXT_color_buffer_float');
+    this.caps = {
+      maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
+      maxAnisotropy: this.anisotropyExt
+        ? (gl.getParameter(this.anisotropyExt.MAX_TEXTURE_MAX_ANISOTROPY_EXT) as number)
+        : 1,
+      maxTextureUnits: gl.getParameter(gl.MAX_COMBINED_TEXTURE_IMAGE_UNITS) as number,
+      maxUniformBlockSize: gl.getParameter(gl.MAX_UNIFORM_BLOCK_SIZE) as number,
+      parallelCompile: this.parallelExt !== null,
+      anisotropic: this.anisotropyExt !== null,
+      tessellation: false,
+      geometry: false,
+    };
+  }
+
+  get anisotropyEnum(): number | null {
+    return this.anisotropyExt ? this.anisotropyExt.TEXTURE_MAX_ANISOTROPY_EXT : null;
+  }
+
+  /** Registers a resource so it is rebuilt after a context loss. */
+  track(resource: GLResource): void {
+    this.resources.add(resource);
+  }
+
+  untrack(resource: GLResource): void {
+    this.resources.delete(resource);
+  }
+
+  on(event: 'lost' | 'restored', fn: () => void): () => void {
+    this.listeners[event].add(fn);
+    return () => this.listeners[event].delete(fn);
+  }
+
+  private onLost = (e: Event): void => {
+    // Without preventDefault the browser never restores the context.
+    e.preventDefault();
+    this.lost = true;
+    for (const fn of this.listeners.lost) fn();
+  };
+
+  private onRestored = (): void => {
+    this.lost = false;
+    this.state.reset();
+    this.readCapabilities();
+    // Set iteration is insertion order: programs and buffers come back before the vertex
+    // arrays and framebuffers that refer to them.
+    for (const r of this.resources) r.restore();
+    for (const fn of this.listeners.restored) fn();
+  };
+
+  dispose(): void {
+    for (const r of [...this.resources]) r.dispose();
+    this.resources.clear();
+    this.canvas.removeEventListener('webglcontextlost', this.onLost as EventListener);
+    this.canvas.removeEventListener('webglcontextrestored', this.onRestored as EventListener);
+  }
+}

@@ -1,0 +1,115 @@
+import { ValoError } from '../errors.js';
+import type { GLContext, GLResource } from './context.js';
+
+export interface FramebufferOptions {
+  width: number;
+  height: number;
+  /** A DEPTH24_STENCIL8 attachment; on by default. */
+  depthStencil?: boolean;
+}
+
+/** An offscreen target: an RGBA8 colour texture and a depth-stencil renderbuffer. */
+export class Framebuffer implements GLResource {
+  handle: WebGLFramebuffer | null = null;
+  color: WebGLTexture | null = null;
+  private depth: WebGLRenderbuffer | null = null;
+  width: number;
+  height: number;
+  readonly depthStencil: boolean;
+
+  constructor(
+    private readonly ctx: GLContext,
+    options: FramebufferOptions,
+  ) {
+    this.width = options.width;
+    this.height = options.height;
+    this.depthStencil = options.depthStencil ?? true;
+    ctx.track(this);
+    this.restore();
+  }
+
+  /** Bytes on the GPU. */
+  get byteLength(): number {
+    return this.width * this.height * (this.depthStencil ? 8 : 4);
+  }
+
+  bind(): void {
+    const state = this.ctx.state;
+    state.bindFramebuffer(this.ctx.gl.FRAMEBUFFER, this.handle);
+    state.viewport(0, 0, this.width, this.height);
+  }
+
+  resize(width: number, height: number): void {
+    if (width === this.width && height === this.height) return;
+    this.release();
+    this.width = width;
+    this.height = height;
+    this.restore();
+  }
+
+  restore(): void {
+    const gl = this.ctx.gl;
+    const state = this.ctx.state;
+    this.color = gl.createTexture();
+    state.bindTexture(0, gl.TEXTURE_2D, this.color);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, this.width, this.height);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    this.handle = gl.createFramebuffer();
+    state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.color, 0);
+    if (this.depthStencil) {
+      this.depth = gl.createRenderbuffer();
+      state.bindRenderbuffer(this.depth);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH24_STENCIL8, this.width, this.height);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_STENCIL_ATTACHMENT, gl.RENDERBUFFER, this.depth);
+    }
+    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    if (status !== gl.FRAMEBUFFER_COMPLETE && !gl.isContextLost()) {
+      throw new ValoError('FRAMEBUFFER_INCOMPLETE', `Offscreen framebuffer ${this.width}x${this.height} is incomplete (status 0x${status.toString(16)}).`);
+    }
+  }
+
+  /**
+   * Reads RGBA8 pixels. With `topDown` (the default) row 0 is the top of the image, as in
+   * PNG files; GL's own order is bottom row first.
+   */
+  readPixels(x = 0, y = 0, width = this.width, height = this.height, topDown = true): Uint8Array {
+    this.ctx.state.bindFramebuffer(this.ctx.gl.READ_FRAMEBUFFER, this.handle);
+    return readPixels(this.ctx, x, y, width, height, topDown);
+  }
+
+  private release(): void {
+    const gl = this.ctx.gl;
+    if (this.handle) {
+      this.ctx.state.forgetFramebuffer(this.handle);
+      gl.deleteFramebuffer(this.handle);
+    }
+    if (this.color) {
+      this.ctx.state.forgetTexture(this.color);
+      gl.deleteTexture(this.color);
+    }
+    if (this.depth) gl.deleteRenderbuffer(this.depth);
+    this.handle = this.color = this.depth = null;
+  }
+
+  dispose(): void {
+    this.release();
+    this.ctx.untrack(this);
+  }
+}
+
+/** Reads RGBA8 pixels from the bound read framebuffer. */
+export function readPixels(ctx: GLContext, x: number, y: number, width: number, height: number, topDown = true): Uint8Array {
+  const gl = ctx.gl;
+  const out = new Uint8Array(width * height * 4);
+  ctx.state.pixelStore(gl.PACK_ALIGNMENT, 1);
+  gl.readPixels(x, y, width, height, gl.RGBA, gl.UNSIGNED_BYTE, out);
+  ctx.state.count();
+  if (!topDown) return out;
+  const row = width * 4;
+  const flipped = new Uint8Array(out.length);
+  for (let r = 0; r < height; r++) flipped.set(out.subarray(r * row, (r + 1) * row), (height - 1 - r) * row);
+  return flipped;
+}

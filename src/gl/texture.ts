@@ -1,0 +1,108 @@
+import type { GLContext, GLResource } from './context.js';
+import { downscaleRaw, imageSize, isRawImage, toRawImage, type ImageSource } from './image.js';
+
+export type Wrap = 'repeat' | 'clamp' | 'mirror';
+export type Filter = 'nearest' | 'linear';
+/** `srgb` colour maps are decoded to linear by the sampler; data maps (normals, masks) stay `linear`. */
+export type ColorSpace = 'srgb' | 'linear';
+
+export interface TextureOptions {
+  source: ImageSource;
+  colorSpace?: ColorSpace;
+  mipmaps?: boolean;
+  wrapS?: Wrap;
+  wrapT?: Wrap;
+  minFilter?: Filter;
+  magFilter?: Filter;
+  /** Up to the device's maximum; defaults to the maximum. */
+  anisotropy?: number;
+  name?: string;
+}
+
+const WRAP: Record<Wrap, number> = { repeat: 0x2901, clamp: 0x812f, mirror: 0x8370 };
+
+/**
+ * A 2D RGBA8 texture. Images are uploaded as stored, top row first; valo's shaders sample
+ * at (u, 1 - v) so UVs keep the FBX/OpenGL convention without flipping pixels (which
+ * WebGL cannot do for ImageBitmap uploads anyway).
+ */
+export class Texture implements GLResource {
+  handle: WebGLTexture | null = null;
+  readonly options: Readonly<TextureOptions>;
+  width = 0;
+  height = 0;
+  private source: ImageSource;
+
+  constructor(
+    private readonly ctx: GLContext,
+    options: TextureOptions,
+  ) {
+    this.options = { ...options };
+    this.source = this.fitToDevice(options.source);
+    ctx.track(this);
+    this.restore();
+  }
+
+  /** Bytes on the GPU, mip chain included. */
+  get byteLength(): number {
+    const base = this.width * this.height * 4;
+    return this.options.mipmaps === false ? base : Math.round((base * 4) / 3);
+  }
+
+  private fitToDevice(source: ImageSource): ImageSource {
+    const max = this.ctx.caps.maxTextureSize;
+    const { width, height } = imageSize(source);
+    if (width <= max && height <= max) return source;
+    const name = this.options.name ?? 'texture';
+    const scaled = downscaleRaw(toRawImage(source), max);
+    this.ctx.warn(`${name}: ${width}x${height} is larger than this device's MAX_TEXTURE_SIZE of ${max}; downscaled to ${scaled.width}x${scaled.height}.`);
+    return scaled;
+  }
+
+  restore(): void {
+    const gl = this.ctx.gl;
+    const state = this.ctx.state;
+    const o = this.options;
+    this.handle = gl.createTexture();
+    state.bindTexture(0, gl.TEXTURE_2D, this.handle);
+    state.pixelStore(gl.UNPACK_ALIGNMENT, 1);
+    state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
+    state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    state.pixelStore(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+    const internal = (o.colorSpace ?? 'srgb') === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8;
+    const { width, height } = imageSize(this.source);
+    this.width = width;
+    this.height = height;
+    const s = this.source;
+    if (isRawImage(s)) {
+      gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, s.data);
+    } else {
+      gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, s as TexImageSource);
+    }
+    state.count();
+    const mip = o.mipmaps ?? true;
+    if (mip) {
+      gl.generateMipmap(gl.TEXTURE_2D);
+      state.count();
+    }
+    const min = o.minFilter ?? 'linear';
+    const minEnum = mip ? (min === 'linear' ? gl.LINEAR_MIPMAP_LINEAR : gl.NEAREST_MIPMAP_NEAREST) : min === 'linear' ? gl.LINEAR : gl.NEAREST;
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, minEnum);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, (o.magFilter ?? 'linear') === 'linear' ? gl.LINEAR : gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, WRAP[o.wrapS ?? 'repeat']);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, WRAP[o.wrapT ?? 'repeat']);
+    const aniso = this.ctx.anisotropyEnum;
+    if (aniso !== null && mip) {
+      gl.texParameterf(gl.TEXTURE_2D, aniso, Math.min(o.anisotropy ?? this.ctx.caps.maxAnisotropy, this.ctx.caps.maxAnisotropy));
+    }
+  }
+
+  dispose(): void {
+    if (this.handle) {
+      this.ctx.state.forgetTexture(this.handle);
+      this.ctx.gl.deleteTexture(this.handle);
+    }
+    this.handle = null;
+    this.ctx.untrack(this);
+  }
+}

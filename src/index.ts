@@ -1,0 +1,50 @@
+// valo's public API: the WebGL2 core (gl/), the scene (scene/) and the renderer (render/).
+export { ValoError, ShaderError, type ShaderStage, type ShaderErrorDetails } from './errors.js';
+
+export { GLContext, type GLCapabilities, type GLResource, type ContextOptions, type CanvasLike } from './gl/context.js';
+export { StateCache, type Capability } from './gl/state.js';
+export { type GLStats } from './gl/stats.js';
+export {
+  Program,
+  WEBGL2_PROLOGUE,
+  type ProgramOptions,
+  type ProgramInfo,
+  type AttributeInfo,
+  type UniformInfo,
+  type UniformBlockInfo,
+  type SamplerInfo,
+  type UniformValue,
+} from './gl/program.js';
+export { stageFromFileName, assembleSource, parseShaderLog, type ShaderFile, type AssembledSource } from './gl/shader-source.js';
+export { Buffer, type BufferKind, type BufferUsage, type BufferOptions } from './gl/buffer.js';
+export { VertexArray, type VertexLayout, type VertexAttribute, type AttributeType } from './gl/vertex-array.js';
+export { Texture, type TextureOptions, type Wrap, type Filter, type ColorSpace } from './gl/texture.js';
+export { decodeImage, sniffImageFormat, type ImageSource, type ImageFormat, type RawImage } from './gl/image.js';
+export { decodeTGA } from './gl/tga.js';
+export { Framebuffer, readPixels, type FramebufferOptions } from './gl/framebuffer.js';
+
+export { Node, type NodeOptions } from './scene/node.js';
+export { Scene } from './scene/scene.js';
+export { Geometry, ATTRIBUTE_LOCATIONS, makeIndices, type GeometryAttributes, type GeometryOptions, type AttributeName } from './scene/geometry.js';
+export { Mesh, type Submesh } from './scene/mesh.js';
+export { Material, TextureSource, type MaterialOptions, type MaterialMaps, type RGB } from './scene/material.js';
+export { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light, type Attenuation } from './scene/light.js';
+export { Camera, type CameraOptions, type Projection, type Ray } from './scene/camera.js';
+export { OrbitControls, pointOnTargetPlane, type OrbitOptions } from './scene/orbit-controls.js';
+export { FlyControls, type FlyOptions } from './scene/fly-controls.js';
+export { createSphere, createBox, createPlane } from './scene/primitives.js';
+export {
+  type Bounds,
+  emptyBounds,
+  isEmptyBounds,
+  expandBounds,
+  unionBounds,
+  transformBounds,
+  boundsCenter,
+  boundsRadius,
+} from './scene/bounds.js';
+
+export { Renderer, type RendererOptions, type RenderStats } from './render/renderer.js';
+export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
+export { MAX_LIGHTS } from './render/frame-uniforms.js';
+export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';

@@ -1,0 +1,374 @@
+import { mat3, vec3 } from 'gl-matrix';
+import { ValoError } from '../errors.js';
+import { Buffer } from '../gl/buffer.js';
+import { GLContext, type CanvasLike, type ContextOptions } from '../gl/context.js';
+import { readPixels, type Framebuffer } from '../gl/framebuffer.js';
+import { Program } from '../gl/program.js';
+import { createStats, resetStats, type GLStats } from '../gl/stats.js';
+import { Texture } from '../gl/texture.js';
+import { VertexArray } from '../gl/vertex-array.js';
+import { transformBounds, boundsCenter } from '../scene/bounds.js';
+import type { Camera } from '../scene/camera.js';
+import { ATTRIBUTE_LOCATIONS, type Geometry } from '../scene/geometry.js';
+import type { Material, TextureSource } from '../scene/material.js';
+import type { Mesh, Submesh } from '../scene/mesh.js';
+import type { Node } from '../scene/node.js';
+import type { Scene } from '../scene/scene.js';
+import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
+import { FRAME_BYTES, FRAME_FLOATS, packFrame, type SceneLight } from './frame-uniforms.js';
+import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
+import { SHADER_FILES, shaderFile } from './shader-library.js';
+import { expandForWireframe } from './wireframe.js';
+
+export interface RendererOptions extends ContextOptions {
+  mode?: LightingMode;
+  /** Barycentric wireframe drawn over the shaded surface. */
+  wireframe?: boolean;
+  /** Clear colour, RGBA in 0..1 as shown on screen. */
+  background?: [number, number, number, number];
+  /** Encode output as sRGB; lighting is computed in linear space either way. Default true. */
+  srgbOutput?: boolean;
+  /** Skip meshes whose world bounds are outside the view. Default true. */
+  frustumCulling?: boolean;
+}
+
+/** The last frame's real GL calls, plus what the draw list did. */
+export interface RenderStats extends GLStats {
+  /** Submesh draws that passed culling. */
+  objects: number;
+  culled: number;
+}
+
+interface GpuGeometry {
+  id: number;
+  vertices: Buffer;
+  indices: Buffer;
+  vao: VertexArray;
+  wire?: { vertices: Buffer; vao: VertexArray; count: number };
+}
+
+interface DrawItem {
+  node: Node;
+  mesh: Mesh;
+  submesh: Submesh;
+  material: Material;
+  gpu: GpuGeometry;
+  program: Program;
+  programId: number;
+  depth: number;
+}
+
+const MAP_SLOTS = [
+  ['diffuse', 'uDiffuseMap', 1],
+  ['normal', 'uNormalMap', 2],
+  ['specular', 'uSpecularMap', 4],
+  ['emissive', 'uEmissiveMap', 8],
+  ['opacity', 'uOpacityMap', 16],
+] as const;
+
+const FRAME_BINDING = 0;
+
+/**
+ * Draws a Scene with a Camera, to the canvas or to a Framebuffer. The draw list is sorted
+ * to change program, then material, then vertex array as rarely as possible; transparent
+ * submeshes follow, back to front. Everything goes through the context's state cache.
+ */
+export class Renderer {
+  readonly ctx: GLContext;
+  mode: LightingMode;
+  wireframe: boolean;
+  background: [number, number, number, number];
+  srgbOutput: boolean;
+  frustumCulling: boolean;
+  wireframeColor: [number, number, number] = [0.05, 0.05, 0.05];
+  wireframeWidth = 1.2;
+  /** Counters of the last rendered frame. */
+  stats: RenderStats = { ...createStats(), objects: 0, culled: 0 };
+
+  private programs = new Map<string, { program: Program; id: number }>();
+  private geometries = new WeakMap<Geometry, GpuGeometry>();
+  private textures = new WeakMap<TextureSource, Texture>();
+  private frameData = new Float32Array(FRAME_FLOATS);
+  private frameBuffer: Buffer;
+  private white: Texture;
+  private nextGeometryId = 1;
+  private warnedLights = false;
+  private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
+  private allocations = new Set<Buffer | Texture>();
+
+  constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
+    this.ctx = canvasOrContext instanceof GLContext ? canvasOrContext : new GLContext(canvasOrContext, options);
+    this.mode = options.mode ?? 'phong';
+    this.wireframe = options.wireframe ?? false;
+    this.background = options.background ?? [0.08, 0.09, 0.11, 1];
+    this.srgbOutput = options.srgbOutput ?? true;
+    this.frustumCulling = options.frustumCulling ?? true;
+    this.frameBuffer = this.track(new Buffer(this.ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
+    this.white = this.track(
+      new Texture(this.ctx, { source: { width: 1, height: 1, data: new Uint8Array([255, 255, 255, 255]) }, mipmaps: false, colorSpace: 'linear', name: 'white' }),
+    );
+    this.setGenericAttributes();
+    this.ctx.on('restored', () => {
+      this.setGenericAttributes();
+      // The resources are back; draw what was on screen before the loss.
+      if (this.last) this.render(this.last.scene, this.last.camera, this.last.target);
+    });
+  }
+
+  get canvas(): CanvasLike {
+    return this.ctx.canvas;
+  }
+
+  private track<T extends Buffer | Texture>(r: T): T {
+    this.allocations.add(r);
+    return r;
+  }
+
+  /** Values attributes take when a mesh lacks them: white vertex colour, +Z normal, no edges. */
+  private setGenericAttributes(): void {
+    const gl = this.ctx.gl;
+    gl.vertexAttrib4f(ATTRIBUTE_LOCATIONS.aColor, 1, 1, 1, 1);
+    gl.vertexAttrib3f(ATTRIBUTE_LOCATIONS.aNormal, 0, 0, 1);
+    gl.vertexAttrib2f(ATTRIBUTE_LOCATIONS.aUv, 0, 0);
+    gl.vertexAttrib2f(ATTRIBUTE_LOCATIONS.aUv2, 0, 0);
+    gl.vertexAttrib3f(ATTRIBUTE_LOCATIONS.aBarycentric, 1, 1, 1);
+  }
+
+  /** Resizes the canvas drawing buffer, in device pixels. */
+  setSize(width: number, height: number): void {
+    this.canvas.width = Math.max(1, Math.floor(width));
+    this.canvas.height = Math.max(1, Math.floor(height));
+  }
+
+  private programKey(mode: LightingMode, wire: boolean): string {
+    return `${mode}${wire ? '+wire' : ''}`;
+  }
+
+  /** Links (or returns) the program for a mode. */
+  program(mode: LightingMode = this.mode, wire = this.wireframe): Program {
+    const key = this.programKey(mode, wire);
+    let entry = this.programs.get(key);
+    if (!entry) {
+      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire));
+      p.compile();
+      p.check();
+      entry = { program: this.checkFrameBlock(p), id: this.programs.size + 1 };
+      this.programs.set(key, entry);
+    } else {
+      entry.program.check();
+    }
+    return entry.program;
+  }
+
+  private programOptions(mode: LightingMode, wire: boolean) {
+    return {
+      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire },
+      includes: SHADER_FILES,
+      attributeLocations: ATTRIBUTE_LOCATIONS,
+      blockBindings: { Frame: FRAME_BINDING },
+      label: `mesh (${this.programKey(mode, wire)})`,
+    };
+  }
+
+  private checkFrameBlock(p: Program): Program {
+    const block = p.uniformBlocks.get('Frame');
+    if (block && block.size !== FRAME_BYTES) {
+      throw new ValoError('FRAME_LAYOUT', `shaders/frame.glsl's Frame block is ${block.size} bytes but the renderer packs ${FRAME_BYTES}; keep them in step.`);
+    }
+    return p;
+  }
+
+  /**
+   * Compiles the programs for the given modes side by side (KHR_parallel_shader_compile
+   * where the driver has it) without blocking the page.
+   */
+  async compile(modes: readonly LightingMode[] = LIGHTING_MODES, wire = this.wireframe): Promise<void> {
+    const pending: Program[] = [];
+    for (const mode of modes) {
+      const key = this.programKey(mode, wire);
+      if (this.programs.has(key)) continue;
+      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire));
+      p.compile();
+      pending.push(p);
+      this.programs.set(key, { program: p, id: this.programs.size + 1 });
+    }
+    await Promise.all(pending.map((p) => p.ready()));
+    for (const p of pending) this.checkFrameBlock((p.check(), p));
+  }
+
+  private gpuGeometry(g: Geometry): GpuGeometry {
+    let gpu = this.geometries.get(g);
+    if (!gpu) {
+      const vertices = this.track(new Buffer(this.ctx, { kind: 'vertex', data: g.vertices }));
+      const indices = this.track(new Buffer(this.ctx, { kind: 'index', data: g.indices }));
+      const vao = new VertexArray(this.ctx, { layout: g.layout, vertices, indices, locations: ATTRIBUTE_LOCATIONS });
+      gpu = { id: this.nextGeometryId++, vertices, indices, vao };
+      this.geometries.set(g, gpu);
+    }
+    return gpu;
+  }
+
+  private wireGeometry(g: Geometry, gpu: GpuGeometry): NonNullable<GpuGeometry['wire']> {
+    if (!gpu.wire) {
+      const w = expandForWireframe(g);
+      const vertices = this.track(new Buffer(this.ctx, { kind: 'vertex', data: w.vertices }));
+      const vao = new VertexArray(this.ctx, { layout: w.layout, vertices, locations: ATTRIBUTE_LOCATIONS });
+      gpu.wire = { vertices, vao, count: w.count };
+    }
+    return gpu.wire;
+  }
+
+  private texture(source: TextureSource): Texture {
+    let t = this.textures.get(source);
+    if (!t) {
+      t = this.track(
+        new Texture(this.ctx, { source: source.image, colorSpace: source.colorSpace, wrapS: source.wrapS, wrapT: source.wrapT, name: source.name }),
+      );
+      this.textures.set(source, t);
+    }
+    return t;
+  }
+
+  /** Bytes of every buffer and texture this renderer has allocated. */
+  gpuBytes(): number {
+    let n = 0;
+    for (const r of this.allocations) if (r.handle) n += r.byteLength;
+    return n;
+  }
+
+  render(scene: Scene, camera: Camera, target?: Framebuffer): void {
+    this.last = { scene, camera, target };
+    const ctx = this.ctx;
+    if (ctx.isLost) return;
+    const gl = ctx.gl;
+    const state = ctx.state;
+    resetStats(ctx.stats);
+
+    const width = target ? target.width : this.canvas.width;
+    const height = target ? target.height : this.canvas.height;
+    camera.aspect = width / Math.max(height, 1);
+    camera.update();
+    scene.updateWorldMatrix();
+
+    const lights: SceneLight[] = [];
+    const items: DrawItem[] = [];
+    const transparent: DrawItem[] = [];
+    const frustum = frustumFromMatrix(camera.viewProjection);
+    let culled = 0;
+    const program = this.program(this.mode, this.wireframe);
+    const programId = this.programs.get(this.programKey(this.mode, this.wireframe))!.id;
+    const eye = vec3.create();
+    scene.traverse((node) => {
+      if (!node.visible) return false;
+      if (node.light) lights.push({ light: node.light, node });
+      const mesh = node.mesh;
+      if (!mesh) return;
+      const world = transformBounds(mesh.geometry.bounds, node.worldMatrix);
+      if (this.frustumCulling && !boundsInFrustum(frustum, world)) {
+        culled += mesh.submeshes.length;
+        return;
+      }
+      const gpu = this.gpuGeometry(mesh.geometry);
+      vec3.transformMat4(eye, boundsCenter(world), camera.viewMatrix);
+      for (const submesh of mesh.submeshes) {
+        const material = mesh.materials[submesh.materialIndex]!;
+        const item = { node, mesh, submesh, material, gpu, program, programId, depth: eye[2]! };
+        (material.transparent ? transparent : items).push(item);
+      }
+    });
+    items.sort((a, b) => a.programId - b.programId || a.material.id - b.material.id || a.gpu.id - b.gpu.id);
+    // View space looks down -Z: most negative is furthest.
+    transparent.sort((a, b) => a.depth - b.depth);
+
+    const { dropped } = packFrame(this.frameData, camera, lights, {
+      srgbOutput: this.srgbOutput,
+      wireframeColor: this.wireframeColor,
+      wireframeWidth: this.wireframeWidth,
+    });
+    if (dropped && !this.warnedLights) {
+      this.warnedLights = true;
+      ctx.warn(`the scene has more lights of one kind than the ${8} the shaders take; ${dropped} were left out.`);
+    }
+    this.frameBuffer.updateIfChanged(this.frameData);
+    state.bindBufferBase(gl.UNIFORM_BUFFER, FRAME_BINDING, this.frameBuffer.handle);
+
+    if (target) target.bind();
+    else {
+      state.bindFramebuffer(gl.FRAMEBUFFER, null);
+      state.viewport(0, 0, width, height);
+    }
+    state.enable('scissorTest', false);
+    state.enable('stencilTest', false);
+    state.colorMask(true, true, true, true);
+    state.depthMask(true);
+    state.stencilMask(0xff);
+    state.clearColor(...this.background);
+    state.clearDepth(1);
+    state.clearStencil(0);
+    state.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+    state.enable('depthTest', true);
+    state.depthFunc(gl.LEQUAL);
+
+    state.enable('blend', false);
+    for (const item of items) this.draw(item);
+    if (transparent.length) {
+      state.enable('blend', true);
+      state.blendEquation(gl.FUNC_ADD);
+      state.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      state.depthMask(false);
+      for (const item of transparent) this.draw(item);
+      state.depthMask(true);
+    }
+
+    this.stats = { ...ctx.stats, objects: items.length + transparent.length, culled };
+  }
+
+  private draw(item: DrawItem): void {
+    const gl = this.ctx.gl;
+    const state = this.ctx.state;
+    const { program, material: m, node, submesh } = item;
+    program.use();
+    state.enable('cullFace', !m.doubleSided);
+    if (!m.doubleSided) state.cullFace(gl.BACK);
+    // A mirroring transform flips the winding of every triangle.
+    state.frontFace(mat3.determinant(node.normalMatrix) < 0 ? gl.CW : gl.CCW);
+    program.setUniform('uModel', node.worldMatrix);
+    program.setUniform('uNormalMatrix', node.normalMatrix);
+    program.setUniform('uAmbientColor', m.ambient);
+    program.setUniform('uDiffuseColor', m.diffuse);
+    program.setUniform('uSpecularColor', m.specular);
+    program.setUniform('uEmissiveColor', m.emissive);
+    program.setUniform('uShininess', Math.max(m.shininess, 1e-3));
+    program.setUniform('uOpacity', m.opacity);
+    program.setUniform('uDoubleSided', m.doubleSided ? 1 : 0);
+    let flags = 0;
+    for (const [slot, sampler, bit] of MAP_SLOTS) {
+      const source = m.maps[slot];
+      if (source) flags |= bit;
+      program.bindTexture(sampler, source ? this.texture(source).handle : this.white.handle);
+    }
+    program.setUniform('uMaps', flags);
+    if (this.wireframe) {
+      const wire = this.wireGeometry(item.mesh.geometry, item.gpu);
+      wire.vao.bind();
+      state.drawArrays(gl.TRIANGLES, submesh.start, submesh.count);
+    } else {
+      item.gpu.vao.bind();
+      const bytes = item.gpu.indices.indexType === gl.UNSIGNED_INT ? 4 : 2;
+      state.drawElements(gl.TRIANGLES, submesh.count, item.gpu.indices.indexType, submesh.start * bytes);
+    }
+  }
+
+  /** Reads the last frame as RGBA8, top row first, from `target` or the canvas. Call right after render(). */
+  readPixels(target?: Framebuffer): Uint8Array {
+    if (target) return target.readPixels();
+    this.ctx.state.bindFramebuffer(this.ctx.gl.READ_FRAMEBUFFER, null);
+    return readPixels(this.ctx, 0, 0, this.canvas.width, this.canvas.height);
+  }
+
+  dispose(): void {
+    this.ctx.dispose();
+    this.programs.clear();
+    this.allocations.clear();
+  }
+}

@@ -1,0 +1,78 @@
+import type { ImageSource } from '../gl/image.js';
+import type { ColorSpace, Wrap } from '../gl/texture.js';
+
+export type RGB = [number, number, number];
+
+/** An image for a material map, before it is on the GPU. The renderer uploads it on first use. */
+export class TextureSource {
+  readonly image: ImageSource;
+  name: string;
+  colorSpace: ColorSpace;
+  wrapS: Wrap;
+  wrapT: Wrap;
+  constructor(image: ImageSource, o: { name?: string; colorSpace?: ColorSpace; wrapS?: Wrap; wrapT?: Wrap } = {}) {
+    this.image = image;
+    this.name = o.name ?? 'texture';
+    this.colorSpace = o.colorSpace ?? 'srgb';
+    this.wrapS = o.wrapS ?? 'repeat';
+    this.wrapT = o.wrapT ?? 'repeat';
+  }
+}
+
+export interface MaterialMaps {
+  diffuse?: TextureSource;
+  normal?: TextureSource;
+  specular?: TextureSource;
+  emissive?: TextureSource;
+  opacity?: TextureSource;
+}
+
+export interface MaterialOptions {
+  name?: string;
+  /** ka; defaults to the diffuse colour. */
+  ambient?: RGB;
+  /** kd, linear RGB. */
+  diffuse?: RGB;
+  /** ks. */
+  specular?: RGB;
+  emissive?: RGB;
+  /** α, the Phong exponent. */
+  shininess?: number;
+  opacity?: number;
+  maps?: MaterialMaps;
+  doubleSided?: boolean;
+}
+
+let nextId = 1;
+
+/** Phong parameters and maps. Colours are linear RGB in 0..1. */
+export class Material {
+  /** Stable id used to sort the draw list. */
+  readonly id = nextId++;
+  name: string;
+  ambient: RGB;
+  diffuse: RGB;
+  specular: RGB;
+  emissive: RGB;
+  shininess: number;
+  opacity: number;
+  maps: MaterialMaps;
+  doubleSided: boolean;
+
+  constructor(o: MaterialOptions = {}) {
+    this.name = o.name ?? 'material';
+    this.diffuse = o.diffuse ?? [0.8, 0.8, 0.8];
+    this.ambient = o.ambient ?? [...this.diffuse];
+    this.specular = o.specular ?? [0.5, 0.5, 0.5];
+    this.emissive = o.emissive ?? [0, 0, 0];
+    this.shininess = o.shininess ?? 32;
+    this.opacity = o.opacity ?? 1;
+    this.maps = o.maps ?? {};
+    this.doubleSided = o.doubleSided ?? false;
+  }
+
+  /** Drawn after opaque objects, back to front, with blending. */
+  get transparent(): boolean {
+    return this.opacity < 1 || this.maps.opacity !== undefined;
+  }
+}

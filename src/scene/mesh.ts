@@ -1,0 +1,34 @@
+import { ValoError } from '../errors.js';
+import type { Geometry } from './geometry.js';
+import { Material } from './material.js';
+
+/** A range of the index buffer drawn with one material. */
+export interface Submesh {
+  /** First index (not byte offset). */
+  start: number;
+  count: number;
+  materialIndex: number;
+}
+
+/** One geometry, one vertex buffer, and a submesh per material: a mesh can carry many materials. */
+export class Mesh {
+  name: string;
+  readonly geometry: Geometry;
+  materials: Material[];
+  readonly submeshes: Submesh[];
+
+  constructor(geometry: Geometry, materials: Material[] = [new Material()], submeshes?: Submesh[], name = 'mesh') {
+    this.name = name;
+    this.geometry = geometry;
+    this.materials = materials.length ? materials : [new Material()];
+    this.submeshes = submeshes ?? [{ start: 0, count: geometry.indices.length, materialIndex: 0 }];
+    for (const s of this.submeshes) {
+      if (s.start < 0 || s.count < 0 || s.start + s.count > geometry.indices.length || s.count % 3 !== 0) {
+        throw new ValoError('MESH_INVALID', `${name}: submesh [${s.start}, +${s.count}) is not a whole range of triangles in ${geometry.indices.length} indices.`);
+      }
+      if (!this.materials[s.materialIndex]) {
+        throw new ValoError('MESH_INVALID', `${name}: submesh uses material ${s.materialIndex}, but the mesh has ${this.materials.length}.`);
+      }
+    }
+  }
+}
