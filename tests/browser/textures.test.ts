@@ -1,0 +1,141 @@
+import { describe, expect, test } from 'vitest';
+import { Buffer, Framebuffer, GLContext, Program, Texture, VertexArray, decodeImage, type ImageSource, type TextureOptions } from 'valo';
+import { makeCanvas, pixel } from './helpers';
+import texturedVert from './fixtures/textured.vert?raw';
+import texturedFrag from './fixtures/textured.frag?raw';
+
+/** 64×64 of 4-pixel red and blue squares. */
+async function checkerBytes(type: 'image/png' | 'image/jpeg' | 'image/webp'): Promise<Uint8Array> {
+  const c = new OffscreenCanvas(64, 64);
+  const g = c.getContext('2d')!;
+  for (let y = 0; y < 64; y += 4)
+    for (let x = 0; x < 64; x += 4) {
+      g.fillStyle = ((x + y) / 4) % 2 ? '#0000ff' : '#ff0000';
+      g.fillRect(x, y, 4, 4);
+    }
+  const blob = await c.convertToBlob({ type, quality: 1 });
+  return new Uint8Array(await blob.arrayBuffer());
+}
+
+/** Draws `source` over a `size`×`size` target and returns the pixels. */
+function drawTexture(source: ImageSource, size: number, options: Partial<TextureOptions> = {}, ctx = new GLContext(makeCanvas())) {
+  const program = Program.createSync(ctx, [
+    { name: 'textured.vert', source: texturedVert },
+    { name: 'textured.frag', source: texturedFrag },
+  ]);
+  const texture = new Texture(ctx, { source, colorSpace: 'linear', ...options });
+  const fb = new Framebuffer(ctx, { width: size, height: size });
+  const vertices = new Buffer(ctx, { kind: 'vertex', data: new Float32Array([-1, -1, 0, 0, 0, 1, -1, 0, 1, 0, 1, 1, 0, 1, 1, -1, 1, 0, 0, 1]) });
+  const indices = new Buffer(ctx, { kind: 'index', data: new Uint16Array([0, 1, 2, 0, 2, 3]) });
+  const vao = new VertexArray(ctx, {
+    layout: { stride: 20, attributes: [{ name: 'aPosition', size: 3, type: 'float', offset: 0 }, { name: 'aUv', size: 2, type: 'float', offset: 12 }] },
+    vertices,
+    indices,
+    locations: program,
+  });
+  fb.bind();
+  program.use();
+  program.bindTexture('uMap', texture.handle);
+  program.bindTexture('uSecond', texture.handle);
+  vao.bind();
+  ctx.state.drawElements(ctx.gl.TRIANGLES, 6, ctx.gl.UNSIGNED_SHORT, 0);
+  return { img: fb.readPixels(), texture, ctx };
+}
+
+const near = (a: number[], b: number[], tol: number) => a.every((v, i) => Math.abs(v - b[i]!) <= tol);
+
+describe('textures', () => {
+  for (const [type, tol] of [['image/png', 2], ['image/jpeg', 24]] as const) {
+    test(`${type} decodes, uploads and mipmaps`, async () => {
+      const bytes = await checkerBytes(type);
+      const image = await decodeImage(bytes, `checker.${type.slice(6)}`);
+      expect(image.width).toBe(64);
+      // Full size: the texels themselves.
+      const full = drawTexture(image, 64, { mipmaps: true, minFilter: 'nearest', magFilter: 'nearest' }).img;
+      // v = 0 is the image's top row and lands at the bottom of the target.
+      expect(near(pixel(full, 64, 1, 62), [255, 0, 0, 255], tol)).toBe(true);
+      expect(near(pixel(full, 64, 5, 62), [0, 0, 255, 255], tol)).toBe(true);
+      // Shrunk to 3×3 the mip chain averages red and blue; without mips a sample lands in one square.
+      const mipped = drawTexture(image, 3, { mipmaps: true });
+      const { gl } = mipped.ctx;
+      mipped.ctx.state.bindTexture(0, gl.TEXTURE_2D, mipped.texture.handle);
+      expect(gl.getTexParameter(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER)).toBe(gl.LINEAR_MIPMAP_LINEAR);
+      const avg = pixel(mipped.img, 3, 0, 0);
+      expect(near(avg, [128, 0, 128, 255], tol + 4)).toBe(true);
+      const plain = pixel(drawTexture(image, 3, { mipmaps: false }).img, 3, 0, 0);
+      expect(near(plain, [128, 0, 128, 255], 40)).toBe(false);
+    });
+  }
+
+  test('WebP, BMP and GIF decode through the browser', async () => {
+    const webp = await decodeImage(await checkerBytes('image/webp'), 'a.webp');
+    expect(near(pixel(drawTexture(webp, 64, { mipmaps: false, minFilter: 'nearest', magFilter: 'nearest' }).img, 64, 1, 62), [255, 0, 0, 255], 24)).toBe(true);
+
+    // 2×1 BMP, 24-bit, bottom-up rows padded to 4 bytes: a green then a white pixel.
+    const bmp = new Uint8Array(62);
+    const dv = new DataView(bmp.buffer);
+    bmp.set([0x42, 0x4d]);
+    dv.setUint32(2, 62, true);
+    dv.setUint32(10, 54, true);
+    dv.setUint32(14, 40, true);
+    dv.setInt32(18, 2, true);
+    dv.setInt32(22, 1, true);
+    dv.setUint16(26, 1, true);
+    dv.setUint16(28, 24, true);
+    dv.setUint32(34, 8, true);
+    bmp.set([0, 255, 0, 255, 255, 255, 0, 0], 54); // BGR BGR + padding
+    const b = await decodeImage(bmp, 'a.bmp');
+    expect([b.width, b.height]).toEqual([2, 1]);
+    const bi = drawTexture(b, 2, { mipmaps: false, minFilter: 'nearest', magFilter: 'nearest' }).img;
+    expect(pixel(bi, 2, 0, 0)).toEqual([0, 255, 0, 255]);
+    expect(pixel(bi, 2, 1, 0)).toEqual([255, 255, 255, 255]);
+
+    // 1×1 GIF whose only pixel is palette entry 0, red.
+    const gif = Uint8Array.from([
+      0x47, 0x49, 0x46, 0x38, 0x39, 0x61, 1, 0, 1, 0, 0x80, 0, 0, 0xff, 0, 0, 0, 0, 0, 0x21, 0xf9, 4, 0, 0, 0, 0, 0,
+      0x2c, 0, 0, 0, 0, 1, 0, 1, 0, 0, 2, 2, 0x44, 0x01, 0, 0x3b,
+    ]);
+    const g = await decodeImage(gif, 'a.gif');
+    expect(pixel(drawTexture(g, 1, { mipmaps: false }).img, 1, 0, 0)).toEqual([255, 0, 0, 255]);
+  });
+
+  test('TGA decodes through our own decoder and uploads', async () => {
+    // 2×2, 32-bit, bottom-left origin: rows stored bottom first, pixels BGRA.
+    const header = [0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 2, 0, 32, 8];
+    const bottom = [0, 0, 255, 255, 0, 255, 0, 255]; // red, green
+    const top = [255, 0, 0, 255, 255, 255, 255, 128]; // blue, white half alpha
+    const tga = Uint8Array.from([...header, ...bottom, ...top]);
+    const image = await decodeImage(tga, 'WOOD.TGA');
+    const img = drawTexture(image, 2, { mipmaps: false, minFilter: 'nearest', magFilter: 'nearest' }).img;
+    // Uploaded top row first, so row 0 of the target (v = 0, drawn at the bottom) holds the image's top row.
+    const bottomRow = [pixel(img, 2, 0, 1), pixel(img, 2, 1, 1)];
+    expect(bottomRow).toEqual([[0, 0, 255, 255], [255, 255, 255, 128]]);
+  });
+
+  test('sRGB textures are decoded to linear by the sampler', () => {
+    const source = { width: 1, height: 1, data: new Uint8Array([128, 128, 128, 255]) };
+    const linear = pixel(drawTexture(source, 1, { colorSpace: 'linear', mipmaps: false }).img, 1, 0, 0);
+    const srgb = pixel(drawTexture(source, 1, { colorSpace: 'srgb', mipmaps: false }).img, 1, 0, 0);
+    expect(linear[0]).toBe(128);
+    expect(Math.abs(srgb[0]! - 55)).toBeLessThanOrEqual(1); // sRGB 128 is linear 0.2158
+  });
+
+  test('textures above MAX_TEXTURE_SIZE are downscaled with a warning', () => {
+    const warnings: string[] = [];
+    const ctx = new GLContext(makeCanvas(), { onWarning: (m) => warnings.push(m) });
+    ctx.caps.maxTextureSize = 16; // as on a small device
+    const data = new Uint8Array(64 * 32 * 4).fill(200);
+    const { texture, img } = drawTexture({ width: 64, height: 32, data }, 4, { name: 'big.png' }, ctx);
+    expect([texture.width, texture.height]).toEqual([16, 8]);
+    expect(warnings.join()).toMatch(/big\.png: 64x32 is larger than .*MAX_TEXTURE_SIZE of 16; downscaled to 16x8/);
+    expect(pixel(img, 4, 1, 1)).toEqual([200, 200, 200, 200]);
+  });
+
+  test('anisotropic filtering is set where the extension exists', () => {
+    const { ctx, texture } = drawTexture({ width: 4, height: 4, data: new Uint8Array(64) }, 1, {});
+    const gl = ctx.gl;
+    if (ctx.anisotropyEnum === null) return;
+    ctx.state.bindTexture(0, gl.TEXTURE_2D, texture.handle);
+    expect(gl.getTexParameter(gl.TEXTURE_2D, ctx.anisotropyEnum)).toBe(ctx.caps.maxAnisotropy);
+  });
+});
