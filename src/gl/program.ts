@@ -298,9 +298,11 @@ export class Program implements GLResource {
     const scalar = typeof value === 'number' || typeof value === 'boolean';
     const n = scalar ? 1 : (value as ArrayLike<number>).length;
     if (cached && cached.length === n) {
+      // Compare as stored: a float cache holds fround(value), an int cache truncates.
+      const probe = cached instanceof Float32Array ? Math.fround : cached instanceof Uint32Array ? (x: number) => x >>> 0 : (x: number) => x | 0;
       let same = true;
-      if (scalar) same = cached[0] === Number(value);
-      else for (let i = 0; i < n; i++) if (cached[i] !== (value as ArrayLike<number>)[i]) { same = false; break; }
+      if (scalar) same = cached[0] === probe(Number(value));
+      else for (let i = 0; i < n; i++) if (cached[i] !== probe((value as ArrayLike<number>)[i]!)) { same = false; break; }
       if (same) return state.skip();
     }
     const isInt = isIntType(u.type);

@@ -48,3 +48,10 @@ export function pixel(img: Uint8Array, width: number, x: number, y: number): num
 export function nextFrame(): Promise<void> {
   return new Promise((r) => requestAnimationFrame(() => r()));
 }
+
+/** FNV-1a of the bytes: compares images exactly without printing them. */
+export function hash(b: Uint8Array): string {
+  let h = 2166136261;
+  for (let i = 0; i < b.length; i++) h = Math.imul(h ^ b[i]!, 16777619);
+  return (h >>> 0).toString(16);
+}

@@ -1,0 +1,47 @@
+import { expect, test } from 'vitest';
+import { AmbientLight, Camera, Framebuffer, Material, Mesh, Node, PointLight, Renderer, Scene, TextureSource, createSphere, createBox } from 'valo';
+import { hash, makeCanvas } from './helpers';
+
+/** Resolves in a task after the event, once its dispatch is over: Chrome ignores restoreContext() during it. */
+function waitFor(target: EventTarget, type: string): Promise<void> {
+  return new Promise((resolve) => target.addEventListener(type, () => setTimeout(resolve, 0), { once: true }));
+}
+
+test('after losing and restoring the context the next frame is byte-identical', async () => {
+  const canvas = makeCanvas(80, 60);
+  const renderer = new Renderer(canvas, { mode: 'phong' });
+  const data = new Uint8Array(4 * 4 * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 37) % 256));
+  const scene = new Scene();
+  scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ maps: { diffuse: new TextureSource({ width: 4, height: 4, data }) } })]) }));
+  scene.add(new Node({ mesh: new Mesh(createBox(), [new Material({ diffuse: [0.2, 0.6, 0.3] })]), position: [1.6, 0, 0] }));
+  scene.add(new Node({ light: new PointLight(), position: [2, 2, 3] }));
+  scene.add(new Node({ light: new AmbientLight() }));
+  const camera = new Camera({ position: [0, 0.5, 4.5], target: [0.5, 0, 0] });
+  const offscreen = new Framebuffer(renderer.ctx, { width: 80, height: 60 });
+
+  renderer.render(scene, camera);
+  const before = renderer.readPixels();
+  renderer.render(scene, camera, offscreen);
+  const beforeOffscreen = offscreen.readPixels();
+
+  const ext = renderer.ctx.gl.getExtension('WEBGL_lose_context')!;
+  expect(ext).not.toBeNull();
+  const lost = waitFor(canvas, 'webglcontextlost');
+  ext.loseContext();
+  await lost;
+  expect(renderer.ctx.isLost).toBe(true);
+  renderer.render(scene, camera); // ignored while lost, must not throw
+
+  const restored = waitFor(canvas, 'webglcontextrestored');
+  ext.restoreContext();
+  await restored;
+  expect(renderer.ctx.isLost).toBe(false);
+
+  renderer.render(scene, camera);
+  const after = renderer.readPixels();
+  expect(after.length).toBe(before.length);
+  expect(hash(after)).toBe(hash(before));
+  renderer.render(scene, camera, offscreen);
+  expect(hash(offscreen.readPixels())).toBe(hash(beforeOffscreen));
+  expect(renderer.ctx.gl.getError()).toBe(renderer.ctx.gl.NO_ERROR);
+});

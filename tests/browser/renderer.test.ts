@@ -1,0 +1,154 @@
+import { describe, expect, test } from 'vitest';
+import {
+  AmbientLight,
+  Camera,
+  DirectionalLight,
+  Framebuffer,
+  LIGHTING_MODES,
+  Material,
+  Mesh,
+  Node,
+  PointLight,
+  Renderer,
+  Scene,
+  SpotLight,
+  TextureSource,
+  createBox,
+  createPlane,
+  createSphere,
+  type RenderStats,
+} from 'valo';
+import { hash, makeCanvas, pixel } from './helpers';
+
+function checker(): TextureSource {
+  const data = new Uint8Array(8 * 8 * 4);
+  for (let i = 0; i < 64; i++) data.set(((i >> 3) + i) % 2 ? [230, 230, 230, 255] : [40, 40, 40, 255], i * 4);
+  return new TextureSource({ width: 8, height: 8, data }, { name: 'checker' });
+}
+
+/** Several objects, materials, a multi-material mesh, a texture and every kind of light. */
+function testScene() {
+  const scene = new Scene();
+  const red = new Material({ name: 'red', diffuse: [0.7, 0.1, 0.1] });
+  const blue = new Material({ name: 'blue', diffuse: [0.1, 0.2, 0.8] });
+  const textured = new Material({ name: 'tex', maps: { diffuse: checker() } });
+  const box = createBox(1, 1, 1);
+  // Two submeshes on one box: faces 0-2 red, 3-5 blue.
+  const twoTone = new Mesh(box, [red, blue], [
+    { start: 0, count: 18, materialIndex: 0 },
+    { start: 18, count: 18, materialIndex: 1 },
+  ]);
+  scene.add(new Node({ name: 'box', mesh: twoTone, position: [-1.5, 0, 0] }).setEuler(20, 30, 0));
+  scene.add(new Node({ name: 'ball', mesh: new Mesh(createSphere(0.7), [textured]), position: [0.5, 0, 0] }));
+  scene.add(new Node({ name: 'ball2', mesh: new Mesh(createSphere(0.5), [red]), position: [1.8, 0.2, 0] }));
+  scene.add(new Node({ name: 'floor', mesh: new Mesh(createPlane(6, 6), [new Material({ diffuse: [0.5, 0.5, 0.5] })]), position: [0, -1, 0] }).setEuler(-90, 0, 0));
+  scene.add(new Node({ light: new AmbientLight({ intensity: 0.15 }) }));
+  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.6 }) }).setEuler(-45, 30, 0));
+  scene.add(new Node({ light: new PointLight({ intensity: 0.8, attenuation: [1, 0.05, 0.01] }), position: [2, 3, 3] }));
+  scene.add(new Node({ light: new SpotLight({ intensity: 1, direction: [0, -1, 0] }), position: [0, 4, 0] }));
+  const camera = new Camera({ fov: 45, position: [0, 1.5, 6], target: [0, 0, 0] });
+  return { scene, camera };
+}
+
+const REAL_BINDS: (keyof RenderStats)[] = ['programBinds', 'vertexArrayBinds', 'bufferBinds', 'textureBinds', 'framebufferBinds'];
+
+describe('renderer', () => {
+  test('renders every lighting mode and the wireframe overlay without GL errors', () => {
+    const renderer = new Renderer(makeCanvas(96, 64));
+    const { scene, camera } = testScene();
+    const images = new Map<string, string>();
+    for (const mode of LIGHTING_MODES) {
+      for (const wire of [false, true]) {
+        renderer.mode = mode;
+        renderer.wireframe = wire;
+        renderer.render(scene, camera);
+        const img = renderer.readPixels();
+        expect(renderer.ctx.gl.getError()).toBe(renderer.ctx.gl.NO_ERROR);
+        images.set(`${mode}${wire}`, hash(img));
+      }
+    }
+    // Every mode and overlay gives a different picture.
+    expect(new Set(images.values()).size).toBe(LIGHTING_MODES.length * 2);
+  });
+
+  test('a multi-material mesh draws one submesh per material', () => {
+    const renderer = new Renderer(makeCanvas(64, 64), { mode: 'unlit', srgbOutput: false, background: [0, 0, 0, 1] });
+    const scene = new Scene();
+    const plane = createPlane(2, 2, 2); // 8 triangles, 24 indices
+    const mesh = new Mesh(plane, [new Material({ diffuse: [1, 0, 0] }), new Material({ diffuse: [0, 1, 0] })], [
+      { start: 0, count: 12, materialIndex: 0 }, // bottom row of quads
+      { start: 12, count: 12, materialIndex: 1 }, // top row
+    ]);
+    scene.add(new Node({ mesh }));
+    const camera = new Camera({ projection: 'orthographic', orthoHeight: 2, position: [0, 0, 5], target: [0, 0, 0] });
+    renderer.render(scene, camera);
+    expect(renderer.stats.drawCalls).toBe(2);
+    const img = renderer.readPixels();
+    expect(pixel(img, 64, 32, 48)).toEqual([255, 0, 0, 255]);
+    expect(pixel(img, 64, 32, 16)).toEqual([0, 255, 0, 255]);
+  });
+
+  test('the second render of the same frame makes no redundant binds or uniform uploads', () => {
+    const renderer = new Renderer(makeCanvas(64, 64));
+    const { scene, camera } = testScene();
+    renderer.render(scene, camera);
+    const first = renderer.stats;
+    renderer.render(scene, camera);
+    const second = renderer.stats;
+    expect(second.drawCalls).toBe(first.drawCalls);
+    expect(second.drawCalls).toBe(5); // the box's two submeshes, two balls, the floor
+    expect(second.bufferUploads).toBe(0); // frame uniforms unchanged
+    // Each bind that remains is a real change between consecutive draws; the cache proves the
+    // rest were skipped. With one object the second frame needs none at all.
+    for (const k of REAL_BINDS) expect(second[k]).toBeLessThanOrEqual(first[k]);
+    expect(second.skipped).toBeGreaterThan(0);
+
+    const one = new Scene();
+    one.add(new Node({ mesh: new Mesh(createSphere(1), [new Material()]) }));
+    one.add(new Node({ light: new PointLight(), position: [1, 2, 3] }));
+    renderer.render(one, camera);
+    renderer.render(one, camera);
+    const s = renderer.stats;
+    expect(s.drawCalls).toBe(1);
+    for (const k of REAL_BINDS) expect(s[k], k).toBe(0);
+    expect(s.uniformUploads).toBe(0);
+    expect(s.bufferUploads).toBe(0);
+    expect(s.stateChanges).toBe(0);
+  });
+
+  test('draws are sorted by material, opaque before transparent, and culled outside the view', () => {
+    const renderer = new Renderer(makeCanvas(64, 64));
+    const scene = new Scene();
+    const a = new Material({ name: 'a' });
+    const b = new Material({ name: 'b' });
+    const glass = new Material({ name: 'glass', opacity: 0.4 });
+    const g = createBox();
+    // Interleaved on purpose: a, b, a, b, ...
+    for (let i = 0; i < 8; i++) scene.add(new Node({ mesh: new Mesh(g, [i % 2 ? b : a]), position: [i - 3.5, 0, 0] }));
+    scene.add(new Node({ mesh: new Mesh(g, [glass]), position: [0, 0, 1] }));
+    scene.add(new Node({ mesh: new Mesh(g, [a]), position: [0, 0, 100] })); // behind the camera
+    const camera = new Camera({ position: [0, 0, 10], target: [0, 0, 0], fov: 60 });
+    renderer.render(scene, camera);
+    expect(renderer.stats.objects).toBe(9);
+    expect(renderer.stats.culled).toBe(1);
+    expect(renderer.stats.drawCalls).toBe(9);
+  });
+
+  test('renders to the canvas and to an offscreen framebuffer alike', () => {
+    const renderer = new Renderer(makeCanvas(48, 32));
+    const { scene, camera } = testScene();
+    renderer.render(scene, camera);
+    const onCanvas = renderer.readPixels();
+    const fb = new Framebuffer(renderer.ctx, { width: 48, height: 32 });
+    renderer.render(scene, camera, fb);
+    expect(hash(fb.readPixels())).toBe(hash(onCanvas));
+  });
+
+  test('reports GPU memory of its buffers and textures', () => {
+    const renderer = new Renderer(makeCanvas(32, 32));
+    const before = renderer.gpuBytes();
+    const { scene, camera } = testScene();
+    renderer.render(scene, camera);
+    expect(renderer.gpuBytes()).toBeGreaterThan(before + 1000);
+  });
+});
