@@ -1,4 +1,5 @@
 import { vec3 } from 'gl-matrix';
+import { capture } from './pointer-capture.js';
 import type { Camera } from './camera.js';
 
 export interface FlyOptions {
@@ -120,7 +121,7 @@ export class FlyControls {
   private onPointerDown = (e: PointerEvent): void => {
     if (!this.enabled || this.look) return;
     this.look = { id: e.pointerId, x: e.clientX, y: e.clientY };
-    this.element.setPointerCapture?.(e.pointerId);
+    capture(this.element, e.pointerId, true);
   };
 
   private onPointerMove = (e: PointerEvent): void => {
@@ -133,7 +134,7 @@ export class FlyControls {
 
   private onPointerUp = (e: PointerEvent): void => {
     if (this.look?.id === e.pointerId) this.look = null;
-    this.element.releasePointerCapture?.(e.pointerId);
+    capture(this.element, e.pointerId, false);
   };
 
   private onWheel = (e: WheelEvent): void => {

@@ -1,4 +1,5 @@
 import { vec3 } from 'gl-matrix';
+import { capture } from './pointer-capture.js';
 import type { Camera, Ray } from './camera.js';
 
 export interface OrbitOptions {
@@ -164,7 +165,7 @@ export class OrbitControls {
 
   private onPointerDown = (e: PointerEvent): void => {
     if (!this.enabled) return;
-    this.element.setPointerCapture?.(e.pointerId);
+    capture(this.element, e.pointerId, true);
     this.pointers.set(e.pointerId, { x: e.clientX, y: e.clientY });
     if (this.pointers.size === 2) {
       this.mode = null;
@@ -200,7 +201,7 @@ export class OrbitControls {
 
   private onPointerUp = (e: PointerEvent): void => {
     this.pointers.delete(e.pointerId);
-    this.element.releasePointerCapture?.(e.pointerId);
+    capture(this.element, e.pointerId, false);
     this.pinch = this.pointers.size === 2 ? this.pinchState() : null;
     if (this.pointers.size === 0) this.mode = null;
   };
