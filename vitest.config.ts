@@ -1,19 +1,7 @@
 import { defineConfig } from 'vitest/config';
 import { playwright } from '@vitest/browser-playwright';
 import { fileURLToPath } from 'node:url';
-
-// Debian's Chromium on SwiftShader: deterministic WebGL2 without a GPU.
-// Playwright gives each run a fresh profile, so no --user-data-dir here.
-const chromiumArgs = [
-  '--no-sandbox',
-  '--enable-unsafe-swiftshader',
-  '--use-angle=swiftshader',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--disable-quic',
-  '--no-first-run',
-];
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from './tests/chromium.ts';
 
 export default defineConfig({
   resolve: { alias: { valo: fileURLToPath(new URL('./src/index.ts', import.meta.url)) } },
@@ -22,8 +10,9 @@ export default defineConfig({
       {
         extends: true,
         test: {
+          // Node: pure maths and decoders, plus the served page driven through Playwright.
           name: 'unit',
-          include: ['tests/unit/**/*.test.ts'],
+          include: ['tests/unit/**/*.test.ts', 'tests/e2e/**/*.test.ts'],
           environment: 'node',
         },
       },
@@ -36,7 +25,7 @@ export default defineConfig({
             enabled: true,
             headless: true,
             provider: playwright({
-              launchOptions: { executablePath: '/usr/bin/chromium', args: chromiumArgs },
+              launchOptions: { executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS },
             }),
             instances: [{ browser: 'chromium', viewport: { width: 800, height: 600 } }],
           },

@@ -1,0 +1,12 @@
+import { defineConfig } from 'vite';
+import { fileURLToPath } from 'node:url';
+
+// The viewer page: `npm start` serves it, `npm run build` writes it to dist/web.
+export default defineConfig({
+  root: fileURLToPath(new URL('./web', import.meta.url)),
+  publicDir: fileURLToPath(new URL('./public', import.meta.url)),
+  resolve: { alias: { valo: fileURLToPath(new URL('./src/index.ts', import.meta.url)) } },
+  server: { host: '127.0.0.1', port: 5173, fs: { allow: [fileURLToPath(new URL('.', import.meta.url))] } },
+  preview: { host: '127.0.0.1', port: 4173 },
+  build: { outDir: fileURLToPath(new URL('./dist/web', import.meta.url)), emptyOutDir: true },
+});
