@@ -3,6 +3,7 @@ import { fileURLToPath } from 'node:url';
 
 // The npm package: one ES module with the shaders inlined; gl-matrix stays a dependency.
 export default defineConfig({
+  publicDir: false,
   build: {
     outDir: fileURLToPath(new URL('./dist', import.meta.url)),
     emptyOutDir: false,
