@@ -14,6 +14,8 @@ export interface FBXNode {
   name: string;
   props: FBXValue[];
   children: FBXNode[];
+  /** Binary property type codes (`I`, `L`, `D`, `S`, `d`...), one per prop, when read from a binary file. */
+  types?: string;
 }
 
 export type FBXFormat = 'binary' | 'binary-be' | 'ascii';
@@ -135,7 +137,9 @@ class BinaryReader {
     if (propsEnd > end) throw new FBXFormatError(`node ${name} at byte ${at}: properties run past the node`);
     if (count > listLen) throw new FBXFormatError(`node ${name} at byte ${at}: ${count} properties cannot fit in ${listLen} bytes`);
     const props: FBXValue[] = [];
+    let types = '';
     for (let i = 0; i < count; i++) {
+      types += String.fromCharCode(this.b[p] ?? 0);
       const r = this.prop(p, propsEnd, name);
       props.push(r.value);
       p = r.end;
@@ -150,7 +154,7 @@ class BinaryReader {
       children.push(r.node);
       p = r.end;
     }
-    return { node: { name, props, children }, end };
+    return { node: { name, props, children, types }, end };
   }
 
   private prop(at: number, limit: number, owner: string): { value: FBXValue; end: number } {

@@ -1,0 +1,144 @@
+import { zlibSync } from 'fflate';
+import { BINARY_MAGIC, type FBXNode, type FBXValue } from './fbx-tree.js';
+
+/**
+ * Writes a node tree as binary FBX (7400 layout, 32-bit offsets). The preflight uses it to
+ * hand FBXLoader a repaired file; the default-scene generator uses it to write ours.
+ * Types recorded by the reader are kept; otherwise they are inferred from the JS value.
+ */
+export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400): Uint8Array {
+  const w = new Writer();
+  w.bytes(latin1Bytes(BINARY_MAGIC));
+  w.bytes(Uint8Array.of(0x1a, 0x00));
+  w.u32(version);
+  for (const n of nodes) writeNode(w, n);
+  w.bytes(new Uint8Array(13)); // the top-level null record
+  // Footer as the FBX SDK writes it; FBXLoader stops reading 160 bytes before the end.
+  w.bytes(Uint8Array.of(0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66, 0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e));
+  w.bytes(new Uint8Array(4));
+  w.bytes(new Uint8Array((16 - (w.length % 16)) % 16));
+  w.u32(version);
+  w.bytes(new Uint8Array(120));
+  w.bytes(Uint8Array.of(0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e, 0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b));
+  return w.finish();
+}
+
+function latin1Bytes(s: string): Uint8Array {
+  return Uint8Array.from(s, (c) => c.charCodeAt(0));
+}
+
+const encoder = new TextEncoder();
+
+function writeNode(w: Writer, n: FBXNode): void {
+  const start = w.length;
+  w.u32(0); // end offset, patched below
+  w.u32(n.props.length);
+  w.u32(0); // property list length, patched below
+  const name = latin1Bytes(n.name.slice(0, 255));
+  w.u8(name.length);
+  w.bytes(name);
+  const propsStart = w.length;
+  n.props.forEach((v, i) => writeProp(w, v, n.types?.[i]));
+  w.patchU32(start + 8, w.length - propsStart);
+  if (n.children.length) {
+    for (const c of n.children) writeNode(w, c);
+    w.bytes(new Uint8Array(13));
+  }
+  w.patchU32(start, w.length);
+}
+
+function writeProp(w: Writer, v: FBXValue, type?: string): void {
+  const t = type && type !== '\0' ? type : inferType(v);
+  const arrays: Record<string, [number, (dv: DataView, i: number, x: number | bigint) => void]> = {
+    d: [8, (dv, i, x) => dv.setFloat64(i, Number(x), true)],
+    f: [4, (dv, i, x) => dv.setFloat32(i, Number(x), true)],
+    i: [4, (dv, i, x) => dv.setInt32(i, Number(x), true)],
+    l: [8, (dv, i, x) => dv.setBigInt64(i, BigInt.asIntN(64, typeof x === 'bigint' ? x : BigInt(Math.trunc(Number(x)))), true)],
+    b: [1, (dv, i, x) => dv.setUint8(i, Number(x))],
+    c: [1, (dv, i, x) => dv.setUint8(i, Number(x))],
+  };
+  w.u8(t.charCodeAt(0));
+  switch (t) {
+    case 'Y': return w.i16(Number(v));
+    case 'C': return w.u8(v ? 1 : 0);
+    case 'B': case 'Z': return w.u8(Number(v));
+    case 'I': return w.i32(Number(v));
+    case 'F': return w.f32(Number(v));
+    case 'D': return w.f64(Number(v));
+    case 'L': return w.i64(typeof v === 'bigint' ? v : BigInt(Math.trunc(Number(v))));
+    case 'S': {
+      const b = encoder.encode(String(v));
+      w.u32(b.length);
+      return w.bytes(b);
+    }
+    case 'R': {
+      const b = v instanceof Uint8Array ? v : new Uint8Array(0);
+      w.u32(b.length);
+      return w.bytes(b);
+    }
+    default: {
+      const spec = arrays[t];
+      const values = v as ArrayLike<number | bigint>;
+      if (!spec || typeof values.length !== 'number') throw new Error(`cannot write FBX property type ${t}`);
+      const [size, set] = spec;
+      const raw = new Uint8Array(values.length * size);
+      const dv = new DataView(raw.buffer);
+      for (let i = 0; i < values.length; i++) set(dv, i * size, values[i]!);
+      // Compress arrays worth it, as exporters do.
+      const packed = raw.length > 128 ? zlibSync(raw) : null;
+      w.u32(values.length);
+      w.u32(packed ? 1 : 0);
+      w.u32((packed ?? raw).length);
+      return w.bytes(packed ?? raw);
+    }
+  }
+}
+
+function inferType(v: FBXValue): string {
+  if (typeof v === 'bigint') return 'L';
+  if (typeof v === 'boolean') return 'C';
+  if (typeof v === 'string') return 'S';
+  if (typeof v === 'number') {
+    if (Number.isInteger(v)) return v >= -2147483648 && v <= 2147483647 ? 'I' : 'L';
+    return 'D';
+  }
+  if (v instanceof Float64Array || Array.isArray(v)) {
+    const a = v as ArrayLike<number>;
+    for (let i = 0; i < a.length; i++) if (!Number.isInteger(a[i]) || Math.abs(a[i]!) > 2147483647) return 'd';
+    return 'i';
+  }
+  if (v instanceof Float32Array) return 'f';
+  if (v instanceof Int32Array) return 'i';
+  if (v instanceof BigInt64Array) return 'l';
+  return 'R';
+}
+
+class Writer {
+  private buf = new Uint8Array(1 << 16);
+  private dv = new DataView(this.buf.buffer);
+  length = 0;
+
+  private grow(n: number): void {
+    if (this.length + n <= this.buf.length) return;
+    let size = this.buf.length * 2;
+    while (size < this.length + n) size *= 2;
+    const next = new Uint8Array(size);
+    next.set(this.buf.subarray(0, this.length));
+    this.buf = next;
+    this.dv = new DataView(next.buffer);
+  }
+  bytes(b: Uint8Array): void {
+    this.grow(b.length);
+    this.buf.set(b, this.length);
+    this.length += b.length;
+  }
+  u8(v: number): void { this.grow(1); this.dv.setUint8(this.length, v); this.length += 1; }
+  i16(v: number): void { this.grow(2); this.dv.setInt16(this.length, v, true); this.length += 2; }
+  u32(v: number): void { this.grow(4); this.dv.setUint32(this.length, v, true); this.length += 4; }
+  i32(v: number): void { this.grow(4); this.dv.setInt32(this.length, v, true); this.length += 4; }
+  f32(v: number): void { this.grow(4); this.dv.setFloat32(this.length, v, true); this.length += 4; }
+  f64(v: number): void { this.grow(8); this.dv.setFloat64(this.length, v, true); this.length += 8; }
+  i64(v: bigint): void { this.grow(8); this.dv.setBigInt64(this.length, BigInt.asIntN(64, v), true); this.length += 8; }
+  patchU32(at: number, v: number): void { this.dv.setUint32(at, v, true); }
+  finish(): Uint8Array { return this.buf.slice(0, this.length); }
+}
