@@ -234,7 +234,7 @@ function typedArray(type: string, raw: Uint8Array, le: boolean): FBXArray {
 type Token =
   | { t: 'name'; v: string }
   | { t: 'str'; v: string }
-  | { t: 'num'; v: number }
+  | { t: 'num'; v: number | bigint }
   | { t: 'word'; v: string }
   | { t: 'star'; v: number }
   | { t: ','; v?: undefined }
@@ -312,7 +312,7 @@ class AsciiReader {
     }
     // `Vertices: *9 { a: 1,2,3 }` stores its values in a child `a`; lift them up.
     if (props.length === 0 && children.length === 1 && children[0]!.name === 'a') {
-      return { name, props: [Float64Array.from(children[0]!.props as number[])], children: [] };
+      return { name, props: [Float64Array.from(children[0]!.props, Number)], children: [] };
     }
     return { name, props, children };
   }
@@ -388,6 +388,11 @@ class AsciiReader {
     const m = /^[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?/.exec(s.slice(this.i, this.i + 64));
     if (m && !/^[A-Za-z_]/.test(s[this.i + m[0].length] ?? '')) {
       this.i += m[0].length;
+      // Object ids are 64-bit; past 2^53 a double would merge distinct ids.
+      if (/^[-+]?\d{16,19}$/.test(m[0])) {
+        const big = BigInt(m[0]);
+        if (big >= -(1n << 63n) && big < 1n << 63n) return { t: 'num', v: big };
+      }
       return { t: 'num', v: Number(m[0]) };
     }
     const w = /^[A-Za-z_|][A-Za-z0-9_|\-.#]*/.exec(s.slice(this.i, this.i + 256));

@@ -1,0 +1,379 @@
+import { FBXFormatError, child, properties, readFBXTree, sniffFormat, type FBXDocument, type FBXFormat, type FBXNode, type FBXValue } from './fbx-tree.js';
+import { writeFBXBinary } from './fbx-writer.js';
+import { Diagnostics, FBXLoadError } from './diagnostics.js';
+
+/** FBXLoader reads binary from 6400 and ASCII from 7000, little-endian only. */
+export const FBXLOADER_MIN_BINARY = 6400;
+export const FBXLOADER_MIN_ASCII = 7000;
+
+export type Axis = 'x' | 'y' | 'z';
+
+/** The file's coordinate system from GlobalSettings, each axis with its sign. */
+export interface AxisSystem {
+  up: Axis;
+  upSign: 1 | -1;
+  front: Axis;
+  frontSign: 1 | -1;
+  coord: Axis;
+  coordSign: 1 | -1;
+  /** True when GlobalSettings said nothing and these are FBX's defaults (Y up). */
+  defaulted: boolean;
+}
+
+export interface FileInfo {
+  file: string;
+  format: FBXFormat;
+  version: number;
+  exporter: string;
+  axes: AxisSystem;
+  /** Centimetres per file unit (FBX's UnitScaleFactor); 1 when absent. */
+  unitScale: number;
+}
+
+export interface GeometryInfo {
+  id: string;
+  name: string;
+  normals: string | null;
+  uvs: string[];
+  colors: string | null;
+  /** Largest material index the polygons use, and how many materials its model has. */
+  maxMaterialIndex: number;
+  minMaterialIndex: number;
+  modelMaterials: number | null;
+}
+
+export interface PreflightResult {
+  info: FileInfo;
+  /** What FBXLoader should parse: the original bytes, or a repaired binary rewrite. */
+  bytes: ArrayBuffer;
+  repaired: boolean;
+  /** The node tree as read (and repaired). */
+  tree: FBXDocument;
+  geometries: GeometryInfo[];
+  /** Embedded images (Video Content), by lower-case base file name. */
+  embedded: Map<string, Uint8Array>;
+  diagnostics: Diagnostics;
+}
+
+const AXES: Axis[] = ['x', 'y', 'z'];
+
+export function baseName(path: string): string {
+  return path.split(/[\\/]/).pop() ?? path;
+}
+
+function str(v: FBXValue | undefined): string {
+  return typeof v === 'string' ? v : '';
+}
+
+function num(v: FBXValue | undefined, fallback: number): number {
+  if (typeof v === 'number') return v;
+  if (typeof v === 'bigint') return Number(v);
+  return fallback;
+}
+
+/** Object ids are int64 in binary files and plain numbers in ASCII; compare them as strings. */
+function id(v: FBXValue | undefined): string {
+  return typeof v === 'bigint' || typeof v === 'number' ? String(v) : typeof v === 'string' ? v : '';
+}
+
+/** `Name::Class` in ASCII files, `Name\0\x01Class` in binary ones; FBXLoader keeps the name part. */
+function objectName(v: FBXValue | undefined): string {
+  const s = str(v);
+  if (s.includes('\u0000\u0001')) return s.split('\u0000\u0001')[0]!;
+  const i = s.indexOf('::');
+  return i >= 0 ? s.slice(i + 2) : s;
+}
+
+/**
+ * Reads a file before FBXLoader does. It names the format, version, exporter, axes and
+ * units; refuses what FBXLoader cannot read with a message saying what to do; and removes
+ * what would make FBXLoader throw, recording each repair. Throws FBXLoadError.
+ */
+export function preflight(input: ArrayBuffer | Uint8Array, file: string): PreflightResult {
+  const bytes = input instanceof Uint8Array ? input : new Uint8Array(input);
+  const kind = sniffFormat(bytes);
+  if (!kind) {
+    throw new FBXLoadError(
+      'FBX_NOT_FBX',
+      file,
+      'this is not an FBX file: it has neither the binary FBX header nor an ASCII FBX header. If it is a model in another format, export it from your modelling tool as FBX.',
+    );
+  }
+  const what = `${kind.format === 'ascii' ? 'ASCII' : 'binary'} FBX ${kind.version}`;
+  const advice = 're-export it as FBX 2011 or later, binary (FBX 7.x), from your modelling tool or the Autodesk FBX Converter.';
+  if (kind.format === 'binary-be') {
+    throw new FBXLoadError('FBX_BIG_ENDIAN', file, `big-endian binary FBX ${kind.version}; FBXLoader reads little-endian binary FBX from version 6400 and ASCII FBX from 7000. To open it, ${advice}`);
+  }
+  const min = kind.format === 'ascii' ? FBXLOADER_MIN_ASCII : FBXLOADER_MIN_BINARY;
+  if (kind.version < min) {
+    throw new FBXLoadError(
+      'FBX_VERSION',
+      file,
+      `${what} is older than FBXLoader reads (binary from 6400, ASCII from 7000). To open it, ${advice}`,
+    );
+  }
+  let doc: FBXDocument;
+  try {
+    doc = readFBXTree(bytes);
+  } catch (e) {
+    const why = e instanceof FBXFormatError ? e.message : String(e);
+    throw new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: ${why}. Export it again, and make sure it was copied as a binary file, not as text.`, [], { cause: e });
+  }
+  const diagnostics = new Diagnostics();
+  const info = readInfo(doc, file);
+  diagnostics.info('FBX_FILE', file, `${what}, exported by ${info.exporter || 'an unknown tool'}`);
+  const repaired = repair(doc, file, diagnostics);
+  const geometries = readGeometries(doc);
+  const embedded = readEmbedded(doc);
+  // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
+  // ASCII files go to it as a binary rewrite of the tree we read.
+  const rewrite = repaired || doc.format === 'ascii';
+  const out = rewrite ? writeFBXBinary(doc.nodes, 7400) : bytes;
+  return {
+    info,
+    bytes: out.buffer.slice(out.byteOffset, out.byteOffset + out.byteLength) as ArrayBuffer,
+    repaired,
+    tree: doc,
+    geometries,
+    embedded,
+    diagnostics,
+  };
+}
+
+function readInfo(doc: FBXDocument, file: string): FileInfo {
+  const header = doc.nodes.find((n) => n.name === 'FBXHeaderExtension');
+  const scene = child(header, 'SceneInfo');
+  const sp = properties(scene);
+  const app = [str(sp.get('LastSaved|ApplicationVendor')?.[0]), str(sp.get('LastSaved|ApplicationName')?.[0]), str(sp.get('LastSaved|ApplicationVersion')?.[0])]
+    .filter(Boolean)
+    .join(' ');
+  const creator = str(child(header, 'Creator')?.props[0]) || str(doc.nodes.find((n) => n.name === 'Creator')?.props[0]);
+  const gp = properties(doc.nodes.find((n) => n.name === 'GlobalSettings'));
+  const axis = (name: string, fallback: number): Axis => AXES[num(gp.get(name)?.[0], fallback)] ?? AXES[fallback]!;
+  const sign = (name: string): 1 | -1 => (num(gp.get(name)?.[0], 1) < 0 ? -1 : 1);
+  return {
+    file,
+    format: doc.format,
+    version: doc.version,
+    exporter: app || creator,
+    axes: {
+      up: axis('UpAxis', 1),
+      upSign: sign('UpAxisSign'),
+      front: axis('FrontAxis', 2),
+      frontSign: sign('FrontAxisSign'),
+      coord: axis('CoordAxis', 0),
+      coordSign: sign('CoordAxisSign'),
+      defaulted: !gp.has('UpAxis'),
+    },
+    unitScale: num(gp.get('UnitScaleFactor')?.[0], 1) || 1,
+  };
+}
+
+interface Graph {
+  objects: FBXNode;
+  byId: Map<string, FBXNode>;
+  connections: FBXNode | undefined;
+  parents: Map<string, { parent: string; prop: string; node: FBXNode }[]>;
+  children: Map<string, string[]>;
+}
+
+function graph(doc: FBXDocument): Graph | null {
+  const objects = doc.nodes.find((n) => n.name === 'Objects');
+  if (!objects) return null;
+  const byId = new Map<string, FBXNode>();
+  for (const o of objects.children) byId.set(id(o.props[0]), o);
+  const connections = doc.nodes.find((n) => n.name === 'Connections');
+  const parents = new Map<string, { parent: string; prop: string; node: FBXNode }[]>();
+  const children = new Map<string, string[]>();
+  for (const c of connections?.children ?? []) {
+    if (c.name !== 'C' && c.name !== 'Connect') continue;
+    const from = id(c.props[1]);
+    const to = id(c.props[2]);
+    (parents.get(from) ?? parents.set(from, []).get(from)!).push({ parent: to, prop: str(c.props[3]), node: c });
+    (children.get(to) ?? children.set(to, []).get(to)!).push(from);
+  }
+  return { objects, byId, connections, parents, children };
+}
+
+/** Removes what FBXLoader would throw on; returns whether anything changed. */
+function repair(doc: FBXDocument, file: string, d: Diagnostics): boolean {
+  const g = graph(doc);
+  if (!g) return false;
+  const removeObjects = new Set<string>();
+  const removeConnections = new Set<FBXNode>();
+  let changed = false;
+  const drop = (oid: string, code: string, message: string): void => {
+    if (removeObjects.has(oid)) return;
+    removeObjects.add(oid);
+    d.warn(code, file, message, objectName(g.byId.get(oid)?.props[1]) || oid);
+  };
+
+  // Connections to objects that do not exist (0 is the scene root).
+  for (const c of g.connections?.children ?? []) {
+    if (c.name !== 'C') continue;
+    const from = id(c.props[1]);
+    const to = id(c.props[2]);
+    if (!g.byId.has(from) || (to !== '0' && !g.byId.has(to))) {
+      removeConnections.add(c);
+      d.warn('FBX_REPAIR_CONNECTION', file, `removed a connection from ${from} to ${to}: one end is not in the file.`);
+    }
+  }
+  const liveParents = (oid: string) => (g.parents.get(oid) ?? []).filter((p) => !removeConnections.has(p.node));
+  const isClass = (oid: string, name: string) => g.byId.get(oid)?.name === name;
+
+  for (const [oid, o] of g.byId) {
+    const kind = str(o.props[2]);
+    if (o.name === 'Geometry' && kind === 'Mesh' && !liveParents(oid).some((p) => isClass(p.parent, 'Model'))) {
+      drop(oid, 'FBX_REPAIR_ORPHAN_GEOMETRY', 'removed a mesh geometry that no model uses (FBXLoader cannot place it).');
+    }
+    if (o.name === 'AnimationCurve') {
+      const first = liveParents(oid)[0];
+      const curveNode = first && g.byId.get(first.parent);
+      const kept = curveNode?.name === 'AnimationCurveNode' && /S|R|T|DeformPercent/.test(objectName(curveNode.props[1]));
+      const hasKeys = child(o, 'KeyTime') !== undefined && child(o, 'KeyValueFloat') !== undefined;
+      if (!hasKeys) drop(oid, 'FBX_REPAIR_ANIMATION', 'removed an animation curve without keys.');
+      else if (first && !kept && /X|Y|Z/.test(first.prop)) {
+        drop(oid, 'FBX_REPAIR_ANIMATION', `removed an animation curve of ${objectName(curveNode?.props[1]) || 'a non-transform property'} (light, material or custom property animation is not supported).`);
+      }
+    }
+    if (o.name === 'Texture') {
+      if (!g.children.has(oid) && !g.parents.has(oid)) drop(oid, 'FBX_REPAIR_TEXTURE', 'removed a texture that nothing uses.');
+      else if (!child(o, 'FileName')) {
+        const rel = child(o, 'RelativeFilename');
+        if (rel && typeof rel.props[0] === 'string') {
+          o.children.push({ name: 'FileName', props: [rel.props[0]], children: [] });
+          changed = true;
+          d.warn('FBX_REPAIR_TEXTURE', file, 'texture had no FileName; used its RelativeFilename.', objectName(o.props[1]));
+        } else drop(oid, 'FBX_REPAIR_TEXTURE', 'removed a texture with no file name.');
+      } else if (!g.children.has(oid)) {
+        // FBXLoader looks up the texture's children (its image) unconditionally.
+        drop(oid, 'FBX_REPAIR_TEXTURE', 'removed a texture with no connections.');
+      }
+    }
+    if (o.name === 'Deformer' && kind === 'Skin' && !g.children.has(oid)) {
+      drop(oid, 'FBX_REPAIR_SKIN', 'removed a skin deformer with no clusters.');
+    }
+    if (o.name === 'Geometry') {
+      const required: Record<string, string> = {
+        LayerElementNormal: 'Normals',
+        LayerElementUV: 'UV',
+        LayerElementColor: 'Colors',
+        LayerElementMaterial: 'Materials',
+        LayerElementBinormal: 'Binormals',
+        LayerElementTangent: 'Tangents',
+      };
+      const indexOf: Record<string, string> = {
+        LayerElementNormal: 'NormalsIndex',
+        LayerElementUV: 'UVIndex',
+        LayerElementColor: 'ColorIndex',
+        LayerElementBinormal: 'BinormalsIndex',
+        LayerElementTangent: 'TangentsIndex',
+      };
+      for (const layer of o.children) {
+        const ref = child(layer, 'ReferenceInformationType');
+        const index = indexOf[layer.name];
+        if (index && ref && /^Index/.test(str(ref.props[0])) && !child(layer, index)) {
+          // FBXLoader reads the index array unconditionally; without one, the data is direct.
+          ref.props[0] = 'Direct';
+          ref.types = 'S';
+          changed = true;
+          d.warn('FBX_REPAIR_LAYER', file, `${layer.name} says IndexToDirect but has no ${index}; read it as Direct.`, objectName(o.props[1]));
+        }
+      }
+      const before = o.children.length;
+      o.children = o.children.filter((c) => !(c.name in required) || child(c, required[c.name]!) !== undefined);
+      if (o.children.length !== before) {
+        changed = true;
+        d.warn('FBX_REPAIR_LAYER', file, `removed ${before - o.children.length} layer element(s) without data.`, objectName(o.props[1]));
+      }
+    }
+  }
+
+  if (removeObjects.size) {
+    g.objects.children = g.objects.children.filter((o) => !removeObjects.has(id(o.props[0])));
+    for (const c of g.connections?.children ?? []) {
+      if (removeObjects.has(id(c.props[1])) || removeObjects.has(id(c.props[2]))) removeConnections.add(c);
+    }
+  }
+  if (g.connections && removeConnections.size) g.connections.children = g.connections.children.filter((c) => !removeConnections.has(c));
+
+  // Property types FBXLoader does not know; only matters if we rewrite anyway, but a
+  // file holding them cannot be parsed as it is.
+  const unknownTypes = fixPropertyTypes(doc.nodes);
+  if (unknownTypes) d.info('FBX_REPAIR_TYPES', file, `rewrote ${unknownTypes} value(s) of byte-sized types that FBXLoader cannot read.`);
+  return changed || removeObjects.size > 0 || removeConnections.size > 0 || unknownTypes > 0;
+}
+
+function fixPropertyTypes(nodes: FBXNode[]): number {
+  let n = 0;
+  const walk = (list: FBXNode[]) => {
+    for (const node of list) {
+      if (node.types && /[BZc]/.test(node.types)) {
+        n += (node.types.match(/[BZc]/g) ?? []).length;
+        node.types = node.types.replace(/[BZ]/g, 'I').replace(/c/g, 'b');
+      }
+      walk(node.children);
+    }
+  };
+  walk(nodes);
+  return n;
+}
+
+function readGeometries(doc: FBXDocument): GeometryInfo[] {
+  const g = graph(doc);
+  if (!g) return [];
+  const out: GeometryInfo[] = [];
+  for (const [oid, o] of g.byId) {
+    if (o.name !== 'Geometry' || str(o.props[2]) !== 'Mesh') continue;
+    const mapping = (layer: FBXNode | undefined) =>
+      layer ? `${str(child(layer, 'MappingInformationType')?.props[0]) || '?'}/${str(child(layer, 'ReferenceInformationType')?.props[0]) || '?'}` : null;
+    const materials = child(child(o, 'LayerElementMaterial'), 'Materials')?.props[0];
+    let maxIndex = -1;
+    let minIndex = 0;
+    if (materials && typeof materials === 'object' && 'length' in materials) {
+      const list = materials as ArrayLike<number | bigint>;
+      for (let i = 0; i < list.length; i++) {
+        const x = Number(list[i]);
+        if (x > maxIndex) maxIndex = x;
+        if (x < minIndex) minIndex = x;
+      }
+    }
+    const model = (g.parents.get(oid) ?? []).map((p) => p.parent).find((p) => g.byId.get(p)?.name === 'Model');
+    const modelMaterials = model ? (g.children.get(model) ?? []).filter((c) => g.byId.get(c)?.name === 'Material').length : null;
+    out.push({
+      id: oid,
+      name: objectName(g.byId.get(model ?? '')?.props[1]) || objectName(o.props[1]),
+      normals: mapping(child(o, 'LayerElementNormal')),
+      uvs: o.children.filter((c) => c.name === 'LayerElementUV').map((c) => mapping(c)!),
+      colors: mapping(child(o, 'LayerElementColor')),
+      maxMaterialIndex: maxIndex,
+      minMaterialIndex: minIndex,
+      modelMaterials,
+    });
+  }
+  return out;
+}
+
+function readEmbedded(doc: FBXDocument): Map<string, Uint8Array> {
+  const out = new Map<string, Uint8Array>();
+  const objects = doc.nodes.find((n) => n.name === 'Objects');
+  for (const o of objects?.children ?? []) {
+    if (o.name !== 'Video') continue;
+    const content = child(o, 'Content')?.props[0];
+    let data: Uint8Array | null = null;
+    if (content instanceof Uint8Array && content.length > 0) data = content;
+    else if (typeof content === 'string' && content.length > 0) {
+      try {
+        data = Uint8Array.from(atob(content), (c) => c.charCodeAt(0));
+      } catch {
+        data = null;
+      }
+    }
+    if (!data) continue;
+    for (const key of ['RelativeFilename', 'Filename', 'FileName']) {
+      const name = str(child(o, key)?.props[0]);
+      if (name) out.set(baseName(name).toLowerCase(), data);
+    }
+  }
+  return out;
+}
