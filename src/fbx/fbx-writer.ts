@@ -84,8 +84,8 @@ function writeProp(w: Writer, v: FBXValue, type?: string): void {
       const raw = new Uint8Array(values.length * size);
       const dv = new DataView(raw.buffer);
       for (let i = 0; i < values.length; i++) set(dv, i * size, values[i]!);
-      // Compress arrays worth it, as exporters do.
-      const packed = raw.length > 128 ? zlibSync(raw) : null;
+      // Compress arrays worth it, as exporters do, at the fastest level: the file is read once.
+      const packed = raw.length > 128 ? zlibSync(raw, { level: 1 }) : null;
       w.u32(values.length);
       w.u32(packed ? 1 : 0);
       w.u32((packed ?? raw).length);

@@ -123,11 +123,21 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   const info = readInfo(doc, file);
   diagnostics.info('FBX_FILE', file, `${what}, exported by ${info.exporter || 'an unknown tool'}`);
   const repaired = repair(doc, file, diagnostics);
+  // FBXLoader turns the whole scene when UpAxis is 2, and on a file with one top-level group
+  // it does so by overwriting that group's own rotation. valo converts axes itself, so
+  // FBXLoader is handed the file with UpAxis set to Y.
+  const upAxisEntry = child(doc.nodes.find((n) => n.name === 'GlobalSettings'), 'Properties70')?.children.find(
+    (p) => p.name === 'P' && p.props[0] === 'UpAxis' && num(p.props[4], 1) === 2,
+  );
+  if (upAxisEntry) {
+    upAxisEntry.props[4] = 1;
+    if (upAxisEntry.types) upAxisEntry.types = upAxisEntry.types.slice(0, 4) + 'I' + upAxisEntry.types.slice(5);
+  }
   const geometries = readGeometries(doc);
   const embedded = readEmbedded(doc);
   // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
   // ASCII files go to it as a binary rewrite of the tree we read.
-  const rewrite = repaired || doc.format === 'ascii';
+  const rewrite = repaired || doc.format === 'ascii' || upAxisEntry !== undefined;
   const out = rewrite ? writeFBXBinary(doc.nodes, 7400) : bytes;
   return {
     info,

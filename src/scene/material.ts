@@ -22,6 +22,8 @@ export class TextureSource {
 export interface MaterialMaps {
   diffuse?: TextureSource;
   normal?: TextureSource;
+  /** A height map; the shaders turn its slope into a normal perturbation. */
+  bump?: TextureSource;
   specular?: TextureSource;
   emissive?: TextureSource;
   opacity?: TextureSource;

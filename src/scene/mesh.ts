@@ -1,6 +1,7 @@
 import { ValoError } from '../errors.js';
 import type { Geometry } from './geometry.js';
 import { Material } from './material.js';
+import type { Node } from './node.js';
 
 /** A range of the index buffer drawn with one material. */
 export interface Submesh {
@@ -10,12 +11,30 @@ export interface Submesh {
   materialIndex: number;
 }
 
+/** Bones and their inverse bind matrices; the vertex buffer holds aSkinIndex and aSkinWeight. */
+export interface Skin {
+  bones: Node[];
+  /** 16 floats per bone, column-major. */
+  inverseBindMatrices: Float32Array;
+}
+
+/** A blend shape: per-vertex position offsets (or absolute positions) for the mesh's vertices. */
+export interface MorphTarget {
+  name: string;
+  position: Float32Array;
+  /** Offsets from the base positions (FBX's blend shapes) rather than absolute positions. */
+  relative: boolean;
+}
+
 /** One geometry, one vertex buffer, and a submesh per material: a mesh can carry many materials. */
 export class Mesh {
   name: string;
   readonly geometry: Geometry;
   materials: Material[];
   readonly submeshes: Submesh[];
+  /** Kept for the animation work; not yet drawn deformed. */
+  skin?: Skin;
+  morphTargets?: MorphTarget[];
 
   constructor(geometry: Geometry, materials: Material[] = [new Material()], submeshes?: Submesh[], name = 'mesh') {
     this.name = name;

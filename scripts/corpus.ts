@@ -1,0 +1,157 @@
+// The corpus conformance runner: `npm run corpus -- [DIR] [--json FILE] [--baseline FILE] [--update-baseline]`.
+// Loads every FBX below DIR, each in a worker thread with a time-out, compares with ufbx's
+// reference .obj files where there are any, prints a Markdown summary, and fails when a
+// file that passed in the baseline no longer does.
+import { Worker } from 'node:worker_threads';
+import { existsSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
+import { join, relative, resolve } from 'node:path';
+import { availableParallelism } from 'node:os';
+import type { CorpusJob, CorpusOutcome } from '../tests/corpus/corpus-worker.ts';
+
+interface Row extends Omit<CorpusOutcome, 'status'> {
+  status: CorpusOutcome['status'] | 'timeout';
+  ms: number;
+}
+
+const args = process.argv.slice(2);
+const flag = (name: string) => {
+  const i = args.indexOf(name);
+  return i >= 0 ? args.splice(i, 2)[1] : undefined;
+};
+const has = (name: string) => {
+  const i = args.indexOf(name);
+  if (i >= 0) args.splice(i, 1);
+  return i >= 0;
+};
+const jsonOut = flag('--json');
+const baselinePath = flag('--baseline');
+const updateBaseline = has('--update-baseline');
+const timeoutMs = Number(flag('--timeout') ?? 60_000);
+const jobs = Number(flag('--jobs') ?? Math.max(1, Math.min(availableParallelism(), 4)));
+const dir = resolve(args[0] ?? '../shared/corpus');
+
+if (!existsSync(dir)) {
+  console.log(`corpus: ${dir} does not exist; nothing to run.`);
+  process.exit(0);
+}
+
+function walk(d: string): string[] {
+  return readdirSync(d).flatMap((f) => {
+    const p = join(d, f);
+    return statSync(p).isDirectory() ? walk(p) : /\.fbx$/i.test(f) ? [p] : [];
+  });
+}
+
+// Reference .obj files from MANIFEST.tsv: a static reference, or an animated one at time 0.
+const references = new Map<string, string>();
+const manifest = join(dir, 'MANIFEST.tsv');
+if (existsSync(manifest)) {
+  const frames = new Map<string, number>();
+  const framesFile = join(dir, 'ufbx/_frame_refs.tsv');
+  if (existsSync(framesFile)) {
+    for (const line of readFileSync(framesFile, 'utf8').trim().split('\n').slice(1)) {
+      const [obj, , , seconds] = line.split('\t');
+      frames.set(obj!, Number(seconds));
+    }
+  }
+  for (const line of readFileSync(manifest, 'utf8').trim().split('\n').slice(1)) {
+    const cols = line.split('\t');
+    const refs = (cols[7] ?? '').split(/\s+/).filter(Boolean);
+    const pick = refs.find((r) => !frames.has(r.split('/').pop()!)) ?? refs.find((r) => frames.get(r.split('/').pop()!) === 0);
+    if (pick && existsSync(join(dir, pick))) references.set(cols[0]!, join(dir, pick));
+  }
+}
+
+const files = walk(dir).sort();
+const rows: Row[] = [];
+const started = Date.now();
+const workerUrl = new URL('../tests/corpus/corpus-worker.mjs', import.meta.url);
+
+async function pool(): Promise<void> {
+  let next = 0;
+  const lane = async (): Promise<void> => {
+    let worker = spawn();
+    while (next < files.length) {
+      const abs = files[next++]!;
+      const path = relative(dir, abs);
+      const ref = references.get(path);
+      const job: CorpusJob = { path, abs, ...(ref ? { reference: ref } : {}) };
+      const t0 = Date.now();
+      const outcome = await new Promise<CorpusOutcome | 'timeout' | Error>((res) => {
+        const timer = setTimeout(() => res('timeout'), timeoutMs);
+        const done = (v: CorpusOutcome | Error) => {
+          clearTimeout(timer);
+          worker.off('message', done);
+          worker.off('error', done);
+          res(v);
+        };
+        worker.on('message', done);
+        worker.on('error', done);
+        worker.postMessage(job);
+      });
+      const ms = Date.now() - t0;
+      if (outcome === 'timeout' || outcome instanceof Error) {
+        // A hung or dead worker is replaced; the file is recorded as such.
+        await worker.terminate();
+        worker = spawn();
+        rows.push(outcome === 'timeout' ? { path, status: 'timeout', ms } : { path, status: 'crash', error: outcome.message, ms });
+      } else rows.push({ ...outcome, ms });
+    }
+    await worker.terminate();
+  };
+  await Promise.all(Array.from({ length: jobs }, lane));
+}
+
+function spawn(): Worker {
+  return new Worker(workerUrl, { resourceLimits: { maxOldGenerationSizeMb: 4096 } });
+}
+
+await pool();
+rows.sort((a, b) => a.path.localeCompare(b.path));
+const seconds = (Date.now() - started) / 1000;
+
+const count = (s: string) => rows.filter((r) => r.status === s).length;
+const withRef = rows.filter((r) => r.reference);
+const refOk = withRef.filter((r) => r.reference!.ok);
+const lines = [
+  `# Corpus conformance: ${dir}`,
+  '',
+  `${rows.length} files in ${seconds.toFixed(0)} s.`,
+  '',
+  '| status | files |',
+  '|---|---|',
+  ...['ok', 'error', 'crash', 'timeout'].map((s) => `| ${s} | ${count(s)} |`),
+  '',
+  `Reference geometry: ${refOk.length} of ${withRef.length} ok files with a reference .obj match within tolerance (${withRef.length ? ((100 * refOk.length) / withRef.length).toFixed(1) : '0'}%).`,
+];
+const crashes = rows.filter((r) => r.status === 'crash' || r.status === 'timeout');
+if (crashes.length) lines.push('', '## Crashes and time-outs', '', ...crashes.map((r) => `- ${r.path}: ${r.status} ${r.error?.split('\n')[0] ?? ''}`));
+const mismatches = withRef.filter((r) => !r.reference!.ok);
+if (mismatches.length) {
+  lines.push('', '## Reference mismatches', '', '| file | aabb | area | max dist |', '|---|---|---|---|');
+  for (const r of mismatches) lines.push(`| ${r.path} | ${r.reference!.aabbRelErr.toExponential(2)} | ${r.reference!.areaRelErr.toExponential(2)} | ${r.reference!.maxDistRel.toExponential(2)} |`);
+}
+const slow = [...rows].sort((a, b) => b.ms - a.ms).slice(0, 5);
+lines.push('', `Slowest: ${slow.map((r) => `${r.path} ${r.ms} ms`).join(', ')}`);
+
+let regressions: string[] = [];
+if (baselinePath && existsSync(baselinePath) && !updateBaseline) {
+  const base = JSON.parse(readFileSync(baselinePath, 'utf8')) as { ok: string[]; referenceOk: string[] };
+  const now = new Map(rows.map((r) => [r.path, r]));
+  regressions = [
+    ...base.ok.filter((p) => now.get(p)?.status !== 'ok').map((p) => `${p}: was ok, now ${now.get(p)?.status ?? 'missing'} ${now.get(p)?.error?.split('\n')[0] ?? ''}`),
+    ...base.referenceOk.filter((p) => now.get(p) && !now.get(p)!.reference?.ok).map((p) => `${p}: matched its reference before, not now`),
+  ];
+  lines.push('', regressions.length ? `## Regressions against ${baselinePath}\n\n${regressions.map((r) => `- ${r}`).join('\n')}` : `No regressions against ${baselinePath}.`);
+}
+console.log(lines.join('\n'));
+
+if (jsonOut) {
+  const report = { files: rows.map((r) => ({ path: r.path, status: r.status, ms: r.ms, ...(r.error ? { error: r.error } : {}), ...(r.code ? { code: r.code } : {}), ...(r.triangles !== undefined ? { triangles: r.triangles } : {}), ...(r.reference ? { reference: { ...r.reference, path: relative(dir, r.reference.path) } } : {}) })) };
+  writeFileSync(jsonOut, JSON.stringify(report, null, 1));
+}
+if (baselinePath && updateBaseline) {
+  writeFileSync(baselinePath, JSON.stringify({ ok: rows.filter((r) => r.status === 'ok').map((r) => r.path), referenceOk: refOk.map((r) => r.path) }, null, 1) + '\n');
+  console.log(`\nBaseline written to ${baselinePath}.`);
+}
+process.exit(crashes.length || regressions.length ? 1 : 0);

@@ -1,0 +1,358 @@
+import type {
+  BufferAttribute,
+  BufferGeometry,
+  InterleavedBufferAttribute,
+  Material as ThreeMaterial,
+  Mesh as ThreeMesh,
+  Object3D,
+  SkinnedMesh,
+  Texture as ThreeTexture,
+} from 'three';
+import { mat4, vec3 } from 'gl-matrix';
+import { Camera } from '../scene/camera.js';
+import { Geometry } from '../scene/geometry.js';
+import { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light } from '../scene/light.js';
+import { Material, type MaterialMaps, type RGB } from '../scene/material.js';
+import { Mesh, type MorphTarget, type Submesh } from '../scene/mesh.js';
+import { Node } from '../scene/node.js';
+import type { Diagnostics } from './diagnostics.js';
+import type { GeometryInfo } from './preflight.js';
+import { weld, type WeldAttribute } from './weld.js';
+
+/** A map slot waiting for its image; the loader resolves it after conversion. */
+export interface TextureRequest {
+  /** What FBXLoader asked for: a file name or path, or a blob:/data: URL for embedded images. */
+  url: string;
+  material: Material;
+  slot: keyof MaterialMaps;
+  wrapS: 'repeat' | 'clamp' | 'mirror';
+  wrapT: 'repeat' | 'clamp' | 'mirror';
+}
+
+export interface ConvertContext {
+  file: string;
+  diagnostics: Diagnostics;
+  geometries: GeometryInfo[];
+}
+
+export interface Converted {
+  root: Node;
+  textures: TextureRequest[];
+  stats: { meshes: number; triangles: number; vertices: number };
+}
+
+const WRAP: Record<number, TextureRequest['wrapS']> = { 1000: 'repeat', 1001: 'clamp', 1002: 'mirror' };
+
+type ThreeColor = { r: number; g: number; b: number };
+const rgb = (c: ThreeColor | undefined, scale = 1): RGB | undefined => (c ? [c.r * scale, c.g * scale, c.b * scale] : undefined);
+
+/**
+ * Turns FBXLoader's output into valo's scene: the same hierarchy and local matrices (pivots,
+ * pre/post-rotation and geometric transforms already applied by FBXLoader), indexed welded
+ * meshes with a submesh per material group, Phong materials, lights and cameras.
+ */
+export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted {
+  const materials = new Map<ThreeMaterial, Material>();
+  const geometries = new Map<BufferGeometry, { geometry: Geometry; morph?: MorphTarget[] } | null>();
+  const nodes = new Map<Object3D, Node>();
+  const textures: TextureRequest[] = [];
+  const stats = { meshes: 0, triangles: 0, vertices: 0 };
+  const skinned: [SkinnedMesh, Mesh][] = [];
+
+  const convertMaterial = (m: ThreeMaterial): Material => {
+    let out = materials.get(m);
+    if (out) return out;
+    const p = m as ThreeMaterial & {
+      color?: ThreeColor;
+      specular?: ThreeColor;
+      emissive?: ThreeColor;
+      emissiveIntensity?: number;
+      shininess?: number;
+      map?: ThreeTexture | null;
+      normalMap?: ThreeTexture | null;
+      bumpMap?: ThreeTexture | null;
+      specularMap?: ThreeTexture | null;
+      emissiveMap?: ThreeTexture | null;
+      alphaMap?: ThreeTexture | null;
+    };
+    const lambert = m.type === 'MeshLambertMaterial';
+    out = new Material({
+      name: m.name || 'material',
+      diffuse: rgb(p.color) ?? [0.8, 0.8, 0.8],
+      specular: lambert ? [0, 0, 0] : (rgb(p.specular) ?? [0.07, 0.07, 0.07]),
+      emissive: rgb(p.emissive, p.emissiveIntensity ?? 1) ?? [0, 0, 0],
+      shininess: lambert ? 1 : (p.shininess ?? 30),
+      opacity: m.transparent ? m.opacity : 1,
+    });
+    const slots: [keyof MaterialMaps, ThreeTexture | null | undefined][] = [
+      ['diffuse', p.map],
+      ['normal', p.normalMap],
+      ['bump', p.bumpMap],
+      ['specular', p.specularMap],
+      ['emissive', p.emissiveMap],
+      ['opacity', p.alphaMap],
+    ];
+    for (const [slot, t] of slots) {
+      const url = (t?.userData as { valoUrl?: string } | undefined)?.valoUrl;
+      if (!t || !url) continue;
+      textures.push({ url, material: out, slot, wrapS: WRAP[t.wrapS] ?? 'repeat', wrapT: WRAP[t.wrapT] ?? 'repeat' });
+      if (t.repeat.x !== 1 || t.repeat.y !== 1 || t.offset.x !== 0 || t.offset.y !== 0) {
+        ctx.diagnostics.info('FBX_TEXTURE_TRANSFORM', ctx.file, `${slot} map has a UV scale or offset, which valo does not apply yet.`, out.name);
+      }
+    }
+    materials.set(m, out);
+    return out;
+  };
+
+  const convertMesh = (o: ThreeMesh): Mesh | null => {
+    const g = o.geometry;
+    let entry = geometries.get(g);
+    if (entry === undefined) {
+      entry = convertGeometry(g, o.name, ctx);
+      geometries.set(g, entry);
+    }
+    if (!entry) return null;
+    const list = Array.isArray(o.material) ? o.material : [o.material];
+    const mats = list.map(convertMaterial);
+    const count = entry.geometry.indices.length;
+    let submeshes: Submesh[] = g.groups
+      .map((grp) => ({ start: Math.max(0, grp.start), count: Math.min(grp.count, count - Math.max(0, grp.start)), materialIndex: grp.materialIndex ?? 0 }))
+      .filter((s) => s.count > 0)
+      .map((s) => ({ ...s, count: s.count - (s.count % 3) }))
+      .filter((s) => s.count > 0 && mats[s.materialIndex]);
+    if (!submeshes.length) submeshes = [{ start: 0, count, materialIndex: 0 }];
+    const mesh = new Mesh(entry.geometry, mats, submeshes, o.name || 'mesh');
+    if (entry.morph?.length) mesh.morphTargets = entry.morph;
+    stats.meshes++;
+    stats.triangles += count / 3;
+    stats.vertices += entry.geometry.vertexCount;
+    const info = ctx.geometries.find((i) => i.name === o.name);
+    const modes = info ? `; normals ${info.normals ?? 'none'}, UVs ${info.uvs.join(' + ') || 'none'}${info.colors ? `, colours ${info.colors}` : ''}` : '';
+    ctx.diagnostics.info(
+      'FBX_MESH',
+      ctx.file,
+      `${g.attributes.position!.count} corners welded to ${entry.geometry.vertexCount} vertices, ${count / 3} triangles, ${submeshes.length} submesh(es), ${mats.length} material(s)${modes}`,
+      mesh.name,
+    );
+    if (info && info.modelMaterials !== null && (info.maxMaterialIndex >= Math.max(info.modelMaterials, 1) || info.minMaterialIndex < 0)) {
+      ctx.diagnostics.warn(
+        'FBX_MATERIAL_INDEX',
+        ctx.file,
+        `polygons use material index ${info.minMaterialIndex < 0 ? info.minMaterialIndex : info.maxMaterialIndex} but the model has ${info.modelMaterials} material(s); those polygons get a default material.`,
+        mesh.name,
+      );
+    }
+    return mesh;
+  };
+
+  const visit = (o: Object3D): Node => {
+    o.updateMatrix();
+    const node = new Node({ name: o.name });
+    node.matrix = mat4.clone(o.matrix.elements as unknown as mat4);
+    node.visible = o.visible;
+    nodes.set(o, node);
+    const kind = o as Object3D & { isMesh?: boolean; isSkinnedMesh?: boolean; isLine?: boolean; isPoints?: boolean; isCamera?: boolean; isLight?: boolean };
+    if (kind.isMesh) {
+      const mesh = convertMesh(o as ThreeMesh);
+      if (mesh) node.mesh = mesh;
+      if (mesh && kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, mesh]);
+    } else if (kind.isLine || kind.isPoints) {
+      ctx.diagnostics.info('FBX_UNSUPPORTED_PRIMITIVE', ctx.file, `${kind.isLine ? 'curves' : 'points'} are kept as a node but not drawn.`, o.name);
+    } else if (kind.isCamera) {
+      node.camera = convertCamera(o);
+    } else if (kind.isLight) {
+      const l = convertLight(o);
+      if (l) node.light = l;
+    }
+    for (const c of o.children) node.add(visit(c));
+    return node;
+  };
+
+  const root = visit(group);
+  for (const [three, mesh] of skinned) {
+    const bones = three.skeleton?.bones ?? [];
+    const inverse = new Float32Array(bones.length * 16);
+    three.skeleton?.boneInverses.forEach((m, i) => inverse.set(m.elements, i * 16));
+    mesh.skin = { bones: bones.map((b) => nodes.get(b)).filter((n): n is Node => n !== undefined), inverseBindMatrices: inverse };
+  }
+  return { root, textures, stats };
+}
+
+function attr(a: BufferAttribute | InterleavedBufferAttribute | undefined): { data: Float32Array | Uint16Array; size: number } | null {
+  if (!a) return null;
+  const n = a.count;
+  const size = a.itemSize;
+  // FBXLoader writes plain Float32/Uint16 attributes; copy out anything else.
+  const src = (a as BufferAttribute).array;
+  if ((src instanceof Float32Array || src instanceof Uint16Array) && !(a as InterleavedBufferAttribute).isInterleavedBufferAttribute && src.length === n * size) {
+    return { data: src, size };
+  }
+  const out = new Float32Array(n * size);
+  for (let i = 0; i < n; i++) for (let c = 0; c < size; c++) out[i * size + c] = a.getComponent(i, c);
+  return { data: out, size };
+}
+
+function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): { geometry: Geometry; morph?: MorphTarget[] } | null {
+  const d = ctx.diagnostics;
+  const pos = attr(g.attributes.position);
+  if (!pos || pos.data.length === 0) {
+    d.warn('FBX_EMPTY_MESH', ctx.file, 'mesh has no vertices; skipped.', name);
+    return null;
+  }
+  // FBXLoader gives unindexed triangles; expand if an index ever appears.
+  const index = g.index ? Array.from(g.index.array) : null;
+  const expand = <T extends Float32Array | Uint16Array>(data: T, size: number): T => {
+    if (!index) return data;
+    const out = new (data.constructor as { new (n: number): T })(index.length * size);
+    index.forEach((v, i) => out.set(data.subarray(v * size, v * size + size), i * size));
+    return out;
+  };
+  let position = expand(pos.data as Float32Array, 3);
+  let count = position.length / 3;
+  count -= count % 3;
+  position = position.subarray(0, count * 3);
+
+  // Triangles with a non-finite corner cannot be drawn or bounded; drop them.
+  let bad = 0;
+  let degenerate = 0;
+  const keep = new Uint8Array(count / 3).fill(1);
+  const a = vec3.create(), b = vec3.create(), c = vec3.create(), n = vec3.create();
+  for (let t = 0; t < count / 3; t++) {
+    const p = position.subarray(t * 9, t * 9 + 9);
+    if (!p.every(Number.isFinite)) {
+      keep[t] = 0;
+      bad++;
+      continue;
+    }
+    vec3.set(a, p[0]!, p[1]!, p[2]!);
+    vec3.set(b, p[3]!, p[4]!, p[5]!);
+    vec3.set(c, p[6]!, p[7]!, p[8]!);
+    vec3.cross(n, vec3.subtract(b, b, a), vec3.subtract(c, c, a));
+    if (vec3.length(n) === 0) degenerate++;
+  }
+  if (bad) d.warn('FBX_NONFINITE', ctx.file, `${bad} triangle(s) with non-finite positions were dropped.`, name);
+  if (degenerate) d.info('FBX_DEGENERATE', ctx.file, `${degenerate} triangle(s) have zero area.`, name);
+
+  const attributes: WeldAttribute[] = [];
+  const push = (wname: string, a: { data: Float32Array | Uint16Array; size: number } | null, type: 'float' | 'ushort' = 'float', integer = false) => {
+    if (!a) return;
+    const data = expand(a.data, a.size).subarray(0, count * a.size);
+    attributes.push({ name: wname, size: a.size as 1 | 2 | 3 | 4, data, type, ...(integer ? { integer: true } : {}) });
+  };
+  push('aPosition', { data: position, size: 3 });
+  const normal = attr(g.attributes.normal);
+  if (normal) push('aNormal', normal);
+  else {
+    d.warn('FBX_NORMALS_COMPUTED', ctx.file, 'mesh has no normals; computed flat normals from the faces.', name);
+    push('aNormal', { data: flatNormals(position), size: 3 });
+  }
+  const uvNames = Object.keys(g.attributes).filter((k) => /^uv\d*$/.test(k)).sort();
+  uvNames.forEach((k, i) => push(i === 0 ? 'aUv' : `aUv${i + 1}`, attr(g.attributes[k])));
+  const color = attr(g.attributes.color);
+  if (color) push('aColor', color.size === 4 ? color : { data: withAlpha(color.data as Float32Array, color.size), size: 4 });
+  const skinIndex = attr(g.attributes.skinIndex);
+  if (skinIndex) push('aSkinIndex', skinIndex.data instanceof Uint16Array ? skinIndex : { data: Uint16Array.from(skinIndex.data), size: 4 }, 'ushort', true);
+  push('aSkinWeight', attr(g.attributes.skinWeight));
+  const morphs = (g.morphAttributes.position ?? []).map((m, i) => ({ name: m.name || `morph${i}`, data: attr(m) }));
+  for (const [i, m] of morphs.entries()) {
+    if (m.data) attributes.push({ name: `morph${i}`, size: 3, data: expand(m.data.data, 3).subarray(0, count * 3), type: 'float', keyOnly: true });
+  }
+
+  // Drop the bad triangles from every attribute before welding.
+  if (bad) {
+    for (const at of attributes) {
+      const size = at.size;
+      const out = new (at.data.constructor as { new (n: number): Float32Array | Uint16Array })((count / 3 - bad) * 3 * size);
+      let o = 0;
+      for (let t = 0; t < count / 3; t++) if (keep[t]) out.set(at.data.subarray(t * 3 * size, (t + 1) * 3 * size), (o++ * 3) * size);
+      at.data = out;
+    }
+    count -= bad * 3;
+  }
+  if (count === 0) {
+    d.warn('FBX_EMPTY_MESH', ctx.file, 'mesh has no drawable triangles; skipped.', name);
+    return null;
+  }
+  const w = weld(count, attributes);
+  const geometry = new Geometry({ vertices: w.vertices, layout: w.layout, indices: w.indices });
+  const morph: MorphTarget[] = morphs.flatMap((m, i) => {
+    const src = attributes.find((at) => at.name === `morph${i}`);
+    if (!src) return [];
+    const out = new Float32Array(w.vertexCount * 3);
+    for (let v = 0; v < w.vertexCount; v++) out.set(src.data.subarray(w.source[v]! * 3, w.source[v]! * 3 + 3), v * 3);
+    return [{ name: m.name, position: out, relative: g.morphTargetsRelative }];
+  });
+  return { geometry, morph };
+}
+
+function flatNormals(p: Float32Array): Float32Array {
+  const out = new Float32Array(p.length);
+  const a = vec3.create(), b = vec3.create(), c = vec3.create(), n = vec3.create();
+  for (let t = 0; t + 8 < p.length; t += 9) {
+    vec3.set(a, p[t]!, p[t + 1]!, p[t + 2]!);
+    vec3.set(b, p[t + 3]!, p[t + 4]!, p[t + 5]!);
+    vec3.set(c, p[t + 6]!, p[t + 7]!, p[t + 8]!);
+    vec3.normalize(n, vec3.cross(n, vec3.subtract(b, b, a), vec3.subtract(c, c, a)));
+    for (let k = 0; k < 3; k++) out.set(n, t + k * 3);
+  }
+  return out;
+}
+
+function withAlpha(rgbData: Float32Array, size: number): Float32Array {
+  const n = rgbData.length / size;
+  const out = new Float32Array(n * 4);
+  for (let i = 0; i < n; i++) {
+    for (let c = 0; c < Math.min(size, 3); c++) out[i * 4 + c] = rgbData[i * size + c]!;
+    out[i * 4 + 3] = 1;
+  }
+  return out;
+}
+
+function convertCamera(o: Object3D): Camera {
+  const c = o as Object3D & { isPerspectiveCamera?: boolean; fov?: number; near?: number; far?: number; aspect?: number; top?: number; bottom?: number };
+  // valo cameras look at a target; the node's transform places them (looking down local -Z).
+  return new Camera({
+    projection: c.isPerspectiveCamera ? 'perspective' : 'orthographic',
+    fov: c.fov ?? 45,
+    near: c.near ?? 0.1,
+    far: c.far ?? 1000,
+    aspect: c.aspect ?? 1,
+    orthoHeight: c.top !== undefined && c.bottom !== undefined ? c.top - c.bottom : 10,
+    position: [0, 0, 0],
+    target: [0, 0, -1],
+  });
+}
+
+/** three aims directional and spot lights at a target object; valo wants a direction in the node's space. */
+function localDirectionTo(o: Object3D, target: Object3D | undefined): [number, number, number] {
+  o.updateWorldMatrix(true, false);
+  const w = o.matrixWorld.elements;
+  const t = target ? (target.parent ? (target.updateWorldMatrix(true, false), target.matrixWorld.elements.slice(12, 15)) : target.position.toArray()) : [0, 0, 0];
+  const dir = vec3.fromValues(t[0]! - w[12]!, t[1]! - w[13]!, t[2]! - w[14]!);
+  if (vec3.length(dir) === 0) return [0, 0, -1];
+  const inv = mat4.invert(mat4.create(), w as unknown as mat4);
+  if (!inv) return [0, 0, -1];
+  inv[12] = inv[13] = inv[14] = 0;
+  vec3.normalize(dir, vec3.transformMat4(dir, dir, inv));
+  return [dir[0]!, dir[1]!, dir[2]!];
+}
+
+function convertLight(o: Object3D): Light | null {
+  const l = o as Object3D & { type: string; color: ThreeColor; intensity: number; distance?: number; angle?: number; penumbra?: number; target?: Object3D };
+  const color = rgb(l.color) ?? [1, 1, 1];
+  const attenuation: [number, number, number] = l.distance ? [1, 1 / l.distance, 0] : [1, 0, 0];
+  switch (l.type) {
+    case 'AmbientLight':
+      return new AmbientLight({ color, intensity: l.intensity });
+    case 'DirectionalLight':
+      return new DirectionalLight({ color, intensity: l.intensity, direction: localDirectionTo(o, l.target) });
+    case 'PointLight':
+      return new PointLight({ color, intensity: l.intensity, attenuation });
+    case 'SpotLight': {
+      const outer = ((l.angle ?? Math.PI / 6) * 180) / Math.PI;
+      return new SpotLight({ color, intensity: l.intensity, attenuation, direction: localDirectionTo(o, l.target), outerAngle: outer, innerAngle: outer * (1 - (l.penumbra ?? 0)) });
+    }
+    default:
+      return null;
+  }
+}

@@ -1,0 +1,66 @@
+import { ValoError } from '../errors.js';
+import FBXWorker from './worker.ts?worker&inline';
+import { Diagnostics, FBXLoadError } from './diagnostics.js';
+import { abortError, compose, readInputs, type LoadedFile, type LoadInput, type LoadOptions, type LoadResult } from './load.js';
+import { unpackScene } from './scene-transfer.js';
+import type { WorkerRequest, WorkerResponse } from './worker-protocol.js';
+
+const DEFAULT_TIMEOUT = 120_000;
+
+/** Runs the load in a Web Worker and rebuilds the scene on this thread from what it transfers. */
+export async function loadInWorker(input: LoadInput, options: LoadOptions): Promise<LoadResult> {
+  if (options.signal?.aborted) throw abortError();
+  const inputs = await readInputs(input, options.maxBytes);
+  const worker: Worker = new FBXWorker();
+  const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT;
+  return new Promise<LoadResult>((resolve, reject) => {
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const finish = () => {
+      clearTimeout(timer);
+      options.signal?.removeEventListener('abort', onAbort);
+      worker.terminate();
+    };
+    const onAbort = () => {
+      finish();
+      reject(abortError());
+    };
+    options.signal?.addEventListener('abort', onAbort, { once: true });
+    timer = setTimeout(() => {
+      finish();
+      reject(new ValoError('FBX_TIMEOUT', `Loading took longer than ${Math.round(timeout / 1000)} s and was stopped.`));
+    }, timeout);
+    worker.onerror = (e) => {
+      finish();
+      reject(new ValoError('FBX_INTERNAL', `valo's loader stopped unexpectedly: ${e.message}`));
+    };
+    worker.onmessage = (e: MessageEvent<WorkerResponse>) => {
+      const m = e.data;
+      if (m.type === 'progress') return options.onProgress?.(m.progress);
+      finish();
+      if (m.type === 'error') {
+        const err = m.error;
+        reject(err.file !== undefined ? new FBXLoadError(err.code, err.file, err.message.replace(`${err.file}: `, ''), err.diagnostics ?? []) : new ValoError(err.code, err.message));
+        return;
+      }
+      const roots = unpackScene(m.packed);
+      const files: LoadedFile[] = m.files.map((f) => ({ ...f, root: roots[m.files.indexOf(f)]! }));
+      const diagnostics = new Diagnostics();
+      diagnostics.entries.push(...m.diagnostics);
+      resolve({ scene: compose(files, options.arrange), diagnostics, files });
+    };
+    const request: WorkerRequest = {
+      type: 'load',
+      inputs: inputs.map((i) => ({ name: i.name, bytes: i.bytes.slice().buffer as ArrayBuffer })),
+      options: {
+        ...(options.maxBytes !== undefined ? { maxBytes: options.maxBytes } : {}),
+        timeoutMs: timeout,
+        ...(options.upAxis ? { upAxis: options.upAxis } : {}),
+        ...(options.unitScale !== undefined ? { unitScale: options.unitScale } : {}),
+        ...(options.decodeImages !== undefined ? { decodeImages: options.decodeImages } : {}),
+        // The worker's own address is a blob: URL; relative textures resolve against the page.
+        baseUrl: options.baseUrl ?? location.href,
+      },
+    };
+    worker.postMessage(request, request.inputs.map((i) => i.bytes));
+  });
+}

@@ -1,0 +1,164 @@
+// Compares loaded geometry with a ufbx reference .obj: bounds, surface area, and the largest
+// distance from our vertices to the reference surface, each relative to the reference's
+// bounding-box diagonal.
+
+export interface ObjReference {
+  positions: Float64Array;
+  /** Triangles as vertex indices (polygons fanned). */
+  triangles: Uint32Array;
+  flags: Set<string>;
+  tolerance: number;
+  positionScale: number;
+}
+
+export function parseObj(text: string): ObjReference {
+  const pos: number[] = [];
+  const tri: number[] = [];
+  const flags = new Set<string>();
+  let tolerance = 1e-3;
+  let positionScale = 1;
+  for (const raw of text.split('\n')) {
+    const line = raw.trim();
+    if (line.startsWith('# ufbx:')) {
+      for (const f of line.slice(7).trim().split(/\s+/)) {
+        const [k, v] = f.split('=');
+        flags.add(k!);
+        if (k === 'tolerance') tolerance = Number(v);
+        if (k === 'position_scale') positionScale = Number(v);
+      }
+      continue;
+    }
+    if (line.startsWith('v ')) {
+      const [, x, y, z] = line.split(/\s+/);
+      pos.push(Number(x), Number(y), Number(z));
+    } else if (line.startsWith('f ')) {
+      const count = pos.length / 3;
+      const idx = line.split(/\s+/).slice(1).map((t) => {
+        const i = parseInt(t.split('/')[0]!, 10);
+        return i < 0 ? count + i : i - 1;
+      });
+      for (let k = 1; k + 1 < idx.length; k++) tri.push(idx[0]!, idx[k]!, idx[k + 1]!);
+    }
+  }
+  return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), flags, tolerance, positionScale };
+}
+
+export interface Comparison {
+  ok: boolean;
+  aabbRelErr: number;
+  areaRelErr: number;
+  maxDistRel: number;
+}
+
+type V = [number, number, number];
+
+function bounds(p: ArrayLike<number>): { min: V; max: V } {
+  const min: V = [Infinity, Infinity, Infinity];
+  const max: V = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i + 2 < p.length; i += 3)
+    for (let c = 0; c < 3; c++) {
+      min[c] = Math.min(min[c]!, p[i + c]!);
+      max[c] = Math.max(max[c]!, p[i + c]!);
+    }
+  return { min, max };
+}
+
+function area(p: ArrayLike<number>, t: ArrayLike<number>): number {
+  let a = 0;
+  for (let i = 0; i + 2 < t.length; i += 3) {
+    const [i0, i1, i2] = [t[i]! * 3, t[i + 1]! * 3, t[i + 2]! * 3];
+    const ux = p[i1]! - p[i0]!, uy = p[i1 + 1]! - p[i0 + 1]!, uz = p[i1 + 2]! - p[i0 + 2]!;
+    const vx = p[i2]! - p[i0]!, vy = p[i2 + 1]! - p[i0 + 1]!, vz = p[i2 + 2]! - p[i0 + 2]!;
+    a += Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx) / 2;
+  }
+  return a;
+}
+
+/** Squared distance from p to triangle abc (Ericson, Real-Time Collision Detection 5.1.5). */
+function pointTriangle2(p: V, a: V, b: V, c: V): number {
+  const sub = (x: V, y: V): V => [x[0] - y[0], x[1] - y[1], x[2] - y[2]];
+  const dot = (x: V, y: V) => x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  const ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  const d1 = dot(ab, ap), d2 = dot(ac, ap);
+  const at = (q: V) => dot(sub(p, q), sub(p, q));
+  const lerp = (x: V, y: V, t: number): V => [x[0] + (y[0] - x[0]) * t, x[1] + (y[1] - x[1]) * t, x[2] + (y[2] - x[2]) * t];
+  if (d1 <= 0 && d2 <= 0) return at(a);
+  const bp = sub(p, b);
+  const d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return at(b);
+  const vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return at(lerp(a, b, d1 / (d1 - d3)));
+  const cp = sub(p, c);
+  const d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return at(c);
+  const vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return at(lerp(a, c, d2 / (d2 - d6)));
+  const va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return at(lerp(b, c, (d4 - d3) / (d4 - d3 + (d5 - d6))));
+  const denom = 1 / (va + vb + vc);
+  const v = vb * denom, w = vc * denom;
+  return at([a[0] + ab[0] * v + ac[0] * w, a[1] + ab[1] * v + ac[1] * w, a[2] + ab[2] * v + ac[2] * w]);
+}
+
+/** Largest distance from any of `points` to the triangle soup, through a uniform grid. */
+function maxDistance(points: ArrayLike<number>, ref: ObjReference, diag: number): number {
+  const p = ref.positions;
+  const t = ref.triangles;
+  if (t.length === 0) return Infinity;
+  const b = bounds(p);
+  const n = Math.max(1, Math.min(64, Math.round(Math.cbrt(t.length / 3))));
+  const size: V = [0, 1, 2].map((c) => Math.max((b.max[c]! - b.min[c]!) / n, diag * 1e-6)) as V;
+  const h = Math.min(...size);
+  const cells = new Map<number, number[]>();
+  const cell = (x: number, c: number) => Math.max(0, Math.min(n - 1, Math.floor((x - b.min[c]!) / size[c]!)));
+  const key = (i: number, j: number, k: number) => (i * n + j) * n + k;
+  const corner = (v: number): V => [p[v * 3]!, p[v * 3 + 1]!, p[v * 3 + 2]!];
+  for (let i = 0; i < t.length; i += 3) {
+    const vs = [corner(t[i]!), corner(t[i + 1]!), corner(t[i + 2]!)];
+    const lo = [0, 1, 2].map((c) => cell(Math.min(...vs.map((v) => v[c]!)), c));
+    const hi = [0, 1, 2].map((c) => cell(Math.max(...vs.map((v) => v[c]!)), c));
+    for (let x = lo[0]!; x <= hi[0]!; x++)
+      for (let y = lo[1]!; y <= hi[1]!; y++)
+        for (let z = lo[2]!; z <= hi[2]!; z++) {
+          const k = key(x, y, z);
+          (cells.get(k) ?? cells.set(k, []).get(k)!).push(i);
+        }
+  }
+  let worst = 0;
+  for (let v = 0; v + 2 < points.length; v += 3) {
+    const q: V = [points[v]!, points[v + 1]!, points[v + 2]!];
+    const ci = [0, 1, 2].map((c) => cell(q[c]!, c));
+    let best = Infinity;
+    const seen = new Set<number>();
+    for (let ring = 0; ring <= n; ring++) {
+      for (let x = ci[0]! - ring; x <= ci[0]! + ring; x++)
+        for (let y = ci[1]! - ring; y <= ci[1]! + ring; y++)
+          for (let z = ci[2]! - ring; z <= ci[2]! + ring; z++) {
+            if (Math.max(Math.abs(x - ci[0]!), Math.abs(y - ci[1]!), Math.abs(z - ci[2]!)) !== ring) continue;
+            if (x < 0 || y < 0 || z < 0 || x >= n || y >= n || z >= n) continue;
+            for (const tri of cells.get(key(x, y, z)) ?? []) {
+              if (seen.has(tri)) continue;
+              seen.add(tri);
+              best = Math.min(best, pointTriangle2(q, corner(t[tri]!), corner(t[tri + 1]!), corner(t[tri + 2]!)));
+            }
+          }
+      // Anything in a further ring is at least `ring * h` away.
+      if (best !== Infinity && Math.sqrt(best) <= ring * h) break;
+    }
+    worst = Math.max(worst, Math.sqrt(best));
+  }
+  return worst;
+}
+
+export function compare(positions: Float64Array, triangles: Uint32Array, ref: ObjReference): Comparison {
+  const rb = bounds(ref.positions);
+  const ob = bounds(positions);
+  const diag = Math.hypot(rb.max[0] - rb.min[0], rb.max[1] - rb.min[1], rb.max[2] - rb.min[2]) || 1;
+  let aabb = 0;
+  for (let c = 0; c < 3; c++) aabb = Math.max(aabb, Math.abs(ob.min[c]! - rb.min[c]!), Math.abs(ob.max[c]! - rb.max[c]!));
+  const aabbRelErr = aabb / diag;
+  const areaRelErr = Math.abs(area(positions, triangles) - area(ref.positions, ref.triangles)) / (diag * diag);
+  const maxDistRel = maxDistance(positions, ref, diag) / diag;
+  const tol = ref.tolerance;
+  return { ok: aabbRelErr <= tol && areaRelErr <= tol && maxDistRel <= tol, aabbRelErr, areaRelErr, maxDistRel };
+}
