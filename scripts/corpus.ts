@@ -57,7 +57,14 @@ if (existsSync(manifest)) {
   for (const line of readFileSync(manifest, 'utf8').trim().split('\n').slice(1)) {
     const cols = line.split('\t');
     const refs = (cols[7] ?? '').split(/\s+/).filter(Boolean);
-    const pick = refs.find((r) => !frames.has(r.split('/').pop()!)) ?? refs.find((r) => frames.get(r.split('/').pop()!) === 0);
+    // `<base>.obj` is the static reference of `<base>_<version>_<ascii|binary>.fbx`;
+    // `<base>_<N>.obj` and `<base>_<stack>_<N>.obj` are animated frames, used only at time 0.
+    const m = /^(.*)_\d+_(?:ascii|binary)\.fbx$/i.exec(cols[0]!);
+    if (!m) continue;
+    const base = m[1]!;
+    const own = (r: string) => r === `${base}.obj` || (r.startsWith(`${base}_`) && /^[A-Za-z0-9]*_?\d+\.obj$/.test(r.slice(base.length + 1)));
+    const candidates = refs.filter(own);
+    const pick = candidates.find((r) => r === `${base}.obj`) ?? candidates.find((r) => frames.get(r.split('/').pop()!) === 0);
     if (pick && existsSync(join(dir, pick))) references.set(cols[0]!, join(dir, pick));
   }
 }

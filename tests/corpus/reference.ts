@@ -6,6 +6,8 @@ export interface ObjReference {
   positions: Float64Array;
   /** Triangles as vertex indices (polygons fanned). */
   triangles: Uint32Array;
+  /** Total polygon area by Newell's formula, right for concave polygons too. */
+  area: number;
   flags: Set<string>;
   tolerance: number;
   positionScale: number;
@@ -14,6 +16,7 @@ export interface ObjReference {
 export function parseObj(text: string): ObjReference {
   const pos: number[] = [];
   const tri: number[] = [];
+  let polygonArea = 0;
   const flags = new Set<string>();
   let tolerance = 1e-3;
   let positionScale = 1;
@@ -38,9 +41,17 @@ export function parseObj(text: string): ObjReference {
         return i < 0 ? count + i : i - 1;
       });
       for (let k = 1; k + 1 < idx.length; k++) tri.push(idx[0]!, idx[k]!, idx[k + 1]!);
+      let nx = 0, ny = 0, nz = 0;
+      for (let k = 0; k < idx.length; k++) {
+        const a = idx[k]! * 3, b = idx[(k + 1) % idx.length]! * 3;
+        nx += (pos[a + 1]! - pos[b + 1]!) * (pos[a + 2]! + pos[b + 2]!);
+        ny += (pos[a + 2]! - pos[b + 2]!) * (pos[a]! + pos[b]!);
+        nz += (pos[a]! - pos[b]!) * (pos[a + 1]! + pos[b + 1]!);
+      }
+      polygonArea += Math.hypot(nx, ny, nz) / 2;
     }
   }
-  return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), flags, tolerance, positionScale };
+  return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), area: polygonArea, flags, tolerance, positionScale };
 }
 
 export interface Comparison {
@@ -104,7 +115,16 @@ function pointTriangle2(p: V, a: V, b: V, c: V): number {
 function maxDistance(points: ArrayLike<number>, ref: ObjReference, diag: number): number {
   const p = ref.positions;
   const t = ref.triangles;
-  if (t.length === 0) return Infinity;
+  if (t.length === 0) {
+    // A reference without faces: distance to its points.
+    let worst = 0;
+    for (let v = 0; v + 2 < points.length; v += 3) {
+      let best = Infinity;
+      for (let r = 0; r + 2 < p.length; r += 3) best = Math.min(best, Math.hypot(points[v]! - p[r]!, points[v + 1]! - p[r + 1]!, points[v + 2]! - p[r + 2]!));
+      worst = Math.max(worst, best);
+    }
+    return worst;
+  }
   const b = bounds(p);
   const n = Math.max(1, Math.min(64, Math.round(Math.cbrt(t.length / 3))));
   const size: V = [0, 1, 2].map((c) => Math.max((b.max[c]! - b.min[c]!) / n, diag * 1e-6)) as V;
@@ -157,7 +177,8 @@ export function compare(positions: Float64Array, triangles: Uint32Array, ref: Ob
   let aabb = 0;
   for (let c = 0; c < 3; c++) aabb = Math.max(aabb, Math.abs(ob.min[c]! - rb.min[c]!), Math.abs(ob.max[c]! - rb.max[c]!));
   const aabbRelErr = aabb / diag;
-  const areaRelErr = Math.abs(area(positions, triangles) - area(ref.positions, ref.triangles)) / (diag * diag);
+  // A reference without faces has no area to compare.
+  const areaRelErr = ref.triangles.length ? Math.abs(area(positions, triangles) - ref.area) / (diag * diag) : 0;
   const maxDistRel = maxDistance(positions, ref, diag) / diag;
   const tol = ref.tolerance;
   return { ok: aabbRelErr <= tol && areaRelErr <= tol && maxDistRel <= tol, aabbRelErr, areaRelErr, maxDistRel };
