@@ -173,7 +173,10 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const bones = three.skeleton?.bones ?? [];
     const inverse = new Float32Array(bones.length * 16);
     three.skeleton?.boneInverses.forEach((m, i) => inverse.set(m.elements, i * 16));
-    mesh.skin = { bones: bones.map((b) => nodes.get(b)).filter((n): n is Node => n !== undefined), inverseBindMatrices: inverse };
+    // A bone FBXLoader made outside the converted tree stands in as the mesh's own node, so
+    // indices keep their meaning.
+    const own = nodes.get(three)!;
+    mesh.skin = { bones: bones.map((b) => nodes.get(b) ?? own), inverseBindMatrices: inverse, bindMatrix: Float32Array.from(three.bindMatrix.elements) };
   }
   return { root, textures, stats };
 }

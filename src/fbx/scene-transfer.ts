@@ -37,7 +37,7 @@ export interface PackedMesh {
   bounds: { min: number[]; max: number[] };
   submeshes: Submesh[];
   materials: number[];
-  skin?: { bones: number[]; inverseBindMatrices: Float32Array };
+  skin?: { bones: number[]; inverseBindMatrices: Float32Array; bindMatrix: Float32Array };
   morphTargets?: MorphTarget[];
 }
 
@@ -136,7 +136,7 @@ export function packScene(roots: Node[]): { packed: PackedScene; transfer: Trans
         name: m.name, vertices, layout: g.layout, indices: g.indices,
         bounds: { min: Array.from(g.bounds.min), max: Array.from(g.bounds.max) },
         submeshes: m.submeshes, materials: m.materials.map(material),
-        ...(m.skin ? { skin: { bones: m.skin.bones.map((b) => nodeIndex.get(b) ?? -1), inverseBindMatrices: m.skin.inverseBindMatrices } } : {}),
+        ...(m.skin ? { skin: { bones: m.skin.bones.map((b) => nodeIndex.get(b) ?? i), inverseBindMatrices: m.skin.inverseBindMatrices, bindMatrix: m.skin.bindMatrix } } : {}),
         ...(m.morphTargets ? { morphTargets: m.morphTargets } : {}),
       }) - 1;
       meshIndex.set(m, mi);
@@ -170,7 +170,7 @@ export function unpackScene(p: PackedScene): Node[] {
       geometries.set(m.vertices, g);
     }
     const mesh = new Mesh(g, m.materials.map((i) => materials[i]!), m.submeshes, m.name);
-    if (m.skin) mesh.skin = { bones: m.skin.bones.map((i) => nodes[i]!).filter(Boolean), inverseBindMatrices: m.skin.inverseBindMatrices };
+    if (m.skin) mesh.skin = { bones: m.skin.bones.map((i) => nodes[i]!), inverseBindMatrices: m.skin.inverseBindMatrices, bindMatrix: m.skin.bindMatrix };
     if (m.morphTargets) mesh.morphTargets = m.morphTargets;
     return mesh;
   });

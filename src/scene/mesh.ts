@@ -13,9 +13,12 @@ export interface Submesh {
 
 /** Bones and their inverse bind matrices; the vertex buffer holds aSkinIndex and aSkinWeight. */
 export interface Skin {
+  /** In the order aSkinIndex counts them. */
   bones: Node[];
   /** 16 floats per bone, column-major. */
   inverseBindMatrices: Float32Array;
+  /** The mesh's world matrix when it was bound. */
+  bindMatrix: Float32Array;
 }
 
 /** A blend shape: per-vertex position offsets (or absolute positions) for the mesh's vertices. */

@@ -41,6 +41,12 @@ export function parseObj(text: string): ObjReference {
         return i < 0 ? count + i : i - 1;
       });
       for (let k = 1; k + 1 < idx.length; k++) tri.push(idx[0]!, idx[k]!, idx[k + 1]!);
+      // Quads and triangles: the sum of their triangles (non-planar quads have no other
+      // area). N-gons: Newell's area, right for the concave ones a fan would overlap.
+      if (idx.length <= 4) {
+        for (let k = 1; k + 1 < idx.length; k++) polygonArea += triangleArea(pos, idx[0]!, idx[k]!, idx[k + 1]!);
+        continue;
+      }
       let nx = 0, ny = 0, nz = 0;
       for (let k = 0; k < idx.length; k++) {
         const a = idx[k]! * 3, b = idx[(k + 1) % idx.length]! * 3;
@@ -52,6 +58,13 @@ export function parseObj(text: string): ObjReference {
     }
   }
   return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), area: polygonArea, flags, tolerance, positionScale };
+}
+
+function triangleArea(p: number[], i0: number, i1: number, i2: number): number {
+  const [a, b, c] = [i0 * 3, i1 * 3, i2 * 3];
+  const ux = p[b]! - p[a]!, uy = p[b + 1]! - p[a + 1]!, uz = p[b + 2]! - p[a + 2]!;
+  const vx = p[c]! - p[a]!, vy = p[c + 1]! - p[a + 1]!, vz = p[c + 2]! - p[a + 2]!;
+  return Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx) / 2;
 }
 
 export interface Comparison {
