@@ -99,7 +99,15 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
       'this is not an FBX file: it has neither the binary FBX header nor an ASCII FBX header. If it is a model in another format, export it from your modelling tool as FBX.',
     );
   }
-  const what = `${kind.format === 'ascii' ? 'ASCII' : 'binary'} FBX ${kind.version}`;
+  const plausible = kind.version >= 2000 && kind.version < 20000;
+  const what = `${kind.format === 'ascii' ? 'ASCII' : 'binary'} FBX ${plausible ? kind.version : '(unreadable version)'}`;
+  if (kind.format !== 'ascii' && looksUtf8Mangled(bytes)) {
+    throw new FBXLoadError(
+      'FBX_TEXT_MANGLED',
+      file,
+      'this binary FBX file was saved as text: every byte above 0x7F was re-encoded as UTF-8, which destroys the data. Download or copy the original again in binary mode (for git, mark *.fbx as binary in .gitattributes).',
+    );
+  }
   const advice = 're-export it as FBX 2011 or later, binary (FBX 7.x), from your modelling tool or the Autodesk FBX Converter.';
   if (kind.format === 'binary-be') {
     throw new FBXLoadError('FBX_BIG_ENDIAN', file, `big-endian binary FBX ${kind.version}; FBXLoader reads little-endian binary FBX from version 6400 and ASCII FBX from 7000. To open it, ${advice}`);
@@ -138,6 +146,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
   // ASCII files go to it as a binary rewrite of the tree we read.
   const rewrite = repaired || doc.format === 'ascii' || upAxisEntry !== undefined;
+  if (rewrite && doc.format === 'ascii') binaryNames(doc);
   const out = rewrite ? writeFBXBinary(doc.nodes, 7400) : bytes;
   return {
     info,
@@ -148,6 +157,38 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     embedded,
     diagnostics,
   };
+}
+
+/**
+ * ASCII object names read `Class::Name`; binary files store `Name\0\x01Class`, which
+ * FBXLoader cuts at the NUL. Rewritten ASCII files get the binary form, so names come
+ * out as FBXLoader would give them for the ASCII file.
+ */
+function binaryNames(doc: FBXDocument): void {
+  const objects = doc.nodes.find((n) => n.name === 'Objects');
+  for (const o of objects?.children ?? []) {
+    const name = o.props[1];
+    if (typeof name !== 'string') continue;
+    const m = /^(\w+)::([\s\S]*)$/.exec(name);
+    if (m) o.props[1] = `${m[2]}\u0000\u0001${m[1]}`;
+  }
+}
+
+/**
+ * A binary file that went through a text conversion: as a whole it is valid UTF-8 (real
+ * binary FBX, with its compressed arrays, practically never is) and holds replacement
+ * characters or re-encoded Latin-1 bytes.
+ */
+function looksUtf8Mangled(b: Uint8Array): boolean {
+  let text: string;
+  try {
+    text = new TextDecoder('utf-8', { fatal: true }).decode(b);
+  } catch {
+    return false;
+  }
+  let marks = 0;
+  for (const ch of text) if (ch === '\uFFFD' || (ch >= '\u0080' && ch <= '\u00FF')) marks++;
+  return marks > 16;
 }
 
 function readInfo(doc: FBXDocument, file: string): FileInfo {
