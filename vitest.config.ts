@@ -12,12 +12,14 @@ export default defineConfig({
         test: {
           // Node: pure maths and decoders, plus the served page driven through Playwright.
           name: 'unit',
-          include: ['tests/unit/**/*.test.ts', 'tests/e2e/**/*.test.ts'],
+          include: ['tests/unit/**/*.test.ts', 'tests/e2e/**/*.test.ts', 'tests/corpus/**/*.test.ts'],
           environment: 'node',
         },
       },
       {
         extends: true,
+        // Pre-bundled up front: discovering them mid-run makes vite reload the page.
+        optimizeDeps: { include: ['three', 'three/examples/jsm/loaders/FBXLoader.js', 'fflate', 'gl-matrix'] },
         test: {
           name: 'browser',
           include: ['tests/browser/**/*.test.ts'],

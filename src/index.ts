@@ -48,3 +48,4 @@ export { Renderer, type RendererOptions, type RenderStats } from './render/rende
 export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
 export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';
+export * from './fbx/index.js';

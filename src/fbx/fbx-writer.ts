@@ -6,7 +6,7 @@ import { BINARY_MAGIC, type FBXNode, type FBXValue } from './fbx-tree.js';
  * hand FBXLoader a repaired file; the default-scene generator uses it to write ours.
  * Types recorded by the reader are kept; otherwise they are inferred from the JS value.
  */
-export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400): Uint8Array {
+export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400): Uint8Array<ArrayBuffer> {
   const w = new Writer();
   w.bytes(latin1Bytes(BINARY_MAGIC));
   w.bytes(Uint8Array.of(0x1a, 0x00));
@@ -114,7 +114,7 @@ function inferType(v: FBXValue): string {
 }
 
 class Writer {
-  private buf = new Uint8Array(1 << 16);
+  private buf: Uint8Array<ArrayBuffer> = new Uint8Array(1 << 16);
   private dv = new DataView(this.buf.buffer);
   length = 0;
 
@@ -140,5 +140,5 @@ class Writer {
   f64(v: number): void { this.grow(8); this.dv.setFloat64(this.length, v, true); this.length += 8; }
   i64(v: bigint): void { this.grow(8); this.dv.setBigInt64(this.length, BigInt.asIntN(64, v), true); this.length += 8; }
   patchU32(at: number, v: number): void { this.dv.setUint32(at, v, true); }
-  finish(): Uint8Array { return this.buf.slice(0, this.length); }
+  finish(): Uint8Array<ArrayBuffer> { return this.buf.slice(0, this.length); }
 }

@@ -1,0 +1,7 @@
+// The FBX bridge: FBX bytes → preflight → three's FBXLoader → a valo Scene with diagnostics.
+export { loadFBX, loadInProcess, type LoadInput, type LoadOptions, type LoadProgress, type LoadResult, type LoadedFile, type NamedFile } from './load.js';
+export { Diagnostics, FBXLoadError, type Diagnostic, type DiagnosticLevel } from './diagnostics.js';
+export { preflight, type FileInfo, type AxisSystem, type PreflightResult } from './preflight.js';
+export { axisConversion, type UpAxisOption } from './axes.js';
+export type { TextureReport, TextureStatus } from './textures.js';
+export { buildFBX, boxMesh, type BuildScene, type BuildNode, type BuildMesh, type BuildMaterial } from './fbx-build.js';
