@@ -117,10 +117,23 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const count = entry.geometry.indices.length;
     let submeshes: Submesh[] = g.groups
       .map((grp) => ({ start: Math.max(0, grp.start), count: Math.min(grp.count, count - Math.max(0, grp.start)), materialIndex: grp.materialIndex ?? 0 }))
-      .filter((s) => s.count > 0)
       .map((s) => ({ ...s, count: s.count - (s.count % 3) }))
-      .filter((s) => s.count > 0 && mats[s.materialIndex]);
+      .filter((s) => s.count > 0);
     if (!submeshes.length) submeshes = [{ start: 0, count, materialIndex: 0 }];
+    // Never drop triangles: a group without a material, or triangles outside every group,
+    // draw with a default material.
+    let fallback = -1;
+    const def = () => (fallback < 0 ? (fallback = mats.push(new Material({ name: 'default' })) - 1) : fallback);
+    submeshes = submeshes.map((s) => (mats[s.materialIndex] ? s : { ...s, materialIndex: def() }));
+    const covered = new Uint8Array(count / 3);
+    for (const s of submeshes) covered.fill(1, s.start / 3, (s.start + s.count) / 3);
+    for (let t = 0; t < covered.length; ) {
+      if (covered[t]) { t++; continue; }
+      let end = t;
+      while (end < covered.length && !covered[end]) end++;
+      submeshes.push({ start: t * 3, count: (end - t) * 3, materialIndex: mats.length ? 0 : def() });
+      t = end;
+    }
     const mesh = new Mesh(entry.geometry, mats, submeshes, o.name || 'mesh');
     if (entry.morph?.length) mesh.morphTargets = entry.morph;
     stats.meshes++;

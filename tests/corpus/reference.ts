@@ -98,8 +98,24 @@ function area(p: ArrayLike<number>, t: ArrayLike<number>): number {
   return a;
 }
 
-/** Squared distance from p to triangle abc (Ericson, Real-Time Collision Detection 5.1.5). */
+/** Squared distance from p to triangle abc; degenerate triangles fall back to their edges. */
 function pointTriangle2(p: V, a: V, b: V, c: V): number {
+  const d = closest2(p, a, b, c);
+  if (Number.isFinite(d)) return d;
+  const sub = (x: V, y: V): V => [x[0] - y[0], x[1] - y[1], x[2] - y[2]];
+  const dot = (x: V, y: V) => x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+  const seg = (x: V, y: V) => {
+    const e = sub(y, x);
+    const len2 = dot(e, e);
+    const t = len2 > 0 ? Math.max(0, Math.min(1, dot(sub(p, x), e) / len2)) : 0;
+    const q: V = [x[0] + e[0] * t, x[1] + e[1] * t, x[2] + e[2] * t];
+    return dot(sub(p, q), sub(p, q));
+  };
+  return Math.min(seg(a, b), seg(b, c), seg(c, a));
+}
+
+/** Squared distance from p to triangle abc (Ericson, Real-Time Collision Detection 5.1.5). */
+function closest2(p: V, a: V, b: V, c: V): number {
   const sub = (x: V, y: V): V => [x[0] - y[0], x[1] - y[1], x[2] - y[2]];
   const dot = (x: V, y: V) => x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
   const ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
