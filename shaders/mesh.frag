@@ -16,7 +16,7 @@ uniform vec3 uSpecularColor;
 uniform vec3 uEmissiveColor;
 uniform float uShininess;
 uniform float uOpacity;
-uniform int uMaps;      // bits: 1 diffuse, 2 normal, 4 specular, 8 emissive, 16 opacity
+uniform int uMaps;      // bits: 1 diffuse, 2 normal, 4 specular, 8 emissive, 16 opacity, 32 bump
 uniform int uDoubleSided;
 
 uniform sampler2D uDiffuseMap;
@@ -24,6 +24,7 @@ uniform sampler2D uNormalMap;
 uniform sampler2D uSpecularMap;
 uniform sampler2D uEmissiveMap;
 uniform sampler2D uOpacityMap;
+uniform sampler2D uBumpMap;
 
 out vec4 fragColor;
 
@@ -53,6 +54,20 @@ vec3 perturbNormal(vec3 N, vec3 P) {
   return normalize(mat3(T * invmax, B * invmax, N) * m);
 }
 
+// Bump mapping without tangents (Mikkelsen, "Bump Mapping Unparametrized Surfaces on the GPU").
+vec3 bumpNormal(vec3 N, vec3 P) {
+  float h = sampleMap(uBumpMap).r;
+  vec2 dh = vec2(dFdx(h), dFdy(h));
+  vec3 dpx = dFdx(P);
+  vec3 dpy = dFdy(P);
+  vec3 r1 = cross(dpy, N);
+  vec3 r2 = cross(N, dpx);
+  float det = dot(dpx, r1);
+  vec3 grad = sign(det) * (dh.x * r1 + dh.y * r2);
+  vec3 bumped = abs(det) * N - grad;
+  return dot(bumped, bumped) > 0.0 ? normalize(bumped) : N;
+}
+
 float edgeFactor() {
   vec3 d = fwidth(vBarycentric);
   vec3 a = smoothstep(vec3(0.0), d * uWireframe.a, vBarycentric);
@@ -75,6 +90,7 @@ void main() {
   bool encode = uAmbient.a > 0.5;
 #if MODE == MODE_PHONG || MODE == MODE_BLINN
   if ((uMaps & 2) != 0) N = perturbNormal(N, vWorldPosition);
+  else if ((uMaps & 32) != 0) N = bumpNormal(N, vWorldPosition);
   vec3 diffuse;
   vec3 specular;
   accumulateLights(vWorldPosition, N, viewDirection(vWorldPosition), uShininess, diffuse, specular);

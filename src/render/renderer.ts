@@ -64,6 +64,7 @@ const MAP_SLOTS = [
   ['specular', 'uSpecularMap', 4],
   ['emissive', 'uEmissiveMap', 8],
   ['opacity', 'uOpacityMap', 16],
+  ['bump', 'uBumpMap', 32],
 ] as const;
 
 const FRAME_BINDING = 0;

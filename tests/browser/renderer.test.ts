@@ -152,3 +152,26 @@ describe('renderer', () => {
     expect(renderer.gpuBytes()).toBeGreaterThan(before + 1000);
   });
 });
+
+describe('material maps', () => {
+  test('a bump map changes the shading of a flat surface', () => {
+    const ramp = new Uint8Array(16 * 16 * 4);
+    for (let y = 0; y < 16; y++) for (let x = 0; x < 16; x++) ramp.set([(x % 4) * 80, 0, 0, 255], (y * 16 + x) * 4);
+    const shade = (bump: boolean) => {
+      const renderer = new Renderer(makeCanvas(32, 32), { background: [0, 0, 0, 1] });
+      const scene = new Scene();
+      const maps = bump ? { bump: new TextureSource({ width: 16, height: 16, data: ramp }, { colorSpace: 'linear' }) } : {};
+      scene.add(new Node({ mesh: new Mesh(createPlane(2, 2), [new Material({ maps, specular: [0, 0, 0] })]) }));
+      scene.add(new Node({ light: new DirectionalLight(), position: [0, 0, 1] }).setEuler(0, 30, 0));
+      renderer.render(scene, new Camera({ position: [0, 0, 3], target: [0, 0, 0] }));
+      return renderer.readPixels();
+    };
+    const flat = shade(false);
+    const bumped = shade(true);
+    expect(hash(flat)).not.toBe(hash(bumped));
+    // Flat stays uniform across the plane's middle; bumped varies.
+    const row = (img: Uint8Array) => new Set(Array.from({ length: 16 }, (_, i) => pixel(img, 32, 8 + i, 16)[0]));
+    expect(row(flat).size).toBeLessThanOrEqual(2);
+    expect(row(bumped).size).toBeGreaterThan(2);
+  });
+});
