@@ -49,3 +49,4 @@ export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
 export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';
 export * from './fbx/index.js';
+export { pick, type PickHit } from './scene/pick.js';

@@ -1,71 +1,295 @@
-import { Camera, FlyControls, LIGHTING_MODES, OrbitControls, Renderer, ValoError, type LightingMode } from 'valo';
-import { createDemoScene } from './demo-scene';
+import { ValoError, loadFBX, type Diagnostic, type DiagnosticLevel, type LoadInput, type LoadResult, type Node } from 'valo';
+import { FBXLoadError } from 'valo';
+import { droppedFiles, sameOrigin } from './input';
+import { renderDiagnostics, renderTree, wireFolds } from './panels';
+import { VIEW_MODES, Viewer, type FixedView, type ViewMode } from './viewer';
 
-const canvas = document.querySelector<HTMLCanvasElement>('#view')!;
-const modeSelect = document.querySelector<HTMLSelectElement>('#mode')!;
-const wireBox = document.querySelector<HTMLInputElement>('#wireframe')!;
-const flyBox = document.querySelector<HTMLInputElement>('#fly')!;
-const stats = document.querySelector<HTMLElement>('#stats')!;
-const errorBox = document.querySelector<HTMLElement>('#error')!;
+const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+const canvas = $<HTMLCanvasElement>('view');
 const params = new URLSearchParams(location.search);
+const DEFAULT_SCENE = '/default/valo-default.fbx';
 
-function fail(e: unknown): void {
-  document.body.dataset.state = 'error';
-  errorBox.hidden = false;
-  errorBox.textContent = e instanceof ValoError ? e.message : `Unexpected error: ${String(e)}`;
-  console.error(e);
+function setState(state: 'loading' | 'ready' | 'error'): void {
+  document.body.dataset.state = state;
 }
 
+/** `?camera=px,py,pz,tx,ty,tz,fov` */
+function parseCamera(v: string | null): FixedView | null {
+  if (!v) return null;
+  const n = v.split(',').map(Number);
+  if (n.length !== 7 || !n.every(Number.isFinite)) return null;
+  return { position: [n[0]!, n[1]!, n[2]!], target: [n[3]!, n[4]!, n[5]!], fov: n[6]! };
+}
+
+/** `?size=WxH`: a fixed drawing size, for repeatable screenshots. */
+const size = /^(\d+)x(\d+)$/.exec(params.get('size') ?? '');
+if (size) {
+  document.body.classList.add('fixed-size');
+  canvas.style.width = `${size[1]}px`;
+  canvas.style.height = `${size[2]}px`;
+}
+
+let viewer: Viewer;
 try {
-  const renderer = new Renderer(canvas, { mode: (params.get('mode') as LightingMode) ?? 'phong', preserveDrawingBuffer: true });
-  const scene = createDemoScene();
-  const camera = new Camera({ fov: 45 });
-  const home = () => camera.fitToBounds(scene.bounds(), { direction: [0.3, 0.5, 1], padding: 0.8 });
-  home();
-  const orbit = new OrbitControls(camera, canvas, { keyTarget: window });
-  const fly = new FlyControls(camera, canvas, { keyTarget: window });
-  fly.enabled = false;
-
-  const setFly = (on: boolean) => {
-    flyBox.checked = on;
-    fly.enabled = on;
-    orbit.enabled = !on;
-    fly.speed = Math.max(camera.distance() * 0.5, 0.5);
-  };
-  if (LIGHTING_MODES.includes(renderer.mode)) modeSelect.value = renderer.mode;
-  modeSelect.addEventListener('change', () => (renderer.mode = modeSelect.value as LightingMode));
-  wireBox.addEventListener('change', () => (renderer.wireframe = wireBox.checked));
-  flyBox.addEventListener('change', () => setFly(flyBox.checked));
-  document.querySelector('#reset')!.addEventListener('click', () => home());
-  window.addEventListener('keydown', (e) => {
-    if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;
-    if (e.key === 'f' || e.key === 'F') setFly(!fly.enabled);
-    if (e.key === 'r' || e.key === 'R') home();
-  });
-
-  const resize = () => {
-    const dpr = Math.min(window.devicePixelRatio || 1, 2);
-    renderer.setSize(canvas.clientWidth * dpr, canvas.clientHeight * dpr);
-  };
-  window.addEventListener('resize', resize);
-  resize();
-
-  let last = performance.now();
-  let avg = 0;
-  const frame = (now: number) => {
-    const dt = Math.min((now - last) / 1000, 0.1);
-    last = now;
-    if (fly.enabled) fly.update(dt);
-    else orbit.update();
-    const t0 = performance.now();
-    renderer.render(scene, camera);
-    avg = avg * 0.9 + (performance.now() - t0) * 0.1;
-    const s = renderer.stats;
-    stats.textContent = `${avg.toFixed(1)} ms · ${s.drawCalls} draws · ${s.triangles.toLocaleString()} triangles · ${(renderer.gpuBytes() / 1024).toFixed(0)} KiB GPU`;
-    document.body.dataset.state = 'ready';
-    requestAnimationFrame(frame);
-  };
-  requestAnimationFrame(frame);
+  viewer = new Viewer(canvas);
 } catch (e) {
-  fail(e);
+  setState('error');
+  showError(e instanceof ValoError ? e.message : String(e), []);
+  throw e;
 }
+viewer.fixed = parseCamera(params.get('camera'));
+const requestedMode = params.get('mode') as ViewMode | null;
+if (requestedMode && VIEW_MODES.includes(requestedMode)) viewer.setMode(requestedMode);
+const bg = params.get('background');
+if (bg && /^#?[0-9a-f]{6}$/i.test(bg)) setBackground(bg.startsWith('#') ? bg : `#${bg}`);
+
+// ---- panels -------------------------------------------------------------------------
+wireFolds(document);
+const levels = new Set<DiagnosticLevel>(['error', 'warning']);
+for (const box of $('filters').querySelectorAll<HTMLInputElement>('input')) {
+  box.addEventListener('change', () => {
+    if (box.checked) levels.add(box.value as DiagnosticLevel);
+    else levels.delete(box.value as DiagnosticLevel);
+    showDiagnostics();
+  });
+}
+function showDiagnostics(): void {
+  renderDiagnostics($('diagnostics'), viewer.result?.diagnostics.entries ?? [], levels);
+}
+
+function showScene(result: LoadResult): void {
+  viewer.setContent(result);
+  // One file: its root is the top of the tree (the scene node above it adds nothing).
+  const top = result.scene.children.length === 1 ? result.scene.children[0]! : result.scene;
+  renderTree($('tree'), top, {
+    select: (n: Node) => viewer.frameNode(n),
+    toggle: (n: Node, visible: boolean) => (n.visible = visible),
+  });
+  showDiagnostics();
+  const cams = $<HTMLSelectElement>('cameras');
+  cams.replaceChildren(new Option('Orbit camera', ''));
+  viewer.fileCameras().forEach((n, i) => cams.append(new Option(`📷 ${n.name || `camera ${i + 1}`}`, String(i))));
+  cams.hidden = cams.options.length === 1;
+}
+
+function showError(message: string, diagnostics: readonly Diagnostic[]): void {
+  $('error-message').textContent = message;
+  renderDiagnostics($('error-diagnostics'), diagnostics, new Set(['error', 'warning', 'info']));
+  $('error').hidden = false;
+}
+$('error-close').addEventListener('click', () => ($('error').hidden = true));
+
+// ---- loading ------------------------------------------------------------------------
+let current: AbortController | null = null;
+let readyPending = false;
+
+async function load(input: LoadInput, what: string, baseUrl?: string): Promise<void> {
+  current?.abort();
+  const controller = new AbortController();
+  current = controller;
+  setState('loading');
+  $('error').hidden = true;
+  $('progress').hidden = false;
+  $('progress-label').textContent = `Loading ${what}…`;
+  $('progress-fill').style.width = '0%';
+  try {
+    const result = await loadFBX(input, {
+      signal: controller.signal,
+      ...(baseUrl ? { baseUrl } : {}),
+      onProgress: (p) => ($('progress-fill').style.width = `${Math.round(p.fraction * 100)}%`),
+    });
+    if (current !== controller) return;
+    showScene(result);
+    readyPending = true; // 'ready' once this scene has been drawn
+  } catch (e) {
+    if (current !== controller) return;
+    if (e instanceof ValoError && e.code === 'ABORTED') {
+      setState(viewer.result ? 'ready' : 'error');
+    } else {
+      // The previous scene stays on screen; nothing is lost.
+      setState('error');
+      showError(e instanceof ValoError ? e.message : `Unexpected error: ${String(e)}`, e instanceof FBXLoadError ? e.diagnostics : []);
+      console.error(e);
+    }
+  } finally {
+    if (current === controller) {
+      current = null;
+      $('progress').hidden = true;
+    }
+  }
+}
+$('cancel').addEventListener('click', () => current?.abort());
+
+async function loadUrl(url: string): Promise<void> {
+  const u = sameOrigin(url);
+  if (!u) {
+    setState('error');
+    showError(`${url}: valo loads models from this page's own address only.`, []);
+    return;
+  }
+  setState('loading');
+  try {
+    const res = await fetch(u);
+    if (!res.ok) throw new ValoError('FETCH', `${u.pathname}: the server answered ${res.status} ${res.statusText}.`);
+    const name = decodeURIComponent(u.pathname.split('/').pop() || 'model.fbx');
+    await load([{ name, data: await res.arrayBuffer() }], name, new URL('.', u).href);
+  } catch (e) {
+    setState('error');
+    showError(e instanceof ValoError ? e.message : `${u.pathname}: ${String(e)}`, []);
+  }
+}
+
+function loadFiles(files: File[]): void {
+  if (!files.length) return;
+  const models = files.filter((f) => /\.(fbx|zip)$/i.test(f.name));
+  void load(files, models.map((f) => f.name).join(', ') || files[0]!.name);
+}
+
+// Drag and drop, anywhere on the page.
+let dragDepth = 0;
+window.addEventListener('dragenter', (e) => {
+  e.preventDefault();
+  dragDepth++;
+  $('drop').hidden = false;
+});
+window.addEventListener('dragleave', () => {
+  if (--dragDepth <= 0) $('drop').hidden = true;
+});
+window.addEventListener('dragover', (e) => e.preventDefault());
+window.addEventListener('drop', async (e) => {
+  e.preventDefault();
+  dragDepth = 0;
+  $('drop').hidden = true;
+  if (e.dataTransfer) loadFiles(await droppedFiles(e.dataTransfer));
+});
+const picker = $<HTMLInputElement>('picker');
+$('open').addEventListener('click', () => picker.click());
+picker.addEventListener('change', () => {
+  loadFiles([...(picker.files ?? [])]);
+  picker.value = '';
+});
+
+// ---- controls -----------------------------------------------------------------------
+const modeSelect = $<HTMLSelectElement>('mode');
+modeSelect.value = viewer.getMode();
+modeSelect.addEventListener('change', () => viewer.setMode(modeSelect.value as ViewMode));
+const overlay = $<HTMLInputElement>('overlay');
+overlay.addEventListener('change', () => viewer.setOverlay(overlay.checked));
+const grid = $<HTMLInputElement>('grid');
+grid.addEventListener('change', () => viewer.setHelpersVisible(grid.checked));
+const fly = $<HTMLInputElement>('fly');
+fly.addEventListener('change', () => viewer.setFly(fly.checked));
+$('reset').addEventListener('click', () => viewer.home());
+$<HTMLSelectElement>('cameras').addEventListener('change', (e) => {
+  const v = (e.target as HTMLSelectElement).value;
+  const cam = v === '' ? null : viewer.fileCameras()[Number(v)];
+  if (cam) viewer.useFileCamera(cam);
+  else viewer.home();
+});
+$<HTMLInputElement>('ambient').addEventListener('input', (e) => viewer.setAmbient(Number((e.target as HTMLInputElement).value)));
+$<HTMLInputElement>('file-lights').addEventListener('change', (e) => viewer.setFileLights((e.target as HTMLInputElement).checked));
+$<HTMLInputElement>('background').addEventListener('input', (e) => setBackground((e.target as HTMLInputElement).value));
+function setBackground(hex: string): void {
+  const v = parseInt(hex.slice(1), 16);
+  viewer.renderer.background = [((v >> 16) & 255) / 255, ((v >> 8) & 255) / 255, (v & 255) / 255, 1];
+  $<HTMLInputElement>('background').value = hex;
+}
+
+// The key-light pad: the dot's place is the light's azimuth and elevation.
+const pad = $('key-pad');
+const dot = $('key-dot');
+function placeKey(azimuth: number, elevation: number): void {
+  viewer.setKeyLight(azimuth, elevation);
+  const r = (1 - elevation / 90) * 0.5;
+  dot.style.left = `${50 + Math.sin((azimuth * Math.PI) / 180) * r * 100}%`;
+  dot.style.top = `${50 + Math.cos((azimuth * Math.PI) / 180) * r * 100}%`;
+}
+placeKey(40, 45);
+pad.addEventListener('pointerdown', (e) => {
+  pad.setPointerCapture(e.pointerId);
+  const move = (ev: PointerEvent) => {
+    const rect = pad.getBoundingClientRect();
+    const x = (ev.clientX - rect.left) / rect.width - 0.5;
+    const y = (ev.clientY - rect.top) / rect.height - 0.5;
+    const r = Math.min(Math.hypot(x, y), 0.5);
+    placeKey((Math.atan2(x, y) * 180) / Math.PI, 90 * (1 - r / 0.5));
+  };
+  move(e);
+  pad.addEventListener('pointermove', move);
+  pad.addEventListener('pointerup', () => pad.removeEventListener('pointermove', move), { once: true });
+});
+
+canvas.addEventListener('dblclick', (e) => viewer.focusAt(e.clientX, e.clientY));
+
+function screenshot(): void {
+  canvas.toBlob((blob) => {
+    if (!blob) return;
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = `${(viewer.result?.files[0]?.file ?? 'valo').replace(/\.[^.]+$/, '').split('/').pop()}.png`;
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  }, 'image/png');
+}
+$('shot').addEventListener('click', screenshot);
+const help = $<HTMLDialogElement>('help-dialog');
+$('help').addEventListener('click', () => help.showModal());
+
+window.addEventListener('keydown', (e) => {
+  if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement || e.ctrlKey || e.metaKey || e.altKey) return;
+  const k = e.key;
+  if (k === '?') help.open ? help.close() : help.showModal();
+  else if (k === 'f' || k === 'F') {
+    fly.checked = !fly.checked;
+    viewer.setFly(fly.checked);
+  } else if ((k === 'r' || k === 'R') && !viewer.fly.enabled) viewer.home();
+  else if (k === 'g' || k === 'G') {
+    grid.checked = !grid.checked;
+    viewer.setHelpersVisible(grid.checked);
+  } else if (k === 'e' || k === 'E') {
+    if (viewer.fly.enabled) return;
+    overlay.checked = !overlay.checked;
+    viewer.setOverlay(overlay.checked);
+  } else if (k === 'p' || k === 'P') screenshot();
+  else if (k === 'o' || k === 'O') picker.click();
+  else if (k >= '1' && k <= '7') {
+    viewer.setMode(VIEW_MODES[Number(k) - 1]!);
+    modeSelect.value = viewer.getMode();
+  }
+});
+
+// ---- the frame loop -----------------------------------------------------------------
+function resize(): void {
+  const dpr = size ? 1 : Math.min(window.devicePixelRatio || 1, 2);
+  const w = size ? Number(size[1]) : canvas.clientWidth * dpr;
+  const h = size ? Number(size[2]) : canvas.clientHeight * dpr;
+  if (canvas.width !== w || canvas.height !== h) viewer.renderer.setSize(w, h);
+}
+window.addEventListener('resize', resize);
+resize();
+
+function formatBytes(n: number): string {
+  return n < 1048576 ? `${(n / 1024).toFixed(0)} KiB` : `${(n / 1048576).toFixed(1)} MiB`;
+}
+
+let last = performance.now();
+let avg = 0;
+function frame(now: number): void {
+  resize();
+  const ms = viewer.frame(Math.min((now - last) / 1000, 0.1));
+  last = now;
+  avg = avg ? avg * 0.9 + ms * 0.1 : ms;
+  const s = viewer.renderer.stats;
+  $('stats').textContent = `${avg.toFixed(1)} ms · ${s.drawCalls} draws · ${s.triangles.toLocaleString()} triangles · ${formatBytes(viewer.renderer.gpuBytes())} GPU`;
+  if (readyPending) {
+    readyPending = false;
+    setState('ready');
+  }
+  requestAnimationFrame(frame);
+}
+requestAnimationFrame(frame);
+
+void loadUrl(params.get('model') ?? DEFAULT_SCENE);
+
+/** For tests and the command line: the page's viewer. */
+(window as unknown as { valo: { viewer: Viewer; load: typeof load } }).valo = { viewer, load };

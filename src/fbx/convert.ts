@@ -139,7 +139,8 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     stats.meshes++;
     stats.triangles += count / 3;
     stats.vertices += entry.geometry.vertexCount;
-    const info = ctx.geometries.find((i) => i.name === o.name);
+    // FBXLoader names objects through three's sanitizeNodeName: spaces become _, and []./: go.
+    const info = ctx.geometries.find((i) => i.name.replace(/\s/g, '_').replace(/[[\]./:]/g, '') === o.name);
     const modes = info ? `; normals ${info.normals ?? 'none'}, UVs ${info.uvs.join(' + ') || 'none'}${info.colors ? `, colours ${info.colors}` : ''}` : '';
     ctx.diagnostics.info(
       'FBX_MESH',

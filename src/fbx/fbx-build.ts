@@ -88,10 +88,14 @@ export function buildFBX(scene: BuildScene): Uint8Array<ArrayBuffer> {
           P3('DiffuseColor', 'Color', m.diffuse),
           P('DiffuseFactor', 'Number', '', 'A', 1),
           P3('AmbientColor', 'Color', m.diffuse),
-          P3('SpecularColor', 'Color', m.specular ?? [0.5, 0.5, 0.5]),
-          P('SpecularFactor', 'Number', '', 'A', 1),
-          P('Shininess', 'Number', '', 'A', m.shininess ?? 32),
-          P('ShininessExponent', 'Number', '', 'A', m.shininess ?? 32),
+          ...(m.lambert
+            ? []
+            : [
+                P3('SpecularColor', 'Color', m.specular ?? [0.5, 0.5, 0.5]),
+                P('SpecularFactor', 'Number', '', 'A', 1),
+                P('Shininess', 'Number', '', 'A', m.shininess ?? 32),
+                P('ShininessExponent', 'Number', '', 'A', m.shininess ?? 32),
+              ]),
           P3('EmissiveColor', 'Color', m.emissive ?? [0, 0, 0]),
           P('EmissiveFactor', 'Number', '', 'A', 1),
           P('Opacity', 'Number', '', 'A', m.opacity ?? 1),

@@ -1,4 +1,5 @@
 import { mat3, mat4, quat, vec3 } from 'gl-matrix';
+import { emptyBounds, transformBounds, unionBounds, type Bounds } from './bounds.js';
 import type { Camera } from './camera.js';
 import type { Light } from './light.js';
 import type { Mesh } from './mesh.js';
@@ -83,6 +84,16 @@ export class Node {
     else mat4.copy(this.worldMatrix, this.localMatrix);
     mat3.normalFromMat4(this.normalMatrix, this.worldMatrix);
     for (const c of this.children) c.updateWorldMatrix(this.worldMatrix);
+  }
+
+  /** World box around the visible meshes of this subtree, from the current world matrices. */
+  worldBounds(): Bounds {
+    const b = emptyBounds();
+    this.traverse((n) => {
+      if (!n.visible) return false;
+      if (n.mesh) unionBounds(b, transformBounds(n.mesh.geometry.bounds, n.worldMatrix));
+    });
+    return b;
   }
 
   /** Sets rotation from Euler angles in degrees, applied X then Y then Z. */

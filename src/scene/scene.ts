@@ -1,5 +1,5 @@
 import { Node } from './node.js';
-import { emptyBounds, transformBounds, unionBounds, type Bounds } from './bounds.js';
+import type { Bounds } from './bounds.js';
 
 /** The root of a node tree. */
 export class Scene extends Node {
@@ -10,11 +10,6 @@ export class Scene extends Node {
   /** World-space box around every visible mesh; updates world matrices first. */
   bounds(): Bounds {
     this.updateWorldMatrix();
-    const b = emptyBounds();
-    this.traverse((n) => {
-      if (!n.visible) return false;
-      if (n.mesh) unionBounds(b, transformBounds(n.mesh.geometry.bounds, n.worldMatrix));
-    });
-    return b;
+    return this.worldBounds();
   }
 }

@@ -1,0 +1,193 @@
+import { vec3 } from 'gl-matrix';
+import {
+  AmbientLight,
+  Camera,
+  DirectionalLight,
+  FlyControls,
+  Node,
+  OrbitControls,
+  Renderer,
+  Scene,
+  boundsCenter,
+  boundsRadius,
+  isEmptyBounds,
+  pick,
+  type LightingMode,
+  type Light,
+  type LoadResult,
+} from 'valo';
+import { createHelpers } from './helpers';
+
+export type ViewMode = LightingMode | 'wireframe';
+export const VIEW_MODES: readonly ViewMode[] = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'];
+
+/** A fixed view from the URL or the command line: eye, target and vertical field of view. */
+export interface FixedView {
+  position: [number, number, number];
+  target: [number, number, number];
+  fov: number;
+}
+
+/**
+ * The viewer's model of the page: one renderer, one camera with orbit and fly controls,
+ * the loaded content, viewer lights, and the grid. The page wires DOM to it.
+ */
+export class Viewer {
+  readonly renderer: Renderer;
+  readonly camera = new Camera({ fov: 45 });
+  readonly orbit: OrbitControls;
+  readonly fly: FlyControls;
+  readonly world = new Scene('viewer');
+  result: LoadResult | null = null;
+  private content: Scene | null = null;
+  private helpers: Node | null = null;
+  private readonly ambient = new Node({ name: 'viewer ambient', light: new AmbientLight({ intensity: 0.15 }) });
+  private readonly key = new Node({ name: 'viewer key light', light: new DirectionalLight({ intensity: 0.9 }) });
+  private fileLights = new Map<Node, Light>();
+  private mode: ViewMode = 'phong';
+  private overlay = false;
+  fixed: FixedView | null = null;
+
+  constructor(readonly canvas: HTMLCanvasElement) {
+    this.renderer = new Renderer(canvas, { preserveDrawingBuffer: true, antialias: false });
+    this.orbit = new OrbitControls(this.camera, canvas, { keyTarget: window });
+    this.fly = new FlyControls(this.camera, canvas, { keyTarget: window });
+    this.fly.enabled = false;
+    this.world.add(this.ambient);
+    this.world.add(this.key);
+    this.setKeyLight(40, 45);
+  }
+
+  /** Shows a loaded scene in place of the current one, and frames it. */
+  setContent(result: LoadResult): void {
+    if (this.content) this.world.remove(this.content);
+    if (this.helpers) this.world.remove(this.helpers);
+    this.result = result;
+    this.content = result.scene;
+    this.world.add(result.scene);
+    this.fileLights.clear();
+    result.scene.traverse((n) => {
+      if (n.light) this.fileLights.set(n, n.light);
+    });
+    const helpersOn = this.helpersVisible;
+    this.helpers = createHelpers(result.scene.bounds());
+    this.helpers.visible = helpersOn;
+    this.world.add(this.helpers);
+    this.home();
+  }
+
+  get helpersVisible(): boolean {
+    return this.helpers?.visible ?? true;
+  }
+
+  setHelpersVisible(on: boolean): void {
+    if (this.helpers) this.helpers.visible = on;
+  }
+
+  /** The fixed view if one was given, else a fit of the whole scene. */
+  home(): void {
+    if (this.fixed) {
+      this.camera.fov = this.fixed.fov;
+      this.camera.lookAt(this.fixed.position, this.fixed.target, [0, 1, 0]);
+      const b = this.content ? this.content.bounds() : null;
+      const r = b && !isEmptyBounds(b) ? boundsRadius(b) : 10;
+      const d = vec3.distance(this.fixed.position, this.fixed.target);
+      this.camera.near = Math.max((d + r) * 1e-4, Math.max(d - r * 2, r * 0.01));
+      this.camera.far = d + r * 4;
+      this.camera.update();
+      return;
+    }
+    this.camera.fov = 45;
+    vec3.set(this.camera.up, 0, 1, 0);
+    this.frameNode(this.content, [0.6, 0.45, 1]);
+  }
+
+  /** Fits the camera to a node's world bounds. */
+  frameNode(node: Node | null, direction?: [number, number, number]): void {
+    if (!node) return;
+    this.world.updateWorldMatrix();
+    const b = node.worldBounds();
+    if (isEmptyBounds(b)) return;
+    this.camera.fitToBounds(b, { padding: 1.05, ...(direction ? { direction } : {}) });
+    this.fly.speed = Math.max(boundsRadius(b), 1e-3);
+  }
+
+  setMode(mode: ViewMode): void {
+    this.mode = mode;
+    this.renderer.mode = mode === 'wireframe' ? 'phong' : mode;
+    this.renderer.wireframe = mode === 'wireframe' || this.overlay;
+  }
+
+  getMode(): ViewMode {
+    return this.mode;
+  }
+
+  setOverlay(on: boolean): void {
+    this.overlay = on;
+    this.renderer.wireframe = this.mode === 'wireframe' || on;
+  }
+
+  setAmbient(level: number): void {
+    (this.ambient.light as AmbientLight).intensity = level;
+  }
+
+  /** Key light from an azimuth and elevation in degrees, in view of the camera's target. */
+  setKeyLight(azimuth: number, elevation: number): void {
+    this.key.setEuler(-elevation, azimuth, 0);
+  }
+
+  setFileLights(on: boolean): void {
+    for (const [node, light] of this.fileLights) node.light = on ? light : undefined;
+  }
+
+  setFly(on: boolean): void {
+    this.fly.enabled = on;
+    this.orbit.enabled = !on;
+  }
+
+  /** Cameras the file brought, for the camera menu. */
+  fileCameras(): Node[] {
+    const out: Node[] = [];
+    this.content?.traverse((n) => void (n.camera && out.push(n)));
+    return out;
+  }
+
+  /** Looks through a file camera: its world position, looking down its local -Z. */
+  useFileCamera(node: Node): void {
+    this.world.updateWorldMatrix();
+    const w = node.worldMatrix;
+    const eye = vec3.fromValues(w[12]!, w[13]!, w[14]!);
+    const forward = vec3.normalize(vec3.create(), vec3.fromValues(-w[8]!, -w[9]!, -w[10]!));
+    const up = vec3.normalize(vec3.create(), vec3.fromValues(w[4]!, w[5]!, w[6]!));
+    const b = this.content?.bounds();
+    const dist = b && !isEmptyBounds(b) ? Math.max(vec3.distance(eye, boundsCenter(b)), 1e-3) : 1;
+    this.camera.fov = node.camera!.fov;
+    this.camera.lookAt(eye, vec3.scaleAndAdd(vec3.create(), eye, forward, dist), up);
+    const r = b && !isEmptyBounds(b) ? boundsRadius(b) : 10;
+    this.camera.near = Math.max(r * 1e-3, 1e-4);
+    this.camera.far = dist + r * 4;
+    this.camera.update();
+  }
+
+  /** Double-click: move the orbit target to the surface point under the cursor. */
+  focusAt(clientX: number, clientY: number): boolean {
+    if (!this.content) return false;
+    const rect = this.canvas.getBoundingClientRect();
+    const ray = this.camera.screenRay(clientX - rect.left, clientY - rect.top, rect.width, rect.height);
+    const hit = pick(this.content, ray);
+    if (!hit) return false;
+    const offset = vec3.subtract(vec3.create(), this.camera.position, this.camera.target);
+    vec3.scale(offset, offset, 0.6);
+    this.camera.lookAt(vec3.add(vec3.create(), hit.point, offset), hit.point);
+    return true;
+  }
+
+  /** Advances controls and draws; returns CPU milliseconds spent on the frame. */
+  frame(dt: number): number {
+    if (this.fly.enabled) this.fly.update(dt);
+    else this.orbit.update();
+    const t0 = performance.now();
+    this.renderer.render(this.world, this.camera);
+    return performance.now() - t0;
+  }
+}
