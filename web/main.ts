@@ -120,22 +120,28 @@ async function load(input: LoadInput, what: string, baseUrl?: string): Promise<v
 }
 $('cancel').addEventListener('click', () => current?.abort());
 
-async function loadUrl(url: string): Promise<void> {
-  const u = sameOrigin(url);
-  if (!u) {
+/** `?model=URL` (repeatable): models on this page's own origin only. */
+async function loadUrls(urls: string[]): Promise<void> {
+  const parsed = urls.map((u) => [u, sameOrigin(u)] as const);
+  const bad = parsed.find(([, u]) => !u);
+  if (bad) {
     setState('error');
-    showError(`${url}: valo loads models from this page's own address only.`, []);
+    showError(`${bad[0]}: valo loads models from this page's own address only.`, []);
     return;
   }
   setState('loading');
   try {
-    const res = await fetch(u);
-    if (!res.ok) throw new ValoError('FETCH', `${u.pathname}: the server answered ${res.status} ${res.statusText}.`);
-    const name = decodeURIComponent(u.pathname.split('/').pop() || 'model.fbx');
-    await load([{ name, data: await res.arrayBuffer() }], name, new URL('.', u).href);
+    const files = await Promise.all(
+      parsed.map(async ([, u]) => {
+        const res = await fetch(u!);
+        if (!res.ok) throw new ValoError('FETCH', `${u!.pathname}: the server answered ${res.status} ${res.statusText}.`);
+        return { name: decodeURIComponent(u!.pathname.split('/').pop() || 'model.fbx'), data: await res.arrayBuffer() };
+      }),
+    );
+    await load(files, files.map((f) => f.name).join(', '), new URL('.', parsed[0]![1]!).href);
   } catch (e) {
     setState('error');
-    showError(e instanceof ValoError ? e.message : `${u.pathname}: ${String(e)}`, []);
+    showError(e instanceof ValoError ? e.message : String(e), []);
   }
 }
 
@@ -289,7 +295,14 @@ function frame(now: number): void {
 }
 requestAnimationFrame(frame);
 
-void loadUrl(params.get('model') ?? DEFAULT_SCENE);
+if (params.get('grid') === '0') {
+  grid.checked = false;
+  viewer.setHelpersVisible(false);
+}
+// `ui=0`: only the picture (the command line and screenshot tests).
+if (params.get('ui') === '0') document.body.classList.add('bare');
+const models = params.getAll('model');
+void loadUrls(models.length ? models : [DEFAULT_SCENE]);
 
 /** For tests and the command line: the page's viewer. */
 (window as unknown as { valo: { viewer: Viewer; load: typeof load } }).valo = { viewer, load };

@@ -69,18 +69,17 @@ export class Viewer {
     result.scene.traverse((n) => {
       if (n.light) this.fileLights.set(n, n.light);
     });
-    const helpersOn = this.helpersVisible;
+    const helpersOn = this.helpersWanted;
     this.helpers = createHelpers(result.scene.bounds());
     this.helpers.visible = helpersOn;
     this.world.add(this.helpers);
     this.home();
   }
 
-  get helpersVisible(): boolean {
-    return this.helpers?.visible ?? true;
-  }
+  private helpersWanted = true;
 
   setHelpersVisible(on: boolean): void {
+    this.helpersWanted = on;
     if (this.helpers) this.helpers.visible = on;
   }
 

@@ -67,7 +67,10 @@ export async function resolveTextures(requests: TextureRequest[], r: TextureReso
       cache.set(key, hit);
       reports.push(hit.report);
     }
-    if (hit.source) req.material.maps[req.slot] = hit.source;
+    // A missing colour map shows as a checker; a missing data map (normal, bump, opacity,
+    // specular) is left off, since a checker there would change the shape or cut holes.
+    const colour = req.slot === 'diffuse' || req.slot === 'emissive';
+    if (hit.source && (hit.report.status !== 'missing' || colour)) req.material.maps[req.slot] = hit.source;
   }
   return reports;
 }

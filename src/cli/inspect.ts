@@ -1,0 +1,92 @@
+import { readFile, readdir } from 'node:fs/promises';
+import { existsSync } from 'node:fs';
+import { basename, dirname, join } from 'node:path';
+import { loadInProcess, type LoadResult } from '../fbx/load.js';
+
+export interface InspectSummary {
+  file: string;
+  format: string;
+  version: number;
+  exporter: string;
+  upAxis: string;
+  unitScale: number;
+  nodes: number;
+  meshes: { name: string; vertices: number; triangles: number; submeshes: number }[];
+  triangles: number;
+  vertices: number;
+  materials: number;
+  textures: { name: string; status: string }[];
+  bounds: { min: number[]; max: number[] };
+  diagnostics: { level: string; code: string; message: string }[];
+}
+
+/** Textures next to the model, looked up by path and then by name case-insensitively. */
+export function diskResolver(modelPath: string) {
+  const dir = dirname(modelPath);
+  return async (p: string): Promise<Uint8Array | null> => {
+    const direct = join(dir, p);
+    if (!direct.startsWith(dir)) return null;
+    if (existsSync(direct)) return new Uint8Array(await readFile(direct));
+    const want = basename(p).toLowerCase();
+    const hit = (await readdir(dir)).find((f) => f.toLowerCase() === want);
+    return hit ? new Uint8Array(await readFile(join(dir, hit))) : null;
+  };
+}
+
+export async function inspectFile(path: string): Promise<{ summary: InspectSummary; result: LoadResult }> {
+  const bytes = await readFile(path);
+  const result = await loadInProcess([{ name: basename(path), data: bytes }], { decodeImages: false, resolveFile: diskResolver(path) });
+  const f = result.files[0]!;
+  const meshes: InspectSummary['meshes'] = [];
+  const materials = new Set<unknown>();
+  let nodes = 0;
+  result.scene.traverse((n) => {
+    if (n !== result.scene && n !== f.root) nodes++;
+    if (n.mesh) {
+      meshes.push({ name: n.mesh.name, vertices: n.mesh.geometry.vertexCount, triangles: n.mesh.geometry.triangleCount, submeshes: n.mesh.submeshes.length });
+      for (const m of n.mesh.materials) materials.add(m);
+    }
+  });
+  const b = result.scene.bounds();
+  const finite = (v: Float32Array | number[]) => Array.from(v, (x) => (Number.isFinite(x) ? +x.toPrecision(7) : 0));
+  const summary: InspectSummary = {
+    file: path,
+    format: f.info.format,
+    version: f.info.version,
+    exporter: f.info.exporter,
+    upAxis: `${f.info.axes.upSign < 0 ? '-' : '+'}${f.info.axes.up.toUpperCase()}`,
+    unitScale: f.info.unitScale,
+    nodes,
+    meshes,
+    triangles: meshes.reduce((n, m) => n + m.triangles, 0),
+    vertices: meshes.reduce((n, m) => n + m.vertices, 0),
+    materials: materials.size,
+    textures: f.textures.map((t) => ({ name: t.name, status: t.status })),
+    bounds: { min: finite(b.min as Float32Array), max: finite(b.max as Float32Array) },
+    diagnostics: result.diagnostics.entries.map((d) => ({ level: d.level, code: d.code, message: d.subject ? `${d.subject}: ${d.message}` : d.message })),
+  };
+  return { summary, result };
+}
+
+export function formatSummary(s: InspectSummary): string {
+  const lines = [
+    `${s.file}`,
+    `  ${s.format} FBX ${s.version}, exported by ${s.exporter || 'an unknown tool'}`,
+    `  up axis ${s.upAxis}, 1 unit = ${s.unitScale} cm`,
+    `  ${s.nodes} nodes, ${s.meshes.length} meshes, ${s.materials} materials, ${s.triangles} triangles, ${s.vertices} vertices`,
+    `  bounds (Y-up) [${s.bounds.min.join(', ')}] to [${s.bounds.max.join(', ')}]`,
+  ];
+  if (s.meshes.length) {
+    lines.push('  meshes:');
+    for (const m of s.meshes.slice(0, 50)) lines.push(`    ${m.name}: ${m.vertices} vertices, ${m.triangles} triangles, ${m.submeshes} submesh(es)`);
+    if (s.meshes.length > 50) lines.push(`    … ${s.meshes.length - 50} more`);
+  }
+  if (s.textures.length) {
+    lines.push('  textures:');
+    for (const t of s.textures) lines.push(`    ${t.name}: ${t.status}`);
+  }
+  const notable = s.diagnostics.filter((d) => d.level !== 'info');
+  lines.push(`  diagnostics: ${s.diagnostics.length} (${notable.length} warnings or errors)`);
+  for (const d of s.diagnostics) lines.push(`    ${d.level.padEnd(7)} ${d.code}: ${d.message}`);
+  return lines.join('\n');
+}
