@@ -14,8 +14,8 @@ export const CORPUS = fileURLToPath(new URL('../../../shared/corpus', import.met
 export const FAILURES = join(ROOT, 'tests/__failures__');
 export const UPDATE = process.env.UPDATE_GOLDENS === '1';
 /** pixelmatch's per-pixel colour threshold, and the share of pixels allowed to differ. */
-export const THRESHOLD = 0.05;
-export const MAX_DIFF_FRACTION = 0.0005;
+export const THRESHOLD = 0.01;
+export const MAX_DIFF_FRACTION = 0.0001;
 
 /** Serves ../shared/corpus under /__corpus/ so the page loads corpus files from its own origin. */
 function corpusRoute(): Plugin {

@@ -59,10 +59,13 @@ describe('screenshots of the default scene', () => {
 
   test('the harness fails when a shader constant is nudged', async () => {
     const page = await h.browser.newPage({ viewport: { width: 480, height: 360 }, deviceScaleFactor: 1 });
-    // Serve lighting.glsl with the specular exponent nudged by 5%.
+    // Serve lighting.glsl with the diffuse term nudged up by 3%.
+    let nudged = false;
     await page.route(/lighting\.glsl/, async (route) => {
       const res = await route.fetch();
-      const body = (await res.text()).replace('pow(max(dot(R, V), 0.0), shininess)', 'pow(max(dot(R, V), 0.0), shininess * 1.05)');
+      const text = await res.text();
+      const body = text.replace('diffuse += max(dot(N, L), 0.0) * color;', 'diffuse += max(dot(N, L), 0.0) * color * 1.03;');
+      nudged = body !== text;
       await route.fulfill({ response: res, body });
     });
     await page.goto(`${h.url}?mode=phong&camera=${CAMERA}&size=480x360&grid=0&ui=0`);
@@ -71,6 +74,7 @@ describe('screenshots of the default scene', () => {
     if (process.env.UPDATE_GOLDENS === '1') return void (await page.close());
     const r = compareGolden(await Harness.capture(page), golden);
     await page.close();
+    expect(nudged).toBe(true);
     expect(r.ok).toBe(false);
     expect(r.differing).toBeGreaterThan(20);
   }, 120_000);
