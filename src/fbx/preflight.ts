@@ -127,6 +127,9 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     const why = e instanceof FBXFormatError ? e.message : String(e);
     throw new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: ${why}. Export it again, and make sure it was copied as a binary file, not as text.`, [], { cause: e });
   }
+  if (!doc.nodes.some((n) => n.name === 'Objects' || n.name === 'FBXHeaderExtension' || n.name === 'GlobalSettings')) {
+    throw new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: it holds no FBX header, settings or objects (it may be truncated). Export it again.`);
+  }
   const diagnostics = new Diagnostics();
   const info = readInfo(doc, file);
   diagnostics.info('FBX_FILE', file, `${what}, exported by ${info.exporter || 'an unknown tool'}`);

@@ -1,0 +1,71 @@
+import { describe, expect, test } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { PNG } from 'pngjs';
+import { CORPUS, ROOT } from './screenshot-harness.ts';
+
+const valo = (...args: string[]) => spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], { cwd: ROOT, encoding: 'utf8', timeout: 180_000 });
+const tmp = mkdtempSync(join(tmpdir(), 'valo-cli-'));
+const DEFAULT = 'public/default/valo-default.fbx';
+
+describe('valo command line', () => {
+  test('--help prints the usage', () => {
+    const r = valo('--help');
+    expect(r.status).toBe(0);
+    expect(r.stdout).toContain('valo render <file.fbx…> -o out.png');
+    expect(r.stdout).toContain('valo inspect <file.fbx> [--json]');
+  });
+
+  test('wrong arguments get a one-line message and exit code 2', () => {
+    for (const args of [['render', DEFAULT], ['render', DEFAULT, '-o', 'x.png', '--size', 'big'], ['render', DEFAULT, '-o', 'x.png', '--mode', 'toon'], ['inspect'], ['frobnicate'], ['render', 'missing.fbx', '-o', 'x.png'], ['render', DEFAULT, '-o', 'x.png', '--camera', '1,2,3']]) {
+      const r = valo(...args);
+      expect(r.status, args.join(' ')).toBe(2);
+      expect(r.stderr.trim().split('\n')).toHaveLength(1);
+      expect(r.stderr).toMatch(/^valo: /);
+    }
+  });
+
+  test('inspect --json prints the summary in the documented shape', () => {
+    const r = valo('inspect', DEFAULT, '--json');
+    expect(r.status).toBe(0);
+    const s = JSON.parse(r.stdout);
+    expect(Object.keys(s)).toEqual(['file', 'format', 'version', 'exporter', 'upAxis', 'unitScale', 'nodes', 'meshes', 'triangles', 'vertices', 'materials', 'textures', 'bounds', 'diagnostics']);
+    expect(s).toMatchObject({ format: 'binary', version: 7400, exporter: 'valo default scene', upAxis: '+Z', unitScale: 1 });
+    expect(s.meshes.find((m: { name: string }) => m.name === 'House')).toMatchObject({ submeshes: 3 });
+    expect(s.textures).toEqual([{ name: 'crate.tga', status: 'resolved' }]);
+    // Bounds are Y-up: the Z-up file's height is now Y.
+    expect(s.bounds.max[1]).toBeGreaterThan(2);
+    expect(s.diagnostics[0]).toEqual({ level: 'info', code: 'FBX_FILE', message: expect.stringContaining('binary FBX 7400') });
+  });
+
+  test('render writes a PNG of the requested size; a broken file exits 1 with its message', () => {
+    const out = join(tmp, 'default.png');
+    const r = valo('render', DEFAULT, '-o', out, '--size', '320x240', '--mode', 'gouraud', '--background', '#203040');
+    expect(r.status, r.stderr).toBe(0);
+    const png = PNG.sync.read(readFileSync(out));
+    expect([png.width, png.height]).toEqual([320, 240]);
+    expect(Array.from(png.data.subarray(0, 3))).toEqual([0x20, 0x30, 0x40]); // the background in a corner
+    const broken = join(tmp, 'broken.fbx');
+    writeFileSync(broken, 'this is not a model');
+    const b = valo('render', broken, '-o', join(tmp, 'b.png'));
+    expect(b.status).toBe(1);
+    expect(b.stderr).toMatch(/^valo: broken\.fbx: this is not an FBX file/);
+  }, 180_000);
+
+  test.skipIf(!existsSync(CORPUS))('renders and inspects Head_69 with its 44 materials', () => {
+    const file = join(CORPUS, 'threejs-via-cx20/Head_69.fbx');
+    const out = join(tmp, 'head.png');
+    const r = valo('render', file, '-o', out, '--size', '640x480');
+    expect(r.status, r.stderr).toBe(0);
+    const png = PNG.sync.read(readFileSync(out));
+    expect([png.width, png.height]).toEqual([640, 480]);
+    let lit = 0;
+    for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! > 120) lit++;
+    expect(lit).toBeGreaterThan(10_000);
+    const s = JSON.parse(valo('inspect', file, '--json').stdout);
+    expect(s.materials).toBe(44);
+    expect(s.triangles).toBe(71977);
+  }, 180_000);
+});
