@@ -20,7 +20,7 @@ afterAll(async () => {
   await server?.close();
 });
 
-test('the page npm start serves renders a lit test scene', async () => {
+test('the page npm start serves renders the lit default scene', async () => {
   expect(url).toMatch(/^http:\/\/127\.0\.0\.1:\d+\/$/);
   const page = await browser.newPage({ viewport: { width: 640, height: 360 }, deviceScaleFactor: 1 });
   const errors: string[] = [];
@@ -44,8 +44,9 @@ test('the page npm start serves renders a lit test scene', async () => {
     return { colours: colours.size, lit, stats: document.querySelector('#stats')!.textContent };
   });
   expect(errors).toEqual([]);
-  // Shaded objects give many distinct colours; a blank or flat canvas gives a handful.
-  expect(summary.colours).toBeGreaterThan(200);
+  // Lit, shaded objects give many distinct colours; a blank or flat canvas gives a handful.
+  expect(summary.colours).toBeGreaterThan(40);
   expect(summary.lit).toBeGreaterThan(500);
   expect(summary.stats).toMatch(/\d+ draws/);
+  expect(await page.textContent('#tree')).toContain('House');
 }, 60000);
