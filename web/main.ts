@@ -45,6 +45,10 @@ if (bg && /^#?[0-9a-f]{6}$/i.test(bg)) setBackground(bg.startsWith('#') ? bg : `
 
 // ---- panels -------------------------------------------------------------------------
 wireFolds(document);
+// On a phone the model gets the screen: panels start folded.
+if (matchMedia('(max-width: 700px)').matches) {
+  for (const b of document.querySelectorAll('.fold')) b.setAttribute('aria-expanded', 'false');
+}
 const levels = new Set<DiagnosticLevel>(['error', 'warning']);
 for (const box of $('filters').querySelectorAll<HTMLInputElement>('input')) {
   box.addEventListener('change', () => {
@@ -68,7 +72,7 @@ function showScene(result: LoadResult): void {
   showDiagnostics();
   const cams = $<HTMLSelectElement>('cameras');
   cams.replaceChildren(new Option('Orbit camera', ''));
-  viewer.fileCameras().forEach((n, i) => cams.append(new Option(`📷 ${n.name || `camera ${i + 1}`}`, String(i))));
+  viewer.fileCameras().forEach((n, i) => cams.append(new Option(`Camera: ${n.name || i + 1}`, String(i))));
   cams.hidden = cams.options.length === 1;
 }
 
