@@ -28,19 +28,18 @@ float attenuation(vec4 att, float d) {
 void accumulateLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {
   diffuse = vec3(0.0);
   specular = vec3(0.0);
-  for (int i = 0; i < MAX_LIGHTS; i++) {
-    if (i >= uLightCount.x) break;
+  // The core compiles one program per light count (NUM_*), so these loops have fixed
+  // bounds; software rasterisers in particular pay for every iteration of every lane.
+  for (int i = 0; i < NUM_DIRECTIONAL; i++) {
     addLight(N, -normalize(uDirectional[i * 2].xyz), V, uDirectional[i * 2 + 1].rgb, shininess, diffuse, specular);
   }
-  for (int i = 0; i < MAX_LIGHTS; i++) {
-    if (i >= uLightCount.y) break;
+  for (int i = 0; i < NUM_POINT; i++) {
     vec3 toLight = uPoint[i * 3].xyz - P;
     float d = length(toLight);
     vec3 color = uPoint[i * 3 + 1].rgb * attenuation(uPoint[i * 3 + 2], d);
     addLight(N, toLight / max(d, 1e-6), V, color, shininess, diffuse, specular);
   }
-  for (int i = 0; i < MAX_LIGHTS; i++) {
-    if (i >= uLightCount.z) break;
+  for (int i = 0; i < NUM_SPOT; i++) {
     vec3 toLight = uSpot[i * 5].xyz - P;
     float d = length(toLight);
     vec3 L = toLight / max(d, 1e-6);

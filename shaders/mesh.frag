@@ -6,9 +6,13 @@ in vec3 vWorldPosition;
 in vec3 vNormal;
 in vec2 vUv;
 in vec4 vColor;
+#if WIREFRAME
 in vec3 vBarycentric;
+#endif
+#if MODE == MODE_GOURAUD
 in vec3 vDiffuseLight;
 in vec3 vSpecularLight;
+#endif
 
 uniform vec3 uAmbientColor;
 uniform vec3 uDiffuseColor;
@@ -16,7 +20,6 @@ uniform vec3 uSpecularColor;
 uniform vec3 uEmissiveColor;
 uniform float uShininess;
 uniform float uOpacity;
-uniform int uMaps;      // bits: 1 diffuse, 2 normal, 4 specular, 8 emissive, 16 opacity, 32 bump
 uniform int uDoubleSided;
 
 uniform sampler2D uDiffuseMap;
@@ -37,6 +40,10 @@ vec3 linearToSrgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
   return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
+
+#ifndef MAPS
+#define MAPS 0
+#endif
 
 // Tangent frame from screen-space derivatives, so normal maps need no tangent attribute.
 vec3 perturbNormal(vec3 N, vec3 P) {
@@ -68,29 +75,44 @@ vec3 bumpNormal(vec3 N, vec3 P) {
   return dot(bumped, bumped) > 0.0 ? normalize(bumped) : N;
 }
 
+#if WIREFRAME
 float edgeFactor() {
   vec3 d = fwidth(vBarycentric);
   vec3 a = smoothstep(vec3(0.0), d * uWireframe.a, vBarycentric);
   return 1.0 - min(min(a.x, a.y), a.z);
 }
+#endif
 
 void main() {
   vec3 N = normalize(vNormal);
   if (uDoubleSided != 0 && !gl_FrontFacing) N = -N;
+  // MAPS is defined per program (bits: 1 diffuse, 2 normal, 4 specular, 8 emissive,
+  // 16 opacity, 32 bump), so materials without a map pay nothing for it.
   vec4 base = vec4(uDiffuseColor, uOpacity) * vColor;
-  if ((uMaps & 1) != 0) base *= sampleMap(uDiffuseMap);
-  if ((uMaps & 16) != 0) base.a *= sampleMap(uOpacityMap).g;
+#if (MAPS & 1) != 0
+  base *= sampleMap(uDiffuseMap);
+#endif
+#if (MAPS & 16) != 0
+  base.a *= sampleMap(uOpacityMap).g;
+#endif
   vec3 ks = uSpecularColor;
-  if ((uMaps & 4) != 0) ks *= sampleMap(uSpecularMap).rgb;
+#if (MAPS & 4) != 0
+  ks *= sampleMap(uSpecularMap).rgb;
+#endif
   vec3 emissive = uEmissiveColor;
-  if ((uMaps & 8) != 0) emissive *= sampleMap(uEmissiveMap).rgb;
+#if (MAPS & 8) != 0
+  emissive *= sampleMap(uEmissiveMap).rgb;
+#endif
   vec3 ka = uAmbientColor * vColor.rgb;
 
   vec3 color;
   bool encode = uAmbient.a > 0.5;
 #if MODE == MODE_PHONG || MODE == MODE_BLINN
-  if ((uMaps & 2) != 0) N = perturbNormal(N, vWorldPosition);
-  else if ((uMaps & 32) != 0) N = bumpNormal(N, vWorldPosition);
+#if (MAPS & 2) != 0
+  N = perturbNormal(N, vWorldPosition);
+#elif (MAPS & 32) != 0
+  N = bumpNormal(N, vWorldPosition);
+#endif
   vec3 diffuse;
   vec3 specular;
   accumulateLights(vWorldPosition, N, viewDirection(vWorldPosition), uShininess, diffuse, specular);

@@ -16,9 +16,14 @@ out vec3 vWorldPosition;
 out vec3 vNormal;
 out vec2 vUv;
 out vec4 vColor;
+// Only what the mode uses is interpolated: each varying costs every fragment.
+#if WIREFRAME
 out vec3 vBarycentric;
+#endif
+#if MODE == MODE_GOURAUD
 out vec3 vDiffuseLight;
 out vec3 vSpecularLight;
+#endif
 
 void main() {
   vec4 world = uModel * vec4(aPosition, 1.0);
@@ -26,13 +31,12 @@ void main() {
   vNormal = normalize(uNormalMatrix * aNormal);
   vUv = aUv;
   vColor = aColor;
+#if WIREFRAME
   vBarycentric = aBarycentric;
+#endif
 #if MODE == MODE_GOURAUD
   // Gouraud: light at the vertices; the rasteriser interpolates the result.
   accumulateLights(world.xyz, vNormal, viewDirection(world.xyz), uShininess, vDiffuseLight, vSpecularLight);
-#else
-  vDiffuseLight = vec3(0.0);
-  vSpecularLight = vec3(0.0);
 #endif
   gl_Position = uProjection * uView * world;
 }

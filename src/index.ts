@@ -44,7 +44,7 @@ export {
   boundsRadius,
 } from './scene/bounds.js';
 
-export { Renderer, type RendererOptions, type RenderStats } from './render/renderer.js';
+export { Renderer, type RendererOptions, type RenderStats, type DrawRecord } from './render/renderer.js';
 export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
 export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';

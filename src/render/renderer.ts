@@ -15,7 +15,7 @@ import type { Mesh, Submesh } from '../scene/mesh.js';
 import type { Node } from '../scene/node.js';
 import type { Scene } from '../scene/scene.js';
 import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
-import { FRAME_BYTES, FRAME_FLOATS, packFrame, type SceneLight } from './frame-uniforms.js';
+import { FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, type SceneLight } from './frame-uniforms.js';
 import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
 import { SHADER_FILES, shaderFile } from './shader-library.js';
 import { expandForWireframe } from './wireframe.js';
@@ -47,6 +47,18 @@ interface GpuGeometry {
   wire?: { vertices: Buffer; vao: VertexArray; count: number };
 }
 
+/** One draw of the last frame, as the renderer issued it (for benchmarks and debugging). */
+export interface DrawRecord {
+  program: Program;
+  vertexArray: WebGLVertexArrayObject | null;
+  indexType: number;
+  /** First index and index count. */
+  start: number;
+  count: number;
+  node: Node;
+  material: Material;
+}
+
 interface DrawItem {
   node: Node;
   mesh: Mesh;
@@ -68,6 +80,16 @@ const MAP_SLOTS = [
 ] as const;
 
 const FRAME_BINDING = 0;
+
+/** Which maps a material has, as the MAPS bits the shader is compiled with. */
+function mapBits(m: Material): number {
+  let bits = 0;
+  for (const [slot, , bit] of MAP_SLOTS) if (m.maps[slot]) bits |= bit;
+  return bits;
+}
+
+/** Directional, point and spot lights in a frame. */
+export type LightCounts = [number, number, number];
 
 /**
  * Draws a Scene with a Camera, to the canvas or to a Framebuffer. The draw list is sorted
@@ -91,11 +113,11 @@ export class Renderer {
   private textures = new WeakMap<TextureSource, Texture>();
   private frameData = new Float32Array(FRAME_FLOATS);
   private frameBuffer: Buffer;
-  private white: Texture;
   private nextGeometryId = 1;
   private warnedLights = false;
   private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
   private allocations = new Set<Buffer | Texture>();
+  private records: DrawRecord[] = [];
 
   constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
     this.ctx = canvasOrContext instanceof GLContext ? canvasOrContext : new GLContext(canvasOrContext, options);
@@ -105,9 +127,6 @@ export class Renderer {
     this.srgbOutput = options.srgbOutput ?? true;
     this.frustumCulling = options.frustumCulling ?? true;
     this.frameBuffer = this.track(new Buffer(this.ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
-    this.white = this.track(
-      new Texture(this.ctx, { source: { width: 1, height: 1, data: new Uint8Array([255, 255, 255, 255]) }, mipmaps: false, colorSpace: 'linear', name: 'white' }),
-    );
     this.setGenericAttributes();
     this.ctx.on('restored', () => {
       this.setGenericAttributes();
@@ -141,16 +160,20 @@ export class Renderer {
     this.canvas.height = Math.max(1, Math.floor(height));
   }
 
-  private programKey(mode: LightingMode, wire: boolean): string {
-    return `${mode}${wire ? '+wire' : ''}`;
+  private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): string {
+    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}`;
   }
 
-  /** Links (or returns) the program for a mode. */
-  program(mode: LightingMode = this.mode, wire = this.wireframe): Program {
-    const key = this.programKey(mode, wire);
+  /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
+  program(mode: LightingMode = this.mode, wire = this.wireframe, lights: LightCounts = [0, 0, 0], maps = 0): Program {
+    return this.programEntry(mode, wire, lights, maps).program;
+  }
+
+  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): { program: Program; id: number } {
+    const key = this.programKey(mode, wire, lights, maps);
     let entry = this.programs.get(key);
     if (!entry) {
-      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire));
+      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire, lights, maps));
       p.compile();
       p.check();
       entry = { program: this.checkFrameBlock(p), id: this.programs.size + 1 };
@@ -158,16 +181,16 @@ export class Renderer {
     } else {
       entry.program.check();
     }
-    return entry.program;
+    return entry;
   }
 
-  private programOptions(mode: LightingMode, wire: boolean) {
+  private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number) {
     return {
-      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire },
+      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps },
       includes: SHADER_FILES,
       attributeLocations: ATTRIBUTE_LOCATIONS,
       blockBindings: { Frame: FRAME_BINDING },
-      label: `mesh (${this.programKey(mode, wire)})`,
+      label: `mesh (${this.programKey(mode, wire, lights, maps)})`,
     };
   }
 
@@ -183,12 +206,15 @@ export class Renderer {
    * Compiles the programs for the given modes side by side (KHR_parallel_shader_compile
    * where the driver has it) without blocking the page.
    */
-  async compile(modes: readonly LightingMode[] = LIGHTING_MODES, wire = this.wireframe): Promise<void> {
+  async compile(modes: readonly LightingMode[] = LIGHTING_MODES, o: { wireframe?: boolean; lights?: LightCounts; maps?: number } = {}): Promise<void> {
+    const wire = o.wireframe ?? this.wireframe;
+    const lights = o.lights ?? [0, 0, 0];
+    const maps = o.maps ?? 0;
     const pending: Program[] = [];
     for (const mode of modes) {
-      const key = this.programKey(mode, wire);
+      const key = this.programKey(mode, wire, lights, maps);
       if (this.programs.has(key)) continue;
-      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire));
+      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire, lights, maps));
       p.compile();
       pending.push(p);
       this.programs.set(key, { program: p, id: this.programs.size + 1 });
@@ -256,8 +282,6 @@ export class Renderer {
     const transparent: DrawItem[] = [];
     const frustum = frustumFromMatrix(camera.viewProjection);
     let culled = 0;
-    const program = this.program(this.mode, this.wireframe);
-    const programId = this.programs.get(this.programKey(this.mode, this.wireframe))!.id;
     const eye = vec3.create();
     scene.traverse((node) => {
       if (!node.visible) return false;
@@ -273,10 +297,22 @@ export class Renderer {
       vec3.transformMat4(eye, boundsCenter(world), camera.viewMatrix);
       for (const submesh of mesh.submeshes) {
         const material = mesh.materials[submesh.materialIndex]!;
-        const item = { node, mesh, submesh, material, gpu, program, programId, depth: eye[2]! };
-        (material.transparent ? transparent : items).push(item);
+        const item = { node, mesh, submesh, material, gpu, depth: eye[2]! };
+        (material.transparent ? transparent : items).push(item as DrawItem);
       }
     });
+    // One program per light count: the shaders loop over exactly the lights there are.
+    const counts: LightCounts = [0, 0, 0];
+    for (const { light } of lights) {
+      if (light.kind === 'ambient') continue;
+      const k = light.kind === 'directional' ? 0 : light.kind === 'point' ? 1 : 2;
+      counts[k] = Math.min(counts[k] + 1, MAX_LIGHTS);
+    }
+    for (const item of [...items, ...transparent]) {
+      const e = this.programEntry(this.mode, this.wireframe, counts, mapBits(item.material));
+      item.program = e.program;
+      item.programId = e.id;
+    }
     items.sort((a, b) => a.programId - b.programId || a.material.id - b.material.id || a.gpu.id - b.gpu.id);
     // View space looks down -Z: most negative is furthest.
     transparent.sort((a, b) => a.depth - b.depth);
@@ -288,7 +324,7 @@ export class Renderer {
     });
     if (dropped && !this.warnedLights) {
       this.warnedLights = true;
-      ctx.warn(`the scene has more lights of one kind than the ${8} the shaders take; ${dropped} were left out.`);
+      ctx.warn(`the scene has more lights of one kind than the ${MAX_LIGHTS} the shaders take; ${dropped} were left out.`);
     }
     this.frameBuffer.updateIfChanged(this.frameData);
     state.bindBufferBase(gl.UNIFORM_BUFFER, FRAME_BINDING, this.frameBuffer.handle);
@@ -322,6 +358,20 @@ export class Renderer {
     }
 
     this.stats = { ...ctx.stats, objects: items.length + transparent.length, culled };
+    this.records = [...items, ...transparent].map((d) => ({
+      program: d.program,
+      vertexArray: d.gpu.vao.handle,
+      indexType: d.gpu.indices.indexType,
+      start: d.submesh.start,
+      count: d.submesh.count,
+      node: d.node,
+      material: d.material,
+    }));
+  }
+
+  /** The draws of the last frame, in the order they were issued. */
+  drawList(): readonly DrawRecord[] {
+    return this.records;
   }
 
   private draw(item: DrawItem): void {
@@ -342,13 +392,11 @@ export class Renderer {
     program.setUniform('uShininess', Math.max(m.shininess, 1e-3));
     program.setUniform('uOpacity', m.opacity);
     program.setUniform('uDoubleSided', m.doubleSided ? 1 : 0);
-    let flags = 0;
-    for (const [slot, sampler, bit] of MAP_SLOTS) {
+    for (const [slot, sampler] of MAP_SLOTS) {
       const source = m.maps[slot];
-      if (source) flags |= bit;
-      program.bindTexture(sampler, source ? this.texture(source).handle : this.white.handle);
+      // Samplers the program compiled out are not bound at all.
+      if (source) program.bindTexture(sampler, this.texture(source).handle);
     }
-    program.setUniform('uMaps', flags);
     if (this.wireframe) {
       const wire = this.wireGeometry(item.mesh.geometry, item.gpu);
       wire.vao.bind();

@@ -1,0 +1,277 @@
+// Runs in the bench page: valo and three.js on the same FBX bytes, alternating, in one
+// Chromium. three's full renderer appears only here, never in valo's bundle.
+import * as THREE from 'three';
+import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
+import { Camera, DirectionalLight, Node, PointLight, Renderer, Scene, boundsCenter, boundsRadius, loadFBX } from 'valo';
+
+export interface Figures {
+  frameMs: number;
+  frameMin: number;
+  frameMax: number;
+  loadMs: number;
+  gpuBytes: number;
+  drawCalls: number;
+  stateChanges: number;
+  longestTaskMs: number;
+  floorMs?: number;
+}
+
+export interface BenchConfig {
+  frames: number;
+  warmup: number;
+  rounds: number;
+  width: number;
+  height: number;
+}
+
+const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
+
+/** GL calls that change state, counted the same way for both renderers during one frame. */
+const STATE_CALLS = [
+  'useProgram', 'bindVertexArray', 'bindBuffer', 'bindBufferBase', 'bindBufferRange', 'bindTexture', 'activeTexture', 'bindFramebuffer', 'bindRenderbuffer',
+  'enable', 'disable', 'blendFunc', 'blendFuncSeparate', 'blendEquation', 'blendEquationSeparate', 'depthFunc', 'depthMask', 'colorMask', 'cullFace',
+  'frontFace', 'viewport', 'scissor', 'stencilFunc', 'stencilOp', 'stencilMask', 'polygonOffset', 'pixelStorei',
+  'uniform1f', 'uniform2f', 'uniform3f', 'uniform4f', 'uniform1i', 'uniform1fv', 'uniform2fv', 'uniform3fv', 'uniform4fv', 'uniform1iv', 'uniform1ui',
+  'uniformMatrix3fv', 'uniformMatrix4fv', 'vertexAttribPointer', 'enableVertexAttribArray', 'disableVertexAttribArray', 'bufferSubData',
+];
+
+function countCalls(gl: WebGL2RenderingContext, run: () => void): { draws: number; state: number } {
+  const g = gl as unknown as Record<string, (...a: unknown[]) => unknown>;
+  let state = 0;
+  let draws = 0;
+  const saved = new Map<string, (...a: unknown[]) => unknown>();
+  for (const name of [...STATE_CALLS, 'drawElements', 'drawArrays', 'drawElementsInstanced', 'drawArraysInstanced']) {
+    const orig = g[name];
+    if (typeof orig !== 'function') continue;
+    saved.set(name, orig);
+    const isDraw = name.startsWith('draw');
+    g[name] = function (this: unknown, ...args: unknown[]) {
+      if (isDraw) draws++;
+      else state++;
+      return orig.apply(gl, args);
+    };
+  }
+  try {
+    run();
+  } finally {
+    for (const [name, orig] of saved) g[name] = orig;
+  }
+  return { draws, state };
+}
+
+/**
+ * The longest stretch the main thread was busy: the largest gap between heartbeat ticks,
+ * including the stretch still running when measuring stops (a synchronous parse never
+ * yields, so the Long Tasks API would report it only later).
+ */
+function longTasks(): { stop: () => number } {
+  let last = performance.now();
+  let longest = 0;
+  const timer = setInterval(() => {
+    const now = performance.now();
+    longest = Math.max(longest, now - last);
+    last = now;
+  }, 1);
+  return {
+    stop: () => {
+      clearInterval(timer);
+      return Math.max(longest, performance.now() - last);
+    },
+  };
+}
+
+function canvas(c: BenchConfig): HTMLCanvasElement {
+  const el = document.createElement('canvas');
+  el.width = c.width;
+  el.height = c.height;
+  document.body.replaceChildren(el);
+  return el;
+}
+
+/** The same view for both: along (0.6, 0.45, 1) at the scene's bounding sphere, 45° vertical. */
+function view(center: number[], radius: number, aspect: number) {
+  const dir = [0.6, 0.45, 1];
+  const len = Math.hypot(...dir);
+  const dist = (radius * 1.05) / Math.sin(Math.min((45 * Math.PI) / 360, Math.atan(Math.tan((45 * Math.PI) / 360) * aspect)));
+  const eye = center.map((c, i) => c + (dir[i]! / len) * dist);
+  return { eye, target: center, near: Math.max(dist - radius * 2, radius * 0.01), far: dist + radius * 4 };
+}
+
+function sync(gl: WebGL2RenderingContext): void {
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+}
+
+async function frames(c: BenchConfig, gl: WebGL2RenderingContext, draw: () => void): Promise<number[]> {
+  for (let i = 0; i < c.warmup; i++) {
+    draw();
+    sync(gl);
+  }
+  const out: number[] = [];
+  for (let i = 0; i < c.frames; i++) {
+    const t = performance.now();
+    draw();
+    sync(gl);
+    out.push(performance.now() - t);
+    if (i % 4 === 3) await new Promise((r) => setTimeout(r, 0));
+  }
+  return out;
+}
+
+async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchConfig): Promise<Figures & { frames: number[] }> {
+  const el = canvas(c);
+  const tasks = longTasks();
+  const t0 = performance.now();
+  const result = await loadFBX([{ name, data: bytes.slice(0) }], { baseUrl: base });
+  const renderer = new Renderer(el, { mode: 'phong', antialias: false });
+  const scene = new Scene();
+  scene.add(result.scene);
+  const b = result.scene.bounds();
+  const v = view(Array.from(boundsCenter(b)), boundsRadius(b), c.width / c.height);
+  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-45, 35, 0));
+  scene.add(new Node({ light: new PointLight({ intensity: 0.6 }), position: v.eye as [number, number, number] }));
+  const camera = new Camera({ fov: 45, position: v.eye as [number, number, number], target: v.target as [number, number, number], near: v.near, far: v.far });
+  const gl = renderer.ctx.gl;
+  renderer.render(scene, camera);
+  sync(gl);
+  const loadMs = performance.now() - t0;
+  const longestTaskMs = tasks.stop();
+  const times = await frames(c, gl, () => renderer.render(scene, camera));
+  const counted = countCalls(gl, () => renderer.render(scene, camera));
+  // The floor: the same programs, vertex arrays and uniforms, drawn by a bare loop.
+  const draws = renderer.drawList();
+  const floorTimes = await frames(c, gl, () => {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, el.width, el.height);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    let program: WebGLProgram | null = null;
+    for (const d of draws) {
+      const p = d.program;
+      if (p.handle !== program) gl.useProgram((program = p.handle));
+      gl.bindVertexArray(d.vertexArray);
+      gl.uniformMatrix4fv(p.uniforms.get('uModel')!.location, false, d.node.worldMatrix);
+      gl.uniformMatrix3fv(p.uniforms.get('uNormalMatrix')!.location, false, d.node.normalMatrix);
+      gl.uniform3fv(p.uniforms.get('uDiffuseColor')!.location, d.material.diffuse);
+      gl.drawElements(gl.TRIANGLES, d.count, d.indexType, d.start * (d.indexType === gl.UNSIGNED_INT ? 4 : 2));
+    }
+    renderer.ctx.state.reset(); // the bare loop went around the cache
+  });
+  const out = {
+    frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times,
+    loadMs, gpuBytes: renderer.gpuBytes(), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs,
+    floorMs: median(floorTimes),
+  };
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return out;
+}
+
+function threeBytes(scene: THREE.Object3D): number {
+  const seen = new Set<unknown>();
+  let n = 0;
+  scene.traverse((o) => {
+    const m = o as THREE.Mesh;
+    if (!m.isMesh) return;
+    const g = m.geometry;
+    if (!seen.has(g)) {
+      seen.add(g);
+      for (const a of Object.values(g.attributes)) n += (a as THREE.BufferAttribute).array.byteLength;
+      if (g.index) n += g.index.array.byteLength;
+    }
+    for (const mat of Array.isArray(m.material) ? m.material : [m.material]) {
+      for (const t of Object.values(mat).filter((x): x is THREE.Texture => x instanceof THREE.Texture)) {
+        if (seen.has(t)) continue;
+        seen.add(t);
+        const img = t.image as { width?: number; height?: number } | undefined;
+        if (img?.width && img.height) n += Math.round((img.width * img.height * 4 * 4) / 3);
+      }
+    }
+  });
+  return n;
+}
+
+async function runThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promise<Figures & { frames: number[] }> {
+  const el = canvas(c);
+  const tasks = longTasks();
+  const t0 = performance.now();
+  const manager = new THREE.LoadingManager();
+  const done = new Promise<void>((r) => {
+    manager.onLoad = () => r();
+    manager.onError = () => undefined;
+  });
+  manager.itemStart('fbx');
+  const group = new FBXLoader(manager).parse(bytes.slice(0), base);
+  manager.itemEnd('fbx');
+  await done; // textures too: the first complete frame
+  const renderer = new THREE.WebGLRenderer({ canvas: el, antialias: false });
+  renderer.setPixelRatio(1);
+  renderer.setSize(c.width, c.height, false);
+  const scene = new THREE.Scene();
+  scene.add(group);
+  // valo turns Z-up files itself; give three the same orientation as valo's loader.
+  const box = new THREE.Box3().setFromObject(group);
+  const sphere = box.getBoundingSphere(new THREE.Sphere());
+  const v = view(sphere.center.toArray(), sphere.radius, c.width / c.height);
+  const sun = new THREE.DirectionalLight(0xffffff, 0.8);
+  sun.position.set(Math.sin((35 * Math.PI) / 180), 1, Math.cos((35 * Math.PI) / 180));
+  scene.add(sun, new THREE.PointLight(0xffffff, 0.6, 0, 0));
+  scene.children.at(-1)!.position.fromArray(v.eye);
+  const camera = new THREE.PerspectiveCamera(45, c.width / c.height, v.near, v.far);
+  camera.position.fromArray(v.eye);
+  camera.lookAt(new THREE.Vector3().fromArray(v.target));
+  const gl = renderer.getContext() as WebGL2RenderingContext;
+  renderer.render(scene, camera);
+  sync(gl);
+  const loadMs = performance.now() - t0;
+  const longestTaskMs = tasks.stop();
+  const times = await frames(c, gl, () => renderer.render(scene, camera));
+  renderer.info.autoReset = true;
+  const counted = countCalls(gl, () => renderer.render(scene, camera));
+  const out = { frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, loadMs, gpuBytes: threeBytes(scene), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs };
+  renderer.dispose();
+  renderer.forceContextLoss();
+  return out;
+}
+
+export interface SceneSpec {
+  name: string;
+  url?: string;
+  /** Bytes handed in by the runner (generated scenes). */
+  base64?: string;
+}
+
+async function bytesOf(s: SceneSpec): Promise<ArrayBuffer> {
+  if (s.base64) return Uint8Array.from(atob(s.base64), (ch) => ch.charCodeAt(0)).buffer;
+  const res = await fetch(s.url!);
+  if (!res.ok) throw new Error(`${s.url}: ${res.status}`);
+  return res.arrayBuffer();
+}
+
+/** Alternates valo and three.js per round; frame figures are medians over all rounds. */
+async function run(specs: SceneSpec[], c: BenchConfig) {
+  const scenes = [];
+  for (const s of specs) {
+    const bytes = await bytesOf(s);
+    const base = s.url ? new URL('.', new URL(s.url, location.href)).href : location.href;
+    const file = s.url ? decodeURIComponent(s.url.split('/').pop()!) : `${s.name}.fbx`;
+    const valo: (Figures & { frames: number[] })[] = [];
+    const three: (Figures & { frames: number[] })[] = [];
+    for (let r = 0; r < c.rounds; r++) {
+      valo.push(await runValo(bytes, file, base, c));
+      three.push(await runThree(bytes, base, c));
+    }
+    const merge = (runs: (Figures & { frames: number[] })[]): Figures => {
+      const all = runs.flatMap((x) => x.frames);
+      const last = runs.at(-1)!;
+      return {
+        frameMs: median(all), frameMin: Math.min(...all), frameMax: Math.max(...all),
+        loadMs: median(runs.map((x) => x.loadMs)), gpuBytes: last.gpuBytes, drawCalls: last.drawCalls, stateChanges: last.stateChanges,
+        longestTaskMs: Math.max(...runs.map((x) => x.longestTaskMs)),
+        ...(last.floorMs !== undefined ? { floorMs: median(runs.map((x) => x.floorMs!)) } : {}),
+      };
+    };
+    scenes.push({ name: s.name, figures: merge(valo), three: merge(three) });
+  }
+  return { scenes };
+}
+
+(window as unknown as { bench: { run: typeof run } }).bench = { run };
+document.title = 'valo bench ready';

@@ -1,0 +1,96 @@
+// `npm run bench [-- --json FILE] [--smoke]`: valo against three.js in one Chromium page, on
+// the same FBX bytes, alternating runs. Prints a table of figures and ratios (valo / three).
+import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createServer } from 'vite';
+import { chromium } from 'playwright';
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
+import { stressScene } from './stress-scene.ts';
+import type { BenchConfig, Figures, SceneSpec } from './bench.ts';
+
+const ROOT = fileURLToPath(new URL('../..', import.meta.url));
+const CORPUS = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
+const args = process.argv.slice(2);
+const smoke = args.includes('--smoke');
+const jsonAt = args.indexOf('--json');
+const jsonOut = jsonAt >= 0 ? args[jsonAt + 1] : undefined;
+
+const config: BenchConfig = smoke
+  ? { frames: 1, warmup: 0, rounds: 1, width: 320, height: 180 }
+  : { frames: 12, warmup: 3, rounds: 2, width: 1280, height: 720 };
+
+const specs: SceneSpec[] = [{ name: 'default scene', url: '/__public/default/valo-default.fbx' }];
+if (!smoke) {
+  for (const [name, path] of [
+    ['Samba Dancing', 'threejs-via-cx20/Samba Dancing.fbx'],
+    ['Head_69 (44 materials)', 'threejs-via-cx20/Head_69.fbx'],
+    ['TranslucentTest shape (124k triangles)', 'misc-lukediamond-TranslucentTest/shape.fbx'],
+  ] as const) {
+    if (existsSync(join(CORPUS, path))) specs.push({ name, url: `/__corpus/${path.split('/').map(encodeURIComponent).join('/')}` });
+    else console.log(`bench: ${path} is not in ../shared/corpus; skipped.`);
+  }
+  specs.push({ name: 'stress (default scene x500)', base64: Buffer.from(stressScene(500)).toString('base64') });
+} else {
+  specs.push({ name: 'stress (default scene x4)', base64: Buffer.from(stressScene(4)).toString('base64') });
+}
+
+const server = await createServer({
+  root: join(ROOT, 'tests/bench'),
+  configFile: false,
+  logLevel: 'silent',
+  resolve: { alias: { valo: join(ROOT, 'src/index.ts') } },
+  server: { host: '127.0.0.1', port: 0, fs: { allow: [ROOT, CORPUS] } },
+  optimizeDeps: { include: ['three', 'three/examples/jsm/loaders/FBXLoader.js', 'fflate', 'gl-matrix'] },
+  plugins: [
+    {
+      name: 'bench-files',
+      configureServer(s) {
+        for (const [prefix, dir] of [['/__corpus/', CORPUS], ['/__public/', join(ROOT, 'public')]] as const) {
+          s.middlewares.use(prefix, (req, res, next) => {
+            const path = join(dir, decodeURIComponent((req.url ?? '').split('?')[0]!));
+            if (!path.startsWith(dir) || !existsSync(path)) return next();
+            res.setHeader('content-type', 'application/octet-stream');
+            res.end(readFileSync(path));
+          });
+        }
+      },
+    },
+  ],
+});
+await server.listen();
+const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
+try {
+  const page = await browser.newPage({ viewport: { width: config.width, height: config.height }, deviceScaleFactor: 1 });
+  page.on('pageerror', (e) => console.error('bench page error:', e.message));
+  await page.goto(server.resolvedUrls!.local[0]!);
+  await page.waitForFunction(() => document.title === 'valo bench ready', undefined, { timeout: 60_000 });
+  const report = (await page.evaluate(({ specs, config }) => (window as unknown as { bench: { run: (s: unknown, c: unknown) => Promise<unknown> } }).bench.run(specs, config), { specs, config })) as {
+    scenes: { name: string; figures: Figures; three: Figures }[];
+  };
+
+  const rows: string[] = ['| scene | figure | valo | three.js | ratio |', '|---|---|---|---|---|'];
+  const fmt = (k: keyof Figures, v: number | undefined) => (v === undefined ? '' : k === 'gpuBytes' ? `${(v / 1048576).toFixed(2)} MiB` : k.endsWith('Ms') ? `${v.toFixed(1)} ms` : String(Math.round(v)));
+  for (const s of report.scenes) {
+    const f = s.figures;
+    const t = s.three;
+    for (const k of ['frameMs', 'loadMs', 'gpuBytes', 'drawCalls', 'stateChanges', 'longestTaskMs'] as const) {
+      const extra = k === 'frameMs' ? ` (${f.frameMin.toFixed(1)}–${f.frameMax.toFixed(1)} | ${t.frameMin.toFixed(1)}–${t.frameMax.toFixed(1)})` : '';
+      rows.push(`| ${s.name} | ${k}${extra} | ${fmt(k, f[k])} | ${fmt(k, t[k])} | ${t[k] ? (f[k] / t[k]).toFixed(2) : '–'} |`);
+    }
+    rows.push(`| ${s.name} | floorMs (bare loop; ratio is valo / floor) | ${fmt('frameMs', f.frameMs)} | ${fmt('floorMs', f.floorMs)} | ${f.floorMs ? (f.frameMs / f.floorMs).toFixed(2) : '–'} |`);
+  }
+  console.log(`valo vs three.js, ${config.width}x${config.height}, ${config.frames} frames x ${config.rounds} rounds after ${config.warmup} warm-up, Chromium on SwiftShader\n`);
+  console.log(rows.join('\n'));
+  if (jsonOut) {
+    writeFileSync(jsonOut, JSON.stringify({ scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })) }, null, 2));
+    console.log(`\nwrote ${jsonOut}`);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
+
+function pick(f: Figures) {
+  return { frameMs: f.frameMs, frameMin: f.frameMin, frameMax: f.frameMax, loadMs: f.loadMs, gpuBytes: f.gpuBytes, drawCalls: f.drawCalls, stateChanges: f.stateChanges, longestTaskMs: f.longestTaskMs, ...(f.floorMs !== undefined ? { floorMs: f.floorMs } : {}) };
+}

@@ -1,0 +1,24 @@
+import { expect, test } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { ROOT } from './screenshot-harness.ts';
+
+// The benchmark's figures are its own output (npm run bench); here it only runs one frame
+// of each side so that it cannot rot.
+test('the benchmark runs a one-frame smoke pass and reports every figure', () => {
+  const out = join(mkdtempSync(join(tmpdir(), 'valo-bench-')), 'bench.json');
+  const r = spawnSync(process.execPath, ['--import', 'tsx', 'tests/bench/run.ts', '--smoke', '--json', out], { cwd: ROOT, encoding: 'utf8', timeout: 180_000 });
+  expect(r.status, r.stderr).toBe(0);
+  expect(r.stdout).toMatch(/\| default scene \| frameMs/);
+  const report = JSON.parse(readFileSync(out, 'utf8'));
+  expect(report.scenes.map((s: { name: string }) => s.name)).toEqual(['default scene', 'stress (default scene x4)']);
+  for (const s of report.scenes) {
+    for (const side of [s.figures, s.three]) {
+      for (const k of ['frameMs', 'loadMs', 'gpuBytes', 'drawCalls', 'longestTaskMs']) expect(side[k], k).toBeGreaterThanOrEqual(0);
+    }
+    expect(s.figures.floorMs).toBeGreaterThan(0);
+    expect(s.figures.drawCalls).toBe(s.three.drawCalls);
+  }
+}, 200_000);
