@@ -47,7 +47,7 @@ const crateModel = () =>
 
 describe('the viewer page', () => {
   test('opens on the default scene', async () => {
-    const page = await h.open('');
+    const page = await h.open('', 1280, 720);
     expect(await page.evaluate(() => document.body.dataset.state)).toBe('ready');
     const tree = await treeText(page);
     for (const name of ['House', 'Ball', 'Crate', 'Tree', 'Sun', 'Camera']) expect(tree).toContain(name);
@@ -55,7 +55,7 @@ describe('the viewer page', () => {
   }, 120_000);
 
   test('dropping files (a model and its texture) shows the model, its tree and its diagnostics', async () => {
-    const page = await h.open('');
+    const page = await h.open('', 1280, 720);
     await drop(page, [
       { name: 'crate.fbx', data: crateModel() },
       { name: 'crate.tga', data: crateTGA() },
@@ -70,7 +70,7 @@ describe('the viewer page', () => {
   }, 120_000);
 
   test('dropping a zip loads what is inside it', async () => {
-    const page = await h.open('');
+    const page = await h.open('', 1280, 720);
     const zip = zipSync({ 'pack/crate.fbx': crateModel(), 'pack/tex/crate.tga': crateTGA() });
     await drop(page, [{ name: 'pack.zip', data: zip }]);
     expect(await settled(page)).toBe('ready');
@@ -81,7 +81,7 @@ describe('the viewer page', () => {
   }, 120_000);
 
   test('dropping a folder reads it recursively', async () => {
-    const page = await h.open('');
+    const page = await h.open('', 1280, 720);
     // A drop whose items are a directory, as the browser's file-system entries present them.
     await page.evaluate(
       ([model, tex]) => {
@@ -123,7 +123,7 @@ describe('the viewer page', () => {
   }, 120_000);
 
   test('names from the file are shown as text, never as HTML', async () => {
-    const page = await h.open('');
+    const page = await h.open('', 1280, 720);
     let dialogs = 0;
     page.on('dialog', (d) => {
       dialogs++;
@@ -153,7 +153,7 @@ describe('the viewer page', () => {
 
 describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
   test('dropping Samba Dancing shows the character; dropping a fuzz file shows the error panel', async () => {
-    const page = await h.open('');
+    const page = await h.open('', 1280, 720);
     await drop(page, [{ name: 'Samba Dancing.fbx', data: readFileSync(join(CORPUS, 'threejs-via-cx20/Samba Dancing.fbx')) }]);
     expect(await settled(page)).toBe('ready');
     const stats = await page.textContent('#stats');
