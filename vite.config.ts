@@ -7,6 +7,8 @@ export default defineConfig({
   publicDir: fileURLToPath(new URL('./public', import.meta.url)),
   resolve: { alias: { valo: fileURLToPath(new URL('./src/index.ts', import.meta.url)) } },
   server: { host: '127.0.0.1', port: 5173, fs: { allow: [fileURLToPath(new URL('.', import.meta.url))] } },
+  // Bundled when the server starts: found later, vite would re-optimise and reload the page.
+  optimizeDeps: { include: ['three', 'three/examples/jsm/loaders/FBXLoader.js', 'fflate', 'gl-matrix'] },
   preview: { host: '127.0.0.1', port: 4173 },
   build: { outDir: fileURLToPath(new URL('./dist/web', import.meta.url)), emptyOutDir: true },
 });

@@ -14,6 +14,9 @@ export default defineConfig({
           name: 'unit',
           include: ['tests/unit/**/*.test.ts', 'tests/e2e/**/*.test.ts', 'tests/corpus/**/*.test.ts'],
           environment: 'node',
+          // One file at a time: the page tests each run a vite server and Chromium, and on two
+          // cores they would starve one another (and share vite's dependency cache).
+          fileParallelism: false,
         },
       },
       {
