@@ -53,7 +53,7 @@ const rgb = (c: ThreeColor | undefined, scale = 1): RGB | undefined => (c ? [c.r
  */
 export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted {
   const materials = new Map<ThreeMaterial, Material>();
-  const geometries = new Map<BufferGeometry, { geometry: Geometry; morph?: MorphTarget[] } | null>();
+  const geometries = new Map<BufferGeometry, ReturnType<typeof convertGeometry>>();
   const nodes = new Map<Object3D, Node>();
   const textures: TextureRequest[] = [];
   const stats = { meshes: 0, triangles: 0, vertices: 0 };
@@ -115,25 +115,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const list = Array.isArray(o.material) ? o.material : [o.material];
     const mats = list.map(convertMaterial);
     const count = entry.geometry.indices.length;
-    let submeshes: Submesh[] = g.groups
-      .map((grp) => ({ start: Math.max(0, grp.start), count: Math.min(grp.count, count - Math.max(0, grp.start)), materialIndex: grp.materialIndex ?? 0 }))
-      .map((s) => ({ ...s, count: s.count - (s.count % 3) }))
-      .filter((s) => s.count > 0);
-    if (!submeshes.length) submeshes = [{ start: 0, count, materialIndex: 0 }];
     // Never drop triangles: a group without a material, or triangles outside every group,
     // draw with a default material.
     let fallback = -1;
     const def = () => (fallback < 0 ? (fallback = mats.push(new Material({ name: 'default' })) - 1) : fallback);
-    submeshes = submeshes.map((s) => (mats[s.materialIndex] ? s : { ...s, materialIndex: def() }));
-    const covered = new Uint8Array(count / 3);
-    for (const s of submeshes) covered.fill(1, s.start / 3, (s.start + s.count) / 3);
-    for (let t = 0; t < covered.length; ) {
-      if (covered[t]) { t++; continue; }
-      let end = t;
-      while (end < covered.length && !covered[end]) end++;
-      submeshes.push({ start: t * 3, count: (end - t) * 3, materialIndex: mats.length ? 0 : def() });
-      t = end;
-    }
+    const submeshes: Submesh[] = entry.ranges.map((r) => (mats[r.materialIndex] ? r : { ...r, materialIndex: def() }));
     const mesh = new Mesh(entry.geometry, mats, submeshes, o.name || 'mesh');
     if (entry.morph?.length) mesh.morphTargets = entry.morph;
     stats.meshes++;
@@ -209,7 +195,10 @@ function attr(a: BufferAttribute | InterleavedBufferAttribute | undefined): { da
   return { data: out, size };
 }
 
-function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): { geometry: Geometry; morph?: MorphTarget[] } | null {
+/** Index ranges per material group; -1 for triangles FBXLoader put in no group. */
+type GroupRange = { start: number; count: number; materialIndex: number };
+
+function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): { geometry: Geometry; morph?: MorphTarget[]; ranges: GroupRange[] } | null {
   const d = ctx.diagnostics;
   const pos = attr(g.attributes.position);
   if (!pos || pos.data.length === 0) {
@@ -275,16 +264,31 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
     if (m.data) attributes.push({ name: `morph${i}`, size: 3, data: expand(m.data.data, 3).subarray(0, count * 3), type: 'float', keyOnly: true });
   }
 
-  // Drop the bad triangles from every attribute before welding.
-  if (bad) {
-    for (const at of attributes) {
-      const size = at.size;
-      const out = new (at.data.constructor as { new (n: number): Float32Array | Uint16Array })((count / 3 - bad) * 3 * size);
-      let o = 0;
-      for (let t = 0; t < count / 3; t++) if (keep[t]) out.set(at.data.subarray(t * 3 * size, (t + 1) * 3 * size), (o++ * 3) * size);
-      at.data = out;
-    }
-    count -= bad * 3;
+  // Each triangle's material group, then one pass that drops the bad triangles and orders
+  // the rest by material (stable), so every material is one contiguous range: one draw per
+  // material instead of one per group (Head_69: 266 groups, 44 materials).
+  const tris = count / 3;
+  const groupOf = new Int32Array(tris).fill(g.groups.length ? -1 : 0);
+  for (const grp of g.groups) {
+    groupOf.fill(grp.materialIndex ?? 0, Math.max(0, Math.floor(grp.start / 3)), Math.min(tris, Math.floor((grp.start + grp.count) / 3)));
+  }
+  const order = Array.from({ length: tris }, (_, t) => t)
+    .filter((t) => keep[t])
+    .sort((a, b) => groupOf[a]! - groupOf[b]! || a - b);
+  for (const at of attributes) {
+    const size = at.size * 3;
+    const out = new (at.data.constructor as { new (n: number): Float32Array | Uint16Array })(order.length * size);
+    order.forEach((t, o) => out.set(at.data.subarray(t * size, (t + 1) * size), o * size));
+    at.data = out;
+  }
+  count = order.length * 3;
+  const ranges: { start: number; count: number; materialIndex: number }[] = [];
+  for (let o = 0; o < order.length; ) {
+    const m = groupOf[order[o]!]!;
+    let e = o;
+    while (e < order.length && groupOf[order[e]!] === m) e++;
+    ranges.push({ start: o * 3, count: (e - o) * 3, materialIndex: m });
+    o = e;
   }
   if (count === 0) {
     d.warn('FBX_EMPTY_MESH', ctx.file, 'mesh has no drawable triangles; skipped.', name);
@@ -299,7 +303,7 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
     for (let v = 0; v < w.vertexCount; v++) out.set(src.data.subarray(w.source[v]! * 3, w.source[v]! * 3 + 3), v * 3);
     return [{ name: m.name, position: out, relative: g.morphTargetsRelative }];
   });
-  return { geometry, morph };
+  return { geometry, morph, ranges };
 }
 
 function flatNormals(p: Float32Array): Float32Array {
