@@ -1,11 +1,10 @@
 // One corpus file per message, in a worker thread the runner can terminate on a time-out.
 import { parentPort } from 'node:worker_threads';
 import { readFile } from 'node:fs/promises';
-import { existsSync, readdirSync } from 'node:fs';
-import { dirname, join } from 'node:path';
 import { mat4, vec3 } from 'gl-matrix';
 import { ValoError } from '../../src/errors.ts';
 import { loadInProcess } from '../../src/fbx/load.ts';
+import { diskResolver } from '../../src/cli/inspect.ts';
 import { compare, parseObj } from './reference.ts';
 
 export interface CorpusJob {
@@ -21,18 +20,6 @@ export interface CorpusOutcome {
   code?: string;
   triangles?: number;
   reference?: { path: string; ok: boolean; aabbRelErr: number; areaRelErr: number; maxDistRel: number };
-}
-
-/** Disk lookup for textures, next to the model, by name case-insensitively. */
-function diskResolver(modelPath: string) {
-  const dir = dirname(modelPath);
-  return async (p: string): Promise<Uint8Array | null> => {
-    const direct = join(dir, p);
-    if (existsSync(direct)) return new Uint8Array(await readFile(direct));
-    const want = p.split('/').pop()!.toLowerCase();
-    const hit = readdirSync(dir).find((f) => f.toLowerCase() === want);
-    return hit ? new Uint8Array(await readFile(join(dir, hit))) : null;
-  };
 }
 
 async function run(job: CorpusJob): Promise<CorpusOutcome> {
