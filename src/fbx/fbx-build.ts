@@ -229,58 +229,39 @@ function geometry(gid: bigint, name: string, m: BuildMesh): FBXNode {
   const corners = pvi.length;
   const layers: FBXNode[] = [];
   const layerRefs: FBXNode[] = [];
-  const ref = (type: string) => layerRefs.push(n('LayerElement', [], [n('Type', [type], [], 'S'), n('TypedIndex', [0], [], 'I')]));
-  if (m.normals) {
-    if (m.normals.length !== corners * 3) throw new Error(`buildFBX: ${name} needs ${corners * 3} normal values, got ${m.normals.length}`);
+  /** One layer element and its entry in Layer 0; `index` makes it IndexToDirect (identity). */
+  const layer = (type: string, setName: string, mapping: string, data: [name: string, value: FBXValue, code: string], index?: string) => {
+    const [dataName, value, code] = data;
+    // Materials is itself an index array, into the model's materials.
+    const reference = index || type === 'LayerElementMaterial' ? 'IndexToDirect' : 'Direct';
     layers.push(
-      n('LayerElementNormal', [0], [
+      n(type, [0], [
         n('Version', [101], [], 'I'),
-        n('Name', [''], [], 'S'),
-        n('MappingInformationType', ['ByPolygonVertex'], [], 'S'),
-        n('ReferenceInformationType', ['Direct'], [], 'S'),
-        n('Normals', [Float64Array.from(m.normals)], [], 'd'),
+        n('Name', [setName], [], 'S'),
+        n('MappingInformationType', [mapping], [], 'S'),
+        n('ReferenceInformationType', [reference], [], 'S'),
+        n(dataName, [value], [], code),
+        ...(index ? [n(index, [Int32Array.from({ length: corners }, (_, i) => i)], [], 'i')] : []),
       ], 'I'),
     );
-    ref('LayerElementNormal');
+    layerRefs.push(n('LayerElement', [], [n('Type', [type], [], 'S'), n('TypedIndex', [0], [], 'I')]));
+  };
+  const check = (what: string, values: number[], per: number) => {
+    if (values.length !== corners * per) throw new Error(`buildFBX: ${name} needs ${corners * per} ${what} values, got ${values.length}`);
+  };
+  if (m.normals) {
+    check('normal', m.normals, 3);
+    layer('LayerElementNormal', '', 'ByPolygonVertex', ['Normals', Float64Array.from(m.normals), 'd']);
   }
   if (m.uvs) {
-    if (m.uvs.length !== corners * 2) throw new Error(`buildFBX: ${name} needs ${corners * 2} UV values, got ${m.uvs.length}`);
-    layers.push(
-      n('LayerElementUV', [0], [
-        n('Version', [101], [], 'I'),
-        n('Name', ['UVMap'], [], 'S'),
-        n('MappingInformationType', ['ByPolygonVertex'], [], 'S'),
-        n('ReferenceInformationType', ['IndexToDirect'], [], 'S'),
-        n('UV', [Float64Array.from(m.uvs)], [], 'd'),
-        n('UVIndex', [Int32Array.from({ length: corners }, (_, i) => i)], [], 'i'),
-      ], 'I'),
-    );
-    ref('LayerElementUV');
+    check('UV', m.uvs, 2);
+    layer('LayerElementUV', 'UVMap', 'ByPolygonVertex', ['UV', Float64Array.from(m.uvs), 'd'], 'UVIndex');
   }
   if (m.colors) {
-    layers.push(
-      n('LayerElementColor', [0], [
-        n('Version', [101], [], 'I'),
-        n('Name', ['Col'], [], 'S'),
-        n('MappingInformationType', ['ByPolygonVertex'], [], 'S'),
-        n('ReferenceInformationType', ['IndexToDirect'], [], 'S'),
-        n('Colors', [Float64Array.from(m.colors)], [], 'd'),
-        n('ColorIndex', [Int32Array.from({ length: corners }, (_, i) => i)], [], 'i'),
-      ], 'I'),
-    );
-    ref('LayerElementColor');
+    check('colour', m.colors, 4);
+    layer('LayerElementColor', 'Col', 'ByPolygonVertex', ['Colors', Float64Array.from(m.colors), 'd'], 'ColorIndex');
   }
-  const mats = m.materialIndices ?? m.polygons.map(() => 0);
-  layers.push(
-    n('LayerElementMaterial', [0], [
-      n('Version', [101], [], 'I'),
-      n('Name', [''], [], 'S'),
-      n('MappingInformationType', [m.materialIndices ? 'ByPolygon' : 'AllSame'], [], 'S'),
-      n('ReferenceInformationType', ['IndexToDirect'], [], 'S'),
-      n('Materials', [Int32Array.from(m.materialIndices ? mats : [0])], [], 'i'),
-    ], 'I'),
-  );
-  ref('LayerElementMaterial');
+  layer('LayerElementMaterial', '', m.materialIndices ? 'ByPolygon' : 'AllSame', ['Materials', Int32Array.from(m.materialIndices ?? [0]), 'i']);
   return n('Geometry', [gid, objName(name, 'Geometry'), 'Mesh'], [
     n('Vertices', [Float64Array.from(m.positions)], [], 'd'),
     n('PolygonVertexIndex', [Int32Array.from(pvi)], [], 'i'),
