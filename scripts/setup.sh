@@ -14,10 +14,11 @@ if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   echo "$want" > "$stamp"
 fi
 
-# Debian packages the tests need: Chromium (WebGL2 on SwiftShader) and Xvfb.
+# Debian packages the tests need: Chromium (WebGL2 on SwiftShader) and Xvfb; for the C++
+# twin, a compiler, CMake, libepoxy, EGL with Mesa's llvmpipe, and GoogleTest.
 if [ "$purpose" = test ]; then
   missing=()
-  for pkg in chromium xvfb; do
+  for pkg in chromium xvfb g++ make cmake pkg-config libepoxy-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgtest-dev; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
   done
   if [ ${#missing[@]} -gt 0 ]; then

@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.20)
+project(valo_native LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+find_package(GTest REQUIRED)
+
+# The GLSL files are shared with the TypeScript core; the twin reads them from ../shaders.
+set(VALO_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shaders")
+
+add_library(valo_core
+  src/gl/shader_source.cpp
+  src/gl/program.cpp
+  src/gl/egl_context.cpp
+)
+target_include_directories(valo_core PUBLIC src)
+target_link_libraries(valo_core PUBLIC PkgConfig::EPOXY PkgConfig::EGL)
+target_compile_options(valo_core PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_definitions(valo_core PUBLIC VALO_SHADER_DIR="${VALO_SHADER_DIR}")
+
+enable_testing()
+add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp)
+target_link_libraries(valo_tests PRIVATE valo_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(valo_tests PRIVATE VALO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/../tests/browser/fixtures")
+include(GoogleTest)
+gtest_discover_tests(valo_tests)
