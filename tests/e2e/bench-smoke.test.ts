@@ -19,6 +19,7 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
       for (const k of ['frameMs', 'loadMs', 'gpuBytes', 'drawCalls', 'longestTaskMs']) expect(side[k], k).toBeGreaterThanOrEqual(0);
     }
     expect(s.figures.floorMs).toBeGreaterThan(0);
-    expect(s.figures.drawCalls).toBe(s.three.drawCalls);
+    // valo draws each material once per mesh; three.js draws each group.
+    expect(s.figures.drawCalls).toBeLessThanOrEqual(s.three.drawCalls);
   }
 }, 200_000);

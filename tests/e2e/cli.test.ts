@@ -33,7 +33,8 @@ describe('valo command line', () => {
     const s = JSON.parse(r.stdout);
     expect(Object.keys(s)).toEqual(['file', 'format', 'version', 'exporter', 'upAxis', 'unitScale', 'nodes', 'meshes', 'triangles', 'vertices', 'materials', 'textures', 'bounds', 'diagnostics']);
     expect(s).toMatchObject({ format: 'binary', version: 7400, exporter: 'valo default scene', upAxis: '+Z', unitScale: 1 });
-    expect(s.meshes.find((m: { name: string }) => m.name === 'House')).toMatchObject({ submeshes: 3 });
+    // Walls and roof are one mesh with two materials: one range per material.
+    expect(s.meshes.find((m: { name: string }) => m.name === 'House')).toMatchObject({ submeshes: 2 });
     expect(s.textures).toEqual([{ name: 'crate.tga', status: 'resolved' }]);
     // Bounds are Y-up: the Z-up file's height is now Y.
     expect(s.bounds.max[1]).toBeGreaterThan(2);
