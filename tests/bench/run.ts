@@ -3,7 +3,10 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createServer } from 'vite';
+import { build, preview } from 'vite';
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import type { IncomingMessage, ServerResponse } from 'node:http';
 import { chromium } from 'playwright';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
 import { stressScene } from './stress-scene.ts';
@@ -35,30 +38,27 @@ if (!smoke) {
   specs.push({ name: 'stress (default scene x4)', base64: Buffer.from(stressScene(4)).toString('base64') });
 }
 
-const server = await createServer({
+// The bench page is built for production, as users get it: a dev server would hand the
+// worker its modules one by one and load times would measure vite, not valo.
+const outDir = mkdtempSync(join(tmpdir(), 'valo-bench-'));
+const shared = {
   root: join(ROOT, 'tests/bench'),
-  configFile: false,
-  logLevel: 'silent',
+  configFile: false as const,
+  logLevel: 'silent' as const,
   resolve: { alias: { valo: join(ROOT, 'src/index.ts') } },
-  server: { host: '127.0.0.1', port: 0, fs: { allow: [ROOT, CORPUS] } },
-  optimizeDeps: { include: ['three', 'three/examples/jsm/loaders/FBXLoader.js', 'fflate', 'gl-matrix'] },
-  plugins: [
-    {
-      name: 'bench-files',
-      configureServer(s) {
-        for (const [prefix, dir] of [['/__corpus/', CORPUS], ['/__public/', join(ROOT, 'public')]] as const) {
-          s.middlewares.use(prefix, (req, res, next) => {
-            const path = join(dir, decodeURIComponent((req.url ?? '').split('?')[0]!));
-            if (!path.startsWith(dir) || !existsSync(path)) return next();
-            res.setHeader('content-type', 'application/octet-stream');
-            res.end(readFileSync(path));
-          });
-        }
-      },
-    },
-  ],
-});
-await server.listen();
+};
+await build({ ...shared, build: { outDir, emptyOutDir: true } });
+const files = (s: { middlewares: { use: (p: string, f: (req: IncomingMessage, res: ServerResponse, next: () => void) => void) => void } }) => {
+  for (const [prefix, dir] of [['/__corpus/', CORPUS], ['/__public/', join(ROOT, 'public')]] as const) {
+    s.middlewares.use(prefix, (req, res, next) => {
+      const path = join(dir, decodeURIComponent((req.url ?? '').split('?')[0]!));
+      if (!path.startsWith(dir) || !existsSync(path)) return next();
+      res.setHeader('content-type', 'application/octet-stream');
+      res.end(readFileSync(path));
+    });
+  }
+};
+const server = await preview({ ...shared, build: { outDir }, preview: { host: '127.0.0.1', port: 0 }, plugins: [{ name: 'bench-files', configurePreviewServer: files }] });
 const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
 try {
   const page = await browser.newPage({ viewport: { width: config.width, height: config.height }, deviceScaleFactor: 1 });
@@ -88,7 +88,7 @@ try {
   }
 } finally {
   await browser.close();
-  await server.close();
+  await new Promise<void>((r) => server.httpServer.close(() => r()));
 }
 
 function pick(f: Figures) {
