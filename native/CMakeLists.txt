@@ -23,6 +23,7 @@ add_library(valo_core
   src/gl/buffer.cpp
   src/gl/vertex_array.cpp
   src/gl/framebuffer.cpp
+  src/gl/state.cpp
 )
 target_include_directories(valo_core PUBLIC src)
 target_link_libraries(valo_core PUBLIC PkgConfig::EPOXY PkgConfig::EGL)
@@ -30,7 +31,7 @@ target_compile_options(valo_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(valo_core PUBLIC VALO_SHADER_DIR="${VALO_SHADER_DIR}")
 
 enable_testing()
-add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp tests/draw_test.cpp)
+add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp tests/draw_test.cpp tests/state_test.cpp)
 target_link_libraries(valo_tests PRIVATE valo_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(valo_tests PRIVATE VALO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/../tests/browser/fixtures")
 include(GoogleTest)
