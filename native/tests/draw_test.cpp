@@ -23,19 +23,29 @@ std::array<int, 4> pixel(const std::vector<std::uint8_t>& img, int width, int x,
   const size_t i = (static_cast<size_t>(y) * width + x) * 4;
   return {img[i], img[i + 1], img[i + 2], img[i + 3]};
 }
+/** The flat fixture program bound to a cleared offscreen target, as in the browser suite's setup(). */
+struct FlatTarget {
+  EglContext context;
+  Program program{{fixture("flat.vert"), fixture("flat.frag")}};
+  Framebuffer fb;
+  VertexLayout layout{28, {{"aPosition", 3, GL_FLOAT, false, 0}, {"aColor", 4, GL_FLOAT, false, 12}}};
+  explicit FlatTarget(int size) : fb(size, size) {
+    fb.bind();
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    program.use();
+    glUniform4f(program.uniforms().at("uTint").location, 1, 1, 1, 1);
+    glUniform2f(program.uniforms().at("uOffset").location, 0, 0);
+  }
+};
 }  // namespace
 
 TEST(Draw, Uint16AndUint32IndicesBothDrawAndReadPixelsIsTopDown) {
-  EglContext context;
-  Program p({fixture("flat.vert"), fixture("flat.frag")});
-  Framebuffer fb(32, 32);
-  fb.bind();
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  p.use();
-  glUniform4f(p.uniforms().at("uTint").location, 1, 1, 1, 1);
-  glUniform2f(p.uniforms().at("uOffset").location, 0, 0);
-  const VertexLayout layout{28, {{"aPosition", 3, GL_FLOAT, false, 0}, {"aColor", 4, GL_FLOAT, false, 12}}};
+  FlatTarget t(32);
+  const auto& p = t.program;
+  const auto& layout = t.layout;
+  auto& fb = t.fb;
 
   const auto left = quad(-1, -1, 0, 1, 0, {1, 0, 0, 1});
   const std::array<std::uint16_t, 6> i16{0, 1, 2, 0, 2, 3};
@@ -61,19 +71,12 @@ TEST(Draw, Uint16AndUint32IndicesBothDrawAndReadPixelsIsTopDown) {
 }
 
 TEST(Draw, DepthTestKeepsTheNearerSurface) {
-  EglContext context;
-  Program p({fixture("flat.vert"), fixture("flat.frag")});
-  Framebuffer fb(16, 16);
-  fb.bind();
-  glClearColor(0, 0, 0, 1);
-  glClearDepth(1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  FlatTarget t(16);
+  const auto& p = t.program;
+  const auto& layout = t.layout;
+  auto& fb = t.fb;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  p.use();
-  glUniform4f(p.uniforms().at("uTint").location, 1, 1, 1, 1);
-  glUniform2f(p.uniforms().at("uOffset").location, 0, 0);
-  const VertexLayout layout{28, {{"aPosition", 3, GL_FLOAT, false, 0}, {"aColor", 4, GL_FLOAT, false, 12}}};
   const std::array<std::uint16_t, 6> idx{0, 1, 2, 0, 2, 3};
   Buffer ib(BufferKind::Index, idx.data(), sizeof idx, GL_UNSIGNED_SHORT);
   for (const auto& [z, c] : {std::pair{-0.5f, std::array<float, 4>{0, 1, 0, 1}}, std::pair{0.5f, std::array<float, 4>{1, 0, 0, 1}}}) {
