@@ -71,7 +71,7 @@ export async function inspectFile(path: string): Promise<{ summary: InspectSumma
 export function formatSummary(s: InspectSummary): string {
   const lines = [
     `${s.file}`,
-    `  ${s.format} FBX ${s.version}, exported by ${s.exporter || 'an unknown tool'}`,
+    `  ${s.format === 'valo' ? '.valo' : `${s.format} FBX`} ${s.version}, exported by ${s.exporter || 'an unknown tool'}`,
     `  up axis ${s.upAxis}, 1 unit = ${s.unitScale} cm`,
     `  ${s.nodes} nodes, ${s.meshes.length} meshes, ${s.materials} materials, ${s.triangles} triangles, ${s.vertices} vertices`,
     `  bounds (Y-up) [${s.bounds.min.join(', ')}] to [${s.bounds.max.join(', ')}]`,

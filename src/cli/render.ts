@@ -24,7 +24,7 @@ export class RenderLoadError extends Error {}
 
 const TYPES: Record<string, string> = {
   '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png',
-  '.json': 'application/json', '.wasm': 'application/wasm', '.fbx': 'application/octet-stream',
+  '.json': 'application/json', '.wasm': 'application/wasm', '.fbx': 'application/octet-stream', '.valo': 'application/octet-stream',
 };
 
 /** Serves one directory without leaving it. */

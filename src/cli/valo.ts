@@ -12,6 +12,9 @@ Usage:
               [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid]
       Renders the files (textures beside them are found) through the viewer in headless
       Chromium. Without --camera the scene is framed as the viewer frames it.
+  valo convert <file.fbx> -o out.valo
+      Converts the file (textures beside it included) to a .valo scene, which valo's
+      TypeScript and C++ cores load without parsing (native/FORMAT.md).
   valo inspect <file.fbx> [--json]
       Prints the file's diagnostics and a summary of its scene, without a browser.
   valo --help
@@ -76,6 +79,19 @@ async function main(argv: string[]): Promise<number> {
       }
       throw e;
     }
+    return 0;
+  }
+  if (command === 'convert') {
+    const { positional, flags } = parseArgs(rest, { '-o': 'value', '--help': 'flag' }, { '--out': '-o', '--output': '-o' });
+    if (flags.has('--help')) return (console.log(HELP), 0);
+    if (positional.length !== 1) throw new UsageError('convert takes one file: valo convert <file.fbx> -o out.valo');
+    const out = flags.get('-o');
+    if (typeof out !== 'string') throw new UsageError('convert needs -o out.valo');
+    if (!existsSync(positional[0]!)) throw new UsageError(`${positional[0]}: no such file`);
+    const { convertFile } = await import('./convert.js');
+    const { result, bytes } = await convertFile(positional[0]!, out);
+    for (const e of result.diagnostics.entries) if (e.level !== 'info') console.error(`valo: ${e.level}: ${e.message}`);
+    console.log(`${out}: ${(bytes / 1048576).toFixed(2)} MiB`);
     return 0;
   }
   throw new UsageError(`unknown command ${command}; try valo --help`);

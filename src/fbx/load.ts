@@ -1,15 +1,17 @@
 import { unzipSync } from 'fflate';
 import { ValoError } from '../errors.js';
+import type { ImageSource } from '../gl/image.js';
 import { boundsRadius, emptyBounds, transformBounds, unionBounds, isEmptyBounds, type Bounds } from '../scene/bounds.js';
 import { Node } from '../scene/node.js';
 import { Scene } from '../scene/scene.js';
-import { axisConversion, describeAxes, effectiveAxes, type UpAxisOption } from './axes.js';
+import { axisConversion, describeAxes, effectiveAxes, Y_UP, type UpAxisOption } from './axes.js';
 import { convertObject3D } from './convert.js';
 import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { baseName, preflight, type FileInfo } from './preflight.js';
 import { resolveTextures, type TextureReport } from './textures.js';
+import { isValoFile, readValo } from '../format/valo-file.js';
 
 /** A file by name: what a drop, a picker, a zip or a caller in Node provides. */
 export interface NamedFile {
@@ -45,6 +47,8 @@ export interface LoadOptions {
   resolveFile?: (path: string) => Promise<Uint8Array | null>;
   /** Decode texture images (default: where createImageBitmap exists). */
   decodeImages?: boolean;
+  /** Decodes texture images where the environment has no decoder of its own (Node). */
+  imageDecoder?: (bytes: Uint8Array, name: string) => Promise<ImageSource>;
   /** Browser: parse in a Web Worker (default true). */
   worker?: boolean;
 }
@@ -163,7 +167,8 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
         blobs: run.blobs,
         ...(ctx.options.baseUrl ? { baseUrl: ctx.options.baseUrl } : {}),
         ...(ctx.options.resolveFile ? { resolveFile: ctx.options.resolveFile } : {}),
-        decode: ctx.options.decodeImages ?? typeof createImageBitmap === 'function',
+        decode: ctx.options.decodeImages ?? (typeof createImageBitmap === 'function' || !!ctx.options.imageDecoder),
+        ...(ctx.options.imageDecoder ? { decoder: ctx.options.imageDecoder } : {}),
       },
       file,
       d,
@@ -195,6 +200,30 @@ function reportLoaderWarnings(warnings: string[], file: string, d: Diagnostics):
     else if (/Z-UP/.test(w)) continue;
     else d.info('FBX_LOADER_WARNING', file, `${w.replace(/^THREE\.FBXLoader: /, '').replace(/^FBXLoader: /, '')}${times}`);
   }
+}
+
+/** A .valo file: already converted, so no preflight, parser or texture search. */
+function loadValoFile(bytes: Uint8Array, file: string, d: Diagnostics): LoadedFile {
+  let scene: Scene;
+  try {
+    scene = readValo(bytes, file).scene;
+  } catch (e) {
+    throw new FBXLoadError((e as ValoError).code ?? 'VALO_DAMAGED', file, (e as Error).message.replace(`${file}: `, ''), d.entries, { cause: e });
+  }
+  const root = new Node({ name: file });
+  root.matrix = scene.matrix;
+  for (const c of [...scene.children]) root.add(c);
+  if (scene.mesh) root.mesh = scene.mesh;
+  let meshes = 0, triangles = 0, vertices = 0;
+  root.traverse((n) => {
+    if (!n.mesh) return;
+    meshes++;
+    triangles += n.mesh.geometry.triangleCount;
+    vertices += n.mesh.geometry.vertexCount;
+  });
+  d.info('VALO_FILE', file, `.valo scene: ${meshes} meshes, ${triangles} triangles.`);
+  const info: FileInfo = { file, format: 'valo', version: 1, exporter: 'valo', axes: Y_UP, unitScale: 1 };
+  return { file, info, root, meshes, triangles, vertices, textures: [], repaired: false };
 }
 
 /** Composes loaded files into one scene, overlaid or side by side. */
@@ -242,6 +271,12 @@ export async function loadInProcess(input: LoadInput, options: LoadOptions = {})
   check();
   progress({ stage: 'read', fraction: 0 });
   const inputs = await readInputs(input, options.maxBytes);
+  const valo = inputs.filter((f) => isValoFile(f.bytes));
+  if (valo.length) {
+    const loaded = valo.map((f) => loadValoFile(f.bytes, f.name, diagnostics));
+    progress({ stage: 'done', fraction: 1 });
+    return { scene: compose(loaded, options.arrange), diagnostics, files: loaded };
+  }
   const models = inputs.filter((f) => /\.fbx$/i.test(f.name));
   if (!models.length && inputs.length === 1) models.push(inputs[0]!); // a lone buffer or odd name: try it
   if (!models.length) throw new FBXLoadError('FBX_NONE', inputs.map((f) => f.name).join(', ') || 'input', 'no .fbx file among the given files.');
@@ -265,10 +300,20 @@ export async function loadInProcess(input: LoadInput, options: LoadOptions = {})
  */
 export async function loadFBX(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
   const browser = typeof window !== 'undefined' && typeof Worker !== 'undefined';
-  if (browser && options.worker !== false) {
+  // .valo needs no parsing beyond its JSON: read it here and skip the worker round trip.
+  if (browser && options.worker !== false && !(await isValoInput(input))) {
     const { loadInWorker } = await import('./worker-client.js');
     return loadInWorker(input, options);
   }
   return loadInProcess(input, options);
 }
 
+async function isValoInput(input: LoadInput): Promise<boolean> {
+  const list = Array.isArray(input) ? input : [input];
+  for (const item of list as (Blob | NamedFile | ArrayBuffer | Uint8Array)[]) {
+    const data = item instanceof ArrayBuffer || item instanceof Uint8Array || item instanceof Blob ? item : item.data;
+    const head = data instanceof Blob ? new Uint8Array(await data.slice(0, 8).arrayBuffer()) : data instanceof Uint8Array ? data : new Uint8Array(data, 0, Math.min(8, data.byteLength));
+    if (isValoFile(head)) return true;
+  }
+  return false;
+}

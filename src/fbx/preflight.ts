@@ -22,7 +22,8 @@ export interface AxisSystem {
 
 export interface FileInfo {
   file: string;
-  format: FBXFormat;
+  /** `valo` for an already converted .valo scene. */
+  format: FBXFormat | 'valo';
   version: number;
   exporter: string;
   axes: AxisSystem;

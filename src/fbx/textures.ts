@@ -26,6 +26,8 @@ export interface TextureResolver {
   /** Node callers: look a name up on disk (next to the model). */
   resolveFile?: (path: string) => Promise<Uint8Array | null>;
   decode: boolean;
+  /** Replaces the browser decoder (Node has none). */
+  decoder?: (bytes: Uint8Array, name: string) => Promise<ImageSource>;
 }
 
 /** A magenta checker: unmistakably a missing texture, and still shows the UV layout. */
@@ -144,7 +146,7 @@ async function resolveOne(
   let image: ImageSource | null = null;
   if (bytes && r.decode) {
     try {
-      image = await decodeImage(bytes, name);
+      image = await (r.decoder ?? decodeImage)(bytes, name);
     } catch (e) {
       d.warn('FBX_TEXTURE_DECODE', file, `${(e as Error).message} A checker is shown instead.`, name);
       status = 'missing';

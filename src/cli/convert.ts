@@ -1,0 +1,16 @@
+// `valo convert in.fbx -o out.valo`: the FBX bridge in Node, written as a .valo scene that
+// both cores read without parsing (native/FORMAT.md).
+import { readFile, writeFile } from 'node:fs/promises';
+import { basename } from 'node:path';
+import { loadInProcess, type LoadResult } from '../fbx/load.js';
+import { writeValo } from '../format/valo-file.js';
+import { diskResolver } from './inspect.js';
+import { decodeImageNode } from './node-images.js';
+
+export async function convertFile(input: string, output: string): Promise<{ result: LoadResult; bytes: number }> {
+  const data = await readFile(input);
+  const result = await loadInProcess([{ name: basename(input), data }], { resolveFile: diskResolver(input), imageDecoder: decodeImageNode });
+  const out = writeValo(result.scene, { source: basename(input) });
+  await writeFile(output, new Uint8Array(out));
+  return { result, bytes: out.byteLength };
+}
