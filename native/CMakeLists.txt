@@ -12,6 +12,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 find_package(GTest REQUIRED)
+find_package(glm REQUIRED)
+find_package(PNG REQUIRED)
+find_package(SDL2 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 # The GLSL files are shared with the TypeScript core; the twin reads them from ../shaders.
 set(VALO_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shaders")
@@ -24,11 +29,26 @@ add_library(valo_core
   src/gl/vertex_array.cpp
   src/gl/framebuffer.cpp
   src/gl/state.cpp
+  src/gl/texture.cpp
+  src/gl/image.cpp
+  src/scene/math.cpp
+  src/scene/bounds.cpp
+  src/scene/node.cpp
+  src/scene/camera.cpp
+  src/render/frame_uniforms.cpp
+  src/render/renderer.cpp
+  src/format/valo_file.cpp
+  src/fbx/assimp_scene.cpp
+  src/app/viewer.cpp
+  src/app/options.cpp
 )
 target_include_directories(valo_core PUBLIC src)
-target_link_libraries(valo_core PUBLIC PkgConfig::EPOXY PkgConfig::EGL)
+target_link_libraries(valo_core PUBLIC PkgConfig::EPOXY PkgConfig::EGL glm::glm PNG::PNG nlohmann_json::nlohmann_json PkgConfig::ASSIMP)
 target_compile_options(valo_core PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(valo_core PUBLIC VALO_SHADER_DIR="${VALO_SHADER_DIR}")
+target_compile_definitions(valo_core PUBLIC VALO_SHADER_DIR="${VALO_SHADER_DIR}" VALO_NATIVE_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+
+add_executable(valo-native-render src/app/valo_native_render.cpp)
+target_link_libraries(valo-native-render PRIVATE valo_core)
 
 enable_testing()
 add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp tests/draw_test.cpp tests/state_test.cpp)

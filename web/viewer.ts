@@ -107,6 +107,8 @@ export class Viewer {
     this.world.updateWorldMatrix();
     const b = node.worldBounds();
     if (isEmptyBounds(b)) return;
+    // The fit depends on the aspect; take it from the canvas, not from the last frame drawn.
+    this.camera.aspect = this.canvas.width / Math.max(this.canvas.height, 1);
     this.camera.fitToBounds(b, { padding: 1.05, ...(direction ? { direction } : {}) });
     this.fly.speed = Math.max(boundsRadius(b), 1e-3);
   }

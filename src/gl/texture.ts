@@ -14,7 +14,11 @@ export interface TextureOptions {
   wrapT?: Wrap;
   minFilter?: Filter;
   magFilter?: Filter;
-  /** Up to the device's maximum; defaults to the maximum. */
+  /**
+   * Anisotropic filtering, up to the device's maximum; default 1 (off), as in three.js.
+   * EXT_texture_filter_anisotropic leaves its sample pattern to each implementation, so
+   * above 1 the same frame differs between devices (and between valo's two cores).
+   */
   anisotropy?: number;
   name?: string;
 }
@@ -92,9 +96,8 @@ export class Texture implements GLResource {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, WRAP[o.wrapS ?? 'repeat']);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, WRAP[o.wrapT ?? 'repeat']);
     const aniso = this.ctx.anisotropyEnum;
-    if (aniso !== null && mip) {
-      gl.texParameterf(gl.TEXTURE_2D, aniso, Math.min(o.anisotropy ?? this.ctx.caps.maxAnisotropy, this.ctx.caps.maxAnisotropy));
-    }
+    const level = Math.min(o.anisotropy ?? 1, this.ctx.caps.maxAnisotropy);
+    if (aniso !== null && mip && level > 1) gl.texParameterf(gl.TEXTURE_2D, aniso, level);
   }
 
   dispose(): void {

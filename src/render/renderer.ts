@@ -30,6 +30,11 @@ export interface RendererOptions extends ContextOptions {
   srgbOutput?: boolean;
   /** Skip meshes whose world bounds are outside the view. Default true. */
   frustumCulling?: boolean;
+  /**
+   * Anisotropic filtering for material maps, up to the device's maximum. Default 1 (off):
+   * its sample pattern is left to each implementation, so frames would differ by device.
+   */
+  anisotropy?: number;
 }
 
 /** The last frame's real GL calls, plus what the draw list did. */
@@ -103,6 +108,8 @@ export class Renderer {
   background: [number, number, number, number];
   srgbOutput: boolean;
   frustumCulling: boolean;
+  /** For textures uploaded from now on. */
+  anisotropy: number;
   wireframeColor: [number, number, number] = [0.05, 0.05, 0.05];
   wireframeWidth = 1.2;
   /** Counters of the last rendered frame. */
@@ -126,6 +133,7 @@ export class Renderer {
     this.background = options.background ?? [0.08, 0.09, 0.11, 1];
     this.srgbOutput = options.srgbOutput ?? true;
     this.frustumCulling = options.frustumCulling ?? true;
+    this.anisotropy = options.anisotropy ?? 1;
     this.frameBuffer = this.track(new Buffer(this.ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
     this.setGenericAttributes();
     this.ctx.on('restored', () => {
@@ -249,7 +257,14 @@ export class Renderer {
     let t = this.textures.get(source);
     if (!t) {
       t = this.track(
-        new Texture(this.ctx, { source: source.image, colorSpace: source.colorSpace, wrapS: source.wrapS, wrapT: source.wrapT, name: source.name }),
+        new Texture(this.ctx, {
+          source: source.image,
+          colorSpace: source.colorSpace,
+          wrapS: source.wrapS,
+          wrapT: source.wrapT,
+          name: source.name,
+          anisotropy: this.anisotropy,
+        }),
       );
       this.textures.set(source, t);
     }

@@ -8,16 +8,23 @@
 namespace valo {
 
 Framebuffer::Framebuffer(int width, int height, bool depthStencil) : width_(width), height_(height) {
-  glCreateTextures(GL_TEXTURE_2D, 1, &color_);
-  glTextureStorage2D(color_, 1, GL_RGBA8, width, height);
-  glCreateFramebuffers(1, &handle_);
-  glNamedFramebufferTexture(handle_, GL_COLOR_ATTACHMENT0, color_, 0);
+  glGenTextures(1, &color_);
+  glBindTexture(GL_TEXTURE_2D, color_);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width, height);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &handle_);
+  glBindFramebuffer(GL_FRAMEBUFFER, handle_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_, 0);
   if (depthStencil) {
-    glCreateRenderbuffers(1, &depth_);
-    glNamedRenderbufferStorage(depth_, GL_DEPTH24_STENCIL8, width, height);
-    glNamedFramebufferRenderbuffer(handle_, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    glGenRenderbuffers(1, &depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
   }
-  if (glCheckNamedFramebufferStatus(handle_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
     throw ValoError("FRAMEBUFFER_INCOMPLETE", "offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) + " is incomplete.");
   }
 }

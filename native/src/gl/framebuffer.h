@@ -1,6 +1,6 @@
 // Mirrors src/gl/framebuffer.ts: an RGBA8 colour texture and a depth-stencil renderbuffer.
 #pragma once
-#include <epoxy/gl.h>
+#include "gl/gl.h"
 
 #include <cstdint>
 #include <vector>
@@ -15,6 +15,7 @@ class Framebuffer {
   Framebuffer& operator=(const Framebuffer&) = delete;
 
   void bind() const;
+  GLuint handle() const { return handle_; }
   int width() const { return width_; }
   int height() const { return height_; }
   /** RGBA8, top row first (as PNG files and the TS core's readPixels give it). */

@@ -1,5 +1,6 @@
 #include "gl/program.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "errors.h"
@@ -8,14 +9,20 @@ namespace valo {
 
 namespace {
 
-GLenum glStage(ShaderStage s) {
+GLenum glStage(ShaderStage s, const std::string& file) {
   switch (s) {
     case ShaderStage::Vertex: return GL_VERTEX_SHADER;
     case ShaderStage::Fragment: return GL_FRAGMENT_SHADER;
+#ifdef VALO_GLES
+    default:
+      throw ShaderError("SHADER_STAGE", file + ": WebGL2 has no " + stageName(s) + " stage; the TypeScript core emulates it (src/stages), the web build of the twin does not.", stageName(s), file, 0, "", "");
+#else
     case ShaderStage::TessControl: return GL_TESS_CONTROL_SHADER;
     case ShaderStage::TessEvaluation: return GL_TESS_EVALUATION_SHADER;
     case ShaderStage::Geometry: return GL_GEOMETRY_SHADER;
+#endif
   }
+  (void)file;
   return GL_VERTEX_SHADER;
 }
 
@@ -55,7 +62,7 @@ ShaderError errorFromLog(const std::string& code, const std::string& stage, cons
 }  // namespace
 
 Program::Program(const std::vector<ShaderFile>& files, const ProgramOptions& o) {
-  AssembleOptions ao{GL450_PROLOGUE, o.defines, o.includes};
+  AssembleOptions ao{CORE_PROLOGUE, o.defines, o.includes};
   std::vector<std::unique_ptr<ShaderObject>> shaders;
   std::vector<AssembledSource> sources;
   for (const auto& f : files) stages_.push_back(stageFromFileName(f.name));
@@ -63,7 +70,7 @@ Program::Program(const std::vector<ShaderFile>& files, const ProgramOptions& o) 
   try {
     for (size_t i = 0; i < files.size(); ++i) {
       sources.push_back(assembleSource(files[i], ao));
-      auto s = std::make_unique<ShaderObject>(glStage(stages_[i]));
+      auto s = std::make_unique<ShaderObject>(glStage(stages_[i], files[i].name));
       const char* text = sources.back().text.c_str();
       glShaderSource(s->id, 1, &text, nullptr);
       glCompileShader(s->id);
@@ -73,6 +80,7 @@ Program::Program(const std::vector<ShaderFile>& files, const ProgramOptions& o) 
       glAttachShader(handle_, s->id);
       shaders.push_back(std::move(s));
     }
+    for (const auto& [name, location] : o.attributeLocations) glBindAttribLocation(handle_, location, name.c_str());
     glLinkProgram(handle_);
     GLint linked = 0;
     glGetProgramiv(handle_, GL_LINK_STATUS, &linked);
@@ -84,10 +92,76 @@ Program::Program(const std::vector<ShaderFile>& files, const ProgramOptions& o) 
     throw;
   }
   reflect();
+  for (const auto& [name, binding] : o.blockBindings) {
+    const GLuint index = glGetUniformBlockIndex(handle_, name.c_str());
+    if (index != GL_INVALID_INDEX) glUniformBlockBinding(handle_, index, binding);
+  }
+  // Each sampler gets its own unit once, so binding a texture never re-sends the uniform.
+  int unit = 0;
+  glUseProgram(handle_);
+  for (const auto& [name, u] : uniforms_) {
+    if (u.type != GL_SAMPLER_2D) continue;
+    samplerUnits_[name] = unit;
+    glUniform1i(u.location, unit++);
+  }
+  glUseProgram(0);
+}
+
+bool Program::setUniform(const std::string& name, float v) { return setUniform(name, &v, 1); }
+
+bool Program::setUniform(const std::string& name, int v) {
+  const auto it = uniforms_.find(name);
+  if (it == uniforms_.end()) return false;
+  auto& known = uniformValues_[name];
+  const float f = static_cast<float>(v);
+  if (known.size() == 1 && known[0] == f) return false;
+  known.assign(1, f);
+  glUniform1i(it->second.location, v);
+  ++uploads_;
+  return true;
+}
+
+bool Program::setUniform(const std::string& name, const float* values, int count) {
+  const auto it = uniforms_.find(name);
+  if (it == uniforms_.end()) return false;  // compiled out: nothing to send
+  auto& known = uniformValues_[name];
+  if (known.size() == static_cast<size_t>(count) && std::equal(known.begin(), known.end(), values)) return false;
+  known.assign(values, values + count);
+  const GLint loc = it->second.location;
+  switch (it->second.type) {
+    case GL_FLOAT: glUniform1fv(loc, 1, values); break;
+    case GL_FLOAT_VEC2: glUniform2fv(loc, 1, values); break;
+    case GL_FLOAT_VEC3: glUniform3fv(loc, 1, values); break;
+    case GL_FLOAT_VEC4: glUniform4fv(loc, 1, values); break;
+    case GL_FLOAT_MAT3: glUniformMatrix3fv(loc, 1, GL_FALSE, values); break;
+    case GL_FLOAT_MAT4: glUniformMatrix4fv(loc, 1, GL_FALSE, values); break;
+    default: glUniform1i(loc, static_cast<GLint>(values[0])); break;
+  }
+  ++uploads_;
+  return true;
+}
+
+int Program::samplerUnit(const std::string& name) const {
+  const auto it = samplerUnits_.find(name);
+  return it == samplerUnits_.end() ? -1 : it->second;
+}
+
+GLint Program::uniformBlockSize(const std::string& name) const {
+  const GLuint index = glGetUniformBlockIndex(handle_, name.c_str());
+  if (index == GL_INVALID_INDEX) return -1;
+  GLint size = 0;
+  glGetActiveUniformBlockiv(handle_, index, GL_UNIFORM_BLOCK_DATA_SIZE, &size);
+  return size;
 }
 
 Program::Program(Program&& other) noexcept
-    : handle_(other.handle_), stages_(std::move(other.stages_)), uniforms_(std::move(other.uniforms_)), attributes_(std::move(other.attributes_)) {
+    : handle_(other.handle_),
+      stages_(std::move(other.stages_)),
+      uniforms_(std::move(other.uniforms_)),
+      attributes_(std::move(other.attributes_)),
+      uniformValues_(std::move(other.uniformValues_)),
+      samplerUnits_(std::move(other.samplerUnits_)),
+      uploads_(other.uploads_) {
   other.handle_ = 0;
 }
 

@@ -1,7 +1,7 @@
 // Mirrors src/gl/program.ts: a program from shader files, the stage taken from each
 // extension, all five stages on OpenGL 4.5, errors with the user's file and line.
 #pragma once
-#include <epoxy/gl.h>
+#include "gl/gl.h"
 
 #include <map>
 #include <string>
@@ -15,6 +15,10 @@ struct ProgramOptions {
   std::vector<std::pair<std::string, std::string>> defines;
   std::map<std::string, std::string> includes;
   std::string label;
+  /** Bound before linking, so one vertex array fits every program (as in the TS core). */
+  std::map<std::string, GLuint> attributeLocations;
+  /** Uniform block name to binding point. */
+  std::map<std::string, GLuint> blockBindings;
 };
 
 struct UniformInfo {
@@ -37,12 +41,27 @@ class Program {
   const std::map<std::string, GLint>& attributes() const { return attributes_; }
   void use() const { glUseProgram(handle_); }
 
+  // Uniform setters for the bound program. Like the TS core, each compares with the value
+  // it last sent and skips the call when nothing changed; they return whether GL was called.
+  bool setUniform(const std::string& name, float v);
+  bool setUniform(const std::string& name, int v);
+  bool setUniform(const std::string& name, const float* values, int count);  // vec2..4, mat3, mat4 by the uniform's type
+  /** The texture unit of a sampler uniform (units are given out at link time), or -1. */
+  int samplerUnit(const std::string& name) const;
+  /** Size in bytes of a uniform block, or -1 if the program has none by that name. */
+  GLint uniformBlockSize(const std::string& name) const;
+  /** Real uniform uploads since the program was made. */
+  int uniformUploads() const { return uploads_; }
+
  private:
   void reflect();
   GLuint handle_ = 0;
   std::vector<ShaderStage> stages_;
   std::map<std::string, UniformInfo> uniforms_;
   std::map<std::string, GLint> attributes_;
+  std::map<std::string, std::vector<float>> uniformValues_;
+  std::map<std::string, int> samplerUnits_;
+  int uploads_ = 0;
 };
 
 }  // namespace valo

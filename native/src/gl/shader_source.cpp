@@ -7,10 +7,19 @@
 #include <sstream>
 
 #include "errors.h"
+#include "gl/gl.h"
 
 namespace valo {
 
 const std::vector<std::string> GL450_PROLOGUE = {"#version 450 core"};
+const std::vector<std::string> WEBGL2_PROLOGUE = {
+    "#version 300 es", "precision highp float;", "precision highp int;", "precision highp sampler2D;", "precision highp samplerCube;",
+};
+#ifdef VALO_GLES
+const std::vector<std::string>& CORE_PROLOGUE = WEBGL2_PROLOGUE;
+#else
+const std::vector<std::string>& CORE_PROLOGUE = GL450_PROLOGUE;
+#endif
 
 const char* stageName(ShaderStage s) {
   switch (s) {

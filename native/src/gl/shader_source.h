@@ -38,6 +38,10 @@ struct AssembleOptions {
 
 /** The desktop core's prologue. */
 extern const std::vector<std::string> GL450_PROLOGUE;
+/** WebGL2's, the same lines as src/gl/program.ts's WEBGL2_PROLOGUE. */
+extern const std::vector<std::string> WEBGL2_PROLOGUE;
+/** The prologue of the build: GL450 on the desktop, WEBGL2 under emscripten. */
+extern const std::vector<std::string>& CORE_PROLOGUE;
 
 AssembledSource assembleSource(const ShaderFile& file, const AssembleOptions& options);
 

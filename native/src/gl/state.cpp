@@ -17,7 +17,7 @@ GLenum capEnum(Capability c) {
 }
 
 // Keys for the plain-value state, like the TS cache's string keys.
-enum ValueKey { kDepthFunc, kDepthMask, kCullFace, kFrontFace, kViewport, kClearColor, kBlendFunc };
+enum ValueKey { kDepthFunc, kDepthMask, kCullFace, kFrontFace, kViewport, kClearColor, kBlendFunc, kBlendEquation };
 
 }  // namespace
 
@@ -26,6 +26,7 @@ void StateCache::reset() {
   vertexArray_.clear();
   buffers_.clear();
   framebuffers_.clear();
+  bufferBases_.clear();
   activeUnit_ = 0;
   textures_.clear();
   caps_.clear();
@@ -111,6 +112,25 @@ void StateCache::blendFunc(GLenum srcRGB, GLenum dstRGB, GLenum srcA, GLenum dst
     glBlendFuncSeparate(srcRGB, dstRGB, srcA, dstA);
     real(stats.stateChanges);
   }
+}
+
+void StateCache::blendEquation(GLenum mode) {
+  if (changed(values_, kBlendEquation, {static_cast<float>(mode), 0, 0, 0})) glBlendEquation(mode), real(stats.stateChanges);
+}
+
+void StateCache::bindBufferBase(GLenum target, GLuint index, GLuint buffer) {
+  if (changed(bufferBases_, static_cast<int>(target * 64 + index), buffer)) glBindBufferBase(target, index, buffer), real(stats.bufferBinds);
+}
+
+void StateCache::clear(GLbitfield mask) {
+  glClear(mask);
+  ++stats.glCalls;
+}
+
+void StateCache::drawArrays(GLenum mode, GLint first, GLsizei count) {
+  glDrawArrays(mode, first, count);
+  real(stats.drawCalls);
+  if (mode == GL_TRIANGLES) stats.triangles += count / 3;
 }
 
 void StateCache::drawElements(GLenum mode, GLsizei count, GLenum type, std::size_t offsetBytes) {

@@ -1,7 +1,7 @@
 // Mirrors src/gl/state.ts: every bind and state change goes through one cache that compares
 // with what GL already has, calls GL only on a change, and counts each real call.
 #pragma once
-#include <epoxy/gl.h>
+#include "gl/gl.h"
 
 #include <array>
 #include <map>
@@ -33,14 +33,18 @@ class StateCache {
   void viewport(GLint x, GLint y, GLsizei w, GLsizei h);
   void clearColor(float r, float g, float b, float a);
   void blendFunc(GLenum srcRGB, GLenum dstRGB, GLenum srcA, GLenum dstA);
+  void blendEquation(GLenum mode);
+  void bindBufferBase(GLenum target, GLuint index, GLuint buffer);
+  void clear(GLbitfield mask);
   void drawElements(GLenum mode, GLsizei count, GLenum type, std::size_t offsetBytes);
+  void drawArrays(GLenum mode, GLint first, GLsizei count);
 
  private:
   template <typename T>
   bool changed(std::map<int, T>& known, int key, const T& value);
   void real(int& counter);
 
-  std::map<int, GLuint> program_, vertexArray_, buffers_, framebuffers_;
+  std::map<int, GLuint> program_, vertexArray_, buffers_, framebuffers_, bufferBases_;
   // GL starts on unit 0; switching units is bookkeeping, not counted as a skip (as in TS).
   GLuint activeUnit_ = 0;
   std::map<int, GLuint> textures_;

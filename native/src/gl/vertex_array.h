@@ -1,8 +1,9 @@
 // Mirrors src/gl/vertex-array.ts: a vertex array from a layout description, each attribute
 // wired to the location of the same-named program attribute.
 #pragma once
-#include <epoxy/gl.h>
+#include "gl/gl.h"
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,6 +18,8 @@ struct VertexAttribute {
   GLenum type;  // GL_FLOAT, GL_UNSIGNED_SHORT, ...
   bool normalized;
   GLuint offset;
+  /** Read as an integer in the shader (ivec/uvec). */
+  bool integer = false;
 };
 
 struct VertexLayout {

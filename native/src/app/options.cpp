@@ -1,0 +1,73 @@
+#include "app/options.h"
+
+#include <regex>
+#include <sstream>
+
+#include "errors.h"
+#include "format/valo_file.h"
+#ifndef __EMSCRIPTEN__
+#include "fbx/assimp_scene.h"
+#endif
+
+namespace valo {
+
+RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
+  RenderOptions o;
+  auto value = [&](int& i, const std::string& flag) -> std::string {
+    if (i + 1 >= argc) throw UsageError(flag + " needs a value");
+    return argv[++i];
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "-o" || a == "--out" || a == "--output") o.out = value(i, a);
+    else if (a == "--size") {
+      const std::string v = value(i, a);
+      std::smatch m;
+      if (!std::regex_match(v, m, std::regex("^(\\d{1,5})x(\\d{1,5})$"))) throw UsageError("--size is WIDTHxHEIGHT, for example 800x600");
+      o.width = std::stoi(m[1]);
+      o.height = std::stoi(m[2]);
+      if (o.width < 1 || o.height < 1 || o.width > 8192 || o.height > 8192) throw UsageError("--size is WIDTHxHEIGHT, each 1 to 8192");
+    } else if (a == "--camera") {
+      o.camera = parseCamera(value(i, a));
+      if (!o.camera) throw UsageError("--camera is px,py,pz,tx,ty,tz,fov (seven numbers)");
+    } else if (a == "--mode") {
+      o.mode = value(i, a);
+      if (o.mode != "wireframe") lightingModeFromName(o.mode);
+    } else if (a == "--background") {
+      std::string v = value(i, a);
+      if (!v.empty() && v[0] == '#') v = v.substr(1);
+      if (!std::regex_match(v, std::regex("^[0-9a-fA-F]{6}$"))) throw UsageError("--background is a colour like #202428");
+      const long c = std::stol(v, nullptr, 16);
+      o.background = std::array<float, 4>{((c >> 16) & 255) / 255.0f, ((c >> 8) & 255) / 255.0f, (c & 255) / 255.0f, 1.0f};
+    } else if (a == "--grid") o.grid = true;
+    else if (a == "--triangle-ids") o.triangleIds = value(i, a);
+    else if (a == "--shaders") {
+      std::stringstream in(value(i, a));
+      std::string f;
+      while (std::getline(in, f, ',')) o.shaders.push_back(f);
+    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown flag " + a);
+    else o.files.push_back(a);
+  }
+  if (o.files.empty()) throw UsageError("give at least one model file");
+  if (needOutput && o.out.empty()) throw UsageError("-o out.png is needed");
+  return o;
+}
+
+void applyMode(Renderer& r, const std::string& mode) {
+  r.wireframe = mode == "wireframe";
+  r.mode = mode == "wireframe" ? LightingMode::Phong : lightingModeFromName(mode);
+}
+
+std::unique_ptr<Scene> loadSceneFile(const std::string& path) {
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == "valo") return readValoFile(path);
+#ifndef __EMSCRIPTEN__
+  return loadAssimpScene(path);
+#else
+  throw ValoError("FORMAT", path + ": the web build reads .valo scenes, which the page's TS bridge makes.");
+#endif
+}
+
+}  // namespace valo

@@ -1,0 +1,38 @@
+// The flags valo-native and valo-native-render share with `npx valo render`.
+#pragma once
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/viewer.h"
+
+namespace valo {
+
+struct RenderOptions {
+  std::vector<std::string> files;
+  std::string out;
+  int width = 800;
+  int height = 600;
+  std::optional<FixedView> camera;
+  std::string mode = "phong";
+  std::optional<std::array<float, 4>> background;
+  bool grid = false;
+  std::vector<std::string> shaders;
+  /** valo-native-render: also write the coverage pass here. */
+  std::string triangleIds;
+};
+
+/** Thrown for bad flags: the programs print it with the usage and exit with status 2. */
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput);
+/** Applies the mode name (`wireframe` is Phong with the overlay) to a renderer. */
+void applyMode(Renderer& renderer, const std::string& mode);
+/** Loads `.valo` directly, and `.fbx` (and what else Assimp reads) through Assimp. */
+std::unique_ptr<Scene> loadSceneFile(const std::string& path);
+
+}  // namespace valo

@@ -1,0 +1,53 @@
+// valo-native-render <file.valo|file.fbx>… -o out.png [--size WxH] [--camera …] [--mode …]
+// Headless: a surfaceless EGL context (Mesa llvmpipe without a GPU) and a framebuffer
+// object, with the framing and lights of `npx valo render`. Exit codes as there: 0 ok,
+// 1 the model could not be loaded or drawn, 2 bad usage.
+#include <iostream>
+
+#include "app/options.h"
+#include "errors.h"
+#include "gl/egl_context.h"
+#include "gl/framebuffer.h"
+#include "gl/image.h"
+
+static const char* kUsage =
+    "usage: valo-native-render <file.valo|file.fbx>... -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]\n"
+    "                          [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb]\n"
+    "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n";
+
+int main(int argc, char** argv) {
+  using namespace valo;
+  RenderOptions o;
+  try {
+    o = parseRenderArgs(argc, argv, true);
+  } catch (const std::exception& e) {
+    std::cerr << "valo-native-render: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  try {
+    EglContext context;
+    Renderer renderer;
+    applyMode(renderer, o.mode);
+    if (o.background) renderer.background = *o.background;
+    Viewer viewer;
+    viewer.fixed = o.camera;
+    // Several files overlay at their own origins, as in the viewer.
+    auto content = std::make_unique<Scene>(o.files.size() == 1 ? o.files[0] : "scene");
+    for (const auto& f : o.files) content->add(loadSceneFile(f));
+    viewer.setContent(std::move(content), o.width, o.height);
+    Framebuffer target(o.width, o.height);
+    renderer.render(viewer.world, viewer.camera, &target);
+    const auto pixels = target.readPixels();
+    writePng(o.out, pixels.data(), o.width, o.height);
+    if (!o.triangleIds.empty()) {
+      renderer.renderTriangleIds(viewer.world, viewer.camera, target);
+      const auto ids = target.readPixels();
+      writePng(o.triangleIds, ids.data(), o.width, o.height);
+    }
+    std::cerr << o.out << ": " << o.width << "x" << o.height << ", " << renderer.stats.drawCalls << " draws, " << renderer.stats.triangles << " triangles\n";
+    return 0;
+  } catch (const ValoError& e) {
+    std::cerr << "valo-native-render: " << e.what() << "\n";
+    return 1;
+  }
+}

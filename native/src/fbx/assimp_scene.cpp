@@ -1,0 +1,263 @@
+#include "fbx/assimp_scene.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <map>
+
+#include "errors.h"
+#include "gl/image.h"
+
+namespace valo {
+
+namespace {
+
+std::string baseName(const std::string& p) {
+  const auto slash = p.find_last_of("/\\");
+  return slash == std::string::npos ? p : p.substr(slash + 1);
+}
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+glm::mat4 toGlm(const aiMatrix4x4& m) {
+  // Assimp's matrices are row-major; GLM's are column-major.
+  glm::mat4 out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out[c][r] = m[r][c];
+  return out;
+}
+
+struct Loader {
+  const aiScene* scene;
+  std::string dir;
+  std::string file;
+  std::vector<std::shared_ptr<Material>> materials;
+  std::map<std::string, std::shared_ptr<TextureSource>> textures;
+
+  std::shared_ptr<TextureSource> texture(const aiMaterial* m, aiTextureType type, ColorSpace space) {
+    aiString path;
+    if (m->GetTexture(type, 0, &path) != AI_SUCCESS) return nullptr;
+    const std::string p = path.C_Str();
+    const std::string key = p + (space == ColorSpace::Srgb ? "#srgb" : "#linear");
+    if (auto it = textures.find(key); it != textures.end()) return it->second;
+    RawImage image;
+    try {
+      if (const aiTexture* t = scene->GetEmbeddedTexture(p.c_str())) {
+        if (t->mHeight == 0) image = decodeImage(reinterpret_cast<const std::uint8_t*>(t->pcData), t->mWidth, p);
+        else {
+          image.width = static_cast<int>(t->mWidth);
+          image.height = static_cast<int>(t->mHeight);
+          for (unsigned i = 0; i < t->mWidth * t->mHeight; ++i) {
+            const aiTexel& x = t->pcData[i];
+            image.data.insert(image.data.end(), {x.r, x.g, x.b, x.a});
+          }
+        }
+      } else {
+        // The path as written, relative to the model, then the base name beside it.
+        std::string normalized = p;
+        for (auto& c : normalized) if (c == '\\') c = '/';
+        std::vector<std::string> candidates;
+        if (!normalized.empty() && normalized[0] != '/' && normalized.find(':') == std::string::npos) candidates.push_back(dir + "/" + normalized);
+        candidates.push_back(dir + "/" + baseName(normalized));
+        candidates.push_back(dir + "/" + lower(baseName(normalized)));
+        bool found = false;
+        for (const auto& c : candidates) {
+          std::ifstream in(c, std::ios::binary);
+          if (!in) continue;
+          std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+          image = decodeImage(bytes.data(), bytes.size(), baseName(c));
+          found = true;
+          break;
+        }
+        if (!found) throw ValoError("FBX_TEXTURE_MISSING", p + ": texture not found beside the model");
+      }
+    } catch (const ValoError& e) {
+      std::cerr << "valo: warning: " << file << ": " << e.what() << "; a checker is shown instead.\n";
+      image = checker();
+    }
+    auto s = std::make_shared<TextureSource>();
+    s->name = baseName(p);
+    s->width = image.width;
+    s->height = image.height;
+    s->pixels = std::move(image.data);
+    s->colorSpace = space;
+    textures[key] = s;
+    return s;
+  }
+
+  /** Magenta and black, as the TS bridge's missing-texture checker. */
+  static RawImage checker() {
+    RawImage img;
+    img.width = img.height = 64;
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        const bool on = ((x / 8) + (y / 8)) % 2 == 0;
+        img.data.insert(img.data.end(), {static_cast<std::uint8_t>(on ? 255 : 0), 0, static_cast<std::uint8_t>(on ? 255 : 0), 255});
+      }
+    return img;
+  }
+
+  void loadMaterials() {
+    for (unsigned i = 0; i < scene->mNumMaterials; ++i) {
+      const aiMaterial* m = scene->mMaterials[i];
+      auto mat = std::make_shared<Material>();
+      aiString name;
+      if (m->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) mat->name = name.C_Str();
+      aiColor3D c;
+      if (m->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) mat->diffuse = {c.r, c.g, c.b};
+      mat->ambient = mat->diffuse;
+      if (m->Get(AI_MATKEY_COLOR_AMBIENT, c) == AI_SUCCESS && (c.r > 0 || c.g > 0 || c.b > 0)) mat->ambient = {c.r, c.g, c.b};
+      if (m->Get(AI_MATKEY_COLOR_SPECULAR, c) == AI_SUCCESS) mat->specular = {c.r, c.g, c.b};
+      if (m->Get(AI_MATKEY_COLOR_EMISSIVE, c) == AI_SUCCESS) mat->emissive = {c.r, c.g, c.b};
+      float f = 0;
+      if (m->Get(AI_MATKEY_SHININESS, f) == AI_SUCCESS && f > 0) mat->shininess = f;
+      if (m->Get(AI_MATKEY_OPACITY, f) == AI_SUCCESS) mat->opacity = std::clamp(f, 0.0f, 1.0f);
+      int twoSided = 0;
+      if (m->Get(AI_MATKEY_TWOSIDED, twoSided) == AI_SUCCESS) mat->doubleSided = twoSided != 0;
+      if (auto t = texture(m, aiTextureType_DIFFUSE, ColorSpace::Srgb)) mat->maps[MapSlot::Diffuse] = t;
+      if (auto t = texture(m, aiTextureType_NORMALS, ColorSpace::Linear)) mat->maps[MapSlot::Normal] = t;
+      else if (auto b = texture(m, aiTextureType_HEIGHT, ColorSpace::Linear)) mat->maps[MapSlot::Bump] = b;
+      if (auto t = texture(m, aiTextureType_SPECULAR, ColorSpace::Srgb)) mat->maps[MapSlot::Specular] = t;
+      if (auto t = texture(m, aiTextureType_EMISSIVE, ColorSpace::Srgb)) mat->maps[MapSlot::Emissive] = t;
+      if (auto t = texture(m, aiTextureType_OPACITY, ColorSpace::Linear)) mat->maps[MapSlot::Opacity] = t;
+      materials.push_back(std::move(mat));
+    }
+    if (materials.empty()) materials.push_back(std::make_shared<Material>());
+  }
+
+  /** The node's meshes as one valo Mesh: shared layout, one submesh per Assimp mesh. */
+  std::shared_ptr<Mesh> mesh(const aiNode* node) {
+    bool uv = false, color = false;
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
+      uv = uv || m->HasTextureCoords(0);
+      color = color || m->HasVertexColors(0);
+    }
+    auto out = std::make_shared<Mesh>();
+    out->name = node->mName.C_Str();
+    Geometry& g = out->geometry;
+    GLuint offset = 0;
+    g.layout.attributes.push_back({"aPosition", 3, GL_FLOAT, false, offset});
+    offset += 12;
+    g.layout.attributes.push_back({"aNormal", 3, GL_FLOAT, false, offset});
+    offset += 12;
+    if (uv) g.layout.attributes.push_back({"aUv", 2, GL_FLOAT, false, offset}), offset += 8;
+    if (color) g.layout.attributes.push_back({"aColor", 4, GL_FLOAT, false, offset}), offset += 16;
+    g.layout.stride = static_cast<GLsizei>(offset);
+    std::vector<float> vertices;
+    std::vector<std::uint32_t> indices;
+    std::map<unsigned, int> materialSlot;
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
+      if (!(m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
+      const auto base = static_cast<std::uint32_t>(vertices.size() / (offset / 4));
+      for (unsigned v = 0; v < m->mNumVertices; ++v) {
+        const aiVector3D& p = m->mVertices[v];
+        vertices.insert(vertices.end(), {p.x, p.y, p.z});
+        g.bounds.expand({p.x, p.y, p.z});
+        const aiVector3D n = m->HasNormals() ? m->mNormals[v] : aiVector3D(0, 0, 1);
+        vertices.insert(vertices.end(), {n.x, n.y, n.z});
+        if (uv) {
+          const aiVector3D t = m->HasTextureCoords(0) ? m->mTextureCoords[0][v] : aiVector3D(0, 0, 0);
+          vertices.insert(vertices.end(), {t.x, t.y});
+        }
+        if (color) {
+          const aiColor4D c = m->HasVertexColors(0) ? m->mColors[0][v] : aiColor4D(1, 1, 1, 1);
+          vertices.insert(vertices.end(), {c.r, c.g, c.b, c.a});
+        }
+      }
+      const int start = static_cast<int>(indices.size());
+      for (unsigned f = 0; f < m->mNumFaces; ++f) {
+        const aiFace& face = m->mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines from mixed meshes
+        for (int c = 0; c < 3; ++c) indices.push_back(base + face.mIndices[c]);
+      }
+      const unsigned mi = m->mMaterialIndex < materials.size() ? m->mMaterialIndex : 0;
+      auto [it, inserted] = materialSlot.try_emplace(mi, static_cast<int>(out->materials.size()));
+      if (inserted) out->materials.push_back(materials[mi]);
+      out->submeshes.push_back({start, static_cast<int>(indices.size()) - start, it->second});
+    }
+    if (indices.empty()) return nullptr;
+    g.vertexCount = static_cast<int>(vertices.size() / (offset / 4));
+    g.vertices.resize(vertices.size() * 4);
+    std::memcpy(g.vertices.data(), vertices.data(), g.vertices.size());
+    g.indexCount = static_cast<int>(indices.size());
+    if (g.vertexCount <= 0x10000) {
+      g.indexType = GL_UNSIGNED_SHORT;
+      g.indices.resize(indices.size() * 2);
+      for (size_t i = 0; i < indices.size(); ++i) {
+        const auto s = static_cast<std::uint16_t>(indices[i]);
+        std::memcpy(&g.indices[i * 2], &s, 2);
+      }
+    } else {
+      g.indexType = GL_UNSIGNED_INT;
+      g.indices.resize(indices.size() * 4);
+      std::memcpy(g.indices.data(), indices.data(), g.indices.size());
+    }
+    return out;
+  }
+
+  void fill(Node& node, const aiNode* n) {
+    Node* out = &node;
+    out->matrix = toGlm(n->mTransformation);
+    if (n->mNumMeshes) out->mesh = mesh(n);
+    for (unsigned i = 0; i < scene->mNumLights; ++i) {
+      const aiLight* l = scene->mLights[i];
+      if (l->mName != n->mName) continue;
+      Light light;
+      light.color = {l->mColorDiffuse.r, l->mColorDiffuse.g, l->mColorDiffuse.b};
+      light.intensity = 1;
+      light.direction = {l->mDirection.x, l->mDirection.y, l->mDirection.z};
+      if (light.direction == glm::vec3(0.0f)) light.direction = {0, 0, -1};
+      light.attenuation = {l->mAttenuationConstant, l->mAttenuationLinear, l->mAttenuationQuadratic};
+      if (light.attenuation == glm::vec3(0.0f)) light.attenuation = {1, 0, 0};
+      switch (l->mType) {
+        case aiLightSource_DIRECTIONAL: light.kind = LightKind::Directional; break;
+        case aiLightSource_SPOT:
+          light.kind = LightKind::Spot;
+          light.innerAngle = static_cast<float>(l->mAngleInnerCone * 90 / M_PI);
+          light.outerAngle = static_cast<float>(l->mAngleOuterCone * 90 / M_PI);
+          break;
+        case aiLightSource_AMBIENT: light.kind = LightKind::Ambient; break;
+        default: light.kind = LightKind::Point; break;
+      }
+      out->light = light;
+    }
+    for (unsigned i = 0; i < n->mNumChildren; ++i) {
+      auto child = std::make_unique<Node>(n->mChildren[i]->mName.C_Str());
+      fill(*child, n->mChildren[i]);
+      out->add(std::move(child));
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Scene> loadAssimpScene(const std::string& path) {
+  Assimp::Importer importer;
+  // Welding by exact equality of every attribute keeps per-polygon-vertex seams.
+  const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals | aiProcess_SortByPType |
+                                                 aiProcess_ValidateDataStructure);
+  const std::string file = baseName(path);
+  if (!s || !s->mRootNode) {
+    throw ValoError("FBX_PARSE", file + ": Assimp could not read this file (" + importer.GetErrorString() + "). It may be damaged; re-export it as binary FBX 7.x, or convert it with `npx valo convert`.");
+  }
+  const auto slash = path.find_last_of("/\\");
+  Loader loader{s, slash == std::string::npos ? "." : path.substr(0, slash), file, {}, {}};
+  loader.loadMaterials();
+  auto scene = std::make_unique<Scene>(file);
+  loader.fill(*scene, s->mRootNode);
+  scene->name = file;
+  scene->updateWorldMatrix();
+  return scene;
+}
+
+}  // namespace valo

@@ -1,0 +1,55 @@
+#include "gl/image.h"
+
+#include <cstdio>
+#include <memory>
+
+#ifndef __EMSCRIPTEN__
+#include <png.h>
+#endif
+
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_NO_STDIO
+#define STBI_NO_HDR
+#define STBI_NO_LINEAR
+#include <stb/stb_image.h>
+
+#include "errors.h"
+
+namespace valo {
+
+#ifndef __EMSCRIPTEN__
+void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height) {
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!file) throw ValoError("PNG_WRITE", path + ": cannot open the file for writing.");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!png || !info) {
+    png_destroy_write_struct(&png, &info);
+    throw ValoError("PNG_WRITE", path + ": libpng could not start.");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    throw ValoError("PNG_WRITE", path + ": writing the PNG failed (disk full?).");
+  }
+  png_init_io(png, file.get());
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y) png_write_row(png, rgba + static_cast<size_t>(y) * width * 4);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+}
+#endif
+
+RawImage decodeImage(const std::uint8_t* bytes, std::size_t length, const std::string& name) {
+  int w = 0, h = 0, channels = 0;
+  std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_memory(bytes, static_cast<int>(length), &w, &h, &channels, 4), &stbi_image_free);
+  if (!data) throw ValoError("IMAGE_DECODE", name + ": the image could not be decoded (" + stbi_failure_reason() + "). valo reads PNG, JPEG, BMP, GIF and TGA here.");
+  RawImage out;
+  out.width = w;
+  out.height = h;
+  out.data.assign(data.get(), data.get() + static_cast<size_t>(w) * h * 4);
+  return out;
+}
+
+}  // namespace valo

@@ -1,0 +1,73 @@
+#include "gl/texture.h"
+
+#include <algorithm>
+
+#include "errors.h"
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#endif
+
+namespace valo {
+
+namespace {
+constexpr GLenum kMaxAnisotropy = 0x84FF;  // GL_MAX_TEXTURE_MAX_ANISOTROPY(_EXT)
+constexpr GLenum kAnisotropy = 0x84FE;     // GL_TEXTURE_MAX_ANISOTROPY(_EXT)
+
+GLint wrapEnum(Wrap w) {
+  switch (w) {
+    case Wrap::Clamp: return GL_CLAMP_TO_EDGE;
+    case Wrap::Mirror: return GL_MIRRORED_REPEAT;
+    case Wrap::Repeat: break;
+  }
+  return GL_REPEAT;
+}
+}  // namespace
+
+float maxAnisotropy() {
+  static const float value = [] {
+#ifdef __EMSCRIPTEN__
+    // The web build's context enables the extension when it is made (app/web_main.cpp).
+    const bool has = emscripten_webgl_get_current_context() != 0;
+#else
+    const bool has = epoxy_gl_version() >= 46 || epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic") || epoxy_has_gl_extension("GL_EXT_texture_filter_anisotropic");
+#endif
+    GLfloat v = 0;
+    if (has) {
+      glGetFloatv(kMaxAnisotropy, &v);
+      if (glGetError() != GL_NO_ERROR) v = 0;
+    }
+    return v;
+  }();
+  return value;
+}
+
+Texture::Texture(const std::uint8_t* pixels, int width, int height, const TextureOptions& o) : width_(width), height_(height) {
+  if (width < 1 || height < 1) throw ValoError("TEXTURE_SIZE", o.name + ": a texture needs at least one pixel.");
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+  if (width > maxSize || height > maxSize) {
+    throw ValoError("TEXTURE_SIZE", o.name + ": " + std::to_string(width) + "x" + std::to_string(height) + " is larger than this device's MAX_TEXTURE_SIZE of " + std::to_string(maxSize) + ".");
+  }
+  glGenTextures(1, &handle_);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, handle_);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, o.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  if (o.mipmaps) glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, o.mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrapEnum(o.wrapS));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrapEnum(o.wrapT));
+  const float level = std::min(o.anisotropy, maxAnisotropy());
+  if (o.mipmaps && level > 1) glTexParameterf(GL_TEXTURE_2D, kAnisotropy, level);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  bytes_ = static_cast<std::size_t>(width) * height * 4;
+  if (o.mipmaps) bytes_ = bytes_ * 4 / 3;
+}
+
+Texture::~Texture() {
+  if (handle_) glDeleteTextures(1, &handle_);
+}
+
+}  // namespace valo

@@ -1,0 +1,48 @@
+// Mirrors src/gl/texture.ts: an RGBA8 image on the GPU, sRGB or linear, with mipmaps and
+// the device's full anisotropic filtering, as the TS core sets it up.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "gl/gl.h"
+
+namespace valo {
+
+enum class ColorSpace { Srgb, Linear };
+enum class Wrap { Repeat, Clamp, Mirror };
+
+struct TextureOptions {
+  ColorSpace colorSpace = ColorSpace::Srgb;
+  Wrap wrapS = Wrap::Repeat;
+  Wrap wrapT = Wrap::Repeat;
+  bool mipmaps = true;
+  /** Up to the device's maximum; 1 (off) by default, as in the TS core: the extension leaves
+   * its sample pattern to each implementation, so frames would differ between devices. */
+  float anisotropy = 1;
+  std::string name = "texture";
+};
+
+class Texture {
+ public:
+  /** `pixels` are RGBA8, top row first, not premultiplied (what .valo files hold). */
+  Texture(const std::uint8_t* pixels, int width, int height, const TextureOptions& options = {});
+  ~Texture();
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
+
+  GLuint handle() const { return handle_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /** Bytes on the GPU, the mip chain included (4/3 of the base level). */
+  std::size_t byteLength() const { return bytes_; }
+
+ private:
+  GLuint handle_ = 0;
+  int width_, height_;
+  std::size_t bytes_ = 0;
+};
+
+/** The largest anisotropy the context offers, or 0 without the extension. */
+float maxAnisotropy();
+
+}  // namespace valo

@@ -1,0 +1,98 @@
+// Mirrors src/render/renderer.ts: draws a Scene with a Camera into a Framebuffer (or the
+// window's default framebuffer). The draw list is sorted to change program, then
+// material, then vertex array as rarely as possible; transparent submeshes follow, back
+// to front. Everything goes through the state cache, which counts real GL calls.
+#pragma once
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl/buffer.h"
+#include "gl/framebuffer.h"
+#include "gl/program.h"
+#include "gl/state.h"
+#include "gl/texture.h"
+#include "gl/vertex_array.h"
+#include "render/frame_uniforms.h"
+#include "scene/camera.h"
+#include "scene/node.h"
+
+namespace valo {
+
+/** How surfaces are shaded, as src/render/modes.ts; the value is MODE in shaders/modes.glsl. */
+enum class LightingMode { Phong = 0, Gouraud = 1, Blinn = 2, Unlit = 3, Normals = 4, Uv = 5 };
+
+/** `phong`, `gouraud`, …, as the TS core names them; throws ValoError for other names. */
+LightingMode lightingModeFromName(const std::string& name);
+
+struct RenderStats : GLStats {
+  int objects = 0;
+  int culled = 0;
+};
+
+/** Directional, point and spot lights in a frame. */
+using LightCounts = std::array<int, 3>;
+
+class Renderer {
+ public:
+  explicit Renderer(std::string shaderDir = VALO_SHADER_DIR);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  LightingMode mode = LightingMode::Phong;
+  /** Barycentric wireframe drawn over the shaded surface. */
+  bool wireframe = false;
+  /** Clear colour, RGBA 0..1. */
+  std::array<float, 4> background{0.08f, 0.09f, 0.11f, 1.0f};
+  bool srgbOutput = true;
+  bool frustumCulling = true;
+  /** Anisotropic filtering for textures uploaded from now on; 1 (off) by default, as in the TS core. */
+  float anisotropy = 1;
+  FrameSettings frameSettings;
+  /** Counters of the last rendered frame. */
+  RenderStats stats;
+  StateCache state;
+
+  /** Draws into `target`, or into the bound default framebuffer of `width` × `height` without one. */
+  void render(Scene& scene, Camera& camera, Framebuffer* target, int width = 0, int height = 0);
+  /** Links (or returns) the program for a mode, overlay, light counts and material maps. */
+  Program& program(LightingMode mode, bool wire, const LightCounts& lights, int maps);
+#ifndef VALO_GLES
+  /**
+   * The coverage pass: every pixel gets the id of the draw and triangle that cover it (0
+   * for none), from the same vertex shader and draw list as render(). The parity suite
+   * finds triangle edges in it.
+   */
+  void renderTriangleIds(Scene& scene, Camera& camera, Framebuffer& target);
+#endif
+  /** Bytes of every buffer and texture this renderer has allocated. */
+  std::size_t gpuBytes() const;
+
+ private:
+  struct GpuGeometry;
+  struct DrawItem;
+  GpuGeometry& gpuGeometry(const Mesh& mesh);
+  Texture& texture(const TextureSource& source);
+  void draw(const DrawItem& item);
+  /** Culls, sorts and binds the frame; returns the opaque and the transparent draws. */
+  std::pair<std::vector<DrawItem>, std::vector<DrawItem>> prepare(Scene& scene, Camera& camera, Framebuffer* target, int width, int height);
+  std::unique_ptr<Program> idProgram_;
+
+  std::string shaderDir_;
+  std::map<std::string, std::string> includes_;
+  std::vector<ShaderFile> files_;
+  std::map<std::string, std::pair<std::unique_ptr<Program>, int>> programs_;
+  std::map<const Mesh*, std::unique_ptr<GpuGeometry>> geometries_;
+  std::map<const TextureSource*, std::unique_ptr<Texture>> textures_;
+  std::unique_ptr<Buffer> frameBuffer_;
+  std::array<float, FRAME_FLOATS> frameData_{};
+  std::array<float, FRAME_FLOATS> frameUploaded_{};
+  bool frameValid_ = false;
+  int nextGeometryId_ = 1;
+  bool warnedLights_ = false;
+};
+
+}  // namespace valo

@@ -1,0 +1,65 @@
+// Pixel parity between two renders of the same frame: how many pixels are identical, how
+// many within 1 per channel, the largest difference, and which of the others lie off every
+// triangle edge, judged from a coverage image that gives each pixel the id of the triangle
+// covering it (valo-native-render --triangle-ids).
+
+export interface Image {
+  width: number;
+  height: number;
+  data: Uint8Array;
+}
+
+export interface Parity {
+  pixels: number;
+  identical: number;
+  within1: number;
+  maxDiff: number;
+  /** Pixels more than 1 off that are not triangle-edge pixels (only with a coverage image). */
+  offEdge: number;
+  /** Where they are, for the report (at most 10). */
+  offEdgeAt: [number, number][];
+}
+
+/** An edge pixel has a neighbour (3×3) covered by another triangle, or by none. */
+export function edgeMask(ids: Image): Uint8Array {
+  const { width: w, height: h, data } = ids;
+  const id = (x: number, y: number) => {
+    const i = (y * w + x) * 4;
+    return data[i]! | (data[i + 1]! << 8) | (data[i + 2]! << 16) | (data[i + 3]! << 24);
+  };
+  const mask = new Uint8Array(w * h);
+  for (let y = 0; y < h; y++)
+    for (let x = 0; x < w; x++) {
+      const here = id(x, y);
+      let edge = false;
+      for (let dy = -1; dy <= 1 && !edge; dy++)
+        for (let dx = -1; dx <= 1 && !edge; dx++) {
+          const nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          if (id(nx, ny) !== here) edge = true;
+        }
+      mask[y * w + x] = edge ? 1 : 0;
+    }
+  return mask;
+}
+
+export function compareImages(reference: Image, candidate: Image, ids?: Image): Parity {
+  if (reference.width !== candidate.width || reference.height !== candidate.height) {
+    throw new Error(`the images differ in size: ${reference.width}x${reference.height} and ${candidate.width}x${candidate.height}`);
+  }
+  const mask = ids ? edgeMask(ids) : null;
+  const n = reference.width * reference.height;
+  const out: Parity = { pixels: n, identical: 0, within1: 0, maxDiff: 0, offEdge: 0, offEdgeAt: [] };
+  for (let i = 0; i < n; i++) {
+    let d = 0;
+    for (let c = 0; c < 4; c++) d = Math.max(d, Math.abs(reference.data[i * 4 + c]! - candidate.data[i * 4 + c]!));
+    if (d === 0) out.identical++;
+    if (d <= 1) out.within1++;
+    else if (mask && !mask[i]) {
+      out.offEdge++;
+      if (out.offEdgeAt.length < 10) out.offEdgeAt.push([i % reference.width, Math.floor(i / reference.width)]);
+    }
+    out.maxDiff = Math.max(out.maxDiff, d);
+  }
+  return out;
+}
