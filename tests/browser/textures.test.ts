@@ -131,11 +131,14 @@ describe('textures', () => {
     expect(pixel(img, 4, 1, 1)).toEqual([200, 200, 200, 200]);
   });
 
-  test('anisotropic filtering is set where the extension exists', () => {
+  test('anisotropic filtering is off by default and set, up to the maximum, when asked for', () => {
     const { ctx, texture } = drawTexture({ width: 4, height: 4, data: new Uint8Array(64) }, 1, {});
     const gl = ctx.gl;
-    if (ctx.anisotropyEnum === null) return;
+    expect(ctx.anisotropyEnum).not.toBeNull(); // SwiftShader has the extension
     ctx.state.bindTexture(0, gl.TEXTURE_2D, texture.handle);
-    expect(gl.getTexParameter(gl.TEXTURE_2D, ctx.anisotropyEnum)).toBe(ctx.caps.maxAnisotropy);
+    expect(gl.getTexParameter(gl.TEXTURE_2D, ctx.anisotropyEnum!)).toBe(1);
+    const asked = drawTexture({ width: 4, height: 4, data: new Uint8Array(64) }, 1, { anisotropy: 64 }, ctx).texture;
+    ctx.state.bindTexture(0, gl.TEXTURE_2D, asked.handle);
+    expect(gl.getTexParameter(gl.TEXTURE_2D, ctx.anisotropyEnum!)).toBe(ctx.caps.maxAnisotropy);
   });
 });
