@@ -5,6 +5,7 @@
 import { mat4 } from 'gl-matrix';
 import { ValoError } from '../errors.js';
 import { imageSize, isRawImage, type ImageSource, type RawImage } from '../gl/image.js';
+import { buildMipChain } from '../gl/mipmaps.js';
 import type { AttributeType, VertexAttribute } from '../gl/vertex-array.js';
 import type { Bounds } from '../scene/bounds.js';
 import { Camera } from '../scene/camera.js';
@@ -78,6 +79,8 @@ export interface ValoTexture {
   width: number;
   height: number;
   pixels: ValoView;
+  /** Levels 1 and down to 1×1, each max(1, floor(size / 2)) of the one above (src/gl/mipmaps.ts). */
+  mipmaps: ValoView[];
   colorSpace: 'srgb' | 'linear';
   wrapS: 'repeat' | 'clamp' | 'mirror';
   wrapT: 'repeat' | 'clamp' | 'mirror';
@@ -192,6 +195,7 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
       width: raw.width,
       height: raw.height,
       pixels: addBytes(new Uint8Array(raw.data.buffer, raw.data.byteOffset, raw.data.byteLength)),
+      mipmaps: (t.mipLevels ?? buildMipChain(raw, t.colorSpace)).map((l) => addBytes(new Uint8Array(l.data.buffer, l.data.byteOffset, l.data.byteLength))),
       colorSpace: t.colorSpace,
       wrapS: t.wrapS,
       wrapT: t.wrapT,
@@ -346,7 +350,22 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     const data = slice(t.pixels, what);
     if (data.byteLength !== w * h * 4 || w < 1 || h < 1) fail('VALO_RANGE', `${what} has ${data.byteLength} bytes of pixels; ${w}×${h} RGBA8 needs ${w * h * 4}.`);
     const image: RawImage = { width: w, height: h, data };
-    return new TextureSource(image, { name: String(t.name), colorSpace: t.colorSpace === 'linear' ? 'linear' : 'srgb', wrapS: t.wrapS ?? 'repeat', wrapT: t.wrapT ?? 'repeat' });
+    const mipLevels: RawImage[] = [];
+    let [lw, lh] = [w, h];
+    for (const [k, v] of list(t.mipmaps, `${what} mipmaps`).entries()) {
+      [lw, lh] = [Math.max(1, lw >> 1), Math.max(1, lh >> 1)];
+      const level = slice(v, `${what} mip level ${k + 1}`);
+      if (level.byteLength !== lw * lh * 4) fail('VALO_RANGE', `${what} mip level ${k + 1} has ${level.byteLength} bytes; ${lw}×${lh} RGBA8 needs ${lw * lh * 4}.`);
+      mipLevels.push({ width: lw, height: lh, data: level });
+    }
+    if (lw > 1 || lh > 1) fail('VALO_RANGE', `${what}'s mip chain stops at ${lw}×${lh}; it must go down to 1×1.`);
+    return new TextureSource(image, {
+      name: String(t.name),
+      colorSpace: t.colorSpace === 'linear' ? 'linear' : 'srgb',
+      wrapS: t.wrapS ?? 'repeat',
+      wrapT: t.wrapT ?? 'repeat',
+      mipLevels,
+    });
   });
   const materials = list(doc.materials, 'materials').map((m, i) => {
     const what = `material ${i} (${m.name})`;

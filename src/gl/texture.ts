@@ -1,4 +1,5 @@
 import type { GLContext, GLResource } from './context.js';
+import type { RawImage } from './tga.js';
 import { downscaleRaw, imageSize, isRawImage, toRawImage, type ImageSource } from './image.js';
 
 export type Wrap = 'repeat' | 'clamp' | 'mirror';
@@ -10,6 +11,8 @@ export interface TextureOptions {
   source: ImageSource;
   colorSpace?: ColorSpace;
   mipmaps?: boolean;
+  /** Levels 1 and down of a ready-made mip chain (a .valo file's), uploaded in place of generateMipmap. */
+  mipLevels?: readonly RawImage[];
   wrapS?: Wrap;
   wrapT?: Wrap;
   minFilter?: Filter;
@@ -85,7 +88,11 @@ export class Texture implements GLResource {
     }
     state.count();
     const mip = o.mipmaps ?? true;
-    if (mip) {
+    const levels = o.mipLevels && this.source === o.source ? o.mipLevels : null;
+    if (mip && levels) {
+      for (const [i, l] of levels.entries()) gl.texImage2D(gl.TEXTURE_2D, i + 1, internal, l.width, l.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, l.data);
+      state.count();
+    } else if (mip) {
       gl.generateMipmap(gl.TEXTURE_2D);
       state.count();
     }

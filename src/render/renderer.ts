@@ -264,6 +264,7 @@ export class Renderer {
           wrapT: source.wrapT,
           name: source.name,
           anisotropy: this.anisotropy,
+          ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}),
         }),
       );
       this.textures.set(source, t);

@@ -1,4 +1,4 @@
-import type { ImageSource } from '../gl/image.js';
+import type { ImageSource, RawImage } from '../gl/image.js';
 import type { ColorSpace, Wrap } from '../gl/texture.js';
 
 export type RGB = [number, number, number];
@@ -10,12 +10,15 @@ export class TextureSource {
   colorSpace: ColorSpace;
   wrapS: Wrap;
   wrapT: Wrap;
-  constructor(image: ImageSource, o: { name?: string; colorSpace?: ColorSpace; wrapS?: Wrap; wrapT?: Wrap } = {}) {
+  /** A ready-made mip chain (levels 1 and down), as .valo files carry; otherwise the GPU builds one. */
+  mipLevels?: RawImage[];
+  constructor(image: ImageSource, o: { name?: string; colorSpace?: ColorSpace; wrapS?: Wrap; wrapT?: Wrap; mipLevels?: RawImage[] } = {}) {
     this.image = image;
     this.name = o.name ?? 'texture';
     this.colorSpace = o.colorSpace ?? 'srgb';
     this.wrapS = o.wrapS ?? 'repeat';
     this.wrapT = o.wrapT ?? 'repeat';
+    if (o.mipLevels) this.mipLevels = o.mipLevels;
   }
 }
 

@@ -17,14 +17,14 @@ export const UPDATE = process.env.UPDATE_GOLDENS === '1';
 export const THRESHOLD = 0.01;
 export const MAX_DIFF_FRACTION = 0.0001;
 
-/** Serves ../shared/corpus under /__corpus/ so the page loads corpus files from its own origin. */
-function corpusRoute(): Plugin {
+/** Serves a folder under a path prefix, so the page loads its files from its own origin. */
+function dirRoute(prefix: string, dir: string): Plugin {
   return {
-    name: 'valo-test-corpus',
+    name: `valo-test-files${prefix.replace(/\W/g, '-')}`,
     configureServer(s) {
-      s.middlewares.use('/__corpus/', (req, res, next) => {
-        const path = join(CORPUS, decodeURIComponent((req.url ?? '').split('?')[0]!));
-        if (!path.startsWith(CORPUS) || !existsSync(path)) return next();
+      s.middlewares.use(prefix, (req, res, next) => {
+        const path = join(dir, decodeURIComponent((req.url ?? '').split('?')[0]!));
+        if (!path.startsWith(dir) || !existsSync(path)) return next();
         res.setHeader('content-type', 'application/octet-stream');
         res.end(readFileSync(path));
       });
@@ -37,12 +37,13 @@ export class Harness {
   browser!: Browser;
   url!: string;
 
-  async start(): Promise<void> {
+  /** `routes` maps more path prefixes to folders, beside ../shared/corpus at /__corpus/. */
+  async start(routes: Record<string, string> = {}): Promise<void> {
     this.server = await createServer({
       configFile: join(ROOT, 'vite.config.ts'),
       server: { port: 0, strictPort: false, hmr: false },
       logLevel: 'silent',
-      plugins: [corpusRoute()],
+      plugins: [dirRoute('/__corpus/', CORPUS), ...Object.entries(routes).map(([p, d]) => dirRoute(p, d))],
     });
     await this.server.listen();
     this.url = this.server.resolvedUrls!.local[0]!;

@@ -1,5 +1,6 @@
 #include "format/valo_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -123,6 +124,20 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
                                  std::to_string(static_cast<size_t>(s->width) * s->height * 4) + ".");
       }
       s->pixels.assign(data, data + length);
+      int lw = s->width, lh = s->height;
+      size_t level = 0;
+      for (const auto& v : r.list(t, "mipmaps")) {
+        ++level;
+        lw = std::max(1, lw / 2);
+        lh = std::max(1, lh / 2);
+        const auto [ldata, llength] = r.view(v, what + " mip level " + std::to_string(level));
+        if (llength != static_cast<size_t>(lw) * lh * 4) {
+          r.fail("VALO_RANGE", what + " mip level " + std::to_string(level) + " has " + std::to_string(llength) + " bytes; " + std::to_string(lw) + "x" + std::to_string(lh) + " RGBA8 needs " +
+                                   std::to_string(static_cast<size_t>(lw) * lh * 4) + ".");
+        }
+        s->mipLevels.emplace_back(ldata, ldata + llength);
+      }
+      if (lw > 1 || lh > 1) r.fail("VALO_RANGE", what + "'s mip chain stops at " + std::to_string(lw) + "x" + std::to_string(lh) + "; it must go down to 1x1.");
       s->colorSpace = t.value("colorSpace", "srgb") == "linear" ? ColorSpace::Linear : ColorSpace::Srgb;
       s->wrapS = wrap(t.value("wrapS", json()));
       s->wrapT = wrap(t.value("wrapT", json()));

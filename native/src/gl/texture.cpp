@@ -42,7 +42,10 @@ float maxAnisotropy() {
   return value;
 }
 
-Texture::Texture(const std::uint8_t* pixels, int width, int height, const TextureOptions& o) : width_(width), height_(height) {
+Texture::Texture(const std::uint8_t* pixels, int width, int height, const TextureOptions& o) : Texture(pixels, width, height, {}, o) {}
+
+Texture::Texture(const std::uint8_t* pixels, int width, int height, const std::vector<std::vector<std::uint8_t>>& levels, const TextureOptions& o)
+    : width_(width), height_(height) {
   if (width < 1 || height < 1) throw ValoError("TEXTURE_SIZE", o.name + ": a texture needs at least one pixel.");
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
@@ -53,8 +56,19 @@ Texture::Texture(const std::uint8_t* pixels, int width, int height, const Textur
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, handle_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, o.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-  if (o.mipmaps) glGenerateMipmap(GL_TEXTURE_2D);
+  const GLint internal = o.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+  glTexImage2D(GL_TEXTURE_2D, 0, internal, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  if (o.mipmaps && !levels.empty()) {
+    int w = width, h = height;
+    for (size_t i = 0; i < levels.size(); ++i) {
+      w = std::max(1, w / 2);
+      h = std::max(1, h / 2);
+      if (levels[i].size() != static_cast<size_t>(w) * h * 4) throw ValoError("TEXTURE_MIPS", o.name + ": mip level " + std::to_string(i + 1) + " is not " + std::to_string(w) + "x" + std::to_string(h) + " RGBA8.");
+      glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(i + 1), internal, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, levels[i].data());
+    }
+  } else if (o.mipmaps) {
+    glGenerateMipmap(GL_TEXTURE_2D);
+  }
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, o.mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrapEnum(o.wrapS));

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "gl/gl.h"
 
@@ -26,6 +27,8 @@ class Texture {
  public:
   /** `pixels` are RGBA8, top row first, not premultiplied (what .valo files hold). */
   Texture(const std::uint8_t* pixels, int width, int height, const TextureOptions& options = {});
+  /** With a ready-made mip chain: levels 1 and down to 1x1, each max(1, size / 2) of the one above. */
+  Texture(const std::uint8_t* pixels, int width, int height, const std::vector<std::vector<std::uint8_t>>& mipLevels, const TextureOptions& options = {});
   ~Texture();
   Texture(const Texture&) = delete;
   Texture& operator=(const Texture&) = delete;

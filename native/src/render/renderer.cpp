@@ -197,7 +197,7 @@ Texture& Renderer::texture(const TextureSource& s) {
     o.wrapT = s.wrapT;
     o.name = s.name;
     o.anisotropy = anisotropy;
-    slot = std::make_unique<Texture>(s.pixels.data(), s.width, s.height, o);
+    slot = std::make_unique<Texture>(s.pixels.data(), s.width, s.height, s.mipLevels, o);
     state.reset();
   }
   return *slot;
@@ -258,6 +258,8 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
       const std::string key = programKey(mode, wireframe, counts, mapBits(*item.material));
       item.program = &program(mode, wireframe, counts, mapBits(*item.material));
       item.programId = programs_.at(key).second;
+      // Uploads happen here, before the draws: creating a texture binds behind the cache.
+      for (const auto& [slot, source] : item.material->maps) texture(*source);
     }
   }
   std::stable_sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {

@@ -18,6 +18,8 @@ struct TextureSource {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> pixels;
+  /** Levels 1 and down to 1×1 when the file carries them (.valo); otherwise the GPU builds the chain. */
+  std::vector<std::vector<std::uint8_t>> mipLevels;
   ColorSpace colorSpace = ColorSpace::Srgb;
   Wrap wrapS = Wrap::Repeat;
   Wrap wrapT = Wrap::Repeat;

@@ -1,0 +1,129 @@
+// The parity suite: the TS core in Chromium is the reference; the C++ twin on llvmpipe
+// (valo-native-render) draws the same .valo scenes, written by the TS bridge, at the same
+// camera, size and mode. Bounds (issue #5): within 1 per channel on at least 99.5% of the
+// pixels, and every other pixel on a triangle edge, judged from the twin's coverage pass.
+import { afterAll, beforeAll, describe, expect, test } from 'vitest';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { basename, join } from 'node:path';
+import { PNG } from 'pngjs';
+import { convertFile } from '../../src/cli/convert';
+import { readValo } from '../../src/format/valo-file';
+import { boundsCenter, boundsRadius } from '../../src/scene/bounds';
+import { CORPUS, Harness, ROOT } from '../e2e/screenshot-harness';
+import { NATIVE_RENDER, buildNative, run } from '../native-build';
+import { compareImages, type Parity } from './compare';
+
+const WIDTH = 320;
+const HEIGHT = 240;
+const FOV = 40;
+const MODES = ['phong', 'gouraud'] as const;
+export const NATIVE_WITHIN1 = 0.995;
+
+/** Textures, many materials, vertex colours, mirroring, transparency, Z-up, big meshes. */
+export const PARITY_CORPUS = [
+  'threejs-via-cx20/Head_69.fbx',
+  'threejs-via-cx20/monkey_embedded_texture.fbx',
+  'assimp/models-nonbsd/FBX/2013_BINARY/duck.fbx',
+  'assimp/models-nonbsd/FBX/2013_BINARY/kwxport_test_vcolors.fbx',
+  'assimp/models/FBX/cubes_with_mirroring_and_pivot.fbx',
+  'assimp/models/FBX/spider.fbx',
+  'magnum-plugins/UfbxImporter/Test/instanced-material.fbx',
+  'magnum-plugins/UfbxImporter/Test/texture-wrap-modes.fbx',
+  'ufbx/maya_color_sets_7500_binary.fbx',
+  'ufbx/blender_340_z_up_7400_binary.fbx',
+  'misc-lukediamond-TranslucentTest/shape.fbx',
+];
+
+interface SceneCase {
+  name: string;
+  valo: string;
+  camera: string;
+}
+
+const work = mkdtempSync(join(tmpdir(), 'valo-parity-'));
+const failures = join(ROOT, 'tests/__failures__/parity');
+const h = new Harness();
+const rows: { scene: string; mode: string; core: string; p: Parity }[] = [];
+
+/** A fixed camera for the scene: its bounding sphere in view from one direction, as the viewer frames it. */
+function cameraFor(valo: string): string {
+  const { scene } = readValo(readFileSync(valo), basename(valo));
+  const b = scene.bounds();
+  const c = boundsCenter(b);
+  const r = Math.max(boundsRadius(b), 1e-6);
+  const aspect = WIDTH / HEIGHT;
+  const vfov = (FOV * Math.PI) / 180;
+  const half = Math.min(vfov, 2 * Math.atan(Math.tan(vfov / 2) * aspect)) / 2;
+  const d = (r * 1.05) / Math.sin(half);
+  const dir = [0.6, 0.45, 1];
+  const len = Math.hypot(...dir);
+  const p = dir.map((x, i) => c[i]! + (x / len) * d);
+  return [...p, ...c, FOV].map((x) => Number(x.toPrecision(7))).join(',');
+}
+
+const cases: SceneCase[] = [];
+
+beforeAll(async () => {
+  buildNative();
+  const sources = [join(ROOT, 'public/default/valo-default.fbx'), ...(existsSync(CORPUS) ? PARITY_CORPUS.map((f) => join(CORPUS, f)) : [])];
+  for (const src of sources) {
+    const name = src.startsWith(CORPUS) ? src.slice(CORPUS.length + 1) : 'default scene';
+    const valo = join(work, `${cases.length}.valo`);
+    await convertFile(src, valo);
+    cases.push({ name, valo, camera: cameraFor(valo) });
+  }
+  await h.start({ '/__parity/': work });
+}, 300_000);
+
+afterAll(async () => {
+  await h.stop();
+  if (!rows.length) return;
+  const pct = (x: number, n: number) => `${((x / n) * 100).toFixed(3)}%`.padStart(9);
+  const lines = [
+    '',
+    'parity against the TS core in Chromium (reference), ' + `${WIDTH}x${HEIGHT}`,
+    `${'scene'.padEnd(58)} ${'mode'.padEnd(8)} ${'core'.padEnd(7)} identical  within 1  max  off-edge`,
+    ...rows.map(
+      (r) =>
+        `${r.scene.slice(0, 58).padEnd(58)} ${r.mode.padEnd(8)} ${r.core.padEnd(7)} ${pct(r.p.identical, r.p.pixels)} ${pct(r.p.within1, r.p.pixels)} ${String(r.p.maxDiff).padStart(4)} ${String(r.p.offEdge).padStart(9)}`,
+    ),
+    '',
+  ];
+  process.stdout.write(lines.join('\n') + '\n');
+});
+
+describe('parity of the C++ twin with the TS core', () => {
+  test('the suite covers the default scene and at least 10 corpus scenes (when ../shared/corpus is there)', () => {
+    expect(cases[0]!.name).toBe('default scene');
+    if (existsSync(CORPUS)) expect(cases.length).toBeGreaterThanOrEqual(11);
+  });
+
+  for (const mode of MODES) {
+    test(`${mode}: native on llvmpipe matches within 1 on 99.5% of pixels, and off by more only on triangle edges`, async () => {
+      const problems: string[] = [];
+      for (const [i, c] of cases.entries()) {
+        const page = await h.open(`model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0`, WIDTH, HEIGHT);
+        expect(await page.evaluate(() => document.body.dataset.state), c.name).toBe('ready');
+        const reference = await Harness.capture(page);
+        await page.close();
+        const out = join(work, `${i}-${mode}-native.png`);
+        const ids = join(work, `${i}-${mode}-ids.png`);
+        const r = run(NATIVE_RENDER, [c.valo, '-o', out, '--size', `${WIDTH}x${HEIGHT}`, '--camera', c.camera, '--mode', mode, '--triangle-ids', ids], 120_000);
+        expect(r.status, `${c.name}: valo-native-render failed: ${r.stderr}`).toBe(0);
+        const p = compareImages(PNG.sync.read(reference), PNG.sync.read(readFileSync(out)), PNG.sync.read(readFileSync(ids)));
+        rows.push({ scene: c.name, mode, core: 'native', p });
+        const ok = p.within1 / p.pixels >= NATIVE_WITHIN1 && p.offEdge === 0;
+        if (!ok) {
+          mkdirSync(failures, { recursive: true });
+          const base = join(failures, `${c.name.replace(/[^\w.-]+/g, '_')}-${mode}`);
+          writeFileSync(`${base}.reference.png`, reference);
+          writeFileSync(`${base}.native.png`, readFileSync(out));
+        }
+        if (p.within1 / p.pixels < NATIVE_WITHIN1) problems.push(`${c.name}: ${((p.within1 / p.pixels) * 100).toFixed(3)}% of pixels within 1`);
+        if (p.offEdge) problems.push(`${c.name}: ${p.offEdge} pixel(s) off by more than 1 away from edges, first at ${JSON.stringify(p.offEdgeAt)}`);
+      }
+      expect(problems, `images in ${failures}`).toEqual([]);
+    }, 600_000);
+  }
+});
