@@ -50,3 +50,14 @@ export { MAX_LIGHTS } from './render/frame-uniforms.js';
 export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';
 export * from './fbx/index.js';
 export { pick, type PickHit } from './scene/pick.js';
+export {
+  writeValo,
+  readValo,
+  isValoFile,
+  imagePixels,
+  VALO_VERSION,
+  type ValoDocument,
+  type WriteValoOptions,
+  type ReadValoResult,
+} from './format/valo-file.js';
+export { buildMipChain } from './gl/mipmaps.js';

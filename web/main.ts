@@ -31,7 +31,11 @@ if (size) {
 
 let viewer: Viewer;
 try {
-  viewer = new Viewer(canvas);
+  // ?core=wasm: the C++ twin draws the canvas; the TS core then renders nowhere visible.
+  const wasm = params.get('core') === 'wasm' ? await (await import('./wasm-core')).WasmCore.create(canvas) : undefined;
+  viewer = new Viewer(canvas, wasm ? { wasm, renderCanvas: document.createElement('canvas') } : {});
+  document.body.dataset.core = viewer.core;
+  $('core').textContent = viewer.core === 'wasm' ? 'C++ core (wasm)' : 'TS core';
 } catch (e) {
   setState('error');
   showError(e instanceof ValoError ? e.message : String(e), []);
@@ -273,7 +277,11 @@ function resize(): void {
   const dpr = size ? 1 : Math.min(window.devicePixelRatio || 1, 2);
   const w = size ? Number(size[1]) : canvas.clientWidth * dpr;
   const h = size ? Number(size[2]) : canvas.clientHeight * dpr;
-  if (canvas.width !== w || canvas.height !== h) viewer.renderer.setSize(w, h);
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+    viewer.renderer.setSize(w, h);
+  }
 }
 window.addEventListener('resize', resize);
 resize();
@@ -289,8 +297,8 @@ function frame(now: number): void {
   const ms = viewer.frame(Math.min((now - last) / 1000, 0.1));
   last = now;
   avg = avg ? avg * 0.9 + ms * 0.1 : ms;
-  const s = viewer.renderer.stats;
-  $('stats').textContent = `${avg.toFixed(1)} ms · ${s.drawCalls} draws · ${s.triangles.toLocaleString()} triangles · ${formatBytes(viewer.renderer.gpuBytes())} GPU`;
+  const s = viewer.frameStats();
+  $('stats').textContent = `${avg.toFixed(1)} ms · ${s.drawCalls} draws · ${s.triangles.toLocaleString()} triangles · ${formatBytes(s.gpuBytes)} GPU`;
   if (readyPending) {
     readyPending = false;
     setState('ready');

@@ -17,6 +17,7 @@ import {
   type LoadResult,
 } from 'valo';
 import { createHelpers } from './helpers';
+import type { WasmCore } from './wasm-core';
 
 export type ViewMode = LightingMode | 'wireframe';
 export const VIEW_MODES: readonly ViewMode[] = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'];
@@ -48,8 +49,17 @@ export class Viewer {
   private overlay = false;
   fixed: FixedView | null = null;
 
-  constructor(readonly canvas: HTMLCanvasElement) {
-    this.renderer = new Renderer(canvas, { preserveDrawingBuffer: true, antialias: false });
+  /** The C++ twin, when the page runs ?core=wasm: it draws `canvas`; the TS renderer then draws nothing. */
+  private wasm: WasmCore | null = null;
+  private keyAngles: [number, number] = [40, 45];
+  private ambientLevel = 0.15;
+
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    o: { wasm?: WasmCore; renderCanvas?: HTMLCanvasElement } = {},
+  ) {
+    this.wasm = o.wasm ?? null;
+    this.renderer = new Renderer(o.renderCanvas ?? canvas, { preserveDrawingBuffer: true, antialias: false });
     this.orbit = new OrbitControls(this.camera, canvas, { keyTarget: window });
     this.fly = new FlyControls(this.camera, canvas, { keyTarget: window });
     this.fly.enabled = false;
@@ -65,6 +75,9 @@ export class Viewer {
     this.result = result;
     this.content = result.scene;
     this.world.add(result.scene);
+    if (this.wasm) {
+      this.wasm.load(result.scene, result.files.map((f) => f.file).join(', ') || 'scene', this.canvas.width, this.canvas.height);
+    }
     this.fileLights.clear();
     result.scene.traverse((n) => {
       if (n.light) this.fileLights.set(n, n.light);
@@ -129,12 +142,25 @@ export class Viewer {
   }
 
   setAmbient(level: number): void {
+    this.ambientLevel = level;
     (this.ambient.light as AmbientLight).intensity = level;
   }
 
   /** Key light from an azimuth and elevation in degrees, in view of the camera's target. */
   setKeyLight(azimuth: number, elevation: number): void {
+    this.keyAngles = [azimuth, elevation];
     this.key.setEuler(-elevation, azimuth, 0);
+  }
+
+  /** Which core draws: `ts`, or `wasm` (the C++ twin). */
+  get core(): 'ts' | 'wasm' {
+    return this.wasm ? 'wasm' : 'ts';
+  }
+
+  /** Draw calls, triangles and GPU bytes of the last frame, from whichever core drew it. */
+  frameStats(): { drawCalls: number; triangles: number; gpuBytes: number } {
+    if (this.wasm) return this.wasm.stats();
+    return { drawCalls: this.renderer.stats.drawCalls, triangles: this.renderer.stats.triangles, gpuBytes: this.renderer.gpuBytes() };
   }
 
   setFileLights(on: boolean): void {
@@ -188,7 +214,26 @@ export class Viewer {
     if (this.fly.enabled) this.fly.update(dt);
     else this.orbit.update();
     const t0 = performance.now();
-    this.renderer.render(this.world, this.camera);
+    if (this.wasm) {
+      // The twin makes its own matrices from these, with the same maths as the TS core.
+      this.camera.aspect = this.canvas.width / Math.max(this.canvas.height, 1);
+      this.camera.update();
+      this.wasm.render(
+        {
+          camera: this.camera,
+          mode: this.mode,
+          overlay: this.overlay,
+          background: this.renderer.background,
+          ambient: this.ambientLevel,
+          keyAzimuth: this.keyAngles[0],
+          keyElevation: this.keyAngles[1],
+        },
+        this.canvas.width,
+        this.canvas.height,
+      );
+    } else {
+      this.renderer.render(this.world, this.camera);
+    }
     return performance.now() - t0;
   }
 }

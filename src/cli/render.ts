@@ -17,6 +17,8 @@ export interface RenderOptions {
   mode?: string;
   background?: string;
   grid?: boolean;
+  /** `wasm` draws with the C++ twin's web build (npm run build:wasm) instead of the TS core. */
+  core?: 'ts' | 'wasm';
   timeoutMs?: number;
 }
 
@@ -90,6 +92,7 @@ export async function render(o: RenderOptions): Promise<void> {
     if (o.camera) q.set('camera', o.camera);
     if (o.mode) q.set('mode', o.mode);
     if (o.background) q.set('background', o.background);
+    if (o.core === 'wasm') q.set('core', 'wasm');
     await page.goto(`${server.url}?${q}`);
     await page.waitForFunction(() => document.body.dataset.state === 'ready' || document.body.dataset.state === 'error', undefined, { timeout: o.timeoutMs ?? 120_000 });
     if ((await page.evaluate(() => document.body.dataset.state)) === 'error') {

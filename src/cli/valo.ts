@@ -9,7 +9,7 @@ const HELP = `valo: a real-time renderer for FBX scenes
 
 Usage:
   valo render <file.fbx…> -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]
-              [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid]
+              [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid] [--core ts|wasm]
       Renders the files (textures beside them are found) through the viewer in headless
       Chromium. Without --camera the scene is framed as the viewer frames it.
   valo convert <file.fbx> -o out.valo
@@ -42,7 +42,7 @@ async function main(argv: string[]): Promise<number> {
   if (command === 'render') {
     const { positional, flags } = parseArgs(
       rest,
-      { '-o': 'value', '--size': 'value', '--camera': 'value', '--mode': 'value', '--background': 'value', '--grid': 'flag', '--help': 'flag' },
+      { '-o': 'value', '--size': 'value', '--camera': 'value', '--mode': 'value', '--background': 'value', '--grid': 'flag', '--core': 'value', '--help': 'flag' },
       { '--out': '-o', '--output': '-o' },
     );
     if (flags.has('--help')) return (console.log(HELP), 0);
@@ -60,6 +60,8 @@ async function main(argv: string[]): Promise<number> {
     if (mode !== undefined && !MODES.includes(String(mode))) throw new UsageError(`--mode is one of ${MODES.join(', ')}`);
     const background = flags.get('--background');
     if (background !== undefined && !/^#?[0-9a-f]{6}$/i.test(String(background))) throw new UsageError('--background is a colour like #202428');
+    const core = flags.get('--core') ?? 'ts';
+    if (core !== 'ts' && core !== 'wasm') throw new UsageError('--core is ts or wasm');
     const { render, RenderLoadError } = await import('./render.js');
     try {
       await render({
@@ -71,6 +73,7 @@ async function main(argv: string[]): Promise<number> {
         ...(typeof mode === 'string' ? { mode } : {}),
         ...(typeof background === 'string' ? { background: background.startsWith('#') ? background : `#${background}` } : {}),
         grid: flags.has('--grid'),
+        core,
       });
     } catch (e) {
       if (e instanceof RenderLoadError) {

@@ -1,7 +1,9 @@
-// The parity suite: the TS core in Chromium is the reference; the C++ twin on llvmpipe
-// (valo-native-render) draws the same .valo scenes, written by the TS bridge, at the same
-// camera, size and mode. Bounds (issue #5): within 1 per channel on at least 99.5% of the
-// pixels, and every other pixel on a triangle edge, judged from the twin's coverage pass.
+// The parity suite: the TS core in Chromium is the reference. The C++ twin draws the same
+// .valo scenes, written by the TS bridge, at the same camera, size and mode, two ways:
+// - its web build (?core=wasm) in the same Chromium: at least 99.9% of pixels identical and
+//   none off by more than 1;
+// - valo-native-render on llvmpipe: within 1 per channel on at least 99.5% of the pixels,
+//   and every other pixel on a triangle edge, judged from the twin's coverage pass.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -19,6 +21,7 @@ const HEIGHT = 240;
 const FOV = 40;
 const MODES = ['phong', 'gouraud'] as const;
 export const NATIVE_WITHIN1 = 0.995;
+export const WASM_IDENTICAL = 0.999;
 
 /** Textures, many materials, vertex colours, mirroring, transparency, Z-up, big meshes. */
 export const PARITY_CORPUS = [
@@ -66,6 +69,8 @@ const cases: SceneCase[] = [];
 
 beforeAll(async () => {
   buildNative();
+  const wasm = run('bash', ['scripts/build-wasm.sh']);
+  if (wasm.status !== 0) throw new Error(`npm run build:wasm failed:\n${wasm.stderr}${wasm.stdout}`);
   const sources = [join(ROOT, 'public/default/valo-default.fbx'), ...(existsSync(CORPUS) ? PARITY_CORPUS.map((f) => join(CORPUS, f)) : [])];
   for (const src of sources) {
     const name = src.startsWith(CORPUS) ? src.slice(CORPUS.length + 1) : 'default scene';
@@ -93,6 +98,20 @@ afterAll(async () => {
   process.stdout.write(lines.join('\n') + '\n');
 });
 
+async function renderInPage(c: SceneCase, mode: string, core: 'ts' | 'wasm'): Promise<Buffer> {
+  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
+  const page = await h.open(q, WIDTH, HEIGHT);
+  try {
+    const state = await page.evaluate(() => [document.body.dataset.state, document.body.dataset.core, document.getElementById('error-message')?.textContent]);
+    expect(state.slice(0, 2), `${c.name} (${core}): ${state[2]}`).toEqual(['ready', core]);
+    return await Harness.capture(page);
+  } finally {
+    await page.close();
+  }
+}
+
+const references = new Map<string, Buffer>();
+
 describe('parity of the C++ twin with the TS core', () => {
   test('the suite covers the default scene and at least 10 corpus scenes (when ../shared/corpus is there)', () => {
     expect(cases[0]!.name).toBe('default scene');
@@ -103,10 +122,8 @@ describe('parity of the C++ twin with the TS core', () => {
     test(`${mode}: native on llvmpipe matches within 1 on 99.5% of pixels, and off by more only on triangle edges`, async () => {
       const problems: string[] = [];
       for (const [i, c] of cases.entries()) {
-        const page = await h.open(`model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0`, WIDTH, HEIGHT);
-        expect(await page.evaluate(() => document.body.dataset.state), c.name).toBe('ready');
-        const reference = await Harness.capture(page);
-        await page.close();
+        const reference = await renderInPage(c, mode, 'ts');
+        references.set(`${i}/${mode}`, reference);
         const out = join(work, `${i}-${mode}-native.png`);
         const ids = join(work, `${i}-${mode}-ids.png`);
         const r = run(NATIVE_RENDER, [c.valo, '-o', out, '--size', `${WIDTH}x${HEIGHT}`, '--camera', c.camera, '--mode', mode, '--triangle-ids', ids], 120_000);
@@ -122,6 +139,26 @@ describe('parity of the C++ twin with the TS core', () => {
         }
         if (p.within1 / p.pixels < NATIVE_WITHIN1) problems.push(`${c.name}: ${((p.within1 / p.pixels) * 100).toFixed(3)}% of pixels within 1`);
         if (p.offEdge) problems.push(`${c.name}: ${p.offEdge} pixel(s) off by more than 1 away from edges, first at ${JSON.stringify(p.offEdgeAt)}`);
+      }
+      expect(problems, `images in ${failures}`).toEqual([]);
+    }, 600_000);
+  }
+
+  for (const mode of MODES) {
+    test(`${mode}: the wasm build in the same Chromium has 99.9% of pixels identical and none off by more than 1`, async () => {
+      const problems: string[] = [];
+      for (const [i, c] of cases.entries()) {
+        const reference = references.get(`${i}/${mode}`) ?? (await renderInPage(c, mode, 'ts'));
+        const wasm = await renderInPage(c, mode, 'wasm');
+        const p = compareImages(PNG.sync.read(reference), PNG.sync.read(wasm));
+        rows.push({ scene: c.name, mode, core: 'wasm', p });
+        if (p.identical / p.pixels < WASM_IDENTICAL || p.maxDiff > 1) {
+          problems.push(`${c.name}: ${((p.identical / p.pixels) * 100).toFixed(3)}% identical, largest difference ${p.maxDiff}`);
+          mkdirSync(failures, { recursive: true });
+          const base = join(failures, `${c.name.replace(/[^\w.-]+/g, '_')}-${mode}`);
+          writeFileSync(`${base}.reference.png`, reference);
+          writeFileSync(`${base}.wasm.png`, wasm);
+        }
       }
       expect(problems, `images in ${failures}`).toEqual([]);
     }, 600_000);
