@@ -23,4 +23,5 @@ layout(std140) uniform Frame {
   vec4 uPoint[MAX_LIGHTS * 3];       // position, colour * intensity, attenuation (c, l, q)
   vec4 uSpot[MAX_LIGHTS * 5];        // position, direction, colour * intensity, attenuation, cone (cos inner, cos outer)
   vec4 uWireframe;               // rgb edge colour, a = edge width in pixels
+  vec4 uViewport;                // width, height in pixels
 };

@@ -16,7 +16,8 @@ const DIRECTIONAL = 44;
 const POINT = DIRECTIONAL + MAX_LIGHTS * 2 * 4;
 const SPOT = POINT + MAX_LIGHTS * 3 * 4;
 const WIREFRAME = SPOT + MAX_LIGHTS * 5 * 4;
-export const FRAME_FLOATS = WIREFRAME + 4;
+const VIEWPORT = WIREFRAME + 4;
+export const FRAME_FLOATS = VIEWPORT + 4;
 export const FRAME_BYTES = FRAME_FLOATS * 4;
 
 export interface FrameSettings {
@@ -24,6 +25,8 @@ export interface FrameSettings {
   srgbOutput: boolean;
   wireframeColor: [number, number, number];
   wireframeWidth: number;
+  /** The drawing size in pixels, for subpixel snapping. */
+  viewport: [number, number];
 }
 
 export interface SceneLight {
@@ -92,5 +95,7 @@ export function packFrame(out: Float32Array, camera: Camera, lights: readonly Sc
   ints[COUNT + 2] = counts[2]!;
   out.set(s.wireframeColor, WIREFRAME);
   out[WIREFRAME + 3] = s.wireframeWidth;
+  out[VIEWPORT] = s.viewport[0];
+  out[VIEWPORT + 1] = s.viewport[1];
   return { dropped };
 }

@@ -337,6 +337,7 @@ export class Renderer {
       srgbOutput: this.srgbOutput,
       wireframeColor: this.wireframeColor,
       wireframeWidth: this.wireframeWidth,
+      viewport: [width, height],
     });
     if (dropped && !this.warnedLights) {
       this.warnedLights = true;

@@ -68,6 +68,8 @@ int packFrame(std::array<float, FRAME_FLOATS>& out, const Camera& camera, const 
   std::memcpy(&out[FRAME_COUNT + 2], &counts[2], 4);
   put(FRAME_WIREFRAME, s.wireframeColor);
   out[FRAME_WIREFRAME + 3] = s.wireframeWidth;
+  out[FRAME_VIEWPORT] = static_cast<float>(s.viewport[0]);
+  out[FRAME_VIEWPORT + 1] = static_cast<float>(s.viewport[1]);
   return dropped;
 }
 

@@ -15,13 +15,16 @@ constexpr int FRAME_VIEW = 0, FRAME_PROJECTION = 16, FRAME_CAMERA = 32, FRAME_AM
 constexpr int FRAME_POINT = FRAME_DIRECTIONAL + MAX_LIGHTS * 2 * 4;
 constexpr int FRAME_SPOT = FRAME_POINT + MAX_LIGHTS * 3 * 4;
 constexpr int FRAME_WIREFRAME = FRAME_SPOT + MAX_LIGHTS * 5 * 4;
-constexpr int FRAME_FLOATS = FRAME_WIREFRAME + 4;
+constexpr int FRAME_VIEWPORT = FRAME_WIREFRAME + 4;
+constexpr int FRAME_FLOATS = FRAME_VIEWPORT + 4;
 constexpr int FRAME_BYTES = FRAME_FLOATS * 4;
 
 struct FrameSettings {
   bool srgbOutput = true;
   glm::vec3 wireframeColor{0.05f};
   float wireframeWidth = 1.2f;
+  /** The drawing size in pixels, for subpixel snapping. */
+  int viewport[2] = {1, 1};
 };
 
 struct SceneLight {

@@ -272,6 +272,8 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
 
   FrameSettings fs = frameSettings;
   fs.srgbOutput = srgbOutput;
+  fs.viewport[0] = width;
+  fs.viewport[1] = height;
   const int dropped = packFrame(frameData_, camera, lights, fs);
   if (dropped && !warnedLights_) {
     warnedLights_ = true;
