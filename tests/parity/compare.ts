@@ -16,6 +16,8 @@ export interface Parity {
   maxDiff: number;
   /** Pixels more than 1 off that are not triangle-edge pixels (only with a coverage image). */
   offEdge: number;
+  /** The largest difference among those. */
+  offEdgeMax: number;
   /** Where they are, for the report (at most 10). */
   offEdgeAt: [number, number][];
 }
@@ -49,7 +51,7 @@ export function compareImages(reference: Image, candidate: Image, ids?: Image): 
   }
   const mask = ids ? edgeMask(ids) : null;
   const n = reference.width * reference.height;
-  const out: Parity = { pixels: n, identical: 0, within1: 0, maxDiff: 0, offEdge: 0, offEdgeAt: [] };
+  const out: Parity = { pixels: n, identical: 0, within1: 0, maxDiff: 0, offEdge: 0, offEdgeMax: 0, offEdgeAt: [] };
   for (let i = 0; i < n; i++) {
     let d = 0;
     for (let c = 0; c < 4; c++) d = Math.max(d, Math.abs(reference.data[i * 4 + c]! - candidate.data[i * 4 + c]!));
@@ -57,6 +59,7 @@ export function compareImages(reference: Image, candidate: Image, ids?: Image): 
     if (d <= 1) out.within1++;
     else if (mask && !mask[i]) {
       out.offEdge++;
+      out.offEdgeMax = Math.max(out.offEdgeMax, d);
       if (out.offEdgeAt.length < 10) out.offEdgeAt.push([i % reference.width, Math.floor(i / reference.width)]);
     }
     out.maxDiff = Math.max(out.maxDiff, d);
