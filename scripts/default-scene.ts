@@ -2,10 +2,14 @@
 // public/default/crate.tga, with valo's own FBX writer, so the repository holds no one
 // else's model. It echoes the original engine's low-poly scenario: several objects with
 // their own materials, one mesh with several materials, a textured object, a Z-up root
-// with nested transforms, two lights and a camera. Run: npx tsx scripts/default-scene.ts
+// with nested transforms, two lights and a camera. The same scene is also written as
+// public/default/valo-default.valo for the C++ twin. Run: npx tsx scripts/default-scene.ts
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { buildFBX, boxMesh, type BuildMesh, type BuildScene } from '../src/fbx/fbx-build.ts';
+import { loadInProcess } from '../src/fbx/load.ts';
+import { writeValo } from '../src/format/valo-file.ts';
+import { decodeImageNode } from '../src/cli/node-images.ts';
 
 const out = fileURLToPath(new URL('../public/default/', import.meta.url));
 
@@ -146,15 +150,29 @@ export function defaultScene(): BuildScene {
   };
 }
 
-export function writeDefaultScene(dir = out): void {
+/**
+ * Writes the FBX file and its texture, then the same scene as .valo through the TS bridge
+ * (FBXLoader and conversion, as `npx valo convert` does), for the C++ twin.
+ */
+export async function writeDefaultScene(dir = out): Promise<void> {
   mkdirSync(dir, { recursive: true });
-  writeFileSync(`${dir}/valo-default.fbx`, buildFBX(defaultScene()));
-  writeFileSync(`${dir}/crate.tga`, crateTGA());
+  const fbx = buildFBX(defaultScene());
+  const tga = crateTGA();
+  writeFileSync(`${dir}/valo-default.fbx`, fbx);
+  writeFileSync(`${dir}/crate.tga`, tga);
+  const { scene } = await loadInProcess(
+    [
+      { name: 'valo-default.fbx', data: fbx },
+      { name: 'crate.tga', data: tga },
+    ],
+    { imageDecoder: decodeImageNode },
+  );
+  writeFileSync(`${dir}/valo-default.valo`, new Uint8Array(writeValo(scene, { source: 'valo-default.fbx' })));
 }
 
 export { crateTGA };
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  writeDefaultScene();
-  console.log(`wrote ${out}valo-default.fbx and crate.tga`);
+  await writeDefaultScene();
+  console.log(`wrote ${out}valo-default.fbx, crate.tga and valo-default.valo`);
 }

@@ -14,23 +14,13 @@ import { readValo } from '../../src/format/valo-file';
 import { boundsCenter, boundsRadius } from '../../src/scene/bounds';
 import { CORPUS, Harness, ROOT } from '../e2e/screenshot-harness';
 import { NATIVE_RENDER, buildNative, run } from '../native-build';
-import { compareImages, type Parity } from './compare';
+import { NATIVE_TEXEL_MAX, NATIVE_TEXEL_SHARE, NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, type Parity } from './compare';
 
 const WIDTH = 320;
 const HEIGHT = 240;
 const FOV = 40;
 const MODES = ['phong', 'gouraud'] as const;
-export const NATIVE_WITHIN1 = 0.995;
-/**
- * Where the issue's native bound is not met: llvmpipe filters textures with less precision
- * than SwiftShader (with vertices snapped to the same grid, geometry matches exactly), and
- * a few texels of minified, high-contrast maps come out 2 apart after sRGB encoding. Such
- * pixels are allowed, up to this share of the frame and never more than 2 off; the table
- * shows them, and the README lists the scenes.
- */
-export const NATIVE_TEXEL_SHARE = 0.0005;
-export const NATIVE_TEXEL_MAX = 2;
-export const WASM_IDENTICAL = 0.999;
+
 
 /** Textures, many materials, vertex colours, mirroring, transparency, Z-up, big meshes. */
 export const PARITY_CORPUS = [

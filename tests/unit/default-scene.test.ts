@@ -6,10 +6,10 @@ import { join } from 'node:path';
 import { writeDefaultScene } from '../../scripts/default-scene';
 import { loadFBX } from '../../src/fbx/index';
 
-test('the committed default scene is exactly what scripts/default-scene.ts writes', () => {
+test('the committed default scene is exactly what scripts/default-scene.ts writes', async () => {
   const dir = mkdtempSync(join(tmpdir(), 'valo-default-'));
-  writeDefaultScene(dir);
-  for (const f of ['valo-default.fbx', 'crate.tga']) {
+  await writeDefaultScene(dir);
+  for (const f of ['valo-default.fbx', 'crate.tga', 'valo-default.valo']) {
     expect(Buffer.compare(readFileSync(join(dir, f)), readFileSync(`public/default/${f}`)), f).toBe(0);
   }
 });

@@ -1,0 +1,66 @@
+// The twin's headless renderer against `npx valo render`, with the flags and framing they
+// share, and its `valo convert` input. Issue #5, acceptance 2: the default scene rendered by
+// both agrees within the parity bounds.
+import { beforeAll, describe, expect, test } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { PNG } from 'pngjs';
+import { NATIVE_RENDER, ROOT, buildNative, run } from '../native-build';
+import { NATIVE_TEXEL_MAX, NATIVE_TEXEL_SHARE, NATIVE_WITHIN1, compareImages } from '../parity/compare';
+
+const valo = (...args: string[]) => spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], { cwd: ROOT, encoding: 'utf8', timeout: 180_000 });
+const tmp = mkdtempSync(join(tmpdir(), 'valo-native-'));
+
+beforeAll(() => buildNative(), 600_000);
+
+describe('valo-native-render', () => {
+  test('draws the default scene as `npx valo render` does, with the same default size and framing', () => {
+    const n = join(tmp, 'n.png');
+    const ids = join(tmp, 'ids.png');
+    const t = join(tmp, 't.png');
+    const r = run(NATIVE_RENDER, ['public/default/valo-default.valo', '-o', n, '--triangle-ids', ids]);
+    expect(r.status, r.stderr).toBe(0);
+    const v = valo('render', 'public/default/valo-default.fbx', '-o', t);
+    expect(v.status, v.stderr).toBe(0);
+    const p = compareImages(PNG.sync.read(readFileSync(t)), PNG.sync.read(readFileSync(n)), PNG.sync.read(readFileSync(ids)));
+    expect([p.pixels]).toEqual([800 * 600]);
+    expect(p.within1 / p.pixels).toBeGreaterThanOrEqual(NATIVE_WITHIN1);
+    expect(p.offEdge / p.pixels).toBeLessThanOrEqual(NATIVE_TEXEL_SHARE);
+    expect(p.offEdgeMax).toBeLessThanOrEqual(NATIVE_TEXEL_MAX);
+  }, 180_000);
+
+  test('a fixed camera, a mode and a background, from a file that `valo convert` wrote', () => {
+    const file = join(tmp, 'd.valo');
+    const c = valo('convert', 'public/default/valo-default.fbx', '-o', file);
+    expect(c.status, c.stderr).toBe(0);
+    expect(c.stdout).toMatch(/d\.valo: \d+\.\d\d MiB/);
+    const out = join(tmp, 'g.png');
+    const r = run(NATIVE_RENDER, [file, '-o', out, '--size', '320x240', '--camera', '7.4,5.6,8.8,0,0.4,0,40', '--mode', 'gouraud', '--background', '#203040']);
+    expect(r.status, r.stderr).toBe(0);
+    const png = PNG.sync.read(readFileSync(out));
+    expect([png.width, png.height]).toEqual([320, 240]);
+    expect(Array.from(png.data.subarray(0, 4))).toEqual([0x20, 0x30, 0x40, 255]);
+    let lit = 0;
+    for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! > 100) lit++;
+    expect(lit).toBeGreaterThan(5000);
+  }, 180_000);
+
+  test('bad flags exit 2 with the usage; a damaged file exits 1 with a message that names it', () => {
+    for (const args of [[], ['public/default/valo-default.valo'], ['x.valo', '-o', 'x.png', '--size', 'big'], ['x.valo', '-o', 'x.png', '--mode', 'toon'], ['x.valo', '-o', 'x.png', '--camera', '1,2']]) {
+      const r = run(NATIVE_RENDER, args);
+      expect(r.status, args.join(' ')).toBe(2);
+      expect(r.stderr).toMatch(/^valo-native-render: .*\nusage: /);
+    }
+    const bad = join(tmp, 'bad.valo');
+    const good = readFileSync('public/default/valo-default.valo');
+    writeFileSync(bad, good.subarray(0, good.byteLength - 64));
+    const r = run(NATIVE_RENDER, [bad, '-o', join(tmp, 'bad.png')]);
+    expect(r.status).toBe(1);
+    expect(r.stderr).toMatch(/^valo-native-render: bad\.valo: the header's chunk sizes do not fit .* truncated or damaged/);
+    const text = join(tmp, 'text.valo');
+    writeFileSync(text, 'not a scene at all, just some text');
+    expect(run(NATIVE_RENDER, [text, '-o', join(tmp, 't.png')]).stderr).toMatch(/text\.valo: not a \.valo file/);
+  });
+});
