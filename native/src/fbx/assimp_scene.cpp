@@ -4,6 +4,8 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -25,6 +27,35 @@ std::string baseName(const std::string& p) {
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
+}
+
+/** FBX colours are sRGB; valo's materials and lights are linear, as the TS bridge makes them. */
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+glm::vec3 linear(const aiColor3D& c) { return {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)}; }
+
+/**
+ * The file's axes to valo's Y-up world, as src/fbx/axes.ts: the file's right, up and front
+ * axes become +X, +Y and +Z (a Z-up file turns -90° about X). Assimp leaves FBX axes alone.
+ */
+glm::mat4 axisConversion(const aiScene* s) {
+  int up = 1, upSign = 1, front = 2, frontSign = 1, coord = 0, coordSign = 1;
+  if (const aiMetadata* m = s->mMetaData) {
+    m->Get("UpAxis", up);
+    m->Get("UpAxisSign", upSign);
+    m->Get("FrontAxis", front);
+    m->Get("FrontAxisSign", frontSign);
+    m->Get("CoordAxis", coord);
+    m->Get("CoordAxisSign", coordSign);
+  }
+  auto valid = [](int a) { return a >= 0 && a <= 2; };
+  if (!valid(up) || !valid(front) || !valid(coord) || up == front || up == coord || front == coord) return glm::mat4(1.0f);
+  glm::mat4 m(0.0f);
+  // Row i of the matrix takes the file's axis: row 0 its right, row 1 its up, row 2 its front.
+  m[coord][0] = coordSign < 0 ? -1.0f : 1.0f;
+  m[up][1] = upSign < 0 ? -1.0f : 1.0f;
+  m[front][2] = frontSign < 0 ? -1.0f : 1.0f;
+  m[3][3] = 1;
+  return m;
 }
 
 glm::mat4 toGlm(const aiMatrix4x4& m) {
@@ -112,11 +143,11 @@ struct Loader {
       aiString name;
       if (m->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) mat->name = name.C_Str();
       aiColor3D c;
-      if (m->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) mat->diffuse = {c.r, c.g, c.b};
+      if (m->Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS) mat->diffuse = linear(c);
       mat->ambient = mat->diffuse;
-      if (m->Get(AI_MATKEY_COLOR_AMBIENT, c) == AI_SUCCESS && (c.r > 0 || c.g > 0 || c.b > 0)) mat->ambient = {c.r, c.g, c.b};
-      if (m->Get(AI_MATKEY_COLOR_SPECULAR, c) == AI_SUCCESS) mat->specular = {c.r, c.g, c.b};
-      if (m->Get(AI_MATKEY_COLOR_EMISSIVE, c) == AI_SUCCESS) mat->emissive = {c.r, c.g, c.b};
+      if (m->Get(AI_MATKEY_COLOR_AMBIENT, c) == AI_SUCCESS && (c.r > 0 || c.g > 0 || c.b > 0)) mat->ambient = linear(c);
+      if (m->Get(AI_MATKEY_COLOR_SPECULAR, c) == AI_SUCCESS) mat->specular = linear(c);
+      if (m->Get(AI_MATKEY_COLOR_EMISSIVE, c) == AI_SUCCESS) mat->emissive = linear(c);
       float f = 0;
       if (m->Get(AI_MATKEY_SHININESS, f) == AI_SUCCESS && f > 0) mat->shininess = f;
       if (m->Get(AI_MATKEY_OPACITY, f) == AI_SUCCESS) mat->opacity = std::clamp(f, 0.0f, 1.0f);
@@ -213,7 +244,7 @@ struct Loader {
       const aiLight* l = scene->mLights[i];
       if (l->mName != n->mName) continue;
       Light light;
-      light.color = {l->mColorDiffuse.r, l->mColorDiffuse.g, l->mColorDiffuse.b};
+      light.color = glm::dvec3(linear(l->mColorDiffuse));
       light.intensity = 1;
       light.direction = {l->mDirection.x, l->mDirection.y, l->mDirection.z};
       if (light.direction == glm::vec3(0.0f)) light.direction = {0, 0, -1};
@@ -254,8 +285,11 @@ std::unique_ptr<Scene> loadAssimpScene(const std::string& path) {
   Loader loader{s, slash == std::string::npos ? "." : path.substr(0, slash), file, {}, {}};
   loader.loadMaterials();
   auto scene = std::make_unique<Scene>(file);
-  loader.fill(*scene, s->mRootNode);
-  scene->name = file;
+  // The file's root goes under a node that carries the axis conversion, as in the TS bridge.
+  auto root = std::make_unique<Node>(s->mRootNode->mName.C_Str());
+  loader.fill(*root, s->mRootNode);
+  scene->matrix = axisConversion(s);
+  scene->add(std::move(root));
   scene->updateWorldMatrix();
   return scene;
 }
