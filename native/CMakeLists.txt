@@ -35,6 +35,7 @@ add_library(valo_core
   src/scene/bounds.cpp
   src/scene/node.cpp
   src/scene/camera.cpp
+  src/scene/orbit_controls.cpp
   src/render/frame_uniforms.cpp
   src/render/renderer.cpp
   src/format/valo_file.cpp
@@ -49,10 +50,13 @@ target_compile_definitions(valo_core PUBLIC VALO_SHADER_DIR="${VALO_SHADER_DIR}"
 
 add_executable(valo-native-render src/app/valo_native_render.cpp)
 target_link_libraries(valo-native-render PRIVATE valo_core)
+add_executable(valo-native src/app/valo_native.cpp)
+target_link_libraries(valo-native PRIVATE valo_core SDL2::SDL2)
 
 enable_testing()
-add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp tests/draw_test.cpp tests/state_test.cpp)
+add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp tests/draw_test.cpp tests/state_test.cpp
+  tests/scene_test.cpp tests/valo_file_test.cpp tests/renderer_test.cpp)
 target_link_libraries(valo_tests PRIVATE valo_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(valo_tests PRIVATE VALO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/../tests/browser/fixtures")
+target_compile_definitions(valo_tests PRIVATE VALO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/../tests/browser/fixtures" VALO_PUBLIC="${CMAKE_CURRENT_SOURCE_DIR}/../public")
 include(GoogleTest)
 gtest_discover_tests(valo_tests)

@@ -64,3 +64,25 @@ describe('valo-native-render', () => {
     expect(run(NATIVE_RENDER, [text, '-o', join(tmp, 't.png')]).stderr).toMatch(/text\.valo: not a \.valo file/);
   });
 });
+
+describe('valo-native', () => {
+  test('opens an OpenGL 4.5 window through SDL2 and draws what valo-native-render draws', () => {
+    const shot = join(tmp, 'window.png');
+    const env = { ...process.env, SDL_VIDEODRIVER: 'offscreen' };
+    const r = spawnSync(join(ROOT, 'build/native/valo-native'), ['public/default/valo-default.valo', '--size', '320x240', '--frames', '3', '--screenshot', shot], {
+      cwd: ROOT,
+      encoding: 'utf8',
+      timeout: 60_000,
+      env,
+    });
+    expect(r.status, r.stderr).toBe(0);
+    const headless = join(tmp, 'headless.png');
+    expect(run(NATIVE_RENDER, ['public/default/valo-default.valo', '-o', headless, '--size', '320x240']).status).toBe(0);
+    const p = compareImages(PNG.sync.read(readFileSync(headless)), PNG.sync.read(readFileSync(shot)));
+    expect(p.identical / p.pixels).toBeGreaterThan(0.999);
+    const fbx = spawnSync(join(ROOT, 'build/native/valo-native'), ['public/default/valo-default.fbx', '--frames', '2'], { cwd: ROOT, encoding: 'utf8', timeout: 60_000, env });
+    expect(fbx.status, `through Assimp: ${fbx.stderr}`).toBe(0);
+    const bad = spawnSync(join(ROOT, 'build/native/valo-native'), ['--frames'], { cwd: ROOT, encoding: 'utf8', env });
+    expect(bad.status).toBe(2);
+  }, 120_000);
+});
