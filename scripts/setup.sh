@@ -3,22 +3,24 @@
 # Debian 12 machine. Idempotent: a second run finds everything present and does nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-purpose="${1:-test}"
+purpose="${1:-test}"  # start | test | native (the Debian packages only, for the C++ twin by hand)
 
 # Node packages, from the lock file. Browsers come from Debian, never from a download.
 stamp=node_modules/.valo-lock-sha256
 want=$(sha256sum package-lock.json | cut -d' ' -f1)
-if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+if [ "$purpose" != native ] && { [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; }; then
   echo "setup: installing node packages (npm ci)"
   PUPPETEER_SKIP_DOWNLOAD=1 PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund
   echo "$want" > "$stamp"
 fi
 
 # Debian packages the tests need: Chromium (WebGL2 on SwiftShader) and Xvfb; for the C++
-# twin, a compiler, CMake, libepoxy, EGL with Mesa's llvmpipe, and GoogleTest.
-if [ "$purpose" = test ]; then
+# twin, a compiler, CMake, libepoxy, EGL with Mesa's llvmpipe, GoogleTest, SDL2, GLM, libpng,
+# Assimp, nlohmann-json and stb; and emscripten for its web build.
+if [ "$purpose" = test ] || [ "$purpose" = native ]; then
   missing=()
-  for pkg in chromium xvfb g++ make cmake pkg-config libepoxy-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgtest-dev; do
+  for pkg in chromium xvfb g++ make cmake pkg-config libepoxy-dev libegl-dev libegl1-mesa-dev libgl1-mesa-dri libgtest-dev \
+    libsdl2-dev libglm-dev libpng-dev libassimp-dev nlohmann-json3-dev libstb-dev emscripten; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
   done
   if [ ${#missing[@]} -gt 0 ]; then

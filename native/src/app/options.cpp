@@ -1,7 +1,6 @@
 #include "app/options.h"
 
 #include <regex>
-#include <sstream>
 
 #include "errors.h"
 #include "format/valo_file.h"
@@ -41,11 +40,7 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
       o.background = std::array<float, 4>{((c >> 16) & 255) / 255.0f, ((c >> 8) & 255) / 255.0f, (c & 255) / 255.0f, 1.0f};
     } else if (a == "--grid") o.grid = true;
     else if (a == "--triangle-ids") o.triangleIds = value(i, a);
-    else if (a == "--shaders") {
-      std::stringstream in(value(i, a));
-      std::string f;
-      while (std::getline(in, f, ',')) o.shaders.push_back(f);
-    } else if (!a.empty() && a[0] == '-') throw UsageError("unknown flag " + a);
+    else if (!a.empty() && a[0] == '-') throw UsageError("unknown flag " + a);
     else o.files.push_back(a);
   }
   if (o.files.empty()) throw UsageError("give at least one model file");

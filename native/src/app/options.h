@@ -19,7 +19,6 @@ struct RenderOptions {
   std::string mode = "phong";
   std::optional<std::array<float, 4>> background;
   bool grid = false;
-  std::vector<std::string> shaders;
   /** valo-native-render: also write the coverage pass here. */
   std::string triangleIds;
 };
