@@ -9,6 +9,7 @@ import type {
   Texture as ThreeTexture,
 } from 'three';
 import { mat4, vec3 } from 'gl-matrix';
+import { effectiveTransform, fbxLocalMatrix, geometricMatrix, type FBXTransformData, type ModelTransformInfo } from './transform.js';
 import { Camera } from '../scene/camera.js';
 import { Geometry } from '../scene/geometry.js';
 import { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light } from '../scene/light.js';
@@ -33,6 +34,8 @@ export interface ConvertContext {
   file: string;
   diagnostics: Diagnostics;
   geometries: GeometryInfo[];
+  /** What FBXLoader leaves out of each model's transform, by its id (src/fbx/transform.ts). */
+  models?: Map<string, ModelTransformInfo>;
 }
 
 export interface Converted {
@@ -145,16 +148,33 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     return mesh;
   };
 
-  const visit = (o: Object3D): Node => {
+  const visit = (o: Object3D, parentScaling: readonly number[], parentWorld: mat4): Node => {
     o.updateMatrix();
     const node = new Node({ name: o.name });
-    node.matrix = mat4.clone(o.matrix.elements as unknown as mat4);
+    const id = (o as Object3D & { ID?: number }).ID;
+    const raw = (o.userData as { transformData?: FBXTransformData }).transformData;
+    const info = id === undefined ? undefined : ctx.models?.get(String(id));
+    const td = raw && effectiveTransform(raw, info?.flags);
+    // Bones keep FBXLoader's matrices (it poses them from the bind pose afterwards), and so
+    // do cameras and lights, which it turns to look along three.js's axes.
+    const special = o as Object3D & { isBone?: boolean; isCamera?: boolean; isLight?: boolean };
+    node.matrix = td && !special.isBone && !special.isCamera && !special.isLight ? fbxLocalMatrix(td, parentScaling, parentWorld) : mat4.clone(o.matrix.elements as unknown as mat4);
+    const world = mat4.multiply(mat4.create(), parentWorld, node.matrix);
     node.visible = o.visible;
     nodes.set(o, node);
     const kind = o as Object3D & { isMesh?: boolean; isSkinnedMesh?: boolean; isLine?: boolean; isPoints?: boolean; isCamera?: boolean; isLight?: boolean };
     if (kind.isMesh) {
       const mesh = convertMesh(o as ThreeMesh);
-      if (mesh) node.mesh = mesh;
+      // FBXLoader bakes one model's geometric transform into a shared geometry; a model with
+      // another one draws it through a child node that swaps the baked offset for its own.
+      const baked = info?.bakedBy !== undefined ? ctx.models?.get(info.bakedBy) : undefined;
+      const fix = info && baked && mat4.multiply(mat4.create(), geometricMatrix(info.geometric), mat4.invert(mat4.create(), geometricMatrix(baked.geometric, baked.loaderOrder)) ?? mat4.create());
+      if (mesh && fix && !mat4.equals(fix, mat4.create())) {
+        const offset = new Node({ name: `${o.name} (geometric transform)` });
+        offset.matrix = fix;
+        offset.mesh = mesh;
+        node.add(offset);
+      } else if (mesh) node.mesh = mesh;
       if (mesh && kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, mesh]);
     } else if (kind.isLine || kind.isPoints) {
       ctx.diagnostics.info('FBX_UNSUPPORTED_PRIMITIVE', ctx.file, `${kind.isLine ? 'curves' : 'points'} are kept as a node but not drawn.`, o.name);
@@ -164,11 +184,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
       const l = convertLight(o);
       if (l) node.light = l;
     }
-    for (const c of o.children) node.add(visit(c));
+    for (const c of o.children) node.add(visit(c, td?.scale ?? [1, 1, 1], world));
     return node;
   };
 
-  const root = visit(group);
+  const root = visit(group, [1, 1, 1], mat4.create());
   for (const [three, mesh] of skinned) {
     const bones = three.skeleton?.bones ?? [];
     const inverse = new Float32Array(bones.length * 16);
