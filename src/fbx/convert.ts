@@ -34,6 +34,8 @@ export interface ConvertContext {
   file: string;
   diagnostics: Diagnostics;
   geometries: GeometryInfo[];
+  /** Blend shape channels' stored weights (DeformPercent, 0..100), by channel name. */
+  morphWeights?: Map<string, number>;
   /** What FBXLoader leaves out of each model's transform, by its id (src/fbx/transform.ts). */
   models?: Map<string, ModelTransformInfo>;
 }
@@ -283,6 +285,20 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
   for (const [i, m] of morphs.entries()) {
     if (m.data) attributes.push({ name: `morph${i}`, size: 3, data: expand(m.data.data, 3).subarray(0, count * 3), type: 'float', keyOnly: true });
   }
+  // Blend shapes at the weights the file stores (DeformPercent): the mesh as its author left
+  // it. FBXLoader reads the weights but leaves them to animation.
+  const weights = morphs.map((m) => (ctx.morphWeights?.get(m.name) ?? 0) / 100);
+  const posAttr = attributes.find((a) => a.name === 'aPosition');
+  if (posAttr && g.morphTargetsRelative && weights.some((x) => x !== 0)) {
+    const out = Float32Array.from(posAttr.data);
+    morphs.forEach((m, i) => {
+      const delta = attributes.find((a) => a.name === `morph${i}`)?.data;
+      const wgt = weights[i]!;
+      if (delta && wgt) for (let k = 0; k < out.length; k++) out[k]! += wgt * delta[k]!;
+    });
+    posAttr.data = out;
+    d.info('FBX_BLEND_SHAPES', ctx.file, `blend shapes applied at their stored weights: ${morphs.map((m, i) => `${m.name} ${Math.round(weights[i]! * 100)}%`).join(', ')}.`, name);
+  }
 
   // Each triangle's material group, then one pass that drops the bad triangles and orders
   // the rest by material (stable), so every material is one contiguous range: one draw per
@@ -321,7 +337,7 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
     if (!src) return [];
     const out = new Float32Array(w.vertexCount * 3);
     for (let v = 0; v < w.vertexCount; v++) out.set(src.data.subarray(w.source[v]! * 3, w.source[v]! * 3 + 3), v * 3);
-    return [{ name: m.name, position: out, relative: g.morphTargetsRelative }];
+    return [{ name: m.name, position: out, relative: g.morphTargetsRelative, weight: weights[i]! }];
   });
   return { geometry, morph, ranges };
 }

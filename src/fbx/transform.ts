@@ -5,7 +5,7 @@
 // a rotated child of a non-uniformly scaled parent has; valo keeps the whole matrix, from
 // the parent's own exact world matrix.
 import { mat4, vec3 } from 'gl-matrix';
-import { properties, type FBXDocument } from './fbx-tree.js';
+import { child, properties, type FBXDocument } from './fbx-tree.js';
 
 /** What FBXLoader keeps of a model's transform in `userData.transformData`. */
 export interface FBXTransformData {
@@ -177,4 +177,18 @@ export function geometricMatrix(g: GeometricTransform | null, order = 'ZYX'): ma
 export function effectiveTransform(t: FBXTransformData, f: RotationFlags | undefined): FBXTransformData {
   if (!f || (f.active && !f.limitOnly)) return t;
   return { ...t, eulerOrder: 'ZYX', preRotation: [0, 0, 0], postRotation: [0, 0, 0] };
+}
+
+/** Stored blend shape weights (DeformPercent, 0..100) by channel name, as FBXLoader names its morph targets. */
+export function blendShapeWeights(doc: FBXDocument): Map<string, number> {
+  const out = new Map<string, number>();
+  const objects = doc.nodes.find((n) => n.name === 'Objects')?.children ?? [];
+  for (const o of objects) {
+    if (o.name !== 'Deformer' || o.props[2] !== 'BlendShapeChannel') continue;
+    const full = String(o.props[1] ?? '');
+    const name = full.includes('\u0000') ? full.split('\u0000')[0]! : full.replace(/^\w+::/, '');
+    const pct = Number(properties(o).get('DeformPercent')?.[0] ?? child(o, 'DeformPercent')?.props[0] ?? 0);
+    if (Number.isFinite(pct) && pct !== 0) out.set(name, pct);
+  }
+  return out;
 }

@@ -27,6 +27,8 @@ export interface MorphTarget {
   position: Float32Array;
   /** Offsets from the base positions (FBX's blend shapes) rather than absolute positions. */
   relative: boolean;
+  /** The weight the file stores (0..1), already applied to the geometry's positions. */
+  weight?: number;
 }
 
 /** One geometry, one vertex buffer, and a submesh per material: a mesh can carry many materials. */
