@@ -8,7 +8,9 @@ import type {
   SkinnedMesh,
   Texture as ThreeTexture,
 } from 'three';
-import { mat4, vec3 } from 'gl-matrix';
+import { mat3, mat4, vec3 } from 'gl-matrix';
+import type { FBXNode } from './fbx-tree.js';
+import { readPolygonMesh, subdivide, subdivisionSettings, triangulate } from './subdivide.js';
 import { effectiveTransform, fbxLocalMatrix, geometricMatrix, type FBXTransformData, type ModelTransformInfo } from './transform.js';
 import { Camera } from '../scene/camera.js';
 import { Geometry } from '../scene/geometry.js';
@@ -34,6 +36,8 @@ export interface ConvertContext {
   file: string;
   diagnostics: Diagnostics;
   geometries: GeometryInfo[];
+  /** The file's Geometry node by id, for what FBXLoader does not keep (subdivision). */
+  geometryNode?: (id: string) => FBXNode | undefined;
   /** Blend shape channels' stored weights (DeformPercent, 0..100), by channel name. */
   morphWeights?: Map<string, number>;
   /** What FBXLoader leaves out of each model's transform, by its id (src/fbx/transform.ts). */
@@ -109,8 +113,52 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     return out;
   };
 
+  // Subdivision surfaces: the smooth surface the file asks for, in place of FBXLoader's cage.
+  const smooth = new Map<string, BufferGeometry | null>();
+  const subdivided = (o: ThreeMesh): BufferGeometry | null => {
+    const info = ctx.models?.get(String((o as ThreeMesh & { ID?: number }).ID));
+    const node = info?.geometry !== undefined ? ctx.geometryNode?.(info.geometry) : undefined;
+    const kind = o as ThreeMesh & { isSkinnedMesh?: boolean };
+    if (!info?.geometry || !node || kind.isSkinnedMesh || o.geometry.morphAttributes.position?.length) return null;
+    if (smooth.has(info.geometry)) return smooth.get(info.geometry)!;
+    let out: BufferGeometry | null = null;
+    const settings = subdivisionSettings(node);
+    const cage = settings ? readPolygonMesh(node) : null;
+    if (settings && cage) {
+      const t = triangulate(subdivide(cage, settings));
+      // The geometric transform FBXLoader baked into its own geometry.
+      const baked = info.bakedBy !== undefined ? ctx.models?.get(info.bakedBy) : undefined;
+      const gm = geometricMatrix(baked?.geometric ?? null, baked?.loaderOrder);
+      const nm = mat3.normalFromMat4(mat3.create(), gm) ?? mat3.create();
+      const v = vec3.create();
+      for (let i = 0; i < t.position.length; i += 3) {
+        vec3.transformMat4(v, [t.position[i]!, t.position[i + 1]!, t.position[i + 2]!], gm);
+        t.position.set(v, i);
+        vec3.normalize(v, vec3.transformMat3(v, [t.normal[i]!, t.normal[i + 1]!, t.normal[i + 2]!], nm));
+        t.normal.set(v, i);
+      }
+      const groups: { start: number; count: number; materialIndex: number }[] = [];
+      t.materials.forEach((m, tri) => {
+        const last = groups[groups.length - 1];
+        if (last && last.materialIndex === m) last.count += 3;
+        else groups.push({ start: tri * 3, count: 3, materialIndex: m });
+      });
+      const attribute = (array: Float32Array, itemSize: number) => ({ array, itemSize, count: array.length / itemSize });
+      out = {
+        attributes: { position: attribute(t.position, 3), normal: attribute(t.normal, 3), ...(t.uv ? { uv: attribute(t.uv, 2) } : {}) },
+        groups,
+        index: null,
+        morphAttributes: {},
+        morphTargetsRelative: false,
+      } as unknown as BufferGeometry;
+      ctx.diagnostics.info('FBX_SUBDIVISION', ctx.file, `subdivision surface: ${settings.levels} Catmull-Clark level(s), ${t.position.length / 9} triangles.`, o.name);
+    }
+    smooth.set(info.geometry, out);
+    return out;
+  };
+
   const convertMesh = (o: ThreeMesh): Mesh | null => {
-    const g = o.geometry;
+    const g = subdivided(o) ?? o.geometry;
     let entry = geometries.get(g);
     if (entry === undefined) {
       entry = convertGeometry(g, o.name, ctx);

@@ -11,7 +11,7 @@ import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { baseName, preflight, type FileInfo } from './preflight.js';
 import { resolveTextures, type TextureReport } from './textures.js';
-import { blendShapeWeights, modelTransformInfo } from './transform.js';
+import { blendShapeWeights, geometryLookup, modelTransformInfo } from './transform.js';
 import { isValoFile, readValo } from '../format/valo-file.js';
 
 /** A file by name: what a drop, a picker, a zip or a caller in Node provides. */
@@ -149,7 +149,9 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   ctx.check();
   try {
     reportLoaderWarnings(run.warnings, file, d);
-    const { root, textures, stats } = convertObject3D(run.group, { file, diagnostics: d, geometries: pre.geometries, models: modelTransformInfo(pre.tree), morphWeights: blendShapeWeights(pre.tree) });
+    const { root, textures, stats } = convertObject3D(run.group, { file, diagnostics: d, geometries: pre.geometries, models: modelTransformInfo(pre.tree), morphWeights: blendShapeWeights(pre.tree),
+      geometryNode: geometryLookup(pre.tree),
+    });
     ctx.check();
     const axes = effectiveAxes(info.axes, ctx.options.upAxis ?? 'auto');
     root.name = file;

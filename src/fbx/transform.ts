@@ -5,7 +5,7 @@
 // a rotated child of a non-uniformly scaled parent has; valo keeps the whole matrix, from
 // the parent's own exact world matrix.
 import { mat4, vec3 } from 'gl-matrix';
-import { child, properties, type FBXDocument } from './fbx-tree.js';
+import { child, properties, type FBXDocument, type FBXNode } from './fbx-tree.js';
 
 /** What FBXLoader keeps of a model's transform in `userData.transformData`. */
 export interface FBXTransformData {
@@ -191,4 +191,11 @@ export function blendShapeWeights(doc: FBXDocument): Map<string, number> {
     if (Number.isFinite(pct) && pct !== 0) out.set(name, pct);
   }
   return out;
+}
+
+/** The file's Geometry nodes by id (as FBXLoader numbers them). */
+export function geometryLookup(doc: FBXDocument): (id: string) => FBXNode | undefined {
+  const map = new Map<string, FBXNode>();
+  for (const o of doc.nodes.find((n) => n.name === 'Objects')?.children ?? []) if (o.name === 'Geometry') map.set(key(o.props[0]), o);
+  return (id) => map.get(id);
 }
