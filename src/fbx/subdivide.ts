@@ -2,7 +2,9 @@
 // mesh preview, Blender's Subdivision Surface modifier): FBXLoader gives the control cage,
 // and a modeller shows the smooth surface. Boundaries follow the file's BoundaryRule: edges
 // stay on the boundary curve, and corners stay put where the rule makes them sharp. UVs are
-// interpolated linearly within each face. Creases are not applied.
+// interpolated linearly within each face. Edge and vertex creases are semi-sharp, as in
+// OpenSubdiv: sharpness falls by 1 a level, and a fractional sharpness blends the smooth and
+// the sharp rule.
 import { properties, type FBXNode } from './fbx-tree.js';
 
 export interface PolygonMesh {
@@ -14,6 +16,15 @@ export interface PolygonMesh {
   uvs?: number[][];
   /** Material index per face. */
   materials: number[];
+  /** Crease sharpness of edges (by `edgeKey`), 0 smooth; each level takes 1 off. */
+  edgeSharpness?: Map<string, number>;
+  /** Crease sharpness of control vertices (corners), 0 smooth. */
+  vertexSharpness?: number[];
+}
+
+/** The key of the edge between two control vertices, either way round. */
+export function edgeKey(a: number, b: number): string {
+  return a < b ? `${a},${b}` : `${b},${a}`;
 }
 
 export interface SubdivisionSettings {
@@ -85,10 +96,38 @@ export function readPolygonMesh(geometry: FBXNode): PolygonMesh | null {
   const materialData = numbers(materialLayer && get('Materials', materialLayer)?.props[0]);
   const byPolygon = materialLayer && /ByPolygon$/i.test(String(get('MappingInformationType', materialLayer)?.props[0] ?? ''));
   const materials = faces.map((_, f) => (byPolygon ? (materialData[f] ?? 0) : (materialData[0] ?? 0)));
-  return { positions, faces, ...(uvs ? { uvs } : {}), materials };
+  // Creases: FBX stores Maya's sharpness divided by 10, per edge of the Edges list (each a
+  // polygon-vertex index where the edge starts) and per control vertex.
+  const edgeSharpness = new Map<string, number>();
+  const edgeLayer = geometry.children.find((c) => c.name === 'LayerElementEdgeCrease');
+  const edgeStarts = numbers(get('Edges')?.props[0]);
+  if (edgeLayer && edgeStarts.length) {
+    const values = numbers(get('EdgeCrease', edgeLayer)?.props[0]);
+    const next: number[] = [];
+    for (const f of faces) for (let k = 0; k < f.length; k++) next.push(f[(k + 1) % f.length]!);
+    const flat = faces.flat();
+    edgeStarts.forEach((pv, e) => {
+      const sharp = (values[e] ?? 0) * 10;
+      if (sharp > 0 && flat[pv] !== undefined) edgeSharpness.set(edgeKey(flat[pv]!, next[pv]!), sharp);
+    });
+  }
+  const vertexLayer = geometry.children.find((c) => c.name === 'LayerElementVertexCrease');
+  const vertexSharpness = vertexLayer ? numbers(get('VertexCrease', vertexLayer)?.props[0]).map((v) => v * 10) : undefined;
+  return {
+    positions,
+    faces,
+    ...(uvs ? { uvs } : {}),
+    materials,
+    ...(edgeSharpness.size ? { edgeSharpness } : {}),
+    ...(vertexSharpness?.some((v) => v > 0) ? { vertexSharpness } : {}),
+  };
 }
 
-/** One level of Catmull-Clark subdivision: every face becomes quads, one per corner. */
+/**
+ * One level of Catmull-Clark subdivision: every face becomes quads, one per corner, each
+ * starting at the edge point before its corner (as Maya and ufbx order them, which decides
+ * the diagonal a non-planar quad is split along).
+ */
 export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMesh {
   const vcount = m.positions.length / 3;
   const p = (i: number) => [m.positions[i * 3]!, m.positions[i * 3 + 1]!, m.positions[i * 3 + 2]!];
@@ -98,7 +137,6 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
 
   // Edges, with the faces on each side.
   const edges = new Map<string, { a: number; b: number; faces: number[] }>();
-  const edgeKey = (a: number, b: number) => (a < b ? `${a},${b}` : `${b},${a}`);
   m.faces.forEach((f, fi) => {
     for (let k = 0; k < f.length; k++) {
       const a = f[k]!, b = f[(k + 1) % f.length]!;
@@ -113,26 +151,63 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
   for (const [key, e] of edges) vertexEdges[e.a]!.push(key), vertexEdges[e.b]!.push(key);
   m.faces.forEach((f, fi) => f.forEach((v) => vertexFaces[v]!.push(fi)));
 
+  // Sharpness: boundary and non-manifold edges are always sharp.
+  const sharpness = (key: string) => {
+    const e = edges.get(key)!;
+    return e.faces.length !== 2 ? Infinity : (m.edgeSharpness?.get(key) ?? 0);
+  };
+  const vsharp = (v: number) => m.vertexSharpness?.[v] ?? 0;
+  const lerp = (a: number[], b: number[], t: number) => [0, 1, 2].map((c) => a[c]! + (b[c]! - a[c]!) * t);
+
   // New vertices: moved control vertices, then edge points, then face points.
   for (let v = 0; v < vcount; v++) {
     const V = p(v);
-    const es = vertexEdges[v]!.map((k) => edges.get(k)!);
-    const boundary = es.filter((e) => e.faces.length !== 2);
-    if (!es.length) add(V);
-    else if (boundary.length === 0) {
+    const keys = vertexEdges[v]!;
+    if (!keys.length) {
+      add(V);
+      continue;
+    }
+    const es = keys.map((k) => edges.get(k)!);
+    const open = es.filter((e) => e.faces.length !== 2);
+    const smoothPoint = () => {
       const n = es.length;
       const Q = mean(vertexFaces[v]!.map((f) => facePoint[f]!));
       const R = mean(es.map((e) => mean([p(e.a), p(e.b)])));
-      add([0, 1, 2].map((c) => (Q[c]! + 2 * R[c]! + (n - 3) * V[c]!) / n));
-    } else if (boundary.length === 2 && !(sharpCorners && es.length === 2)) {
-      const [x, y] = boundary.map((e) => p(e.a === v ? e.b : e.a));
-      add([0, 1, 2].map((c) => 0.75 * V[c]! + 0.125 * (x![c]! + y![c]!)));
-    } else add(V); // a corner, or a non-manifold vertex: kept sharp
+      return [0, 1, 2].map((c) => (Q[c]! + 2 * R[c]! + (n - 3) * V[c]!) / n);
+    };
+    const creasePoint = (ks: string[]) => {
+      const [x, y] = ks.map((k) => {
+        const e = edges.get(k)!;
+        return p(e.a === v ? e.b : e.a);
+      });
+      return [0, 1, 2].map((c) => 0.75 * V[c]! + 0.125 * (x![c]! + y![c]!));
+    };
+    // A boundary corner is sharp where the boundary rule says so; a non-manifold vertex always.
+    if ((open.length === 2 && sharpCorners && es.length === 2) || (open.length > 0 && open.length !== 2)) {
+      add(V);
+      continue;
+    }
+    const sharpKeys = keys.filter((k) => sharpness(k) > 0);
+    const rule = (count: number, corner: boolean) => (corner || count > 2 ? 'corner' : count === 2 ? 'crease' : 'smooth');
+    const point = (r: string) => (r === 'corner' ? V : r === 'crease' ? creasePoint(sharpKeys) : smoothPoint());
+    const parent = rule(sharpKeys.length, vsharp(v) > 0);
+    const child = rule(keys.filter((k) => sharpness(k) > 1).length, vsharp(v) > 1);
+    if (parent === child || parent === 'smooth') {
+      add(point(parent));
+      continue;
+    }
+    // The rule changes at this level: blend by the fractional sharpness that is running out.
+    const finite = sharpKeys.map(sharpness).filter((x) => Number.isFinite(x));
+    const w = Math.min(1, vsharp(v) > 0 && vsharp(v) <= 1 ? vsharp(v) : finite.length ? finite.reduce((a, b) => a + b, 0) / finite.length : 1);
+    add(lerp(point(child === 'crease' && sharpKeys.length !== 2 ? 'smooth' : child), point(parent), w));
   }
   const edgeIndex = new Map<string, number>();
   for (const [key, e] of edges) {
     const ends = [p(e.a), p(e.b)];
-    edgeIndex.set(key, add(e.faces.length === 2 ? mean([...ends, facePoint[e.faces[0]!]!, facePoint[e.faces[1]!]!]) : mean(ends)));
+    const mid = mean(ends);
+    const s = sharpness(key);
+    const smoothEdge = e.faces.length === 2 ? mean([...ends, facePoint[e.faces[0]!]!, facePoint[e.faces[1]!]!]) : mid;
+    edgeIndex.set(key, add(s >= 1 ? mid : s > 0 ? lerp(smoothEdge, mid, s) : smoothEdge));
   }
   const faceIndex = facePoint.map((fp) => add(fp));
 
@@ -145,16 +220,33 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
     const center = fuv ? mean(fuv.map((u) => [u[0]!, u[1]!, 0])) : null;
     for (let k = 0; k < f.length; k++) {
       const prev = (k + f.length - 1) % f.length, next = (k + 1) % f.length;
-      faces.push([f[k]!, edgeIndex.get(edgeKey(f[k]!, f[next]!))!, faceIndex[fi]!, edgeIndex.get(edgeKey(f[prev]!, f[k]!))!]);
+      faces.push([edgeIndex.get(edgeKey(f[prev]!, f[k]!))!, f[k]!, edgeIndex.get(edgeKey(f[k]!, f[next]!))!, faceIndex[fi]!]);
       materials.push(m.materials[fi] ?? 0);
       if (fuv && center) {
         const u = fuv[k]!, un = fuv[next]!, up = fuv[prev]!;
-        uvs.push(u, [(u[0]! + un[0]!) / 2, (u[1]! + un[1]!) / 2], [center[0]!, center[1]!], [(u[0]! + up[0]!) / 2, (u[1]! + up[1]!) / 2]);
+        uvs.push([(u[0]! + up[0]!) / 2, (u[1]! + up[1]!) / 2], u, [(u[0]! + un[0]!) / 2, (u[1]! + un[1]!) / 2], [center[0]!, center[1]!]);
       }
     }
     corner += f.length;
   });
-  return { positions: out, faces, ...(m.uvs ? { uvs } : {}), materials };
+  // Child creases: each half of a sharp edge is one level less sharp, and so are corners.
+  const childEdges = new Map<string, number>();
+  for (const [key, e] of edges) {
+    const s = (m.edgeSharpness?.get(key) ?? 0) - 1;
+    if (s <= 0) continue;
+    const mid = edgeIndex.get(key)!;
+    childEdges.set(edgeKey(e.a, mid), s);
+    childEdges.set(edgeKey(mid, e.b), s);
+  }
+  const childVertices = m.vertexSharpness ? Array.from({ length: out.length / 3 }, (_, i) => Math.max(0, (m.vertexSharpness![i] ?? 0) - 1)) : undefined;
+  return {
+    positions: out,
+    faces,
+    ...(m.uvs ? { uvs } : {}),
+    materials,
+    ...(childEdges.size ? { edgeSharpness: childEdges } : {}),
+    ...(childVertices?.some((x) => x > 0) ? { vertexSharpness: childVertices } : {}),
+  };
 }
 
 export function subdivide(m: PolygonMesh, s: SubdivisionSettings): PolygonMesh {

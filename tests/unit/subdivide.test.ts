@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { subdivide, subdivideOnce, triangulate, type PolygonMesh } from '../../src/fbx/subdivide';
+import { edgeKey, subdivide, subdivideOnce, triangulate, type PolygonMesh } from '../../src/fbx/subdivide';
 
 const cube: PolygonMesh = {
   positions: [-1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, 1, 1, -1, 1, 1],
@@ -42,5 +42,26 @@ describe('Catmull-Clark subdivision', () => {
     for (let i = 0; i < t.normal.length; i += 3) expect(Math.hypot(t.normal[i]!, t.normal[i + 1]!, t.normal[i + 2]!)).toBeCloseTo(1, 5);
     // Normals point outwards: the same way as the position from the centre.
     for (let i = 0; i < t.position.length; i += 3) expect(t.position[i]! * t.normal[i]! + t.position[i + 1]! * t.normal[i + 1]! + t.position[i + 2]! * t.normal[i + 2]!).toBeGreaterThan(0);
+  });
+
+  test('a sharp edge stays on its line, a half-sharp one halfway, and a creased corner stays put', () => {
+    const at = (m: PolygonMesh, i: number) => m.positions.slice(i * 3, i * 3 + 3).map((x) => +x.toFixed(6));
+    const smooth = subdivideOnce(cube, true);
+    const sharp = subdivideOnce({ ...cube, edgeSharpness: new Map([[edgeKey(0, 1), 10]]) }, true);
+    const half = subdivideOnce({ ...cube, edgeSharpness: new Map([[edgeKey(0, 1), 0.5]]) }, true);
+    // Edge points follow the control vertices (8), in the order edges are first met.
+    const edgeIndex = (m: PolygonMesh) => {
+      const pos = at(m, 0);
+      expect(pos.length).toBe(3);
+      return 8 + [...new Set(cube.faces.flatMap((f) => f.map((v, k) => edgeKey(v, f[(k + 1) % f.length]!))))].indexOf(edgeKey(0, 1));
+    };
+    const e = edgeIndex(cube);
+    expect(at(sharp, e)).toEqual([0, -1, -1]);
+    const s = at(smooth, e);
+    expect(at(half, e)).toEqual(s.map((x, c) => +((x + [0, -1, -1][c]!) / 2).toFixed(6)));
+    // The sharp edge carries on, one level less sharp, to the next level.
+    expect([...sharp.edgeSharpness!.values()]).toEqual([9, 9]);
+    const corner = subdivideOnce({ ...cube, vertexSharpness: [5, 0, 0, 0, 0, 0, 0, 0] }, true);
+    expect(at(corner, 0)).toEqual([-1, -1, -1]);
   });
 });
