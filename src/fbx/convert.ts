@@ -10,6 +10,7 @@ import type {
 } from 'three';
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { FBXNode } from './fbx-tree.js';
+import { tessellateNurbsSurface } from './nurbs.js';
 import { readPolygonMesh, subdivide, subdivisionSettings, triangulate } from './subdivide.js';
 import { effectiveTransform, fbxLocalMatrix, geometricMatrix, type FBXTransformData, type ModelTransformInfo } from './transform.js';
 import { Camera } from '../scene/camera.js';
@@ -157,6 +158,27 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     return out;
   };
 
+  // NURBS surfaces, which FBXLoader leaves out: tessellated as the file's Step says.
+  const nurbsMesh = (geometryId: string, name: string, offset: mat4): Mesh | null => {
+    const gnode = ctx.geometryNode?.(geometryId);
+    const cage = gnode ? tessellateNurbsSurface(gnode) : null;
+    if (!cage) return null;
+    const t = triangulate(cage);
+    // The model's geometric transform moves its surface, as it would a mesh.
+    const nm = mat3.normalFromMat4(mat3.create(), offset) ?? mat3.create();
+    const v = vec3.create();
+    for (let i = 0; i < t.position.length; i += 3) {
+      t.position.set(vec3.transformMat4(v, [t.position[i]!, t.position[i + 1]!, t.position[i + 2]!], offset), i);
+      t.normal.set(vec3.normalize(v, vec3.transformMat3(v, [t.normal[i]!, t.normal[i + 1]!, t.normal[i + 2]!], nm)), i);
+    }
+    const mesh = new Mesh(Geometry.fromAttributes({ position: t.position, normal: t.normal }), [new Material({ name: 'default' })], undefined, name || 'nurbs');
+    stats.meshes++;
+    stats.triangles += t.position.length / 9;
+    stats.vertices += mesh.geometry.vertexCount;
+    ctx.diagnostics.info('FBX_NURBS', ctx.file, `NURBS surface tessellated to ${t.position.length / 9} triangles (FBXLoader reads NURBS curves only); it gets a default material.`, name);
+    return mesh;
+  };
+
   const convertMesh = (o: ThreeMesh): Mesh | null => {
     const g = subdivided(o) ?? o.geometry;
     let entry = geometries.get(g);
@@ -233,6 +255,9 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     } else if (kind.isLight) {
       const l = convertLight(o);
       if (l) node.light = l;
+    } else if (info?.geometry !== undefined) {
+      const nurbs = nurbsMesh(info.geometry, o.name, geometricMatrix(info.geometric));
+      if (nurbs) node.mesh = nurbs;
     }
     for (const c of o.children) node.add(visit(c, td?.scale ?? [1, 1, 1], world));
     return node;
