@@ -5,7 +5,7 @@ import { mat4, vec3 } from 'gl-matrix';
 import { ValoError } from '../../src/errors.ts';
 import { loadInProcess } from '../../src/fbx/load.ts';
 import { diskResolver } from '../../src/cli/inspect.ts';
-import { compare, parseObj } from './reference.ts';
+import { Y_UP_METRES_REFERENCES, compare, parseObj } from './reference.ts';
 
 export interface CorpusJob {
   path: string;
@@ -30,15 +30,31 @@ async function run(job: CorpusJob): Promise<CorpusOutcome> {
     const out: CorpusOutcome = { path: job.path, status: 'ok', triangles: f.triangles };
     if (job.reference) {
       const ref = parseObj(await readFile(job.reference, 'utf8'));
-      // The file's own frame: no axis or unit conversion.
-      f.root.matrix = mat4.create();
+      // The file's own frame, with no axis or unit conversion; or valo's Y-up world in
+      // metres for the references ufbx itself compares that way.
+      const metres = Y_UP_METRES_REFERENCES.has(job.reference.slice(job.reference.lastIndexOf('ufbx/')));
+      const s = f.info.unitScale / 100;
+      f.root.matrix = metres ? mat4.scale(mat4.create(), f.root.matrix ?? mat4.create(), [s, s, s]) : mat4.create();
       f.root.updateWorldMatrix();
+      // As ufbx's own comparison does: only the meshes the reference names, when it names
+      // objects and each name finds one (Blender appends _Material to them); else all.
+      // A mesh valo moved to a child node (a geometric transform) answers to its model's name.
+      const named = (n: { name: string; parent: { name: string } | null }) => (n.name.endsWith(' (geometric transform)') ? [n.parent?.name ?? ''] : [n.name]);
+      const wanted = new Set<string>();
+      const meshNames = new Set<string>();
+      f.root.traverse((n) => {
+        if (n.mesh) for (const x of named(n)) meshNames.add(x);
+      });
+      const resolve = (g: string) => [g, g.split('_')[0]!].find((x) => meshNames.has(x));
+      const byName = ref.groups.length > 0 && ref.groups.every((g) => resolve(g) !== undefined);
+      if (byName) for (const g of ref.groups) wanted.add(resolve(g)!);
       const pos: number[] = [];
       const tri: number[] = [];
       const p = vec3.create();
       f.root.traverse((n) => {
         const m = n.mesh;
         if (!m) return;
+        if (byName && !named(n).some((x) => wanted.has(x))) return;
         const base = pos.length / 3;
         const local = m.geometry.attribute('aPosition')!;
         for (let i = 0; i < local.length; i += 3) {

@@ -2,6 +2,14 @@
 // distance from our vertices to the reference surface, each relative to the reference's
 // bounding-box diagonal.
 
+/**
+ * References that ufbx's own test suite compares in a Y-up frame in metres (its `_root`
+ * variant with `ufbxt_y_up_meters_root_opts`; its plain comparison of the file is marked
+ * expected to fail): Blender exported it with its unit and axis conversion applied. Its
+ * sibling `blender_340_y_up.obj` is in yet another frame and is not listed.
+ */
+export const Y_UP_METRES_REFERENCES = new Set(['ufbx/blender_340_z_up.obj']);
+
 export interface ObjReference {
   positions: Float64Array;
   /** Triangles as vertex indices (polygons fanned). */
@@ -11,6 +19,8 @@ export interface ObjReference {
   flags: Set<string>;
   tolerance: number;
   positionScale: number;
+  /** Object names of its `g` and `o` lines (`default` left out). */
+  groups: string[];
 }
 
 export function parseObj(text: string): ObjReference {
@@ -20,8 +30,13 @@ export function parseObj(text: string): ObjReference {
   const flags = new Set<string>();
   let tolerance = 1e-3;
   let positionScale = 1;
+  const groups = new Set<string>();
   for (const raw of text.split('\n')) {
     const line = raw.trim();
+    if (/^[go] /.test(line)) {
+      for (const g of line.slice(2).trim().split(/\s+/)) if (g && g !== 'default') groups.add(g);
+      continue;
+    }
     if (line.startsWith('# ufbx:')) {
       for (const f of line.slice(7).trim().split(/\s+/)) {
         const [k, v] = f.split('=');
@@ -57,7 +72,7 @@ export function parseObj(text: string): ObjReference {
       polygonArea += Math.hypot(nx, ny, nz) / 2;
     }
   }
-  return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), area: polygonArea, flags, tolerance, positionScale };
+  return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), area: polygonArea, flags, tolerance, positionScale, groups: [...groups] };
 }
 
 function triangleArea(p: number[], i0: number, i1: number, i2: number): number {
