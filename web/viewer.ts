@@ -53,6 +53,7 @@ export class Viewer {
   private wasm: WasmCore | null = null;
   private keyAngles: [number, number] = [40, 45];
   private ambientLevel = 0.15;
+  private fileLightsOn = true;
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -82,6 +83,8 @@ export class Viewer {
     result.scene.traverse((n) => {
       if (n.light) this.fileLights.set(n, n.light);
     });
+    // A new scene keeps the page's choice of lights.
+    this.setFileLights(this.fileLightsOn);
     const helpersOn = this.helpersWanted;
     this.helpers = createHelpers(result.scene.bounds());
     this.helpers.visible = helpersOn;
@@ -164,6 +167,7 @@ export class Viewer {
   }
 
   setFileLights(on: boolean): void {
+    this.fileLightsOn = on;
     for (const [node, light] of this.fileLights) node.light = on ? light : undefined;
   }
 
@@ -227,6 +231,7 @@ export class Viewer {
           ambient: this.ambientLevel,
           keyAzimuth: this.keyAngles[0],
           keyElevation: this.keyAngles[1],
+          fileLights: this.fileLightsOn,
         },
         this.canvas.width,
         this.canvas.height,

@@ -19,6 +19,7 @@ export interface WasmFrame {
   ambient: number;
   keyAzimuth: number;
   keyElevation: number;
+  fileLights: boolean;
 }
 
 export class WasmCore {
@@ -66,7 +67,8 @@ export class WasmCore {
       [...c.position, ...c.target, ...c.up, c.fov, c.near, c.far, c.projection === 'orthographic' ? 1 : 0, c.orthoHeight],
     );
     const [r, g, b] = f.background;
-    if (this.m.ccall('valo_set_view', 'number', ['string', 'number', 'number', 'number', 'number', 'number', 'number', 'number'], [f.mode, f.overlay ? 1 : 0, r!, g!, b!, f.ambient, f.keyAzimuth, f.keyElevation]) !== 0) {
+    const types: ('string' | 'number')[] = ['string', 'number', 'number', 'number', 'number', 'number', 'number', 'number', 'number'];
+    if (this.m.ccall('valo_set_view', 'number', types, [f.mode, f.overlay ? 1 : 0, r!, g!, b!, f.ambient, f.keyAzimuth, f.keyElevation, f.fileLights ? 1 : 0]) !== 0) {
       throw this.error('WASM_VIEW');
     }
     if (this.m.ccall('valo_render', 'number', ['number', 'number'], [width, height]) !== 0) throw this.error('WASM_RENDER');

@@ -169,4 +169,29 @@ describe('parity of the C++ twin with the TS core', () => {
       expect(problems, `images in ${failures}`).toEqual([]);
     }, 600_000);
   }
+
+  test('the wasm core follows the page: file lights off and a brighter ambient change both cores alike', async () => {
+    const c = cases[0]!;
+    const shot = async (core: 'ts' | 'wasm', change: boolean) => {
+      const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
+      const page = await h.open(q, WIDTH, HEIGHT);
+      if (change) {
+        await page.evaluate(() => {
+          const box = document.getElementById('file-lights') as HTMLInputElement;
+          box.checked = false;
+          box.dispatchEvent(new Event('change'));
+          const ambient = document.getElementById('ambient') as HTMLInputElement;
+          ambient.value = '0.4';
+          ambient.dispatchEvent(new Event('input'));
+        });
+      }
+      const png = PNG.sync.read(await Harness.capture(page));
+      await page.close();
+      return png;
+    };
+    const [ts, wasm, before] = [await shot('ts', true), await shot('wasm', true), await shot('ts', false)];
+    const p = compareImages(ts, wasm);
+    expect(p.identical).toBe(p.pixels);
+    expect(compareImages(ts, before).identical / p.pixels).toBeLessThan(0.9);
+  }, 120_000);
 });

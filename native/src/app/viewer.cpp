@@ -37,6 +37,12 @@ Viewer::Viewer() {
 
 void Viewer::setContent(std::unique_ptr<Scene> content, int width, int height) {
   content_ = &world.add(std::move(content));
+  fileLights_.clear();
+  content_->traverse([&](Node& n) {
+    if (n.light) fileLights_.emplace_back(&n, *n.light);
+    return true;
+  });
+  setFileLights(fileLightsOn_);
   home(width, height);
 }
 
@@ -65,5 +71,13 @@ void Viewer::home(int width, int height) {
 void Viewer::setAmbient(double level) { ambient_->light->intensity = level; }
 
 void Viewer::setKeyLight(double azimuth, double elevation) { key_->setEuler(-elevation, azimuth, 0); }
+
+void Viewer::setFileLights(bool on) {
+  fileLightsOn_ = on;
+  for (auto& [node, light] : fileLights_) {
+    if (on) node->light = light;
+    else node->light.reset();
+  }
+}
 
 }  // namespace valo

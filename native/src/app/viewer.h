@@ -4,6 +4,8 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 #include <optional>
 
 #include "render/renderer.h"
@@ -35,10 +37,15 @@ class Viewer {
   void setAmbient(double level);
   /** Key light from an azimuth and elevation in degrees. */
   void setKeyLight(double azimuth, double elevation);
+  /** The content's own lights on or off (the viewer's ambient and key lights stay). */
+  void setFileLights(bool on);
   Node* content() const { return content_; }
 
  private:
   Node* content_ = nullptr;
+  /** The content's lights, kept while they are switched off. */
+  std::vector<std::pair<Node*, Light>> fileLights_;
+  bool fileLightsOn_ = true;
   Node* ambient_;
   Node* key_;
 };
