@@ -149,14 +149,15 @@ export function modelTransformInfo(doc: FBXDocument): Map<string, ModelTransform
   }
   // Geometry to model connections, in file order: FBXLoader bakes the first model's offset.
   const connections = doc.nodes.find((n) => n.name === 'Connections')?.children ?? [];
+  const firstModel = new Map<string, string>();
   for (const c of connections) {
     if (c.name !== 'C' && c.name !== 'Connect') continue;
     const [child, parent] = [key(c.props[1]), key(c.props[2])];
     const model = out.get(parent);
     if (!model || !geometries.has(child)) continue;
     model.geometry = child;
-    const first = [...out.entries()].find(([, m]) => m.geometry === child && m.bakedBy !== undefined);
-    model.bakedBy = first ? first[1].bakedBy : parent;
+    if (!firstModel.has(child)) firstModel.set(child, parent);
+    model.bakedBy = firstModel.get(child)!;
   }
   return out;
 }
