@@ -141,10 +141,12 @@ Renderer::Renderer(std::string shaderDir) : shaderDir_(std::move(shaderDir)) {
 
 Renderer::~Renderer() = default;
 
-Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) {
+Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) { return *programEntry(m, wire, lights, maps).first; }
+
+std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(LightingMode m, bool wire, const LightCounts& lights, int maps) {
   const std::string key = programKey(m, wire, lights, maps);
   auto it = programs_.find(key);
-  if (it != programs_.end()) return *it->second.first;
+  if (it != programs_.end()) return it->second;
   ProgramOptions o;
   o.defines = {{"MODE", std::to_string(static_cast<int>(m))}, {"WIREFRAME", wire ? "1" : "0"}, {"NUM_DIRECTIONAL", std::to_string(lights[0])},
                {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}};
@@ -159,8 +161,7 @@ Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights,
   }
   state.reset();  // linking and setting sampler units bound the program behind the cache
   const int id = static_cast<int>(programs_.size()) + 1;
-  auto& entry = programs_[key] = {std::move(p), id};
-  return *entry.first;
+  return programs_[key] = {std::move(p), id};
 }
 
 Renderer::GpuGeometry& Renderer::gpuGeometry(const Mesh& mesh) {
@@ -255,9 +256,9 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
   }
   for (auto* list : {&items, &transparent}) {
     for (auto& item : *list) {
-      const std::string key = programKey(mode, wireframe, counts, mapBits(*item.material));
-      item.program = &program(mode, wireframe, counts, mapBits(*item.material));
-      item.programId = programs_.at(key).second;
+      auto& entry = programEntry(mode, wireframe, counts, mapBits(*item.material));
+      item.program = entry.first.get();
+      item.programId = entry.second;
       // Uploads happen here, before the draws: creating a texture binds behind the cache.
       for (const auto& [slot, source] : item.material->maps) texture(*source);
     }
@@ -270,8 +271,10 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
   // View space looks down -Z: most negative is furthest.
   std::stable_sort(transparent.begin(), transparent.end(), [](const DrawItem& a, const DrawItem& b) { return a.depth < b.depth; });
 
-  FrameSettings fs = frameSettings;
+  FrameSettings fs;
   fs.srgbOutput = srgbOutput;
+  fs.wireframeColor = wireframeColor;
+  fs.wireframeWidth = wireframeWidth;
   fs.viewport[0] = width;
   fs.viewport[1] = height;
   const int dropped = packFrame(frameData_, camera, lights, fs);

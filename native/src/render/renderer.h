@@ -51,7 +51,9 @@ class Renderer {
   bool frustumCulling = true;
   /** Anisotropic filtering for textures uploaded from now on; 1 (off) by default, as in the TS core. */
   float anisotropy = 1;
-  FrameSettings frameSettings;
+  glm::vec3 wireframeColor{0.05f};
+  /** Edge width in pixels. */
+  float wireframeWidth = 1.2f;
   /** Counters of the last rendered frame. */
   RenderStats stats;
   StateCache state;
@@ -77,6 +79,8 @@ class Renderer {
   GpuGeometry& gpuGeometry(const Mesh& mesh);
   Texture& texture(const TextureSource& source);
   void draw(const DrawItem& item);
+  /** The program for a key and its creation order (the draw list sorts by it), linked on first use. */
+  std::pair<std::unique_ptr<Program>, int>& programEntry(LightingMode mode, bool wire, const LightCounts& lights, int maps);
   /** Culls, sorts and binds the frame; returns the opaque and the transparent draws. */
   std::pair<std::vector<DrawItem>, std::vector<DrawItem>> prepare(Scene& scene, Camera& camera, Framebuffer* target, int width, int height);
   std::unique_ptr<Program> idProgram_;
