@@ -134,28 +134,47 @@ function align(n: number): number {
  * texture and read back, which keeps unpremultiplied alpha exact (a 2D canvas would not).
  */
 export function imagePixels(image: ImageSource): RawImage | null {
-  if (isRawImage(image)) return image;
-  if (typeof ImageData !== 'undefined' && image instanceof ImageData) return { width: image.width, height: image.height, data: image.data };
-  if (typeof OffscreenCanvas === 'undefined') return null;
-  const { width, height } = imageSize(image);
-  const gl = new OffscreenCanvas(1, 1).getContext('webgl2');
-  if (!gl) return null;
+  const reader = pixelReader();
   try {
-    const tex = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-    gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, image as TexImageSource);
-    const fb = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
-    const data = new Uint8Array(width * height * 4);
-    gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
-    // readPixels gives the first uploaded row first: the image's top row, as RawImage wants.
-    return { width, height, data };
+    return reader.read(image);
   } finally {
-    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    reader.dispose();
   }
+}
+
+/** One WebGL2 context for reading back many images, made on the first image that needs it. */
+function pixelReader(): { read: (image: ImageSource) => RawImage | null; dispose: () => void } {
+  let gl: WebGL2RenderingContext | null | undefined;
+  return {
+    read(image) {
+      if (isRawImage(image)) return image;
+      if (typeof ImageData !== 'undefined' && image instanceof ImageData) return { width: image.width, height: image.height, data: image.data };
+      if (gl === undefined) gl = typeof OffscreenCanvas === 'undefined' ? null : new OffscreenCanvas(1, 1).getContext('webgl2');
+      if (!gl) return null;
+      const { width, height } = imageSize(image);
+      const tex = gl.createTexture();
+      const fb = gl.createFramebuffer();
+      try {
+        gl.bindTexture(gl.TEXTURE_2D, tex);
+        gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+        gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+        gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, image as TexImageSource);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, tex, 0);
+        const data = new Uint8Array(width * height * 4);
+        gl.readPixels(0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data);
+        // readPixels gives the first uploaded row first: the image's top row, as RawImage wants.
+        return { width, height, data };
+      } finally {
+        gl.deleteFramebuffer(fb);
+        gl.deleteTexture(tex);
+      }
+    },
+    dispose() {
+      gl?.getExtension('WEBGL_lose_context')?.loseContext();
+      gl = null;
+    },
+  };
 }
 
 /** Serialises a scene (world matrices as they are now) to .valo bytes. */
@@ -181,7 +200,8 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
   const materialIndex = new Map<Material, number>();
   const textureIndex = new Map<TextureSource, number>();
   const meshIndex = new Map<Mesh, number>();
-  const pixelsOf = options.pixels ?? imagePixels;
+  const reader = pixelReader();
+  const pixelsOf = options.pixels ?? reader.read;
 
   const texture = (t: TextureSource): number => {
     let i = textureIndex.get(t);
@@ -272,7 +292,11 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     doc.nodes.push(entry);
     for (const c of node.children) visit(c, index);
   };
-  visit(scene, -1);
+  try {
+    visit(scene, -1);
+  } finally {
+    reader.dispose();
+  }
 
   const json = new TextEncoder().encode(JSON.stringify(doc));
   const jsonLength = align(json.byteLength);

@@ -194,4 +194,18 @@ describe('parity of the C++ twin with the TS core', () => {
     expect(p.identical).toBe(p.pixels);
     expect(compareImages(ts, before).identical / p.pixels).toBeLessThan(0.9);
   }, 120_000);
+
+  test.skipIf(!existsSync(CORPUS))('the wasm core draws an FBX the page loaded itself, its browser-decoded texture read back into the .valo bytes', async () => {
+    const shot = async (core: 'ts' | 'wasm') => {
+      const q = `model=${encodeURIComponent('/__corpus/assimp/models-nonbsd/FBX/2013_BINARY/duck.fbx')}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
+      const page = await h.open(q, WIDTH, HEIGHT);
+      expect(await page.evaluate(() => [document.body.dataset.state, document.body.dataset.core])).toEqual(['ready', core]);
+      const png = PNG.sync.read(await Harness.capture(page));
+      await page.close();
+      return png;
+    };
+    const p = compareImages(await shot('ts'), await shot('wasm'));
+    expect(p.identical / p.pixels).toBeGreaterThanOrEqual(WASM_IDENTICAL);
+    expect(p.maxDiff).toBeLessThanOrEqual(1);
+  }, 120_000);
 });
