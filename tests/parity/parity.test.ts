@@ -11,7 +11,7 @@ import { basename, join } from 'node:path';
 import { PNG } from 'pngjs';
 import { convertFile } from '../../src/cli/convert';
 import { readValo } from '../../src/format/valo-file';
-import { boundsCenter, boundsRadius } from '../../src/scene/bounds';
+import { Camera } from '../../src/scene/camera';
 import { CORPUS, Harness, ROOT } from '../e2e/screenshot-harness';
 import { NATIVE_RENDER, buildNative, run } from '../native-build';
 import { NATIVE_TEXEL_MAX, NATIVE_TEXEL_SHARE, NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, type Parity } from './compare';
@@ -52,17 +52,8 @@ const offEdgeScenes = new Set<string>();
 /** A fixed camera for the scene: its bounding sphere in view from one direction, as the viewer frames it. */
 function cameraFor(valo: string): string {
   const { scene } = readValo(readFileSync(valo), basename(valo));
-  const b = scene.bounds();
-  const c = boundsCenter(b);
-  const r = Math.max(boundsRadius(b), 1e-6);
-  const aspect = WIDTH / HEIGHT;
-  const vfov = (FOV * Math.PI) / 180;
-  const half = Math.min(vfov, 2 * Math.atan(Math.tan(vfov / 2) * aspect)) / 2;
-  const d = (r * 1.05) / Math.sin(half);
-  const dir = [0.6, 0.45, 1];
-  const len = Math.hypot(...dir);
-  const p = dir.map((x, i) => c[i]! + (x / len) * d);
-  return [...p, ...c, FOV].map((x) => Number(x.toPrecision(7))).join(',');
+  const camera = new Camera({ fov: FOV, aspect: WIDTH / HEIGHT }).fitToBounds(scene.bounds(), { padding: 1.05, direction: [0.6, 0.45, 1] });
+  return [...camera.position, ...camera.target, FOV].map((x) => Number(x.toPrecision(7))).join(',');
 }
 
 const cases: SceneCase[] = [];
