@@ -32,8 +32,23 @@ uniform sampler2D uBumpMap;
 out vec4 fragColor;
 
 // Images are stored top row first; UVs have v up, as in FBX and OpenGL.
+// The mip level is computed here, by the GL specification's formula, rather than left to
+// the texture unit: implementations approximate its log2 differently (SwiftShader's is
+// piecewise linear), which alone put the two cores 2 apart on minified high-contrast maps.
+// Anisotropic filtering needs the texture unit's own footprint, so it keeps texture().
+#ifndef HARDWARE_LOD
+#define HARDWARE_LOD 0
+#endif
 vec4 sampleMap(sampler2D map) {
-  return texture(map, vec2(vUv.x, 1.0 - vUv.y));
+  vec2 uv = vec2(vUv.x, 1.0 - vUv.y);
+#if HARDWARE_LOD
+  return texture(map, uv);
+#else
+  vec2 size = vec2(textureSize(map, 0));
+  vec2 dx = dFdx(uv) * size;
+  vec2 dy = dFdy(uv) * size;
+  return textureLod(map, uv, 0.5 * log2(max(max(dot(dx, dx), dot(dy, dy)), 1e-12)));
+#endif
 }
 
 vec3 linearToSrgb(vec3 c) {
@@ -55,9 +70,9 @@ vec3 perturbNormal(vec3 N, vec3 P) {
   vec3 dp1perp = cross(N, dp1);
   vec3 T = dp2perp * duv1.x + dp1perp * duv2.x;
   vec3 B = dp2perp * duv1.y + dp1perp * duv2.y;
+  vec3 m = sampleMap(uNormalMap).xyz * 2.0 - 1.0;  // before the branch: it takes derivatives
   float invmax = inversesqrt(max(dot(T, T), dot(B, B)));
   if (!(invmax < 1e30)) return N;
-  vec3 m = sampleMap(uNormalMap).xyz * 2.0 - 1.0;
   return normalize(mat3(T * invmax, B * invmax, N) * m);
 }
 

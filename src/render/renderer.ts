@@ -169,7 +169,7 @@ export class Renderer {
   }
 
   private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): string {
-    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}`;
+    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}`;
   }
 
   /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
@@ -194,7 +194,7 @@ export class Renderer {
 
   private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number) {
     return {
-      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps },
+      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps, HARDWARE_LOD: this.anisotropy > 1 },
       includes: SHADER_FILES,
       attributeLocations: ATTRIBUTE_LOCATIONS,
       blockBindings: { Frame: FRAME_BINDING },

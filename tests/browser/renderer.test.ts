@@ -174,4 +174,24 @@ describe('material maps', () => {
     expect(row(flat).size).toBeLessThanOrEqual(2);
     expect(row(bumped).size).toBeGreaterThan(2);
   });
+
+  test('maps pick their mip level by the GL formula in the shader; anisotropy hands it back to the texture unit', () => {
+    // One-texel checker on a floor seen at a grazing angle: the far rows are minified along
+    // one axis only, which is where anisotropic filtering keeps detail that one level cannot.
+    const n = 256;
+    const data = new Uint8Array(n * n * 4);
+    for (let i = 0; i < n * n; i++) data.set(((i % n) + Math.floor(i / n)) % 2 ? [255, 255, 255, 255] : [0, 0, 0, 255], i * 4);
+    const shade = (anisotropy: number) => {
+      const renderer = new Renderer(makeCanvas(64, 64), { background: [0, 0, 0, 1], mode: 'unlit', anisotropy });
+      const scene = new Scene();
+      const floor = new Material({ maps: { diffuse: new TextureSource({ width: n, height: n, data }, { name: 'checker' }) } });
+      scene.add(new Node({ mesh: new Mesh(createPlane(4, 4), [floor]) }).setEuler(-90, 0, 0));
+      renderer.render(scene, new Camera({ position: [0, 0.25, 2.2], target: [0, 0, 0] }));
+      return { img: renderer.readPixels(), hardwareLod: renderer.program('unlit', false, [0, 0, 0], 1).options.defines?.HARDWARE_LOD };
+    };
+    const plain = shade(1);
+    const aniso = shade(16);
+    expect([plain.hardwareLod, aniso.hardwareLod]).toEqual([false, true]);
+    expect(hash(plain.img)).not.toBe(hash(aniso.img));
+  });
 });

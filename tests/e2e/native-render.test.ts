@@ -8,7 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { NATIVE_RENDER, ROOT, buildNative, run } from '../native-build';
-import { NATIVE_TEXEL_MAX, NATIVE_TEXEL_SHARE, NATIVE_WITHIN1, compareImages } from '../parity/compare';
+import { NATIVE_WITHIN1, compareImages } from '../parity/compare';
 
 const valo = (...args: string[]) => spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], { cwd: ROOT, encoding: 'utf8', timeout: 180_000 });
 const tmp = mkdtempSync(join(tmpdir(), 'valo-native-'));
@@ -27,8 +27,7 @@ describe('valo-native-render', () => {
     const p = compareImages(PNG.sync.read(readFileSync(t)), PNG.sync.read(readFileSync(n)), PNG.sync.read(readFileSync(ids)));
     expect([p.pixels]).toEqual([800 * 600]);
     expect(p.within1 / p.pixels).toBeGreaterThanOrEqual(NATIVE_WITHIN1);
-    expect(p.offEdge / p.pixels).toBeLessThanOrEqual(NATIVE_TEXEL_SHARE);
-    expect(p.offEdgeMax).toBeLessThanOrEqual(NATIVE_TEXEL_MAX);
+    expect(p.offEdge, `pixels off by more than 1 away from triangle edges, first at ${JSON.stringify(p.offEdgeAt)}`).toBe(0);
   }, 180_000);
 
   test('a fixed camera, a mode and a background, from a file that `valo convert` wrote', () => {

@@ -7,15 +7,6 @@
 export const NATIVE_WITHIN1 = 0.995;
 /** The wasm build in the same Chromium: this share identical, and none more than 1 off. */
 export const WASM_IDENTICAL = 0.999;
-/**
- * Where the issue's native bound is not met: llvmpipe filters textures with less precision
- * than SwiftShader (with vertices snapped to the same grid, geometry matches exactly), and
- * a few texels of minified, high-contrast maps come out 2 apart after sRGB encoding. Such
- * pixels are allowed, up to this share of the frame and never more than 2 off; the table
- * shows them, and the README lists the scenes.
- */
-export const NATIVE_TEXEL_SHARE = 0.0005;
-export const NATIVE_TEXEL_MAX = 2;
 
 export interface Image {
   width: number;

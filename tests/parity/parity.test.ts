@@ -14,7 +14,7 @@ import { readValo } from '../../src/format/valo-file';
 import { Camera } from '../../src/scene/camera';
 import { CORPUS, Harness, ROOT } from '../e2e/screenshot-harness';
 import { NATIVE_RENDER, buildNative, run } from '../native-build';
-import { NATIVE_TEXEL_MAX, NATIVE_TEXEL_SHARE, NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, type Parity } from './compare';
+import { NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, type Parity } from './compare';
 
 const WIDTH = 320;
 const HEIGHT = 240;
@@ -47,7 +47,6 @@ const work = mkdtempSync(join(tmpdir(), 'valo-parity-'));
 const failures = join(ROOT, 'tests/__failures__/parity');
 const h = new Harness();
 const rows: { scene: string; mode: string; core: string; p: Parity }[] = [];
-const offEdgeScenes = new Set<string>();
 
 /** A fixed camera for the scene: its bounding sphere in view from one direction, as the viewer frames it. */
 function cameraFor(valo: string): string {
@@ -84,8 +83,8 @@ afterAll(async () => {
       (r) =>
         `${r.scene.slice(0, 58).padEnd(58)} ${r.mode.padEnd(8)} ${r.core.padEnd(7)} ${pct(r.p.identical, r.p.pixels)} ${pct(r.p.within1, r.p.pixels)} ${String(r.p.maxDiff).padStart(4)} ${String(r.p.offEdge).padStart(9)}`,
     ),
-    offEdgeScenes.size
-      ? `native pixels off by 2 away from triangle edges (texture filtering precision; the issue's bound allows none): ${[...offEdgeScenes].join(', ')}`
+    rows.some((r) => r.p.offEdge)
+      ? 'native: some pixels off by more than 1 lie away from triangle edges (see off-edge)'
       : 'native: every pixel off by more than 1 lies on a triangle edge',
     '',
   ];
@@ -113,7 +112,7 @@ describe('parity of the C++ twin with the TS core', () => {
   });
 
   for (const mode of MODES) {
-    test(`${mode}: native on llvmpipe matches within 1 on 99.5% of pixels; off by more only on triangle edges, or by 2 at a few texels`, async () => {
+    test(`${mode}: native on llvmpipe matches within 1 on 99.5% of pixels, and off by more only on triangle edges`, async () => {
       const problems: string[] = [];
       for (const [i, c] of cases.entries()) {
         const reference = await renderInPage(c, mode, 'ts');
@@ -125,7 +124,6 @@ describe('parity of the C++ twin with the TS core', () => {
         const p = compareImages(PNG.sync.read(reference), PNG.sync.read(readFileSync(out)), PNG.sync.read(readFileSync(ids)));
         rows.push({ scene: c.name, mode, core: 'native', p });
         const ok = p.within1 / p.pixels >= NATIVE_WITHIN1 && p.offEdge === 0;
-        if (p.offEdge) offEdgeScenes.add(c.name);
         if (!ok) {
           mkdirSync(failures, { recursive: true });
           const base = join(failures, `${c.name.replace(/[^\w.-]+/g, '_')}-${mode}`);
@@ -133,8 +131,8 @@ describe('parity of the C++ twin with the TS core', () => {
           writeFileSync(`${base}.native.png`, readFileSync(out));
         }
         if (p.within1 / p.pixels < NATIVE_WITHIN1) problems.push(`${c.name}: ${((p.within1 / p.pixels) * 100).toFixed(3)}% of pixels within 1`);
-        if (p.offEdge / p.pixels > NATIVE_TEXEL_SHARE || p.offEdgeMax > NATIVE_TEXEL_MAX) {
-          problems.push(`${c.name}: ${p.offEdge} pixel(s) away from edges are off by up to ${p.offEdgeMax}, first at ${JSON.stringify(p.offEdgeAt)}`);
+        if (p.offEdge) {
+          problems.push(`${c.name}: ${p.offEdge} pixel(s) away from triangle edges are off by up to ${p.offEdgeMax}, first at ${JSON.stringify(p.offEdgeAt)}`);
         }
       }
       expect(problems, `images in ${failures}`).toEqual([]);

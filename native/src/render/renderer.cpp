@@ -47,8 +47,8 @@ const char* modeName(LightingMode m) {
   return "phong";
 }
 
-std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int maps) {
-  return std::string(modeName(mode)) + (wire ? "+wire" : "") + "/" + std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]) + "/maps" + std::to_string(maps);
+std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int maps, bool aniso) {
+  return std::string(modeName(mode)) + (wire ? "+wire" : "") + "/" + std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]) + "/maps" + std::to_string(maps) + (aniso ? "+aniso" : "");
 }
 
 /** Six inward planes from a view-projection matrix (Gribb & Hartmann), as src/render/frustum.ts. */
@@ -144,12 +144,12 @@ Renderer::~Renderer() = default;
 Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) { return *programEntry(m, wire, lights, maps).first; }
 
 std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(LightingMode m, bool wire, const LightCounts& lights, int maps) {
-  const std::string key = programKey(m, wire, lights, maps);
+  const std::string key = programKey(m, wire, lights, maps, anisotropy > 1);
   auto it = programs_.find(key);
   if (it != programs_.end()) return it->second;
   ProgramOptions o;
   o.defines = {{"MODE", std::to_string(static_cast<int>(m))}, {"WIREFRAME", wire ? "1" : "0"}, {"NUM_DIRECTIONAL", std::to_string(lights[0])},
-               {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}};
+               {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}, {"HARDWARE_LOD", anisotropy > 1 ? "1" : "0"}};
   o.includes = includes_;
   o.label = "mesh (" + key + ")";
   o.attributeLocations = ATTRIBUTE_LOCATIONS;
