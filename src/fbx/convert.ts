@@ -8,6 +8,7 @@ import type {
   SkinnedMesh,
   Texture as ThreeTexture,
 } from 'three';
+import { poseSkinnedGeometry, type SkinDeformer } from './skin.js';
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { FBXNode } from './fbx-tree.js';
 import { tessellateNurbsSurface } from './nurbs.js';
@@ -43,6 +44,8 @@ export interface ConvertContext {
   morphWeights?: Map<string, number>;
   /** What FBXLoader leaves out of each model's transform, by its id (src/fbx/transform.ts). */
   models?: Map<string, ModelTransformInfo>;
+  /** Skin deformers by geometry id (src/fbx/skin.ts), to draw skinned meshes in their stored pose. */
+  skins?: Map<string, SkinDeformer>;
 }
 
 export interface Converted {
@@ -67,7 +70,7 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
   const nodes = new Map<Object3D, Node>();
   const textures: TextureRequest[] = [];
   const stats = { meshes: 0, triangles: 0, vertices: 0 };
-  const skinned: [SkinnedMesh, Mesh][] = [];
+  const skinned: [SkinnedMesh, Mesh, Node][] = [];
 
   const convertMaterial = (m: ThreeMaterial): Material => {
     let out = materials.get(m);
@@ -246,8 +249,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
         offset.matrix = fix;
         offset.mesh = mesh;
         node.add(offset);
-      } else if (mesh) node.mesh = mesh;
-      if (mesh && kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, mesh]);
+        if (kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, mesh, offset]);
+      } else if (mesh) {
+        node.mesh = mesh;
+        if (kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, mesh, node]);
+      }
     } else if (kind.isLine || kind.isPoints) {
       ctx.diagnostics.info('FBX_UNSUPPORTED_PRIMITIVE', ctx.file, `${kind.isLine ? 'curves' : 'points'} are kept as a node but not drawn.`, o.name);
     } else if (kind.isCamera) {
@@ -264,7 +270,8 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
   };
 
   const root = visit(group, [1, 1, 1], mat4.create());
-  for (const [three, mesh] of skinned) {
+  if (skinned.length) root.updateWorldMatrix();
+  for (const [three, mesh, holder] of skinned) {
     const bones = three.skeleton?.bones ?? [];
     const inverse = new Float32Array(bones.length * 16);
     three.skeleton?.boneInverses.forEach((m, i) => inverse.set(m.elements, i * 16));
@@ -272,6 +279,16 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     // indices keep their meaning.
     const own = nodes.get(three)!;
     mesh.skin = { bones: bones.map((b) => nodes.get(b) ?? own), inverseBindMatrices: inverse, bindMatrix: Float32Array.from(three.bindMatrix.elements) };
+    const geometry = ctx.models?.get(String((three as SkinnedMesh & { ID?: number }).ID))?.geometry;
+    const deformer = geometry === undefined ? undefined : ctx.skins?.get(geometry);
+    const posed = deformer && poseSkinnedGeometry(mesh.geometry, deformer, bones.map((b) => nodes.get(b)?.worldMatrix), holder.worldMatrix);
+    if (posed) {
+      const out = new Mesh(posed, mesh.materials, mesh.submeshes, mesh.name);
+      out.skin = mesh.skin;
+      if (mesh.morphTargets) out.morphTargets = mesh.morphTargets;
+      holder.mesh = out;
+      ctx.diagnostics.info('FBX_SKIN_POSE', ctx.file, `skinned mesh drawn in the pose the file stores (${deformer.clusters.length} bone(s), ${deformer.method} skinning).`, mesh.name);
+    }
   }
   return { root, textures, stats };
 }

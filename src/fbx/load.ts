@@ -10,6 +10,7 @@ import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { baseName, preflight, type FileInfo } from './preflight.js';
+import { skinDeformers } from './skin.js';
 import { resolveTextures, type TextureReport } from './textures.js';
 import { blendShapeWeights, geometryLookup, modelTransformInfo } from './transform.js';
 import { isValoFile, readValo } from '../format/valo-file.js';
@@ -149,7 +150,7 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   ctx.check();
   try {
     reportLoaderWarnings(run.warnings, file, d);
-    const { root, textures, stats } = convertObject3D(run.group, { file, diagnostics: d, geometries: pre.geometries, models: modelTransformInfo(pre.tree), morphWeights: blendShapeWeights(pre.tree),
+    const { root, textures, stats } = convertObject3D(run.group, { file, diagnostics: d, geometries: pre.geometries, models: modelTransformInfo(pre.tree), skins: skinDeformers(pre.tree), morphWeights: blendShapeWeights(pre.tree),
       geometryNode: geometryLookup(pre.tree),
     });
     ctx.check();

@@ -37,7 +37,10 @@ export class Mesh {
   readonly geometry: Geometry;
   materials: Material[];
   readonly submeshes: Submesh[];
-  /** Kept for the animation work; not yet drawn deformed. */
+  /**
+   * Bones and weights, kept for animation. The FBX bridge poses the geometry itself as the
+   * file stores it (src/fbx/skin.ts), so these matrices refer to a bind pose it no longer holds.
+   */
   skin?: Skin;
   morphTargets?: MorphTarget[];
 
