@@ -71,6 +71,8 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
   const textures: TextureRequest[] = [];
   const stats = { meshes: 0, triangles: 0, vertices: 0 };
   const skinned: [SkinnedMesh, Mesh, Node][] = [];
+  const alike = new IdenticalGeometries();
+  let shared = 0;
 
   const convertMaterial = (m: ThreeMaterial): Material => {
     let out = materials.get(m);
@@ -186,7 +188,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const g = subdivided(o) ?? o.geometry;
     let entry = geometries.get(g);
     if (entry === undefined) {
-      entry = convertGeometry(g, o.name, ctx);
+      // Copies of one object exported as separate geometries share one valo geometry, so
+      // one vertex buffer: no second weld, upload or transfer.
+      const twin = alike.find(g);
+      if (twin) shared++;
+      entry = twin ? geometries.get(twin)! : convertGeometry(g, o.name, ctx);
       geometries.set(g, entry);
     }
     if (!entry) return null;
@@ -290,7 +296,50 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
       ctx.diagnostics.info('FBX_SKIN_POSE', ctx.file, `skinned mesh drawn in the pose the file stores (${deformer.clusters.length} bone(s), ${deformer.method} skinning).`, mesh.name);
     }
   }
+  if (shared) ctx.diagnostics.info('FBX_SHARED_GEOMETRY', ctx.file, `${shared} mesh(es) have the same vertices, normals, UVs and materials as an earlier one and share its geometry.`);
   return { root, textures, stats };
+}
+
+/** Finds an earlier BufferGeometry with exactly the same attributes, groups and morph targets. */
+class IdenticalGeometries {
+  private bySignature = new Map<string, BufferGeometry[]>();
+
+  find(g: BufferGeometry): BufferGeometry | undefined {
+    const arrays = IdenticalGeometries.arrays(g);
+    if (!arrays) return undefined;
+    // Only geometries of the same shape are compared byte for byte.
+    const signature = JSON.stringify([arrays.map((a) => [a.name, a.itemSize, a.bytes.length]), g.groups, g.morphTargetsRelative]);
+    const list = this.bySignature.get(signature);
+    const twin = list?.find((other) => IdenticalGeometries.arrays(other)!.every((a, i) => equalBytes(a.bytes, arrays[i]!.bytes)));
+    if (!twin) {
+      if (list) list.push(g);
+      else this.bySignature.set(signature, [g]);
+    }
+    return twin;
+  }
+
+  /** Every attribute's bytes, in name order; null for anything not plainly comparable. */
+  private static arrays(g: BufferGeometry): { name: string; itemSize: number; bytes: Uint8Array }[] | null {
+    if (g.index) return null;
+    const out: { name: string; itemSize: number; bytes: Uint8Array }[] = [];
+    const add = (name: string, a: BufferAttribute | InterleavedBufferAttribute) => {
+      const array = (a as BufferAttribute).array as ArrayLike<number> & ArrayBufferView;
+      if ((a as InterleavedBufferAttribute).isInterleavedBufferAttribute || !ArrayBuffer.isView(array)) return false;
+      out.push({ name, itemSize: a.itemSize, bytes: new Uint8Array(array.buffer, array.byteOffset, array.byteLength) });
+      return true;
+    };
+    for (const name of Object.keys(g.attributes).sort()) if (!add(name, g.attributes[name]!)) return null;
+    for (const [name, list] of Object.entries(g.morphAttributes).sort(([a], [b]) => (a < b ? -1 : 1))) {
+      for (const [i, m] of (list ?? []).entries()) if (!add(`morph:${name}:${i}:${m.name}`, m)) return null;
+    }
+    return out;
+  }
+}
+
+function equalBytes(a: Uint8Array, b: Uint8Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
 }
 
 function attr(a: BufferAttribute | InterleavedBufferAttribute | undefined): { data: Float32Array | Uint16Array; size: number } | null {

@@ -53,6 +53,20 @@ describe('FBX bridge', () => {
     expect(r.diagnostics.entries.find((d) => d.code === 'FBX_MESH')!.message).toMatch(/36 corners welded to 24 vertices, 12 triangles, 2 submesh/);
   });
 
+  test('copies of one object with their own geometries share one welded geometry; a different one does not', async () => {
+    const r = await load({
+      nodes: [
+        { name: 'A', mesh: boxMesh(), translation: [-3, 0, 0] },
+        { name: 'B', mesh: boxMesh(), translation: [3, 0, 0] },
+        { name: 'C', mesh: boxMesh(1, 2, 1) },
+      ],
+    });
+    const [a, b, c] = meshNodes(r).sort((x, y) => (x.name < y.name ? -1 : 1));
+    expect(a!.mesh!.geometry).toBe(b!.mesh!.geometry);
+    expect(c!.mesh!.geometry).not.toBe(a!.mesh!.geometry);
+    expect(r.diagnostics.entries.some((d) => d.code === 'FBX_SHARED_GEOMETRY' && d.message.startsWith('1 mesh'))).toBe(true);
+  });
+
   test('a mesh with two materials gets one submesh per material group', async () => {
     const r = await load(scene());
     const mesh = meshNodes(r)[0]!.mesh!;
