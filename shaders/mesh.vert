@@ -8,8 +8,21 @@ in vec2 aUv;
 in vec4 aColor;
 in vec3 aBarycentric;
 
+#ifndef INSTANCED
+#define INSTANCED 0
+#endif
+#if INSTANCED
+// Repeated meshes are drawn in one call, each instance with its own matrices.
+in mat4 aInstanceModel;
+in mat3 aInstanceNormal;
+#define MODEL_MATRIX aInstanceModel
+#define NORMAL_MATRIX aInstanceNormal
+#else
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
+#define MODEL_MATRIX uModel
+#define NORMAL_MATRIX uNormalMatrix
+#endif
 uniform float uShininess;
 
 out vec3 vWorldPosition;
@@ -37,9 +50,9 @@ vec4 snapToSubpixel(vec4 clip) {
 }
 
 void main() {
-  vec4 world = uModel * vec4(aPosition, 1.0);
+  vec4 world = MODEL_MATRIX * vec4(aPosition, 1.0);
   vWorldPosition = world.xyz;
-  vNormal = normalize(uNormalMatrix * aNormal);
+  vNormal = normalize(NORMAL_MATRIX * aNormal);
   vUv = aUv;
   vColor = aColor;
 #if WIREFRAME

@@ -229,6 +229,11 @@ export class StateCache {
     this.countDraw(mode, count);
   }
 
+  drawElementsInstanced(mode: number, count: number, type: number, offsetBytes: number, instances: number): void {
+    this.gl.drawElementsInstanced(mode, count, type, offsetBytes, instances);
+    this.countDraw(mode, count * instances);
+  }
+
   drawArrays(mode: number, first: number, count: number): void {
     this.gl.drawArrays(mode, first, count);
     this.countDraw(mode, count);

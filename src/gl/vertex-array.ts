@@ -14,6 +14,8 @@ export interface VertexAttribute {
   integer?: boolean;
   /** Byte offset inside one vertex. */
   offset: number;
+  /** For a matrix attribute, the column this entry feeds: its location plus this. */
+  column?: number;
 }
 
 /** One interleaved vertex: its byte stride and its attributes. */
@@ -43,6 +45,8 @@ export interface VertexArrayOptions {
   indices?: Buffer;
   /** Where each attribute goes: a program (its reflected attributes, matched by name) or a fixed table. */
   locations: { readonly attributes: ReadonlyMap<string, { location: number }> } | Readonly<Record<string, number>>;
+  /** Per-instance attributes (divisor 1) from a second buffer, for instanced draws. */
+  instances?: { buffer: Buffer; layout: VertexLayout };
 }
 
 /**
@@ -54,6 +58,7 @@ export class VertexArray implements GLResource {
   readonly layout: VertexLayout;
   readonly vertices: Buffer;
   readonly indices?: Buffer;
+  readonly instances?: { buffer: Buffer; layout: VertexLayout };
   private readonly locations: Map<string, number>;
 
   constructor(
@@ -63,14 +68,17 @@ export class VertexArray implements GLResource {
     this.layout = options.layout;
     this.vertices = options.vertices;
     this.indices = options.indices;
+    if (options.instances) this.instances = options.instances;
     const locs = options.locations;
     this.locations =
       'attributes' in locs && locs.attributes instanceof Map
         ? new Map([...locs.attributes].map(([name, a]) => [name, a.location]))
         : new Map(Object.entries(locs as Readonly<Record<string, number>>));
-    for (const a of this.layout.attributes) {
-      if (a.offset + a.size * ATTRIBUTE_TYPE_BYTES[a.type] > this.layout.stride) {
-        throw new ValoError('LAYOUT_INVALID', `Vertex attribute ${a.name} runs past the vertex stride of ${this.layout.stride} bytes.`);
+    for (const layout of [this.layout, ...(this.instances ? [this.instances.layout] : [])]) {
+      for (const a of layout.attributes) {
+        if (a.offset + a.size * ATTRIBUTE_TYPE_BYTES[a.type] > layout.stride) {
+          throw new ValoError('LAYOUT_INVALID', `Vertex attribute ${a.name} runs past the vertex stride of ${layout.stride} bytes.`);
+        }
       }
     }
     ctx.track(this);
@@ -89,15 +97,21 @@ export class VertexArray implements GLResource {
     const state = this.ctx.state;
     this.handle = gl.createVertexArray();
     state.bindVertexArray(this.handle);
-    state.bindBuffer(gl.ARRAY_BUFFER, this.vertices.handle);
-    for (const a of this.layout.attributes) {
-      const loc = this.locations.get(a.name);
-      if (loc === undefined || loc < 0) continue;
-      gl.enableVertexAttribArray(loc);
-      if (a.integer) gl.vertexAttribIPointer(loc, a.size, GL_TYPE[a.type], this.layout.stride, a.offset);
-      else gl.vertexAttribPointer(loc, a.size, GL_TYPE[a.type], a.normalized ?? false, this.layout.stride, a.offset);
-      state.count();
-    }
+    const wire = (buffer: Buffer, layout: VertexLayout, divisor: number) => {
+      state.bindBuffer(gl.ARRAY_BUFFER, buffer.handle);
+      for (const a of layout.attributes) {
+        const base = this.locations.get(a.name);
+        if (base === undefined || base < 0) continue;
+        const loc = base + (a.column ?? 0);
+        gl.enableVertexAttribArray(loc);
+        if (a.integer) gl.vertexAttribIPointer(loc, a.size, GL_TYPE[a.type], layout.stride, a.offset);
+        else gl.vertexAttribPointer(loc, a.size, GL_TYPE[a.type], a.normalized ?? false, layout.stride, a.offset);
+        if (divisor) gl.vertexAttribDivisor(loc, divisor);
+        state.count();
+      }
+    };
+    wire(this.vertices, this.layout, 0);
+    if (this.instances) wire(this.instances.buffer, this.instances.layout, 1);
     if (this.indices) state.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, this.indices.handle);
     // Leave no vertex array bound so later index uploads cannot land in this one.
     state.bindVertexArray(null);

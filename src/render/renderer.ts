@@ -15,6 +15,7 @@ import type { Mesh, Submesh } from '../scene/mesh.js';
 import type { Node } from '../scene/node.js';
 import type { Scene } from '../scene/scene.js';
 import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
+import { INSTANCE_LOCATIONS, INSTANCE_MIN, InstanceBatches } from './instancing.js';
 import { FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, type SceneLight } from './frame-uniforms.js';
 import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
 import { SHADER_FILES, shaderFile } from './shader-library.js';
@@ -62,6 +63,8 @@ export interface DrawRecord {
   count: number;
   node: Node;
   material: Material;
+  /** Nodes drawn by this one instanced call (the first is `node`); absent for a plain draw. */
+  instances?: readonly Node[];
 }
 
 interface DrawItem {
@@ -73,6 +76,31 @@ interface DrawItem {
   program: Program;
   programId: number;
   depth: number;
+  instances?: Node[];
+  /** The instanced vertex array it was drawn with. */
+  vao?: VertexArray;
+}
+
+/** What instances of one draw share: geometry, index range, material and winding. */
+function instanceKey(d: DrawItem): string {
+  return `${d.gpu.id}/${d.submesh.start}/${d.submesh.count}/${d.material.id}/${mat3.determinant(d.node.normalMatrix) < 0 ? 'cw' : 'ccw'}`;
+}
+
+/** Opaque draws, with each group of INSTANCE_MIN or more identical ones folded into one instanced draw. */
+function groupInstances(items: DrawItem[]): DrawItem[] {
+  const groups = new Map<string, DrawItem[]>();
+  for (const d of items) {
+    const k = instanceKey(d);
+    const list = groups.get(k);
+    if (list) list.push(d);
+    else groups.set(k, [d]);
+  }
+  const out: DrawItem[] = [];
+  for (const list of groups.values()) {
+    if (list.length < INSTANCE_MIN) out.push(...list);
+    else out.push({ ...list[0]!, instances: list.map((d) => d.node) });
+  }
+  return out;
 }
 
 const MAP_SLOTS = [
@@ -124,6 +152,7 @@ export class Renderer {
   private warnedLights = false;
   private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
   private allocations = new Set<Buffer | Texture>();
+  private batches: InstanceBatches;
   private records: DrawRecord[] = [];
 
   constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
@@ -135,6 +164,14 @@ export class Renderer {
     this.frustumCulling = options.frustumCulling ?? true;
     this.anisotropy = options.anisotropy ?? 1;
     this.frameBuffer = this.track(new Buffer(this.ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
+    this.batches = new InstanceBatches(
+      this.ctx,
+      (bytes) => this.track(new Buffer(this.ctx, { kind: 'vertex', data: bytes, usage: 'dynamic' })),
+      (b) => {
+        this.allocations.delete(b);
+        b.dispose();
+      },
+    );
     this.setGenericAttributes();
     this.ctx.on('restored', () => {
       this.setGenericAttributes();
@@ -168,8 +205,8 @@ export class Renderer {
     this.canvas.height = Math.max(1, Math.floor(height));
   }
 
-  private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): string {
-    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}`;
+  private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false): string {
+    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}${instanced ? '+inst' : ''}`;
   }
 
   /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
@@ -177,11 +214,11 @@ export class Renderer {
     return this.programEntry(mode, wire, lights, maps).program;
   }
 
-  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): { program: Program; id: number } {
-    const key = this.programKey(mode, wire, lights, maps);
+  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false): { program: Program; id: number } {
+    const key = this.programKey(mode, wire, lights, maps, instanced);
     let entry = this.programs.get(key);
     if (!entry) {
-      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire, lights, maps));
+      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire, lights, maps, instanced));
       p.compile();
       p.check();
       entry = { program: this.checkFrameBlock(p), id: this.programs.size + 1 };
@@ -192,13 +229,13 @@ export class Renderer {
     return entry;
   }
 
-  private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number) {
+  private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false) {
     return {
-      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps, HARDWARE_LOD: this.anisotropy > 1 },
+      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps, HARDWARE_LOD: this.anisotropy > 1, INSTANCED: instanced },
       includes: SHADER_FILES,
-      attributeLocations: ATTRIBUTE_LOCATIONS,
+      attributeLocations: { ...ATTRIBUTE_LOCATIONS, ...INSTANCE_LOCATIONS },
       blockBindings: { Frame: FRAME_BINDING },
-      label: `mesh (${this.programKey(mode, wire, lights, maps)})`,
+      label: `mesh (${this.programKey(mode, wire, lights, maps, instanced)})`,
     };
   }
 
@@ -324,8 +361,14 @@ export class Renderer {
       const k = light.kind === 'directional' ? 0 : light.kind === 'point' ? 1 : 2;
       counts[k] = Math.min(counts[k] + 1, MAX_LIGHTS);
     }
+    // The wireframe overlay draws expanded, unindexed copies; it is never instanced.
+    if (!this.wireframe) {
+      const grouped = groupInstances(items);
+      items.length = 0;
+      for (const d of grouped) items.push(d);
+    }
     for (const item of [...items, ...transparent]) {
-      const e = this.programEntry(this.mode, this.wireframe, counts, mapBits(item.material));
+      const e = this.programEntry(this.mode, this.wireframe, counts, mapBits(item.material), item.instances !== undefined);
       item.program = e.program;
       item.programId = e.id;
     }
@@ -374,15 +417,17 @@ export class Renderer {
       state.depthMask(true);
     }
 
-    this.stats = { ...ctx.stats, objects: items.length + transparent.length, culled };
-    this.records = [...items, ...transparent].map((d) => ({
+    const drawn = [...items, ...transparent];
+    this.stats = { ...ctx.stats, objects: drawn.reduce((n, d) => n + (d.instances?.length ?? 1), 0), culled };
+    this.records = drawn.map((d) => ({
       program: d.program,
-      vertexArray: d.gpu.vao.handle,
+      vertexArray: d.vao?.handle ?? d.gpu.vao.handle,
       indexType: d.gpu.indices.indexType,
       start: d.submesh.start,
       count: d.submesh.count,
       node: d.node,
       material: d.material,
+      ...(d.instances ? { instances: d.instances } : {}),
     }));
   }
 
@@ -398,10 +443,12 @@ export class Renderer {
     program.use();
     state.enable('cullFace', !m.doubleSided);
     if (!m.doubleSided) state.cullFace(gl.BACK);
-    // A mirroring transform flips the winding of every triangle.
+    // A mirroring transform flips the winding of every triangle (instances share theirs).
     state.frontFace(mat3.determinant(node.normalMatrix) < 0 ? gl.CW : gl.CCW);
-    program.setUniform('uModel', node.worldMatrix);
-    program.setUniform('uNormalMatrix', node.normalMatrix);
+    if (!item.instances) {
+      program.setUniform('uModel', node.worldMatrix);
+      program.setUniform('uNormalMatrix', node.normalMatrix);
+    }
     program.setUniform('uAmbientColor', m.ambient);
     program.setUniform('uDiffuseColor', m.diffuse);
     program.setUniform('uSpecularColor', m.specular);
@@ -418,6 +465,11 @@ export class Renderer {
       const wire = this.wireGeometry(item.mesh.geometry, item.gpu);
       wire.vao.bind();
       state.drawArrays(gl.TRIANGLES, submesh.start, submesh.count);
+    } else if (item.instances) {
+      item.vao = this.batches.prepare(instanceKey(item), item.gpu.vao, item.instances);
+      item.vao.bind();
+      const bytes = item.gpu.indices.indexType === gl.UNSIGNED_INT ? 4 : 2;
+      state.drawElementsInstanced(gl.TRIANGLES, submesh.count, item.gpu.indices.indexType, submesh.start * bytes, item.instances.length);
     } else {
       item.gpu.vao.bind();
       const bytes = item.gpu.indices.indexType === gl.UNSIGNED_INT ? 4 : 2;
@@ -433,6 +485,7 @@ export class Renderer {
   }
 
   dispose(): void {
+    this.batches.clear();
     this.ctx.dispose();
     this.programs.clear();
     this.allocations.clear();

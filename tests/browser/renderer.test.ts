@@ -153,6 +153,38 @@ describe('renderer', () => {
   });
 });
 
+describe('instancing', () => {
+  test('repeated meshes draw in one instanced call, pixel for pixel as one draw each', () => {
+    const shade = (shared: boolean) => {
+      const renderer = new Renderer(makeCanvas(96, 64));
+      const scene = new Scene();
+      const box = createBox(0.6, 0.6, 0.6);
+      const material = new Material({ diffuse: [0.2, 0.6, 0.3] });
+      for (let i = 0; i < 12; i++) {
+        // Distinct materials with the same values keep each copy a draw of its own.
+        const m = shared ? material : new Material({ diffuse: [0.2, 0.6, 0.3] });
+        scene.add(new Node({ mesh: new Mesh(box, [m]), position: [(i % 4) - 1.5, Math.floor(i / 4) - 1, 0] }).setEuler(i * 10, i * 20, 0));
+      }
+      // A mirrored copy turns its triangles the other way: it is drawn apart from the rest.
+      scene.add(new Node({ mesh: new Mesh(box, [material]), position: [2.5, 0, 0], scale: [-1, 1, 1] }));
+      scene.add(new Node({ light: new DirectionalLight() }).setEuler(-30, 20, 0));
+      const camera = new Camera({ position: [0, 0, 6], target: [0, 0, 0] });
+      renderer.render(scene, camera);
+      const first = { img: renderer.readPixels(), draws: renderer.stats.drawCalls, objects: renderer.stats.objects };
+      renderer.render(scene, camera);
+      return { ...first, again: renderer.stats };
+    };
+    const each = shade(false);
+    const instanced = shade(true);
+    expect(each.draws).toBe(13);
+    expect(instanced.draws).toBe(2);
+    expect(instanced.objects).toBe(13);
+    expect(hash(instanced.img)).toBe(hash(each.img));
+    // Nothing moved: the instance matrices are not uploaded again.
+    expect(instanced.again.bufferUploads).toBe(0);
+  });
+});
+
 describe('material maps', () => {
   test('a bump map changes the shading of a flat surface', () => {
     const ramp = new Uint8Array(16 * 16 * 4);
