@@ -101,6 +101,19 @@ function sync(gl: WebGL2RenderingContext): void {
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
 }
 
+/**
+ * Waits for the first frame to complete without blocking the page: a fence, polled between
+ * tasks. A readPixels here would hold the main thread while the GPU process compiles each
+ * program on its first draw, which no page that only shows the frame has to wait for.
+ */
+async function firstFrame(gl: WebGL2RenderingContext): Promise<void> {
+  const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+  gl.flush();
+  while (fence && gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED && !gl.isContextLost()) await new Promise((r) => setTimeout(r, 1));
+  if (fence) gl.deleteSync(fence);
+  sync(gl);
+}
+
 async function frames(c: BenchConfig, gl: WebGL2RenderingContext, draw: () => void): Promise<number[]> {
   for (let i = 0; i < c.warmup; i++) {
     draw();
@@ -132,7 +145,7 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
   const camera = new Camera({ fov: 45, position: v.eye as [number, number, number], target: v.target as [number, number, number], near: v.near, far: v.far });
   const gl = renderer.ctx.gl;
   renderer.render(scene, camera);
-  sync(gl);
+  await firstFrame(gl);
   const loadMs = performance.now() - t0;
   const longestTaskMs = tasks.stop();
   const times = await frames(c, gl, () => renderer.render(scene, camera));
@@ -148,10 +161,15 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
       const p = d.program;
       if (p.handle !== program) gl.useProgram((program = p.handle));
       gl.bindVertexArray(d.vertexArray);
-      gl.uniformMatrix4fv(p.uniforms.get('uModel')!.location, false, d.node.worldMatrix);
-      gl.uniformMatrix3fv(p.uniforms.get('uNormalMatrix')!.location, false, d.node.normalMatrix);
       gl.uniform3fv(p.uniforms.get('uDiffuseColor')!.location, d.material.diffuse);
-      gl.drawElements(gl.TRIANGLES, d.count, d.indexType, d.start * (d.indexType === gl.UNSIGNED_INT ? 4 : 2));
+      const offset = d.start * (d.indexType === gl.UNSIGNED_INT ? 4 : 2);
+      // Instanced draws bring their matrices in the vertex array's instance buffer.
+      if (d.instances) gl.drawElementsInstanced(gl.TRIANGLES, d.count, d.indexType, offset, d.instances.length);
+      else {
+        gl.uniformMatrix4fv(p.uniforms.get('uModel')!.location, false, d.node.worldMatrix);
+        gl.uniformMatrix3fv(p.uniforms.get('uNormalMatrix')!.location, false, d.node.normalMatrix);
+        gl.drawElements(gl.TRIANGLES, d.count, d.indexType, offset);
+      }
     }
     renderer.ctx.state.reset(); // the bare loop went around the cache
   });
@@ -219,7 +237,7 @@ async function runThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promi
   camera.lookAt(new THREE.Vector3().fromArray(v.target));
   const gl = renderer.getContext() as WebGL2RenderingContext;
   renderer.render(scene, camera);
-  sync(gl);
+  await firstFrame(gl);
   const loadMs = performance.now() - t0;
   const longestTaskMs = tasks.stop();
   const times = await frames(c, gl, () => renderer.render(scene, camera));
