@@ -46,7 +46,10 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
       const files: LoadedFile[] = m.files.map((f) => ({ ...f, root: roots[m.files.indexOf(f)]! }));
       const diagnostics = new Diagnostics();
       diagnostics.entries.push(...m.diagnostics);
-      resolve({ scene: compose(files, options.arrange), diagnostics, files });
+      const result = { scene: compose(files, options.arrange), diagnostics, files };
+      // Resolve in a task of its own: receiving and rebuilding a big scene is one task, and
+      // whatever the caller does next (uploading, drawing) is another, not added to it.
+      setTimeout(() => resolve(result), 0);
     };
     const request: WorkerRequest = {
       type: 'load',
