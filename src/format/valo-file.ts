@@ -188,6 +188,16 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     binLength = align(offset + bytes.byteLength);
     return { offset, length: bytes.byteLength };
   };
+  // Meshes that share a geometry share its bytes in the file: their views name the same range.
+  const geometryViews = new Map<Geometry, { vertices: ValoView; indices: ValoView }>();
+  const geometryBytes = (g: Geometry) => {
+    let v = geometryViews.get(g);
+    if (!v) {
+      v = { vertices: addBytes(new Uint8Array(g.vertices)), indices: addBytes(new Uint8Array(g.indices.buffer, g.indices.byteOffset, g.indices.byteLength)) };
+      geometryViews.set(g, v);
+    }
+    return v;
+  };
   const doc: ValoDocument = {
     asset: { generator: 'valo', version: VALO_VERSION, ...(options.source ? { source: options.source } : {}) },
     nodes: [],
@@ -254,11 +264,11 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     i = doc.meshes.length;
     doc.meshes.push({
       name: m.name,
-      vertices: addBytes(new Uint8Array(g.vertices)),
+      vertices: geometryBytes(g).vertices,
       stride: g.layout.stride,
       vertexCount: g.vertexCount,
       attributes: g.layout.attributes.map((a) => ({ ...a })),
-      indices: addBytes(new Uint8Array(g.indices.buffer, g.indices.byteOffset, g.indices.byteLength)),
+      indices: geometryBytes(g).indices,
       indexType: g.indices instanceof Uint32Array ? 'uint32' : 'uint16',
       indexCount: g.indices.length,
       bounds: { min: [...g.bounds.min], max: [...g.bounds.max] },
@@ -413,6 +423,8 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
       maps,
     });
   });
+  // Meshes whose views name the same bytes share one Geometry, so one GPU buffer.
+  const shared = new Map<string, Geometry>();
   const meshes = list(doc.meshes, 'meshes').map((m, i) => {
     const what = `mesh ${i} (${m.name})`;
     const vertexBytes = slice(m.vertices, `${what} vertices`);
@@ -423,16 +435,20 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     for (const a of list(m.attributes, `${what} attributes`)) {
       if (!ATTRIBUTE_TYPES.includes(a.type)) fail('VALO_JSON', `${what} attribute ${a.name} has unknown type ${String(a.type)}.`);
     }
-    // Copies keep each buffer aligned and independent of the file's bytes.
-    const vertices = vertexBytes.slice().buffer;
-    const ib = indexBytes.slice().buffer;
-    const indices = wide ? new Uint32Array(ib) : new Uint16Array(ib);
-    const bounds: Bounds = { min: m.bounds.min.slice(0, 3) as Bounds['min'], max: m.bounds.max.slice(0, 3) as Bounds['max'] };
-    let geometry: Geometry;
-    try {
-      geometry = new Geometry({ vertices, layout: { stride: num(m.stride, `${what} stride`), attributes: m.attributes }, indices, bounds });
-    } catch (e) {
-      return fail('VALO_RANGE', `${what}: ${(e as Error).message}`);
+    const key = JSON.stringify([m.vertices, m.indices, m.indexType, m.stride, m.attributes, m.bounds]);
+    let geometry = shared.get(key);
+    if (!geometry) {
+      // Copies keep each buffer aligned and independent of the file's bytes.
+      const vertices = vertexBytes.slice().buffer;
+      const ib = indexBytes.slice().buffer;
+      const indices = wide ? new Uint32Array(ib) : new Uint16Array(ib);
+      const bounds: Bounds = { min: m.bounds.min.slice(0, 3) as Bounds['min'], max: m.bounds.max.slice(0, 3) as Bounds['max'] };
+      try {
+        geometry = new Geometry({ vertices, layout: { stride: num(m.stride, `${what} stride`), attributes: m.attributes }, indices, bounds });
+      } catch (e) {
+        return fail('VALO_RANGE', `${what}: ${(e as Error).message}`);
+      }
+      shared.set(key, geometry);
     }
     const mats = list(m.materials, `${what} materials`).map((mi) => materials[mi] ?? fail('VALO_RANGE', `${what} uses material ${mi}, but the file has ${materials.length}.`));
     try {

@@ -68,6 +68,26 @@ describe('.valo scene files', () => {
     }
   });
 
+  test('meshes that share a geometry share its bytes in the file and one Geometry when read', async () => {
+    const { Mesh } = await import('../../src/scene/mesh');
+    const { Material } = await import('../../src/scene/material');
+    const { createBox } = await import('../../src/scene/primitives');
+    const { Scene } = await import('../../src/scene/scene');
+    const box = createBox(1, 1, 1);
+    const make = (geometry: () => ReturnType<typeof createBox>) => {
+      const s = new Scene();
+      for (let i = 0; i < 10; i++) s.add(new Node({ name: `b${i}`, mesh: new Mesh(geometry(), [new Material({ diffuse: [i / 10, 0, 0] })]), position: [i, 0, 0] }));
+      return new Uint8Array(writeValo(s));
+    };
+    const ten = make(() => box);
+    // Ten geometries of their own cost nine more copies of the vertex and index bytes.
+    expect(make(() => createBox(1, 1, 1)).byteLength - ten.byteLength).toBeGreaterThanOrEqual(9 * (box.vertices.byteLength + box.indices.byteLength));
+    const nodes = flatten(readValo(ten, 'ten.valo').scene).filter((n) => n.mesh);
+    expect(nodes).toHaveLength(10);
+    expect(new Set(nodes.map((n) => n.mesh!.geometry)).size).toBe(1);
+    expect(new Set(nodes.map((n) => n.mesh!.materials[0]!.diffuse[0])).size).toBe(10);
+  });
+
   test('loadInProcess takes .valo bytes directly, skipping the FBX parser', async () => {
     const bytes = writeValo(await defaultScene());
     const r = await loadInProcess([{ name: 'scene.valo', data: bytes }]);
