@@ -236,10 +236,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const raw = (o.userData as { transformData?: FBXTransformData }).transformData;
     const info = id === undefined ? undefined : ctx.models?.get(String(id));
     const td = raw && effectiveTransform(raw, info?.flags);
-    // Bones keep FBXLoader's matrices (it poses them from the bind pose afterwards), and so
-    // do cameras and lights, which it turns to look along three.js's axes.
-    const special = o as Object3D & { isBone?: boolean; isCamera?: boolean; isLight?: boolean };
-    node.matrix = td && !special.isBone && !special.isCamera && !special.isLight ? fbxLocalMatrix(td, parentScaling, parentWorld) : mat4.clone(o.matrix.elements as unknown as mat4);
+    // Cameras and lights keep FBXLoader's matrices, which turn them to look along three.js's
+    // axes. Bones take their own, like any model: FBXLoader resets bones outside a cluster to
+    // the bind pose, and skins are posed from the transforms the file stores.
+    const special = o as Object3D & { isCamera?: boolean; isLight?: boolean };
+    node.matrix = td && !special.isCamera && !special.isLight ? fbxLocalMatrix(td, parentScaling, parentWorld) : mat4.clone(o.matrix.elements as unknown as mat4);
     const world = mat4.multiply(mat4.create(), parentWorld, node.matrix);
     node.visible = o.visible;
     nodes.set(o, node);

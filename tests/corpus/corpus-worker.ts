@@ -59,7 +59,7 @@ async function run(job: CorpusJob): Promise<CorpusOutcome> {
         const local = m.geometry.attribute('aPosition')!;
         for (let i = 0; i < local.length; i += 3) {
           vec3.transformMat4(p, [local[i]!, local[i + 1]!, local[i + 2]!], n.worldMatrix);
-          pos.push(p[0]! * ref.positionScale, p[1]! * ref.positionScale, p[2]! * ref.positionScale);
+          pos.push(p[0]!, p[1]!, p[2]!);
         }
         for (const s of m.submeshes) for (let i = s.start; i < s.start + s.count; i++) tri.push(base + m.geometry.indices[i]!);
       });

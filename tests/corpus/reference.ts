@@ -16,9 +16,13 @@ export interface ObjReference {
   triangles: Uint32Array;
   /** Total polygon area by Newell's formula, right for concave polygons too. */
   area: number;
+  /**
+   * Its `# ufbx:` flags. `position_scale` is not applied: it undoes ufbx's own unit
+   * normalisation, and this comparison is in the file's units (the files that carry it
+   * match as they are).
+   */
   flags: Set<string>;
   tolerance: number;
-  positionScale: number;
   /** Object names of its `g` and `o` lines (`default` left out). */
   groups: string[];
 }
@@ -29,7 +33,6 @@ export function parseObj(text: string): ObjReference {
   let polygonArea = 0;
   const flags = new Set<string>();
   let tolerance = 1e-3;
-  let positionScale = 1;
   const groups = new Set<string>();
   for (const raw of text.split('\n')) {
     const line = raw.trim();
@@ -42,7 +45,6 @@ export function parseObj(text: string): ObjReference {
         const [k, v] = f.split('=');
         flags.add(k!);
         if (k === 'tolerance') tolerance = Number(v);
-        if (k === 'position_scale') positionScale = Number(v);
       }
       continue;
     }
@@ -72,7 +74,7 @@ export function parseObj(text: string): ObjReference {
       polygonArea += Math.hypot(nx, ny, nz) / 2;
     }
   }
-  return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), area: polygonArea, flags, tolerance, positionScale, groups: [...groups] };
+  return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), area: polygonArea, flags, tolerance, groups: [...groups] };
 }
 
 function triangleArea(p: number[], i0: number, i1: number, i2: number): number {
