@@ -1,4 +1,4 @@
-import { LoadingManager, Texture, type Object3D } from 'three';
+import { LoadingManager, SkinnedMesh, Texture, type Object3D } from 'three';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
 
 export interface FBXLoaderRun {
@@ -14,7 +14,10 @@ export interface FBXLoaderRun {
  * Runs three's FBXLoader where there is no DOM (a worker, Node). Every texture it asks for
  * is handed back as a placeholder carrying the URL, so the bridge resolves and decodes
  * images itself. `window` is lent for the camera aspect FBXLoader reads; console.warn
- * and URL.createObjectURL are watched for the length of the (synchronous) parse only.
+ * and URL.createObjectURL are watched, and SkinnedMesh.normalizeSkinWeights is idle, for
+ * the length of the (synchronous) parse only. three.js normalises skin weights and binds
+ * every vertex without any to bone 0; the file's own weights are kept instead, so a vertex
+ * no cluster names stays with its mesh (src/fbx/skin.ts), as the FBX SDK leaves it.
  */
 export function runFBXLoader(bytes: ArrayBuffer): FBXLoaderRun {
   const manager = new LoadingManager();
@@ -37,6 +40,8 @@ export function runFBXLoader(bytes: ArrayBuffer): FBXLoaderRun {
   const hadWindow = 'window' in g;
   const warn = console.warn;
   const createObjectURL = URL.createObjectURL;
+  const normalize = Object.getOwnPropertyDescriptor(SkinnedMesh.prototype, 'normalizeSkinWeights');
+  SkinnedMesh.prototype.normalizeSkinWeights = () => {};
   if (!hadWindow) g.window = { innerWidth: 1, innerHeight: 1 };
   console.warn = (...args: unknown[]) => void warnings.push(args.map(String).join(' '));
   URL.createObjectURL = (obj: Blob | MediaSource) => {
@@ -61,5 +66,6 @@ export function runFBXLoader(bytes: ArrayBuffer): FBXLoaderRun {
     if (!hadWindow) delete g.window;
     console.warn = warn;
     URL.createObjectURL = createObjectURL;
+    if (normalize) Object.defineProperty(SkinnedMesh.prototype, 'normalizeSkinWeights', normalize);
   }
 }

@@ -2,8 +2,9 @@
 // deformation to three.js's renderer; valo draws what the file shows, evaluated as the FBX
 // SDK and ufbx do: each vertex moves by Σ wᵢ · Bᵢ · Transformᵢ, where Bᵢ is its bone's world
 // matrix now and the cluster's Transform takes the mesh's space to the bone's at bind time
-// (exporters write it as TransformLink⁻¹ times the mesh's bind world matrix). Whatever weight
-// a vertex lacks to reach 1 follows the mesh's own world matrix, so unweighted vertices stay.
+// (exporters write it as TransformLink⁻¹ times the mesh's bind world matrix). Weights are
+// normalised, as in the FBX SDK's default Normalize link mode; a vertex that no cluster
+// names stays where its mesh puts it.
 import { mat3, mat4, quat, vec3 } from 'gl-matrix';
 import { Geometry } from '../scene/geometry.js';
 import { child, type FBXDocument, type FBXNode } from './fbx-tree.js';
@@ -105,8 +106,8 @@ export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWor
       } else for (let c = 0; c < 16; c++) m[c] = m[c]! + w * b[c]!;
     }
     if (total === 0) continue;
-    if (blend) mat4.copy(m, fromDualQuaternion(blend, total < 1 ? meshWorld : null, total));
-    else if (total < 1) for (let c = 0; c < 16; c++) m[c] = m[c]! + (1 - total) * meshWorld[c]!;
+    if (blend) mat4.copy(m, fromDualQuaternion(blend));
+    else for (let c = 0; c < 16; c++) m[c] = m[c]! / total;
     mat4.multiply(m, toLocal, m);
     vec3.set(v, view.getFloat32(o + pos.offset, true), view.getFloat32(o + pos.offset + 4, true), view.getFloat32(o + pos.offset + 8, true));
     vec3.transformMat4(v, v, m);
@@ -130,13 +131,10 @@ function dualQuaternion(m: mat4): number[] {
   return [r[0]!, r[1]!, r[2]!, r[3]!, d[0]! / 2, d[1]! / 2, d[2]! / 2, d[3]! / 2];
 }
 
-function fromDualQuaternion(b: number[], fallback: mat4 | null, total: number): mat4 {
+function fromDualQuaternion(b: number[]): mat4 {
   const len = Math.hypot(b[0]!, b[1]!, b[2]!, b[3]!);
   const r = quat.fromValues(b[0]! / len, b[1]! / len, b[2]! / len, b[3]! / len);
   const d = quat.fromValues(b[4]! / len, b[5]! / len, b[6]! / len, b[7]! / len);
   const t = quat.multiply(quat.create(), d, quat.conjugate(quat.create(), r));
-  const out = mat4.fromRotationTranslation(mat4.create(), r, [2 * t[0]!, 2 * t[1]!, 2 * t[2]!]);
-  if (!fallback) return out;
-  for (let c = 0; c < 16; c++) out[c] = total * out[c]! + (1 - total) * fallback[c]!;
-  return out;
+  return mat4.fromRotationTranslation(mat4.create(), r, [2 * t[0]!, 2 * t[1]!, 2 * t[2]!]);
 }

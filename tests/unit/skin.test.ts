@@ -57,13 +57,14 @@ describe('skinned meshes in their stored pose', () => {
     expect([+n[3]!.toFixed(5), +n[4]!.toFixed(5)]).toEqual([-1, 0]);
   });
 
-  test('weights short of 1 follow the mesh, and the result is in the mesh node\'s own space', () => {
+  test('weights are normalised, unweighted vertices stay with the mesh, and the result is in the mesh node\'s own space', () => {
     const half = skinned([{ p: [1, 0, 0], n: [0, 0, 1], bones: [1], weights: [0.5] }, { p: [0, 0, 0], n: [0, 0, 1], bones: [], weights: [] }, { p: [0, 1, 0], n: [0, 0, 1], bones: [], weights: [] }]);
     const meshWorld = mat4.fromTranslation(mat4.create(), [0, 0, 5]);
     const bones = [mat4.create(), mat4.fromTranslation(mat4.create(), [2, 4, 0])];
     const posed = poseSkinnedGeometry(half, linear, bones, meshWorld)!;
-    // Half of a 4-unit lift; the mesh's own offset is taken out again, so the node can keep it.
-    expect(positions(posed).slice(0, 3)).toEqual([1, 2, -2.5]);
+    // A lone weight of 0.5 counts as 1: the whole 4-unit lift. The mesh's own offset is taken
+    // out again, so the node can keep it.
+    expect(positions(posed).slice(0, 3)).toEqual([1, 4, -5]);
     expect(positions(posed).slice(3)).toEqual([0, 0, 0, 0, 1, 0]);
   });
 
