@@ -42,16 +42,22 @@ function walk(d: string): string[] {
   });
 }
 
-// Reference .obj files from MANIFEST.tsv: a static reference, or an animated one at time 0.
+// Reference .obj files from MANIFEST.tsv: a static reference, or an animated one at time 0,
+// which is compared with the scene posed as its animation stack has it then.
 const references = new Map<string, string>();
+const animations = new Map<string, { stack?: string; time: number }>();
 const manifest = join(dir, 'MANIFEST.tsv');
 if (existsSync(manifest)) {
   const frames = new Map<string, number>();
+  const stacks = new Map<string, string>();
   const framesFile = join(dir, 'ufbx/_frame_refs.tsv');
   if (existsSync(framesFile)) {
     for (const line of readFileSync(framesFile, 'utf8').trim().split('\n').slice(1)) {
-      const [obj, , , seconds] = line.split('\t');
+      const [obj, stack, , seconds] = line.split('\t');
+      // The first row of an .obj wins (later rows repeat it with other load flags).
+      if (frames.has(obj!)) continue;
       frames.set(obj!, Number(seconds));
+      if (stack && stack !== '(default stack)') stacks.set(obj!, stack);
     }
   }
   for (const line of readFileSync(manifest, 'utf8').trim().split('\n').slice(1)) {
@@ -65,7 +71,12 @@ if (existsSync(manifest)) {
     const own = (r: string) => r === `${base}.obj` || (r.startsWith(`${base}_`) && /^[A-Za-z0-9]*_?\d+\.obj$/.test(r.slice(base.length + 1)));
     const candidates = refs.filter(own);
     const pick = candidates.find((r) => r === `${base}.obj`) ?? candidates.find((r) => frames.get(r.split('/').pop()!) === 0);
-    if (pick && existsSync(join(dir, pick))) references.set(cols[0]!, join(dir, pick));
+    if (pick && existsSync(join(dir, pick))) {
+      references.set(cols[0]!, join(dir, pick));
+      const obj = pick.split('/').pop()!;
+      const stack = stacks.get(obj);
+      if (frames.has(obj)) animations.set(cols[0]!, { ...(stack ? { stack } : {}), time: frames.get(obj)! });
+    }
   }
 }
 
@@ -82,7 +93,8 @@ async function pool(): Promise<void> {
       const abs = files[next++]!;
       const path = relative(dir, abs);
       const ref = references.get(path);
-      const job: CorpusJob = { path, abs, ...(ref ? { reference: ref } : {}) };
+      const anim = animations.get(path);
+      const job: CorpusJob = { path, abs, ...(ref ? { reference: ref } : {}), ...(anim ? { animation: anim } : {}) };
       const t0 = Date.now();
       const outcome = await new Promise<CorpusOutcome | 'timeout' | Error>((res) => {
         const timer = setTimeout(() => res('timeout'), timeoutMs);

@@ -8,6 +8,7 @@ import type {
   SkinnedMesh,
   Texture as ThreeTexture,
 } from 'three';
+import { withAnimatedChannels, type AnimatedChannels } from './animation.js';
 import { poseSkinnedGeometry, type SkinDeformer } from './skin.js';
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { FBXNode } from './fbx-tree.js';
@@ -46,6 +47,8 @@ export interface ConvertContext {
   models?: Map<string, ModelTransformInfo>;
   /** Skin deformers by geometry id (src/fbx/skin.ts), to draw skinned meshes in their stored pose. */
   skins?: Map<string, SkinDeformer>;
+  /** Animated Lcl channels by model id, in place of the stored ones (src/fbx/animation.ts). */
+  animated?: Map<string, AnimatedChannels>;
 }
 
 export interface Converted {
@@ -235,7 +238,7 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const id = (o as Object3D & { ID?: number }).ID;
     const raw = (o.userData as { transformData?: FBXTransformData }).transformData;
     const info = id === undefined ? undefined : ctx.models?.get(String(id));
-    const td = raw && effectiveTransform(raw, info?.flags);
+    const td = raw && effectiveTransform(withAnimatedChannels(raw, id === undefined ? undefined : ctx.animated?.get(String(id))), info?.flags);
     // Cameras and lights keep FBXLoader's matrices, which turn them to look along three.js's
     // axes. Bones take their own, like any model: FBXLoader resets bones outside a cluster to
     // the bind pose, and skins are posed from the transforms the file stores.

@@ -10,6 +10,7 @@ import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { baseName, preflight, type FileInfo } from './preflight.js';
+import { animationPose, type AnimationPoseOptions } from './animation.js';
 import { skinDeformers } from './skin.js';
 import { resolveTextures, type TextureReport } from './textures.js';
 import { blendShapeWeights, geometryLookup, modelTransformInfo } from './transform.js';
@@ -53,6 +54,12 @@ export interface LoadOptions {
   imageDecoder?: (bytes: Uint8Array, name: string) => Promise<ImageSource>;
   /** Browser: parse in a Web Worker (default true). */
   worker?: boolean;
+  /**
+   * Pose the scene as an animation stack has it at one time (stack: default the file's
+   * active one; time: seconds, default the stack's start). Without it, nodes keep the
+   * transforms the file stores, as three.js shows a file it does not play.
+   */
+  animation?: AnimationPoseOptions;
 }
 
 export interface LoadedFile {
@@ -150,8 +157,14 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   ctx.check();
   try {
     reportLoaderWarnings(run.warnings, file, d);
+    const pose = ctx.options.animation ? animationPose(pre.tree, ctx.options.animation) : null;
+    if (ctx.options.animation) {
+      if (pose) d.info('FBX_ANIMATION_POSE', file, `posed at ${pose.time.toFixed(4)} s of animation stack "${pose.stack}" (${pose.models.size} animated model(s)).`);
+      else d.warn('FBX_ANIMATION_POSE', file, `no animation stack${ctx.options.animation.stack !== undefined ? ` named "${ctx.options.animation.stack}"` : ''}; the stored pose is shown.`);
+    }
     const { root, textures, stats } = convertObject3D(run.group, { file, diagnostics: d, geometries: pre.geometries, models: modelTransformInfo(pre.tree), skins: skinDeformers(pre.tree), morphWeights: blendShapeWeights(pre.tree),
       geometryNode: geometryLookup(pre.tree),
+      ...(pose ? { animated: pose.models } : {}),
     });
     ctx.check();
     const axes = effectiveAxes(info.axes, ctx.options.upAxis ?? 'auto');

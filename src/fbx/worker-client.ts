@@ -60,6 +60,7 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
         ...(options.upAxis ? { upAxis: options.upAxis } : {}),
         ...(options.unitScale !== undefined ? { unitScale: options.unitScale } : {}),
         ...(options.decodeImages !== undefined ? { decodeImages: options.decodeImages } : {}),
+        ...(options.animation ? { animation: options.animation } : {}),
         // The worker's own address is a blob: URL; relative textures resolve against the page.
         baseUrl: options.baseUrl ?? location.href,
       },

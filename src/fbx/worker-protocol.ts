@@ -5,7 +5,7 @@ import type { PackedScene } from './scene-transfer.js';
 import type { TextureReport } from './textures.js';
 
 /** The options that can cross into a worker (no callbacks, no signals). */
-export type WorkerOptions = Pick<LoadOptions, 'maxBytes' | 'timeoutMs' | 'upAxis' | 'unitScale' | 'arrange' | 'baseUrl' | 'decodeImages'>;
+export type WorkerOptions = Pick<LoadOptions, 'maxBytes' | 'timeoutMs' | 'upAxis' | 'unitScale' | 'arrange' | 'baseUrl' | 'decodeImages' | 'animation'>;
 
 export interface WorkerRequest {
   type: 'load';

@@ -11,6 +11,8 @@ export interface CorpusJob {
   path: string;
   abs: string;
   reference?: string;
+  /** The reference is a frame of an animation: the stack (default: the file's own) and time. */
+  animation?: { stack?: string; time: number };
 }
 
 export interface CorpusOutcome {
@@ -25,7 +27,7 @@ export interface CorpusOutcome {
 async function run(job: CorpusJob): Promise<CorpusOutcome> {
   try {
     const bytes = await readFile(job.abs);
-    const result = await loadInProcess([{ name: job.path, data: bytes }], { decodeImages: false, resolveFile: diskResolver(job.abs), timeoutMs: 60_000 });
+    const result = await loadInProcess([{ name: job.path, data: bytes }], { decodeImages: false, resolveFile: diskResolver(job.abs), timeoutMs: 60_000, ...(job.animation ? { animation: job.animation } : {}) });
     const f = result.files[0]!;
     const out: CorpusOutcome = { path: job.path, status: 'ok', triangles: f.triangles };
     if (job.reference) {
