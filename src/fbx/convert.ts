@@ -47,6 +47,8 @@ export interface ConvertContext {
   models?: Map<string, ModelTransformInfo>;
   /** Skin deformers by geometry id (src/fbx/skin.ts), to draw skinned meshes in their stored pose. */
   skins?: Map<string, SkinDeformer>;
+  /** The tool that wrote the file, as the preflight names it. */
+  exporter?: string;
   /** Animated Lcl channels by model id, in place of the stored ones (src/fbx/animation.ts). */
   animated?: Map<string, AnimatedChannels>;
 }
@@ -134,7 +136,8 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const settings = subdivisionSettings(node);
     const cage = settings ? readPolygonMesh(node) : null;
     if (settings && cage) {
-      const t = triangulate(subdivide(cage, settings));
+      // Split the surface's quads as the authoring tool draws them.
+      const t = triangulate(subdivide(cage, settings), /blender/i.test(ctx.exporter ?? '') ? 1 : 0);
       // The geometric transform FBXLoader baked into its own geometry.
       const baked = info.bakedBy !== undefined ? ctx.models?.get(info.bakedBy) : undefined;
       const gm = geometricMatrix(baked?.geometric ?? null, baked?.loaderOrder);

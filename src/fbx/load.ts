@@ -164,6 +164,7 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
     }
     const { root, textures, stats } = convertObject3D(run.group, { file, diagnostics: d, geometries: pre.geometries, models: modelTransformInfo(pre.tree), skins: skinDeformers(pre.tree), morphWeights: blendShapeWeights(pre.tree),
       geometryNode: geometryLookup(pre.tree),
+      exporter: info.exporter,
       ...(pose ? { animated: pose.models } : {}),
     });
     ctx.check();

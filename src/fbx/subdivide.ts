@@ -256,7 +256,13 @@ export function subdivide(m: PolygonMesh, s: SubdivisionSettings): PolygonMesh {
 }
 
 /** Triangles (quads split in two) with smooth vertex normals, as flat per-corner arrays. */
-export function triangulate(m: PolygonMesh): { position: Float32Array; normal: Float32Array; uv?: Float32Array; materials: number[] } {
+/**
+ * Triangles with smooth vertex normals, as flat per-corner arrays; polygons are fanned from
+ * their first corner. `quadFrom` 1 fans the quads from their second corner instead: a
+ * subdivided quad [edge, vertex, edge, face] then splits along its vertex–face diagonal,
+ * as Blender draws it, where Maya splits it edge to edge.
+ */
+export function triangulate(m: PolygonMesh, quadFrom: 0 | 1 = 0): { position: Float32Array; normal: Float32Array; uv?: Float32Array; materials: number[] } {
   const vcount = m.positions.length / 3;
   const normals = new Float64Array(vcount * 3);
   const P = m.positions;
@@ -278,8 +284,9 @@ export function triangulate(m: PolygonMesh): { position: Float32Array; normal: F
   const pos: number[] = [], nrm: number[] = [], uv: number[] = [], materials: number[] = [];
   let corner = 0;
   m.faces.forEach((f, fi) => {
+    const first = f.length === 4 ? quadFrom : 0;
     for (let k = 1; k + 1 < f.length; k++) {
-      for (const c of [0, k, k + 1]) {
+      for (const c of [first, (first + k) % f.length, (first + k + 1) % f.length]) {
         const v = f[c]!;
         pos.push(P[v * 3]!, P[v * 3 + 1]!, P[v * 3 + 2]!);
         const len = Math.hypot(normals[v * 3]!, normals[v * 3 + 1]!, normals[v * 3 + 2]!) || 1;

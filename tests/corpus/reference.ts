@@ -93,14 +93,18 @@ export interface Comparison {
 
 type V = [number, number, number];
 
-function bounds(p: ArrayLike<number>): { min: V; max: V } {
+/** Bounds of the vertices the triangles use (a reference's loose vertices are not geometry), or of all without triangles. */
+function bounds(p: ArrayLike<number>, t?: ArrayLike<number>): { min: V; max: V } {
   const min: V = [Infinity, Infinity, Infinity];
   const max: V = [-Infinity, -Infinity, -Infinity];
-  for (let i = 0; i + 2 < p.length; i += 3)
+  const add = (i: number) => {
     for (let c = 0; c < 3; c++) {
       min[c] = Math.min(min[c]!, p[i + c]!);
       max[c] = Math.max(max[c]!, p[i + c]!);
     }
+  };
+  if (t?.length) for (let k = 0; k < t.length; k++) add(t[k]! * 3);
+  else for (let i = 0; i + 2 < p.length; i += 3) add(i);
   return { min, max };
 }
 
@@ -217,8 +221,8 @@ function maxDistance(points: ArrayLike<number>, ref: ObjReference, diag: number)
 }
 
 export function compare(positions: Float64Array, triangles: Uint32Array, ref: ObjReference): Comparison {
-  const rb = bounds(ref.positions);
-  const ob = bounds(positions);
+  const rb = bounds(ref.positions, ref.triangles);
+  const ob = bounds(positions, triangles);
   const diag = Math.hypot(rb.max[0] - rb.min[0], rb.max[1] - rb.min[1], rb.max[2] - rb.min[2]) || 1;
   let aabb = 0;
   for (let c = 0; c < 3; c++) aabb = Math.max(aabb, Math.abs(ob.min[c]! - rb.min[c]!), Math.abs(ob.max[c]! - rb.max[c]!));
