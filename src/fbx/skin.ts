@@ -91,7 +91,8 @@ export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWor
     const o = i * stride;
     mat4.set(m, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
     let total = 0;
-    const blend = dq ? [0, 0, 0, 0, 0, 0, 0, 0] : null;
+    // Dual quaternion [real, dual] and, beside it, the bones' scales blended linearly.
+    const blend = dq ? new Array<number>(17).fill(0) : null;
     for (let k = 0; k < 4; k++) {
       const w = view.getFloat32(o + wgt.offset + k * 4, true);
       const bone = view.getUint16(o + idx.offset + k * 2, true);
@@ -103,10 +104,11 @@ export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWor
         // Keep each bone's rotation in the same hemisphere as the first, as dual-quaternion blending needs.
         const s = blend[0]! * d[0]! + blend[1]! * d[1]! + blend[2]! * d[2]! + blend[3]! * d[3]! < 0 ? -w : w;
         for (let c = 0; c < 8; c++) blend[c] = blend[c]! + s * d[c]!;
+        for (let c = 8; c < 17; c++) blend[c] = blend[c]! + w * d[c]!;
       } else for (let c = 0; c < 16; c++) m[c] = m[c]! + w * b[c]!;
     }
     if (total === 0) continue;
-    if (blend) mat4.copy(m, fromDualQuaternion(blend));
+    if (blend) mat4.copy(m, fromDualQuaternion(blend, total));
     else for (let c = 0; c < 16; c++) m[c] = m[c]! / total;
     mat4.multiply(m, toLocal, m);
     vec3.set(v, view.getFloat32(o + pos.offset, true), view.getFloat32(o + pos.offset + 4, true), view.getFloat32(o + pos.offset + 8, true));
@@ -122,19 +124,23 @@ export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWor
   return moved ? new Geometry({ vertices, layout: g.layout, indices: g.indices }) : null;
 }
 
-/** A rigid matrix (scale is taken out) as a unit dual quaternion [real xyzw, dual xyzw]. */
+/** A bone matrix as a unit dual quaternion [real xyzw, dual xyzw] for its rotation and translation, then its scale. */
 function dualQuaternion(m: mat4): number[] {
   const r = mat4.getRotation(quat.create(), m);
   quat.normalize(r, r);
   const t = mat4.getTranslation(vec3.create(), m);
   const d = quat.multiply(quat.create(), quat.fromValues(t[0]!, t[1]!, t[2]!, 0), r);
-  return [r[0]!, r[1]!, r[2]!, r[3]!, d[0]! / 2, d[1]! / 2, d[2]! / 2, d[3]! / 2];
+  // What the rotation leaves of the linear part: scale (and any shear), in geometry space.
+  const rest = mat3.multiply(mat3.create(), mat3.fromQuat(mat3.create(), quat.invert(quat.create(), r)), mat3.fromMat4(mat3.create(), m));
+  return [r[0]!, r[1]!, r[2]!, r[3]!, d[0]! / 2, d[1]! / 2, d[2]! / 2, d[3]! / 2, ...rest];
 }
 
-function fromDualQuaternion(b: number[]): mat4 {
+/** T · R · S from a blended dual quaternion and the blended scale part (weights summing to `total`). */
+function fromDualQuaternion(b: number[], total: number): mat4 {
   const len = Math.hypot(b[0]!, b[1]!, b[2]!, b[3]!);
   const r = quat.fromValues(b[0]! / len, b[1]! / len, b[2]! / len, b[3]! / len);
   const d = quat.fromValues(b[4]! / len, b[5]! / len, b[6]! / len, b[7]! / len);
   const t = quat.multiply(quat.create(), d, quat.conjugate(quat.create(), r));
-  return mat4.fromRotationTranslation(mat4.create(), r, [2 * t[0]!, 2 * t[1]!, 2 * t[2]!]);
+  const rs = mat3.multiply(mat3.create(), mat3.fromQuat(mat3.create(), r), b.slice(8, 17).map((x) => x / total) as unknown as mat3);
+  return mat4.fromValues(rs[0]!, rs[1]!, rs[2]!, 0, rs[3]!, rs[4]!, rs[5]!, 0, rs[6]!, rs[7]!, rs[8]!, 0, 2 * t[0]!, 2 * t[1]!, 2 * t[2]!, 1);
 }
