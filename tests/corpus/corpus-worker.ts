@@ -5,7 +5,7 @@ import { mat4, vec3 } from 'gl-matrix';
 import { ValoError } from '../../src/errors.ts';
 import { loadInProcess } from '../../src/fbx/load.ts';
 import { diskResolver } from '../../src/cli/inspect.ts';
-import { Y_UP_METRES_REFERENCES, compare, parseObj } from './reference.ts';
+import { REFERENCE_FRAMES, compare, parseObj } from './reference.ts';
 
 export interface CorpusJob {
   path: string;
@@ -32,11 +32,17 @@ async function run(job: CorpusJob): Promise<CorpusOutcome> {
     const out: CorpusOutcome = { path: job.path, status: 'ok', triangles: f.triangles };
     if (job.reference) {
       const ref = parseObj(await readFile(job.reference, 'utf8'));
-      // The file's own frame, with no axis or unit conversion; or valo's Y-up world in
-      // metres for the references ufbx itself compares that way.
-      const metres = Y_UP_METRES_REFERENCES.has(job.reference.slice(job.reference.lastIndexOf('ufbx/')));
-      const s = f.info.unitScale / 100;
-      f.root.matrix = metres ? mat4.scale(mat4.create(), f.root.matrix ?? mat4.create(), [s, s, s]) : mat4.create();
+      // The file's own frame, with no axis or unit conversion; or, for the references in a
+      // frame of their own, valo's Y-up world or Blender's Z-up one, in metres.
+      const frame = REFERENCE_FRAMES.get(job.reference.slice(job.reference.lastIndexOf('ufbx/')));
+      const world = f.root.matrix ?? mat4.create();
+      const cm = f.info.unitScale;
+      const metres = mat4.scale(mat4.create(), world, [cm / 100, cm / 100, cm / 100]);
+      f.root.matrix =
+        frame === 'y-up-metres' ? metres
+        : frame === 'z-up-metres' ? mat4.multiply(metres, mat4.fromXRotation(mat4.create(), Math.PI / 2), metres)
+        : frame === 'y-up-centimetres' ? mat4.scale(mat4.create(), world, [cm, cm, cm])
+        : mat4.create();
       f.root.updateWorldMatrix();
       // As ufbx's own comparison does: only the meshes the reference names, when it names
       // objects and each name finds one (Blender appends _Material to them); else all.

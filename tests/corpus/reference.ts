@@ -3,12 +3,19 @@
 // bounding-box diagonal.
 
 /**
- * References that ufbx's own test suite compares in a Y-up frame in metres (its `_root`
- * variant with `ufbxt_y_up_meters_root_opts`; its plain comparison of the file is marked
- * expected to fail): Blender exported it with its unit and axis conversion applied. Its
- * sibling `blender_340_y_up.obj` is in yet another frame and is not listed.
+ * References in a frame of their own rather than the file's: valo's world (Y-up) or
+ * Blender's (Z-up), in metres or centimetres. `blender_340_z_up.obj` is the one ufbx's own
+ * suite compares Y-up in metres (its `_root` variant with `ufbxt_y_up_meters_root_opts`; its
+ * plain comparison of the file is marked expected to fail). Its sibling
+ * `blender_340_y_up.obj` is the same Blender scene in Blender's own frame, Z-up in metres,
+ * and `revit_wall_square.obj` is Y-up in centimetres (its file is Z-up in feet): each
+ * matches there to about 1e-7, nowhere else. All others are in the file's own units and axes.
  */
-export const Y_UP_METRES_REFERENCES = new Set(['ufbx/blender_340_z_up.obj']);
+export const REFERENCE_FRAMES = new Map<string, 'y-up-metres' | 'z-up-metres' | 'y-up-centimetres'>([
+  ['ufbx/blender_340_z_up.obj', 'y-up-metres'],
+  ['ufbx/blender_340_y_up.obj', 'z-up-metres'],
+  ['ufbx/revit_wall_square.obj', 'y-up-centimetres'],
+]);
 
 export interface ObjReference {
   positions: Float64Array;
@@ -23,7 +30,7 @@ export interface ObjReference {
    */
   flags: Set<string>;
   tolerance: number;
-  /** Object names of its `g` and `o` lines (`default` left out). */
+  /** Object names of its `g` and `o` lines (`default` left out), or of 3ds Max's `# object` comments. */
   groups: string[];
 }
 
@@ -36,6 +43,9 @@ export function parseObj(text: string): ObjReference {
   const groups = new Set<string>();
   for (const raw of text.split('\n')) {
     const line = raw.trim();
+    // 3ds Max's OBJ exporter names its objects in comments (`# object Plane001`), not g/o lines.
+    const maxObject = /^# object (\S+)$/.exec(line);
+    if (maxObject) groups.add(maxObject[1]!);
     if (/^[go] /.test(line)) {
       for (const g of line.slice(2).trim().split(/\s+/)) if (g && g !== 'default') groups.add(g);
       continue;
