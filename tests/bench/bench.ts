@@ -266,6 +266,17 @@ async function bytesOf(s: SceneSpec): Promise<ArrayBuffer> {
 /** Alternates valo and three.js per round; frame figures are medians over all rounds. */
 async function run(specs: SceneSpec[], c: BenchConfig) {
   const scenes = [];
+  // Each library loads once before anything is counted, so the page's one-time costs (its
+  // code compiled on first use, the first worker and context) land on neither the first
+  // scene nor one library alone. The smoke pass skips it.
+  if (specs[0] && c.frames > 1) {
+    const s = specs[0];
+    const once = { ...c, frames: 1, warmup: 0 };
+    const base = s.url ? new URL('.', new URL(s.url, location.href)).href : location.href;
+    const bytes = await bytesOf(s);
+    await runValo(bytes, s.url ? decodeURIComponent(s.url.split('/').pop()!) : `${s.name}.fbx`, base, once);
+    await runThree(bytes, base, once);
+  }
   for (const s of specs) {
     const bytes = await bytesOf(s);
     const base = s.url ? new URL('.', new URL(s.url, location.href)).href : location.href;
