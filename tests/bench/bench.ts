@@ -2,6 +2,7 @@
 // Chromium. three's full renderer appears only here, never in valo's bundle.
 import * as THREE from 'three';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
+import { TGALoader } from 'three/examples/jsm/loaders/TGALoader.js';
 import { Camera, DirectionalLight, Node, PointLight, Renderer, Scene, boundsCenter, boundsRadius, loadFBX } from 'valo';
 
 export interface Figures {
@@ -211,6 +212,8 @@ async function runThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promi
   const tasks = longTasks();
   const t0 = performance.now();
   const manager = new THREE.LoadingManager();
+  // three.js draws TGA textures too (its own loader), as valo does: the same pixels to shade.
+  manager.addHandler(/\.tga$/i, new TGALoader(manager));
   const done = new Promise<void>((r) => {
     manager.onLoad = () => r();
     manager.onError = () => undefined;
