@@ -50,6 +50,8 @@ target_compile_definitions(valo_core PUBLIC VALO_SHADER_DIR="${VALO_SHADER_DIR}"
 
 add_executable(valo-native-render src/app/valo_native_render.cpp)
 target_link_libraries(valo-native-render PRIVATE valo_core)
+add_executable(valo-tess-capture src/app/valo_tess_capture.cpp)
+target_link_libraries(valo-tess-capture PRIVATE valo_core)
 add_executable(valo-native src/app/valo_native.cpp)
 target_link_libraries(valo-native PRIVATE valo_core SDL2::SDL2)
 

@@ -1,0 +1,131 @@
+// valo-tess-capture: what the desktop GL's tessellator makes of a patch, for the WebGL2
+// emulation to be checked against (src/stages/tessellator.ts). Reads one case a line,
+//   <triangles|quads|isolines> <equal_spacing|fractional_even_spacing|fractional_odd_spacing> <point|lines> inner0 inner1 outer0 outer1 outer2 outer3
+// and writes one JSON line a case: GL_PRIMITIVES_GENERATED and every emitted vertex's
+// gl_TessCoord, captured with transform feedback on a surfaceless EGL context.
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "errors.h"
+#include "gl/egl_context.h"
+#include "gl/gl.h"
+
+using namespace valo;
+
+namespace {
+
+/** A program of the four stages with gl_TessCoord captured, linked by hand: Program has no transform feedback. */
+GLuint captureProgram(const std::string& mode, const std::string& spacing, bool points) {
+  const std::string prologue = "#version 450 core\n";
+  const std::string vert = prologue + "void main() { gl_Position = vec4(0.0); }\n";
+  const std::string tesc = prologue +
+      "layout(vertices = 1) out;\n"
+      "uniform float uInner[2];\nuniform float uOuter[4];\n"
+      "void main() {\n"
+      "  gl_out[gl_InvocationID].gl_Position = vec4(0.0);\n"
+      "  gl_TessLevelInner[0] = uInner[0]; gl_TessLevelInner[1] = uInner[1];\n"
+      "  for (int i = 0; i < 4; i++) gl_TessLevelOuter[i] = uOuter[i];\n"
+      "}\n";
+  const std::string tese = prologue + "layout(" + mode + ", " + spacing + ", ccw" + (points ? ", point_mode" : "") + ") in;\n" +
+      "out vec3 vCoord;\nvoid main() { vCoord = gl_TessCoord; gl_Position = vec4(0.0); }\n";
+  GLuint program = glCreateProgram();
+  for (auto [type, source] : {std::pair{GL_VERTEX_SHADER, &vert}, std::pair{GL_TESS_CONTROL_SHADER, &tesc}, std::pair{GL_TESS_EVALUATION_SHADER, &tese}}) {
+    GLuint s = glCreateShader(type);
+    const char* text = source->c_str();
+    glShaderSource(s, 1, &text, nullptr);
+    glCompileShader(s);
+    GLint ok = 0;
+    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048];
+      glGetShaderInfoLog(s, sizeof log, nullptr, log);
+      throw ValoError("SHADER_COMPILE", std::string("tess capture: ") + log);
+    }
+    glAttachShader(program, s);
+    glDeleteShader(s);
+  }
+  const char* varyings[] = {"vCoord"};
+  glTransformFeedbackVaryings(program, 1, varyings, GL_INTERLEAVED_ATTRIBS);
+  glLinkProgram(program);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    throw ValoError("SHADER_LINK", std::string("tess capture: ") + log);
+  }
+  return program;
+}
+
+}  // namespace
+
+int main() {
+  try {
+    EglContext context;
+    // A surfaceless context has no default framebuffer; draws need one of their own.
+    GLuint fbo = 0, color = 0, vao = 0, buffer = 0, queries[2] = {0, 0};
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glGenRenderbuffers(1, &color);
+    glBindRenderbuffer(GL_RENDERBUFFER, color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 4, 4);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, buffer);
+    // Room for the largest patch: 64 × 64 quads, two triangles of three vertices each.
+    const GLsizeiptr capacity = 64 * 64 * 2 * 3 * 3 * sizeof(float) * 2;
+    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, capacity, nullptr, GL_STATIC_READ);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
+    glGenQueries(2, queries);
+    glPatchParameteri(GL_PATCH_VERTICES, 1);
+    glEnable(GL_RASTERIZER_DISCARD);
+
+    std::string line;
+    while (std::getline(std::cin, line)) {
+      std::istringstream in(line);
+      std::string mode, spacing, kind;
+      float inner[2] = {1, 1}, outer[4] = {1, 1, 1, 1};
+      if (!(in >> mode >> spacing >> kind >> inner[0] >> inner[1] >> outer[0] >> outer[1] >> outer[2] >> outer[3])) {
+        std::cerr << "valo-tess-capture: cannot read the case \"" << line << "\"\n";
+        return 2;
+      }
+      const bool points = kind == "point";
+      GLuint program = captureProgram(mode, spacing, points);
+      glUseProgram(program);
+      glUniform1fv(glGetUniformLocation(program, "uInner"), 2, inner);
+      glUniform1fv(glGetUniformLocation(program, "uOuter"), 4, outer);
+      const GLenum primitive = points ? GL_POINTS : mode == "isolines" ? GL_LINES : GL_TRIANGLES;
+      glBeginQuery(GL_PRIMITIVES_GENERATED, queries[0]);
+      glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, queries[1]);
+      glBeginTransformFeedback(primitive);
+      glDrawArrays(GL_PATCHES, 0, 1);
+      glEndTransformFeedback();
+      glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+      glEndQuery(GL_PRIMITIVES_GENERATED);
+      GLuint generated = 0, written = 0;
+      glGetQueryObjectuiv(queries[0], GL_QUERY_RESULT, &generated);
+      glGetQueryObjectuiv(queries[1], GL_QUERY_RESULT, &written);
+      const int perPrimitive = points ? 1 : mode == "isolines" ? 2 : 3;
+      std::vector<float> coords(static_cast<size_t>(written) * perPrimitive * 3);
+      if (!coords.empty()) glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(coords.size() * sizeof(float)), coords.data());
+      glDeleteProgram(program);
+      std::printf("{\"primitives\":%u,\"written\":%u,\"coords\":[", generated, written);
+      for (size_t i = 0; i < coords.size(); ++i) std::printf(i ? ",%.9g" : "%.9g", coords[i]);
+      std::printf("]}\n");
+      if (glGetError() != GL_NO_ERROR) {
+        std::cerr << "valo-tess-capture: a GL error in case \"" << line << "\"\n";
+        return 1;
+      }
+    }
+    std::fflush(stdout);
+    return 0;
+  } catch (const ValoError& e) {
+    std::cerr << "valo-tess-capture: " << e.what() << "\n";
+    return 1;
+  }
+}
