@@ -24,6 +24,8 @@ export interface ProgramOptions {
   attributeLocations?: Readonly<Record<string, number>>;
   /** Uniform block bindings by block name; other blocks get the next free binding. */
   blockBindings?: Readonly<Record<string, number>>;
+  /** Outputs captured by transform feedback, interleaved in this order into one buffer. */
+  transformFeedbackVaryings?: readonly string[];
   label?: string;
 }
 
@@ -191,6 +193,7 @@ export class Program implements GLResource {
     for (const [name, loc] of Object.entries(this.options.attributeLocations ?? {})) {
       gl.bindAttribLocation(handle, loc, name);
     }
+    if (this.options.transformFeedbackVaryings?.length) gl.transformFeedbackVaryings(handle, [...this.options.transformFeedbackVaryings], gl.INTERLEAVED_ATTRIBS);
     gl.linkProgram(handle);
     this.checked = false;
   }

@@ -10,6 +10,28 @@ import patchTesc from './fixtures/patch.tesc?raw';
 const ctx = () => new GLContext(makeCanvas());
 
 describe('program linker', () => {
+  test('captures the listed outputs with transform feedback, interleaved in order', () => {
+    const c = ctx();
+    const gl = c.gl;
+    const p = Program.createSync(c, [
+      { name: 'capture.vert', source: 'out vec2 vIndex;\nout float vSquare;\nvoid main() {\n  float i = float(gl_VertexID);\n  vIndex = vec2(i, -i);\n  vSquare = i * i;\n  gl_Position = vec4(0.0);\n}\n' },
+      { name: 'capture.frag', source: 'out vec4 o;\nvoid main() { o = vec4(1.0); }\n' },
+    ], { transformFeedbackVaryings: ['vSquare', 'vIndex'] });
+    const buffer = gl.createBuffer();
+    gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, buffer);
+    gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, 4 * 3 * 3, gl.STATIC_READ);
+    gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
+    p.use();
+    gl.enable(gl.RASTERIZER_DISCARD);
+    gl.beginTransformFeedback(gl.POINTS);
+    gl.drawArrays(gl.POINTS, 0, 3);
+    gl.endTransformFeedback();
+    gl.disable(gl.RASTERIZER_DISCARD);
+    const out = new Float32Array(9);
+    gl.getBufferSubData(gl.TRANSFORM_FEEDBACK_BUFFER, 0, out);
+    expect(Array.from(out)).toEqual([0, 0, -0, 1, 1, -1, 4, 2, -2]);
+  });
+
   test('links files with the stage taken from each extension', () => {
     const p = Program.createSync(ctx(), FLAT_FILES);
     expect(p.info.stages).toEqual(['vertex', 'fragment']);

@@ -12,16 +12,15 @@
 #include "errors.h"
 #include "gl/egl_context.h"
 #include "gl/gl.h"
+#include "gl/program.h"
 
 using namespace valo;
 
 namespace {
 
-/** A program of the four stages with gl_TessCoord captured, linked by hand: Program has no transform feedback. */
-GLuint captureProgram(const std::string& mode, const std::string& spacing, bool points) {
-  const std::string prologue = "#version 450 core\n";
-  const std::string vert = prologue + "void main() { gl_Position = vec4(0.0); }\n";
-  const std::string tesc = prologue +
+/** The three stages with gl_TessCoord captured; the tess levels come from uniforms. */
+Program captureProgram(const std::string& mode, const std::string& spacing, bool points) {
+  const std::string tesc =
       "layout(vertices = 1) out;\n"
       "uniform float uInner[2];\nuniform float uOuter[4];\n"
       "void main() {\n"
@@ -29,35 +28,12 @@ GLuint captureProgram(const std::string& mode, const std::string& spacing, bool 
       "  gl_TessLevelInner[0] = uInner[0]; gl_TessLevelInner[1] = uInner[1];\n"
       "  for (int i = 0; i < 4; i++) gl_TessLevelOuter[i] = uOuter[i];\n"
       "}\n";
-  const std::string tese = prologue + "layout(" + mode + ", " + spacing + ", ccw" + (points ? ", point_mode" : "") + ") in;\n" +
+  const std::string tese = "layout(" + mode + ", " + spacing + ", ccw" + (points ? ", point_mode" : "") + ") in;\n" +
       "out vec3 vCoord;\nvoid main() { vCoord = gl_TessCoord; gl_Position = vec4(0.0); }\n";
-  GLuint program = glCreateProgram();
-  for (auto [type, source] : {std::pair{GL_VERTEX_SHADER, &vert}, std::pair{GL_TESS_CONTROL_SHADER, &tesc}, std::pair{GL_TESS_EVALUATION_SHADER, &tese}}) {
-    GLuint s = glCreateShader(type);
-    const char* text = source->c_str();
-    glShaderSource(s, 1, &text, nullptr);
-    glCompileShader(s);
-    GLint ok = 0;
-    glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[2048];
-      glGetShaderInfoLog(s, sizeof log, nullptr, log);
-      throw ValoError("SHADER_COMPILE", std::string("tess capture: ") + log);
-    }
-    glAttachShader(program, s);
-    glDeleteShader(s);
-  }
-  const char* varyings[] = {"vCoord"};
-  glTransformFeedbackVaryings(program, 1, varyings, GL_INTERLEAVED_ATTRIBS);
-  glLinkProgram(program);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    throw ValoError("SHADER_LINK", std::string("tess capture: ") + log);
-  }
-  return program;
+  ProgramOptions o;
+  o.label = "tess capture";
+  o.transformFeedbackVaryings = {"vCoord"};
+  return Program({{"capture.vert", "void main() { gl_Position = vec4(0.0); }\n"}, {"capture.tesc", tesc}, {"capture.tese", tese}}, o);
 }
 
 }  // namespace
@@ -95,10 +71,10 @@ int main() {
         return 2;
       }
       const bool points = kind == "point";
-      GLuint program = captureProgram(mode, spacing, points);
-      glUseProgram(program);
-      glUniform1fv(glGetUniformLocation(program, "uInner"), 2, inner);
-      glUniform1fv(glGetUniformLocation(program, "uOuter"), 4, outer);
+      const Program program = captureProgram(mode, spacing, points);
+      program.use();
+      glUniform1fv(program.uniforms().at("uInner").location, 2, inner);
+      glUniform1fv(program.uniforms().at("uOuter").location, 4, outer);
       const GLenum primitive = points ? GL_POINTS : mode == "isolines" ? GL_LINES : GL_TRIANGLES;
       glBeginQuery(GL_PRIMITIVES_GENERATED, queries[0]);
       glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, queries[1]);
@@ -113,7 +89,6 @@ int main() {
       const int perPrimitive = points ? 1 : mode == "isolines" ? 2 : 3;
       std::vector<float> coords(static_cast<size_t>(written) * perPrimitive * 3);
       if (!coords.empty()) glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(coords.size() * sizeof(float)), coords.data());
-      glDeleteProgram(program);
       std::printf("{\"primitives\":%u,\"written\":%u,\"coords\":[", generated, written);
       for (size_t i = 0; i < coords.size(); ++i) std::printf(i ? ",%.9g" : "%.9g", coords[i]);
       std::printf("]}\n");

@@ -81,6 +81,11 @@ Program::Program(const std::vector<ShaderFile>& files, const ProgramOptions& o) 
       shaders.push_back(std::move(s));
     }
     for (const auto& [name, location] : o.attributeLocations) glBindAttribLocation(handle_, location, name.c_str());
+    if (!o.transformFeedbackVaryings.empty()) {
+      std::vector<const char*> names;
+      for (const auto& v : o.transformFeedbackVaryings) names.push_back(v.c_str());
+      glTransformFeedbackVaryings(handle_, static_cast<GLsizei>(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
+    }
     glLinkProgram(handle_);
     GLint linked = 0;
     glGetProgramiv(handle_, GL_LINK_STATUS, &linked);

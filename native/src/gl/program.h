@@ -19,6 +19,8 @@ struct ProgramOptions {
   std::map<std::string, GLuint> attributeLocations;
   /** Uniform block name to binding point. */
   std::map<std::string, GLuint> blockBindings;
+  /** Outputs captured by transform feedback, interleaved in this order into one buffer. */
+  std::vector<std::string> transformFeedbackVaryings;
 };
 
 struct UniformInfo {
