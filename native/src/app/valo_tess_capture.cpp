@@ -11,6 +11,7 @@
 
 #include "errors.h"
 #include "gl/egl_context.h"
+#include "gl/framebuffer.h"
 #include "gl/gl.h"
 #include "gl/program.h"
 
@@ -42,13 +43,9 @@ int main() {
   try {
     EglContext context;
     // A surfaceless context has no default framebuffer; draws need one of their own.
-    GLuint fbo = 0, color = 0, vao = 0, buffer = 0, queries[2] = {0, 0};
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glGenRenderbuffers(1, &color);
-    glBindRenderbuffer(GL_RENDERBUFFER, color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 4, 4);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    Framebuffer target(4, 4, false);
+    target.bind();
+    GLuint vao = 0, buffer = 0, queries[2] = {0, 0};
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
     glGenBuffers(1, &buffer);
