@@ -13,14 +13,19 @@ using namespace valo;
 
 namespace {
 int binds(const GLStats& s) { return s.programBinds + s.vertexArrayBinds + s.bufferBinds + s.textureBinds + s.framebufferBinds; }
-}  // namespace
 
-TEST(Renderer, DrawsTheDefaultSceneAndTheSecondFrameMakesOnlyRealChanges) {
+/** The default scene in the viewer's world, a renderer and a 320 × 240 target, on a fresh context. */
+class DefaultScene : public ::testing::Test {
+ protected:
+  DefaultScene() { viewer.setContent(readValoFile(VALO_PUBLIC "/default/valo-default.valo"), 320, 240); }
   EglContext context;
   Renderer renderer;
   Viewer viewer;
-  viewer.setContent(readValoFile(VALO_PUBLIC "/default/valo-default.valo"), 320, 240);
-  Framebuffer target(320, 240);
+  Framebuffer target{320, 240};
+};
+}  // namespace
+
+TEST_F(DefaultScene, DrawsTheDefaultSceneAndTheSecondFrameMakesOnlyRealChanges) {
   renderer.render(viewer.world, viewer.camera, &target);
   const RenderStats first = renderer.stats;
   // 7 meshes, the house with two materials: 8 submesh draws, 174 triangles.
@@ -57,12 +62,7 @@ TEST(Renderer, DrawsTheDefaultSceneAndTheSecondFrameMakesOnlyRealChanges) {
   EXPECT_EQ(s.stateChanges, 0);
 }
 
-TEST(Renderer, MeshesOutsideTheViewAreCulled) {
-  EglContext context;
-  Renderer renderer;
-  Viewer viewer;
-  viewer.setContent(readValoFile(VALO_PUBLIC "/default/valo-default.valo"), 320, 240);
-  Framebuffer target(320, 240);
+TEST_F(DefaultScene, MeshesOutsideTheViewAreCulled) {
   // Look away from the scene: everything is culled, nothing is drawn.
   viewer.camera.lookAt({0, 1, 50}, {0, 1, 100}, {0, 1, 0});
   renderer.render(viewer.world, viewer.camera, &target);
