@@ -38,17 +38,6 @@ out vec3 vDiffuseLight;
 out vec3 vSpecularLight;
 #endif
 
-// Vertices land on a 1/16-pixel grid, the coarsest subpixel precision GL allows and the one
-// SwiftShader uses. Rasterisers with finer grids then see the same triangles, so the same
-// frame covers the same pixels, with the same interpolated values, on every device and in
-// both of valo's cores. Points behind the eye are left to the clipper.
-vec4 snapToSubpixel(vec4 clip) {
-  if (clip.w <= 0.0) return clip;
-  vec2 window = (clip.xy / clip.w * 0.5 + 0.5) * uViewport.xy;
-  window = floor(window * 16.0 + 0.5) / 16.0;
-  return vec4((window / uViewport.xy * 2.0 - 1.0) * clip.w, clip.zw);
-}
-
 void main() {
   vec4 world = MODEL_MATRIX * vec4(aPosition, 1.0);
   vWorldPosition = world.xyz;

@@ -1,12 +1,13 @@
 // The WebGL2 tessellation emulation's primitive generator (src/stages/tessellator.ts)
 // against the desktop twin's real tessellation stage on llvmpipe: for every mode, spacing
 // and point mode, over integer and fractional levels (1, 2.5, 7.3 and 64 among them, alike
-// and mixed), the same GL_PRIMITIVES_GENERATED count and the same domain points, captured
-// with transform feedback by valo-tess-capture, to 1e-6.
+// and mixed), in both windings, the same GL_PRIMITIVES_GENERATED count and the same
+// primitives: every emitted vertex's domain point, in order, captured with transform
+// feedback by valo-tess-capture, to 1e-6.
 import { describe, expect, test } from 'vitest';
 import { spawnSync } from 'node:child_process';
 import { join } from 'node:path';
-import { tessellate, type TessMode, type TessSpacing } from '../../src/stages/tessellator';
+import { tessellate, type TessMode, type TessOrder, type TessSpacing } from '../../src/stages/tessellator';
 import { NATIVE_BUILD, ROOT, buildNative } from '../native-build';
 
 const MODES: TessMode[] = ['triangles', 'quads', 'isolines'];
@@ -27,17 +28,16 @@ interface Case {
   mode: TessMode;
   spacing: TessSpacing;
   points: boolean;
+  order: TessOrder;
   levels: number[];
 }
 
-const key = (u: number, v: number, w: number) => `${Math.fround(u)} ${Math.fround(v)} ${Math.fround(w)}`;
-
 describe('the tessellation primitive generator', () => {
-  test('gives llvmpipe\'s primitive counts and domain points for every mode, spacing and point mode', () => {
+  test('gives llvmpipe\'s primitives, in its order and winding, for every mode, spacing, winding and point mode', () => {
     buildNative();
     const cases: Case[] = [];
-    for (const mode of MODES) for (const spacing of SPACINGS) for (const levels of levelSets()) for (const points of [false, true]) cases.push({ mode, spacing, points, levels });
-    const input = cases.map((c) => `${c.mode} ${c.spacing} ${c.points ? 'point' : 'lines'} ${c.levels.join(' ')}`).join('\n') + '\n';
+    for (const mode of MODES) for (const spacing of SPACINGS) for (const levels of levelSets()) for (const [points, order] of [[false, 'ccw'], [false, 'cw'], [true, 'ccw']] as const) cases.push({ mode, spacing, points, order, levels });
+    const input = cases.map((c) => `${c.mode} ${c.spacing} ${c.points ? 'point' : 'lines'} ${c.levels.join(' ')} ${c.order}`).join('\n') + '\n';
     const r = spawnSync(join(NATIVE_BUILD, 'valo-tess-capture'), [], { cwd: ROOT, input, encoding: 'utf8', maxBuffer: 1 << 30, timeout: 300_000 });
     expect(r.status, r.stderr).toBe(0);
     const results = r.stdout.trim().split('\n').map((l) => JSON.parse(l) as { primitives: number; coords: number[] });
@@ -46,30 +46,20 @@ describe('the tessellation primitive generator', () => {
     let maxDiff = 0;
     cases.forEach((c, i) => {
       const gl = results[i]!;
-      const d = tessellate(c.mode, c.spacing, { inner: c.levels.slice(0, 2), outer: c.levels.slice(2) }, c.points);
-      const theirs = new Set<string>();
-      for (let k = 0; k < gl.coords.length; k += 3) theirs.add(key(gl.coords[k]!, gl.coords[k + 1]!, c.mode === 'triangles' ? gl.coords[k + 2]! : 0));
-      const ours = new Set<string>();
-      for (let k = 0; k < d.coords.length; k += 3) ours.add(key(d.coords[k]!, d.coords[k + 1]!, d.coords[k + 2]!));
-      const missing = [...theirs].filter((p) => !ours.has(p));
-      const extra = [...ours].filter((p) => !theirs.has(p));
-      // Unmatched points: how far each is from the nearest of the other side's.
-      let caseDiff = 0;
-      for (const p of missing) {
-        const [u, v, w] = p.split(' ').map(Number) as [number, number, number];
-        let best = Infinity;
-        for (const q of ours) {
-          const [a, b, cc] = q.split(' ').map(Number) as [number, number, number];
-          best = Math.min(best, Math.max(Math.abs(a - u), Math.abs(b - v), Math.abs(cc - w)));
-        }
-        caseDiff = Math.max(caseDiff, best);
-      }
-      maxDiff = Math.max(maxDiff, caseDiff);
-      if (gl.primitives !== d.primitives || extra.length !== missing.length || caseDiff > 1e-6) {
-        problems.push(`${c.mode} ${c.spacing}${c.points ? ' point_mode' : ''} [${c.levels.join(', ')}]: ${d.primitives} primitives, GL ${gl.primitives}; ${missing.length} of GL's points missing, ${extra.length} extra`);
+      const d = tessellate(c.mode, c.spacing, { inner: c.levels.slice(0, 2), outer: c.levels.slice(2) }, c.points, c.order);
+      // Every emitted vertex, primitive by primitive, as transform feedback captured them.
+      // gl_TessCoord.z is 0 for quads and isolines.
+      const ours: number[] = [];
+      for (const k of d.indices) ours.push(d.coords[k * 3]!, d.coords[k * 3 + 1]!, c.mode === 'triangles' ? d.coords[k * 3 + 2]! : 0);
+      const theirs = gl.coords.map((v, k) => (c.mode !== 'triangles' && k % 3 === 2 ? 0 : v));
+      let caseDiff = ours.length === theirs.length ? 0 : Infinity;
+      for (let k = 0; k < ours.length && caseDiff < Infinity; k++) caseDiff = Math.max(caseDiff, Math.abs(ours[k]! - theirs[k]!));
+      if (caseDiff < Infinity) maxDiff = Math.max(maxDiff, caseDiff);
+      if (gl.primitives !== d.primitives || caseDiff > 1e-6) {
+        problems.push(`${c.mode} ${c.spacing} ${c.points ? 'point_mode' : c.order} [${c.levels.join(', ')}]: ${d.primitives} primitives, GL ${gl.primitives}; ${ours.length / 3} vertices emitted, GL ${theirs.length / 3}; largest difference ${caseDiff}`);
       }
     });
-    process.stdout.write(`tessellation: ${cases.length} patches against llvmpipe, ${cases.length - problems.length} alike; largest point difference ${maxDiff}\n`);
+    process.stdout.write(`tessellation: ${cases.length} patches against llvmpipe, ${cases.length - problems.length} alike vertex for vertex; largest coordinate difference ${maxDiff}\n`);
     expect(problems.slice(0, 10)).toEqual([]);
     expect(maxDiff).toBeLessThanOrEqual(1e-6);
   }, 600_000);

@@ -20,7 +20,7 @@ using namespace valo;
 namespace {
 
 /** The three stages with gl_TessCoord captured; the tess levels come from uniforms. */
-Program captureProgram(const std::string& mode, const std::string& spacing, bool points) {
+Program captureProgram(const std::string& mode, const std::string& spacing, const std::string& order, bool points) {
   const std::string tesc =
       "layout(vertices = 1) out;\n"
       "uniform float uInner[2];\nuniform float uOuter[4];\n"
@@ -29,7 +29,7 @@ Program captureProgram(const std::string& mode, const std::string& spacing, bool
       "  gl_TessLevelInner[0] = uInner[0]; gl_TessLevelInner[1] = uInner[1];\n"
       "  for (int i = 0; i < 4; i++) gl_TessLevelOuter[i] = uOuter[i];\n"
       "}\n";
-  const std::string tese = "layout(" + mode + ", " + spacing + ", ccw" + (points ? ", point_mode" : "") + ") in;\n" +
+  const std::string tese = "layout(" + mode + ", " + spacing + ", " + order + (points ? ", point_mode" : "") + ") in;\n" +
       "out vec3 vCoord;\nvoid main() { vCoord = gl_TessCoord; gl_Position = vec4(0.0); }\n";
   ProgramOptions o;
   o.label = "tess capture";
@@ -67,8 +67,15 @@ int main() {
         std::cerr << "valo-tess-capture: cannot read the case \"" << line << "\"\n";
         return 2;
       }
+      // An optional last word picks the winding; ccw is GL's default.
+      std::string order = "ccw";
+      if (!(in >> order)) order = "ccw";
+      if (order != "cw" && order != "ccw") {
+        std::cerr << "valo-tess-capture: the winding must be cw or ccw in \"" << line << "\"\n";
+        return 2;
+      }
       const bool points = kind == "point";
-      const Program program = captureProgram(mode, spacing, points);
+      const Program program = captureProgram(mode, spacing, order, points);
       program.use();
       glUniform1fv(program.uniforms().at("uInner").location, 2, inner);
       glUniform1fv(program.uniforms().at("uOuter").location, 4, outer);
