@@ -38,6 +38,7 @@ add_library(valo_core
   src/scene/orbit_controls.cpp
   src/render/frame_uniforms.cpp
   src/render/renderer.cpp
+  src/render/height_map.cpp
   src/format/valo_file.cpp
   src/fbx/assimp_scene.cpp
   src/app/viewer.cpp

@@ -17,7 +17,7 @@ src=native/src
 sources=(
   gl/shader_source.cpp gl/program.cpp gl/buffer.cpp gl/vertex_array.cpp gl/framebuffer.cpp gl/state.cpp
   gl/texture.cpp gl/image.cpp scene/math.cpp scene/bounds.cpp scene/node.cpp scene/camera.cpp
-  render/frame_uniforms.cpp render/renderer.cpp format/valo_file.cpp app/viewer.cpp app/options.cpp app/web_main.cpp
+  render/frame_uniforms.cpp render/renderer.cpp render/height_map.cpp format/valo_file.cpp app/viewer.cpp app/options.cpp app/web_main.cpp
 )
 # Rebuild only when a source, header or shader is newer than the module.
 if [ -f "$out/valo-native.js" ] && [ -z "$(find native/src shaders scripts/build-wasm.sh -newer "$out/valo-native.js" -type f | head -1)" ]; then

@@ -12,12 +12,15 @@ GLenum capEnum(Capability c) {
     case Capability::ScissorTest: return GL_SCISSOR_TEST;
     case Capability::StencilTest: return GL_STENCIL_TEST;
     case Capability::PolygonOffsetFill: return GL_POLYGON_OFFSET_FILL;
+#ifndef VALO_GLES
+    case Capability::ProgramPointSize: return GL_PROGRAM_POINT_SIZE;
+#endif
   }
   return GL_DEPTH_TEST;
 }
 
 // Keys for the plain-value state, like the TS cache's string keys.
-enum ValueKey { kDepthFunc, kDepthMask, kCullFace, kFrontFace, kViewport, kClearColor, kBlendFunc, kBlendEquation };
+enum ValueKey { kDepthFunc, kDepthMask, kCullFace, kFrontFace, kViewport, kClearColor, kBlendFunc, kBlendEquation, kPatchVertices };
 
 }  // namespace
 
@@ -122,6 +125,12 @@ void StateCache::bindBufferBase(GLenum target, GLuint index, GLuint buffer) {
   if (changed(bufferBases_, static_cast<int>(target * 64 + index), buffer)) glBindBufferBase(target, index, buffer), real(stats.bufferBinds);
 }
 
+#ifndef VALO_GLES
+void StateCache::patchVertices(GLint n) {
+  if (changed(values_, kPatchVertices, {static_cast<float>(n), 0, 0, 0})) glPatchParameteri(GL_PATCH_VERTICES, n), real(stats.stateChanges);
+}
+#endif
+
 void StateCache::clear(GLbitfield mask) {
   glClear(mask);
   ++stats.glCalls;
@@ -136,6 +145,9 @@ void StateCache::drawArrays(GLenum mode, GLint first, GLsizei count) {
 void StateCache::drawElements(GLenum mode, GLsizei count, GLenum type, std::size_t offsetBytes) {
   glDrawElements(mode, count, type, reinterpret_cast<const void*>(offsetBytes));
   real(stats.drawCalls);
+#ifndef VALO_GLES
+  if (mode == GL_PATCHES) stats.triangles += count / 3;
+#endif
   if (mode == GL_TRIANGLES) stats.triangles += count / 3;
 }
 

@@ -11,7 +11,13 @@
 
 namespace valo {
 
-enum class Capability { DepthTest, Blend, CullFace, ScissorTest, StencilTest, PolygonOffsetFill };
+enum class Capability {
+  DepthTest, Blend, CullFace, ScissorTest, StencilTest, PolygonOffsetFill,
+#ifndef VALO_GLES
+  /** gl_PointSize from the shaders (always on in WebGL2); desktop GL only. */
+  ProgramPointSize,
+#endif
+};
 
 class StateCache {
  public:
@@ -35,7 +41,12 @@ class StateCache {
   void blendFunc(GLenum srcRGB, GLenum dstRGB, GLenum srcA, GLenum dstA);
   void blendEquation(GLenum mode);
   void bindBufferBase(GLenum target, GLuint index, GLuint buffer);
+#ifndef VALO_GLES
+  /** GL_PATCH_VERTICES; desktop GL only. */
+  void patchVertices(GLint n);
+#endif
   void clear(GLbitfield mask);
+  /** GL_PATCHES count as triangles too: the renderer's patches are its triangles, three vertices each. */
   void drawElements(GLenum mode, GLsizei count, GLenum type, std::size_t offsetBytes);
   void drawArrays(GLenum mode, GLint first, GLsizei count);
 

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "errors.h"
+#include "render/height_map.h"
 #include "scene/math.h"
 
 namespace valo {
@@ -143,25 +144,52 @@ Renderer::~Renderer() = default;
 
 Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) { return *programEntry(m, wire, lights, maps).first; }
 
+void Renderer::setStages(std::vector<ShaderFile> files) {
+  for (auto it = programs_.begin(); it != programs_.end();) {
+    if (it->first.rfind("stages", 0) == 0) it = programs_.erase(it);
+    else ++it;
+  }
+  stages_ = std::move(files);
+  ++stageSet_;
+#ifndef VALO_GLES
+  if (stages_.empty()) state.enable(Capability::ProgramPointSize, false);
+#endif
+}
+
+Texture& Renderer::heightMap() {
+  if (!heightMap_) {
+    TextureOptions o;
+    o.colorSpace = ColorSpace::Linear;
+    o.wrapS = o.wrapT = Wrap::Repeat;
+    o.mipmaps = false;
+    o.name = "height map";
+    const auto pixels = heightMapPixels();
+    heightMap_ = std::make_unique<Texture>(pixels.data(), HEIGHT_MAP_SIZE, HEIGHT_MAP_SIZE, o);
+    state.reset();  // the upload bound a texture behind the cache
+  }
+  return *heightMap_;
+}
+
 std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(LightingMode m, bool wire, const LightCounts& lights, int maps) {
-  const std::string key = programKey(m, wire, lights, maps, anisotropy > 1);
+  const bool staged = !stages_.empty();
+  wire = wire && !staged;
+  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(m, wire, lights, maps, anisotropy > 1);
   auto it = programs_.find(key);
   if (it != programs_.end()) return it->second;
   ProgramOptions o;
   o.defines = {{"MODE", std::to_string(static_cast<int>(m))}, {"WIREFRAME", wire ? "1" : "0"}, {"NUM_DIRECTIONAL", std::to_string(lights[0])},
-               {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}, {"HARDWARE_LOD", anisotropy > 1 ? "1" : "0"}};
+               {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}, {"HARDWARE_LOD", anisotropy > 1 ? "1" : "0"}, {"INSTANCED", "0"}};
   o.includes = includes_;
-  o.label = "mesh (" + key + ")";
+  o.label = (staged ? "stages (" : "mesh (") + key + ")";
   o.attributeLocations = ATTRIBUTE_LOCATIONS;
   o.blockBindings = {{"Frame", FRAME_BINDING}};
-  auto p = std::make_unique<Program>(files_, o);
+  auto p = std::make_unique<Program>(staged ? stages_ : files_, o);
   const GLint size = p->uniformBlockSize("Frame");
   if (size >= 0 && size != FRAME_BYTES) {
     throw ValoError("FRAME_LAYOUT", "shaders/frame.glsl's Frame block is " + std::to_string(size) + " bytes but the renderer packs " + std::to_string(FRAME_BYTES) + "; keep them in step.");
   }
   state.reset();  // linking and setting sampler units bound the program behind the cache
-  const int id = static_cast<int>(programs_.size()) + 1;
-  return programs_[key] = {std::move(p), id};
+  return programs_[key] = {std::move(p), nextProgramId_++};
 }
 
 Renderer::GpuGeometry& Renderer::gpuGeometry(const Mesh& mesh) {
@@ -177,7 +205,7 @@ Renderer::GpuGeometry& Renderer::gpuGeometry(const Mesh& mesh) {
     slot->vao = std::make_unique<VertexArray>(g.layout, *slot->vertices, slot->indices.get(), locations);
     state.reset();  // uploads bound buffers and vertex arrays behind the cache
   }
-  if (wireframe && !slot->wireVao) {
+  if (overlay() && !slot->wireVao) {
     VertexLayout layout{0, {}};
     const auto data = expandForWireframe(mesh.geometry, layout);
     slot->wireVertices = std::make_unique<Buffer>(BufferKind::Vertex, data.data(), data.size());
@@ -211,6 +239,7 @@ std::size_t Renderer::gpuBytes() const {
     if (g->wireVertices) n += g->wireVertices->byteLength();
   }
   for (const auto& [source, t] : textures_) n += t->byteLength();
+  if (heightMap_) n += heightMap_->byteLength();
   return n;
 }
 
@@ -261,6 +290,7 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
       item.programId = entry.second;
       // Uploads happen here, before the draws: creating a texture binds behind the cache.
       for (const auto& [slot, source] : item.material->maps) texture(*source);
+      if (!stages_.empty() && item.program->samplerUnit("uHeightMap") >= 0) heightMap();
     }
   }
   std::stable_sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
@@ -401,13 +431,27 @@ void Renderer::draw(const DrawItem& item) {
     if (it == m.maps.end() || unit < 0) continue;
     state.bindTexture(static_cast<GLuint>(unit), GL_TEXTURE_2D, texture(*it->second).handle());
   }
-  if (wireframe) {
+  GLenum primitive = GL_TRIANGLES;
+  if (!stages_.empty()) {
+    const int unit = p.samplerUnit("uHeightMap");
+    if (unit >= 0) state.bindTexture(static_cast<GLuint>(unit), GL_TEXTURE_2D, heightMap().handle());
+#ifndef VALO_GLES
+    // A geometry shader's gl_PointSize counts, as it always does in WebGL2.
+    state.enable(Capability::ProgramPointSize, true);
+    const auto& st = p.stages();
+    if (std::find(st.begin(), st.end(), ShaderStage::TessControl) != st.end() || std::find(st.begin(), st.end(), ShaderStage::TessEvaluation) != st.end()) {
+      state.patchVertices(3);
+      primitive = GL_PATCHES;
+    }
+#endif
+  }
+  if (overlay()) {
     state.bindVertexArray(item.gpu->wireVao->handle());
     state.drawArrays(GL_TRIANGLES, item.submesh->start, item.submesh->count);
   } else {
     state.bindVertexArray(item.gpu->vao->handle());
     const int bytes = item.gpu->indices->indexType() == GL_UNSIGNED_INT ? 4 : 2;
-    state.drawElements(GL_TRIANGLES, item.submesh->count, item.gpu->indices->indexType(), static_cast<std::size_t>(item.submesh->start) * bytes);
+    state.drawElements(primitive, item.submesh->count, item.gpu->indices->indexType(), static_cast<std::size_t>(item.submesh->start) * bytes);
   }
 }
 

@@ -60,7 +60,19 @@ class Renderer {
 
   /** Draws into `target`, or into the bound default framebuffer of `width` × `height` without one. */
   void render(Scene& scene, Camera& camera, Framebuffer* target, int width = 0, int height = 0);
-  /** Links (or returns) the program for a mode, overlay, light counts and material maps. */
+  /**
+   * Links every draw's program from these stage files (.vert, .tesc, .tese, .geom, .frag; the
+   * extension picks the stage) instead of mesh.vert + mesh.frag, with the mesh program's
+   * defines, includes, attribute locations and Frame binding, as setStages in the TS core.
+   * Empty: the built-in pair again. Programs of the previous set are dropped. With stages
+   * the wireframe overlay is off, tessellated programs draw GL_PATCHES of three vertices
+   * (the submesh's triangles), and a sampler `uHeightMap` gets the height texture
+   * (render/height_map.h). Needs the context current.
+   */
+  void setStages(std::vector<ShaderFile> files);
+  /** The stage files set, or none for the built-in mesh.vert + mesh.frag. */
+  const std::vector<ShaderFile>& stages() const { return stages_; }
+  /** Links (or returns) the program for a mode, overlay, light counts and material maps (the stage files' program when set). */
   Program& program(LightingMode mode, bool wire, const LightCounts& lights, int maps);
 #ifndef VALO_GLES
   /**
@@ -79,6 +91,9 @@ class Renderer {
   GpuGeometry& gpuGeometry(const Mesh& mesh);
   Texture& texture(const TextureSource& source);
   void draw(const DrawItem& item);
+  /** The overlay is drawn: wireframe is on and no stage files replace the mesh program. */
+  bool overlay() const { return wireframe && stages_.empty(); }
+  Texture& heightMap();
   /** The program for a key and its creation order (the draw list sorts by it), linked on first use. */
   std::pair<std::unique_ptr<Program>, int>& programEntry(LightingMode mode, bool wire, const LightCounts& lights, int maps);
   /** Culls, sorts and binds the frame; returns the opaque and the transparent draws. */
@@ -88,6 +103,11 @@ class Renderer {
   std::string shaderDir_;
   std::map<std::string, std::string> includes_;
   std::vector<ShaderFile> files_;
+  std::vector<ShaderFile> stages_;
+  /** Bumped by setStages: part of the stage programs' cache keys. */
+  int stageSet_ = 0;
+  int nextProgramId_ = 1;
+  std::unique_ptr<Texture> heightMap_;
   std::map<std::string, std::pair<std::unique_ptr<Program>, int>> programs_;
   std::map<const Mesh*, std::unique_ptr<GpuGeometry>> geometries_;
   std::map<const TextureSource*, std::unique_ptr<Texture>> textures_;
