@@ -40,6 +40,19 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
       o.background = std::array<float, 4>{((c >> 16) & 255) / 255.0f, ((c >> 8) & 255) / 255.0f, (c & 255) / 255.0f, 1.0f};
     } else if (a == "--grid") o.grid = true;
     else if (a == "--triangle-ids") o.triangleIds = value(i, a);
+    else if (a == "--shaders") {
+      const std::string v = value(i, a);
+      o.shaders.clear();
+      size_t start = 0;
+      while (true) {
+        const size_t comma = v.find(',', start);
+        const std::string path = v.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (path.empty()) throw UsageError("--shaders is a comma-separated list of stage files, for example a.vert,a.tesc,a.tese,a.geom,a.frag");
+        o.shaders.push_back(path);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    }
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown flag " + a);
     else o.files.push_back(a);
   }
@@ -51,6 +64,26 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
 void applyMode(Renderer& r, const std::string& mode) {
   r.wireframe = mode == "wireframe";
   r.mode = mode == "wireframe" ? LightingMode::Phong : lightingModeFromName(mode);
+}
+
+std::vector<ShaderFile> loadStageFiles(const std::vector<std::string>& paths) {
+  std::vector<ShaderFile> files;
+  for (const auto& path : paths) {
+    const auto slash = path.find_last_of("/\\");
+    const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+    try {
+      stageFromFileName(name);
+    } catch (const ValoError& e) {
+      // The message starts with the base name; name the path as given instead.
+      throw ValoError(e.code(), path + std::string(e.what()).substr(name.size()));
+    }
+    files.push_back({name, readTextFile(path)});
+  }
+  return files;
+}
+
+void applyStages(Renderer& r, const RenderOptions& o) {
+  if (!o.shaders.empty()) r.setStages(loadStageFiles(o.shaders));
 }
 
 std::unique_ptr<Scene> loadSceneFile(const std::string& path) {

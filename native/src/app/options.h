@@ -19,6 +19,8 @@ struct RenderOptions {
   std::string mode = "phong";
   std::optional<std::array<float, 4>> background;
   bool grid = false;
+  /** --shaders a.vert,a.tesc,…: stage files that replace the render mode's mesh.vert + mesh.frag. */
+  std::vector<std::string> shaders;
   /** valo-native-render: also write the coverage pass here. */
   std::string triangleIds;
 };
@@ -31,6 +33,13 @@ struct UsageError : std::runtime_error {
 RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput);
 /** Applies the mode name (`wireframe` is Phong with the overlay) to a renderer. */
 void applyMode(Renderer& renderer, const std::string& mode);
+/**
+ * Reads stage files from disk, each named by its base name (the extension picks the stage;
+ * `#include "x"` resolves from the shaders directory). Throws ValoError naming the file.
+ */
+std::vector<ShaderFile> loadStageFiles(const std::vector<std::string>& paths);
+/** Sets the options' stage files, if any, on a renderer. */
+void applyStages(Renderer& renderer, const RenderOptions& options);
 /** Loads `.valo` directly, and `.fbx` (and what else Assimp reads) through Assimp. */
 std::unique_ptr<Scene> loadSceneFile(const std::string& path);
 

@@ -1,7 +1,8 @@
-// valo-native-render <file.valo|file.fbx>… -o out.png [--size WxH] [--camera …] [--mode …]
+// valo-native-render <file.valo|file.fbx>… -o out.png [--size WxH] [--camera …] [--mode …] [--shaders a.vert,…]
 // Headless: a surfaceless EGL context (Mesa llvmpipe without a GPU) and a framebuffer
 // object, with the framing and lights of `npx valo render`. Exit codes as there: 0 ok,
-// 1 the model could not be loaded or drawn, 2 bad usage.
+// 1 the model or a stage file could not be loaded or drawn (a shader error names its file
+// and line), 2 bad usage.
 #include <iostream>
 
 #include "app/options.h"
@@ -13,6 +14,8 @@
 static const char* kUsage =
     "usage: valo-native-render <file.valo|file.fbx>... -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]\n"
     "                          [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb]\n"
+    "                          [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   stage files in place of the mode's shaders\n"
+    "                                                 (the extension picks the stage; --mode still sets MODE)\n"
     "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n";
 
 int main(int argc, char** argv) {
@@ -28,6 +31,7 @@ int main(int argc, char** argv) {
     EglContext context;
     Renderer renderer;
     applyMode(renderer, o.mode);
+    applyStages(renderer, o);
     if (o.background) renderer.background = *o.background;
     Viewer viewer;
     viewer.fixed = o.camera;
