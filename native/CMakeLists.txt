@@ -53,6 +53,8 @@ add_executable(valo-native-render src/app/valo_native_render.cpp)
 target_link_libraries(valo-native-render PRIVATE valo_core)
 add_executable(valo-tess-capture src/app/valo_tess_capture.cpp)
 target_link_libraries(valo-tess-capture PRIVATE valo_core)
+add_executable(valo-tess-bench src/app/valo_tess_bench.cpp)
+target_link_libraries(valo-tess-bench PRIVATE valo_core)
 add_executable(valo-native src/app/valo_native.cpp)
 target_link_libraries(valo-native PRIVATE valo_core SDL2::SDL2)
 
@@ -63,3 +65,6 @@ target_link_libraries(valo_tests PRIVATE valo_core GTest::gtest GTest::gtest_mai
 target_compile_definitions(valo_tests PRIVATE VALO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/../tests/browser/fixtures" VALO_PUBLIC="${CMAKE_CURRENT_SOURCE_DIR}/../public")
 include(GoogleTest)
 gtest_discover_tests(valo_tests)
+# 16 patches at level 2: equal spacing makes 6 triangles of each.
+add_test(NAME valo-tess-bench.CountsTheGeneratedTriangles COMMAND valo-tess-bench --patches 16 --level 2 --frames 1)
+set_tests_properties(valo-tess-bench.CountsTheGeneratedTriangles PROPERTIES PASS_REGULAR_EXPRESSION "\"trianglesPerFrame\":96,")
