@@ -59,3 +59,9 @@ vec3 viewDirection(vec3 P) {
 vec3 combineLighting(vec3 ka, vec3 kd, vec3 ks, vec3 emissive, vec3 diffuse, vec3 specular) {
   return clamp(ka * uAmbient.rgb + kd * diffuse + ks * specular + emissive, 0.0, 1.0);
 }
+
+// The sRGB transfer function, for frames that encode their output.
+vec3 linearToSrgb(vec3 c) {
+  c = clamp(c, 0.0, 1.0);
+  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}

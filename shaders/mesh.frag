@@ -51,10 +51,6 @@ vec4 sampleMap(sampler2D map) {
 #endif
 }
 
-vec3 linearToSrgb(vec3 c) {
-  c = clamp(c, 0.0, 1.0);
-  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
-}
 
 #ifndef MAPS
 #define MAPS 0

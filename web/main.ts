@@ -313,8 +313,31 @@ if (params.get('grid') === '0') {
 }
 // `ui=0`: only the picture (the command line and screenshot tests).
 if (params.get('ui') === '0') document.body.classList.add('bare');
+/** `?shader=URL` (repeatable): stage files linked in place of the mode's shaders. */
+async function loadStages(urls: string[]): Promise<boolean> {
+  if (!urls.length) return true;
+  try {
+    const files = await Promise.all(
+      urls.map(async (u) => {
+        const url = sameOrigin(u);
+        if (!url) throw new ValoError('FETCH', `${u}: valo loads shader files from this page's own address only.`);
+        const res = await fetch(url);
+        if (!res.ok) throw new ValoError('FETCH', `${url.pathname}: the server answered ${res.status} ${res.statusText}.`);
+        return { name: decodeURIComponent(url.pathname.split('/').pop() || 'shader'), source: await res.text() };
+      }),
+    );
+    viewer.setStages(files);
+    return true;
+  } catch (e) {
+    setState('error');
+    showError(e instanceof ValoError ? e.message : String(e), []);
+    return false;
+  }
+}
 const models = params.getAll('model');
-void loadUrls(models.length ? models : [DEFAULT_SCENE]);
+void loadStages(params.getAll('shader')).then(async (ok) => {
+  if (ok) await loadUrls(models.length ? models : [DEFAULT_SCENE]);
+});
 
 /** For tests and the command line: the page's viewer. */
 (window as unknown as { valo: { viewer: Viewer; load: typeof load } }).valo = { viewer, load };

@@ -15,6 +15,7 @@ import {
   type LightingMode,
   type Light,
   type LoadResult,
+  type ShaderFile,
 } from 'valo';
 import { createHelpers } from './helpers';
 import type { WasmCore } from './wasm-core';
@@ -133,6 +134,11 @@ export class Viewer {
     this.mode = mode;
     this.renderer.mode = mode === 'wireframe' ? 'phong' : mode;
     this.renderer.wireframe = mode === 'wireframe' || this.overlay;
+  }
+
+  /** The user's (or an example's) stage files in place of the mode's shaders; null goes back. Throws ShaderError. */
+  setStages(files: readonly ShaderFile[] | null): void {
+    this.renderer.setStages(files);
   }
 
   getMode(): ViewMode {

@@ -17,6 +17,8 @@ export interface RenderOptions {
   mode?: string;
   background?: string;
   grid?: boolean;
+  /** Stage files (.vert, .tesc, .tese, .geom, .frag) linked in place of the mode's shaders. */
+  shaders?: string[];
   /** `wasm` draws with the C++ twin's web build (npm run build:wasm) instead of the TS core. */
   core?: 'ts' | 'wasm';
   timeoutMs?: number;
@@ -44,12 +46,13 @@ function serveDir(dir: string, url: string, res: ServerResponse): boolean {
  * there is one, otherwise vite's dev server over web/. Models are served from their own
  * folders under /__valo/models/N/, so textures beside them resolve as on a web server.
  */
-async function startServer(files: string[]): Promise<{ url: string; close: () => Promise<void> }> {
+async function startServer(files: string[], shaders: string[] = []): Promise<{ url: string; close: () => Promise<void> }> {
   const dirs = files.map((f) => dirname(resolve(f)));
+  const shaderDirs = shaders.map((f) => dirname(resolve(f)));
   const models = (req: IncomingMessage, res: ServerResponse): boolean => {
-    const m = /^\/__valo\/models\/(\d+)(\/.*)$/.exec(req.url ?? '');
-    const dir = m ? dirs[Number(m[1])] : undefined;
-    return !!(m && dir && serveDir(dir, m[2]!, res));
+    const m = /^\/__valo\/(models|shaders)\/(\d+)(\/.*)$/.exec(req.url ?? '');
+    const dir = m ? (m[1] === 'models' ? dirs : shaderDirs)[Number(m[2])] : undefined;
+    return !!(m && dir && serveDir(dir, m[3]!, res));
   };
   const built = join(ROOT, 'dist/web');
   if (existsSync(join(built, 'index.html'))) {
@@ -80,7 +83,7 @@ async function startServer(files: string[]): Promise<{ url: string; close: () =>
 /** Renders files through the viewer page in headless Chromium and writes a PNG. */
 export async function render(o: RenderOptions): Promise<void> {
   const { chromium } = await import('playwright');
-  const server = await startServer(o.files);
+  const server = await startServer(o.files, o.shaders);
   const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
   try {
     const page = await browser.newPage({ viewport: { width: o.width, height: o.height }, deviceScaleFactor: 1 });
@@ -93,6 +96,7 @@ export async function render(o: RenderOptions): Promise<void> {
     if (o.mode) q.set('mode', o.mode);
     if (o.background) q.set('background', o.background);
     if (o.core === 'wasm') q.set('core', 'wasm');
+    (o.shaders ?? []).forEach((f, i) => q.append('shader', `/__valo/shaders/${i}/${encodeURIComponent(f.split(/[\\/]/).pop()!)}`));
     await page.goto(`${server.url}?${q}`);
     await page.waitForFunction(() => document.body.dataset.state === 'ready' || document.body.dataset.state === 'error', undefined, { timeout: o.timeoutMs ?? 120_000 });
     if ((await page.evaluate(() => document.body.dataset.state)) === 'error') {

@@ -10,6 +10,7 @@ const HELP = `valo: a real-time renderer for FBX scenes
 Usage:
   valo render <file.fbx…> -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]
               [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid] [--core ts|wasm]
+              [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   your own stage files in place of the mode's
       Renders the files (textures beside them are found) through the viewer in headless
       Chromium. Without --camera the scene is framed as the viewer frames it.
   valo convert <file.fbx> -o out.valo
@@ -42,7 +43,7 @@ async function main(argv: string[]): Promise<number> {
   if (command === 'render') {
     const { positional, flags } = parseArgs(
       rest,
-      { '-o': 'value', '--size': 'value', '--camera': 'value', '--mode': 'value', '--background': 'value', '--grid': 'flag', '--core': 'value', '--help': 'flag' },
+      { '-o': 'value', '--size': 'value', '--camera': 'value', '--mode': 'value', '--background': 'value', '--grid': 'flag', '--core': 'value', '--shaders': 'value', '--help': 'flag' },
       { '--out': '-o', '--output': '-o' },
     );
     if (flags.has('--help')) return (console.log(HELP), 0);
@@ -62,6 +63,14 @@ async function main(argv: string[]): Promise<number> {
     if (background !== undefined && !/^#?[0-9a-f]{6}$/i.test(String(background))) throw new UsageError('--background is a colour like #202428');
     const core = flags.get('--core') ?? 'ts';
     if (core !== 'ts' && core !== 'wasm') throw new UsageError('--core is ts or wasm');
+    const shaders = flags.get('--shaders');
+    const shaderFiles = typeof shaders === 'string' ? shaders.split(',') : [];
+    if (shaderFiles.some((f) => !f)) throw new UsageError('--shaders is a comma-separated list of stage files, for example a.vert,a.tesc,a.tese,a.frag');
+    for (const f of shaderFiles) {
+      if (!existsSync(f)) throw new UsageError(`${f}: no such file`);
+      if (!/\.(vert|vs|frag|fs|tesc|tcs|tese|tes|geom|gs)$/i.test(f)) throw new UsageError(`${f}: the extension must name the stage (.vert, .tesc, .tese, .geom or .frag)`);
+    }
+    if (shaderFiles.length && core === 'wasm') throw new UsageError('--shaders runs on the TS core; the wasm build links only .vert and .frag (use valo-native-render --shaders for the C++ twin)');
     const { render, RenderLoadError } = await import('./render.js');
     try {
       await render({
@@ -71,6 +80,7 @@ async function main(argv: string[]): Promise<number> {
         height: +size[2]!,
         ...(typeof camera === 'string' ? { camera } : {}),
         ...(typeof mode === 'string' ? { mode } : {}),
+        ...(shaderFiles.length ? { shaders: shaderFiles } : {}),
         ...(typeof background === 'string' ? { background: background.startsWith('#') ? background : `#${background}` } : {}),
         grid: flags.has('--grid'),
         core,

@@ -1,5 +1,6 @@
 import { ShaderError, type ShaderStage } from '../errors.js';
 import type { GLContext, GLResource } from './context.js';
+import { StagePipeline } from '../stages/pipeline.js';
 import {
   assembleSource,
   shaderErrorFromLog,
@@ -63,6 +64,8 @@ export interface ProgramInfo {
   stages: ShaderStage[];
   /** True when a stage runs through emulation rather than in hardware. */
   emulated: boolean;
+  /** How the emulated stages run, pass by pass; absent when every stage is in hardware. */
+  emulation?: string;
 }
 
 export type UniformValue = number | boolean | ArrayLike<number>;
@@ -106,6 +109,8 @@ export class Program implements GLResource {
   readonly uniforms = new Map<string, UniformInfo>();
   readonly uniformBlocks = new Map<string, UniformBlockInfo>();
   readonly samplers = new Map<string, SamplerInfo>();
+  /** Set when the context lacks a stage the files need: the stages then run as passes (src/stages/). */
+  readonly emulation?: StagePipeline;
   private stages: CompiledStage[] = [];
   private cache = new Map<string, Float32Array | Int32Array | Uint32Array>();
   private checked = false;
@@ -115,15 +120,26 @@ export class Program implements GLResource {
     readonly files: readonly ShaderFile[],
     readonly options: ProgramOptions = {},
   ) {
-    const stages = files.map((f) => stageFromFileName(f.name));
+    const stages = files.map((f) => f.emulated?.stage ?? stageFromFileName(f.name));
     this.info = {
       label: options.label ?? files.map((f) => f.name).join('+'),
       files: files.map((f) => f.name),
       stages,
       emulated: false,
     };
-    this.validateStages(stages);
+    this.validateStages(files.map((f, i) => (f.emulated ? 'vertex' : stages[i]!)));
+    if (this.needsEmulation(stages.filter((_, i) => !files[i]!.emulated))) {
+      this.emulation = new StagePipeline(ctx, files, options);
+      this.info.emulated = true;
+      this.info.emulation = this.emulation.description;
+      return;
+    }
     ctx.track(this);
+  }
+
+  private needsEmulation(stages: ShaderStage[]): boolean {
+    const caps = this.ctx.caps;
+    return stages.some((s) => ((s === 'tess-control' || s === 'tess-evaluation') && !caps.tessellation) || (s === 'geometry' && !caps.geometry));
   }
 
   /** Creates a program and waits for it without blocking, where the driver allows. */
@@ -144,21 +160,12 @@ export class Program implements GLResource {
   }
 
   private validateStages(stages: ShaderStage[]): void {
-    stages.forEach((stage, i) => {
-      const file = this.files[i]!.name;
-      if (stage === 'tess-control' || stage === 'tess-evaluation' || stage === 'geometry') {
-        const caps = this.ctx.caps;
-        const has = stage === 'geometry' ? caps.geometry : caps.tessellation;
-        if (!has) {
-          throw new ShaderError(
-            'STAGE_UNSUPPORTED',
-            `${file}: WebGL2 has no ${stage} stage, and this build of valo does not emulate it yet. ` +
-              `Link only .vert and .frag files here, or run the file on the desktop core (OpenGL 4.5).`,
-            { stage, file, line: 0, log: '' },
-          );
-        }
+    for (const stage of ['tess-control', 'tess-evaluation', 'geometry'] as const) {
+      const count = stages.filter((s) => s === stage).length;
+      if (count > 1) {
+        throw new ShaderError('STAGE_MISSING', `${this.info.label}: a program takes at most one ${stage} shader file, got ${count}.`, { stage: 'link', file: this.info.label, line: 0, log: '' });
       }
-    });
+    }
     for (const needed of ['vertex', 'fragment'] as const) {
       const count = stages.filter((s) => s === needed).length;
       if (count !== 1) {
@@ -173,18 +180,21 @@ export class Program implements GLResource {
 
   /** Step 1: hand the sources to the driver and start the link. Does not wait. */
   compile(): void {
+    if (this.emulation) return this.emulation.compile();
     const gl = this.ctx.gl;
     const handle = gl.createProgram();
     if (!handle) throw new ShaderError('PROGRAM_CREATE', `${this.info.label}: GL gave no program object (context lost?).`, { stage: 'link', file: this.info.label, line: 0, log: '' });
     this.handle = handle;
     this.stages = this.files.map((file, i) => {
       const stage = this.info.stages[i]!;
-      const assembled = assembleSource(file, {
-        prologue: WEBGL2_PROLOGUE,
-        defines: this.options.defines,
-        includes: this.options.includes,
-      });
-      const shader = gl.createShader(GL_STAGE[stage]!)!;
+      const assembled =
+        file.emulated?.assembled ??
+        assembleSource(file, {
+          prologue: WEBGL2_PROLOGUE,
+          defines: this.options.defines,
+          includes: this.options.includes,
+        });
+      const shader = gl.createShader(GL_STAGE[file.emulated ? 'vertex' : stage]!)!;
       gl.shaderSource(shader, assembled.text);
       gl.compileShader(shader);
       gl.attachShader(handle, shader);
@@ -200,6 +210,7 @@ export class Program implements GLResource {
 
   /** Resolves once the driver is done, polling COMPLETION_STATUS_KHR instead of blocking. */
   async ready(): Promise<void> {
+    if (this.emulation) return this.emulation.ready();
     const ext = this.ctx.parallelExt;
     const gl = this.ctx.gl;
     if (!ext || !this.handle) return;
@@ -211,6 +222,18 @@ export class Program implements GLResource {
   /** Step 3: read the results, throw a ShaderError with the user's file and line, reflect. */
   check(): void {
     if (this.checked) return;
+    if (this.emulation) {
+      this.emulation.check();
+      // The draw program's reflection stands for the whole chain (the Frame block, samplers).
+      const d = this.emulation.drawProgram;
+      for (const [from, to] of [[d.attributes, this.attributes], [d.uniforms, this.uniforms], [d.uniformBlocks, this.uniformBlocks], [d.samplers, this.samplers]] as const) {
+        (to as Map<string, unknown>).clear();
+        for (const [k, v] of from as Map<string, unknown>) (to as Map<string, unknown>).set(k, v);
+      }
+      for (const p of this.emulation.programs) for (const [k, v] of p.uniformBlocks) if (!this.uniformBlocks.has(k)) this.uniformBlocks.set(k, v);
+      this.checked = true;
+      return;
+    }
     const gl = this.ctx.gl;
     const handle = this.handle!;
     try {
@@ -294,6 +317,7 @@ export class Program implements GLResource {
 
   /** Sets a uniform, skipping the GL call if the cached value is the same. Unknown names are ignored. */
   setUniform(name: string, value: UniformValue): void {
+    if (this.emulation) return this.emulation.setUniform(name, value);
     const u = this.uniforms.get(name);
     if (!u) return;
     const state = this.ctx.state;
@@ -323,21 +347,27 @@ export class Program implements GLResource {
 
   /** Binds a texture to the unit this program gave the sampler. */
   bindTexture(name: string, texture: WebGLTexture | null): void {
+    if (this.emulation) return this.emulation.bindTexture(name, texture);
     const s = this.samplers.get(name);
     if (!s) return;
     this.ctx.state.bindTexture(s.unit, s.target, texture);
   }
 
   use(): void {
+    // An emulated chain binds each pass's own program as it runs.
+    if (this.emulation) return;
     this.ctx.state.useProgram(this.handle);
   }
 
   restore(): void {
+    // The emulation's programs are tracked, and restored, on their own.
+    if (this.emulation) return;
     this.compile();
     this.check();
   }
 
   dispose(): void {
+    if (this.emulation) return this.emulation.dispose();
     if (this.handle) this.ctx.gl.deleteProgram(this.handle);
     this.handle = null;
     this.ctx.untrack(this);

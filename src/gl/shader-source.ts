@@ -4,6 +4,11 @@ import { ShaderError, ValoError, type ShaderStage } from '../errors.js';
 export interface ShaderFile {
   name: string;
   source: string;
+  /**
+   * Set by the stage emulation (src/stages/): the file's stage rewritten as a vertex
+   * shader, already assembled, with its lines mapped to the user's file.
+   */
+  emulated?: { stage: ShaderStage; assembled: AssembledSource };
 }
 
 const STAGE_BY_EXTENSION: Record<string, ShaderStage> = {

@@ -20,6 +20,8 @@ import { FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, type SceneLight } fro
 import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
 import { SHADER_FILES, shaderFile } from './shader-library.js';
 import { expandForWireframe } from './wireframe.js';
+import { heightMapImage } from './height-map.js';
+import type { ShaderFile } from '../gl/shader-source.js';
 
 export interface RendererOptions extends ContextOptions {
   mode?: LightingMode;
@@ -144,6 +146,10 @@ export class Renderer {
   stats: RenderStats = { ...createStats(), objects: 0, culled: 0 };
 
   private programs = new Map<string, { program: Program; id: number }>();
+  private stageFiles: readonly ShaderFile[] | null = null;
+  private stageSet = 0;
+  private nextProgramId = 1;
+  private heightMap: Texture | null = null;
   private geometries = new WeakMap<Geometry, GpuGeometry>();
   private textures = new WeakMap<TextureSource, Texture>();
   private frameData = new Float32Array(FRAME_FLOATS);
@@ -205,7 +211,39 @@ export class Renderer {
     this.canvas.height = Math.max(1, Math.floor(height));
   }
 
+  /** The user's stage files linked in place of the mode's mesh.vert and mesh.frag, or null for those. */
+  get stages(): readonly ShaderFile[] | null {
+    return this.stageFiles;
+  }
+
+  /**
+   * Draws with the user's own stage files (.vert, .tesc, .tese, .geom, .frag; the extension
+   * picks the stage) instead of the render mode's shaders; null goes back. They get the
+   * mesh program's defines, includes, attributes and uniforms, and `uHeightMap`. Where the
+   * context has no tessellation or geometry stage (WebGL2), those run by emulation, as
+   * `program().info.emulation` says. Compile and link errors are thrown here, as ShaderError.
+   */
+  setStages(files: readonly ShaderFile[] | null): void {
+    for (const [key, e] of this.programs) {
+      if (!key.startsWith('stages')) continue;
+      e.program.dispose();
+      this.programs.delete(key);
+    }
+    this.stageFiles = files && files.length ? files.map((f) => ({ name: f.name, source: f.source })) : null;
+    this.stageSet++;
+    // Link now, with no lights or maps, so errors reach the caller rather than a frame.
+    if (this.stageFiles) {
+      try {
+        this.program(this.mode, false, [0, 0, 0], 0);
+      } catch (e) {
+        this.stageFiles = null;
+        throw e;
+      }
+    }
+  }
+
   private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false): string {
+    if (this.stageFiles) return `stages${this.stageSet}:${mode}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}`;
     return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}${instanced ? '+inst' : ''}`;
   }
 
@@ -215,13 +253,15 @@ export class Renderer {
   }
 
   private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false): { program: Program; id: number } {
+    if (this.stageFiles) wire = instanced = false;
     const key = this.programKey(mode, wire, lights, maps, instanced);
     let entry = this.programs.get(key);
     if (!entry) {
-      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire, lights, maps, instanced));
+      const files = this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')];
+      const p = new Program(this.ctx, files, this.programOptions(mode, wire, lights, maps, instanced));
       p.compile();
       p.check();
-      entry = { program: this.checkFrameBlock(p), id: this.programs.size + 1 };
+      entry = { program: this.checkFrameBlock(p), id: this.nextProgramId++ };
       this.programs.set(key, entry);
     } else {
       entry.program.check();
@@ -235,7 +275,7 @@ export class Renderer {
       includes: SHADER_FILES,
       attributeLocations: { ...ATTRIBUTE_LOCATIONS, ...INSTANCE_LOCATIONS },
       blockBindings: { Frame: FRAME_BINDING },
-      label: `mesh (${this.programKey(mode, wire, lights, maps, instanced)})`,
+      label: `${this.stageFiles ? 'stages' : 'mesh'} (${this.programKey(mode, wire, lights, maps, instanced)})`,
     };
   }
 
@@ -259,10 +299,10 @@ export class Renderer {
     for (const mode of modes) {
       const key = this.programKey(mode, wire, lights, maps);
       if (this.programs.has(key)) continue;
-      const p = new Program(this.ctx, [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire, lights, maps));
+      const p = new Program(this.ctx, this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire && !this.stageFiles, lights, maps));
       p.compile();
       pending.push(p);
-      this.programs.set(key, { program: p, id: this.programs.size + 1 });
+      this.programs.set(key, { program: p, id: this.nextProgramId++ });
     }
     await Promise.all(pending.map((p) => p.ready()));
     for (const p of pending) this.checkFrameBlock((p.check(), p));
@@ -307,6 +347,12 @@ export class Renderer {
       this.textures.set(source, t);
     }
     return t;
+  }
+
+  /** The height texture user stages sample as uHeightMap (render/height-map.ts). */
+  private heightMapTexture(): Texture {
+    this.heightMap ??= this.track(new Texture(this.ctx, { source: heightMapImage(), colorSpace: 'linear', mipmaps: false, minFilter: 'linear', magFilter: 'linear', wrapS: 'repeat', wrapT: 'repeat', name: 'height map' }));
+    return this.heightMap;
   }
 
   /** Bytes of every buffer and texture this renderer has allocated. */
@@ -361,14 +407,15 @@ export class Renderer {
       const k = light.kind === 'directional' ? 0 : light.kind === 'point' ? 1 : 2;
       counts[k] = Math.min(counts[k] + 1, MAX_LIGHTS);
     }
-    // The wireframe overlay draws expanded, unindexed copies; it is never instanced.
-    if (!this.wireframe) {
+    // The wireframe overlay draws expanded, unindexed copies; it is never instanced, and
+    // neither are the user's stages.
+    if (!this.wireframe && !this.stageFiles) {
       const grouped = groupInstances(items);
       items.length = 0;
       for (const d of grouped) items.push(d);
     }
     for (const item of [...items, ...transparent]) {
-      const e = this.programEntry(this.mode, this.wireframe, counts, mapBits(item.material), item.instances !== undefined);
+      const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), item.instances !== undefined);
       item.program = e.program;
       item.programId = e.id;
     }
@@ -461,7 +508,16 @@ export class Renderer {
       // Samplers the program compiled out are not bound at all.
       if (source) program.bindTexture(sampler, this.texture(source).handle);
     }
-    if (this.wireframe) {
+    if (program.emulation) {
+      if (program.uniforms.has('uHeightMap') || program.emulation.programs.some((p) => p.samplers.has('uHeightMap'))) program.bindTexture('uHeightMap', this.heightMapTexture().handle);
+      const g = item.mesh.geometry;
+      program.emulation.draw({ vertexArray: item.gpu.vao.handle, vertexCount: g.vertexCount, indices: g.indices, start: submesh.start, count: submesh.count });
+    } else if (this.stageFiles) {
+      if (program.samplers.has('uHeightMap')) program.bindTexture('uHeightMap', this.heightMapTexture().handle);
+      item.gpu.vao.bind();
+      const bytes = item.gpu.indices.indexType === gl.UNSIGNED_INT ? 4 : 2;
+      state.drawElements(gl.TRIANGLES, submesh.count, item.gpu.indices.indexType, submesh.start * bytes);
+    } else if (this.wireframe) {
       const wire = this.wireGeometry(item.mesh.geometry, item.gpu);
       wire.vao.bind();
       state.drawArrays(gl.TRIANGLES, submesh.start, submesh.count);

@@ -1,0 +1,145 @@
+// GLSL as a tree, for the stage emulation: preprocess a stage file, parse it with
+// @shaderfrog/glsl-parser, let the rewriters change the tree, and print it back, keeping a
+// table from every printed line to the user's file and line so that both our errors and
+// the driver's point into the file the user wrote.
+import { generate, parse } from '@shaderfrog/glsl-parser';
+import type { AstNode, Program as GlslProgram } from '@shaderfrog/glsl-parser/ast/index.js';
+import { visit, type NodeVisitors, type Path } from '@shaderfrog/glsl-parser/ast/index.js';
+import { preprocess, preprocessComments } from '@shaderfrog/glsl-parser/preprocessor/index.js';
+import { ShaderError, type ShaderStage } from '../errors.js';
+import { assembleSource, type AssembledSource, type ShaderFile, type SourceLine } from '../gl/shader-source.js';
+
+export type { AstNode, GlslProgram, Path };
+export { visit };
+
+/** A stage file, preprocessed and parsed, with the source of each of its lines. */
+export interface ParsedStage {
+  file: ShaderFile;
+  stage: ShaderStage;
+  ast: GlslProgram;
+  /** Source of each line of the preprocessed text (index 0 is line 1). */
+  lines: SourceLine[];
+}
+
+export interface StageSourceOptions {
+  defines?: Readonly<Record<string, string | number | boolean>>;
+  includes?: Readonly<Record<string, string>>;
+}
+
+const MARKER = /^\s*#\s*line\s+(\d+)\s*$/;
+
+/**
+ * Expands includes, defines and conditionals, then parses. Each line is tagged with a
+ * `#line` marker before preprocessing, so the lines that survive it still know where they
+ * came from.
+ */
+export function parseStage(file: ShaderFile, stage: ShaderStage, options: StageSourceOptions): ParsedStage {
+  const assembled = assembleSource(file, { prologue: [], defines: options.defines, includes: options.includes });
+  // Comments go first (newlines kept), so no marker lands inside one.
+  const uncommented = preprocessComments(assembled.text).split('\n');
+  const marked = uncommented.map((text, i) => `#line ${i + 1}\n${text}`).join('\n');
+  let expanded: string;
+  try {
+    expanded = preprocess(marked, { preserve: { line: () => true } });
+  } catch (e) {
+    throw syntaxError(file, stage, assembled.lines, e, 'preprocessor');
+  }
+  const lines: SourceLine[] = [];
+  const text: string[] = [];
+  let current = 0;
+  for (const l of expanded.split('\n')) {
+    const m = MARKER.exec(l);
+    if (m) {
+      current = Number(m[1]);
+      continue;
+    }
+    text.push(l);
+    lines.push(assembled.lines[current - 1] ?? { file: file.name, line: 0, text: l });
+  }
+  let ast: GlslProgram;
+  try {
+    ast = parse(text.join('\n'), { quiet: true, includeLocation: true, grammarSource: file.name });
+  } catch (e) {
+    throw syntaxError(file, stage, lines, e, 'syntax');
+  }
+  return { file, stage, ast, lines };
+}
+
+function syntaxError(file: ShaderFile, stage: ShaderStage, lines: SourceLine[], e: unknown, kind: string): ShaderError {
+  const err = e as { message?: string; location?: { start?: { line?: number } } };
+  const at = err.location?.start?.line ?? 0;
+  const src = lines[at - 1];
+  const first = (err.message ?? String(e)).split('\n')[0]!;
+  const where = src && src.line > 0 ? `${src.file}:${src.line}` : file.name;
+  return new ShaderError('SHADER_COMPILE', `${where}: ${stage} shader ${kind} error: ${first}` + (src ? `\n  ${src.line} | ${src.text}` : ''), {
+    stage,
+    file: src?.file ?? file.name,
+    line: src?.line ?? 0,
+    log: err.message ?? String(e),
+    sourceLine: src?.text,
+  });
+}
+
+/** The user's file and line a node came from. */
+export function sourceOf(parsed: ParsedStage, node: AstNode): SourceLine | undefined {
+  const line = node.location?.start.line;
+  return line ? parsed.lines[line - 1] : undefined;
+}
+
+/** A construct outside the emulated subset, reported at its line. */
+export function unsupported(parsed: ParsedStage, node: AstNode | undefined, what: string, advice: string): ShaderError {
+  const src = node ? sourceOf(parsed, node) : undefined;
+  const where = src && src.line > 0 ? `${src.file}:${src.line}` : parsed.file.name;
+  return new ShaderError(
+    'STAGE_UNSUPPORTED',
+    `${where}: ${what} is outside what valo's WebGL2 ${parsed.stage} stage emulation supports (see shaders/README.md). ${advice}` +
+      (src ? `\n  ${src.line} | ${src.text}` : ''),
+    { stage: parsed.stage, file: src?.file ?? parsed.file.name, line: src?.line ?? 0, log: '', sourceLine: src?.text },
+  );
+}
+
+/**
+ * Prints the rewritten tree for the driver. The prelude goes on one line before the user's
+ * text and the epilogue after it, so every user line keeps its number in the table.
+ */
+export function emitStage(parsed: ParsedStage, prologue: readonly string[], prelude: string, epilogue: string): AssembledSource {
+  const body = generate(parsed.ast).split('\n');
+  const lines: SourceLine[] = prologue.map((text) => ({ file: '<prologue>', line: 0, text }));
+  lines.push({ file: '<valo>', line: 0, text: prelude.replace(/\n/g, ' ') });
+  body.forEach((text, i) => lines.push({ ...(parsed.lines[i] ?? { file: '<valo>', line: 0 }), text }));
+  for (const text of epilogue.split('\n')) lines.push({ file: '<valo>', line: 0, text });
+  return { text: lines.map((l) => l.text).join('\n'), lines };
+}
+
+/** Parses a snippet of generated GLSL into nodes to splice into a user's tree. */
+export function parseSnippet(source: string): AstNode[] {
+  return parse(source, { quiet: true }).program;
+}
+
+/** The statements of `void f() { … }` parsed from `body`. */
+export function parseStatements(body: string): AstNode[] {
+  const fn = parseSnippet(`void _valo_snippet() {\n${body}\n}`)[0] as Extract<AstNode, { type: 'function' }>;
+  return fn.body.statements;
+}
+
+/** One expression parsed from `source`. */
+export function parseExpression(source: string): AstNode {
+  // In parentheses, so `a[i];` cannot read as a declaration of an array of type a.
+  const st = parseStatements(`(${source});`)[0] as Extract<AstNode, { type: 'expression_statement' }>;
+  return (st.expression as Extract<AstNode, { type: 'group' }>).expression;
+}
+
+/** Visits every node of a tree (or part of one). */
+export function walk(root: GlslProgram | AstNode, visitors: NodeVisitors): void {
+  visit(root, visitors);
+}
+
+/** Newlines a node prints with, so a replacement can keep the lines below where they were. */
+export function newlinesIn(node: AstNode): number {
+  return (generate(node).match(/\n/g) ?? []).length;
+}
+
+/** A node that prints as nothing but `n` newlines. */
+export function blankLines(n: number): AstNode {
+  return { type: 'literal', literal: '', whitespace: '\n'.repeat(n) } as AstNode;
+}
