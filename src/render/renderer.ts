@@ -224,22 +224,32 @@ export class Renderer {
    * `program().info.emulation` says. Compile and link errors are thrown here, as ShaderError.
    */
   setStages(files: readonly ShaderFile[] | null): void {
+    const next = files && files.length ? files.map((f) => ({ name: f.name, source: f.source })) : null;
+    const previous = { files: this.stageFiles, set: this.stageSet };
+    this.stageFiles = next;
+    this.stageSet++;
+    let linked: Program | null = null;
+    try {
+      // Link now, with no lights or maps, so errors reach the caller rather than a frame;
+      // until the new files link, the old ones stay in use.
+      if (next) {
+        linked = new Program(this.ctx, next, this.programOptions(this.mode, false, [0, 0, 0], 0));
+        linked.compile();
+        linked.check();
+        this.checkFrameBlock(linked);
+      }
+    } catch (e) {
+      linked?.dispose();
+      this.stageFiles = previous.files;
+      this.stageSet = previous.set;
+      throw e;
+    }
     for (const [key, e] of this.programs) {
       if (!key.startsWith('stages')) continue;
       e.program.dispose();
       this.programs.delete(key);
     }
-    this.stageFiles = files && files.length ? files.map((f) => ({ name: f.name, source: f.source })) : null;
-    this.stageSet++;
-    // Link now, with no lights or maps, so errors reach the caller rather than a frame.
-    if (this.stageFiles) {
-      try {
-        this.program(this.mode, false, [0, 0, 0], 0);
-      } catch (e) {
-        this.stageFiles = null;
-        throw e;
-      }
-    }
+    if (linked) this.programs.set(this.programKey(this.mode, false, [0, 0, 0], 0), { program: linked, id: this.nextProgramId++ });
   }
 
   private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false): string {

@@ -134,32 +134,38 @@ export class StagePipeline implements GLResource {
         }),
       );
 
-    const v = rewriteVertex(parseStage(vert, 'vertex', src), this.perChunk);
-    this.vertex = { source: v, programs: capturePrograms(v) };
-    let last: { layout: RecordLayout; file: string; drawn: GeometryInput } = { layout: v.layout, file: vert.name, drawn: 'triangles' };
-    const parts: string[] = [`vertex: ${vert.name} captured by transform feedback (${v.layout.texels} texels a vertex)`];
-    if (tesc && tese) {
-      const c = rewriteControl(parseStage(tesc, 'tess-control', src), v.layout, vert.name, PATCH_VERTICES, this.perChunk);
-      this.control = { source: c, programs: capturePrograms(c) };
-      const e = rewriteEvaluation(parseStage(tese, 'tess-evaluation', src), c, tesc.name, this.perChunk, !!geom);
-      const domainAttr = { attributeLocations: { _valo_domain: 0 } };
-      this.evaluation = { source: e, programs: geom ? capturePrograms(e, domainAttr) : [] };
-      if (e.layout) last = { layout: e.layout, file: tese.name, drawn: e.pointMode ? 'points' : e.mode === 'isolines' ? 'lines' : 'triangles' };
-      parts.push(
-        `tess-control: ${tesc.name} once per patch through transform feedback (${c.vertices} invocations, ${c.chunks.length} pass${c.chunks.length > 1 ? 'es' : ''})`,
-        `primitive generator: on the CPU (${e.mode}, ${e.spacing}, ${e.order}${e.pointMode ? ', point_mode' : ''})`,
-        `tess-evaluation: ${tese.name} as a vertex shader over the domain points${geom ? ', captured' : ''}`,
-      );
-      if (!geom) this.draw_ = sub('draw', [{ name: tese.name, source: '', emulated: { stage: 'tess-evaluation', assembled: e.chunks[0]!.source } }, frag], { ...src, ...domainAttr });
+    try {
+      const v = rewriteVertex(parseStage(vert, 'vertex', src), this.perChunk);
+      this.vertex = { source: v, programs: capturePrograms(v) };
+      let last: { layout: RecordLayout; file: string; drawn: GeometryInput } = { layout: v.layout, file: vert.name, drawn: 'triangles' };
+      const parts: string[] = [`vertex: ${vert.name} captured by transform feedback (${v.layout.texels} texels a vertex)`];
+      if (tesc && tese) {
+        const c = rewriteControl(parseStage(tesc, 'tess-control', src), v.layout, vert.name, PATCH_VERTICES, this.perChunk);
+        this.control = { source: c, programs: capturePrograms(c) };
+        const e = rewriteEvaluation(parseStage(tese, 'tess-evaluation', src), c, tesc.name, this.perChunk, !!geom);
+        const domainAttr = { attributeLocations: { _valo_domain: 0 } };
+        this.evaluation = { source: e, programs: geom ? capturePrograms(e, domainAttr) : [] };
+        if (e.layout) last = { layout: e.layout, file: tese.name, drawn: e.pointMode ? 'points' : e.mode === 'isolines' ? 'lines' : 'triangles' };
+        parts.push(
+          `tess-control: ${tesc.name} once per patch through transform feedback (${c.vertices} invocations, ${c.chunks.length} pass${c.chunks.length > 1 ? 'es' : ''})`,
+          `primitive generator: on the CPU (${e.mode}, ${e.spacing}, ${e.order}${e.pointMode ? ', point_mode' : ''})`,
+          `tess-evaluation: ${tese.name} as a vertex shader over the domain points${geom ? ', captured' : ''}`,
+        );
+        if (!geom) this.draw_ = sub('draw', [{ name: tese.name, source: '', emulated: { stage: 'tess-evaluation', assembled: e.chunks[0]!.source } }, frag], { ...src, ...domainAttr });
+      }
+      if (geom) {
+        const g = rewriteGeometry(parseStage(geom, 'geometry', src), last.layout, last.file, last.drawn, this.perChunk);
+        this.geometry = { source: g, programs: capturePrograms(g) };
+        parts.push(`geometry: ${geom.name} through transform feedback (${g.maxVertices} slots a primitive), strips assembled into an index buffer`);
+        this.draw_ = sub('draw', [{ name: geom.name, source: '', emulated: { stage: 'geometry', assembled: geometryDrawSource(g, this.perChunk) } }, frag], src);
+      }
+      this.draw_ ??= sub('draw', [vert, frag], src);
+      this.description = parts.join('; ');
+    } catch (e) {
+      // A later stage failed to rewrite: the passes made so far go.
+      for (const p of this.all) p.dispose();
+      throw e;
     }
-    if (geom) {
-      const g = rewriteGeometry(parseStage(geom, 'geometry', src), last.layout, last.file, last.drawn, this.perChunk);
-      this.geometry = { source: g, programs: capturePrograms(g) };
-      parts.push(`geometry: ${geom.name} through transform feedback (${g.maxVertices} slots a primitive), strips assembled into an index buffer`);
-      this.draw_ = sub('draw', [{ name: geom.name, source: '', emulated: { stage: 'geometry', assembled: geometryDrawSource(g, this.perChunk) } }, frag], src);
-    }
-    this.draw_ ??= sub('draw', [vert, frag], src);
-    this.description = parts.join('; ');
     ctx.track(this);
   }
 

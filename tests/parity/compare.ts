@@ -3,6 +3,11 @@
 // triangle edge, judged from a coverage image that gives each pixel the id of the triangle
 // covering it (valo-native-render --triangle-ids).
 
+import { readFileSync } from 'node:fs';
+import { basename } from 'node:path';
+import { readValo } from '../../src/format/valo-file';
+import { Camera } from '../../src/scene/camera';
+
 /** The bounds of issue #5. Native on llvmpipe: within 1 per channel on this share of pixels. */
 export const NATIVE_WITHIN1 = 0.995;
 /** The wasm build in the same Chromium: this share identical, and none more than 1 off. */
@@ -50,11 +55,11 @@ export function edgeMask(ids: Image): Uint8Array {
   return mask;
 }
 
-export function compareImages(reference: Image, candidate: Image, ids?: Image): Parity {
+export function compareImages(reference: Image, candidate: Image, ids?: Image | Uint8Array): Parity {
   if (reference.width !== candidate.width || reference.height !== candidate.height) {
     throw new Error(`the images differ in size: ${reference.width}x${reference.height} and ${candidate.width}x${candidate.height}`);
   }
-  const mask = ids ? edgeMask(ids) : null;
+  const mask = ids instanceof Uint8Array ? ids : ids ? edgeMask(ids) : null;
   const n = reference.width * reference.height;
   const out: Parity = { pixels: n, identical: 0, within1: 0, maxDiff: 0, offEdge: 0, offEdgeMax: 0, offEdgeAt: [] };
   for (let i = 0; i < n; i++) {
@@ -70,4 +75,40 @@ export function compareImages(reference: Image, candidate: Image, ids?: Image): 
     out.maxDiff = Math.max(out.maxDiff, d);
   }
   return out;
+}
+
+/**
+ * Where a frame drawn through user stages has edges: pixels whose 3×3 neighbourhood, in
+ * either image, holds a pixel more than `contrast` away in some channel. Tessellated and
+ * emitted triangles have no coverage pass of their own, so silhouettes, creases and cell
+ * borders are found in the pictures themselves.
+ */
+export function contrastEdgeMask(a: Image, b: Image, contrast: number): Uint8Array {
+  const { width: w, height: h } = a;
+  const mask = new Uint8Array(w * h);
+  for (const im of [a, b]) {
+    const d = im.data;
+    for (let y = 0; y < h; y++)
+      for (let x = 0; x < w; x++) {
+        const i = (y * w + x) * 4;
+        for (let dy = -1; dy <= 1 && !mask[y * w + x]; dy++)
+          for (let dx = -1; dx <= 1; dx++) {
+            const nx = x + dx, ny = y + dy;
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+            const j = (ny * w + nx) * 4;
+            if (Math.abs(d[i]! - d[j]!) > contrast || Math.abs(d[i + 1]! - d[j + 1]!) > contrast || Math.abs(d[i + 2]! - d[j + 2]!) > contrast) {
+              mask[y * w + x] = 1;
+              break;
+            }
+          }
+      }
+  }
+  return mask;
+}
+
+/** A fixed camera for a .valo scene: its bounding sphere in view from one direction, as the viewer frames it. */
+export function fixedCamera(valo: string, width: number, height: number, fov: number): string {
+  const { scene } = readValo(readFileSync(valo), basename(valo));
+  const camera = new Camera({ fov, aspect: width / height }).fitToBounds(scene.bounds(), { padding: 1.05, direction: [0.6, 0.45, 1] });
+  return [...camera.position, ...camera.target, fov].map((x) => Number(x.toPrecision(7))).join(',');
 }

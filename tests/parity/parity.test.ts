@@ -10,11 +10,9 @@ import { tmpdir } from 'node:os';
 import { basename, join } from 'node:path';
 import { PNG } from 'pngjs';
 import { convertFile } from '../../src/cli/convert';
-import { readValo } from '../../src/format/valo-file';
-import { Camera } from '../../src/scene/camera';
 import { CORPUS, Harness, ROOT } from '../e2e/screenshot-harness';
 import { NATIVE_RENDER, buildNative, run } from '../native-build';
-import { NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, type Parity } from './compare';
+import { NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, fixedCamera, type Parity } from './compare';
 
 const WIDTH = 320;
 const HEIGHT = 240;
@@ -48,12 +46,7 @@ const failures = join(ROOT, 'tests/__failures__/parity');
 const h = new Harness();
 const rows: { scene: string; mode: string; core: string; p: Parity }[] = [];
 
-/** A fixed camera for the scene: its bounding sphere in view from one direction, as the viewer frames it. */
-function cameraFor(valo: string): string {
-  const { scene } = readValo(readFileSync(valo), basename(valo));
-  const camera = new Camera({ fov: FOV, aspect: WIDTH / HEIGHT }).fitToBounds(scene.bounds(), { padding: 1.05, direction: [0.6, 0.45, 1] });
-  return [...camera.position, ...camera.target, FOV].map((x) => Number(x.toPrecision(7))).join(',');
-}
+const cameraFor = (valo: string) => fixedCamera(valo, WIDTH, HEIGHT, FOV);
 
 const cases: SceneCase[] = [];
 
