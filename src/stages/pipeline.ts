@@ -299,13 +299,19 @@ export class StagePipeline implements GLResource {
       state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
       state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
       state.pixelStore(gl.UNPACK_ALIGNMENT, 4);
-      state.bindTexture(this.uploadUnit, gl.TEXTURE_2D, s.texture);
+      this.bindForUpload(s.texture);
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, RECORD_TEXTURE_WIDTH, s.rows, 0, gl.RGBA, gl.FLOAT, 0);
       state.bindBuffer(gl.PIXEL_UNPACK_BUFFER, null);
       state.count('bufferUploads');
       out.push(s.texture);
     });
     return out;
+  }
+
+  /** Binds to the upload unit and makes it active: a cached bind skips activeTexture, and uploads go to the active unit. */
+  private bindForUpload(texture: WebGLTexture): void {
+    this.ctx.state.bindTexture(this.uploadUnit, this.ctx.gl.TEXTURE_2D, texture);
+    this.ctx.state.activeTexture(this.uploadUnit);
   }
 
   /** The last texture unit, kept for uploads so no program's binding is disturbed. */
@@ -320,7 +326,7 @@ export class StagePipeline implements GLResource {
     let s = this.scratch.get(key);
     if (!s) {
       const texture = gl.createTexture()!;
-      this.ctx.state.bindTexture(this.uploadUnit, gl.TEXTURE_2D, texture);
+      this.bindForUpload(texture);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
       s = { buffer: gl.createBuffer()!, bytes: 0, texture, rows: 0 };
@@ -357,7 +363,7 @@ export class StagePipeline implements GLResource {
     state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
     state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
     state.pixelStore(gl.UNPACK_ALIGNMENT, 4);
-    state.bindTexture(this.uploadUnit, gl.TEXTURE_2D, texture);
+    this.bindForUpload(texture);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.R32UI, RECORD_TEXTURE_WIDTH, rows, 0, gl.RED_INTEGER, gl.UNSIGNED_INT, data);

@@ -448,8 +448,9 @@ export function rewriteGeometry(parsed: ParsedStage, from: RecordLayout, fromFil
   if (!input) throw unsupported(parsed, iface.main, 'a geometry shader without an input layout', 'Declare layout(points | lines | triangles) in.');
   if (!output || maxVertices === undefined) throw unsupported(parsed, iface.main, 'a geometry shader without an output layout', 'Declare layout(points | line_strip | triangle_strip, max_vertices = N) out.');
   if (maxVertices > 256) throw unsupported(parsed, iface.layoutNodes.out[0], `max_vertices = ${maxVertices}`, 'Use at most 256.');
-  if (input !== drawn) throw linkError(parsed.file.name, `the geometry shader takes ${input} but the draw gives ${drawn}.`);
+  // What the emulation cannot compile is reported before what GL would refuse to link.
   renameBuiltins(parsed, GEOMETRY_RENAMES);
+  if (input !== drawn) throw linkError(parsed.file.name, `the geometry shader takes ${input} but the draw gives ${drawn}.`);
   const n = GEOMETRY_INPUT_VERTICES[input];
   for (const v of iface.inputs) {
     if (!v.perVertex) throw unsupported(parsed, v.node, `the input ${v.name} without []`, 'Geometry inputs are per-vertex arrays.');

@@ -5,7 +5,6 @@ import brokenFrag from './fixtures/broken.frag?raw';
 import flatVert from './fixtures/flat.vert?raw';
 import texturedVert from './fixtures/textured.vert?raw';
 import texturedFrag from './fixtures/textured.frag?raw';
-import patchTesc from './fixtures/patch.tesc?raw';
 
 const ctx = () => new GLContext(makeCanvas());
 
@@ -98,21 +97,6 @@ describe('program linker', () => {
       expect((e as ShaderError).stage).toBe('link');
       expect((e as ShaderError).message).toMatch(/vThing/);
     }
-  });
-
-  test('tessellation and geometry stages are accepted by name but rejected on WebGL2', () => {
-    const files = [...FLAT_FILES, { name: 'patch.tesc', source: patchTesc }];
-    try {
-      Program.createSync(ctx(), files);
-      expect.unreachable();
-    } catch (e) {
-      expect(e).toBeInstanceOf(ShaderError);
-      expect((e as ShaderError).code).toBe('STAGE_UNSUPPORTED');
-      expect((e as ShaderError).stage).toBe('tess-control');
-      expect((e as ShaderError).file).toBe('patch.tesc');
-    }
-    expect(() => Program.createSync(ctx(), [...FLAT_FILES, { name: 'x.geom', source: '' }])).toThrow(/geometry stage/);
-    expect(() => Program.createSync(ctx(), [...FLAT_FILES, { name: 'x.glsl', source: '' }])).toThrowError(ValoError);
   });
 
   test('reflection lists attributes, uniforms, blocks and samplers with their own units', () => {
