@@ -531,6 +531,13 @@ const CLOCKWISE_ORDER: TessOrder = 'ccw';
 /** Triangle winding in the domain, as the evaluation shader's `cw` or `ccw` layout asks. */
 export type TessOrder = 'cw' | 'ccw';
 
+/** The domain points and primitives of a patch, generated afresh (tessellate() caches them). */
+export function generateDomain(mode: TessMode, spacing: TessSpacing, levels: TessLevels, pointMode = false, order: TessOrder = 'ccw'): TessDomain {
+  const p = partitioning(spacing);
+  const out = new DomainBuilder(order === CLOCKWISE_ORDER);
+  return mode === 'isolines' ? isolines(levels, p, out, pointMode) : mode === 'triangles' ? triangles(levels, p, out, pointMode) : quads(levels, p, out, pointMode);
+}
+
 /**
  * The domain points and primitives of a patch, cached per mode, spacing, levels, winding
  * and point mode. `pointMode` gives every point once instead of triangles or lines.
@@ -539,9 +546,7 @@ export function tessellate(mode: TessMode, spacing: TessSpacing, levels: TessLev
   const key = `${mode}/${spacing}/${levels.outer.join(',')}/${levels.inner.join(',')}/${pointMode ? 'p' : ''}${order}`;
   let d = cache.get(key);
   if (!d) {
-    const p = partitioning(spacing);
-    const out = new DomainBuilder(order === CLOCKWISE_ORDER);
-    d = mode === 'isolines' ? isolines(levels, p, out, pointMode) : mode === 'triangles' ? triangles(levels, p, out, pointMode) : quads(levels, p, out, pointMode);
+    d = generateDomain(mode, spacing, levels, pointMode, order);
     cache.set(key, d);
   }
   return d;

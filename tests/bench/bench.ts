@@ -3,7 +3,7 @@
 import * as THREE from 'three';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
 import { TGALoader } from 'three/examples/jsm/loaders/TGALoader.js';
-import { Camera, DirectionalLight, Node, PointLight, Renderer, Scene, boundsCenter, boundsRadius, loadFBX } from 'valo';
+import { Buffer, Camera, DirectionalLight, GLContext, Node, PointLight, Program, Renderer, Scene, VertexArray, boundsCenter, boundsRadius, generateDomain, loadFBX } from 'valo';
 
 export interface Figures {
   frameMs: number;
@@ -305,5 +305,88 @@ async function run(specs: SceneSpec[], c: BenchConfig) {
   return { scenes };
 }
 
-(window as unknown as { bench: { run: typeof run } }).bench = { run };
+export interface TessBenchConfig {
+  patches: number;
+  level: number;
+  frames: number;
+  warmup: number;
+}
+
+export interface TessFigure {
+  trianglesPerFrame: number;
+  ms: { median: number; min: number; max: number };
+  trianglesPerSecond: number;
+}
+
+// The same work as valo-tess-bench on the desktop twin: N triangle patches, every level L,
+// equal spacing; the evaluation shader interpolates the corners. Its points are moved out
+// of the view, so no path pays for rasterising what it generated.
+const TESS_FILES = (level: number) => [
+  { name: 'bench.vert', source: 'in vec3 aPosition;\nvoid main() { gl_Position = vec4(aPosition, 1.0); }\n' },
+  {
+    name: 'bench.tesc',
+    source: `layout(vertices = 3) out;\nvoid main() {\n  gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;\n  gl_TessLevelOuter[0] = ${level.toFixed(1)}; gl_TessLevelOuter[1] = ${level.toFixed(1)}; gl_TessLevelOuter[2] = ${level.toFixed(1)};\n  gl_TessLevelInner[0] = ${level.toFixed(1)};\n}\n`,
+  },
+  {
+    name: 'bench.tese',
+    source: 'layout(triangles, equal_spacing, ccw) in;\nvoid main() {\n  vec4 p = gl_in[0].gl_Position * gl_TessCoord.x + gl_in[1].gl_Position * gl_TessCoord.y + gl_in[2].gl_Position * gl_TessCoord.z;\n  gl_Position = vec4(p.xy + 4.0, 0.0, 1.0);\n}\n',
+  },
+  { name: 'bench.frag', source: 'out vec4 o;\nvoid main() { o = vec4(1.0); }\n' },
+];
+
+function figure(triangles: number, ms: number[]): TessFigure {
+  const m = median(ms);
+  return { trianglesPerFrame: triangles, ms: { median: m, min: Math.min(...ms), max: Math.max(...ms) }, trianglesPerSecond: triangles / (m / 1000) };
+}
+
+/**
+ * Emulated tessellation throughput: the CPU generator alone (each patch's domain made
+ * afresh, as for levels never seen before), and the whole transform-feedback path (control
+ * pass, level read-back, domains, evaluation as a vertex shader), one frame at a time.
+ */
+async function tessellation(c: TessBenchConfig): Promise<{ cpu: TessFigure; transformFeedback: TessFigure; device: string }> {
+  const L = c.level;
+  const cpuMs: number[] = [];
+  let cpuTriangles = 0;
+  for (let f = 0; f < c.warmup + c.frames; f++) {
+    const t0 = performance.now();
+    let n = 0;
+    for (let p = 0; p < c.patches; p++) n += generateDomain('triangles', 'equal_spacing', { outer: [L, L, L], inner: [L] }).primitives;
+    if (f >= c.warmup) cpuMs.push(performance.now() - t0);
+    cpuTriangles = n;
+    await new Promise((r) => setTimeout(r, 0));
+  }
+
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = 64;
+  const ctx = new GLContext(canvas);
+  const gl = ctx.gl;
+  const program = Program.createSync(ctx, TESS_FILES(L));
+  // Patches spread over the unit square, as the desktop bench lays them out.
+  const side = Math.ceil(Math.sqrt(c.patches));
+  const positions = new Float32Array(c.patches * 9);
+  for (let p = 0; p < c.patches; p++) {
+    const x = (p % side) / side, y = Math.floor(p / side) / side, s = 1 / side;
+    positions.set([x, y, 0, x + s, y, 0, x, y + s, 0], p * 9);
+  }
+  const indices = Uint32Array.from({ length: c.patches * 3 }, (_, i) => i);
+  const vertices = new Buffer(ctx, { kind: 'vertex', data: positions });
+  const vao = new VertexArray(ctx, { layout: { stride: 12, attributes: [{ name: 'aPosition', size: 3, type: 'float', offset: 0 }] }, vertices, locations: program.emulation!.programs[0]! });
+  const pixel = new Uint8Array(4);
+  const tfMs: number[] = [];
+  for (let f = 0; f < c.warmup + c.frames; f++) {
+    const t0 = performance.now();
+    program.emulation!.draw({ vertexArray: vao.handle, vertexCount: c.patches * 3, indices, start: 0, count: indices.length });
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    if (f >= c.warmup) tfMs.push(performance.now() - t0);
+    await new Promise((r) => setTimeout(r, 0));
+  }
+  const generated = program.emulation!.lastDraw.generated;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const device = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+  ctx.dispose();
+  return { cpu: figure(cpuTriangles, cpuMs), transformFeedback: figure(generated, tfMs), device };
+}
+
+(window as unknown as { bench: { run: typeof run; tessellation: typeof tessellation } }).bench = { run, tessellation };
 document.title = 'valo bench ready';

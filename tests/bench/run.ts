@@ -10,7 +10,8 @@ import type { IncomingMessage, ServerResponse } from 'node:http';
 import { chromium } from 'playwright';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
 import { stressScene } from './stress-scene.ts';
-import type { BenchConfig, Figures, SceneSpec } from './bench.ts';
+import type { BenchConfig, Figures, SceneSpec, TessBenchConfig, TessFigure } from './bench.ts';
+import { NATIVE_BUILD, buildNative, run as runCommand } from '../native-build.ts';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const CORPUS = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
@@ -82,13 +83,50 @@ try {
   }
   console.log(`valo vs three.js, ${config.width}x${config.height}, ${config.frames} frames x ${config.rounds} rounds after ${config.warmup} warm-up, Chromium on SwiftShader\n`);
   console.log(rows.join('\n'));
+
+  const tess = await tessellationSection(page);
   if (jsonOut) {
-    writeFileSync(jsonOut, JSON.stringify({ scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })) }, null, 2));
+    writeFileSync(jsonOut, JSON.stringify({ scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })), tessellation: tess }, null, 2));
     console.log(`\nwrote ${jsonOut}`);
   }
 } finally {
   await browser.close();
   await new Promise<void>((r) => server.httpServer.close(() => r()));
+}
+
+/**
+ * Emulated tessellation throughput in generated triangles per second: the CPU generator
+ * and the transform-feedback path in this Chromium, beside the desktop twin's hardware
+ * path (valo-tess-bench on llvmpipe) on the same machine, with the same patches and level.
+ */
+async function tessellationSection(page: import('playwright').Page) {
+  const tc: TessBenchConfig = smoke ? { patches: 16, level: 2, frames: 1, warmup: 0 } : { patches: 1024, level: 16, frames: 10, warmup: 2 };
+  const web = (await page.evaluate((c) => (window as unknown as { bench: { tessellation: (c: unknown) => Promise<unknown> } }).bench.tessellation(c), tc)) as {
+    cpu: TessFigure;
+    transformFeedback: TessFigure;
+    device: string;
+  };
+  let hardware: (TessFigure & { device: string }) | { error: string };
+  try {
+    buildNative();
+    const r = runCommand(join(NATIVE_BUILD, 'valo-tess-bench'), ['--patches', String(tc.patches), '--level', String(tc.level), '--frames', String(tc.frames)], 600_000);
+    if (r.status !== 0) throw new Error(r.stderr.trim() || `exit ${r.status}`);
+    hardware = JSON.parse(r.stdout.trim().split('\n').pop()!) as TessFigure & { device: string };
+  } catch (e) {
+    hardware = { error: (e as Error).message.split('\n')[0]! };
+  }
+  const hw = 'error' in hardware ? undefined : hardware;
+  const row = (path: string, f: TessFigure | undefined, where: string) =>
+    f
+      ? `| ${path} | ${f.trianglesPerFrame} | ${f.ms.median.toFixed(1)} ms (${f.ms.min.toFixed(1)}–${f.ms.max.toFixed(1)}) | ${Math.round(f.trianglesPerSecond).toLocaleString('en')} | ${hw ? (f.trianglesPerSecond / hw.trianglesPerSecond).toFixed(2) : '–'} | ${where} |`
+      : `| ${path} | – | – | – | – | ${where} |`;
+  console.log(`\ntessellation throughput: ${tc.patches} triangle patches at level ${tc.level}, equal spacing, ${tc.frames} frames after ${tc.warmup} warm-up; ratio against the hardware path\n`);
+  console.log(['| path | triangles a frame | time a frame | triangles / s | ratio | where |', '|---|---|---|---|---|---|',
+    row('CPU generator (uncached)', web.cpu, 'Chromium main thread'),
+    row('transform feedback (emulated stages)', web.transformFeedback, `Chromium, ${web.device}`),
+    row('hardware (desktop twin)', hw, hw ? `valo-tess-bench, ${hw.device}` : `not available: ${'error' in hardware ? hardware.error : ''}`),
+  ].join('\n'));
+  return { patches: tc.patches, level: tc.level, cpu: web.cpu, transformFeedback: web.transformFeedback, hardware };
 }
 
 function pick(f: Figures) {

@@ -22,4 +22,11 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
     // valo draws each material once per mesh; three.js draws each group.
     expect(s.figures.drawCalls).toBeLessThanOrEqual(s.three.drawCalls);
   }
+  // Emulated tessellation throughput, both web paths beside the desktop twin's hardware path.
+  expect(r.stdout).toMatch(/tessellation throughput: 16 triangle patches at level 2/);
+  const t = report.tessellation;
+  for (const path of [t.cpu, t.transformFeedback, t.hardware]) {
+    expect(path.trianglesPerFrame).toBe(16 * 6);
+    expect(path.trianglesPerSecond).toBeGreaterThan(0);
+  }
 }, 200_000);
