@@ -1,5 +1,5 @@
 import { expect, test } from 'vitest';
-import { AmbientLight, Camera, Framebuffer, Material, Mesh, Node, PointLight, Renderer, Scene, TextureSource, createSphere, createBox } from 'valo';
+import { AmbientLight, Camera, Framebuffer, Material, Mesh, Node, PointLight, Renderer, STAGE_EXAMPLES, Scene, TextureSource, createSphere, createBox, shaderFile } from 'valo';
 import { hash, makeCanvas } from './helpers';
 
 /** Resolves in a task after the event, once its dispatch is over: Chrome ignores restoreContext() during it. */
@@ -44,4 +44,31 @@ test('after losing and restoring the context the next frame is byte-identical', 
   renderer.render(scene, camera, offscreen);
   expect(hash(offscreen.readPixels())).toBe(hash(beforeOffscreen));
   expect(renderer.ctx.gl.getError()).toBe(renderer.ctx.gl.NO_ERROR);
+});
+
+test('emulated tessellation and geometry stages come back after a context loss, frame for frame', async () => {
+  const canvas = makeCanvas(80, 60);
+  const renderer = new Renderer(canvas, { mode: 'phong' });
+  const scene = new Scene();
+  scene.add(new Node({ mesh: new Mesh(createSphere(1, 12, 6), [new Material({ diffuse: [0.7, 0.3, 0.2] })]) }));
+  scene.add(new Node({ light: new PointLight(), position: [2, 2, 3] }));
+  const camera = new Camera({ position: [0, 0.5, 4.5], target: [0, 0, 0] });
+  const shots: string[] = [];
+  for (const example of STAGE_EXAMPLES.filter((e) => e.id === 'quad-patch' || e.id === 'explode')) {
+    renderer.setStages(example.files.map((f) => ({ name: f.slice(f.lastIndexOf('/') + 1), source: shaderFile(f).source })));
+    renderer.render(scene, camera);
+    const before = hash(renderer.readPixels());
+    const ext = renderer.ctx.gl.getExtension('WEBGL_lose_context')!;
+    const lost = waitFor(canvas, 'webglcontextlost');
+    ext.loseContext();
+    await lost;
+    const restored = waitFor(canvas, 'webglcontextrestored');
+    ext.restoreContext();
+    await restored;
+    renderer.render(scene, camera);
+    expect(hash(renderer.readPixels()), example.id).toBe(before);
+    expect(renderer.ctx.gl.getError()).toBe(renderer.ctx.gl.NO_ERROR);
+    shots.push(before);
+  }
+  expect(shots[0]).not.toBe(shots[1]);
 });
