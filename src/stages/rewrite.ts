@@ -220,7 +220,11 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
     const nl = newlinesIn(s);
     const replacement = assigns.length ? parseStatements(assigns.join(' ')) : [blankLines(0)];
     const last = replacement[replacement.length - 1]! as Node<'expression_statement'>;
-    if (last.type === 'expression_statement') last.semi.whitespace = '\n'.repeat(Math.max(0, nl - (generate(last).match(/\n/g) ?? []).length)) + ' ';
+    if (last.type === 'expression_statement') {
+      last.semi.whitespace = '';
+      const inside = replacement.reduce((n, r) => n + (generate(r).match(/\n/g) ?? []).length, 0);
+      last.semi.whitespace = '\n'.repeat(Math.max(0, nl - inside)) + ' ';
+    }
     else (last as unknown as Node<'literal'>).whitespace = '\n'.repeat(nl);
     statements.splice(i, 1, ...replacement);
     i += replacement.length - 1;
