@@ -19,7 +19,7 @@ describe('stage rewriting', () => {
     const own = tesc.source.split('\n');
     const generated = text.split('\n');
     // Each rewritten line is still on the table at the user's line, renames and all.
-    for (const [mine, theirs] of [
+    for (const [mine, theirs] of <[string, string][]>[
       ['const float LEVEL = 6.0;', 'const float LEVEL = 6.0;'],
       ['tUv[_valo_invocation] = vUv[src[_valo_invocation]];', 'tUv[gl_InvocationID] = vUv[src];'],
       ['float edges = distance(tPosition[0], tPosition[1])', 'float edges = distance(tPosition[0], tPosition[1])'],
