@@ -112,3 +112,8 @@ export function fixedCamera(valo: string, width: number, height: number, fov: nu
   const camera = new Camera({ fov, aspect: width / height }).fitToBounds(scene.bounds(), { padding: 1.05, direction: [0.6, 0.45, 1] });
   return [...camera.position, ...camera.target, fov].map((x) => Number(x.toPrecision(7))).join(',');
 }
+
+/** A share of pixels for the parity tables, as `99.997%`, padded to line up. */
+export function percent(x: number, n: number): string {
+  return `${((x / n) * 100).toFixed(3)}%`.padStart(9);
+}

@@ -12,7 +12,7 @@ import { PNG } from 'pngjs';
 import { convertFile } from '../../src/cli/convert';
 import { CORPUS, Harness, ROOT } from '../e2e/screenshot-harness';
 import { NATIVE_RENDER, buildNative, run } from '../native-build';
-import { NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, fixedCamera, type Parity } from './compare';
+import { NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, fixedCamera, percent, type Parity } from './compare';
 
 const WIDTH = 320;
 const HEIGHT = 240;
@@ -67,14 +67,13 @@ beforeAll(async () => {
 afterAll(async () => {
   await h.stop();
   if (!rows.length) return;
-  const pct = (x: number, n: number) => `${((x / n) * 100).toFixed(3)}%`.padStart(9);
   const lines = [
     '',
     'parity against the TS core in Chromium (reference), ' + `${WIDTH}x${HEIGHT}`,
     `${'scene'.padEnd(58)} ${'mode'.padEnd(8)} ${'core'.padEnd(7)} identical  within 1  max  off-edge`,
     ...rows.map(
       (r) =>
-        `${r.scene.slice(0, 58).padEnd(58)} ${r.mode.padEnd(8)} ${r.core.padEnd(7)} ${pct(r.p.identical, r.p.pixels)} ${pct(r.p.within1, r.p.pixels)} ${String(r.p.maxDiff).padStart(4)} ${String(r.p.offEdge).padStart(9)}`,
+        `${r.scene.slice(0, 58).padEnd(58)} ${r.mode.padEnd(8)} ${r.core.padEnd(7)} ${percent(r.p.identical, r.p.pixels)} ${percent(r.p.within1, r.p.pixels)} ${String(r.p.maxDiff).padStart(4)} ${String(r.p.offEdge).padStart(9)}`,
     ),
     rows.some((r) => r.p.offEdge)
       ? 'native: some pixels off by more than 1 lie away from triangle edges (see off-edge)'

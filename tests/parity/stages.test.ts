@@ -13,7 +13,7 @@ import { STAGE_EXAMPLES } from '../../src/stages/examples';
 import { tessellate } from '../../src/stages/tessellator';
 import { Harness, ROOT } from '../e2e/screenshot-harness';
 import { NATIVE_RENDER, buildNative, run } from '../native-build';
-import { compareImages, contrastEdgeMask, fixedCamera, type Parity } from './compare';
+import { compareImages, contrastEdgeMask, fixedCamera, percent, type Parity } from './compare';
 
 const WIDTH = 400;
 const HEIGHT = 300;
@@ -65,12 +65,11 @@ beforeAll(async () => {
 afterAll(async () => {
   await h.stop();
   if (!rows.length) return;
-  const pct = (x: number, n: number) => `${((x / n) * 100).toFixed(3)}%`.padStart(9);
   const lines = [
     '',
     `stage parity: WebGL2 emulation (Chromium) against the desktop twin's real stages (llvmpipe), default scene, ${WIDTH}x${HEIGHT}`,
     `${'stages'.padEnd(14)} identical  within 1  max  off-edge  emulated draw`,
-    ...rows.map((r) => `${r.id.padEnd(14)} ${pct(r.p.identical, r.p.pixels)} ${pct(r.p.within1, r.p.pixels)} ${String(r.p.maxDiff).padStart(4)} ${String(r.p.offEdge).padStart(9)}  ${r.drawn}`),
+    ...rows.map((r) => `${r.id.padEnd(14)} ${percent(r.p.identical, r.p.pixels)} ${percent(r.p.within1, r.p.pixels)} ${String(r.p.maxDiff).padStart(4)} ${String(r.p.offEdge).padStart(9)}  ${r.drawn}`),
     '',
   ];
   process.stdout.write(lines.join('\n') + '\n');
