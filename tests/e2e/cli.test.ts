@@ -55,6 +55,29 @@ describe('valo command line', () => {
     expect(b.stderr).toMatch(/^valo: broken\.fbx: this is not an FBX file/);
   }, 180_000);
 
+  test('render --shaders links your stage files in place of the mode; their errors exit 1 at the file and line', () => {
+    const S = 'shaders/stages';
+    const plain = join(tmp, 'plain.png');
+    const out = join(tmp, 'explode.png');
+    expect(valo('render', DEFAULT, '-o', plain, '--size', '320x240').status).toBe(0);
+    const r = valo('render', DEFAULT, '-o', out, '--size', '320x240', '--shaders', `${S}/to-geometry.vert,${S}/explode.geom,shaders/mesh.frag`);
+    expect(r.status, r.stderr).toBe(0);
+    const [a, b] = [PNG.sync.read(readFileSync(plain)), PNG.sync.read(readFileSync(out))];
+    let differ = 0;
+    for (let i = 0; i < a.data.length; i += 4) if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) differ++;
+    expect(differ).toBeGreaterThan(500); // the triangles moved out
+    const bad = join(tmp, 'bad.geom');
+    writeFileSync(bad, 'layout(triangles) in;\nlayout(points, max_vertices = 1) out;\nvoid main() {\n  EmitStreamVertex(0);\n}\n');
+    const e = valo('render', DEFAULT, '-o', join(tmp, 'bad.png'), '--shaders', `${S}/to-geometry.vert,${bad},shaders/mesh.frag`);
+    expect(e.status).toBe(1);
+    expect(e.stderr).toMatch(/^valo: bad\.geom:4: EmitStreamVertex is outside what valo's WebGL2 geometry stage emulation supports/);
+    for (const args of [['--shaders', 'nope.vert,shaders/mesh.frag'], ['--shaders', 'shaders/mesh.frag,,shaders/mesh.vert'], ['--shaders', 'README.md'], ['--shaders', 'shaders/mesh.vert,shaders/mesh.frag', '--core', 'wasm']]) {
+      const u = valo('render', DEFAULT, '-o', join(tmp, 'u.png'), ...args);
+      expect(u.status, args.join(' ')).toBe(2);
+      expect(u.stderr.trim().split('\n')).toHaveLength(1);
+    }
+  }, 180_000);
+
   test.skipIf(!existsSync(CORPUS))('renders and inspects Head_69 with its 44 materials', () => {
     const file = join(CORPUS, 'threejs-via-cx20/Head_69.fbx');
     const out = join(tmp, 'head.png');

@@ -62,6 +62,21 @@ describe('valo-native-render', () => {
     writeFileSync(text, 'not a scene at all, just some text');
     expect(run(NATIVE_RENDER, [text, '-o', join(tmp, 't.png')]).stderr).toMatch(/text\.valo: not a \.valo file/);
   });
+
+  test('--shaders links stage files on the real stages; a missing file or a compile error exits 1 naming it', () => {
+    const S = 'shaders/stages';
+    const scene = 'public/default/valo-default.valo';
+    const ok = run(NATIVE_RENDER, [scene, '-o', join(tmp, 'quad.png'), '--size', '160x120', '--shaders', `${S}/world.vert,${S}/quad-patch.tesc,${S}/quad-patch.tese,${S}/quad-patch.frag`]);
+    expect(ok.status, ok.stderr).toBe(0);
+    const missing = run(NATIVE_RENDER, [scene, '-o', join(tmp, 'm.png'), '--shaders', `${S}/world.vert,${join(tmp, 'gone.frag')}`]);
+    expect(missing.status).toBe(1);
+    expect(missing.stderr).toMatch(/gone\.frag: cannot be read/);
+    const typo = join(tmp, 'typo.geom');
+    writeFileSync(typo, 'layout(triangles) in;\nlayout(points, max_vertices = 1) out;\nvoid main() {\n  vec5 p;\n}\n');
+    const bad = run(NATIVE_RENDER, [scene, '-o', join(tmp, 'b.png'), '--shaders', `${S}/to-geometry.vert,${typo},shaders/mesh.frag`]);
+    expect(bad.status).toBe(1);
+    expect(bad.stderr).toMatch(/typo\.geom:4: geometry shader error/);
+  });
 });
 
 describe('valo-native', () => {
