@@ -1,6 +1,7 @@
-import { ValoError, loadFBX, type Diagnostic, type DiagnosticLevel, type LoadInput, type LoadResult, type Node } from 'valo';
+import { STAGE_EXAMPLES, ValoError, loadFBX, type Diagnostic, type DiagnosticLevel, type LoadInput, type LoadResult, type Node } from 'valo';
 import { FBXLoadError } from 'valo';
 import { droppedFiles, sameOrigin } from './input';
+import { ShaderLab } from './lab';
 import { renderDiagnostics, renderTree, wireFolds } from './panels';
 import { VIEW_MODES, Viewer, type FixedView, type ViewMode } from './viewer';
 
@@ -153,8 +154,15 @@ async function loadUrls(urls: string[]): Promise<void> {
   }
 }
 
+const STAGE_FILE = /\.(vert|tesc|tese|geom|frag|vs|fs|tcs|tes|gs)$/i;
+
 function loadFiles(files: File[]): void {
   if (!files.length) return;
+  // Stage files (dropped, say) go to the shader lab rather than the model loader.
+  if (files.every((f) => STAGE_FILE.test(f.name))) {
+    if (viewer.core === 'ts') void lab.loadFiles(files);
+    return;
+  }
   const models = files.filter((f) => /\.(fbx|zip)$/i.test(f.name));
   void load(files, models.map((f) => f.name).join(', ') || files[0]!.name);
 }
@@ -183,10 +191,66 @@ picker.addEventListener('change', () => {
   picker.value = '';
 });
 
-// ---- controls -----------------------------------------------------------------------
+// ---- render modes, stage sets and the shader lab --------------------------------------
 const modeSelect = $<HTMLSelectElement>('mode');
-modeSelect.value = viewer.getMode();
-modeSelect.addEventListener('change', () => viewer.setMode(modeSelect.value as ViewMode));
+const stageGroup = $<HTMLOptGroupElement>('stage-options');
+for (const ex of STAGE_EXAMPLES) stageGroup.append(new Option(ex.label, `stages:${ex.id}`));
+// Shown only while the lab's own files (edited mode shaders, loaded files, ?shader=) draw.
+const customOption = new Option('Custom stages (shader lab)', 'stages:custom');
+customOption.hidden = customOption.disabled = true;
+stageGroup.append(customOption);
+
+const lab = new ShaderLab(
+  viewer,
+  {
+    root: $('lab'),
+    fold: $<HTMLButtonElement>('lab-fold'),
+    origin: $('lab-origin'),
+    tabs: $('lab-tabs'),
+    editors: $('lab-editors'),
+    hint: $('lab-hint'),
+    error: $('lab-error'),
+    emulation: $('lab-emulation'),
+    reset: $<HTMLButtonElement>('lab-reset'),
+    load: $<HTMLButtonElement>('lab-load'),
+    picker: $<HTMLInputElement>('lab-picker'),
+  },
+  () => syncModeMenu(),
+  () => modeSelect.querySelector<HTMLOptionElement>(`option[value="${viewer.getMode()}"]`)?.textContent ?? viewer.getMode(),
+);
+if (viewer.core === 'wasm') {
+  stageGroup.disabled = true;
+  lab.disable('The C++ core (?core=wasm) draws with its own mode shaders; stage files run on the TS core.');
+}
+
+/** The menu shows what draws: a stage set, or the mode. */
+function syncModeMenu(): void {
+  const custom = lab.running === 'stages:custom';
+  customOption.hidden = customOption.disabled = !custom;
+  modeSelect.value = lab.running ?? viewer.getMode();
+}
+
+/** A normal mode (its shaders again), or `stages:<id>`: an example set on the current lighting mode. */
+function chooseMode(value: string): void {
+  if (value.startsWith('stages:')) {
+    const ex = STAGE_EXAMPLES.find((e) => `stages:${e.id}` === value);
+    if (ex) lab.useExample(ex);
+  } else if (VIEW_MODES.includes(value as ViewMode)) {
+    viewer.setMode(value as ViewMode);
+    lab.useMode();
+  }
+  syncModeMenu();
+}
+modeSelect.addEventListener('change', () => chooseMode(modeSelect.value));
+/** `?stages=<id>`: an example stage set from the start. */
+const requestedStages = params.get('stages');
+if (requestedStages && viewer.core === 'ts') {
+  if (STAGE_EXAMPLES.some((e) => e.id === requestedStages)) chooseMode(`stages:${requestedStages}`);
+  else lab.message(`?stages=${requestedStages}: no such stage set; the examples are ${STAGE_EXAMPLES.map((e) => e.id).join(', ')}.`);
+}
+syncModeMenu();
+
+// ---- controls -----------------------------------------------------------------------
 const overlay = $<HTMLInputElement>('overlay');
 overlay.addEventListener('change', () => viewer.setOverlay(overlay.checked));
 const grid = $<HTMLInputElement>('grid');
@@ -250,7 +314,8 @@ const help = $<HTMLDialogElement>('help-dialog');
 $('help').addEventListener('click', () => help.showModal());
 
 window.addEventListener('keydown', (e) => {
-  if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement || e.ctrlKey || e.metaKey || e.altKey) return;
+  const t = e.target;
+  if (t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement || e.ctrlKey || e.metaKey || e.altKey) return;
   const k = e.key;
   if (k === '?') help.open ? help.close() : help.showModal();
   else if (k === 'f' || k === 'F') {
@@ -266,10 +331,7 @@ window.addEventListener('keydown', (e) => {
     viewer.setOverlay(overlay.checked);
   } else if (k === 'p' || k === 'P') screenshot();
   else if (k === 'o' || k === 'O') picker.click();
-  else if (k >= '1' && k <= '7') {
-    viewer.setMode(VIEW_MODES[Number(k) - 1]!);
-    modeSelect.value = viewer.getMode();
-  }
+  else if (k >= '1' && k <= '7') chooseMode(VIEW_MODES[Number(k) - 1]!);
 });
 
 // ---- the frame loop -----------------------------------------------------------------
@@ -294,7 +356,17 @@ let last = performance.now();
 let avg = 0;
 function frame(now: number): void {
   resize();
-  const ms = viewer.frame(Math.min((now - last) / 1000, 0.1));
+  let ms: number;
+  try {
+    ms = viewer.frame(Math.min((now - last) / 1000, 0.1));
+    lab.drew();
+  } catch (e) {
+    // A stage set that linked alone but not for this scene's lights or maps: the lab says
+    // so and the last stages that drew come back. Anything else is a bug, thrown as before.
+    if (!lab.frameFailed(e)) throw e;
+    requestAnimationFrame(frame);
+    return;
+  }
   last = now;
   avg = avg ? avg * 0.9 + ms * 0.1 : ms;
   const s = viewer.frameStats();
@@ -327,6 +399,8 @@ async function loadStages(urls: string[]): Promise<boolean> {
       }),
     );
     viewer.setStages(files);
+    lab.adopt(files, files.map((f) => f.name).join(', '));
+    syncModeMenu();
     return true;
   } catch (e) {
     setState('error');
