@@ -1,8 +1,10 @@
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
 import { existsSync, readFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { basename, join } from 'node:path';
 import { zipSync } from 'fflate';
 import type { Page } from 'playwright';
+import { PNG } from 'pngjs';
+import { STAGE_EXAMPLES } from '../../src/stages/examples.ts';
 import { boxMesh, buildFBX } from '../../src/fbx/fbx-build.ts';
 import { crateTGA } from '../../scripts/default-scene.ts';
 import { CORPUS, Harness } from './screenshot-harness.ts';
@@ -149,6 +151,199 @@ describe('the viewer page', () => {
     await a.close();
     await b.close();
   }, 120_000);
+});
+
+// ---- stage sets and the shader lab ----------------------------------------------------
+
+const STAGE_VIEW = 'camera=7.4,5.6,8.8,0,0.4,0,40&size=320x240&grid=0';
+const SHADERS = join(import.meta.dirname, '../../shaders');
+
+/** Pixels that differ between two captures of the same size. */
+function differing(a: Buffer, b: Buffer): number {
+  const pa = PNG.sync.read(a).data;
+  const pb = PNG.sync.read(b).data;
+  let n = 0;
+  for (let i = 0; i < pa.length; i += 4) if (pa[i] !== pb[i] || pa[i + 1] !== pb[i + 1] || pa[i + 2] !== pb[i + 2]) n++;
+  return n;
+}
+
+/** Pixels of a capture that are not the page's background (#16181d), or that are `rgb` exactly. */
+function pixelsOf(png: Buffer, rgb?: [number, number, number]): number {
+  const d = PNG.sync.read(png).data;
+  const [r, g, b] = rgb ?? [0x16, 0x18, 0x1d];
+  let n = 0;
+  for (let i = 0; i < d.length; i += 4) if ((d[i] === r && d[i + 1] === g && d[i + 2] === b) === !!rgb) n++;
+  return n;
+}
+
+const labStatus = (page: Page, status: 'ok' | 'error') => page.waitForSelector(`#lab[data-status="${status}"]`, { timeout: 30_000 });
+const tabFiles = (page: Page) => page.$$eval('#lab-tabs .tab', (ts) => ts.map((t) => (t as HTMLElement).dataset.file));
+const shownTab = (page: Page) => page.$eval('#lab-tabs .tab[aria-selected="true"]', (t) => (t as HTMLElement).dataset.file);
+const stageNames = (page: Page) =>
+  page.evaluate(() => (window as unknown as { valo: { viewer: { renderer: { stages: { name: string }[] | null } } } }).valo.viewer.renderer.stages?.map((f) => f.name) ?? null);
+const editor = (page: Page) => page.locator('#lab-editors .editor:not([hidden]) textarea');
+
+/** Puts the caret at the end of a 1-based line of the shown editor. */
+async function caretAtEndOfLine(page: Page, line: number): Promise<void> {
+  await editor(page).evaluate((t, n) => {
+    const ta = t as HTMLTextAreaElement;
+    const end = ta.value.split('\n').slice(0, n).join('\n').length;
+    ta.focus();
+    ta.setSelectionRange(end, end);
+  }, line);
+}
+
+/** Opens the page as Harness.open does, watching for page errors and dialogs from the start. */
+async function openWatched(query: string): Promise<{ page: Page; seen: { errors: string[]; dialogs: number } }> {
+  const page = await h.browser.newPage({ viewport: { width: 1280, height: 720 }, deviceScaleFactor: 1 });
+  const seen = { errors: [] as string[], dialogs: 0 };
+  page.on('pageerror', (e) => seen.errors.push(e.message));
+  page.on('dialog', (d) => {
+    seen.dialogs++;
+    void d.dismiss();
+  });
+  await page.goto(`${h.url}?${query}`);
+  expect(await settled(page)).toBe('ready');
+  return { page, seen };
+}
+
+describe('stage sets and the shader lab', () => {
+  test('each Stages entry of the mode menu draws its example set; ?stages= does the same; a mode or its key goes back', async () => {
+    const { page, seen } = await openWatched(STAGE_VIEW);
+    const phong = await Harness.capture(page);
+    expect(await page.$$eval('#stage-options option:not([hidden])', (os) => os.map((o) => (o as HTMLOptionElement).value))).toEqual(
+      STAGE_EXAMPLES.map((e) => `stages:${e.id}`),
+    );
+    const frames: Record<string, Buffer> = {};
+    for (const ex of STAGE_EXAMPLES) {
+      await page.selectOption('#mode', `stages:${ex.id}`);
+      frames[ex.id] = await Harness.capture(page);
+      expect(await page.inputValue('#mode')).toBe(`stages:${ex.id}`);
+      expect(await stageNames(page)).toEqual(ex.files.map((f) => basename(f)));
+      // Every example has a tessellation or geometry stage: emulated on WebGL2.
+      expect(await page.textContent('#lab-emulation')).toContain('Emulated on WebGL2');
+      expect(await page.evaluate(() => document.querySelector('#lab-error')!.hasAttribute('hidden'))).toBe(true);
+      expect(pixelsOf(frames[ex.id]!), ex.id).toBeGreaterThan(2000);
+    }
+    // The lighting mode stays: the sets are lit as the phong frame is.
+    expect(await page.evaluate(() => (window as unknown as { valo: { viewer: { getMode(): string } } }).valo.viewer.getMode())).toBe('phong');
+    expect(differing(phong, frames['explode']!)).toBeGreaterThan(1000);
+    expect(differing(phong, frames['quad-patch']!)).toBeGreaterThan(1000);
+    expect(differing(phong, frames['points']!)).toBeGreaterThan(1000);
+
+    await page.selectOption('#mode', 'phong');
+    expect(await stageNames(page)).toBeNull();
+    expect(differing(phong, await Harness.capture(page))).toBe(0);
+    // Keys 1-7 are the normal modes, from a stage set too.
+    await page.selectOption('#mode', 'stages:explode');
+    await page.focus('#view');
+    await page.keyboard.press('1');
+    expect(await page.inputValue('#mode')).toBe('phong');
+    expect(await stageNames(page)).toBeNull();
+
+    const { page: fromUrl, seen: urlSeen } = await openWatched(`${STAGE_VIEW}&stages=explode`);
+    expect(await fromUrl.inputValue('#mode')).toBe('stages:explode');
+    expect(differing(frames['explode']!, await Harness.capture(fromUrl))).toBe(0);
+    expect([...seen.errors, ...urlSeen.errors]).toEqual([]);
+    expect(seen.dialogs + urlSeen.dialogs).toBe(0);
+    await fromUrl.close();
+    await page.close();
+  }, 180_000);
+
+  test('the lab: a syntax error names its file and line and marks the line, the picture stays; fixing it recovers', async () => {
+    const { page, seen } = await openWatched(STAGE_VIEW);
+    await page.click('#lab-fold');
+    // A normal mode: the mode's own shaders, with the hint.
+    expect(await tabFiles(page)).toEqual(['mesh.vert', 'mesh.frag']);
+    expect(await page.isVisible('#lab-hint')).toBe(true);
+    expect(await page.textContent('#lab-hint')).toContain('custom stages');
+    expect(await page.textContent('#lab-emulation')).toContain('Mode shaders');
+
+    await page.selectOption('#mode', 'stages:quad-patch');
+    const good = await Harness.capture(page);
+    expect(await tabFiles(page)).toEqual(['world.vert', 'quad-patch.tesc', 'quad-patch.tese', 'quad-patch.frag']);
+    expect(await page.isVisible('#lab-hint')).toBe(false);
+
+    await page.click('#lab-tabs .tab[data-file="quad-patch.tese"]');
+    const source = readFileSync(join(SHADERS, 'stages/quad-patch.tese'), 'utf8');
+    const mainLine = source.split('\n').findIndex((l) => l.startsWith('void main()')) + 1;
+    await caretAtEndOfLine(page, mainLine);
+    // One input event for the whole insertion: SwiftShader's tessellated frames make each key slow.
+    const typed = '\n  float oops = ;';
+    await page.keyboard.insertText(typed);
+    await labStatus(page, 'error');
+    const bad = mainLine + 1;
+    expect(await page.textContent('#lab-error')).toMatch(new RegExp(`^quad-patch\\.tese:${bad}: `));
+    expect(await page.$eval('#lab-error', (e) => [(e as HTMLElement).dataset.file, (e as HTMLElement).dataset.line])).toEqual(['quad-patch.tese', String(bad)]);
+    expect(await shownTab(page)).toBe('quad-patch.tese');
+    expect(await page.$$eval('#lab-editors .editor:not([hidden]) .gutter .error-line', (ls) => ls.map((l) => l.textContent))).toEqual([String(bad)]);
+    expect(await page.isVisible('#lab-editors .editor:not([hidden]) .band')).toBe(true);
+    // The previous stages stay in use and on screen.
+    expect(await stageNames(page)).toEqual(['world.vert', 'quad-patch.tesc', 'quad-patch.tese', 'quad-patch.frag']);
+    expect(differing(good, await Harness.capture(page))).toBe(0);
+
+    await editor(page).evaluate((t, n) => {
+      const ta = t as HTMLTextAreaElement;
+      ta.setSelectionRange(ta.selectionEnd - n, ta.selectionEnd);
+    }, typed.length);
+    await page.keyboard.press('Backspace');
+    await labStatus(page, 'ok');
+    expect(await page.isVisible('#lab-error')).toBe(false);
+    expect(await page.$$eval('.gutter .error-line', (ls) => ls.length)).toBe(0);
+    expect(await editor(page).inputValue()).toBe(source);
+    expect(await page.inputValue('#mode')).toBe('stages:quad-patch');
+    expect(differing(good, await Harness.capture(page))).toBe(0);
+    expect(seen.errors).toEqual([]);
+    expect(seen.dialogs).toBe(0);
+    await page.close();
+  }, 180_000);
+
+  test('the lab: editing the mode shaders makes a custom set, Reset goes back; Load files… links the user\'s files', async () => {
+    const { page, seen } = await openWatched(STAGE_VIEW);
+    const phong = await Harness.capture(page);
+    await page.click('#lab-fold');
+    await page.click('#lab-tabs .tab[data-file="mesh.frag"]');
+    await editor(page).press('Control+End');
+    await page.keyboard.type('\n// mine');
+    await labStatus(page, 'ok');
+    await page.waitForFunction(() => (document.getElementById('mode') as HTMLSelectElement).value === 'stages:custom');
+    expect(await stageNames(page)).toEqual(['mesh.vert', 'mesh.frag']);
+    expect(await page.isVisible('#lab-hint')).toBe(false);
+    expect(await page.textContent('#lab-emulation')).toContain('All stages in hardware');
+    expect(pixelsOf(await Harness.capture(page))).toBeGreaterThan(2000);
+    await page.click('#lab-reset');
+    expect(await page.inputValue('#mode')).toBe('phong');
+    expect(await stageNames(page)).toBeNull();
+    expect(await editor(page).inputValue()).not.toContain('// mine');
+
+    const vert = { name: 'world.vert', mimeType: 'text/plain', buffer: readFileSync(join(SHADERS, 'stages/world.vert')) };
+    const frag = (body: string) => ({
+      name: 'solid.frag',
+      mimeType: 'text/plain',
+      buffer: Buffer.from(`// every fragment red\nout vec4 fragColor;\n${body}\n`),
+    });
+    // An error in the second file: its tab is shown and its line marked; the mode still draws.
+    await page.setInputFiles('#lab-picker', [frag('void main() { fragColor = vec4(1.0, 0.0, 0.0, 1.0) }'), vert]);
+    await labStatus(page, 'error');
+    expect(await tabFiles(page)).toEqual(['world.vert', 'solid.frag']);
+    expect(await page.textContent('#lab-error')).toMatch(/^solid\.frag:3: /);
+    expect(await shownTab(page)).toBe('solid.frag');
+    expect(await page.$$eval('#lab-editors .editor:not([hidden]) .gutter .error-line', (ls) => ls.map((l) => l.textContent))).toEqual(['3']);
+    expect(await stageNames(page)).toBeNull();
+    expect(await page.inputValue('#mode')).toBe('phong');
+    expect(differing(phong, await Harness.capture(page))).toBe(0);
+
+    await page.setInputFiles('#lab-picker', [vert, frag('void main() { fragColor = vec4(1.0, 0.0, 0.0, 1.0); }')]);
+    await labStatus(page, 'ok');
+    expect(await stageNames(page)).toEqual(['world.vert', 'solid.frag']);
+    expect(await page.inputValue('#mode')).toBe('stages:custom');
+    expect(pixelsOf(await Harness.capture(page), [255, 0, 0])).toBeGreaterThan(5000);
+    await page.selectOption('#mode', 'phong');
+    expect(differing(phong, await Harness.capture(page))).toBe(0);
+    expect(seen.errors).toEqual([]);
+    expect(seen.dialogs).toBe(0);
+    await page.close();
+  }, 180_000);
 });
 
 describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
