@@ -101,14 +101,37 @@ export function unsupported(parsed: ParsedStage, node: AstNode | undefined, what
 /**
  * Prints the rewritten tree for the driver. The prelude goes on one line before the user's
  * text and the epilogue after it, so every user line keeps its number in the table.
+ * `anchored` globals are declared before line `before` of the text (both 1-based in the
+ * preprocessed text) but numbered, by `#line`, as the user's line they came from, so the
+ * driver's errors in them point there too.
  */
-export function emitStage(parsed: ParsedStage, prologue: readonly string[], prelude: string, epilogue: string): AssembledSource {
+export function emitStage(
+  parsed: ParsedStage,
+  prologue: readonly string[],
+  prelude: string,
+  epilogue: string,
+  anchored: { before: number; globals: readonly { text: string; line: number }[] } = { before: 1, globals: [] },
+): AssembledSource {
   const body = generate(parsed.ast).split('\n');
-  const lines: SourceLine[] = prologue.map((text) => ({ file: '<prologue>', line: 0, text }));
-  lines.push({ file: '<valo>', line: 0, text: prelude.replace(/\n/g, ' ') });
-  body.forEach((text, i) => lines.push({ ...(parsed.lines[i] ?? { file: '<valo>', line: 0 }), text }));
-  for (const text of epilogue.split('\n')) lines.push({ file: '<valo>', line: 0, text });
-  return { text: lines.map((l) => l.text).join('\n'), lines };
+  const tail = epilogue.split('\n');
+  const head = [...prologue, prelude.replace(/\n/g, ' ')];
+  const printed = [...head, ...body, ...tail];
+  // The table keeps the user's own text for their lines (errors quote it), and is numbered
+  // as the driver will count: anchored lines borrow their source's number, and the text
+  // after them is numbered on from the prelude as if they were not there.
+  const lines: SourceLine[] = [
+    ...prologue.map((text) => ({ file: '<prologue>', line: 0, text })),
+    { file: '<valo>', line: 0, text: head[head.length - 1]! },
+    ...body.map((text, i) => parsed.lines[i] ?? { file: '<valo>', line: 0, text }),
+    ...tail.map((text) => ({ file: '<valo>', line: 0, text })),
+  ];
+  const bodyStart = head.length + 1;
+  if (anchored.globals.length) {
+    const at = bodyStart + anchored.before - 1;
+    const extra = anchored.globals.flatMap((a) => [`#line ${bodyStart + a.line - 1}`, a.text]);
+    printed.splice(at - 1, 0, ...extra, `#line ${at}`);
+  }
+  return { text: printed.join('\n'), lines };
 }
 
 /** Parses a snippet of generated GLSL into nodes to splice into a user's tree. */

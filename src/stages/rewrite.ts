@@ -183,7 +183,7 @@ const CONTROL_RENAMES: Renames = {
 };
 
 /** Splits main's statements at top-level barrier() calls; locals that live across one become per-invocation arrays. */
-function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: number): { phases: number; hoisted: string } {
+function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: number): { phases: number; hoisted: { text: string; line: number }[] } {
   const statements = main.body.statements;
   const isBarrier = (s: AstNode) =>
     s.type === 'expression_statement' && s.expression?.type === 'function_call' && (s.expression.identifier as Node<'identifier'>).identifier === '_valo_barrier';
@@ -199,9 +199,9 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
     },
   });
   const barriers = statements.filter(isBarrier);
-  if (!barriers.length) return { phases: 1, hoisted: '' };
+  if (!barriers.length) return { phases: 1, hoisted: [] };
   // Locals declared at the top of main() outlive a barrier: give each invocation its own.
-  const hoisted: string[] = [];
+  const hoisted: { text: string; line: number }[] = [];
   const names = new Set<string>();
   for (let i = 0; i < statements.length; i++) {
     const s = statements[i]!;
@@ -213,7 +213,7 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
     for (const d of list.declarations) {
       if (d.quantifier?.length) throw unsupported(parsed, s, `the local array ${d.identifier.identifier} in a main() with barrier()`, 'Declare it in a function that main() calls, or as a global.');
       names.add(d.identifier.identifier);
-      hoisted.push(`${type} ${d.identifier.identifier}[${invocations}];`);
+      hoisted.push({ text: `${type} ${d.identifier.identifier}[${invocations}];`, line: s.location?.start.line ?? 1 });
     }
     // `T a = x, b;` becomes `a = x;`, on the lines the declaration had.
     const assigns = list.declarations.filter((d) => d.initializer).map((d) => `${d.identifier.identifier} = ${generate(d.initializer!)};`);
@@ -249,7 +249,7 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
     phase++;
     statements[i] = { type: 'literal', literal: `} void _valo_phase${phase}() {`, whitespace: '\n'.repeat(newlinesIn(s)) + ' ' } as AstNode;
   }
-  return { phases: phase + 1, hoisted: hoisted.join(' ') };
+  return { phases: phase + 1, hoisted };
 }
 
 export function rewriteControl(parsed: ParsedStage, from: RecordLayout, fromFile: string, patchVertices: number, perChunk: number): ControlCapture {
@@ -297,8 +297,7 @@ export function rewriteControl(parsed: ParsedStage, from: RecordLayout, fromFile
     `${COMMON} ${PER_VERTEX_STRUCT} _valo_PerVertex _valo_in[${patchVertices}]; _valo_PerVertex _valo_out[${vertices}]; ` +
     `int _valo_invocation; int _valo_primitive; const int _valo_patchVerticesIn = ${patchVertices}; const int _valo_maxPatchVertices = 32; ` +
     `float _valo_levelOuter[4]; float _valo_levelInner[2]; ${samplerDecls('_valo_v', from, perChunk)}uniform highp usampler2D _valo_indices; uniform int _valo_first; ` +
-    [...Array(phases - 1).keys()].map((p) => `void _valo_phase${p + 1}();`).join(' ') +
-    ` ${hoisted}`;
+    [...Array(phases - 1).keys()].map((p) => `void _valo_phase${p + 1}();`).join(' ');
   const chunks = captureChunks(texels, perChunk, (outs, stores) =>
     emitStage(
       parsed,
@@ -309,6 +308,7 @@ export function rewriteControl(parsed: ParsedStage, from: RecordLayout, fromFile
         `for (int i = 0; i < ${vertices}; i++) { _valo_out[i].position = vec4(0.0); _valo_out[i].pointSize = 1.0; } ` +
         `for (int c = 0; c < ${patchVertices}; c++) { int v = _valo_index(_valo_indices, _valo_first + gl_VertexID * ${patchVertices} + c); ${loads}} ` +
         `${calls}${stores} }`,
+      { before: iface.main.location?.start.line ?? 1, globals: hoisted },
     ),
   );
   return { stage: 'tess-control', file: parsed.file.name, chunks, layout, vertices, outputs: iface.outputs };

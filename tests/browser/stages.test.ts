@@ -147,6 +147,21 @@ void main() {
     expect(e.line).toBe(8);
     expect(e.sourceLine).toBe('  float wrong = vColor[0];');
     // And a syntax error, found by the parser before any driver sees it.
+    // A local of an unknown type in a control shader with barrier(): it lives on per
+    // invocation as a global, and its error still points at the user's line.
+    const tesc = `layout(vertices = 3) out;
+in vec4 vColor[];
+out vec4 tColor[];
+void main() {
+  foo bar;
+  tColor[gl_InvocationID] = vColor[gl_InvocationID];
+  barrier();
+  gl_TessLevelOuter[0] = 1.0;
+}
+`;
+    const tese = { name: 'x.tese', source: 'layout(triangles) in;\nin vec4 tColor[];\nout vec4 gColor;\nvoid main() { gColor = tColor[0]; gl_Position = vec4(gl_TessCoord, 1.0); }\n' };
+    const local = caught(() => Program.createSync(ctx(), [vert, { name: 'local.tesc', source: tesc }, tese, G_FRAG]));
+    expect([local.code, local.file, local.line, local.sourceLine]).toEqual(['SHADER_COMPILE', 'local.tesc', 5, '  foo bar;']);
     const syntax = caught(() => Program.createSync(ctx(), [vert, { name: 'syntax.geom', source: 'layout(points) in;\nlayout(points, max_vertices = 1) out;\nvoid main() {\n  float x = ;\n}\n' }, G_FRAG]));
     expect([syntax.code, syntax.file, syntax.line]).toEqual(['SHADER_COMPILE', 'syntax.geom', 4]);
   });

@@ -15,9 +15,18 @@ describe('stage rewriting', () => {
     const v = rewriteVertex(parseStage(file('stages/world.vert'), 'vertex', opts), 16);
     const c = rewriteControl(parseStage(tesc, 'tess-control', opts), v.layout, 'world.vert', 3, 16);
     const { text, lines } = c.chunks[0]!.source;
-    expect(text.split('\n')).toHaveLength(lines.length);
+    // Lines as the driver numbers them, `#line` directives and all.
+    const numbered: { n: number; text: string }[] = [];
+    let n = 1;
+    for (const t of text.split('\n')) {
+      const m = /^#line (\d+)$/.exec(t);
+      if (m) n = Number(m[1]);
+      else numbered.push({ n: n++, text: t });
+    }
+    const generated: string[] = [];
+    for (const l of numbered) generated[l.n - 1] ??= l.text;
+    expect(generated).toHaveLength(lines.length);
     const own = tesc.source.split('\n');
-    const generated = text.split('\n');
     // Each rewritten line is still on the table at the user's line, renames and all.
     for (const [mine, theirs] of <[string, string][]>[
       ['const float LEVEL = 6.0;', 'const float LEVEL = 6.0;'],
@@ -28,7 +37,7 @@ describe('stage rewriting', () => {
     ]) {
       const i = generated.findIndex((t) => t.includes(mine));
       expect(i, mine).toBeGreaterThan(0);
-      expect(lines[i], mine).toMatchObject({ file: 'quad-patch.tesc', line: own.findIndex((t) => t.includes(theirs)) + 1 });
+      expect(lines[i], mine).toMatchObject({ file: 'quad-patch.tesc', line: own.findIndex((t) => t.includes(theirs)) + 1, text: own.find((t) => t.includes(theirs)) });
     }
   });
 
