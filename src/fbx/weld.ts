@@ -29,10 +29,14 @@ export interface WeldResult {
  * and nothing else does. Triangle order is kept, so material groups keep their ranges.
  */
 export function weld(count: number, attributes: readonly WeldAttribute[]): WeldResult {
-  // Each attribute as 32-bit words per vertex, for hashing and comparing.
+  // Each attribute as 32-bit words per vertex where it is word-aligned (float data always
+  // is), else as bytes: hashing and comparing a word at a time is what keeps large meshes
+  // quick to weld.
   const words = attributes.map((a) => {
     const bytesPerVertex = a.size * ATTRIBUTE_TYPE_BYTES[a.type];
-    return { a, bytesPerVertex, view: new Uint8Array(a.data.buffer, a.data.byteOffset, a.data.byteLength) };
+    const aligned = bytesPerVertex % 4 === 0 && a.data.byteOffset % 4 === 0 && a.data.byteLength % 4 === 0;
+    const view = aligned ? new Uint32Array(a.data.buffer, a.data.byteOffset, a.data.byteLength / 4) : new Uint8Array(a.data.buffer, a.data.byteOffset, a.data.byteLength);
+    return { per: aligned ? bytesPerVertex / 4 : bytesPerVertex, view };
   });
   let capacity = 16;
   while (capacity < count * 2) capacity *= 2;
@@ -44,16 +48,16 @@ export function weld(count: number, attributes: readonly WeldAttribute[]): WeldR
   const hashOf = (v: number): number => {
     let h = 2166136261;
     for (const w of words) {
-      const base = v * w.bytesPerVertex;
-      for (let i = 0; i < w.bytesPerVertex; i++) h = Math.imul(h ^ w.view[base + i]!, 16777619);
+      const base = v * w.per;
+      for (let i = 0; i < w.per; i++) h = Math.imul(h ^ w.view[base + i]!, 16777619);
     }
-    return h >>> 0;
+    return (h ^ (h >>> 15)) >>> 0;
   };
   const same = (a: number, b: number): boolean => {
     for (const w of words) {
-      const x = a * w.bytesPerVertex;
-      const y = b * w.bytesPerVertex;
-      for (let i = 0; i < w.bytesPerVertex; i++) if (w.view[x + i] !== w.view[y + i]) return false;
+      const x = a * w.per;
+      const y = b * w.per;
+      for (let i = 0; i < w.per; i++) if (w.view[x + i] !== w.view[y + i]) return false;
     }
     return true;
   };
@@ -86,11 +90,25 @@ export function weld(count: number, attributes: readonly WeldAttribute[]): WeldR
   }
   const stride = offset;
   const out = new Uint8Array(unique * stride);
+  const outWords = new Uint32Array(out.buffer);
   written.forEach((a, k) => {
     const bytes = a.size * ATTRIBUTE_TYPE_BYTES[a.type];
-    const src = new Uint8Array(a.data.buffer, a.data.byteOffset, a.data.byteLength);
     const at = layoutAttributes[k]!.offset;
-    for (let v = 0; v < unique; v++) out.set(src.subarray(source[v]! * bytes, source[v]! * bytes + bytes), v * stride + at);
+    if (bytes % 4 === 0 && a.data.byteOffset % 4 === 0 && a.data.byteLength % 4 === 0) {
+      // Word by word: no subarray per vertex.
+      const src = new Uint32Array(a.data.buffer, a.data.byteOffset, a.data.byteLength / 4);
+      const n = bytes / 4, strideWords = stride / 4, atWord = at / 4;
+      for (let v = 0; v < unique; v++) {
+        const s = source[v]! * n, d = v * strideWords + atWord;
+        for (let i = 0; i < n; i++) outWords[d + i] = src[s + i]!;
+      }
+      return;
+    }
+    const src = new Uint8Array(a.data.buffer, a.data.byteOffset, a.data.byteLength);
+    for (let v = 0; v < unique; v++) {
+      const s = source[v]! * bytes, d = v * stride + at;
+      for (let i = 0; i < bytes; i++) out[d + i] = src[s + i]!;
+    }
   });
   return {
     vertices: out.buffer,
