@@ -4,8 +4,16 @@
 
 in vec3 vWorldPosition;
 in vec3 vNormal;
+#if MESH_UVS
 in vec2 vUv;
+#else
+const vec2 vUv = vec2(0.0);
+#endif
+#if VERTEX_COLORS
 in vec4 vColor;
+#else
+const vec4 vColor = vec4(1.0);
+#endif
 #if WIREFRAME
 in vec3 vBarycentric;
 #endif
@@ -52,9 +60,6 @@ vec4 sampleMap(sampler2D map) {
 }
 
 
-#ifndef MAPS
-#define MAPS 0
-#endif
 
 // Tangent frame from screen-space derivatives, so normal maps need no tangent attribute.
 vec3 perturbNormal(vec3 N, vec3 P) {

@@ -27,8 +27,12 @@ uniform float uShininess;
 
 out vec3 vWorldPosition;
 out vec3 vNormal;
+#if MESH_UVS
 out vec2 vUv;
+#endif
+#if VERTEX_COLORS
 out vec4 vColor;
+#endif
 // Only what the mode uses is interpolated: each varying costs every fragment.
 #if WIREFRAME
 out vec3 vBarycentric;
@@ -42,8 +46,12 @@ void main() {
   vec4 world = MODEL_MATRIX * vec4(aPosition, 1.0);
   vWorldPosition = world.xyz;
   vNormal = normalize(NORMAL_MATRIX * aNormal);
+#if MESH_UVS
   vUv = aUv;
+#endif
+#if VERTEX_COLORS
   vColor = aColor;
+#endif
 #if WIREFRAME
   vBarycentric = aBarycentric;
 #endif

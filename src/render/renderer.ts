@@ -252,9 +252,9 @@ export class Renderer {
     if (linked) this.programs.set(this.programKey(this.mode, false, [0, 0, 0], 0), { program: linked, id: this.nextProgramId++ });
   }
 
-  private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false): string {
+  private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false, colors = true): string {
     if (this.stageFiles) return `stages${this.stageSet}:${mode}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}`;
-    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}${instanced ? '+inst' : ''}`;
+    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}${instanced ? '+inst' : ''}${colors ? '' : '+nocol'}`;
   }
 
   /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
@@ -262,13 +262,15 @@ export class Renderer {
     return this.programEntry(mode, wire, lights, maps).program;
   }
 
-  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false): { program: Program; id: number } {
+  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false, colors = true): { program: Program; id: number } {
     if (this.stageFiles) wire = instanced = false;
-    const key = this.programKey(mode, wire, lights, maps, instanced);
+    // User stages may read aColor whatever the mesh has.
+    if (this.stageFiles) colors = true;
+    const key = this.programKey(mode, wire, lights, maps, instanced, colors);
     let entry = this.programs.get(key);
     if (!entry) {
       const files = this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')];
-      const p = new Program(this.ctx, files, this.programOptions(mode, wire, lights, maps, instanced));
+      const p = new Program(this.ctx, files, this.programOptions(mode, wire, lights, maps, instanced, colors));
       p.compile();
       p.check();
       entry = { program: this.checkFrameBlock(p), id: this.nextProgramId++ };
@@ -279,13 +281,13 @@ export class Renderer {
     return entry;
   }
 
-  private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false) {
+  private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false, colors = true) {
     return {
-      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps, HARDWARE_LOD: this.anisotropy > 1, INSTANCED: instanced },
+      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps, HARDWARE_LOD: this.anisotropy > 1, INSTANCED: instanced, VERTEX_COLORS: colors },
       includes: SHADER_FILES,
       attributeLocations: { ...ATTRIBUTE_LOCATIONS, ...INSTANCE_LOCATIONS },
       blockBindings: { Frame: FRAME_BINDING },
-      label: `${this.stageFiles ? 'stages' : 'mesh'} (${this.programKey(mode, wire, lights, maps, instanced)})`,
+      label: `${this.stageFiles ? 'stages' : 'mesh'} (${this.programKey(mode, wire, lights, maps, instanced, colors)})`,
     };
   }
 
@@ -425,7 +427,9 @@ export class Renderer {
       for (const d of grouped) items.push(d);
     }
     for (const item of [...items, ...transparent]) {
-      const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), item.instances !== undefined);
+      // Meshes without vertex colours get programs that do not carry the (white) colour
+      // from vertex to fragment: every varying costs each small triangle's setup.
+      const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), item.instances !== undefined, item.mesh.geometry.hasAttribute('aColor'));
       item.program = e.program;
       item.programId = e.id;
     }

@@ -48,8 +48,8 @@ const char* modeName(LightingMode m) {
   return "phong";
 }
 
-std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int maps, bool aniso) {
-  return std::string(modeName(mode)) + (wire ? "+wire" : "") + "/" + std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]) + "/maps" + std::to_string(maps) + (aniso ? "+aniso" : "");
+std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int maps, bool aniso, bool colors) {
+  return std::string(modeName(mode)) + (wire ? "+wire" : "") + "/" + std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]) + "/maps" + std::to_string(maps) + (aniso ? "+aniso" : "") + (colors ? "" : "+nocol");
 }
 
 /** Six inward planes from a view-projection matrix (Gribb & Hartmann), as src/render/frustum.ts. */
@@ -170,15 +170,18 @@ Texture& Renderer::heightMap() {
   return *heightMap_;
 }
 
-std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(LightingMode m, bool wire, const LightCounts& lights, int maps) {
+std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(LightingMode m, bool wire, const LightCounts& lights, int maps, bool colors) {
   const bool staged = !stages_.empty();
   wire = wire && !staged;
-  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(m, wire, lights, maps, anisotropy > 1);
+  // User stages may read aColor whatever the mesh has.
+  colors = colors || staged;
+  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(m, wire, lights, maps, anisotropy > 1, colors);
   auto it = programs_.find(key);
   if (it != programs_.end()) return it->second;
   ProgramOptions o;
   o.defines = {{"MODE", std::to_string(static_cast<int>(m))}, {"WIREFRAME", wire ? "1" : "0"}, {"NUM_DIRECTIONAL", std::to_string(lights[0])},
-               {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}, {"HARDWARE_LOD", anisotropy > 1 ? "1" : "0"}, {"INSTANCED", "0"}};
+               {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}, {"HARDWARE_LOD", anisotropy > 1 ? "1" : "0"}, {"INSTANCED", "0"},
+               {"VERTEX_COLORS", colors ? "1" : "0"}};
   o.includes = includes_;
   o.label = (staged ? "stages (" : "mesh (") + key + ")";
   o.attributeLocations = ATTRIBUTE_LOCATIONS;
@@ -285,7 +288,8 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
   }
   for (auto* list : {&items, &transparent}) {
     for (auto& item : *list) {
-      auto& entry = programEntry(mode, wireframe, counts, mapBits(*item.material));
+      // Meshes without vertex colours do not carry the (white) colour to the fragments.
+      auto& entry = programEntry(mode, wireframe, counts, mapBits(*item.material), item.mesh->geometry.hasAttribute("aColor"));
       item.program = entry.first.get();
       item.programId = entry.second;
       // Uploads happen here, before the draws: creating a texture binds behind the cache.

@@ -95,7 +95,7 @@ class Renderer {
   bool overlay() const { return wireframe && stages_.empty(); }
   Texture& heightMap();
   /** The program for a key and its creation order (the draw list sorts by it), linked on first use. */
-  std::pair<std::unique_ptr<Program>, int>& programEntry(LightingMode mode, bool wire, const LightCounts& lights, int maps);
+  std::pair<std::unique_ptr<Program>, int>& programEntry(LightingMode mode, bool wire, const LightCounts& lights, int maps, bool colors = true);
   /** Culls, sorts and binds the frame; returns the opaque and the transparent draws. */
   std::pair<std::vector<DrawItem>, std::vector<DrawItem>> prepare(Scene& scene, Camera& camera, Framebuffer* target, int width, int height);
   std::unique_ptr<Program> idProgram_;
