@@ -16,6 +16,8 @@ export interface FBXNode {
   children: FBXNode[];
   /** Binary property type codes (`I`, `L`, `D`, `S`, `d`...), one per prop, when read from a binary file. */
   types?: string;
+  /** For `P` nodes read from a binary file: each property's byte offset (its type code), so one value can be patched in place. */
+  at?: number[];
 }
 
 export type FBXFormat = 'binary' | 'binary-be' | 'ascii';
@@ -138,8 +140,10 @@ class BinaryReader {
     if (count > listLen) throw new FBXFormatError(`node ${name} at byte ${at}: ${count} properties cannot fit in ${listLen} bytes`);
     const props: FBXValue[] = [];
     let types = '';
+    const offsets = name === 'P' ? ([] as number[]) : undefined;
     for (let i = 0; i < count; i++) {
       types += String.fromCharCode(this.b[p] ?? 0);
+      offsets?.push(p);
       const r = this.prop(p, propsEnd, name);
       props.push(r.value);
       p = r.end;
@@ -154,7 +158,7 @@ class BinaryReader {
       children.push(r.node);
       p = r.end;
     }
-    return { node: { name, props, children, types }, end };
+    return { node: { name, props, children, types, ...(offsets ? { at: offsets } : {}) }, end };
   }
 
   private prop(at: number, limit: number, owner: string): { value: FBXValue; end: number } {

@@ -141,6 +141,9 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   const upAxisEntry = child(doc.nodes.find((n) => n.name === 'GlobalSettings'), 'Properties70')?.children.find(
     (p) => p.name === 'P' && p.props[0] === 'UpAxis' && num(p.props[4], 1) === 2,
   );
+  // A binary file needs only its four bytes changed: rewriting a large Z-up file whole took
+  // longer than FBXLoader's own parse of it.
+  const patchAt = upAxisEntry && !repaired && doc.format === 'binary' && upAxisEntry.types?.[4] === 'I' ? upAxisEntry.at?.[4] : undefined;
   if (upAxisEntry) {
     upAxisEntry.props[4] = 1;
     if (upAxisEntry.types) upAxisEntry.types = upAxisEntry.types.slice(0, 4) + 'I' + upAxisEntry.types.slice(5);
@@ -149,9 +152,13 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   const embedded = readEmbedded(doc);
   // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
   // ASCII files go to it as a binary rewrite of the tree we read.
-  const rewrite = repaired || doc.format === 'ascii' || upAxisEntry !== undefined;
+  const rewrite = repaired || doc.format === 'ascii' || (upAxisEntry !== undefined && patchAt === undefined);
   if (rewrite && doc.format === 'ascii') binaryNames(doc);
-  const out = rewrite ? writeFBXBinary(doc.nodes, 7400) : bytes;
+  let out = rewrite ? writeFBXBinary(doc.nodes, 7400) : bytes;
+  if (!rewrite && patchAt !== undefined) {
+    out = bytes.slice();
+    new DataView(out.buffer, out.byteOffset, out.byteLength).setInt32(patchAt + 1, 1, true);
+  }
   return {
     info,
     bytes: out.buffer.slice(out.byteOffset, out.byteOffset + out.byteLength) as ArrayBuffer,
