@@ -72,6 +72,14 @@ const rgb = (c: ThreeColor | undefined, scale = 1): RGB | undefined => (c ? [c.r
 export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted {
   const materials = new Map<ThreeMaterial, Material>();
   const geometries = new Map<BufferGeometry, ReturnType<typeof convertGeometry>>();
+  // The preflight's geometry notes by the name FBXLoader gives the object (three's
+  // sanitizeNodeName: spaces become _, and []./: go), the first of a name winning; looked
+  // up once per mesh, so a scene of thousands of meshes does not scan them all each time.
+  const geometryInfo = new Map<string, GeometryInfo>();
+  for (const i of ctx.geometries) {
+    const name = i.name.replace(/\s/g, '_').replace(/[[\]./:]/g, '');
+    if (!geometryInfo.has(name)) geometryInfo.set(name, i);
+  }
   const nodes = new Map<Object3D, Node>();
   const textures: TextureRequest[] = [];
   const stats = { meshes: 0, triangles: 0, vertices: 0 };
@@ -215,8 +223,7 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     stats.meshes++;
     stats.triangles += count / 3;
     stats.vertices += entry.geometry.vertexCount;
-    // FBXLoader names objects through three's sanitizeNodeName: spaces become _, and []./: go.
-    const info = ctx.geometries.find((i) => i.name.replace(/\s/g, '_').replace(/[[\]./:]/g, '') === o.name);
+    const info = geometryInfo.get(o.name);
     const modes = info ? `; normals ${info.normals ?? 'none'}, UVs ${info.uvs.join(' + ') || 'none'}${info.colors ? `, colours ${info.colors}` : ''}` : '';
     ctx.diagnostics.info(
       'FBX_MESH',

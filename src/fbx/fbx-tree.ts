@@ -220,7 +220,9 @@ class BinaryReader {
 }
 
 function typedArray(type: string, raw: Uint8Array, le: boolean): FBXArray {
-  const buf = raw.buffer.slice(raw.byteOffset, raw.byteOffset + raw.byteLength);
+  // `raw` is always a fresh copy (sliced or inflated), so its buffer can be kept as it is.
+  const whole = raw.byteOffset === 0 && raw.byteLength === raw.buffer.byteLength;
+  const buf = whole ? (raw.buffer as ArrayBuffer) : raw.buffer.slice(raw.byteOffset, raw.byteOffset + raw.byteLength);
   if (!le) {
     const size = type === 'd' || type === 'l' ? 8 : type === 'b' || type === 'c' ? 1 : 4;
     const u = new Uint8Array(buf);
