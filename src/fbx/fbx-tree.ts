@@ -146,6 +146,7 @@ class BinaryReader {
       offsets?.push(p);
       const r = this.prop(p, propsEnd, name);
       props.push(r.value);
+      if (r.lazy) lazyProp(props, props.length - 1, r.lazy);
       p = r.end;
     }
     p = propsEnd;
@@ -161,7 +162,7 @@ class BinaryReader {
     return { node: { name, props, children, types, ...(offsets ? { at: offsets } : {}) }, end };
   }
 
-  private prop(at: number, limit: number, owner: string): { value: FBXValue; end: number } {
+  private prop(at: number, limit: number, owner: string): { value: FBXValue; end: number; lazy?: () => FBXValue } {
     if (at >= limit) throw new FBXFormatError(`node ${owner}: property list ends early at byte ${at}`);
     const type = String.fromCharCode(this.b[at]!);
     const p = at + 1;
@@ -202,12 +203,24 @@ class BinaryReader {
         } else if (encoding === 1) {
           // Deflate expands at most ~1032:1; a larger claim is a lie we need not allocate for.
           if (bytes > clen * 1032 + 1024) throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} claims an impossible size`);
-          try {
-            raw = unzlibSync(this.b.subarray(dataAt, dataAt + clen), { out: new Uint8Array(bytes) });
-          } catch (e) {
-            throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} is damaged (${(e as Error).message})`);
-          }
-          if (raw.length !== bytes) throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} inflates to ${raw.length} bytes, expected ${bytes}`);
+          // Inflated when first read: FBXLoader inflates every array again for itself, and
+          // valo reads few of them (skins, curves, blend shapes); inflateAll() checks them all.
+          const b = this.b;
+          const le = this.le;
+          const lazy = () => {
+            let inflated: Uint8Array;
+            try {
+              inflated = unzlibSync(b.subarray(dataAt, dataAt + clen), { out: new Uint8Array(bytes) });
+            } catch (e) {
+              throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} is damaged (${(e as Error).message})`);
+            }
+            if (inflated.length !== bytes) throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} inflates to ${inflated.length} bytes, expected ${bytes}`);
+            return typedArray(type, inflated, le);
+          };
+          // Small arrays are cheaper to inflate than to defer (a deferred one makes its
+          // property list a slow, accessor-holding array).
+          if (bytes < LAZY_BYTES) return { value: lazy(), end: dataAt + clen };
+          return { value: EMPTY[type]!, lazy, end: dataAt + clen };
         } else {
           throw new FBXFormatError(`node ${owner}: array at byte ${at} has unknown encoding ${encoding}`);
         }
@@ -216,6 +229,37 @@ class BinaryReader {
       default:
         throw new FBXFormatError(`node ${owner}: unknown property type 0x${this.b[at]!.toString(16)} at byte ${at}`);
     }
+  }
+}
+
+/** Compressed arrays of at least this many bytes are inflated when first read. */
+const LAZY_BYTES = 64 * 1024;
+const EMPTY: Record<string, FBXArray> = { f: new Float32Array(0), d: new Float64Array(0), l: new BigInt64Array(0), i: new Int32Array(0), b: new Uint8Array(0), c: new Uint8Array(0) };
+
+/** A property that becomes its value when first read (or written). */
+function lazyProp(props: FBXValue[], i: number, make: () => FBXValue): void {
+  const settle = (value: FBXValue) => Object.defineProperty(props, i, { value, writable: true, enumerable: true, configurable: true });
+  Object.defineProperty(props, i, {
+    enumerable: true,
+    configurable: true,
+    get() {
+      const v = make();
+      settle(v);
+      return v;
+    },
+    set(v: FBXValue) {
+      settle(v);
+    },
+  });
+}
+
+/** Reads every property, so a damaged compressed array anywhere throws its FBXFormatError now. */
+export function inflateAll(nodes: readonly FBXNode[]): void {
+  const stack = [...nodes];
+  while (stack.length) {
+    const n = stack.pop()!;
+    for (let i = 0; i < n.props.length; i++) void n.props[i];
+    stack.push(...n.children);
   }
 }
 

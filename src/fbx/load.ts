@@ -9,7 +9,7 @@ import { convertObject3D } from './convert.js';
 import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
-import { baseName, preflight, type FileInfo } from './preflight.js';
+import { baseName, checkArrays, preflight, type FileInfo } from './preflight.js';
 import { animationPose, type AnimationPoseOptions } from './animation.js';
 import { skinDeformers } from './skin.js';
 import { resolveTextures, type TextureReport } from './textures.js';
@@ -144,6 +144,7 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   try {
     run = runFBXLoader(pre.bytes);
   } catch (first) {
+    checkArrays(pre, file);
     if (pre.repaired || pre.info.format === 'ascii') throw loaderError(file, first, d.entries);
     // FBXLoader misreads some valid binary layouts that our reader handles; hand it our rewrite.
     try {
@@ -193,6 +194,10 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
     );
     ctx.diagnostics.merge(d);
     return { file, info, root, ...stats, textures: reports, repaired: pre.repaired };
+  } catch (e) {
+    // A damaged array valo read for itself (skins, curves) is reported as the damage it is.
+    if (!(e instanceof FBXLoadError)) checkArrays(pre, file);
+    throw e;
   } finally {
     run.release();
   }

@@ -1,4 +1,4 @@
-import { FBXFormatError, child, properties, readFBXTree, sniffFormat, type FBXDocument, type FBXFormat, type FBXNode, type FBXValue } from './fbx-tree.js';
+import { FBXFormatError, child, inflateAll, properties, readFBXTree, sniffFormat, type FBXDocument, type FBXFormat, type FBXNode, type FBXValue } from './fbx-tree.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
 
@@ -45,6 +45,8 @@ export interface GeometryInfo {
 
 export interface PreflightResult {
   info: FileInfo;
+  /** The file as messages name it: `binary FBX 7400`. */
+  what: string;
   /** What FBXLoader should parse: the original bytes, or a repaired binary rewrite. */
   bytes: ArrayBuffer;
   repaired: boolean;
@@ -90,6 +92,25 @@ function objectName(v: FBXValue | undefined): string {
  * units; refuses what FBXLoader cannot read with a message saying what to do; and removes
  * what would make FBXLoader throw, recording each repair. Throws FBXLoadError.
  */
+function damagedError(file: string, what: string, e: unknown): FBXLoadError {
+  const why = e instanceof FBXFormatError ? e.message : String(e);
+  return new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: ${why}. Export it again, and make sure it was copied as a binary file, not as text.`, [], { cause: e });
+}
+
+/**
+ * Compressed arrays are inflated when first read; when a later step fails, this reads
+ * them all, so a damaged one is reported as such, with its byte, rather than as whatever
+ * it broke downstream. Returns normally when the file's arrays are whole.
+ */
+export function checkArrays(pre: PreflightResult, file: string): void {
+  try {
+    inflateAll(pre.tree.nodes);
+  } catch (e) {
+    if (e instanceof FBXFormatError) throw damagedError(file, pre.what, e);
+    throw e;
+  }
+}
+
 export function preflight(input: ArrayBuffer | Uint8Array, file: string): PreflightResult {
   const bytes = input instanceof Uint8Array ? input : new Uint8Array(input);
   const kind = sniffFormat(bytes);
@@ -125,8 +146,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   try {
     doc = readFBXTree(bytes);
   } catch (e) {
-    const why = e instanceof FBXFormatError ? e.message : String(e);
-    throw new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: ${why}. Export it again, and make sure it was copied as a binary file, not as text.`, [], { cause: e });
+    throw damagedError(file, what, e);
   }
   if (!doc.nodes.some((n) => n.name === 'Objects' || n.name === 'FBXHeaderExtension' || n.name === 'GlobalSettings')) {
     throw new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: it holds no FBX header, settings or objects (it may be truncated). Export it again.`);
@@ -161,6 +181,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   }
   return {
     info,
+    what,
     bytes: out.buffer.slice(out.byteOffset, out.byteOffset + out.byteLength) as ArrayBuffer,
     repaired,
     tree: doc,
