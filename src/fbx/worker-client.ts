@@ -7,18 +7,48 @@ import type { WorkerRequest, WorkerResponse } from './worker-protocol.js';
 
 const DEFAULT_TIMEOUT = 120_000;
 
+/**
+ * A worker that finished a load well waits for the next one: its compiled code (FBXLoader's
+ * parser above all) stays warm, where a fresh worker runs the first parse of every load in
+ * the interpreter (Samba Dancing: 880 ms in a new worker, about half that in a warm one).
+ * A load that fails, is cancelled or times out takes its worker with it, so a hostile file
+ * cannot affect the next load; loads at the same time get workers of their own.
+ */
+let idle: Worker | null = null;
+let idleTimer: ReturnType<typeof setTimeout> | undefined;
+/** An idle worker is let go after this long, and its memory with it. */
+const IDLE_MS = 60_000;
+
+function takeWorker(): Worker {
+  clearTimeout(idleTimer);
+  const w = idle ?? new FBXWorker();
+  idle = null;
+  return w;
+}
+
+function returnWorker(w: Worker): void {
+  if (idle) return w.terminate();
+  idle = w;
+  idleTimer = setTimeout(() => {
+    idle?.terminate();
+    idle = null;
+  }, IDLE_MS);
+}
+
 /** Runs the load in a Web Worker and rebuilds the scene on this thread from what it transfers. */
 export async function loadInWorker(input: LoadInput, options: LoadOptions): Promise<LoadResult> {
   if (options.signal?.aborted) throw abortError();
   const inputs = await readInputs(input, options.maxBytes);
-  const worker: Worker = new FBXWorker();
+  const worker: Worker = takeWorker();
   const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT;
   return new Promise<LoadResult>((resolve, reject) => {
     let timer: ReturnType<typeof setTimeout> | undefined;
-    const finish = () => {
+    const finish = (ok = false) => {
       clearTimeout(timer);
       options.signal?.removeEventListener('abort', onAbort);
-      worker.terminate();
+      worker.onmessage = worker.onerror = null;
+      if (ok) returnWorker(worker);
+      else worker.terminate();
     };
     const onAbort = () => {
       finish();
@@ -36,7 +66,7 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
     worker.onmessage = (e: MessageEvent<WorkerResponse>) => {
       const m = e.data;
       if (m.type === 'progress') return options.onProgress?.(m.progress);
-      finish();
+      finish(m.type === 'done');
       if (m.type === 'error') {
         const err = m.error;
         reject(err.file !== undefined ? new FBXLoadError(err.code, err.file, err.message.replace(`${err.file}: `, ''), err.diagnostics ?? []) : new ValoError(err.code, err.message));

@@ -1,6 +1,7 @@
 /// <reference lib="webworker" />
-// The FBX parse, off the page's main thread. One worker per load: cancelling or a time-out
-// terminates it, and a hostile file cannot affect the next load.
+// The FBX parse, off the page's main thread. A worker takes one load at a time and, after a
+// load that went well, the next (worker-client.ts); a failed, cancelled or timed-out load
+// terminates it, so a hostile file cannot affect the next load.
 import { ValoError } from '../errors.js';
 import { FBXLoadError } from './diagnostics.js';
 import { loadInProcess } from './load.js';

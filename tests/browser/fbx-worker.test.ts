@@ -72,3 +72,29 @@ test('textures given as files are decoded in the worker and arrive as images', a
   expect(map.image).toBeInstanceOf(ImageBitmap);
   expect(map.image.width).toBe(4);
 });
+
+test('a worker that loaded a file well takes the next load; one that failed is not used again', async () => {
+  const made: Worker[] = [];
+  const Original = globalThis.Worker;
+  globalThis.Worker = class extends Original {
+    constructor(...args: ConstructorParameters<typeof Worker>) {
+      super(...args);
+      made.push(this);
+    }
+  };
+  try {
+    const good = buildFBX({ nodes: [{ name: 'Tri', mesh: { positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], polygons: [[0, 1, 2]] } }] });
+    const before = made.length;
+    await loadFBX([{ name: 'a.fbx', data: good.slice(0) }]);
+    await loadFBX([{ name: 'b.fbx', data: good.slice(0) }]);
+    // At most one worker for both (none when an earlier test left one waiting).
+    expect(made.length - before).toBeLessThanOrEqual(1);
+    await expect(loadFBX([{ name: 'bad.fbx', data: new TextEncoder().encode('not a model').buffer }])).rejects.toBeInstanceOf(FBXLoadError);
+    const afterFailure = made.length;
+    await loadFBX([{ name: 'c.fbx', data: good.slice(0) }]);
+    // The failed load took its worker with it; the next one starts afresh.
+    expect(made.length).toBe(afterFailure + 1);
+  } finally {
+    globalThis.Worker = Original;
+  }
+});
