@@ -461,14 +461,19 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
   for (const grp of g.groups) {
     groupOf.fill(grp.materialIndex ?? 0, Math.max(0, Math.floor(grp.start / 3)), Math.min(tris, Math.floor((grp.start + grp.count) / 3)));
   }
-  const order = Array.from({ length: tris }, (_, t) => t)
-    .filter((t) => keep[t])
-    .sort((a, b) => groupOf[a]! - groupOf[b]! || a - b);
-  for (const at of attributes) {
-    const size = at.size * 3;
-    const out = new (at.data.constructor as { new (n: number): Float32Array | Uint16Array })(order.length * size);
-    order.forEach((t, o) => out.set(at.data.subarray(t * size, (t + 1) * size), o * size));
-    at.data = out;
+  const order = materialOrder(groupOf, keep);
+  // Already in order with nothing dropped (most meshes): no copies.
+  if (order.length !== tris || order.some((t, o) => t !== o)) {
+    for (const at of attributes) {
+      const size = at.size * 3;
+      const out = new (at.data.constructor as { new (n: number): Float32Array | Uint16Array })(order.length * size);
+      const src = at.data;
+      for (let o = 0; o < order.length; o++) {
+        const from = order[o]! * size, to = o * size;
+        for (let k = 0; k < size; k++) out[to + k] = src[from + k]!;
+      }
+      at.data = out;
+    }
   }
   count = order.length * 3;
   const ranges: { start: number; count: number; materialIndex: number }[] = [];
@@ -493,6 +498,18 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
     return [{ name: m.name, position: out, relative: g.morphTargetsRelative, weight: weights[i]! }];
   });
   return { geometry, morph, ranges };
+}
+
+/** The kept triangles ordered by material, stably (a counting sort: meshes run to millions of triangles). */
+function materialOrder(groupOf: Int32Array, keep: ArrayLike<boolean | number>): Int32Array {
+  const values = [...new Set(groupOf)].sort((a, b) => a - b);
+  const slot = new Map(values.map((v, i) => [v, i]));
+  const counts = new Int32Array(values.length + 1);
+  for (let t = 0; t < groupOf.length; t++) if (keep[t]) counts[slot.get(groupOf[t]!)! + 1]!++;
+  for (let i = 1; i < counts.length; i++) counts[i]! += counts[i - 1]!;
+  const order = new Int32Array(counts[values.length]!);
+  for (let t = 0; t < groupOf.length; t++) if (keep[t]) order[counts[slot.get(groupOf[t]!)!]!++] = t;
+  return order;
 }
 
 function flatNormals(p: Float32Array): Float32Array {
