@@ -230,7 +230,13 @@ export class Program implements GLResource {
         (to as Map<string, unknown>).clear();
         for (const [k, v] of from as Map<string, unknown>) (to as Map<string, unknown>).set(k, v);
       }
-      for (const p of this.emulation.programs) for (const [k, v] of p.uniformBlocks) if (!this.uniformBlocks.has(k)) this.uniformBlocks.set(k, v);
+      // Every pass's names are here too (a uniform only the control shader reads, say), so
+      // has() answers for the whole chain; setUniform and bindTexture reach every pass.
+      for (const p of this.emulation.programs) {
+        for (const [k, v] of p.uniformBlocks) if (!this.uniformBlocks.has(k)) this.uniformBlocks.set(k, v);
+        for (const [k, v] of p.uniforms) if (!this.uniforms.has(k) && !k.startsWith('_valo_')) this.uniforms.set(k, v);
+        for (const [k, v] of p.samplers) if (!this.samplers.has(k) && !k.startsWith('_valo_')) this.samplers.set(k, v);
+      }
       this.checked = true;
       return;
     }

@@ -523,7 +523,7 @@ export class Renderer {
       if (source) program.bindTexture(sampler, this.texture(source).handle);
     }
     if (program.emulation) {
-      if (program.uniforms.has('uHeightMap') || program.emulation.programs.some((p) => p.samplers.has('uHeightMap'))) program.bindTexture('uHeightMap', this.heightMapTexture().handle);
+      if (program.samplers.has('uHeightMap')) program.bindTexture('uHeightMap', this.heightMapTexture().handle);
       const g = item.mesh.geometry;
       program.emulation.draw({ vertexArray: item.gpu.vao.handle, vertexCount: g.vertexCount, indices: g.indices, start: submesh.start, count: submesh.count });
     } else if (this.stageFiles) {

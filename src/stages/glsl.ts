@@ -35,14 +35,38 @@ const MARKER = /^\s*#\s*line\s+(\d+)\s*$/;
  */
 export function parseStage(file: ShaderFile, stage: ShaderStage, options: StageSourceOptions): ParsedStage {
   const assembled = assembleSource(file, { prologue: [], defines: options.defines, includes: options.includes });
-  // Comments go first (newlines kept), so no marker lands inside one.
+  // Comments go first (newlines kept), so no marker lands inside one; a line continued
+  // with a backslash is joined to the next (which is left empty), for the same reason.
   const uncommented = preprocessComments(assembled.text).split('\n');
+  for (let i = 0; i < uncommented.length; i++) {
+    let j = i;
+    while (uncommented[i]!.endsWith('\\') && j + 1 < uncommented.length) {
+      j++;
+      uncommented[i] = uncommented[i]!.slice(0, -1) + uncommented[j]!;
+      uncommented[j] = '';
+    }
+    i = j;
+  }
   const marked = uncommented.map((text, i) => `#line ${i + 1}\n${text}`).join('\n');
   let expanded: string;
   try {
-    expanded = preprocess(marked, { preserve: { line: () => true } });
+    expanded = preprocess(marked, { preserve: { line: () => true, error: () => true } });
   } catch (e) {
-    throw syntaxError(file, stage, assembled.lines, e, 'preprocessor');
+    // The error's line counts the marked text: the marker above it names the source line.
+    const markedLines = marked.split('\n');
+    const at = (e as { location?: { start?: { line?: number } } }).location?.start?.line ?? 0;
+    let source = 0;
+    for (let k = Math.min(at, markedLines.length) - 1; k >= 0 && !source; k--) source = Number(MARKER.exec(markedLines[k]!)?.[1] ?? 0);
+    throw syntaxError(file, stage, assembled.lines, { message: (e as Error).message, location: { start: { line: source } } }, 'preprocessor');
+  }
+  // #error stops the compile, as a driver's preprocessor would.
+  const stop = expanded.split('\n').findIndex((l) => /^\s*#\s*error\b/.test(l));
+  if (stop >= 0) {
+    const before = expanded.split('\n').slice(0, stop);
+    let source = 0;
+    for (let k = before.length - 1; k >= 0 && !source; k--) source = Number(MARKER.exec(before[k]!)?.[1] ?? 0);
+    const text = expanded.split('\n')[stop]!.trim();
+    throw syntaxError(file, stage, assembled.lines, { message: text, location: { start: { line: source } } }, 'preprocessor');
   }
   const lines: SourceLine[] = [];
   const text: string[] = [];
@@ -68,7 +92,9 @@ export function parseStage(file: ShaderFile, stage: ShaderStage, options: StageS
 function syntaxError(file: ShaderFile, stage: ShaderStage, lines: SourceLine[], e: unknown, kind: string): ShaderError {
   const err = e as { message?: string; location?: { start?: { line?: number } } };
   const at = err.location?.start?.line ?? 0;
-  const src = lines[at - 1];
+  // Lines valo put there (defines) are no place to send the user.
+  const found = lines[at - 1];
+  const src = found && found.file !== '<prologue>' ? found : undefined;
   const first = (err.message ?? String(e)).split('\n')[0]!;
   const where = src && src.line > 0 ? `${src.file}:${src.line}` : file.name;
   return new ShaderError('SHADER_COMPILE', `${where}: ${stage} shader ${kind} error: ${first}` + (src ? `\n  ${src.line} | ${src.text}` : ''), {

@@ -121,6 +121,8 @@ export function readInterface(parsed: ParsedStage, options: { keepOutputs?: bool
     }
     if (spec.quantifier?.length) throw unsupported(parsed, node, 'an array type specifier on a varying', 'Put the brackets after the name (`in vec3 vNormal[];`).');
     const interpolation = words.find((w) => w && INTERPOLATION.has(w)) ?? '';
+    // GLSL ES 3.00 reserves the word; WebGL2 interpolates with perspective only.
+    if (interpolation === 'noperspective') throw unsupported(parsed, node, 'noperspective interpolation', 'WebGL2 has none; use smooth (the default) or flat.');
     for (const d of decl.declarations) {
       const dims = d.quantifier ?? [];
       if (dims.length > 1) throw unsupported(parsed, node, `the array of arrays ${d.identifier.identifier}`, 'Use one dimension, the per-vertex one.');
@@ -134,7 +136,13 @@ export function readInterface(parsed: ParsedStage, options: { keepOutputs?: bool
         node,
       });
     }
-    if (keep) return;
+    if (keep) {
+      // Integer outputs that reach the fragment shader must be flat in GLSL ES.
+      if (dir === 'out' && !interpolation && VARYING_TYPES[typeName as VaryingType].kind !== 'float') {
+        decl.specified_type.qualifiers = [{ type: 'keyword', token: 'flat', whitespace: ' ' } as AstNode as never, ...qualifiers];
+      }
+      return;
+    }
     // The varying becomes a plain global of the same type; sizes of per-vertex arrays are
     // set by the stage's rewriter.
     const rest = qualifiers.filter((q) => {

@@ -12,7 +12,7 @@
 //             slot-th emitted vertex; strips are assembled into an index buffer and drawn.
 // Transform feedback can hold only so many components, so a pass whose records are wider
 // runs once per chunk of texels.
-import { ShaderError, type ShaderStage } from '../errors.js';
+import { ShaderError, ValoError, type ShaderStage } from '../errors.js';
 import type { GLContext, GLResource } from '../gl/context.js';
 import { Program, type ProgramOptions, type UniformValue } from '../gl/program.js';
 import { stageFromFileName, type ShaderFile } from '../gl/shader-source.js';
@@ -82,6 +82,7 @@ export class StagePipeline implements GLResource {
   readonly description: string;
   readonly lastDraw: StageDrawStats = { patches: 0, domainPoints: 0, generated: 0, drawn: 0 };
   private readonly perChunk: number;
+  private readonly label: string;
   private readonly vertex: Pass;
   private readonly control?: Pass & { source: ControlCapture };
   private readonly evaluation?: Pass & { source: EvaluationPass };
@@ -91,6 +92,8 @@ export class StagePipeline implements GLResource {
   private textures = new Map<string, WebGLTexture | null>();
   private scratch = new Map<string, Scratch>();
   private indexTextures = new WeakMap<Uint16Array | Uint32Array, { texture: WebGLTexture; rows: number }>();
+  /** Every index texture made, so dispose() can free them (the WeakMap cannot be walked). */
+  private indexTextureList: WebGLTexture[] = [];
   private emptyVao: WebGLVertexArrayObject | null = null;
   private domainVao: WebGLVertexArrayObject | null = null;
   private domainBuffer: WebGLBuffer | null = null;
@@ -107,13 +110,18 @@ export class StagePipeline implements GLResource {
     options: ProgramOptions,
   ) {
     const gl = ctx.gl;
-    this.perChunk = Math.max(1, Math.floor((gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS) as number) / 4));
+    // One texel a varying: as many as one transform feedback captures, and as the vertex
+    // shader can output beside gl_Position.
+    const tf = (gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS) as number) / 4;
+    const varyings = Math.min(gl.getParameter(gl.MAX_VARYING_VECTORS) as number, (gl.getParameter(gl.MAX_VERTEX_OUTPUT_COMPONENTS) as number) / 4) - 1;
+    this.perChunk = Math.max(1, Math.floor(Math.min(tf, varyings)));
     const byStage = new Map<ShaderStage, ShaderFile>();
     for (const f of files) byStage.set(stageFromFileName(f.name), f);
     const file = (s: ShaderStage) => byStage.get(s);
     const vert = file('vertex')!, frag = file('fragment')!;
     const tesc = file('tess-control'), tese = file('tess-evaluation'), geom = file('geometry');
     const label = options.label ?? files.map((f) => f.name).join('+');
+    this.label = label;
     if (tesc && !tese) throw missing(label, `${tesc.name} has no tessellation evaluation shader to go with it; add a .tese file.`);
     if (tese && !tesc) {
       throw new ShaderError('STAGE_UNSUPPORTED', `${tese.name}: valo's WebGL2 emulation needs a tessellation control shader (.tesc) before the evaluation shader; add one that sets the levels.`, {
@@ -322,6 +330,12 @@ export class StagePipeline implements GLResource {
   private scratchFor(key: string, texels: number): Scratch {
     const gl = this.ctx.gl;
     const rows = Math.max(1, Math.ceil(texels / RECORD_TEXTURE_WIDTH));
+    if (rows > this.ctx.caps.maxTextureSize) {
+      throw new ValoError(
+        'STAGE_TOO_LARGE',
+        `${this.label}: one draw through the emulated stages needs ${texels} record texels, more than a ${RECORD_TEXTURE_WIDTH} × ${this.ctx.caps.maxTextureSize} texture holds; lower the tessellation levels or max_vertices, or split the mesh.`,
+      );
+    }
     const bytes = rows * RECORD_TEXTURE_WIDTH * 16;
     let s = this.scratch.get(key);
     if (!s) {
@@ -350,6 +364,7 @@ export class StagePipeline implements GLResource {
     const texture = this.ctx.gl.createTexture()!;
     this.uploadIndices(texture, indices);
     this.indexTextures.set(indices, { texture, rows: 0 });
+    this.indexTextureList.push(texture);
     return texture;
   }
 
@@ -478,6 +493,7 @@ export class StagePipeline implements GLResource {
     // Scratch objects died with the context; they are made again on the next draw.
     this.scratch.clear();
     this.indexTextures = new WeakMap();
+    this.indexTextureList = [];
     this.emptyVao = this.domainVao = this.drawVao = null;
     this.domainBuffer = this.domainIndexBuffer = this.drawIndexBuffer = null;
     this.domainIndexTexture = null;
@@ -486,11 +502,16 @@ export class StagePipeline implements GLResource {
 
   dispose(): void {
     const gl = this.ctx.gl;
-    for (const s of this.scratch.values()) {
-      gl.deleteBuffer(s.buffer);
-      gl.deleteTexture(s.texture);
-      this.ctx.state.forgetBuffer(s.buffer);
-      this.ctx.state.forgetTexture(s.texture);
+    const state = this.ctx.state;
+    const buffers = [...[...this.scratch.values()].map((s) => s.buffer), this.domainBuffer, this.domainIndexBuffer, this.drawIndexBuffer];
+    const textures = [...[...this.scratch.values()].map((s) => s.texture), ...this.indexTextureList, this.domainIndexTexture];
+    for (const b of buffers) if (b) (gl.deleteBuffer(b), state.forgetBuffer(b));
+    for (const t of textures) if (t) (gl.deleteTexture(t), state.forgetTexture(t));
+    for (const v of [this.emptyVao, this.domainVao, this.drawVao]) {
+      if (!v) continue;
+      // Unbind first so the cache does not skip binding a new vertex array of the same handle.
+      state.bindVertexArray(null);
+      gl.deleteVertexArray(v);
     }
     for (const p of this.all) p.dispose();
     this.restore();

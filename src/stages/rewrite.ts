@@ -200,47 +200,64 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
   });
   const barriers = statements.filter(isBarrier);
   if (!barriers.length) return { phases: 1, hoisted: [] };
-  // Locals declared at the top of main() outlive a barrier: give each invocation its own.
+  // A return before the last barrier would end only its phase here; GLSL forbids it.
+  const lastBarrier = statements.lastIndexOf(barriers[barriers.length - 1]!);
+  for (const st of statements.slice(0, lastBarrier)) {
+    walk(st, {
+      return_statement: {
+        enter(path) {
+          throw unsupported(parsed, path.node, 'a return before barrier()', 'GLSL allows barrier() only before any return in main().');
+        },
+      },
+    });
+  }
+  // Locals declared at the top of main() outlive a barrier: give each invocation its own,
+  // as a global array under a name of ours. Only the uses the parser bound to that
+  // declaration are renamed, so locals of inner blocks that shadow it keep their own.
+  const scope = parsed.ast.scopes.find((sc) => sc.name === 'main');
   const hoisted: { text: string; line: number }[] = [];
-  const names = new Set<string>();
-  for (let i = 0; i < statements.length; i++) {
-    const s = statements[i]!;
-    if (s.type !== 'declaration_statement' || s.declaration.type !== 'declarator_list') continue;
-    const list = s.declaration;
+  const uses = new Map<AstNode, string>();
+  const declared: { index: number; list: Node<'declarator_list'>; node: AstNode }[] = [];
+  statements.forEach((st, index) => {
+    if (st.type !== 'declaration_statement' || st.declaration.type !== 'declarator_list') return;
+    const list = st.declaration;
     const spec = list.specified_type.specifier.specifier;
     const type = spec.type === 'keyword' ? String(spec.token) : spec.type === 'identifier' || spec.type === 'type_name' ? spec.identifier : '';
-    if (!type || list.specified_type.qualifiers?.length) throw unsupported(parsed, s, 'this local declaration in a tessellation control main() with barrier()', 'Move it to the global scope.');
+    if (!type || list.specified_type.qualifiers?.length) throw unsupported(parsed, st, 'this local declaration in a tessellation control main() with barrier()', 'Move it to the global scope.');
     for (const d of list.declarations) {
-      if (d.quantifier?.length) throw unsupported(parsed, s, `the local array ${d.identifier.identifier} in a main() with barrier()`, 'Declare it in a function that main() calls, or as a global.');
-      names.add(d.identifier.identifier);
-      hoisted.push({ text: `${type} ${d.identifier.identifier}[${invocations}];`, line: s.location?.start.line ?? 1 });
+      if (d.quantifier?.length) throw unsupported(parsed, st, `the local array ${d.identifier.identifier} in a main() with barrier()`, 'Declare it in a function that main() calls, or as a global.');
+      const name = d.identifier.identifier;
+      hoisted.push({ text: `${type} _valo_l_${name}[${invocations}];`, line: st.location?.start.line ?? 1 });
+      for (const ref of scope?.bindings[name]?.references ?? []) if (ref !== d.identifier) uses.set(ref, name);
     }
-    // `T a = x, b;` becomes `a = x;`, on the lines the declaration had.
-    const assigns = list.declarations.filter((d) => d.initializer).map((d) => `${d.identifier.identifier} = ${generate(d.initializer!)};`);
-    const nl = newlinesIn(s);
+    declared.push({ index, list, node: st });
+  });
+  walk(main.body, {
+    identifier: {
+      enter(path) {
+        const name = uses.get(path.node);
+        if (name === undefined) return;
+        const replacement = parseExpression(`_valo_l_${name}[_valo_invocation]`) as Node<'postfix'>;
+        ((replacement.postfix as Node<'quantifier'>).rb as Node<'literal'>).whitespace = path.node.whitespace;
+        path.replaceWith(replacement);
+        path.skip();
+      },
+    },
+  });
+  // `T a = x, b;` becomes `_valo_l_a[_valo_invocation] = x;`, on the lines the declaration
+  // had (its initialisers already renamed above).
+  for (const { index, list, node } of declared.reverse()) {
+    const assigns = list.declarations.filter((d) => d.initializer).map((d) => `_valo_l_${d.identifier.identifier}[_valo_invocation] = ${generate(d.initializer!)};`);
+    const nl = newlinesIn(node);
     const replacement = assigns.length ? parseStatements(assigns.join(' ')) : [blankLines(0)];
     const last = replacement[replacement.length - 1]! as Node<'expression_statement'>;
     if (last.type === 'expression_statement') {
       last.semi.whitespace = '';
       const inside = replacement.reduce((n, r) => n + (generate(r).match(/\n/g) ?? []).length, 0);
       last.semi.whitespace = '\n'.repeat(Math.max(0, nl - inside)) + ' ';
-    }
-    else (last as unknown as Node<'literal'>).whitespace = '\n'.repeat(nl);
-    statements.splice(i, 1, ...replacement);
-    i += replacement.length - 1;
+    } else (last as unknown as Node<'literal'>).whitespace = '\n'.repeat(nl);
+    statements.splice(index, 1, ...replacement);
   }
-  walk(main.body, {
-    identifier: {
-      enter(path) {
-        if (!names.has(path.node.identifier) || path.parent?.type === 'field_selection') return;
-        const ws = path.node.whitespace;
-        const replacement = parseExpression(`${path.node.identifier}[_valo_invocation]`) as Node<'postfix'>;
-        ((replacement.postfix as Node<'quantifier'>).rb as Node<'literal'>).whitespace = ws;
-        path.replaceWith(replacement);
-        path.skip();
-      },
-    },
-  });
   // Each barrier ends one phase function and starts the next.
   let phase = 0;
   for (let i = 0; i < statements.length; i++) {
@@ -286,13 +303,13 @@ export function rewriteControl(parsed: ParsedStage, from: RecordLayout, fromFile
   }
   const layout = layoutOf(entries);
 
-  let loads = `_valo_in[c].position = ${fetchCode('_valo_v', from, perChunk, 'v', from.slots.get('gl_Position')!.texel)}; _valo_in[c].pointSize = 1.0; `;
+  let loads = `_valo_in[_valo_c].position = ${fetchCode('_valo_v', from, perChunk, '_valo_v', from.slots.get('gl_Position')!.texel)}; _valo_in[_valo_c].pointSize = 1.0; `;
   for (const v of iface.inputs) {
     const slot = match(parsed, v, from, v.name, fromFile);
-    loads += `${v.name}[c] = ${unpack(fetchCode('_valo_v', from, perChunk, 'v', slot.texel), v.type)}; `;
+    loads += `${v.name}[_valo_c] = ${unpack(fetchCode('_valo_v', from, perChunk, '_valo_v', slot.texel), v.type)}; `;
   }
   let calls = '';
-  for (let p = 0; p < phases; p++) calls += `for (int i = 0; i < ${vertices}; i++) { _valo_invocation = i; _valo_phase${p}(); } `;
+  for (let p = 0; p < phases; p++) calls += `for (int _valo_i = 0; _valo_i < ${vertices}; _valo_i++) { _valo_invocation = _valo_i; _valo_phase${p}(); } `;
   const prelude =
     `${COMMON} ${PER_VERTEX_STRUCT} _valo_PerVertex _valo_in[${patchVertices}]; _valo_PerVertex _valo_out[${vertices}]; ` +
     `int _valo_invocation; int _valo_primitive; const int _valo_patchVerticesIn = ${patchVertices}; const int _valo_maxPatchVertices = 32; ` +
@@ -304,9 +321,9 @@ export function rewriteControl(parsed: ParsedStage, from: RecordLayout, fromFile
       PROLOGUE,
       prelude,
       `${outs}\nvoid main() { _valo_primitive = gl_VertexID; ` +
-        `for (int i = 0; i < 4; i++) _valo_levelOuter[i] = 1.0; _valo_levelInner[0] = 1.0; _valo_levelInner[1] = 1.0; ` +
-        `for (int i = 0; i < ${vertices}; i++) { _valo_out[i].position = vec4(0.0); _valo_out[i].pointSize = 1.0; } ` +
-        `for (int c = 0; c < ${patchVertices}; c++) { int v = _valo_index(_valo_indices, _valo_first + gl_VertexID * ${patchVertices} + c); ${loads}} ` +
+        `for (int _valo_i = 0; _valo_i < 4; _valo_i++) _valo_levelOuter[_valo_i] = 1.0; _valo_levelInner[0] = 1.0; _valo_levelInner[1] = 1.0; ` +
+        `for (int _valo_i = 0; _valo_i < ${vertices}; _valo_i++) { _valo_out[_valo_i].position = vec4(0.0); _valo_out[_valo_i].pointSize = 1.0; } ` +
+        `for (int _valo_c = 0; _valo_c < ${patchVertices}; _valo_c++) { int _valo_v = _valo_index(_valo_indices, _valo_first + gl_VertexID * ${patchVertices} + _valo_c); ${loads}} ` +
         `${calls}${stores} }`,
       { before: iface.main.location?.start.line ?? 1, globals: hoisted },
     ),
@@ -376,8 +393,8 @@ export function rewriteEvaluation(parsed: ParsedStage, control: ControlCapture, 
   }
   for (const v of iface.inputs.filter((x) => x.patch)) loads += `${v.name} = ${unpack(fetch(match(parsed, v, c, v.name, controlFile).texel), v.type)}; `;
   loads +=
-    `{ vec4 o = ${fetch(0)}; vec4 i = ${fetch(1)}; _valo_levelOuter[0] = o.x; _valo_levelOuter[1] = o.y; _valo_levelOuter[2] = o.z; _valo_levelOuter[3] = o.w; ` +
-    `_valo_levelInner[0] = i.x; _valo_levelInner[1] = i.y; } `;
+    `{ vec4 _valo_o = ${fetch(0)}; vec4 _valo_n = ${fetch(1)}; _valo_levelOuter[0] = _valo_o.x; _valo_levelOuter[1] = _valo_o.y; _valo_levelOuter[2] = _valo_o.z; _valo_levelOuter[3] = _valo_o.w; ` +
+    `_valo_levelInner[0] = _valo_n.x; _valo_levelInner[1] = _valo_n.y; } `;
   const prelude =
     `${COMMON} ${PER_VERTEX_STRUCT} _valo_PerVertex _valo_in[${n}]; vec3 _valo_tessCoord; int _valo_primitive; ` +
     `const int _valo_patchVerticesIn = ${n}; const int _valo_maxPatchVertices = 32; float _valo_levelOuter[4]; float _valo_levelInner[2]; ` +
@@ -465,8 +482,8 @@ export function rewriteGeometry(parsed: ParsedStage, from: RecordLayout, fromFil
 
   const layout = layoutOf([['_valo_flags', 'vec4'], ['gl_Position', 'vec4'], ...iface.outputs.map((o): [string, VaryingType] => [o.name, o.type])]);
   const texels = ['vec4(1.0, float(_valo_strip), _valo_pointSize, 0.0)', '_valo_position', ...iface.outputs.map((o) => pack(o.name, o.type))];
-  let loads = `_valo_in[k].position = ${fetchCode('_valo_v', from, perChunk, 'v', from.slots.get('gl_Position')!.texel)}; _valo_in[k].pointSize = 1.0; `;
-  for (const v of iface.inputs) loads += `${v.name}[k] = ${unpack(fetchCode('_valo_v', from, perChunk, 'v', match(parsed, v, from, v.name, fromFile).texel), v.type)}; `;
+  let loads = `_valo_in[_valo_k].position = ${fetchCode('_valo_v', from, perChunk, '_valo_v', from.slots.get('gl_Position')!.texel)}; _valo_in[_valo_k].pointSize = 1.0; `;
+  for (const v of iface.inputs) loads += `${v.name}[_valo_k] = ${unpack(fetchCode('_valo_v', from, perChunk, '_valo_v', match(parsed, v, from, v.name, fromFile).texel), v.type)}; `;
   const prelude =
     `${COMMON} ${PER_VERTEX_STRUCT} _valo_PerVertex _valo_in[${n}]; vec4 _valo_position; float _valo_pointSize = 1.0; int _valo_primitive; int _valo_primitiveOut; ` +
     `${samplerDecls('_valo_v', from, perChunk)}uniform highp usampler2D _valo_indices; uniform int _valo_first; void _valo_emit(); void _valo_end();`;
@@ -478,9 +495,9 @@ export function rewriteGeometry(parsed: ParsedStage, from: RecordLayout, fromFil
       `${outs}\nint _valo_slot; int _valo_count = 0; int _valo_strip = 0; ` +
         `void _valo_emit() { if (_valo_count == _valo_slot) { ${stores} } _valo_count++; } ` +
         `void _valo_end() { _valo_strip++; } ` +
-        `void main() { int p = gl_VertexID / ${maxVertices}; _valo_slot = gl_VertexID - p * ${maxVertices}; _valo_primitive = p; ` +
+        `void main() { int _valo_p = gl_VertexID / ${maxVertices}; _valo_slot = gl_VertexID - _valo_p * ${maxVertices}; _valo_primitive = _valo_p; ` +
         `${varyings.map((v) => `${v} = vec4(0.0);`).join(' ')} ` +
-        `for (int k = 0; k < ${n}; k++) { int v = _valo_index(_valo_indices, _valo_first + p * ${n} + k); ${loads}} ` +
+        `for (int _valo_k = 0; _valo_k < ${n}; _valo_k++) { int _valo_v = _valo_index(_valo_indices, _valo_first + _valo_p * ${n} + _valo_k); ${loads}} ` +
         `_valo_user_main(); }`,
     ),
   );

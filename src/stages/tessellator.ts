@@ -524,6 +524,8 @@ function quads(levels: TessLevels, p: Partitioning, out: DomainBuilder, pointMod
 }
 
 const cache = new Map<string, TessDomain>();
+/** Domains kept, oldest dropped first. */
+const CACHE_LIMIT = 4096;
 
 // The reference design defines triangles clockwise in its (u, v) frame, which is GL's ccw.
 const CLOCKWISE_ORDER: TessOrder = 'ccw';
@@ -547,6 +549,8 @@ export function tessellate(mode: TessMode, spacing: TessSpacing, levels: TessLev
   let d = cache.get(key);
   if (!d) {
     d = generateDomain(mode, spacing, levels, pointMode, order);
+    // Levels that change every frame (by distance, by time) would grow it without end.
+    if (cache.size >= CACHE_LIMIT) cache.delete(cache.keys().next().value!);
     cache.set(key, d);
   }
   return d;

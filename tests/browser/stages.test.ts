@@ -178,4 +178,37 @@ void main() {
     const mismatch = { name: 'm.geom', source: 'layout(triangles) in;\nlayout(points, max_vertices = 1) out;\nin vec3 vColor[];\nvoid main() { EmitVertex(); }\n' };
     expect(caught(() => Program.createSync(ctx(), [vert, mismatch, G_FRAG])).message).toMatch(/vColor is vec3 but flat\.vert writes it as vec4/);
   });
+
+  test("user names that match the emulation's own (p, v, k, c, i) and shadowed locals compile and draw", () => {
+    const c = ctx();
+    const vertP = { name: 'p.vert', source: 'in vec3 aPosition;\nin vec4 aColor;\nuniform vec2 uOffset;\nout vec4 p;\nout vec4 v;\nvoid main() { p = aColor; v = aColor; gl_Position = vec4(aPosition.xy + uOffset, aPosition.z, 1.0); }\n' };
+    const geom = `layout(triangles) in;
+layout(triangle_strip, max_vertices = 3) out;
+in vec4 p[];
+in vec4 v[];
+out vec4 gColor;
+void main() {
+  for (int k = 0; k < 3; k++) { gColor = p[k] * 0.5 + v[k] * 0.5; gl_Position = gl_in[k].gl_Position; EmitVertex(); }
+}
+`;
+    const px = draw(c, Program.createSync(c, [vertP, { name: 'n.geom', source: geom }, G_FRAG]), quad(-1, -1, 1, 1, 0, [0, 1, 0, 1]));
+    expect(pixel(px, 64, 10, 50), 'geometry').toEqual([0, 255, 0, 255]);
+    const tesc = `layout(vertices = 3) out;
+in vec4 p[];
+out vec4 c[];
+void main() {
+  float i = 1.0;
+  { float i = 0.25; c[gl_InvocationID] = p[gl_InvocationID] * i * 4.0; }
+  gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;
+  barrier();
+  gl_TessLevelOuter[0] = i; gl_TessLevelOuter[1] = i; gl_TessLevelOuter[2] = i; gl_TessLevelInner[0] = i;
+}
+`;
+    const tese = 'layout(triangles) in;\nin vec4 c[];\nout vec4 gColor;\nvoid main() { gColor = c[0]; gl_Position = gl_in[0].gl_Position * gl_TessCoord.x + gl_in[1].gl_Position * gl_TessCoord.y + gl_in[2].gl_Position * gl_TessCoord.z; }\n';
+    const t = Program.createSync(c, [vertP, { name: 'c.tesc', source: tesc }, { name: 'c.tese', source: tese }, G_FRAG]);
+    const px2 = draw(c, t, quad(-1, -1, 1, 1, 0, [0, 1, 0, 1]));
+    expect(pixel(px2, 64, 10, 50), 'tessellation').toEqual([0, 255, 0, 255]);
+    expect(t.emulation!.lastDraw.generated).toBe(2);
+    t.dispose();
+  });
 });

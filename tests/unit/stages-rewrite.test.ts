@@ -30,7 +30,7 @@ describe('stage rewriting', () => {
     // Each rewritten line is still on the table at the user's line, renames and all.
     for (const [mine, theirs] of <[string, string][]>[
       ['const float LEVEL = 6.0;', 'const float LEVEL = 6.0;'],
-      ['tUv[_valo_invocation] = vUv[src[_valo_invocation]];', 'tUv[gl_InvocationID] = vUv[src];'],
+      ['tUv[_valo_invocation] = vUv[_valo_l_src[_valo_invocation]];', 'tUv[gl_InvocationID] = vUv[src];'],
       ['float edges = distance(tPosition[0], tPosition[1])', 'float edges = distance(tPosition[0], tPosition[1])'],
       ['} void _valo_phase1() {', 'barrier();'],
       ['vec3 vWorldPosition[3];', 'in vec3 vWorldPosition[];'],
@@ -46,10 +46,10 @@ describe('stage rewriting', () => {
     const c = rewriteControl(parseStage(file('stages/quad-patch.tesc'), 'tess-control', opts), v.layout, 'world.vert', 3, 16);
     const text = c.chunks[0]!.source.text;
     expect(c.vertices).toBe(4);
-    expect(text).toContain('int src[4];');
-    expect(text).toMatch(/src\[_valo_invocation\] = _valo_invocation == 3 \? 2 : _valo_invocation;/);
+    expect(text).toContain('int _valo_l_src[4];');
+    expect(text).toMatch(/_valo_l_src\[_valo_invocation\] = _valo_invocation == 3 \? 2 : _valo_invocation;/);
     expect(text).toContain('} void _valo_phase1() {');
-    expect(text).toMatch(/for \(int i = 0; i < 4; i\+\+\) \{ _valo_invocation = i; _valo_phase0\(\); \} for \(int i = 0; i < 4; i\+\+\) \{ _valo_invocation = i; _valo_phase1\(\); \}/);
+    expect(text).toMatch(/for \(int _valo_i = 0; _valo_i < 4; _valo_i\+\+\) \{ _valo_invocation = _valo_i; _valo_phase0\(\); \} for \(int _valo_i = 0; _valo_i < 4; _valo_i\+\+\) \{ _valo_invocation = _valo_i; _valo_phase1\(\); \}/);
   });
 
   test('records wider than one transform feedback are captured in chunks, the levels in the first', () => {
@@ -101,5 +101,65 @@ describe('stage rewriting', () => {
     const tesc = (source: string) => () => rewriteControl(parseStage({ name: 'x.tesc', source }, 'tess-control', opts), v.layout, 'to-geometry.vert', 3, 16);
     expect(at(tesc('layout(vertices = 3) out;\nvoid main() {\n  if (true) { barrier(); }\n}\n'))).toBe('STAGE_UNSUPPORTED x.tesc:3');
     expect(at(tesc('void main() {}\n'))).toBe('STAGE_UNSUPPORTED x.tesc:1');
+  });
+
+  test('only the uses bound to a hoisted local are renamed; inner locals that shadow it keep their own', () => {
+    const v = rewriteVertex(parseStage(file('stages/world.vert'), 'vertex', opts), 16);
+    const tesc = `layout(vertices = 3) out;
+in vec3 vNormal[];
+out vec3 tNormal[];
+float t = 5.0;
+void main() {
+  float t = 1.0;
+  { float t = 2.0; t += 1.0; }
+  for (float t = 0.0; t < 1.0; t += 1.0) {}
+  tNormal[gl_InvocationID] = vNormal[gl_InvocationID] * t;
+  barrier();
+  gl_TessLevelOuter[0] = t;
+}
+`;
+    const c = rewriteControl(parseStage({ name: 's.tesc', source: tesc }, 'tess-control', opts), v.layout, 'world.vert', 3, 16);
+    const text = c.chunks[0]!.source.text;
+    expect(text).toContain('float _valo_l_t[3];');
+    expect(text).toContain('_valo_l_t[_valo_invocation] = 1.0;');
+    expect(text).toContain('{ float t = 2.0; t += 1.0; }');
+    expect(text).toContain('for (float t = 0.0; t < 1.0; t += 1.0) {}');
+    expect(text).toContain('vNormal[_valo_invocation] * _valo_l_t[_valo_invocation];');
+    expect(text).toContain('_valo_levelOuter[0] = _valo_l_t[_valo_invocation];');
+    // The global of the same name is left alone.
+    expect(text).toContain('float t = 5.0;');
+  });
+
+  test('macros continued over lines, #error and preprocessor errors, at the user\'s lines', () => {
+    const stage = (source: string) => () => parseStage({ name: 'm.geom', source }, 'geometry', opts);
+    const at = (f: () => unknown) => {
+      try {
+        f();
+      } catch (e) {
+        const s = e as ShaderError;
+        return `${s.code} ${s.file}:${s.line}`;
+      }
+      return 'ok';
+    };
+    expect(at(stage('#define SCALE(x) \\\n  ((x) * 2.0)\nfloat f() { return SCALE(1.0); }\nvoid main() {}\n'))).toBe('ok');
+    expect(at(stage('\n\n#error not in this version\nvoid main() {}\n'))).toBe('SHADER_COMPILE m.geom:3');
+    expect(at(stage('\n#if 0\n#error skipped\n#endif\nvoid main() {}\n'))).toBe('ok');
+  });
+
+  test('a return before barrier(), and noperspective, are outside the subset', () => {
+    const v = rewriteVertex(parseStage(file('stages/world.vert'), 'vertex', opts), 16);
+    const at = (f: () => unknown) => {
+      try {
+        f();
+      } catch (e) {
+        const s = e as ShaderError;
+        return `${s.code} ${s.file}:${s.line}`;
+      }
+      return 'ok';
+    };
+    const tesc = 'layout(vertices = 3) out;\nvoid main() {\n  if (gl_InvocationID == 1) return;\n  barrier();\n}\n';
+    expect(at(() => rewriteControl(parseStage({ name: 'r.tesc', source: tesc }, 'tess-control', opts), v.layout, 'world.vert', 3, 16))).toBe('STAGE_UNSUPPORTED r.tesc:3');
+    const geom = 'layout(triangles) in;\nlayout(points, max_vertices = 1) out;\nnoperspective out vec2 q;\nvoid main() {}\n';
+    expect(at(() => rewriteGeometry(parseStage({ name: 'n.geom', source: geom }, 'geometry', opts), v.layout, 'world.vert', 'triangles', 16))).toBe('STAGE_UNSUPPORTED n.geom:3');
   });
 });
