@@ -7,6 +7,16 @@ import { parseStage } from '../../src/stages/glsl';
 import { rewriteControl, rewriteEvaluation, rewriteGeometry, rewriteVertex } from '../../src/stages/rewrite';
 
 const opts = { defines: { MODE: 0, NUM_DIRECTIONAL: 1, NUM_POINT: 0, NUM_SPOT: 0, MAPS: 0 }, includes: SHADER_FILES };
+const at = (f: () => unknown): string => {
+  try {
+    f();
+  } catch (e) {
+    expect(e).toBeInstanceOf(ShaderError);
+    const s = e as ShaderError;
+    return `${s.code} ${s.file}:${s.line}`;
+  }
+  return 'ok';
+};
 const file = (path: string) => ({ ...shaderFile(path), name: path.slice(path.lastIndexOf('/') + 1) });
 
 describe('stage rewriting', () => {
@@ -80,16 +90,6 @@ describe('stage rewriting', () => {
   test('constructs outside the subset are ShaderErrors at their line', () => {
     const v = rewriteVertex(parseStage(file('stages/to-geometry.vert'), 'vertex', opts), 16);
     const geom = (source: string) => () => rewriteGeometry(parseStage({ name: 'x.geom', source }, 'geometry', opts), v.layout, 'to-geometry.vert', 'triangles', 16);
-    const at = (f: () => unknown) => {
-      try {
-        f();
-      } catch (e) {
-        expect(e).toBeInstanceOf(ShaderError);
-        const s = e as ShaderError;
-        return `${s.code} ${s.file}:${s.line}`;
-      }
-      return 'no error';
-    };
     const head = 'layout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;\n';
     expect(at(geom(`${head}void main() {\n  EndStreamPrimitive(0);\n}\n`))).toBe('STAGE_UNSUPPORTED x.geom:4');
     expect(at(geom(`${head}out mat3 vBasis;\nvoid main() {}\n`))).toBe('STAGE_UNSUPPORTED x.geom:3');
@@ -132,15 +132,6 @@ void main() {
 
   test('macros continued over lines, #error and preprocessor errors, at the user\'s lines', () => {
     const stage = (source: string) => () => parseStage({ name: 'm.geom', source }, 'geometry', opts);
-    const at = (f: () => unknown) => {
-      try {
-        f();
-      } catch (e) {
-        const s = e as ShaderError;
-        return `${s.code} ${s.file}:${s.line}`;
-      }
-      return 'ok';
-    };
     expect(at(stage('#define SCALE(x) \\\n  ((x) * 2.0)\nfloat f() { return SCALE(1.0); }\nvoid main() {}\n'))).toBe('ok');
     expect(at(stage('\n\n#error not in this version\nvoid main() {}\n'))).toBe('SHADER_COMPILE m.geom:3');
     expect(at(stage('\n#if 0\n#error skipped\n#endif\nvoid main() {}\n'))).toBe('ok');
@@ -148,15 +139,6 @@ void main() {
 
   test('a return before barrier(), and noperspective, are outside the subset', () => {
     const v = rewriteVertex(parseStage(file('stages/world.vert'), 'vertex', opts), 16);
-    const at = (f: () => unknown) => {
-      try {
-        f();
-      } catch (e) {
-        const s = e as ShaderError;
-        return `${s.code} ${s.file}:${s.line}`;
-      }
-      return 'ok';
-    };
     const tesc = 'layout(vertices = 3) out;\nvoid main() {\n  if (gl_InvocationID == 1) return;\n  barrier();\n}\n';
     expect(at(() => rewriteControl(parseStage({ name: 'r.tesc', source: tesc }, 'tess-control', opts), v.layout, 'world.vert', 3, 16))).toBe('STAGE_UNSUPPORTED r.tesc:3');
     const geom = 'layout(triangles) in;\nlayout(points, max_vertices = 1) out;\nnoperspective out vec2 q;\nvoid main() {}\n';
