@@ -55,16 +55,14 @@ export function parseStage(file: ShaderFile, stage: ShaderStage, options: StageS
     // The error's line counts the marked text: the marker above it names the source line.
     const markedLines = marked.split('\n');
     const at = (e as { location?: { start?: { line?: number } } }).location?.start?.line ?? 0;
-    let source = 0;
-    for (let k = Math.min(at, markedLines.length) - 1; k >= 0 && !source; k--) source = Number(MARKER.exec(markedLines[k]!)?.[1] ?? 0);
+    const source = markerBefore(markedLines, Math.min(at, markedLines.length));
     throw syntaxError(file, stage, assembled.lines, { message: (e as Error).message, location: { start: { line: source } } }, 'preprocessor');
   }
   // #error stops the compile, as a driver's preprocessor would.
   const stop = expanded.split('\n').findIndex((l) => /^\s*#\s*error\b/.test(l));
   if (stop >= 0) {
     const before = expanded.split('\n').slice(0, stop);
-    let source = 0;
-    for (let k = before.length - 1; k >= 0 && !source; k--) source = Number(MARKER.exec(before[k]!)?.[1] ?? 0);
+    const source = markerBefore(before, before.length);
     const text = expanded.split('\n')[stop]!.trim();
     throw syntaxError(file, stage, assembled.lines, { message: text, location: { start: { line: source } } }, 'preprocessor');
   }
@@ -87,6 +85,15 @@ export function parseStage(file: ShaderFile, stage: ShaderStage, options: StageS
     throw syntaxError(file, stage, lines, e, 'syntax');
   }
   return { file, stage, ast, lines };
+}
+
+/** The source line the last `#line` marker before line `end` (exclusive, 0-based) names; 0 for none. */
+function markerBefore(lines: readonly string[], end: number): number {
+  for (let k = end - 1; k >= 0; k--) {
+    const m = MARKER.exec(lines[k]!);
+    if (m) return Number(m[1]);
+  }
+  return 0;
 }
 
 function syntaxError(file: ShaderFile, stage: ShaderStage, lines: SourceLine[], e: unknown, kind: string): ShaderError {

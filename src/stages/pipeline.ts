@@ -304,9 +304,7 @@ export class StagePipeline implements GLResource {
       state.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
       // The records become a texture the next pass fetches from, without leaving the GPU.
       state.bindBuffer(gl.PIXEL_UNPACK_BUFFER, s.buffer);
-      state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
-      state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-      state.pixelStore(gl.UNPACK_ALIGNMENT, 4);
+      this.plainUnpack();
       this.bindForUpload(s.texture);
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, RECORD_TEXTURE_WIDTH, s.rows, 0, gl.RGBA, gl.FLOAT, 0);
       state.bindBuffer(gl.PIXEL_UNPACK_BUFFER, null);
@@ -314,6 +312,14 @@ export class StagePipeline implements GLResource {
       out.push(s.texture);
     });
     return out;
+  }
+
+  /** Unpack state for raw data: WebGL refuses flipped or premultiplied uploads from a buffer. */
+  private plainUnpack(): void {
+    const { gl, state } = this.ctx;
+    state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
+    state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    state.pixelStore(gl.UNPACK_ALIGNMENT, 4);
   }
 
   /** Binds to the upload unit and makes it active: a cached bind skips activeTexture, and uploads go to the active unit. */
@@ -375,9 +381,7 @@ export class StagePipeline implements GLResource {
     const data = new Uint32Array(rows * RECORD_TEXTURE_WIDTH);
     data.set(indices);
     state.bindBuffer(gl.PIXEL_UNPACK_BUFFER, null);
-    state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
-    state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
-    state.pixelStore(gl.UNPACK_ALIGNMENT, 4);
+    this.plainUnpack();
     this.bindForUpload(texture);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
