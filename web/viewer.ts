@@ -169,7 +169,10 @@ export class Viewer {
   /** Draw calls, triangles and GPU bytes of the last frame, from whichever core drew it. */
   frameStats(): { drawCalls: number; triangles: number; gpuBytes: number } {
     if (this.wasm) return this.wasm.stats();
-    return { drawCalls: this.renderer.stats.drawCalls, triangles: this.renderer.stats.triangles, gpuBytes: this.renderer.gpuBytes() };
+    // The meshes' triangles in view, as the wasm core counts them: those culled on the CPU
+    // for a software rasteriser would not have shown anyway.
+    const s = this.renderer.stats;
+    return { drawCalls: s.drawCalls, triangles: s.triangles + s.cpuCulled, gpuBytes: this.renderer.gpuBytes() };
   }
 
   setFileLights(on: boolean): void {

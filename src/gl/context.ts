@@ -20,7 +20,17 @@ export interface GLCapabilities {
   /** Tessellation and geometry stages in hardware. Never on WebGL2. */
   tessellation: boolean;
   geometry: boolean;
+  /** The driver's name for the device (unmasked where the browser allows). */
+  renderer: string;
+  /**
+   * Triangles are rasterised on the CPU (SwiftShader, llvmpipe, softpipe, WARP): each one
+   * costs its setup even when it is culled, so culling before the draw pays.
+   */
+  softwareRasterizer: boolean;
 }
+
+/** Renderer strings of rasterisers that run on the CPU. */
+const SOFTWARE_RENDERERS = /swiftshader|llvmpipe|softpipe|software|basic render|microsoft basic/i;
 
 export type CanvasLike = HTMLCanvasElement | OffscreenCanvas;
 
@@ -90,6 +100,8 @@ export class GLContext {
     this.parallelExt = gl.getExtension('KHR_parallel_shader_compile');
     // Needed for float render targets used by later stages; harmless if absent.
     gl.getExtension('EXT_color_buffer_float');
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
     this.caps = {
       maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
       maxAnisotropy: this.anisotropyExt
@@ -101,6 +113,8 @@ export class GLContext {
       anisotropic: this.anisotropyExt !== null,
       tessellation: false,
       geometry: false,
+      renderer,
+      softwareRasterizer: SOFTWARE_RENDERERS.test(renderer),
     };
   }
 

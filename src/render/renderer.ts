@@ -1,4 +1,4 @@
-import { mat3, vec3 } from 'gl-matrix';
+import { mat3, mat4, vec3 } from 'gl-matrix';
 import { ValoError } from '../errors.js';
 import { Buffer } from '../gl/buffer.js';
 import { GLContext, type CanvasLike, type ContextOptions } from '../gl/context.js';
@@ -16,6 +16,7 @@ import type { Node } from '../scene/node.js';
 import type { Scene } from '../scene/scene.js';
 import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
 import { INSTANCE_LOCATIONS, INSTANCE_MIN, InstanceBatches } from './instancing.js';
+import { FACING_MIN_TRIANGLES, FacingCuller, type FacingRange } from './facing.js';
 import { FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, type SceneLight } from './frame-uniforms.js';
 import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
 import { SHADER_FILES, shaderFile } from './shader-library.js';
@@ -38,6 +39,13 @@ export interface RendererOptions extends ContextOptions {
    * its sample pattern is left to each implementation, so frames would differ by device.
    */
   anisotropy?: number;
+  /**
+   * Leave out, on the CPU, the triangles of large meshes that face away or cover no pixel,
+   * keeping the picture bit for bit. `auto` (default) does it where the device rasterises in software
+   * (SwiftShader, llvmpipe), which pays for every triangle it is handed; a GPU culls them
+   * for nothing.
+   */
+  cpuCulling?: boolean | 'auto';
 }
 
 /** The last frame's real GL calls, plus what the draw list did. */
@@ -45,6 +53,8 @@ export interface RenderStats extends GLStats {
   /** Submesh draws that passed culling. */
   objects: number;
   culled: number;
+  /** Triangles left out before the draw (`cpuCulling`): facing away, or covering no pixel. */
+  cpuCulled: number;
 }
 
 interface GpuGeometry {
@@ -81,6 +91,8 @@ interface DrawItem {
   instances?: Node[];
   /** The instanced vertex array it was drawn with. */
   vao?: VertexArray;
+  /** Its front-facing triangles for this view, where they were culled on the CPU. */
+  facing?: FacingRange;
 }
 
 /** What instances of one draw share: geometry, index range, material and winding. */
@@ -143,7 +155,9 @@ export class Renderer {
   wireframeColor: [number, number, number] = [0.05, 0.05, 0.05];
   wireframeWidth = 1.2;
   /** Counters of the last rendered frame. */
-  stats: RenderStats = { ...createStats(), objects: 0, culled: 0 };
+  stats: RenderStats = { ...createStats(), objects: 0, culled: 0, cpuCulled: 0 };
+  /** Whether back faces of large meshes are left out on the CPU (see RendererOptions). */
+  cpuCulling: boolean;
 
   private programs = new Map<string, { program: Program; id: number }>();
   private stageFiles: readonly ShaderFile[] | null = null;
@@ -159,6 +173,8 @@ export class Renderer {
   private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
   private allocations = new Set<Buffer | Texture>();
   private batches: InstanceBatches;
+  private facing: FacingCuller;
+  private canvasMultisampled: boolean;
   private records: DrawRecord[] = [];
 
   constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
@@ -177,6 +193,18 @@ export class Renderer {
         this.allocations.delete(b);
         b.dispose();
       },
+    );
+    this.canvasMultisampled = this.ctx.gl.getContextAttributes()?.antialias ?? false;
+    const culling = options.cpuCulling ?? 'auto';
+    this.cpuCulling = culling === 'auto' ? this.ctx.caps.softwareRasterizer : culling;
+    this.facing = new FacingCuller(
+      this.ctx,
+      (data) => this.track(new Buffer(this.ctx, { kind: 'index', data, usage: 'dynamic' })),
+      (b) => {
+        this.allocations.delete(b);
+        b.dispose();
+      },
+      ATTRIBUTE_LOCATIONS,
     );
     this.setGenericAttributes();
     this.ctx.on('restored', () => {
@@ -436,6 +464,7 @@ export class Renderer {
     items.sort((a, b) => a.programId - b.programId || a.material.id - b.material.id || a.gpu.id - b.gpu.id);
     // View space looks down -Z: most negative is furthest.
     transparent.sort((a, b) => a.depth - b.depth);
+    this.cullOnCPU([...items, ...transparent], camera, width, height, target);
 
     const { dropped } = packFrame(this.frameData, camera, lights, {
       srgbOutput: this.srgbOutput,
@@ -479,17 +508,38 @@ export class Renderer {
     }
 
     const drawn = [...items, ...transparent];
-    this.stats = { ...ctx.stats, objects: drawn.reduce((n, d) => n + (d.instances?.length ?? 1), 0), culled };
+    this.stats = { ...ctx.stats, objects: drawn.reduce((n, d) => n + (d.instances?.length ?? 1), 0), culled, cpuCulled: this.facing.dropped };
     this.records = drawn.map((d) => ({
       program: d.program,
-      vertexArray: d.vao?.handle ?? d.gpu.vao.handle,
+      vertexArray: d.facing?.vao.handle ?? d.vao?.handle ?? d.gpu.vao.handle,
       indexType: d.gpu.indices.indexType,
-      start: d.submesh.start,
-      count: d.submesh.count,
+      start: d.facing?.start ?? d.submesh.start,
+      count: d.facing?.count ?? d.submesh.count,
       node: d.node,
       material: d.material,
       ...(d.instances ? { instances: d.instances } : {}),
     }));
+  }
+
+  /**
+   * Each large single-sided mesh drawn plainly gets the triangles that can show in this
+   * view (src/render/facing.ts); the user's stages and the wireframe overlay draw whole
+   * meshes, and instanced copies share one index range.
+   */
+  private cullOnCPU(items: DrawItem[], camera: Camera, width: number, height: number, target: Framebuffer | undefined): void {
+    this.facing.beginFrame();
+    if (!this.cpuCulling || this.wireframe || this.stageFiles) return;
+    // valo's framebuffers have one sample a pixel; the canvas may be multisampled.
+    const singleSample = target !== undefined || !this.canvasMultisampled;
+    const mvps = new Map<Node, mat4>();
+    for (const item of items) {
+      const g = item.mesh.geometry;
+      if (item.instances || item.material.doubleSided || g.indices.length < FACING_MIN_TRIANGLES * 3) continue;
+      let mvp = mvps.get(item.node);
+      if (!mvp) mvps.set(item.node, (mvp = mat4.multiply(mat4.create(), camera.viewProjection, item.node.worldMatrix)));
+      const range = this.facing.range(item.node, g, item.gpu.vertices, item.mesh.submeshes, item.submesh, mvp, width, height, mat3.determinant(item.node.normalMatrix) >= 0, singleSample);
+      if (range) item.facing = range;
+    }
   }
 
   /** The draws of the last frame, in the order they were issued. */
@@ -540,6 +590,10 @@ export class Renderer {
       item.vao.bind();
       const bytes = item.gpu.indices.indexType === gl.UNSIGNED_INT ? 4 : 2;
       state.drawElementsInstanced(gl.TRIANGLES, submesh.count, item.gpu.indices.indexType, submesh.start * bytes, item.instances.length);
+    } else if (item.facing) {
+      item.facing.vao.bind();
+      const bytes = item.gpu.indices.indexType === gl.UNSIGNED_INT ? 4 : 2;
+      state.drawElements(gl.TRIANGLES, item.facing.count, item.gpu.indices.indexType, item.facing.start * bytes);
     } else {
       item.gpu.vao.bind();
       const bytes = item.gpu.indices.indexType === gl.UNSIGNED_INT ? 4 : 2;
@@ -556,6 +610,7 @@ export class Renderer {
 
   dispose(): void {
     this.batches.clear();
+    this.facing.clear();
     this.ctx.dispose();
     this.programs.clear();
     this.allocations.clear();
