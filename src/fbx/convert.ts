@@ -397,19 +397,22 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
   let bad = 0;
   let degenerate = 0;
   const keep = new Uint8Array(count / 3).fill(1);
-  const a = vec3.create(), b = vec3.create(), c = vec3.create(), n = vec3.create();
-  for (let t = 0; t < count / 3; t++) {
-    const p = position.subarray(t * 9, t * 9 + 9);
-    if (!p.every(Number.isFinite)) {
+  // Plain arithmetic over the array: a subarray and vectors per triangle cost more than the
+  // test on large meshes.
+  for (let t = 0, o = 0; t < count / 3; t++, o += 9) {
+    let finite = true;
+    for (let k = o; k < o + 9; k++) if (!Number.isFinite(position[k]!)) finite = false;
+    if (!finite) {
       keep[t] = 0;
       bad++;
       continue;
     }
-    vec3.set(a, p[0]!, p[1]!, p[2]!);
-    vec3.set(b, p[3]!, p[4]!, p[5]!);
-    vec3.set(c, p[6]!, p[7]!, p[8]!);
-    vec3.cross(n, vec3.subtract(b, b, a), vec3.subtract(c, c, a));
-    if (vec3.length(n) === 0) degenerate++;
+    // In float32, as the vectors were: "zero area" means what it did.
+    const f = Math.fround;
+    const ax = position[o]!, ay = position[o + 1]!, az = position[o + 2]!;
+    const ux = f(position[o + 3]! - ax), uy = f(position[o + 4]! - ay), uz = f(position[o + 5]! - az);
+    const vx = f(position[o + 6]! - ax), vy = f(position[o + 7]! - ay), vz = f(position[o + 8]! - az);
+    if (f(uy * vz - uz * vy) === 0 && f(uz * vx - ux * vz) === 0 && f(ux * vy - uy * vx) === 0) degenerate++;
   }
   if (bad) d.warn('FBX_NONFINITE', ctx.file, `${bad} triangle(s) with non-finite positions were dropped.`, name);
   if (degenerate) d.info('FBX_DEGENERATE', ctx.file, `${degenerate} triangle(s) have zero area.`, name);
