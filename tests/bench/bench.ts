@@ -1,5 +1,6 @@
 // Runs in the bench page: valo and three.js on the same FBX bytes, alternating, in one
 // Chromium. three's full renderer appears only here, never in valo's bundle.
+import { vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
 import { TGALoader } from 'three/examples/jsm/loaders/TGALoader.js';
@@ -9,6 +10,8 @@ export interface Figures {
   frameMs: number;
   frameMin: number;
   frameMax: number;
+  /** Frame time while the camera turns 2° about the target each frame, so nothing carries over from the last view. */
+  orbitMs: number;
   loadMs: number;
   gpuBytes: number;
   drawCalls: number;
@@ -115,15 +118,22 @@ async function firstFrame(gl: WebGL2RenderingContext): Promise<void> {
   sync(gl);
 }
 
-async function frames(c: BenchConfig, gl: WebGL2RenderingContext, draw: () => void): Promise<number[]> {
+/** The eye turned about the vertical through the target by 2° a frame. */
+function orbitEye(eye: number[], target: number[], frame: number): [number, number, number] {
+  const a = (frame * 2 * Math.PI) / 180;
+  const dx = eye[0]! - target[0]!, dz = eye[2]! - target[2]!;
+  return [target[0]! + dx * Math.cos(a) - dz * Math.sin(a), eye[1]!, target[2]! + dx * Math.sin(a) + dz * Math.cos(a)];
+}
+
+async function frames(c: BenchConfig, gl: WebGL2RenderingContext, draw: (frame: number) => void): Promise<number[]> {
   for (let i = 0; i < c.warmup; i++) {
-    draw();
+    draw(i);
     sync(gl);
   }
   const out: number[] = [];
   for (let i = 0; i < c.frames; i++) {
     const t = performance.now();
-    draw();
+    draw(c.warmup + i);
     sync(gl);
     out.push(performance.now() - t);
     if (i % 4 === 3) await new Promise((r) => setTimeout(r, 0));
@@ -131,7 +141,7 @@ async function frames(c: BenchConfig, gl: WebGL2RenderingContext, draw: () => vo
   return out;
 }
 
-async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchConfig): Promise<Figures & { frames: number[] }> {
+async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchConfig): Promise<Figures & { frames: number[]; orbitFrames: number[] }> {
   const el = canvas(c);
   const tasks = longTasks();
   const t0 = performance.now();
@@ -151,6 +161,12 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
   const longestTaskMs = tasks.stop();
   const times = await frames(c, gl, () => renderer.render(scene, camera));
   const counted = countCalls(gl, () => renderer.render(scene, camera));
+  const orbitTimes = await frames(c, gl, (k) => {
+    vec3.copy(camera.position, orbitEye(v.eye, v.target, k + 1));
+    renderer.render(scene, camera);
+  });
+  vec3.copy(camera.position, v.eye as [number, number, number]);
+  renderer.render(scene, camera);
   // The floor: the same programs, vertex arrays and uniforms, drawn by a bare loop.
   const draws = renderer.drawList();
   const floorTimes = await frames(c, gl, () => {
@@ -175,7 +191,7 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
     renderer.ctx.state.reset(); // the bare loop went around the cache
   });
   const out = {
-    frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times,
+    frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbitTimes), orbitFrames: orbitTimes,
     loadMs, gpuBytes: renderer.gpuBytes(), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs,
     floorMs: median(floorTimes),
   };
@@ -207,7 +223,7 @@ function threeBytes(scene: THREE.Object3D): number {
   return n;
 }
 
-async function runThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promise<Figures & { frames: number[] }> {
+async function runThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promise<Figures & { frames: number[]; orbitFrames: number[] }> {
   const el = canvas(c);
   const tasks = longTasks();
   const t0 = performance.now();
@@ -244,9 +260,17 @@ async function runThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promi
   const loadMs = performance.now() - t0;
   const longestTaskMs = tasks.stop();
   const times = await frames(c, gl, () => renderer.render(scene, camera));
+  const target = new THREE.Vector3().fromArray(v.target);
+  const orbitTimes = await frames(c, gl, (k) => {
+    camera.position.fromArray(orbitEye(v.eye, v.target, k + 1));
+    camera.lookAt(target);
+    renderer.render(scene, camera);
+  });
+  camera.position.fromArray(v.eye);
+  camera.lookAt(target);
   renderer.info.autoReset = true;
   const counted = countCalls(gl, () => renderer.render(scene, camera));
-  const out = { frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, loadMs, gpuBytes: threeBytes(scene), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs };
+  const out = { frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbitTimes), orbitFrames: orbitTimes, loadMs, gpuBytes: threeBytes(scene), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs };
   renderer.dispose();
   renderer.forceContextLoss();
   return out;
@@ -284,17 +308,17 @@ async function run(specs: SceneSpec[], c: BenchConfig) {
     const bytes = await bytesOf(s);
     const base = s.url ? new URL('.', new URL(s.url, location.href)).href : location.href;
     const file = s.url ? decodeURIComponent(s.url.split('/').pop()!) : `${s.name}.fbx`;
-    const valo: (Figures & { frames: number[] })[] = [];
-    const three: (Figures & { frames: number[] })[] = [];
+    const valo: (Figures & { frames: number[]; orbitFrames: number[] })[] = [];
+    const three: (Figures & { frames: number[]; orbitFrames: number[] })[] = [];
     for (let r = 0; r < c.rounds; r++) {
       valo.push(await runValo(bytes, file, base, c));
       three.push(await runThree(bytes, base, c));
     }
-    const merge = (runs: (Figures & { frames: number[] })[]): Figures => {
+    const merge = (runs: (Figures & { frames: number[]; orbitFrames: number[] })[]): Figures => {
       const all = runs.flatMap((x) => x.frames);
       const last = runs.at(-1)!;
       return {
-        frameMs: median(all), frameMin: Math.min(...all), frameMax: Math.max(...all),
+        frameMs: median(all), frameMin: Math.min(...all), frameMax: Math.max(...all), orbitMs: median(runs.flatMap((x) => x.orbitFrames)),
         loadMs: median(runs.map((x) => x.loadMs)), gpuBytes: last.gpuBytes, drawCalls: last.drawCalls, stateChanges: last.stateChanges,
         longestTaskMs: Math.max(...runs.map((x) => x.longestTaskMs)),
         ...(last.floorMs !== undefined ? { floorMs: median(runs.map((x) => x.floorMs!)) } : {}),

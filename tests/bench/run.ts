@@ -75,7 +75,7 @@ try {
   for (const s of report.scenes) {
     const f = s.figures;
     const t = s.three;
-    for (const k of ['frameMs', 'loadMs', 'gpuBytes', 'drawCalls', 'stateChanges', 'longestTaskMs'] as const) {
+    for (const k of ['frameMs', 'orbitMs', 'loadMs', 'gpuBytes', 'drawCalls', 'stateChanges', 'longestTaskMs'] as const) {
       const extra = k === 'frameMs' ? ` (${f.frameMin.toFixed(1)}–${f.frameMax.toFixed(1)} | ${t.frameMin.toFixed(1)}–${t.frameMax.toFixed(1)})` : '';
       rows.push(`| ${s.name} | ${k}${extra} | ${fmt(k, f[k])} | ${fmt(k, t[k])} | ${t[k] ? (f[k] / t[k]).toFixed(2) : '–'} |`);
     }
@@ -130,5 +130,5 @@ async function tessellationSection(page: import('playwright').Page) {
 }
 
 function pick(f: Figures) {
-  return { frameMs: f.frameMs, frameMin: f.frameMin, frameMax: f.frameMax, loadMs: f.loadMs, gpuBytes: f.gpuBytes, drawCalls: f.drawCalls, stateChanges: f.stateChanges, longestTaskMs: f.longestTaskMs, ...(f.floorMs !== undefined ? { floorMs: f.floorMs } : {}) };
+  return { frameMs: f.frameMs, frameMin: f.frameMin, frameMax: f.frameMax, orbitMs: f.orbitMs, loadMs: f.loadMs, gpuBytes: f.gpuBytes, drawCalls: f.drawCalls, stateChanges: f.stateChanges, longestTaskMs: f.longestTaskMs, ...(f.floorMs !== undefined ? { floorMs: f.floorMs } : {}) };
 }

@@ -16,7 +16,7 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
   expect(report.scenes.map((s: { name: string }) => s.name)).toEqual(['default scene', 'stress (default scene x4)']);
   for (const s of report.scenes) {
     for (const side of [s.figures, s.three]) {
-      for (const k of ['frameMs', 'loadMs', 'gpuBytes', 'drawCalls', 'longestTaskMs']) expect(side[k], k).toBeGreaterThanOrEqual(0);
+      for (const k of ['frameMs', 'orbitMs', 'loadMs', 'gpuBytes', 'drawCalls', 'longestTaskMs']) expect(side[k], k).toBeGreaterThanOrEqual(0);
     }
     expect(s.figures.floorMs).toBeGreaterThan(0);
     // valo draws each material once per mesh; three.js draws each group.
