@@ -2,22 +2,55 @@
 #include "frame.glsl"
 #include "lighting.glsl"
 
+#ifndef INSTANCED
+#define INSTANCED 0
+#endif
+#if INSTANCED == 2
+// Repeated meshes merged into one index buffer, for rasterisers on the CPU
+// (src/render/merging.ts): each index is copy × uMergedVertexCount + vertex, and both the
+// vertex and the copy's matrices come from float textures, in rows of 1024 texels.
+uniform highp sampler2D uMergedVertices;
+uniform highp sampler2D uMergedInstances;
+uniform int uMergedVertexCount;
+vec3 aPosition;
+vec3 aNormal;
+vec2 aUv;
+vec4 aColor = vec4(1.0);
+vec3 aBarycentric = vec3(0.0);
+mat4 mergedModel;
+mat3 mergedNormal;
+vec4 mergedTexel(sampler2D data, int i) {
+  return texelFetch(data, ivec2(i & 1023, i >> 10), 0);
+}
+void fetchMerged() {
+  int copy = gl_VertexID / uMergedVertexCount;
+  int v = gl_VertexID - copy * uMergedVertexCount;
+  vec4 a = mergedTexel(uMergedVertices, 2 * v);
+  vec4 b = mergedTexel(uMergedVertices, 2 * v + 1);
+  aPosition = a.xyz;
+  aNormal = b.xyz;
+  aUv = vec2(a.w, b.w);
+  int m = 8 * copy;
+  mergedModel = mat4(mergedTexel(uMergedInstances, m), mergedTexel(uMergedInstances, m + 1), mergedTexel(uMergedInstances, m + 2), mergedTexel(uMergedInstances, m + 3));
+  mergedNormal = mat3(mergedTexel(uMergedInstances, m + 4).xyz, mergedTexel(uMergedInstances, m + 5).xyz, mergedTexel(uMergedInstances, m + 6).xyz);
+}
+#define MODEL_MATRIX mergedModel
+#define NORMAL_MATRIX mergedNormal
+#else
 in vec3 aPosition;
 in vec3 aNormal;
 in vec2 aUv;
 in vec4 aColor;
 in vec3 aBarycentric;
-
-#ifndef INSTANCED
-#define INSTANCED 0
 #endif
-#if INSTANCED
+
+#if INSTANCED == 1
 // Repeated meshes are drawn in one call, each instance with its own matrices.
 in mat4 aInstanceModel;
 in mat3 aInstanceNormal;
 #define MODEL_MATRIX aInstanceModel
 #define NORMAL_MATRIX aInstanceNormal
-#else
+#elif INSTANCED == 0
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
 #define MODEL_MATRIX uModel
@@ -43,6 +76,9 @@ out vec3 vSpecularLight;
 #endif
 
 void main() {
+#if INSTANCED == 2
+  fetchMerged();
+#endif
   vec4 world = MODEL_MATRIX * vec4(aPosition, 1.0);
   vWorldPosition = world.xyz;
   vNormal = normalize(NORMAL_MATRIX * aNormal);

@@ -17,6 +17,8 @@ import type { Scene } from '../scene/scene.js';
 import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
 import { INSTANCE_LOCATIONS, INSTANCE_MIN, InstanceBatches } from './instancing.js';
 import { FACING_MIN_TRIANGLES, FacingCuller, type FacingRange } from './facing.js';
+import { MergedBatches, mergeable, type MergedDraw, type MergeView } from './merging.js';
+import type { DataTexture } from '../gl/data-texture.js';
 import { FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, type SceneLight } from './frame-uniforms.js';
 import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
 import { SHADER_FILES, shaderFile } from './shader-library.js';
@@ -46,6 +48,12 @@ export interface RendererOptions extends ContextOptions {
    * for nothing.
    */
   cpuCulling?: boolean | 'auto';
+  /**
+   * Draw repeated meshes as one index buffer over all their copies, rather than with
+   * drawElementsInstanced (src/render/merging.ts). `auto` (default) does it where the device
+   * rasterises in software: SwiftShader runs each instance as a draw of its own.
+   */
+  mergeInstances?: boolean | 'auto';
 }
 
 /** The last frame's real GL calls, plus what the draw list did. */
@@ -77,6 +85,12 @@ export interface DrawRecord {
   material: Material;
   /** Nodes drawn by this one instanced call (the first is `node`); absent for a plain draw. */
   instances?: readonly Node[];
+  /**
+   * For instances merged into one index buffer (`mergeInstances`): the float textures
+   * mesh.vert fetches vertices and matrices from, and the vertex count it splits
+   * gl_VertexID by. The draw is drawElements over `count` UNSIGNED_INT indices.
+   */
+  merged?: { vertices: WebGLTexture | null; instances: WebGLTexture | null; vertexCount: number };
 }
 
 interface DrawItem {
@@ -93,12 +107,18 @@ interface DrawItem {
   vao?: VertexArray;
   /** Its front-facing triangles for this view, where they were culled on the CPU. */
   facing?: FacingRange;
+  /** Its instances go in one merged index buffer rather than an instanced draw; `merged` is that draw. */
+  merge?: boolean;
+  merged?: MergedDraw;
 }
 
 /** What instances of one draw share: geometry, index range, material and winding. */
 function instanceKey(d: DrawItem): string {
   return `${d.gpu.id}/${d.submesh.start}/${d.submesh.count}/${d.material.id}/${mat3.determinant(d.node.normalMatrix) < 0 ? 'cw' : 'ccw'}`;
 }
+
+/** 0: one draw each; 1: drawElementsInstanced; 2: merged into one index buffer (src/render/merging.ts). */
+type Instancing = 0 | 1 | 2;
 
 /** Opaque draws, with each group of INSTANCE_MIN or more identical ones folded into one instanced draw. */
 function groupInstances(items: DrawItem[]): DrawItem[] {
@@ -158,6 +178,8 @@ export class Renderer {
   stats: RenderStats = { ...createStats(), objects: 0, culled: 0, cpuCulled: 0 };
   /** Whether back faces of large meshes are left out on the CPU (see RendererOptions). */
   cpuCulling: boolean;
+  /** Whether repeated meshes are merged into one index buffer rather than instanced (see RendererOptions). */
+  mergeInstances: boolean;
 
   private programs = new Map<string, { program: Program; id: number }>();
   private stageFiles: readonly ShaderFile[] | null = null;
@@ -171,9 +193,11 @@ export class Renderer {
   private nextGeometryId = 1;
   private warnedLights = false;
   private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
-  private allocations = new Set<Buffer | Texture>();
+  private allocations = new Set<Buffer | Texture | DataTexture>();
   private batches: InstanceBatches;
   private facing: FacingCuller;
+  private merged: MergedBatches;
+  private mergeView: Omit<MergeView, 'frontCCW'> | null = null;
   private canvasMultisampled: boolean;
   private records: DrawRecord[] = [];
 
@@ -197,6 +221,16 @@ export class Renderer {
     this.canvasMultisampled = this.ctx.gl.getContextAttributes()?.antialias ?? false;
     const culling = options.cpuCulling ?? 'auto';
     this.cpuCulling = culling === 'auto' ? this.ctx.caps.softwareRasterizer : culling;
+    const merge = options.mergeInstances ?? 'auto';
+    this.mergeInstances = merge === 'auto' ? this.ctx.caps.softwareRasterizer : merge;
+    this.merged = new MergedBatches(
+      this.ctx,
+      (r) => this.track(r),
+      (r) => {
+        this.allocations.delete(r);
+        r.dispose();
+      },
+    );
     this.facing = new FacingCuller(
       this.ctx,
       (data) => this.track(new Buffer(this.ctx, { kind: 'index', data, usage: 'dynamic' })),
@@ -218,7 +252,7 @@ export class Renderer {
     return this.ctx.canvas;
   }
 
-  private track<T extends Buffer | Texture>(r: T): T {
+  private track<T extends Buffer | Texture | DataTexture>(r: T): T {
     this.allocations.add(r);
     return r;
   }
@@ -280,9 +314,9 @@ export class Renderer {
     if (linked) this.programs.set(this.programKey(this.mode, false, [0, 0, 0], 0), { program: linked, id: this.nextProgramId++ });
   }
 
-  private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false, colors = true): string {
+  private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true): string {
     if (this.stageFiles) return `stages${this.stageSet}:${mode}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}`;
-    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}${instanced ? '+inst' : ''}${colors ? '' : '+nocol'}`;
+    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}${instanced === 1 ? '+inst' : instanced === 2 ? '+merged' : ''}${colors ? '' : '+nocol'}`;
   }
 
   /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
@@ -290,8 +324,11 @@ export class Renderer {
     return this.programEntry(mode, wire, lights, maps).program;
   }
 
-  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false, colors = true): { program: Program; id: number } {
-    if (this.stageFiles) wire = instanced = false;
+  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true): { program: Program; id: number } {
+    if (this.stageFiles) {
+      wire = false;
+      instanced = 0;
+    }
     // User stages may read aColor whatever the mesh has.
     if (this.stageFiles) colors = true;
     const key = this.programKey(mode, wire, lights, maps, instanced, colors);
@@ -309,7 +346,7 @@ export class Renderer {
     return entry;
   }
 
-  private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced = false, colors = true) {
+  private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true) {
     return {
       defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps, HARDWARE_LOD: this.anisotropy > 1, INSTANCED: instanced, VERTEX_COLORS: colors },
       includes: SHADER_FILES,
@@ -457,7 +494,9 @@ export class Renderer {
     for (const item of [...items, ...transparent]) {
       // Meshes without vertex colours get programs that do not carry the (white) colour
       // from vertex to fragment: every varying costs each small triangle's setup.
-      const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), item.instances !== undefined, item.mesh.geometry.hasAttribute('aColor'));
+      const instancing: Instancing = !item.instances ? 0 : this.mergeInstances && mergeable(item.mesh.geometry) ? 2 : 1;
+      const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), instancing, item.mesh.geometry.hasAttribute('aColor'));
+      if (instancing === 2) item.merge = true;
       item.program = e.program;
       item.programId = e.id;
     }
@@ -508,13 +547,14 @@ export class Renderer {
     }
 
     const drawn = [...items, ...transparent];
-    this.stats = { ...ctx.stats, objects: drawn.reduce((n, d) => n + (d.instances?.length ?? 1), 0), culled, cpuCulled: this.facing.dropped };
+    this.stats = { ...ctx.stats, objects: drawn.reduce((n, d) => n + (d.instances?.length ?? 1), 0), culled, cpuCulled: this.facing.dropped + this.merged.dropped };
     this.records = drawn.map((d) => ({
       program: d.program,
-      vertexArray: d.facing?.vao.handle ?? d.vao?.handle ?? d.gpu.vao.handle,
-      indexType: d.gpu.indices.indexType,
-      start: d.facing?.start ?? d.submesh.start,
-      count: d.facing?.count ?? d.submesh.count,
+      vertexArray: d.merged?.vao.handle ?? d.facing?.vao.handle ?? d.vao?.handle ?? d.gpu.vao.handle,
+      indexType: d.merged ? gl.UNSIGNED_INT : d.gpu.indices.indexType,
+      start: d.merged ? 0 : (d.facing?.start ?? d.submesh.start),
+      count: d.merged?.count ?? d.facing?.count ?? d.submesh.count,
+      ...(d.merged ? { merged: { vertices: d.merged.vertices.handle, instances: d.merged.instances.handle, vertexCount: d.merged.vertexCount } } : {}),
       node: d.node,
       material: d.material,
       ...(d.instances ? { instances: d.instances } : {}),
@@ -528,9 +568,13 @@ export class Renderer {
    */
   private cullOnCPU(items: DrawItem[], camera: Camera, width: number, height: number, target: Framebuffer | undefined): void {
     this.facing.beginFrame();
+    this.merged.beginFrame();
+    this.mergeView = null;
     if (!this.cpuCulling || this.wireframe || this.stageFiles) return;
     // valo's framebuffers have one sample a pixel; the canvas may be multisampled.
     const singleSample = target !== undefined || !this.canvasMultisampled;
+    // Merged copies are culled as they are drawn (src/render/merging.ts).
+    this.mergeView = { viewProjection: camera.viewProjection, width, height, centres: singleSample };
     const mvps = new Map<Node, mat4>();
     for (const item of items) {
       const g = item.mesh.geometry;
@@ -585,6 +629,15 @@ export class Renderer {
       const wire = this.wireGeometry(item.mesh.geometry, item.gpu);
       wire.vao.bind();
       state.drawArrays(gl.TRIANGLES, submesh.start, submesh.count);
+    } else if (item.instances && item.merge) {
+      const view = this.mergeView && !m.doubleSided ? { ...this.mergeView, frontCCW: mat3.determinant(node.normalMatrix) >= 0 } : undefined;
+      const merged = this.merged.prepare(instanceKey(item), item.mesh.geometry, item.gpu.vertices, submesh, item.instances, view);
+      program.bindTexture('uMergedVertices', merged.vertices.handle);
+      program.bindTexture('uMergedInstances', merged.instances.handle);
+      program.setUniform('uMergedVertexCount', merged.vertexCount);
+      merged.vao.bind();
+      state.drawElements(gl.TRIANGLES, merged.count, gl.UNSIGNED_INT, 0);
+      item.merged = merged;
     } else if (item.instances) {
       item.vao = this.batches.prepare(instanceKey(item), item.gpu.vao, item.instances);
       item.vao.bind();
@@ -610,6 +663,7 @@ export class Renderer {
 
   dispose(): void {
     this.batches.clear();
+    this.merged.clear();
     this.facing.clear();
     this.ctx.dispose();
     this.programs.clear();

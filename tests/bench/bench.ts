@@ -180,8 +180,19 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
       gl.bindVertexArray(d.vertexArray);
       gl.uniform3fv(p.uniforms.get('uDiffuseColor')!.location, d.material.diffuse);
       const offset = d.start * (d.indexType === gl.UNSIGNED_INT ? 4 : 2);
+      if (d.merged) {
+        // Merged copies: vertices and matrices from the two float textures, every copy in one index buffer.
+        const bind = (name: string, t: WebGLTexture | null) => {
+          gl.activeTexture(gl.TEXTURE0 + p.samplers.get(name)!.unit);
+          gl.bindTexture(gl.TEXTURE_2D, t);
+        };
+        bind('uMergedVertices', d.merged.vertices);
+        bind('uMergedInstances', d.merged.instances);
+        gl.uniform1i(p.uniforms.get('uMergedVertexCount')!.location, d.merged.vertexCount);
+        gl.drawElements(gl.TRIANGLES, d.count, d.indexType, offset);
+      }
       // Instanced draws bring their matrices in the vertex array's instance buffer.
-      if (d.instances) gl.drawElementsInstanced(gl.TRIANGLES, d.count, d.indexType, offset, d.instances.length);
+      else if (d.instances) gl.drawElementsInstanced(gl.TRIANGLES, d.count, d.indexType, offset, d.instances.length);
       else {
         gl.uniformMatrix4fv(p.uniforms.get('uModel')!.location, false, d.node.worldMatrix);
         gl.uniformMatrix3fv(p.uniforms.get('uNormalMatrix')!.location, false, d.node.normalMatrix);

@@ -14,6 +14,10 @@ test('after losing and restoring the context the next frame is byte-identical', 
   const scene = new Scene();
   scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ maps: { diffuse: new TextureSource({ width: 4, height: 4, data }) } })]) }));
   scene.add(new Node({ mesh: new Mesh(createBox(), [new Material({ diffuse: [0.2, 0.6, 0.3] })]), position: [1.6, 0, 0] }));
+  // Copies merged into one draw, and a mesh culled on the CPU: their buffers and float textures come back too.
+  const small = new Mesh(createBox(0.2, 0.2, 0.2), [new Material({ diffuse: [0.8, 0.7, 0.1] })]);
+  for (let i = 0; i < 10; i++) scene.add(new Node({ mesh: small, position: [-1.8 + i * 0.4, -1, 0.5] }).setEuler(i * 9, i * 17, 0));
+  scene.add(new Node({ mesh: new Mesh(createSphere(0.5, 96, 48), [new Material({ diffuse: [0.3, 0.3, 0.9] })]), position: [-1.5, 0.8, 0] }));
   scene.add(new Node({ light: new PointLight(), position: [2, 2, 3] }));
   scene.add(new Node({ light: new AmbientLight() }));
   const camera = new Camera({ position: [0, 0.5, 4.5], target: [0.5, 0, 0] });
@@ -21,6 +25,7 @@ test('after losing and restoring the context the next frame is byte-identical', 
 
   renderer.render(scene, camera);
   const before = renderer.readPixels();
+  expect(renderer.stats.cpuCulled).toBeGreaterThan(4608);
   renderer.render(scene, camera, offscreen);
   const beforeOffscreen = offscreen.readPixels();
 

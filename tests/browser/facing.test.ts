@@ -97,4 +97,24 @@ describe('culling on the CPU', () => {
     // One for each of the six culled meshes, and the frame's uniform block (the camera moved).
     expect(renderer.stats.bufferUploads).toBe(7);
   });
+
+  test('copies merged into one draw are culled too, copy by copy, and change no pixel', () => {
+    const shade = (cpuCulling: boolean, position: [number, number, number]) => {
+      const renderer = new Renderer(makeCanvas(160, 96), { cpuCulling, mergeInstances: true });
+      const scene = new Scene();
+      const ball = createSphere(0.4, 24, 12);
+      const material = new Material({ diffuse: [0.7, 0.5, 0.2] });
+      for (let i = 0; i < 24; i++) scene.add(new Node({ mesh: new Mesh(ball, [material]), position: [(i % 6) - 2.5, Math.floor(i / 6) - 1.5, -(i % 5) * 2] }).setEuler(i * 15, i * 7, 0));
+      scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-40, 30, 0));
+      renderer.render(scene, new Camera({ fov: 50, position, target: [0, 0, -2], near: 0.1, far: 100 }));
+      return { image: hash(renderer.readPixels()), culled: renderer.stats.cpuCulled, draws: renderer.stats.drawCalls };
+    };
+    for (const position of views) {
+      const whole = shade(false, position);
+      const culled = shade(true, position);
+      expect(culled.draws).toBe(1);
+      expect(culled.image).toBe(whole.image);
+      expect(culled.culled).toBeGreaterThan(24 * 24 * 12 * 2 * 0.3);
+    }
+  });
 });

@@ -154,16 +154,24 @@ describe('renderer', () => {
 });
 
 describe('instancing', () => {
-  test('repeated meshes draw in one instanced call, pixel for pixel as one draw each', () => {
-    const shade = (shared: boolean) => {
-      const renderer = new Renderer(makeCanvas(96, 64));
+  test('repeated meshes draw in one instanced or merged call, pixel for pixel as one draw each', () => {
+    const shade = (shared: boolean, mergeInstances = false) => {
+      const renderer = new Renderer(makeCanvas(96, 64), { mergeInstances });
       const scene = new Scene();
       const box = createBox(0.6, 0.6, 0.6);
+      const ball = createSphere(0.35, 12, 8);
       const material = new Material({ diffuse: [0.2, 0.6, 0.3] });
+      const mapped = new Material({ maps: { diffuse: checker() } });
+      const nodes: Node[] = [];
       for (let i = 0; i < 12; i++) {
         // Distinct materials with the same values keep each copy a draw of its own.
         const m = shared ? material : new Material({ diffuse: [0.2, 0.6, 0.3] });
-        scene.add(new Node({ mesh: new Mesh(box, [m]), position: [(i % 4) - 1.5, Math.floor(i / 4) - 1, 0] }).setEuler(i * 10, i * 20, 0));
+        const t = shared ? mapped : new Material({ maps: { diffuse: mapped.maps.diffuse! } });
+        const node = new Node({ mesh: new Mesh(box, [m]), position: [(i % 4) - 1.5, Math.floor(i / 4) - 1, 0] }).setEuler(i * 10, i * 20, 0);
+        nodes.push(node);
+        scene.add(node);
+        // Textured copies: their UVs come through the merged path too.
+        scene.add(new Node({ mesh: new Mesh(ball, [t]), position: [(i % 4) - 1.5, Math.floor(i / 4) - 1, 0.8] }));
       }
       // A mirrored copy turns its triangles the other way: it is drawn apart from the rest.
       scene.add(new Node({ mesh: new Mesh(box, [material]), position: [2.5, 0, 0], scale: [-1, 1, 1] }));
@@ -172,16 +180,26 @@ describe('instancing', () => {
       renderer.render(scene, camera);
       const first = { img: renderer.readPixels(), draws: renderer.stats.drawCalls, objects: renderer.stats.objects };
       renderer.render(scene, camera);
-      return { ...first, again: renderer.stats };
+      const again = renderer.stats;
+      // One copy moves: its matrices go up again, and the picture follows.
+      nodes[5]!.position[1] += 0.3;
+      renderer.render(scene, camera);
+      return { ...first, again, moved: renderer.readPixels(), movedUploads: renderer.stats.bufferUploads };
     };
     const each = shade(false);
-    const instanced = shade(true);
-    expect(each.draws).toBe(13);
-    expect(instanced.draws).toBe(2);
-    expect(instanced.objects).toBe(13);
-    expect(hash(instanced.img)).toBe(hash(each.img));
-    // Nothing moved: the instance matrices are not uploaded again.
-    expect(instanced.again.bufferUploads).toBe(0);
+    for (const merge of [false, true]) {
+      const one = shade(true, merge);
+      expect(one.draws).toBe(3);
+      expect(one.objects).toBe(25);
+      expect(hash(one.img), merge ? 'merged' : 'instanced').toBe(hash(each.img));
+      expect(hash(one.moved), merge ? 'merged, moved' : 'instanced, moved').toBe(hash(each.moved));
+      // Nothing moved: the instance matrices are not uploaded again.
+      expect(one.again.bufferUploads).toBe(0);
+      expect(one.movedUploads).toBeGreaterThan(0);
+    }
+    expect(hash(each.moved)).not.toBe(hash(each.img));
+    // Where the device rasterises in software (here), merging is the default.
+    expect(new Renderer(makeCanvas(8, 8)).mergeInstances).toBe(true);
   });
 });
 

@@ -1,0 +1,227 @@
+// Repeated meshes merged into one draw, for rasterisers on the CPU ("merge-instancing",
+// Persson, GDC 2012). SwiftShader runs an instanced draw as one draw per instance, each with
+// its own setup: 3,500 small instances cost the stress scene 95 ms a frame, where the same
+// triangles in one index buffer cost about half. Here one index buffer holds every copy's
+// indices offset by copy × vertex count, and mesh.vert (INSTANCED 2) splits gl_VertexID
+// back into the copy and the vertex, fetching both from float textures. Vertices are not
+// duplicated, so memory stays near that of instancing: the mesh's vertices once more, eight texels a
+// copy of matrices (128 bytes), and the indices once a copy. The floats are the ones the instanced
+// path reads, so the picture is the same.
+import { Buffer } from '../gl/buffer.js';
+import type { GLContext } from '../gl/context.js';
+import { DataTexture } from '../gl/data-texture.js';
+import { VertexArray } from '../gl/vertex-array.js';
+import type { Geometry } from '../scene/geometry.js';
+import type { Submesh } from '../scene/mesh.js';
+import type { Node } from '../scene/node.js';
+import { mat4 } from 'gl-matrix';
+import { VisibleTriangles, packedPositions } from './facing.js';
+
+/** Texels a copy takes in the instance texture: the model matrix's columns, the normal matrix's, one spare. */
+const INSTANCE_TEXELS = 8;
+
+export interface MergedDraw {
+  vao: VertexArray;
+  count: number;
+  vertices: DataTexture;
+  instances: DataTexture;
+  vertexCount: number;
+}
+
+interface Batch {
+  geometry: Geometry;
+  nodes: Node[];
+  indices: Buffer;
+  vao: VertexArray;
+  instances: DataTexture;
+  matrices: Float32Array;
+  count: number;
+  /** The view its indices were culled for; null while they are all there. */
+  view: Float64Array | null;
+  /** Triangles that view leaves out. */
+  dropped: number;
+}
+
+/** What culling on the CPU needs of the view (src/render/facing.ts). */
+export interface MergeView {
+  viewProjection: mat4;
+  width: number;
+  height: number;
+  frontCCW: boolean;
+  centres: boolean;
+}
+
+/** Whether a geometry can be fetched by mesh.vert's merged path: float positions and normals, optional float UVs, nothing else it reads. */
+export function mergeable(g: Geometry): boolean {
+  const find = (n: string) => g.layout.attributes.find((a) => a.name === n);
+  const ok = (n: string, size: number) => {
+    const a = find(n);
+    return a !== undefined && a.type === 'float' && !a.normalized && a.size >= size && a.offset % 4 === 0;
+  };
+  if (g.layout.stride % 4 || !ok('aPosition', 3) || !ok('aNormal', 3)) return false;
+  if (find('aUv') && !ok('aUv', 2)) return false;
+  return !find('aColor') && g.vertexCount * 2 <= 1 << 24;
+}
+
+export class MergedBatches {
+  private batches = new Map<string, Batch>();
+  private vertexTextures = new WeakMap<Geometry, DataTexture>();
+  private visible = new VisibleTriangles();
+  private mvp = mat4.create();
+  private scratch = new Uint32Array(0);
+  /** Triangles culling left out of the draws prepared since the last `beginFrame()`. */
+  dropped = 0;
+
+  constructor(
+    private readonly ctx: GLContext,
+    /** Counts a buffer or texture with the renderer's allocations, and forgets it. */
+    private readonly track: <T extends Buffer | DataTexture>(r: T) => T,
+    private readonly release: (r: Buffer | DataTexture) => void,
+  ) {}
+
+  /**
+   * The draw of `submesh` of `geometry` for each of `nodes`: its index buffer is rebuilt when
+   * the copies in view change, its matrices uploaded when they move. With `view`, only the
+   * triangles that can show in it are drawn, as FacingCuller draws single meshes; they are
+   * chosen again when the view or a copy moves.
+   */
+  prepare(key: string, geometry: Geometry, vertices: Buffer, submesh: Submesh, nodes: readonly Node[], view?: MergeView): MergedDraw {
+    let b = this.batches.get(key);
+    const count = submesh.count * nodes.length;
+    const sameNodes = b !== undefined && b.geometry === geometry && b.nodes.length === nodes.length && b.nodes.every((n, i) => n === nodes[i]);
+    if (!b || !sameNodes) {
+      if (b) this.drop(b);
+      const n = geometry.vertexCount;
+      const src = geometry.indices;
+      const merged = new Uint32Array(Math.max(count, 3));
+      for (let c = 0; c < nodes.length; c++) {
+        const base = c * n, at = c * submesh.count;
+        for (let i = 0; i < submesh.count; i++) merged[at + i] = src[submesh.start + i]! + base;
+      }
+      const indices = this.track(new Buffer(this.ctx, { kind: 'index', data: merged }));
+      const vao = new VertexArray(this.ctx, { layout: { stride: geometry.layout.stride, attributes: [] }, vertices, indices, locations: {} });
+      const matrices = new Float32Array(nodes.length * INSTANCE_TEXELS * 4);
+      const instances = this.track(new DataTexture(this.ctx, nodes.length * INSTANCE_TEXELS));
+      b = { geometry, nodes: [...nodes], indices, vao, instances, matrices, count, view: null, dropped: 0 };
+      this.batches.set(key, b);
+      this.writeMatrices(b, true);
+      if (view) this.cull(b, submesh, view);
+    } else {
+      const moved = this.writeMatrices(b, false);
+      if (view && (moved || !sameView(b.view, view))) this.cull(b, submesh, view);
+      else if (!view && b.view) this.uncull(b, submesh);
+    }
+    this.dropped += b.dropped;
+    return { vao: b.vao, count: b.count, vertices: this.vertexTexture(geometry), instances: b.instances, vertexCount: geometry.vertexCount };
+  }
+
+  beginFrame(): void {
+    this.dropped = 0;
+  }
+
+  clear(): void {
+    for (const b of this.batches.values()) this.drop(b);
+    this.batches.clear();
+  }
+
+  /** Every copy's triangles that can show in `view`, in copy order. */
+  private cull(b: Batch, submesh: Submesh, view: MergeView): void {
+    const pos = packedPositions(b.geometry);
+    if (!pos) return;
+    const full = submesh.count * b.nodes.length;
+    if (this.scratch.length < full + 3) this.scratch = new Uint32Array(full + 3);
+    const out = this.scratch;
+    const before = this.visible.dropped;
+    let written = 0;
+    b.nodes.forEach((node, c) => {
+      mat4.multiply(this.mvp, view.viewProjection, node.worldMatrix);
+      this.visible.project(pos, b.geometry.vertexCount, this.mvp, view.width, view.height, view.frontCCW, view.centres);
+      written = this.visible.append(b.geometry.indices, submesh.start, submesh.count, c * b.geometry.vertexCount, out, written);
+    });
+    if (written === 0) out.fill(0, 0, 3);
+    b.indices.update(out.subarray(0, Math.max(written, 3)));
+    b.count = written;
+    b.dropped = this.visible.dropped - before;
+    b.view = viewKey(view);
+  }
+
+  /** Back to every triangle of every copy. */
+  private uncull(b: Batch, submesh: Submesh): void {
+    const n = b.geometry.vertexCount;
+    const out = new Uint32Array(submesh.count * b.nodes.length);
+    for (let c = 0; c < b.nodes.length; c++) for (let i = 0; i < submesh.count; i++) out[c * submesh.count + i] = b.geometry.indices[submesh.start + i]! + c * n;
+    if (out.length) b.indices.update(out);
+    b.count = out.length;
+    b.dropped = 0;
+    b.view = null;
+  }
+
+  /** Returns whether any matrix changed (and was uploaded). */
+  private writeMatrices(b: Batch, force: boolean): boolean {
+    const m = b.matrices;
+    let changed = force;
+    b.nodes.forEach((node, c) => {
+      const o = c * INSTANCE_TEXELS * 4;
+      const w = node.worldMatrix, q = node.normalMatrix;
+      for (let i = 0; i < 16; i++) if (m[o + i] !== w[i]) ((m[o + i] = w[i]!), (changed = true));
+      for (let col = 0; col < 3; col++) {
+        for (let r = 0; r < 3; r++) {
+          const at = o + 16 + col * 4 + r;
+          if (m[at] !== q[col * 3 + r]) ((m[at] = q[col * 3 + r]!), (changed = true));
+        }
+      }
+    });
+    if (changed) b.instances.update(m);
+    return changed;
+  }
+
+  /** Two texels a vertex: position and u, normal and v. */
+  private vertexTexture(g: Geometry): DataTexture {
+    let t = this.vertexTextures.get(g);
+    if (!t) {
+      const words = new Float32Array(g.vertices);
+      const stride = g.layout.stride / 4;
+      const at = (n: string) => g.layout.attributes.find((a) => a.name === n);
+      const p = at('aPosition')!.offset / 4, nrm = at('aNormal')!.offset / 4;
+      const uv = at('aUv');
+      const u = uv ? uv.offset / 4 : -1;
+      const data = new Float32Array(g.vertexCount * 8);
+      for (let v = 0; v < g.vertexCount; v++) {
+        const s = v * stride, d = v * 8;
+        data[d] = words[s + p]!;
+        data[d + 1] = words[s + p + 1]!;
+        data[d + 2] = words[s + p + 2]!;
+        data[d + 3] = u >= 0 ? words[s + u]! : 0;
+        data[d + 4] = words[s + nrm]!;
+        data[d + 5] = words[s + nrm + 1]!;
+        data[d + 6] = words[s + nrm + 2]!;
+        data[d + 7] = u >= 0 ? words[s + u + 1]! : 0;
+      }
+      t = this.track(new DataTexture(this.ctx, g.vertexCount * 2, data));
+      this.vertexTextures.set(g, t);
+    }
+    return t;
+  }
+
+  private drop(b: Batch): void {
+    b.vao.dispose();
+    this.release(b.indices);
+    this.release(b.instances);
+  }
+}
+
+function viewKey(v: MergeView): Float64Array {
+  const k = new Float64Array(20);
+  k.set(v.viewProjection);
+  k[16] = v.width;
+  k[17] = v.height;
+  k[18] = v.frontCCW ? 1 : 0;
+  k[19] = v.centres ? 1 : 0;
+  return k;
+}
+
+function sameView(k: Float64Array | null, v: MergeView): boolean {
+  if (!k) return false;
+  for (let i = 0; i < 16; i++) if (k[i] !== v.viewProjection[i]) return false;
+  return k[16] === v.width && k[17] === v.height && k[18] === (v.frontCCW ? 1 : 0) && k[19] === (v.centres ? 1 : 0);
+}
