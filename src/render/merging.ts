@@ -91,21 +91,24 @@ export class MergedBatches {
     const sameNodes = b !== undefined && b.geometry === geometry && b.nodes.length === nodes.length && b.nodes.every((n, i) => n === nodes[i]);
     if (!b || !sameNodes) {
       if (b) this.drop(b);
-      const n = geometry.vertexCount;
-      const src = geometry.indices;
+      // The buffer holds every copy's indices, or, with a view, those that can show in it.
       const merged = new Uint32Array(Math.max(count, 3));
-      for (let c = 0; c < nodes.length; c++) {
-        const base = c * n, at = c * submesh.count;
-        for (let i = 0; i < submesh.count; i++) merged[at + i] = src[submesh.start + i]! + base;
+      const culled = view ? this.cullInto(geometry, submesh, nodes, view, merged) : null;
+      if (!culled) {
+        const n = geometry.vertexCount;
+        const src = geometry.indices;
+        for (let c = 0; c < nodes.length; c++) {
+          const base = c * n, at = c * submesh.count;
+          for (let i = 0; i < submesh.count; i++) merged[at + i] = src[submesh.start + i]! + base;
+        }
       }
-      const indices = this.track(new Buffer(this.ctx, { kind: 'index', data: merged }));
+      const indices = this.track(new Buffer(this.ctx, { kind: 'index', data: merged, usage: 'dynamic' }));
       const vao = new VertexArray(this.ctx, { layout: { stride: geometry.layout.stride, attributes: [] }, vertices, indices, locations: {} });
       const matrices = new Float32Array(nodes.length * INSTANCE_TEXELS * 4);
       const instances = this.track(new DataTexture(this.ctx, nodes.length * INSTANCE_TEXELS));
-      b = { geometry, nodes: [...nodes], indices, vao, instances, matrices, count, view: null, dropped: 0 };
+      b = { geometry, nodes: [...nodes], indices, vao, instances, matrices, count: culled?.written ?? count, view: culled ? viewKey(view!) : null, dropped: culled?.dropped ?? 0 };
       this.batches.set(key, b);
       this.writeMatrices(b, true);
-      if (view) this.cull(b, submesh, view);
     } else {
       const moved = this.writeMatrices(b, false);
       if (view && (moved || !sameView(b.view, view))) this.cull(b, submesh, view);
@@ -124,24 +127,29 @@ export class MergedBatches {
     this.batches.clear();
   }
 
-  /** Every copy's triangles that can show in `view`, in copy order. */
-  private cull(b: Batch, submesh: Submesh, view: MergeView): void {
-    const pos = packedPositions(b.geometry);
-    if (!pos) return;
-    const full = submesh.count * b.nodes.length;
-    if (this.scratch.length < full + 3) this.scratch = new Uint32Array(full + 3);
-    const out = this.scratch;
+  /** Every copy's triangles that can show in `view`, in copy order, into `out`; null when the positions are not plain floats. */
+  private cullInto(geometry: Geometry, submesh: Submesh, nodes: readonly Node[], view: MergeView, out: Uint32Array): { written: number; dropped: number } | null {
+    const pos = packedPositions(geometry);
+    if (!pos) return null;
     const before = this.visible.dropped;
     let written = 0;
-    b.nodes.forEach((node, c) => {
-      mat4.multiply(this.mvp, view.viewProjection, node.worldMatrix);
-      this.visible.project(pos, b.geometry.vertexCount, this.mvp, view.width, view.height, view.frontCCW, view.centres);
-      written = this.visible.append(b.geometry.indices, submesh.start, submesh.count, c * b.geometry.vertexCount, out, written);
-    });
+    for (let c = 0; c < nodes.length; c++) {
+      mat4.multiply(this.mvp, view.viewProjection, nodes[c]!.worldMatrix);
+      this.visible.project(pos, geometry.vertexCount, this.mvp, view.width, view.height, view.frontCCW, view.centres);
+      written = this.visible.append(geometry.indices, submesh.start, submesh.count, c * geometry.vertexCount, out, written);
+    }
     if (written === 0) out.fill(0, 0, 3);
-    b.indices.update(out.subarray(0, Math.max(written, 3)));
-    b.count = written;
-    b.dropped = this.visible.dropped - before;
+    return { written, dropped: this.visible.dropped - before };
+  }
+
+  private cull(b: Batch, submesh: Submesh, view: MergeView): void {
+    const full = submesh.count * b.nodes.length;
+    if (this.scratch.length < full + 3) this.scratch = new Uint32Array(full + 3);
+    const culled = this.cullInto(b.geometry, submesh, b.nodes, view, this.scratch);
+    if (!culled) return;
+    b.indices.update(this.scratch.subarray(0, Math.max(culled.written, 3)));
+    b.count = culled.written;
+    b.dropped = culled.dropped;
     b.view = viewKey(view);
   }
 
@@ -160,17 +168,26 @@ export class MergedBatches {
   private writeMatrices(b: Batch, force: boolean): boolean {
     const m = b.matrices;
     let changed = force;
-    b.nodes.forEach((node, c) => {
+    for (let c = 0; c < b.nodes.length; c++) {
+      const node = b.nodes[c]!;
       const o = c * INSTANCE_TEXELS * 4;
       const w = node.worldMatrix, q = node.normalMatrix;
-      for (let i = 0; i < 16; i++) if (m[o + i] !== w[i]) ((m[o + i] = w[i]!), (changed = true));
+      for (let i = 0; i < 16; i++) {
+        if (m[o + i] !== w[i]) {
+          m[o + i] = w[i]!;
+          changed = true;
+        }
+      }
       for (let col = 0; col < 3; col++) {
         for (let r = 0; r < 3; r++) {
           const at = o + 16 + col * 4 + r;
-          if (m[at] !== q[col * 3 + r]) ((m[at] = q[col * 3 + r]!), (changed = true));
+          if (m[at] !== q[col * 3 + r]) {
+            m[at] = q[col * 3 + r]!;
+            changed = true;
+          }
         }
       }
-    });
+    }
     if (changed) b.instances.update(m);
     return changed;
   }

@@ -7,7 +7,7 @@ import { Program } from '../gl/program.js';
 import { createStats, resetStats, type GLStats } from '../gl/stats.js';
 import { Texture } from '../gl/texture.js';
 import { VertexArray } from '../gl/vertex-array.js';
-import { transformBounds, boundsCenter } from '../scene/bounds.js';
+import { emptyBounds, transformBounds } from '../scene/bounds.js';
 import type { Camera } from '../scene/camera.js';
 import { ATTRIBUTE_LOCATIONS, type Geometry } from '../scene/geometry.js';
 import type { Material, TextureSource } from '../scene/material.js';
@@ -102,6 +102,8 @@ interface DrawItem {
   program: Program;
   programId: number;
   depth: number;
+  /** Its node's winding is not mirrored: GL keeps counter-clockwise triangles. */
+  ccw: boolean;
   instances?: Node[];
   /** The instanced vertex array it was drawn with. */
   vao?: VertexArray;
@@ -114,7 +116,7 @@ interface DrawItem {
 
 /** What instances of one draw share: geometry, index range, material and winding. */
 function instanceKey(d: DrawItem): string {
-  return `${d.gpu.id}/${d.submesh.start}/${d.submesh.count}/${d.material.id}/${mat3.determinant(d.node.normalMatrix) < 0 ? 'cw' : 'ccw'}`;
+  return `${d.gpu.id}/${d.submesh.start}/${d.submesh.count}/${d.material.id}/${d.ccw ? 'ccw' : 'cw'}`;
 }
 
 /** 0: one draw each; 1: drawElementsInstanced; 2: merged into one index buffer (src/render/merging.ts). */
@@ -324,7 +326,12 @@ export class Renderer {
     return this.programEntry(mode, wire, lights, maps).program;
   }
 
-  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true): { program: Program; id: number } {
+  /**
+   * With `unchecked`, a program made here is compiled but not yet checked, and added to the
+   * list: a frame that needs several new programs hands them all to the driver before it
+   * waits on the first (KHR_parallel_shader_compile compiles them side by side).
+   */
+  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true, unchecked?: Program[]): { program: Program; id: number } {
     if (this.stageFiles) {
       wire = false;
       instanced = 0;
@@ -337,8 +344,9 @@ export class Renderer {
       const files = this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')];
       const p = new Program(this.ctx, files, this.programOptions(mode, wire, lights, maps, instanced, colors));
       p.compile();
-      p.check();
-      entry = { program: this.checkFrameBlock(p), id: this.nextProgramId++ };
+      if (unchecked) unchecked.push(p);
+      else this.checkFrameBlock((p.check(), p));
+      entry = { program: p, id: this.nextProgramId++ };
       this.programs.set(key, entry);
     } else {
       entry.program.check();
@@ -459,21 +467,24 @@ export class Renderer {
     const frustum = frustumFromMatrix(camera.viewProjection);
     let culled = 0;
     const eye = vec3.create();
+    // Scratch: this runs for every mesh every frame.
+    const world = emptyBounds();
     scene.traverse((node) => {
       if (!node.visible) return false;
       if (node.light) lights.push({ light: node.light, node });
       const mesh = node.mesh;
       if (!mesh) return;
-      const world = transformBounds(mesh.geometry.bounds, node.worldMatrix);
+      transformBounds(mesh.geometry.bounds, node.worldMatrix, world);
       if (this.frustumCulling && !boundsInFrustum(frustum, world)) {
         culled += mesh.submeshes.length;
         return;
       }
       const gpu = this.gpuGeometry(mesh.geometry);
-      vec3.transformMat4(eye, boundsCenter(world), camera.viewMatrix);
+      vec3.transformMat4(eye, vec3.lerp(eye, world.min, world.max, 0.5), camera.viewMatrix);
+      const ccw = !(mat3.determinant(node.normalMatrix) < 0);
       for (const submesh of mesh.submeshes) {
         const material = mesh.materials[submesh.materialIndex]!;
-        const item = { node, mesh, submesh, material, gpu, depth: eye[2]! };
+        const item = { node, mesh, submesh, material, gpu, depth: eye[2]!, ccw };
         (material.transparent ? transparent : items).push(item as DrawItem);
       }
     });
@@ -491,15 +502,17 @@ export class Renderer {
       items.length = 0;
       for (const d of grouped) items.push(d);
     }
+    const fresh: Program[] = [];
     for (const item of [...items, ...transparent]) {
       // Meshes without vertex colours get programs that do not carry the (white) colour
       // from vertex to fragment: every varying costs each small triangle's setup.
       const instancing: Instancing = !item.instances ? 0 : this.mergeInstances && mergeable(item.mesh.geometry) ? 2 : 1;
-      const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), instancing, item.mesh.geometry.hasAttribute('aColor'));
+      const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), instancing, item.mesh.geometry.hasAttribute('aColor'), fresh);
       if (instancing === 2) item.merge = true;
       item.program = e.program;
       item.programId = e.id;
     }
+    for (const p of fresh) this.checkFrameBlock((p.check(), p));
     items.sort((a, b) => a.programId - b.programId || a.material.id - b.material.id || a.gpu.id - b.gpu.id);
     // View space looks down -Z: most negative is furthest.
     transparent.sort((a, b) => a.depth - b.depth);
@@ -581,7 +594,7 @@ export class Renderer {
       if (item.instances || item.material.doubleSided || g.indices.length < FACING_MIN_TRIANGLES * 3) continue;
       let mvp = mvps.get(item.node);
       if (!mvp) mvps.set(item.node, (mvp = mat4.multiply(mat4.create(), camera.viewProjection, item.node.worldMatrix)));
-      const range = this.facing.range(item.node, g, item.gpu.vertices, item.mesh.submeshes, item.submesh, mvp, width, height, mat3.determinant(item.node.normalMatrix) >= 0, singleSample);
+      const range = this.facing.range(item.node, g, item.gpu.vertices, item.mesh.submeshes, item.submesh, mvp, width, height, item.ccw, singleSample);
       if (range) item.facing = range;
     }
   }
@@ -599,7 +612,7 @@ export class Renderer {
     state.enable('cullFace', !m.doubleSided);
     if (!m.doubleSided) state.cullFace(gl.BACK);
     // A mirroring transform flips the winding of every triangle (instances share theirs).
-    state.frontFace(mat3.determinant(node.normalMatrix) < 0 ? gl.CW : gl.CCW);
+    state.frontFace(item.ccw ? gl.CCW : gl.CW);
     if (!item.instances) {
       program.setUniform('uModel', node.worldMatrix);
       program.setUniform('uNormalMatrix', node.normalMatrix);
@@ -630,7 +643,7 @@ export class Renderer {
       wire.vao.bind();
       state.drawArrays(gl.TRIANGLES, submesh.start, submesh.count);
     } else if (item.instances && item.merge) {
-      const view = this.mergeView && !m.doubleSided ? { ...this.mergeView, frontCCW: mat3.determinant(node.normalMatrix) >= 0 } : undefined;
+      const view = this.mergeView && !m.doubleSided ? { ...this.mergeView, frontCCW: item.ccw } : undefined;
       const merged = this.merged.prepare(instanceKey(item), item.mesh.geometry, item.gpu.vertices, submesh, item.instances, view);
       program.bindTexture('uMergedVertices', merged.vertices.handle);
       program.bindTexture('uMergedInstances', merged.instances.handle);

@@ -38,14 +38,29 @@ export function boundsOfPositions(data: Float32Array, stride = 3, offset = 0): B
 }
 
 /** The world box of a local box under a transform: the box around its 8 moved corners. */
-export function transformBounds(b: Bounds, m: ReadonlyMat4 | mat4): Bounds {
-  const out = emptyBounds();
+/**
+ * The box around `b`'s eight corners moved by `m`, into `out` when given. Each corner is
+ * computed as vec3.transformMat4 computes it, rounded to float32 as a vec3 stores it, but
+ * without a vector per corner: the renderer does this for every mesh every frame.
+ */
+export function transformBounds(b: Bounds, m: ReadonlyMat4 | mat4, out: Bounds = emptyBounds()): Bounds {
+  const lo = out.min, hi = out.max;
+  lo[0] = lo[1] = lo[2] = Infinity;
+  hi[0] = hi[1] = hi[2] = -Infinity;
   if (isEmptyBounds(b)) return out;
-  const p = vec3.create();
+  const f = Math.fround;
   for (let i = 0; i < 8; i++) {
-    vec3.set(p, i & 1 ? b.max[0]! : b.min[0]!, i & 2 ? b.max[1]! : b.min[1]!, i & 4 ? b.max[2]! : b.min[2]!);
-    vec3.transformMat4(p, p, m);
-    expandBounds(out, p);
+    const x = i & 1 ? b.max[0]! : b.min[0]!, y = i & 2 ? b.max[1]! : b.min[1]!, z = i & 4 ? b.max[2]! : b.min[2]!;
+    const w = m[3]! * x + m[7]! * y + m[11]! * z + m[15]! || 1.0;
+    const px = f((m[0]! * x + m[4]! * y + m[8]! * z + m[12]!) / w);
+    const py = f((m[1]! * x + m[5]! * y + m[9]! * z + m[13]!) / w);
+    const pz = f((m[2]! * x + m[6]! * y + m[10]! * z + m[14]!) / w);
+    if (px < lo[0]!) lo[0] = px;
+    if (py < lo[1]!) lo[1] = py;
+    if (pz < lo[2]!) lo[2] = pz;
+    if (px > hi[0]!) hi[0] = px;
+    if (py > hi[1]!) hi[1] = py;
+    if (pz > hi[2]!) hi[2] = pz;
   }
   return out;
 }
