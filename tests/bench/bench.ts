@@ -118,6 +118,27 @@ async function firstFrame(gl: WebGL2RenderingContext): Promise<void> {
   sync(gl);
 }
 
+/** Frames of several draws in turn, one of each per round: each gets its own times. */
+async function alternating(c: BenchConfig, gl: WebGL2RenderingContext, draws: (() => void)[]): Promise<number[][]> {
+  for (let i = 0; i < c.warmup; i++) {
+    for (const draw of draws) {
+      draw();
+      sync(gl);
+    }
+  }
+  const out = draws.map((): number[] => []);
+  for (let i = 0; i < c.frames; i++) {
+    draws.forEach((draw, k) => {
+      const t = performance.now();
+      draw();
+      sync(gl);
+      out[k]!.push(performance.now() - t);
+    });
+    if (i % 4 === 3) await new Promise((r) => setTimeout(r, 0));
+  }
+  return out;
+}
+
 /** The eye turned about the vertical through the target by 2° a frame. */
 function orbitEye(eye: number[], target: number[], frame: number): [number, number, number] {
   const a = (frame * 2 * Math.PI) / 180;
@@ -159,20 +180,13 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
   await firstFrame(gl);
   const loadMs = performance.now() - t0;
   const longestTaskMs = tasks.stop();
-  const times = await frames(c, gl, () => renderer.render(scene, camera));
-  const counted = countCalls(gl, () => renderer.render(scene, camera));
-  const orbitTimes = await frames(c, gl, (k) => {
-    vec3.copy(camera.position, orbitEye(v.eye, v.target, k + 1));
-    renderer.render(scene, camera);
-  });
-  vec3.copy(camera.position, v.eye as [number, number, number]);
-  renderer.render(scene, camera);
   // The floor: the same programs, vertex arrays and uniforms, drawn by a bare loop.
   const draws = renderer.drawList();
-  const floorTimes = await frames(c, gl, () => {
+  const floorFrame = () => {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, el.width, el.height);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    // The buffers valo clears: the canvas has a stencil buffer.
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
     let program: WebGLProgram | null = null;
     for (const d of draws) {
       const p = d.program;
@@ -200,7 +214,16 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
       }
     }
     renderer.ctx.state.reset(); // the bare loop went around the cache
+  };
+  // valo's frames and the bare loop's alternate, so both see the same machine.
+  const [times = [], floorTimes = []] = await alternating(c, gl, [() => renderer.render(scene, camera), floorFrame]);
+  const counted = countCalls(gl, () => renderer.render(scene, camera));
+  const orbitTimes = await frames(c, gl, (k) => {
+    vec3.copy(camera.position, orbitEye(v.eye, v.target, k + 1));
+    renderer.render(scene, camera);
   });
+  vec3.copy(camera.position, v.eye as [number, number, number]);
+  renderer.render(scene, camera);
   const out = {
     frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbitTimes), orbitFrames: orbitTimes,
     loadMs, gpuBytes: renderer.gpuBytes(), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs,
