@@ -88,7 +88,8 @@ function canvas(c: BenchConfig): HTMLCanvasElement {
   const el = document.createElement('canvas');
   el.width = c.width;
   el.height = c.height;
-  document.body.replaceChildren(el);
+  // Both libraries' canvases stay while their frames alternate.
+  document.body.appendChild(el);
   return el;
 }
 
@@ -118,19 +119,19 @@ async function firstFrame(gl: WebGL2RenderingContext): Promise<void> {
   sync(gl);
 }
 
-/** Frames of several draws in turn, one of each per round: each gets its own times. */
-async function alternating(c: BenchConfig, gl: WebGL2RenderingContext, draws: (() => void)[]): Promise<number[][]> {
+/** Frames of several draws in turn, one of each per round, each synchronised on its own context: each gets its own times. */
+async function alternating(c: BenchConfig, draws: [WebGL2RenderingContext, (frame: number) => void][]): Promise<number[][]> {
   for (let i = 0; i < c.warmup; i++) {
-    for (const draw of draws) {
-      draw();
+    for (const [gl, draw] of draws) {
+      draw(i);
       sync(gl);
     }
   }
   const out = draws.map((): number[] => []);
   for (let i = 0; i < c.frames; i++) {
-    draws.forEach((draw, k) => {
+    draws.forEach(([gl, draw], k) => {
       const t = performance.now();
-      draw();
+      draw(c.warmup + i);
       sync(gl);
       out[k]!.push(performance.now() - t);
     });
@@ -146,23 +147,23 @@ function orbitEye(eye: number[], target: number[], frame: number): [number, numb
   return [target[0]! + dx * Math.cos(a) - dz * Math.sin(a), eye[1]!, target[2]! + dx * Math.sin(a) + dz * Math.cos(a)];
 }
 
-async function frames(c: BenchConfig, gl: WebGL2RenderingContext, draw: (frame: number) => void): Promise<number[]> {
-  for (let i = 0; i < c.warmup; i++) {
-    draw(i);
-    sync(gl);
-  }
-  const out: number[] = [];
-  for (let i = 0; i < c.frames; i++) {
-    const t = performance.now();
-    draw(c.warmup + i);
-    sync(gl);
-    out.push(performance.now() - t);
-    if (i % 4 === 3) await new Promise((r) => setTimeout(r, 0));
-  }
-  return out;
+/** One library with a scene loaded and drawn once: what the rounds measure. */
+interface Opened {
+  gl: WebGL2RenderingContext;
+  loadMs: number;
+  longestTaskMs: number;
+  /** The bench's view. */
+  frame: () => void;
+  /** The view turned by 2° a frame. */
+  orbit: (frame: number) => void;
+  /** A bare loop over valo's own draws (valo only). */
+  floor?: () => void;
+  counted: () => { draws: number; state: number };
+  gpuBytes: () => number;
+  close: () => void;
 }
 
-async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchConfig): Promise<Figures & { frames: number[]; orbitFrames: number[] }> {
+async function openValo(bytes: ArrayBuffer, name: string, base: string, c: BenchConfig): Promise<Opened> {
   const el = canvas(c);
   const tasks = longTasks();
   const t0 = performance.now();
@@ -180,7 +181,8 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
   await firstFrame(gl);
   const loadMs = performance.now() - t0;
   const longestTaskMs = tasks.stop();
-  // The floor: the same programs, vertex arrays and uniforms, drawn by a bare loop.
+  // The floor: the same programs, vertex arrays and uniforms, drawn by a bare loop, for the
+  // bench's view (the records of the first frame).
   const draws = renderer.drawList();
   const floorFrame = () => {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -215,22 +217,29 @@ async function runValo(bytes: ArrayBuffer, name: string, base: string, c: BenchC
     }
     renderer.ctx.state.reset(); // the bare loop went around the cache
   };
-  // valo's frames and the bare loop's alternate, so both see the same machine.
-  const [times = [], floorTimes = []] = await alternating(c, gl, [() => renderer.render(scene, camera), floorFrame]);
-  const counted = countCalls(gl, () => renderer.render(scene, camera));
-  const orbitTimes = await frames(c, gl, (k) => {
-    vec3.copy(camera.position, orbitEye(v.eye, v.target, k + 1));
-    renderer.render(scene, camera);
-  });
-  vec3.copy(camera.position, v.eye as [number, number, number]);
-  renderer.render(scene, camera);
-  const out = {
-    frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbitTimes), orbitFrames: orbitTimes,
-    loadMs, gpuBytes: renderer.gpuBytes(), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs,
-    floorMs: median(floorTimes),
+  return {
+    gl,
+    loadMs,
+    longestTaskMs,
+    frame: () => {
+      vec3.copy(camera.position, v.eye as [number, number, number]);
+      renderer.render(scene, camera);
+    },
+    orbit: (k) => {
+      vec3.copy(camera.position, orbitEye(v.eye, v.target, k + 1));
+      renderer.render(scene, camera);
+    },
+    floor: floorFrame,
+    counted: () => {
+      vec3.copy(camera.position, v.eye as [number, number, number]);
+      return countCalls(gl, () => renderer.render(scene, camera));
+    },
+    gpuBytes: () => renderer.gpuBytes(),
+    close: () => {
+      gl.getExtension('WEBGL_lose_context')?.loseContext();
+      el.remove();
+    },
   };
-  gl.getExtension('WEBGL_lose_context')?.loseContext();
-  return out;
 }
 
 function threeBytes(scene: THREE.Object3D): number {
@@ -257,7 +266,7 @@ function threeBytes(scene: THREE.Object3D): number {
   return n;
 }
 
-async function runThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promise<Figures & { frames: number[]; orbitFrames: number[] }> {
+async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promise<Opened> {
   const el = canvas(c);
   const tasks = longTasks();
   const t0 = performance.now();
@@ -293,21 +302,64 @@ async function runThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promi
   await firstFrame(gl);
   const loadMs = performance.now() - t0;
   const longestTaskMs = tasks.stop();
-  const times = await frames(c, gl, () => renderer.render(scene, camera));
   const target = new THREE.Vector3().fromArray(v.target);
-  const orbitTimes = await frames(c, gl, (k) => {
-    camera.position.fromArray(orbitEye(v.eye, v.target, k + 1));
+  const at = (eye: number[]) => {
+    camera.position.fromArray(eye);
     camera.lookAt(target);
-    renderer.render(scene, camera);
-  });
-  camera.position.fromArray(v.eye);
-  camera.lookAt(target);
-  renderer.info.autoReset = true;
-  const counted = countCalls(gl, () => renderer.render(scene, camera));
-  const out = { frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbitTimes), orbitFrames: orbitTimes, loadMs, gpuBytes: threeBytes(scene), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs };
-  renderer.dispose();
-  renderer.forceContextLoss();
-  return out;
+  };
+  return {
+    gl,
+    loadMs,
+    longestTaskMs,
+    frame: () => {
+      at(v.eye);
+      renderer.render(scene, camera);
+    },
+    orbit: (k) => {
+      at(orbitEye(v.eye, v.target, k + 1));
+      renderer.render(scene, camera);
+    },
+    counted: () => {
+      at(v.eye);
+      renderer.info.autoReset = true;
+      return countCalls(gl, () => renderer.render(scene, camera));
+    },
+    gpuBytes: () => threeBytes(scene),
+    close: () => {
+      renderer.dispose();
+      renderer.forceContextLoss();
+      el.remove();
+    },
+  };
+}
+
+/**
+ * One round: valo loads, then three.js; then their frames alternate (valo, the bare loop,
+ * three.js, and again), both contexts live, so a busier moment of the machine lands on
+ * both alike; then the orbit, alternating the same way.
+ */
+async function round(bytes: ArrayBuffer, file: string, base: string, c: BenchConfig): Promise<{ valo: Figures & { frames: number[]; orbitFrames: number[] }; three: Figures & { frames: number[]; orbitFrames: number[] } }> {
+  const valo = await openValo(bytes, file, base, c);
+  const three = await openThree(bytes, base, c);
+  try {
+    const [vt = [], ft = [], tt = []] = await alternating(c, [
+      [valo.gl, valo.frame],
+      [valo.gl, valo.floor!],
+      [three.gl, three.frame],
+    ]);
+    const [vo = [], to = []] = await alternating(c, [
+      [valo.gl, valo.orbit],
+      [three.gl, three.orbit],
+    ]);
+    const figures = (o: Opened, times: number[], orbit: number[]) => {
+      const counted = o.counted();
+      return { frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbit), orbitFrames: orbit, loadMs: o.loadMs, gpuBytes: o.gpuBytes(), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs: o.longestTaskMs };
+    };
+    return { valo: { ...figures(valo, vt, vo), floorMs: median(ft) }, three: figures(three, tt, to) };
+  } finally {
+    valo.close();
+    three.close();
+  }
 }
 
 export interface SceneSpec {
@@ -335,8 +387,7 @@ async function run(specs: SceneSpec[], c: BenchConfig) {
     const once = { ...c, frames: 1, warmup: 0 };
     const base = s.url ? new URL('.', new URL(s.url, location.href)).href : location.href;
     const bytes = await bytesOf(s);
-    await runValo(bytes, s.url ? decodeURIComponent(s.url.split('/').pop()!) : `${s.name}.fbx`, base, once);
-    await runThree(bytes, base, once);
+    await round(bytes, s.url ? decodeURIComponent(s.url.split('/').pop()!) : `${s.name}.fbx`, base, once);
   }
   for (const s of specs) {
     const bytes = await bytesOf(s);
@@ -345,8 +396,9 @@ async function run(specs: SceneSpec[], c: BenchConfig) {
     const valo: (Figures & { frames: number[]; orbitFrames: number[] })[] = [];
     const three: (Figures & { frames: number[]; orbitFrames: number[] })[] = [];
     for (let r = 0; r < c.rounds; r++) {
-      valo.push(await runValo(bytes, file, base, c));
-      three.push(await runThree(bytes, base, c));
+      const r = await round(bytes, file, base, c);
+      valo.push(r.valo);
+      three.push(r.three);
     }
     const merge = (runs: (Figures & { frames: number[]; orbitFrames: number[] })[]): Figures => {
       const all = runs.flatMap((x) => x.frames);
