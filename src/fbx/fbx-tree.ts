@@ -76,6 +76,21 @@ function latin1(b: Uint8Array, from: number, to: number): string {
 
 const utf8 = new TextDecoder('utf-8', { fatal: false });
 
+/**
+ * A string property: short ASCII ones (names, property types, flags: nearly all of a
+ * file's strings) built here, since a call into TextDecoder costs more than such a string.
+ */
+function utf8String(raw: Uint8Array): string {
+  if (raw.length > 64) return utf8.decode(raw);
+  let s = '';
+  for (let i = 0; i < raw.length; i++) {
+    const c = raw[i]!;
+    if (c >= 0x80) return utf8.decode(raw);
+    s += String.fromCharCode(c);
+  }
+  return s;
+}
+
 class BinaryReader {
   private dv: DataView;
   private wide: boolean;
@@ -185,7 +200,7 @@ class BinaryReader {
         const len = this.u32(p);
         if (p + 4 + len > limit) throw new FBXFormatError(`node ${owner}: string at byte ${at} runs past its node`);
         const raw = this.b.subarray(p + 4, p + 4 + len);
-        return { value: type === 'S' ? utf8.decode(raw) : raw.slice(), end: p + 4 + len };
+        return { value: type === 'S' ? utf8String(raw) : raw.slice(), end: p + 4 + len };
       }
       case 'f': case 'd': case 'l': case 'i': case 'b': case 'c': {
         const n = this.u32(p);

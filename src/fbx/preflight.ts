@@ -154,7 +154,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   const diagnostics = new Diagnostics();
   const info = readInfo(doc, file);
   diagnostics.info('FBX_FILE', file, `${what}, exported by ${info.exporter || 'an unknown tool'}`);
-  const repaired = repair(doc, file, diagnostics);
+  const { changed: repaired, graph: read } = repair(doc, file, diagnostics);
   // FBXLoader turns the whole scene when UpAxis is 2, and on a file with one top-level group
   // it does so by overwriting that group's own rotation. valo converts axes itself, so
   // FBXLoader is handed the file with UpAxis set to Y.
@@ -168,7 +168,8 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     upAxisEntry.props[4] = 1;
     if (upAxisEntry.types) upAxisEntry.types = upAxisEntry.types.slice(0, 4) + 'I' + upAxisEntry.types.slice(5);
   }
-  const geometries = readGeometries(doc);
+  // The graph repair read is still the file's when it changed nothing.
+  const geometries = readGeometries(doc, repaired ? graph(doc) : read);
   const embedded = readEmbedded(doc);
   // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
   // ASCII files go to it as a binary rewrite of the tree we read.
@@ -214,6 +215,10 @@ function binaryNames(doc: FBXDocument): void {
 function looksUtf8Mangled(b: Uint8Array): boolean {
   let text: string;
   try {
+    // A real binary file fails within its header (the version's bytes); the decoder would
+    // still read the whole file before saying so. Streaming, a sequence cut at the end of
+    // the prefix is not an error, so a failure here is one for the whole file.
+    if (b.length > 65536) new TextDecoder('utf-8', { fatal: true }).decode(b.subarray(0, 65536), { stream: true });
     text = new TextDecoder('utf-8', { fatal: true }).decode(b);
   } catch {
     return false;
@@ -278,10 +283,10 @@ function graph(doc: FBXDocument): Graph | null {
   return { objects, byId, connections, parents, children };
 }
 
-/** Removes what FBXLoader would throw on; returns whether anything changed. */
-function repair(doc: FBXDocument, file: string, d: Diagnostics): boolean {
+/** Removes what FBXLoader would throw on; returns whether anything changed, and the graph it read. */
+function repair(doc: FBXDocument, file: string, d: Diagnostics): { changed: boolean; graph: Graph | null } {
   const g = graph(doc);
-  if (!g) return false;
+  if (!g) return { changed: false, graph: null };
   const removeObjects = new Set<string>();
   const removeConnections = new Set<FBXNode>();
   let changed = false;
@@ -384,7 +389,7 @@ function repair(doc: FBXDocument, file: string, d: Diagnostics): boolean {
   // file holding them cannot be parsed as it is.
   const unknownTypes = fixPropertyTypes(doc.nodes);
   if (unknownTypes) d.info('FBX_REPAIR_TYPES', file, `rewrote ${unknownTypes} value(s) of byte-sized types that FBXLoader cannot read.`);
-  return changed || removeObjects.size > 0 || removeConnections.size > 0 || unknownTypes > 0;
+  return { changed: changed || removeObjects.size > 0 || removeConnections.size > 0 || unknownTypes > 0, graph: g };
 }
 
 function fixPropertyTypes(nodes: FBXNode[]): number {
@@ -402,8 +407,7 @@ function fixPropertyTypes(nodes: FBXNode[]): number {
   return n;
 }
 
-function readGeometries(doc: FBXDocument): GeometryInfo[] {
-  const g = graph(doc);
+function readGeometries(doc: FBXDocument, g: Graph | null): GeometryInfo[] {
   if (!g) return [];
   const out: GeometryInfo[] = [];
   for (const [oid, o] of g.byId) {
