@@ -467,14 +467,20 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
   const order = materialOrder(groupOf, keep);
   // Already in order with nothing dropped (most meshes): no copies.
   if (order.length !== tris || order.some((t, o) => t !== o)) {
+    // Groups are contiguous in FBXLoader's output, so the order is a few long runs of
+    // consecutive triangles: each run is one block copy.
+    const runs: number[] = [];
+    for (let o = 0; o < order.length; ) {
+      let e = o + 1;
+      while (e < order.length && order[e] === order[e - 1]! + 1) e++;
+      runs.push(o, order[o]!, e - o);
+      o = e;
+    }
     for (const at of attributes) {
       const size = at.size * 3;
       const out = new (at.data.constructor as { new (n: number): Float32Array | Uint16Array })(order.length * size);
       const src = at.data;
-      for (let o = 0; o < order.length; o++) {
-        const from = order[o]! * size, to = o * size;
-        for (let k = 0; k < size; k++) out[to + k] = src[from + k]!;
-      }
+      for (let r = 0; r < runs.length; r += 3) out.set(src.subarray(runs[r + 1]! * size, (runs[r + 1]! + runs[r + 2]!) * size), runs[r]! * size);
       at.data = out;
     }
   }
