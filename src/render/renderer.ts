@@ -447,16 +447,11 @@ export class Renderer {
     return n;
   }
 
-  render(scene: Scene, camera: Camera, target?: Framebuffer): void {
-    this.last = { scene, camera, target };
-    const ctx = this.ctx;
-    if (ctx.isLost) return;
-    const gl = ctx.gl;
-    const state = ctx.state;
-    resetStats(ctx.stats);
-
-    const width = target ? target.width : this.canvas.width;
-    const height = target ? target.height : this.canvas.height;
+  /**
+   * The frame's draw items, each with its program: meshes in view, submesh by submesh,
+   * repeated ones grouped. Programs made here are compiled and added to `fresh` unchecked.
+   */
+  private collect(scene: Scene, camera: Camera, width: number, height: number, fresh: Program[]): { items: DrawItem[]; transparent: DrawItem[]; lights: SceneLight[]; culled: number } {
     camera.aspect = width / Math.max(height, 1);
     camera.update();
     scene.updateWorldMatrix();
@@ -502,7 +497,6 @@ export class Renderer {
       items.length = 0;
       for (const d of grouped) items.push(d);
     }
-    const fresh: Program[] = [];
     for (const item of [...items, ...transparent]) {
       // Meshes without vertex colours get programs that do not carry the (white) colour
       // from vertex to fragment: every varying costs each small triangle's setup.
@@ -512,6 +506,34 @@ export class Renderer {
       item.program = e.program;
       item.programId = e.id;
     }
+    return { items, transparent, lights, culled };
+  }
+
+  /**
+   * Makes what the next render of `scene` from `camera` needs, its programs above all,
+   * without holding the page: the programs compile side by side (KHR_parallel_shader_compile)
+   * while this waits between tasks, where render() would wait for each in turn.
+   */
+  async prepare(scene: Scene, camera: Camera, target?: Framebuffer): Promise<void> {
+    if (this.ctx.isLost) return;
+    const fresh: Program[] = [];
+    this.collect(scene, camera, target ? target.width : this.canvas.width, target ? target.height : this.canvas.height, fresh);
+    await Promise.all(fresh.map((p) => p.ready()));
+    for (const p of fresh) this.checkFrameBlock((p.check(), p));
+  }
+
+  render(scene: Scene, camera: Camera, target?: Framebuffer): void {
+    this.last = { scene, camera, target };
+    const ctx = this.ctx;
+    if (ctx.isLost) return;
+    const gl = ctx.gl;
+    const state = ctx.state;
+    resetStats(ctx.stats);
+
+    const width = target ? target.width : this.canvas.width;
+    const height = target ? target.height : this.canvas.height;
+    const fresh: Program[] = [];
+    const { items, transparent, lights, culled } = this.collect(scene, camera, width, height, fresh);
     for (const p of fresh) this.checkFrameBlock((p.check(), p));
     items.sort((a, b) => a.programId - b.programId || a.material.id - b.material.id || a.gpu.id - b.gpu.id);
     // View space looks down -Z: most negative is furthest.

@@ -177,6 +177,8 @@ async function openValo(bytes: ArrayBuffer, name: string, base: string, c: Bench
   scene.add(new Node({ light: new PointLight({ intensity: 0.6 }), position: v.eye as [number, number, number] }));
   const camera = new Camera({ fov: 45, position: v.eye as [number, number, number], target: v.target as [number, number, number], near: v.near, far: v.far });
   const gl = renderer.ctx.gl;
+  // Each library's own way of compiling a scene's programs without holding the page.
+  await renderer.prepare(scene, camera);
   renderer.render(scene, camera);
   await firstFrame(gl);
   const loadMs = performance.now() - t0;
@@ -298,6 +300,7 @@ async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Prom
   camera.position.fromArray(v.eye);
   camera.lookAt(new THREE.Vector3().fromArray(v.target));
   const gl = renderer.getContext() as WebGL2RenderingContext;
+  await renderer.compileAsync(scene, camera);
   renderer.render(scene, camera);
   await firstFrame(gl);
   const loadMs = performance.now() - t0;

@@ -144,6 +144,27 @@ describe('renderer', () => {
     expect(hash(fb.readPixels())).toBe(hash(onCanvas));
   });
 
+  test('prepare() makes the programs a frame needs, side by side, and the frame is the same', async () => {
+    const { scene, camera } = testScene();
+    const plain = new Renderer(makeCanvas(48, 32));
+    plain.render(scene, camera);
+    const prepared = new Renderer(makeCanvas(48, 32));
+    const gl = prepared.ctx.gl;
+    let links = 0;
+    const link = gl.linkProgram.bind(gl);
+    gl.linkProgram = (p: WebGLProgram) => {
+      links++;
+      link(p);
+    };
+    await prepared.prepare(scene, camera);
+    const afterPrepare = links;
+    expect(afterPrepare).toBeGreaterThan(0);
+    prepared.render(scene, camera);
+    // Nothing left to link while drawing.
+    expect(links).toBe(afterPrepare);
+    expect(hash(prepared.readPixels())).toBe(hash(plain.readPixels()));
+  });
+
   test('reports GPU memory of its buffers and textures', () => {
     const renderer = new Renderer(makeCanvas(32, 32));
     const before = renderer.gpuBytes();
