@@ -516,10 +516,27 @@ export class Renderer {
    */
   async prepare(scene: Scene, camera: Camera, target?: Framebuffer): Promise<void> {
     if (this.ctx.isLost) return;
+    const width = target ? target.width : this.canvas.width;
+    const height = target ? target.height : this.canvas.height;
     const fresh: Program[] = [];
-    this.collect(scene, camera, target ? target.width : this.canvas.width, target ? target.height : this.canvas.height, fresh);
+    const { items, transparent } = this.collect(scene, camera, width, height, fresh);
+    // The page gets a turn between each step, so none of them adds to another's task.
+    const turn = () => new Promise((r) => setTimeout(r, 0));
+    await turn();
     await Promise.all(fresh.map((p) => p.ready()));
     for (const p of fresh) this.checkFrameBlock((p.check(), p));
+    await turn();
+    if (this.ctx.isLost) return;
+    // What the first render of this view would make: culled index lists, merged copies.
+    this.cullOnCPU([...items, ...transparent], camera, width, height, target);
+    for (const item of items) {
+      if (item.instances && item.merge) this.merged.prepare(instanceKey(item), item.mesh.geometry, item.gpu.vertices, item.submesh, item.instances, this.mergeViewOf(item));
+    }
+  }
+
+  /** What merged copies of this item are culled for, or undefined to draw them all. */
+  private mergeViewOf(item: DrawItem): MergeView | undefined {
+    return this.mergeView && !item.material.doubleSided ? { ...this.mergeView, frontCCW: item.ccw } : undefined;
   }
 
   render(scene: Scene, camera: Camera, target?: Framebuffer): void {
@@ -665,8 +682,7 @@ export class Renderer {
       wire.vao.bind();
       state.drawArrays(gl.TRIANGLES, submesh.start, submesh.count);
     } else if (item.instances && item.merge) {
-      const view = this.mergeView && !m.doubleSided ? { ...this.mergeView, frontCCW: item.ccw } : undefined;
-      const merged = this.merged.prepare(instanceKey(item), item.mesh.geometry, item.gpu.vertices, submesh, item.instances, view);
+      const merged = this.merged.prepare(instanceKey(item), item.mesh.geometry, item.gpu.vertices, submesh, item.instances, this.mergeViewOf(item));
       program.bindTexture('uMergedVertices', merged.vertices.handle);
       program.bindTexture('uMergedInstances', merged.instances.handle);
       program.setUniform('uMergedVertexCount', merged.vertexCount);

@@ -129,12 +129,16 @@ async function alternating(c: BenchConfig, draws: [WebGL2RenderingContext, (fram
   }
   const out = draws.map((): number[] => []);
   for (let i = 0; i < c.frames; i++) {
-    draws.forEach(([gl, draw], k) => {
+    // The order turns each round, so each draw follows each other one as often (a switch of
+    // context costs the draw after it).
+    for (let j = 0; j < draws.length; j++) {
+      const k = (i + j) % draws.length;
+      const [gl, draw] = draws[k]!;
       const t = performance.now();
       draw(c.warmup + i);
       sync(gl);
       out[k]!.push(performance.now() - t);
-    });
+    }
     if (i % 4 === 3) await new Promise((r) => setTimeout(r, 0));
   }
   return out;

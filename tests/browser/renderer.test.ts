@@ -148,6 +148,8 @@ describe('renderer', () => {
     const { scene, camera } = testScene();
     const plain = new Renderer(makeCanvas(48, 32));
     plain.render(scene, camera);
+    // Read now: the canvas is cleared once the page composites it.
+    const expected = hash(plain.readPixels());
     const prepared = new Renderer(makeCanvas(48, 32));
     const gl = prepared.ctx.gl;
     let links = 0;
@@ -162,7 +164,7 @@ describe('renderer', () => {
     prepared.render(scene, camera);
     // Nothing left to link while drawing.
     expect(links).toBe(afterPrepare);
-    expect(hash(prepared.readPixels())).toBe(hash(plain.readPixels()));
+    expect(hash(prepared.readPixels())).toBe(expected);
   });
 
   test('reports GPU memory of its buffers and textures', () => {
