@@ -1,5 +1,6 @@
 import { ValoError } from '../errors.js';
 import type { GLContext, GLResource } from './context.js';
+import { disposeTexture } from './texture.js';
 
 /** Texels a row: shaders find texel i at (i & 1023, i >> 10). */
 export const DATA_TEXTURE_WIDTH = 1024;
@@ -60,12 +61,7 @@ export class DataTexture implements GLResource {
   }
 
   dispose(): void {
-    if (this.handle) {
-      this.ctx.state.forgetTexture(this.handle);
-      this.ctx.gl.deleteTexture(this.handle);
-    }
-    this.handle = null;
-    this.ctx.untrack(this);
+    disposeTexture(this.ctx, this);
   }
 
   /** Binds on the last unit and makes it active: a cached bind skips activeTexture, and uploads go to the active unit. */

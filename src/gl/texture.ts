@@ -108,11 +108,16 @@ export class Texture implements GLResource {
   }
 
   dispose(): void {
-    if (this.handle) {
-      this.ctx.state.forgetTexture(this.handle);
-      this.ctx.gl.deleteTexture(this.handle);
-    }
-    this.handle = null;
-    this.ctx.untrack(this);
+    disposeTexture(this.ctx, this);
   }
+}
+
+/** Deletes a texture resource's GL object, out of the state cache too, and stops tracking it. */
+export function disposeTexture(ctx: GLContext, t: GLResource & { handle: WebGLTexture | null }): void {
+  if (t.handle) {
+    ctx.state.forgetTexture(t.handle);
+    ctx.gl.deleteTexture(t.handle);
+  }
+  t.handle = null;
+  ctx.untrack(t);
 }
