@@ -51,8 +51,11 @@ export interface MergeView {
   centres: boolean;
 }
 
-/** Whether a geometry can be fetched by mesh.vert's merged path: float positions and normals, optional float UVs, nothing else it reads. */
-export function mergeable(g: Geometry): boolean {
+/**
+ * Whether `copies` of a geometry can go through mesh.vert's merged path: float positions and
+ * normals, optional float UVs, nothing else it reads, and textures of at most `maxTexels`.
+ */
+export function mergeable(g: Geometry, copies: number, maxTexels: number): boolean {
   const find = (n: string) => g.layout.attributes.find((a) => a.name === n);
   const ok = (n: string, size: number) => {
     const a = find(n);
@@ -60,7 +63,8 @@ export function mergeable(g: Geometry): boolean {
   };
   if (g.layout.stride % 4 || !ok('aPosition', 3) || !ok('aNormal', 3)) return false;
   if (find('aUv') && !ok('aUv', 2)) return false;
-  return !find('aColor') && g.vertexCount * 2 <= 1 << 24;
+  // Merged indices are 32-bit: every copy's vertices must be reachable.
+  return !find('aColor') && g.vertexCount * 2 <= maxTexels && copies * INSTANCE_TEXELS <= maxTexels && g.vertexCount * copies < 2 ** 31;
 }
 
 export class MergedBatches {

@@ -18,7 +18,7 @@ import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
 import { INSTANCE_LOCATIONS, INSTANCE_MIN, InstanceBatches } from './instancing.js';
 import { FACING_MIN_TRIANGLES, FacingCuller, type FacingRange } from './facing.js';
 import { MergedBatches, mergeable, type MergedDraw, type MergeView } from './merging.js';
-import type { DataTexture } from '../gl/data-texture.js';
+import { DATA_TEXTURE_WIDTH, type DataTexture } from '../gl/data-texture.js';
 import { FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, type SceneLight } from './frame-uniforms.js';
 import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
 import { SHADER_FILES, shaderFile } from './shader-library.js';
@@ -500,7 +500,7 @@ export class Renderer {
     for (const item of [...items, ...transparent]) {
       // Meshes without vertex colours get programs that do not carry the (white) colour
       // from vertex to fragment: every varying costs each small triangle's setup.
-      const instancing: Instancing = !item.instances ? 0 : this.mergeInstances && mergeable(item.mesh.geometry) ? 2 : 1;
+      const instancing: Instancing = !item.instances ? 0 : this.mergeInstances && mergeable(item.mesh.geometry, item.instances.length, this.ctx.caps.maxTextureSize * DATA_TEXTURE_WIDTH) ? 2 : 1;
       const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), instancing, item.mesh.geometry.hasAttribute('aColor'), fresh);
       if (instancing === 2) item.merge = true;
       item.program = e.program;
