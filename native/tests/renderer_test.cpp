@@ -157,15 +157,23 @@ TEST_F(DefaultScene, StageFilesReplaceTheMeshProgramAndEmptyRestoresIt) {
   EXPECT_EQ(target.readPixels(), meshPixels);
 }
 
-TEST_F(DefaultScene, AStageCompileErrorNamesTheFileAndLine) {
+TEST_F(DefaultScene, AStageCompileErrorNamesTheFileAndLineAndKeepsThePreviousStages) {
+  const auto good = passThroughStages();
+  renderer.setStages(good);
+  renderer.render(viewer.world, viewer.camera, &target);
+  const auto before = target.readPixels();
   auto files = passThroughStages();
   files.back().source = "out vec4 oColor;\nvoid main() {\n  oColor = vec4(nope);\n}\n";
-  renderer.setStages(files);
   try {
-    renderer.render(viewer.world, viewer.camera, &target);
+    renderer.setStages(files);
     FAIL() << "expected a ShaderError";
   } catch (const ShaderError& e) {
     EXPECT_EQ(e.file, "pass.frag");
     EXPECT_EQ(e.line, 3);
   }
+  // As in the TS core: the stages that linked stay, and so does the picture.
+  ASSERT_EQ(renderer.stages().size(), good.size());
+  EXPECT_EQ(renderer.stages().back().source, good.back().source);
+  renderer.render(viewer.world, viewer.camera, &target);
+  EXPECT_EQ(target.readPixels(), before);
 }

@@ -145,12 +145,26 @@ Renderer::~Renderer() = default;
 Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) { return *programEntry(m, wire, lights, maps).first; }
 
 void Renderer::setStages(std::vector<ShaderFile> files) {
-  for (auto it = programs_.begin(); it != programs_.end();) {
-    if (it->first.rfind("stages", 0) == 0) it = programs_.erase(it);
-    else ++it;
-  }
+  auto previous = std::move(stages_);
+  const int previousSet = stageSet_;
   stages_ = std::move(files);
   ++stageSet_;
+  // Link now, with no lights or maps, so errors reach the caller rather than a frame; until
+  // the new files link, the old ones stay in use (as in the TS core).
+  if (!stages_.empty()) {
+    try {
+      programEntry(mode, false, {0, 0, 0}, 0);
+    } catch (...) {
+      stages_ = std::move(previous);
+      stageSet_ = previousSet;
+      throw;
+    }
+  }
+  const std::string current = "stages" + std::to_string(stageSet_) + ":";
+  for (auto it = programs_.begin(); it != programs_.end();) {
+    if (it->first.rfind("stages", 0) == 0 && it->first.rfind(current, 0) != 0) it = programs_.erase(it);
+    else ++it;
+  }
 #ifndef VALO_GLES
   if (stages_.empty()) state.enable(Capability::ProgramPointSize, false);
 #endif

@@ -64,7 +64,8 @@ class Renderer {
    * Links every draw's program from these stage files (.vert, .tesc, .tese, .geom, .frag; the
    * extension picks the stage) instead of mesh.vert + mesh.frag, with the mesh program's
    * defines, includes, attribute locations and Frame binding, as setStages in the TS core.
-   * Empty: the built-in pair again. Programs of the previous set are dropped. With stages
+   * Empty: the built-in pair again. It links at once: a ShaderError is thrown here, and the
+   * previous stages stay in use; on success the previous set's programs are dropped. With stages
    * the wireframe overlay is off, tessellated programs draw GL_PATCHES of three vertices
    * (the submesh's triangles), and a sampler `uHeightMap` gets the height texture
    * (render/height_map.h). Needs the context current.
