@@ -64,7 +64,7 @@ export class DataTexture implements GLResource {
     disposeTexture(this.ctx, this);
   }
 
-  /** Binds on the last unit and makes it active: a cached bind skips activeTexture, and uploads go to the active unit. */
+  /** Binds on the last unit, kept for uploads so no program's binding is disturbed. */
   private bindForUpload(): void {
     const { gl, state } = this.ctx;
     const unit = this.ctx.caps.maxTextureUnits - 1;
@@ -72,7 +72,6 @@ export class DataTexture implements GLResource {
     state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
     state.pixelStore(gl.UNPACK_ALIGNMENT, 4);
     state.bindBuffer(gl.PIXEL_UNPACK_BUFFER, null);
-    state.bindTexture(unit, gl.TEXTURE_2D, this.handle);
-    state.activeTexture(unit);
+    state.bindTextureForUpload(unit, gl.TEXTURE_2D, this.handle);
   }
 }

@@ -123,6 +123,15 @@ export class StateCache {
     this.real('textureBinds');
   }
 
+  /**
+   * Binds a texture to work on it (upload, parameters): its unit is made active too. A bind
+   * the cache skips makes no activeTexture call, and uploads go to whichever unit is active.
+   */
+  bindTextureForUpload(unit: number, target: number, texture: WebGLTexture | null): void {
+    this.bindTexture(unit, target, texture);
+    this.activeTexture(unit);
+  }
+
   bindFramebuffer(target: number, fb: WebGLFramebuffer | null): void {
     const gl = this.gl;
     const draw = target === gl.FRAMEBUFFER || target === gl.DRAW_FRAMEBUFFER;

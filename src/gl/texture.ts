@@ -71,7 +71,7 @@ export class Texture implements GLResource {
     const state = this.ctx.state;
     const o = this.options;
     this.handle = gl.createTexture();
-    state.bindTexture(0, gl.TEXTURE_2D, this.handle);
+    state.bindTextureForUpload(0, gl.TEXTURE_2D, this.handle);
     state.pixelStore(gl.UNPACK_ALIGNMENT, 1);
     state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
     state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);

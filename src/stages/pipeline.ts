@@ -322,10 +322,9 @@ export class StagePipeline implements GLResource {
     state.pixelStore(gl.UNPACK_ALIGNMENT, 4);
   }
 
-  /** Binds to the upload unit and makes it active: a cached bind skips activeTexture, and uploads go to the active unit. */
+  /** Binds on the upload unit (see uploadUnit), active for the upload. */
   private bindForUpload(texture: WebGLTexture): void {
-    this.ctx.state.bindTexture(this.uploadUnit, this.ctx.gl.TEXTURE_2D, texture);
-    this.ctx.state.activeTexture(this.uploadUnit);
+    this.ctx.state.bindTextureForUpload(this.uploadUnit, this.ctx.gl.TEXTURE_2D, texture);
   }
 
   /** The last texture unit, kept for uploads so no program's binding is disturbed. */
