@@ -20,11 +20,16 @@ import type { Node } from '../scene/node.js';
 /** Meshes smaller than this are drawn whole: culling them would save less than it costs. */
 export const FACING_MIN_TRIANGLES = 2048;
 
+/** How far frame.glsl's snap to 1/16 pixel can move a corner, in pixels. */
+const SNAP = 1 / 32;
+
 /**
- * How far a snapped vertex can be from where this code puts it, in pixels: half of the
- * 1/16-pixel snap, and room for float32 rounding on the GPU.
+ * Float32 rounding, relative to the size of the terms summed: up to four half-ulps (2^-24)
+ * for each of the GPU's three matrix products (model, view, projection), one for the
+ * view-projection product this side takes instead, and the rest for the divide and the
+ * viewport: 16 in all.
  */
-const SNAP = 1 / 32 + 1 / 256;
+const ROUNDING = 2 ** -20;
 
 /** Vertices closer to the eye than this (clip w) keep their triangles: the clipper decides. */
 const MIN_W = 1e-6;
@@ -69,26 +74,19 @@ export class FacingCuller {
   ) {}
 
   /**
-   * The range to draw for `submesh` of `node`'s geometry under `mvp` (model, view and
-   * projection) in a `width` × `height` viewport. `frontCCW` is the winding GL keeps;
-   * `centres` says each pixel has one sample, at its centre (no multisampling), so a
-   * triangle that covers no pixel centre can go too.
-   * Recomputed only when the matrix, viewport or winding changed since the last frame.
-   * Null for a geometry whose positions are not plain floats.
+   * The range to draw for `submesh` of `node`'s geometry, the node at `model` and the
+   * camera's `viewProjection`, in a `width` × `height` viewport. `frontCCW` is the winding
+   * GL keeps; `centres` says each pixel has one sample, at its centre (no multisampling), so
+   * a triangle that covers no pixel centre can go too. Recomputed only when the matrices,
+   * viewport, winding or submesh ranges changed since the last frame. Null for a geometry
+   * whose positions are not plain floats.
    */
-  range(node: Node, geometry: Geometry, vertices: Buffer, submeshes: readonly Submesh[], submesh: Submesh, mvp: mat4, width: number, height: number, frontCCW: boolean, centres: boolean): FacingRange | null {
+  range(node: Node, geometry: Geometry, vertices: Buffer, submeshes: readonly Submesh[], submesh: Submesh, model: mat4, viewProjection: mat4, width: number, height: number, frontCCW: boolean, centres: boolean): FacingRange | null {
     if (!packedPositions(geometry)) return null;
     let e = this.entries.get(node);
-    const key = e?.key ?? new Float64Array(20);
-    let same = e !== undefined && e.geometry === geometry && e.submeshes === submeshes && key[16] === width && key[17] === height && key[18] === (frontCCW ? 1 : 0) && key[19] === (centres ? 1 : 0);
-    for (let i = 0; same && i < 16; i++) if (key[i] !== mvp[i]) same = false;
-    if (!same || !e) {
-      for (let i = 0; i < 16; i++) key[i] = mvp[i]!;
-      key[16] = width;
-      key[17] = height;
-      key[18] = frontCCW ? 1 : 0;
-      key[19] = centres ? 1 : 0;
-      e = this.build(node, e, geometry, vertices, submeshes, key, mvp, width, height, frontCCW, centres);
+    const key = viewKey(model, viewProjection, width, height, frontCCW, centres, submeshes);
+    if (!e || e.geometry !== geometry || e.submeshes !== submeshes || !sameKey(e.key, key)) {
+      e = this.build(node, e, geometry, vertices, submeshes, key, model, viewProjection, width, height, frontCCW, centres);
     }
     if (e.used !== this.frame) {
       e.used = this.frame;
@@ -114,12 +112,12 @@ export class FacingCuller {
     this.entries.clear();
   }
 
-  private build(node: Node, old: Entry | undefined, geometry: Geometry, vertices: Buffer, submeshes: readonly Submesh[], key: Float64Array, m: mat4, width: number, height: number, frontCCW: boolean, centres: boolean): Entry {
+  private build(node: Node, old: Entry | undefined, geometry: Geometry, vertices: Buffer, submeshes: readonly Submesh[], key: Float64Array, model: mat4, viewProjection: mat4, width: number, height: number, frontCCW: boolean, centres: boolean): Entry {
     const src = geometry.indices;
     if (this.scratch.length < src.length) this.scratch = new Uint32Array(src.length);
     const out = src instanceof Uint16Array ? new Uint16Array(this.scratch.buffer, 0, src.length) : this.scratch;
     const before = this.visible.dropped;
-    this.visible.project(packedPositions(geometry)!, geometry.vertexCount, m, width, height, frontCCW, centres);
+    this.visible.project(packedPositions(geometry)!, geometry.vertexCount, model, viewProjection, width, height, frontCCW, centres);
     const ranges = new Map<Submesh, FacingRange>();
     let written = 0;
     const spans: [Submesh, number, number][] = [];
@@ -160,6 +158,28 @@ export class FacingCuller {
   }
 }
 
+/** What a culled list depends on: both matrices, the viewport, winding, samples, and each submesh's range. */
+function viewKey(model: mat4, viewProjection: mat4, width: number, height: number, frontCCW: boolean, centres: boolean, submeshes: readonly Submesh[]): Float64Array {
+  const k = new Float64Array(36 + submeshes.length * 2);
+  k.set(model);
+  k.set(viewProjection, 16);
+  k[32] = width;
+  k[33] = height;
+  k[34] = frontCCW ? 1 : 0;
+  k[35] = centres ? 1 : 0;
+  submeshes.forEach((sm, i) => {
+    k[36 + i * 2] = sm.start;
+    k[37 + i * 2] = sm.count;
+  });
+  return k;
+}
+
+function sameKey(a: Float64Array, b: Float64Array): boolean {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
 const positions = new WeakMap<Geometry, Float32Array | null>();
 
 /** A geometry's positions as a packed float array, read once from its interleaved vertices; null unless they are plain floats. */
@@ -185,10 +205,20 @@ export function packedPositions(g: Geometry): Float32Array | null {
   return p;
 }
 
-/** The test itself: vertices projected once, then triangles kept or dropped. */
+/**
+ * The test itself: vertices projected once, then triangles kept or dropped.
+ *
+ * How far the GPU's snapped corner can be from the one computed here, per vertex: the
+ * snap (frame.glsl rounds window coordinates to 1/16 pixel, so up to 1/32), plus float32
+ * rounding of the GPU's products (model, then view and projection), bounded by the size of
+ * their terms. The corners here are computed in float64 from the same float32 matrices.
+ */
 export class VisibleTriangles {
   private win = new Float64Array(0);
-  private valid = new Uint8Array(0);
+  /** Per vertex: the most its window x or y can be off, in pixels. */
+  private err = new Float64Array(0);
+  /** Per vertex: 0 behind the eye (the clipper decides), 1 in front, 2 inside the clip volume. */
+  private where = new Uint8Array(0);
   private width = 0;
   private height = 0;
   private sign = 1;
@@ -196,28 +226,61 @@ export class VisibleTriangles {
   /** Triangles dropped since this was made. */
   dropped = 0;
 
-  /** Puts `n` packed positions through `m` (model, view, projection) into window coordinates of a `width` × `height` viewport. */
-  project(pos: Float32Array, n: number, m: ArrayLike<number>, width: number, height: number, frontCCW: boolean, centres: boolean): void {
-    if (this.valid.length < n) {
+  /**
+   * Puts `n` packed positions through `model`, then `viewProjection`, into window
+   * coordinates of a `width` × `height` viewport. `frontCCW` is the winding GL keeps;
+   * `centres` says each pixel has one sample, at its centre, so a triangle whose box holds
+   * no pixel centre covers nothing.
+   */
+  project(pos: Float32Array, n: number, model: ArrayLike<number>, viewProjection: ArrayLike<number>, width: number, height: number, frontCCW: boolean, centres: boolean): void {
+    if (this.where.length < n) {
       this.win = new Float64Array(n * 2);
-      this.valid = new Uint8Array(n);
+      this.err = new Float64Array(n);
+      this.where = new Uint8Array(n);
     }
-    const { win, valid } = this;
+    const { win, err, where } = this;
+    const M = model, P = viewProjection;
     this.width = width;
     this.height = height;
     this.sign = frontCCW ? 1 : -1;
     this.centres = centres;
     const hw = width / 2, hh = height / 2;
+    const a = Math.abs;
+    // Each row of the view-projection product: the size of its terms per unit of world size,
+    // and its translation.
+    const rx = a(P[0]!) + a(P[4]!) + a(P[8]!), tx = a(P[12]!);
+    const ry = a(P[1]!) + a(P[5]!) + a(P[9]!), ty = a(P[13]!);
+    const rw = a(P[3]!) + a(P[7]!) + a(P[11]!), tw = a(P[15]!);
     for (let v = 0; v < n; v++) {
       const x = pos[v * 3]!, y = pos[v * 3 + 1]!, z = pos[v * 3 + 2]!;
-      const w = m[3]! * x + m[7]! * y + m[11]! * z + m[15]!;
-      if (!(w > MIN_W)) {
-        valid[v] = 0;
+      const wx = M[0]! * x + M[4]! * y + M[8]! * z + M[12]!;
+      const wy = M[1]! * x + M[5]! * y + M[9]! * z + M[13]!;
+      const wz = M[2]! * x + M[6]! * y + M[10]! * z + M[14]!;
+      const cw = P[3]! * wx + P[7]! * wy + P[11]! * wz + P[15]!;
+      if (!(cw > MIN_W)) {
+        where[v] = 0;
         continue;
       }
-      valid[v] = 1;
-      win[v * 2] = ((m[0]! * x + m[4]! * y + m[8]! * z + m[12]!) / w) * hw + hw;
-      win[v * 2 + 1] = ((m[1]! * x + m[5]! * y + m[9]! * z + m[13]!) / w) * hh + hh;
+      const cx = P[0]! * wx + P[4]! * wy + P[8]! * wz + P[12]!;
+      const cy = P[1]! * wx + P[5]! * wy + P[9]! * wz + P[13]!;
+      const cz = P[2]! * wx + P[6]! * wy + P[10]! * wz + P[14]!;
+      const nx = cx / cw, ny = cy / cw;
+      win[v * 2] = nx * hw + hw;
+      win[v * 2 + 1] = ny * hh + hh;
+      // The size of the terms both products add up, which bounds their rounding.
+      const g = Math.max(
+        1,
+        a(M[0]! * x) + a(M[4]! * y) + a(M[8]! * z) + a(M[12]!),
+        a(M[1]! * x) + a(M[5]! * y) + a(M[9]! * z) + a(M[13]!),
+        a(M[2]! * x) + a(M[6]! * y) + a(M[10]! * z) + a(M[14]!),
+      );
+      const sw = rw * g + tw;
+      const ex = (hw * ROUNDING * (rx * g + tx + a(nx) * sw)) / cw + ROUNDING * (hw + a(win[v * 2]!));
+      const ey = (hh * ROUNDING * (ry * g + ty + a(ny) * sw)) / cw + ROUNDING * (hh + a(win[v * 2 + 1]!));
+      err[v] = SNAP + Math.max(ex, ey);
+      // Inside the clip volume with room to spare: the GPU draws it unclipped, from these corners.
+      const inner = cw * (1 - 1e-4);
+      where[v] = a(cx) <= inner && a(cy) <= inner && a(cz) <= inner ? 2 : 1;
     }
   }
 
@@ -226,27 +289,35 @@ export class VisibleTriangles {
    * show in the last projection, in order, each index plus `offset`; returns the new end.
    */
   append(indices: ArrayLike<number>, start: number, count: number, offset: number, out: Uint16Array | Uint32Array, at: number): number {
-    const { win, valid, width, height, sign, centres } = this;
+    const { win, err, where, width, height, sign, centres } = this;
     let written = at;
     const end = start + count;
     for (let t = start; t + 2 < end; t += 3) {
       const a = indices[t]!, b = indices[t + 1]!, c = indices[t + 2]!;
-      if (valid[a] && valid[b] && valid[c]) {
+      const wa = where[a]!, wb = where[b]!, wc = where[c]!;
+      if (wa && wb && wc) {
         const ax = win[a * 2]!, ay = win[a * 2 + 1]!;
         const ux = win[b * 2]! - ax, uy = win[b * 2 + 1]! - ay;
         const vx = win[c * 2]! - ax, vy = win[c * 2 + 1]! - ay;
-        const area2 = sign * (ux * vy - uy * vx);
-        // Moving each corner by up to SNAP per axis changes twice the area by at most this.
-        const slack = 2 * SNAP * (Math.abs(ux) + Math.abs(uy) + Math.abs(vx) + Math.abs(vy)) + 8 * SNAP * SNAP;
-        if (area2 < -slack) {
-          this.dropped++;
-          continue;
+        const da = err[a]!, db = err[b]!, dc = err[c]!;
+        // Facing is judged on the polygon GL rasterises: only an unclipped triangle is that
+        // of these corners. Moving corner k by up to dk per axis changes twice the area by
+        // at most this.
+        if (wa === 2 && wb === 2 && wc === 2) {
+          const area2 = sign * (ux * vy - uy * vx);
+          const slack = (Math.abs(ux) + Math.abs(uy)) * (da + dc) + (Math.abs(vx) + Math.abs(vy)) * (da + db) + 2 * (da + db) * (da + dc);
+          if (area2 < -slack) {
+            this.dropped++;
+            continue;
+          }
         }
-        // No pixel centre inside its box, or the box off screen: it would cover nothing.
+        // No pixel centre inside its box (grown by the most a corner can move, and by what
+        // clipping's new corners can add), or the box off screen: it would cover nothing.
         if (centres) {
+          const d = Math.max(da, db, dc) + (wa === 2 && wb === 2 && wc === 2 ? 0 : SNAP);
           const bx = ax + ux, by = ay + uy, cx = ax + vx, cy = ay + vy;
-          const x0 = Math.max(0, Math.ceil(Math.min(ax, bx, cx) - SNAP - 0.5)), x1 = Math.min(width - 1, Math.floor(Math.max(ax, bx, cx) + SNAP - 0.5));
-          const y0 = Math.max(0, Math.ceil(Math.min(ay, by, cy) - SNAP - 0.5)), y1 = Math.min(height - 1, Math.floor(Math.max(ay, by, cy) + SNAP - 0.5));
+          const x0 = Math.max(0, Math.ceil(Math.min(ax, bx, cx) - d - 0.5)), x1 = Math.min(width - 1, Math.floor(Math.max(ax, bx, cx) + d - 0.5));
+          const y0 = Math.max(0, Math.ceil(Math.min(ay, by, cy) - d - 0.5)), y1 = Math.min(height - 1, Math.floor(Math.max(ay, by, cy) + d - 0.5));
           if (x0 > x1 || y0 > y1) {
             this.dropped++;
             continue;

@@ -14,11 +14,14 @@ import { VertexArray } from '../gl/vertex-array.js';
 import type { Geometry } from '../scene/geometry.js';
 import type { Submesh } from '../scene/mesh.js';
 import type { Node } from '../scene/node.js';
-import { mat4 } from 'gl-matrix';
+import type { mat4 } from 'gl-matrix';
 import { VisibleTriangles, packedPositions } from './facing.js';
 
 /** Texels a copy takes in the instance texture: the model matrix's columns, the normal matrix's, one spare. */
 const INSTANCE_TEXELS = 8;
+
+/** A batch out of view this many frames gives its buffers back. */
+const KEEP_FRAMES = 120;
 
 export interface MergedDraw {
   vao: VertexArray;
@@ -40,6 +43,8 @@ interface Batch {
   view: Float64Array | null;
   /** Triangles that view leaves out. */
   dropped: number;
+  /** The frame it was last drawn in. */
+  used: number;
 }
 
 /** What culling on the CPU needs of the view (src/render/facing.ts). */
@@ -69,9 +74,9 @@ export function mergeable(g: Geometry, copies: number, maxTexels: number): boole
 
 export class MergedBatches {
   private batches = new Map<string, Batch>();
-  private vertexTextures = new WeakMap<Geometry, DataTexture>();
+  private vertexTextures = new Map<Geometry, { texture: DataTexture; used: number }>();
+  private frame = 0;
   private visible = new VisibleTriangles();
-  private mvp = mat4.create();
   private scratch = new Uint32Array(0);
   /** Triangles culling left out of the draws prepared since the last `beginFrame()`. */
   dropped = 0;
@@ -110,7 +115,7 @@ export class MergedBatches {
       const vao = new VertexArray(this.ctx, { layout: { stride: geometry.layout.stride, attributes: [] }, vertices, indices, locations: {} });
       const matrices = new Float32Array(nodes.length * INSTANCE_TEXELS * 4);
       const instances = this.track(new DataTexture(this.ctx, nodes.length * INSTANCE_TEXELS));
-      b = { geometry, nodes: [...nodes], indices, vao, instances, matrices, count: culled?.written ?? count, view: culled ? viewKey(view!) : null, dropped: culled?.dropped ?? 0 };
+      b = { geometry, nodes: [...nodes], indices, vao, instances, matrices, count: culled?.written ?? count, view: culled ? viewKey(view!) : null, dropped: culled?.dropped ?? 0, used: this.frame };
       this.batches.set(key, b);
       this.writeMatrices(b, true);
     } else {
@@ -119,16 +124,33 @@ export class MergedBatches {
       else if (!view && b.view) this.uncull(b, submesh);
     }
     this.dropped += b.dropped;
+    b.used = this.frame;
     return { vao: b.vao, count: b.count, vertices: this.vertexTexture(geometry), instances: b.instances, vertexCount: geometry.vertexCount };
   }
 
+  /** Starts a frame: counts afresh, and lets go of batches and vertex textures long out of view. */
   beginFrame(): void {
+    this.frame++;
     this.dropped = 0;
+    for (const [key, b] of this.batches) {
+      if (this.frame - b.used > KEEP_FRAMES) {
+        this.drop(b);
+        this.batches.delete(key);
+      }
+    }
+    for (const [g, t] of this.vertexTextures) {
+      if (this.frame - t.used > KEEP_FRAMES) {
+        this.release(t.texture);
+        this.vertexTextures.delete(g);
+      }
+    }
   }
 
   clear(): void {
     for (const b of this.batches.values()) this.drop(b);
     this.batches.clear();
+    for (const t of this.vertexTextures.values()) this.release(t.texture);
+    this.vertexTextures.clear();
   }
 
   /** Every copy's triangles that can show in `view`, in copy order, into `out`; null when the positions are not plain floats. */
@@ -138,8 +160,7 @@ export class MergedBatches {
     const before = this.visible.dropped;
     let written = 0;
     for (let c = 0; c < nodes.length; c++) {
-      mat4.multiply(this.mvp, view.viewProjection, nodes[c]!.worldMatrix);
-      this.visible.project(pos, geometry.vertexCount, this.mvp, view.width, view.height, view.frontCCW, view.centres);
+      this.visible.project(pos, geometry.vertexCount, nodes[c]!.worldMatrix, view.viewProjection, view.width, view.height, view.frontCCW, view.centres);
       written = this.visible.append(geometry.indices, submesh.start, submesh.count, c * geometry.vertexCount, out, written);
     }
     if (written === 0) out.fill(0, 0, 3);
@@ -198,30 +219,32 @@ export class MergedBatches {
 
   /** Two texels a vertex: position and u, normal and v. */
   private vertexTexture(g: Geometry): DataTexture {
-    let t = this.vertexTextures.get(g);
-    if (!t) {
-      const words = new Float32Array(g.vertices);
-      const stride = g.layout.stride / 4;
-      const at = (n: string) => g.layout.attributes.find((a) => a.name === n);
-      const p = at('aPosition')!.offset / 4, nrm = at('aNormal')!.offset / 4;
-      const uv = at('aUv');
-      const u = uv ? uv.offset / 4 : -1;
-      const data = new Float32Array(g.vertexCount * 8);
-      for (let v = 0; v < g.vertexCount; v++) {
-        const s = v * stride, d = v * 8;
-        data[d] = words[s + p]!;
-        data[d + 1] = words[s + p + 1]!;
-        data[d + 2] = words[s + p + 2]!;
-        data[d + 3] = u >= 0 ? words[s + u]! : 0;
-        data[d + 4] = words[s + nrm]!;
-        data[d + 5] = words[s + nrm + 1]!;
-        data[d + 6] = words[s + nrm + 2]!;
-        data[d + 7] = u >= 0 ? words[s + u + 1]! : 0;
-      }
-      t = this.track(new DataTexture(this.ctx, g.vertexCount * 2, data));
-      this.vertexTextures.set(g, t);
+    const known = this.vertexTextures.get(g);
+    if (known) {
+      known.used = this.frame;
+      return known.texture;
     }
-    return t;
+    const words = new Float32Array(g.vertices);
+    const stride = g.layout.stride / 4;
+    const at = (n: string) => g.layout.attributes.find((a) => a.name === n);
+    const p = at('aPosition')!.offset / 4, nrm = at('aNormal')!.offset / 4;
+    const uv = at('aUv');
+    const u = uv ? uv.offset / 4 : -1;
+    const data = new Float32Array(g.vertexCount * 8);
+    for (let v = 0; v < g.vertexCount; v++) {
+      const s = v * stride, d = v * 8;
+      data[d] = words[s + p]!;
+      data[d + 1] = words[s + p + 1]!;
+      data[d + 2] = words[s + p + 2]!;
+      data[d + 3] = u >= 0 ? words[s + u]! : 0;
+      data[d + 4] = words[s + nrm]!;
+      data[d + 5] = words[s + nrm + 1]!;
+      data[d + 6] = words[s + nrm + 2]!;
+      data[d + 7] = u >= 0 ? words[s + u + 1]! : 0;
+    }
+    const texture = this.track(new DataTexture(this.ctx, g.vertexCount * 2, data));
+    this.vertexTextures.set(g, { texture, used: this.frame });
+    return texture;
   }
 
   private drop(b: Batch): void {

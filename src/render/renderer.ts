@@ -1,4 +1,4 @@
-import { mat3, mat4, vec3 } from 'gl-matrix';
+import { mat3, vec3 } from 'gl-matrix';
 import { ValoError } from '../errors.js';
 import { Buffer } from '../gl/buffer.js';
 import { GLContext, type CanvasLike, type ContextOptions } from '../gl/context.js';
@@ -184,6 +184,8 @@ export class Renderer {
   mergeInstances: boolean;
 
   private programs = new Map<string, { program: Program; id: number }>();
+  /** Programs whose compile, link and Frame block have been checked. */
+  private verified = new WeakSet<Program>();
   private stageFiles: readonly ShaderFile[] | null = null;
   private stageSet = 0;
   private nextProgramId = 1;
@@ -220,7 +222,8 @@ export class Renderer {
         b.dispose();
       },
     );
-    this.canvasMultisampled = this.ctx.gl.getContextAttributes()?.antialias ?? false;
+    // Unknown while the context is lost: taken as multisampled, which only culls less.
+    this.canvasMultisampled = this.ctx.gl.getContextAttributes()?.antialias ?? true;
     const culling = options.cpuCulling ?? 'auto';
     this.cpuCulling = culling === 'auto' ? this.ctx.caps.softwareRasterizer : culling;
     const merge = options.mergeInstances ?? 'auto';
@@ -244,6 +247,7 @@ export class Renderer {
     );
     this.setGenericAttributes();
     this.ctx.on('restored', () => {
+      this.canvasMultisampled = this.ctx.gl.getContextAttributes()?.antialias ?? true;
       this.setGenericAttributes();
       // The resources are back; draw what was on screen before the loss.
       if (this.last) this.render(this.last.scene, this.last.camera, this.last.target);
@@ -313,7 +317,10 @@ export class Renderer {
       e.program.dispose();
       this.programs.delete(key);
     }
-    if (linked) this.programs.set(this.programKey(this.mode, false, [0, 0, 0], 0), { program: linked, id: this.nextProgramId++ });
+    if (linked) {
+      this.verified.add(linked);
+      this.programs.set(this.programKey(this.mode, false, [0, 0, 0], 0), { program: linked, id: this.nextProgramId++ });
+    }
   }
 
   private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true): string {
@@ -344,14 +351,32 @@ export class Renderer {
       const files = this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')];
       const p = new Program(this.ctx, files, this.programOptions(mode, wire, lights, maps, instanced, colors));
       p.compile();
-      if (unchecked) unchecked.push(p);
-      else this.checkFrameBlock((p.check(), p));
       entry = { program: p, id: this.nextProgramId++ };
       this.programs.set(key, entry);
-    } else {
-      entry.program.check();
+      if (unchecked) unchecked.push(p);
+      else this.finish(p);
+    } else if (!this.verified.has(entry.program)) {
+      // Made for a frame or prepare() that has not checked it yet.
+      this.finish(entry.program);
     }
     return entry;
+  }
+
+  /**
+   * Reads a program's compile and link results and its Frame block. A program that fails
+   * leaves the cache, so the next frame makes it again and reports the same error at its
+   * file and line, rather than a bare link failure.
+   */
+  private finish(p: Program): void {
+    try {
+      p.check();
+      this.checkFrameBlock(p);
+      this.verified.add(p);
+    } catch (e) {
+      for (const [k, entry] of this.programs) if (entry.program === p) this.programs.delete(k);
+      p.dispose();
+      throw e;
+    }
   }
 
   private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true) {
@@ -390,7 +415,7 @@ export class Renderer {
       this.programs.set(key, { program: p, id: this.nextProgramId++ });
     }
     await Promise.all(pending.map((p) => p.ready()));
-    for (const p of pending) this.checkFrameBlock((p.check(), p));
+    for (const p of pending) this.finish(p);
   }
 
   private gpuGeometry(g: Geometry): GpuGeometry {
@@ -524,7 +549,7 @@ export class Renderer {
     const turn = () => new Promise((r) => setTimeout(r, 0));
     await turn();
     await Promise.all(fresh.map((p) => p.ready()));
-    for (const p of fresh) this.checkFrameBlock((p.check(), p));
+    for (const p of fresh) this.finish(p);
     await turn();
     if (this.ctx.isLost) return;
     // What the first render of this view would make: culled index lists, merged copies.
@@ -551,7 +576,7 @@ export class Renderer {
     const height = target ? target.height : this.canvas.height;
     const fresh: Program[] = [];
     const { items, transparent, lights, culled } = this.collect(scene, camera, width, height, fresh);
-    for (const p of fresh) this.checkFrameBlock((p.check(), p));
+    for (const p of fresh) this.finish(p);
     items.sort((a, b) => a.programId - b.programId || a.material.id - b.material.id || a.gpu.id - b.gpu.id);
     // View space looks down -Z: most negative is furthest.
     transparent.sort((a, b) => a.depth - b.depth);
@@ -627,13 +652,10 @@ export class Renderer {
     const singleSample = target !== undefined || !this.canvasMultisampled;
     // Merged copies are culled as they are drawn (src/render/merging.ts).
     this.mergeView = { viewProjection: camera.viewProjection, width, height, centres: singleSample };
-    const mvps = new Map<Node, mat4>();
     for (const item of items) {
       const g = item.mesh.geometry;
       if (item.instances || item.material.doubleSided || g.indices.length < FACING_MIN_TRIANGLES * 3) continue;
-      let mvp = mvps.get(item.node);
-      if (!mvp) mvps.set(item.node, (mvp = mat4.multiply(mat4.create(), camera.viewProjection, item.node.worldMatrix)));
-      const range = this.facing.range(item.node, g, item.gpu.vertices, item.mesh.submeshes, item.submesh, mvp, width, height, item.ccw, singleSample);
+      const range = this.facing.range(item.node, g, item.gpu.vertices, item.mesh.submeshes, item.submesh, item.node.worldMatrix, camera.viewProjection, width, height, item.ccw, singleSample);
       if (range) item.facing = range;
     }
   }

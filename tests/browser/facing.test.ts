@@ -73,6 +73,29 @@ describe('culling on the CPU', () => {
     }
   });
 
+  test('far from the origin, where float32 rounds coarsely, it still changes no pixel', () => {
+    // Centimetre scenes put models thousands of units out, where the GPU's products round by
+    // more: the margin grows with the coordinates, and fewer triangles go.
+    const shade = (cpuCulling: boolean, position: [number, number, number]) => {
+      const renderer = new Renderer(makeCanvas(160, 96), { cpuCulling });
+      const scene = new Scene();
+      const far = new Node({ position: [2000, -300, 1500] });
+      far.add(new Node({ mesh: new Mesh(createSphere(1, 96, 48), [new Material({ diffuse: [0.6, 0.6, 0.2] })]) }).setEuler(10, 20, 0));
+      far.add(new Node({ mesh: new Mesh(createSphere(1, 96, 48), [new Material({ diffuse: [0.2, 0.5, 0.8] })]), position: [1.5, 0.4, -1], scale: [0.7, 1.3, 0.7] }));
+      scene.add(far);
+      scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-40, 30, 0));
+      const eye: [number, number, number] = [2000 + position[0], -300 + position[1], 1500 + position[2]];
+      renderer.render(scene, new Camera({ fov: 50, position: eye, target: [2000.5, -300, 1499.6], near: 0.05, far: 100 }));
+      return { image: hash(renderer.readPixels()), culled: renderer.stats.cpuCulled };
+    };
+    for (const position of [[0, 1, 4], [3, 1, 2], [-2, 2, -3]] as [number, number, number][]) {
+      const whole = shade(false, position);
+      const culled = shade(true, position);
+      expect(culled.image).toBe(whole.image);
+      expect(culled.culled).toBeGreaterThan(0);
+    }
+  });
+
   test('on a multisampled canvas it keeps triangles between pixel centres, and the picture', () => {
     const whole = frames({ cpuCulling: false, antialias: true });
     const culled = frames({ cpuCulling: true, antialias: true });
