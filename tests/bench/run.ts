@@ -22,7 +22,7 @@ const jsonOut = jsonAt >= 0 ? args[jsonAt + 1] : undefined;
 
 const config: BenchConfig = smoke
   ? { frames: 1, warmup: 0, rounds: 1, width: 320, height: 180 }
-  : { frames: 12, warmup: 3, rounds: 2, width: 1280, height: 720 };
+  : { frames: 12, warmup: 3, rounds: 3, width: 1280, height: 720 };
 
 const specs: SceneSpec[] = [{ name: 'default scene', url: '/__public/default/valo-default.fbx' }];
 if (!smoke) {
