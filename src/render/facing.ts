@@ -34,8 +34,18 @@ const ROUNDING = 2 ** -20;
 /** Vertices closer to the eye than this (clip w) keep their triangles: the clipper decides. */
 const MIN_W = 1e-6;
 
-/** A node out of view this many frames gives its buffer back. */
-const KEEP_FRAMES = 120;
+/** A node or batch out of view this many frames gives its buffers back. */
+export const KEEP_FRAMES = 120;
+
+/** Drops the entries of `map` unused for KEEP_FRAMES frames, handing each to `drop`. */
+export function evictStale<K, V extends { used: number }>(map: Map<K, V>, frame: number, drop: (v: V) => void): void {
+  for (const [k, v] of map) {
+    if (frame - v.used > KEEP_FRAMES) {
+      drop(v);
+      map.delete(k);
+    }
+  }
+}
 
 export interface FacingRange {
   vao: VertexArray;
@@ -99,12 +109,7 @@ export class FacingCuller {
   beginFrame(): void {
     this.frame++;
     this.dropped = 0;
-    for (const [node, e] of this.entries) {
-      if (this.frame - e.used > KEEP_FRAMES) {
-        this.drop(e);
-        this.entries.delete(node);
-      }
-    }
+    evictStale(this.entries, this.frame, (e) => this.drop(e));
   }
 
   clear(): void {

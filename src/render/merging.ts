@@ -15,13 +15,11 @@ import type { Geometry } from '../scene/geometry.js';
 import type { Submesh } from '../scene/mesh.js';
 import type { Node } from '../scene/node.js';
 import type { mat4 } from 'gl-matrix';
-import { VisibleTriangles, packedPositions } from './facing.js';
+import { VisibleTriangles, evictStale, packedPositions } from './facing.js';
 
 /** Texels a copy takes in the instance texture: the model matrix's columns, the normal matrix's, one spare. */
 const INSTANCE_TEXELS = 8;
 
-/** A batch out of view this many frames gives its buffers back. */
-const KEEP_FRAMES = 120;
 
 export interface MergedDraw {
   vao: VertexArray;
@@ -132,18 +130,8 @@ export class MergedBatches {
   beginFrame(): void {
     this.frame++;
     this.dropped = 0;
-    for (const [key, b] of this.batches) {
-      if (this.frame - b.used > KEEP_FRAMES) {
-        this.drop(b);
-        this.batches.delete(key);
-      }
-    }
-    for (const [g, t] of this.vertexTextures) {
-      if (this.frame - t.used > KEEP_FRAMES) {
-        this.release(t.texture);
-        this.vertexTextures.delete(g);
-      }
-    }
+    evictStale(this.batches, this.frame, (b) => this.drop(b));
+    evictStale(this.vertexTextures, this.frame, (t) => this.release(t.texture));
   }
 
   clear(): void {
