@@ -49,9 +49,11 @@ export class Geometry {
     if (!Number.isInteger(this.vertexCount)) {
       throw new ValoError('GEOMETRY_INVALID', `Vertex data of ${o.vertices.byteLength} bytes is not a whole number of ${o.layout.stride}-byte vertices.`);
     }
-    for (const i of this.indices) {
-      if (i >= this.vertexCount) throw new ValoError('GEOMETRY_INVALID', `Index ${i} points past the ${this.vertexCount} vertices.`);
-    }
+    // A plain loop for the largest index: an iterator over large index arrays costs more.
+    const idx = this.indices;
+    let max = -1;
+    for (let k = 0; k < idx.length; k++) if (idx[k]! > max) max = idx[k]!;
+    if (max >= this.vertexCount) throw new ValoError('GEOMETRY_INVALID', `Index ${idx.find((i) => i >= this.vertexCount)} points past the ${this.vertexCount} vertices.`);
     this.bounds = o.bounds ?? this.computeBounds();
   }
 
