@@ -308,13 +308,16 @@ export class VisibleTriangles {
         // Facing is judged on the polygon GL rasterises: only an unclipped triangle is that
         // of these corners. Moving corner k by up to dk per axis changes twice the area by
         // at most this.
-        if (wa === 2 && wb === 2 && wc === 2) {
+        const unclipped = wa === 2 && wb === 2 && wc === 2;
+        let front = false;
+        if (unclipped) {
           const area2 = sign * (ux * vy - uy * vx);
           const slack = (Math.abs(ux) + Math.abs(uy)) * (da + dc) + (Math.abs(vx) + Math.abs(vy)) * (da + db) + 2 * (da + db) * (da + dc);
           if (area2 < -slack) {
             this.dropped++;
             continue;
           }
+          front = area2 > slack;
         }
         // No pixel centre inside its box (grown by the most a corner can move, and by what
         // clipping's new corners can add), or the box off screen: it would cover nothing.
@@ -327,6 +330,13 @@ export class VisibleTriangles {
             this.dropped++;
             continue;
           }
+          // A small front-facing triangle whose box holds a few pixel centres may still
+          // hold none of them: it goes when no centre is inside all three edges, each edge
+          // given the room its corners' margins could move it.
+          if (front && (x1 - x0 + 1) * (y1 - y0 + 1) <= 4 && !coversACentre(ax, ay, bx, by, cx, cy, da, db, dc, sign, x0, x1, y0, y1)) {
+            this.dropped++;
+            continue;
+          }
         }
       }
       out[written++] = a + offset;
@@ -335,4 +345,24 @@ export class VisibleTriangles {
     }
     return written;
   }
+}
+
+/**
+ * Whether a pixel centre in [x0, x1] × [y0, y1] can lie inside the triangle a, b, c (front
+ * facing for `sign`) once each corner has moved by up to its margin: for every edge p→q,
+ * the edge function at the centre, less what the move can change it by, is not below 0.
+ */
+function coversACentre(ax: number, ay: number, bx: number, by: number, cx: number, cy: number, da: number, db: number, dc: number, sign: number, x0: number, x1: number, y0: number, y1: number): boolean {
+  const edge = (px: number, py: number, dp: number, qx: number, qy: number, dq: number, X: number, Y: number): boolean => {
+    const e = sign * ((qx - px) * (Y - py) - (qy - py) * (X - px));
+    const room = (dp + dq) * (Math.abs(X - px) + Math.abs(Y - py)) + dp * (Math.abs(qx - px) + Math.abs(qy - py)) + 2 * dp * (dp + dq);
+    return e >= -room;
+  };
+  for (let j = y0; j <= y1; j++) {
+    for (let i = x0; i <= x1; i++) {
+      const X = i + 0.5, Y = j + 0.5;
+      if (edge(ax, ay, da, bx, by, db, X, Y) && edge(bx, by, db, cx, cy, dc, X, Y) && edge(cx, cy, dc, ax, ay, da, X, Y)) return true;
+    }
+  }
+  return false;
 }
