@@ -4,11 +4,11 @@
 // them for nothing, so this runs only where the context says it rasterises in software
 // (Renderer's `cpuCulling`).
 //
-// A triangle is dropped only when the GPU would certainly draw nothing of it: its window-
-// space area, computed here from the same matrices, faces away by more than the vertex
-// snapping in frame.glsl (1/16 pixel) and float rounding could turn; or, with one sample a
-// pixel, its box holds no pixel centre even grown by that much. The rest keep their order,
-// so the picture is the same to the bit, blending included.
+// A triangle is dropped only when the GPU would certainly draw nothing of it: unclipped, its
+// window-space area, computed here from the same matrices, faces away by more than the
+// vertex snapping in frame.glsl (1/16 pixel) and float rounding could turn; or, with one
+// sample a pixel, no pixel centre can be inside it even with its corners moved that much.
+// The rest keep their order, so the picture is the same to the bit, blending included.
 import type { mat4 } from 'gl-matrix';
 import type { Buffer } from '../gl/buffer.js';
 import type { GLContext } from '../gl/context.js';

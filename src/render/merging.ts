@@ -4,9 +4,9 @@
 // triangles in one index buffer cost about half. Here one index buffer holds every copy's
 // indices offset by copy × vertex count, and mesh.vert (INSTANCED 2) splits gl_VertexID
 // back into the copy and the vertex, fetching both from float textures. Vertices are not
-// duplicated, so memory stays near that of instancing: the mesh's vertices once more, eight texels a
-// copy of matrices (128 bytes), and the indices once a copy. The floats are the ones the instanced
-// path reads, so the picture is the same.
+// duplicated, so memory stays near that of instancing: the mesh's vertices once more, eight
+// texels of matrices a copy (128 bytes), and the indices once a copy. The floats are the
+// ones the instanced path reads, so the picture is the same.
 import { Buffer } from '../gl/buffer.js';
 import type { GLContext } from '../gl/context.js';
 import { DataTexture } from '../gl/data-texture.js';
