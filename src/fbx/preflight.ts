@@ -169,7 +169,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     if (upAxisEntry.types) upAxisEntry.types = upAxisEntry.types.slice(0, 4) + 'I' + upAxisEntry.types.slice(5);
   }
   // The graph repair read is still the file's when it changed nothing.
-  const geometries = readGeometries(doc, repaired ? graph(doc) : read);
+  const geometries = readGeometries(repaired ? graph(doc) : read);
   const embedded = readEmbedded(doc);
   // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
   // ASCII files go to it as a binary rewrite of the tree we read.
@@ -407,7 +407,7 @@ function fixPropertyTypes(nodes: FBXNode[]): number {
   return n;
 }
 
-function readGeometries(doc: FBXDocument, g: Graph | null): GeometryInfo[] {
+function readGeometries(g: Graph | null): GeometryInfo[] {
   if (!g) return [];
   const out: GeometryInfo[] = [];
   for (const [oid, o] of g.byId) {
