@@ -1,5 +1,7 @@
-// `npm run bench [-- --json FILE] [--smoke]`: valo against three.js in one Chromium page, on
-// the same FBX bytes, alternating runs. Prints a table of figures and ratios (valo / three).
+// `npm run bench [-- --json FILE] [--smoke] [--only TEXT] [--rounds N] [--frames N]`: valo against three.js
+// in one Chromium page, on the same FBX bytes, alternating runs. Prints a table of figures and
+// ratios (valo / three). --only keeps the scenes whose names start with TEXT (and skips the
+// tessellation section), for quick looks at one scene; the README's table is a full run.
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -19,12 +21,16 @@ const args = process.argv.slice(2);
 const smoke = args.includes('--smoke');
 const jsonAt = args.indexOf('--json');
 const jsonOut = jsonAt >= 0 ? args[jsonAt + 1] : undefined;
+const option = (name: string) => (args.includes(name) ? args[args.indexOf(name) + 1] : undefined);
+const only = option('--only');
+const rounds = option('--rounds');
+const frames = option('--frames');
 
 const config: BenchConfig = smoke
   ? { frames: 1, warmup: 0, rounds: 1, width: 320, height: 180 }
-  : { frames: 12, warmup: 3, rounds: 3, width: 1280, height: 720 };
+  : { frames: frames ? Math.max(1, Number(frames)) : 12, warmup: 3, rounds: rounds ? Math.max(1, Number(rounds)) : 3, width: 1280, height: 720 };
 
-const specs: SceneSpec[] = [{ name: 'default scene', url: '/__public/default/valo-default.fbx' }];
+let specs: SceneSpec[] = [{ name: 'default scene', url: '/__public/default/valo-default.fbx' }];
 if (!smoke) {
   for (const [name, path] of [
     ['Samba Dancing', 'threejs-via-cx20/Samba Dancing.fbx'],
@@ -38,6 +44,7 @@ if (!smoke) {
 } else {
   specs.push({ name: 'stress (default scene x4)', base64: Buffer.from(stressScene(4)).toString('base64') });
 }
+if (only) specs = specs.filter((s) => s.name.toLowerCase().startsWith(only.toLowerCase()));
 
 // The bench page is built for production, as users get it: a dev server would hand the
 // worker its modules one by one and load times would measure vite, not valo.
@@ -84,7 +91,7 @@ try {
   console.log(`valo vs three.js, ${config.width}x${config.height}, ${config.frames} frames x ${config.rounds} rounds after ${config.warmup} warm-up, Chromium on SwiftShader\n`);
   console.log(rows.join('\n'));
 
-  const tess = await tessellationSection(page);
+  const tess = only ? undefined : await tessellationSection(page);
   if (jsonOut) {
     writeFileSync(jsonOut, JSON.stringify({ scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })), tessellation: tess }, null, 2));
     console.log(`\nwrote ${jsonOut}`);
