@@ -193,7 +193,7 @@ async function openValo(bytes: ArrayBuffer, name: string, base: string, c: Bench
   const floorFrame = () => {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, el.width, el.height);
-    // The buffers valo clears: the canvas has a stencil buffer.
+    // The buffers valo clears (the stencil bit is a no-op on canvases without one).
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
     let program: WebGLProgram | null = null;
     for (const d of draws) {

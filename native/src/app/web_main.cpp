@@ -51,7 +51,7 @@ EMSCRIPTEN_KEEPALIVE int valo_create(const char* canvas) {
   a.minorVersion = 0;
   a.alpha = true;
   a.depth = true;
-  a.stencil = true;
+  a.stencil = false;  // valo draws without one, as the TS core's canvas
   a.antialias = false;
   a.premultipliedAlpha = true;
   a.preserveDrawingBuffer = true;
