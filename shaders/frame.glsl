@@ -19,9 +19,9 @@ layout(std140) uniform Frame {
   vec4 uCameraPosition;          // xyz; w = 1 for orthographic projection
   vec4 uAmbient;                 // rgb = sum of ambient lights (ia); a = 1 to encode output as sRGB
   ivec4 uLightCount;             // directional, point, spot (as NUM_* in this program)
-  vec4 uDirectional[MAX_LIGHTS * 2]; // direction of travel, colour * intensity
+  vec4 uDirectional[MAX_LIGHTS * 2]; // unit direction of travel, colour * intensity
   vec4 uPoint[MAX_LIGHTS * 3];       // position, colour * intensity, attenuation (c, l, q)
-  vec4 uSpot[MAX_LIGHTS * 5];        // position, direction, colour * intensity, attenuation, cone (cos inner, cos outer)
+  vec4 uSpot[MAX_LIGHTS * 5];        // position, unit direction, colour * intensity, attenuation, cone (cos inner, cos outer)
   vec4 uWireframe;               // rgb edge colour, a = edge width in pixels
   vec4 uViewport;                // width, height in pixels
 };

@@ -24,26 +24,30 @@ float attenuation(vec4 att, float d) {
   return 1.0 / max(att.x + att.y * d + att.z * d * d, 1e-6);
 }
 
-void directionalLight(int i, vec3 N, vec3 V, float shininess, inout vec3 diffuse, inout vec3 specular) {
-  addLight(N, -normalize(uDirectional[i * 2].xyz), V, uDirectional[i * 2 + 1].rgb, shininess, diffuse, specular);
+// Each light's values come in as arguments, read by the *_LIGHT(i) macros at the call with
+// constant indices.
+void directionalLight(vec3 direction, vec3 color, vec3 N, vec3 V, float shininess, inout vec3 diffuse, inout vec3 specular) {
+  // The core stores unit directions.
+  addLight(N, -direction, V, color, shininess, diffuse, specular);
 }
 
-void pointLight(int i, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuse, inout vec3 specular) {
-  vec3 toLight = uPoint[i * 3].xyz - P;
+void pointLight(vec3 position, vec3 color, vec4 att, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuse, inout vec3 specular) {
+  vec3 toLight = position - P;
   float d = length(toLight);
-  vec3 color = uPoint[i * 3 + 1].rgb * attenuation(uPoint[i * 3 + 2], d);
-  addLight(N, toLight / max(d, 1e-6), V, color, shininess, diffuse, specular);
+  addLight(N, toLight / max(d, 1e-6), V, color * attenuation(att, d), shininess, diffuse, specular);
 }
 
-void spotLight(int i, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuse, inout vec3 specular) {
-  vec3 toLight = uSpot[i * 5].xyz - P;
+void spotLight(vec3 position, vec3 direction, vec3 color, vec4 att, vec4 cone, vec3 P, vec3 N, vec3 V, float shininess, inout vec3 diffuse, inout vec3 specular) {
+  vec3 toLight = position - P;
   float d = length(toLight);
   vec3 L = toLight / max(d, 1e-6);
-  vec4 cone = uSpot[i * 5 + 4];
-  float spot = smoothstep(cone.y, cone.x, dot(-L, normalize(uSpot[i * 5 + 1].xyz)));
-  vec3 color = uSpot[i * 5 + 2].rgb * attenuation(uSpot[i * 5 + 3], d) * spot;
-  addLight(N, L, V, color, shininess, diffuse, specular);
+  float spot = smoothstep(cone.y, cone.x, dot(-L, direction));
+  addLight(N, L, V, color * attenuation(att, d) * spot, shininess, diffuse, specular);
 }
+
+#define DIRECTIONAL_LIGHT(i) directionalLight(uDirectional[(i) * 2].xyz, uDirectional[(i) * 2 + 1].rgb, N, V, shininess, diffuse, specular)
+#define POINT_LIGHT(i) pointLight(uPoint[(i) * 3].xyz, uPoint[(i) * 3 + 1].rgb, uPoint[(i) * 3 + 2], P, N, V, shininess, diffuse, specular)
+#define SPOT_LIGHT(i) spotLight(uSpot[(i) * 5].xyz, uSpot[(i) * 5 + 1].xyz, uSpot[(i) * 5 + 2].rgb, uSpot[(i) * 5 + 3], uSpot[(i) * 5 + 4], P, N, V, shininess, diffuse, specular)
 
 // P world position, N unit world normal, V unit vector towards the eye.
 void accumulateLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {
@@ -55,91 +59,101 @@ void accumulateLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse,
   // much as the lighting itself (the default scene at 1280×720: 12.6 ms a frame, 7.1 ms
   // unrolled). Software rasterisers pay for every instruction of every lane.
 #if NUM_DIRECTIONAL > 0
-  directionalLight(0, N, V, shininess, diffuse, specular);
+  DIRECTIONAL_LIGHT(0);
 #endif
 #if NUM_DIRECTIONAL > 1
-  directionalLight(1, N, V, shininess, diffuse, specular);
+  DIRECTIONAL_LIGHT(1);
 #endif
 #if NUM_DIRECTIONAL > 2
-  directionalLight(2, N, V, shininess, diffuse, specular);
+  DIRECTIONAL_LIGHT(2);
 #endif
 #if NUM_DIRECTIONAL > 3
-  directionalLight(3, N, V, shininess, diffuse, specular);
+  DIRECTIONAL_LIGHT(3);
 #endif
 #if NUM_DIRECTIONAL > 4
-  directionalLight(4, N, V, shininess, diffuse, specular);
+  DIRECTIONAL_LIGHT(4);
 #endif
 #if NUM_DIRECTIONAL > 5
-  directionalLight(5, N, V, shininess, diffuse, specular);
+  DIRECTIONAL_LIGHT(5);
 #endif
 #if NUM_DIRECTIONAL > 6
-  directionalLight(6, N, V, shininess, diffuse, specular);
+  DIRECTIONAL_LIGHT(6);
 #endif
 #if NUM_DIRECTIONAL > 7
-  directionalLight(7, N, V, shininess, diffuse, specular);
+  DIRECTIONAL_LIGHT(7);
 #endif
 #if NUM_POINT > 0
-  pointLight(0, P, N, V, shininess, diffuse, specular);
+  POINT_LIGHT(0);
 #endif
 #if NUM_POINT > 1
-  pointLight(1, P, N, V, shininess, diffuse, specular);
+  POINT_LIGHT(1);
 #endif
 #if NUM_POINT > 2
-  pointLight(2, P, N, V, shininess, diffuse, specular);
+  POINT_LIGHT(2);
 #endif
 #if NUM_POINT > 3
-  pointLight(3, P, N, V, shininess, diffuse, specular);
+  POINT_LIGHT(3);
 #endif
 #if NUM_POINT > 4
-  pointLight(4, P, N, V, shininess, diffuse, specular);
+  POINT_LIGHT(4);
 #endif
 #if NUM_POINT > 5
-  pointLight(5, P, N, V, shininess, diffuse, specular);
+  POINT_LIGHT(5);
 #endif
 #if NUM_POINT > 6
-  pointLight(6, P, N, V, shininess, diffuse, specular);
+  POINT_LIGHT(6);
 #endif
 #if NUM_POINT > 7
-  pointLight(7, P, N, V, shininess, diffuse, specular);
+  POINT_LIGHT(7);
 #endif
 #if NUM_SPOT > 0
-  spotLight(0, P, N, V, shininess, diffuse, specular);
+  SPOT_LIGHT(0);
 #endif
 #if NUM_SPOT > 1
-  spotLight(1, P, N, V, shininess, diffuse, specular);
+  SPOT_LIGHT(1);
 #endif
 #if NUM_SPOT > 2
-  spotLight(2, P, N, V, shininess, diffuse, specular);
+  SPOT_LIGHT(2);
 #endif
 #if NUM_SPOT > 3
-  spotLight(3, P, N, V, shininess, diffuse, specular);
+  SPOT_LIGHT(3);
 #endif
 #if NUM_SPOT > 4
-  spotLight(4, P, N, V, shininess, diffuse, specular);
+  SPOT_LIGHT(4);
 #endif
 #if NUM_SPOT > 5
-  spotLight(5, P, N, V, shininess, diffuse, specular);
+  SPOT_LIGHT(5);
 #endif
 #if NUM_SPOT > 6
-  spotLight(6, P, N, V, shininess, diffuse, specular);
+  SPOT_LIGHT(6);
 #endif
 #if NUM_SPOT > 7
-  spotLight(7, P, N, V, shininess, diffuse, specular);
+  SPOT_LIGHT(7);
 #endif
 }
 
 vec3 viewDirection(vec3 P) {
+#if ORTHOGRAPHIC
   // Orthographic cameras look along one direction everywhere.
-  if (uCameraPosition.w > 0.5) return normalize(-vec3(uView[0][2], uView[1][2], uView[2][2]));
+  return normalize(-vec3(uView[0][2], uView[1][2], uView[2][2]));
+#else
   return normalize(uCameraPosition.xyz - P);
+#endif
 }
 
 vec3 combineLighting(vec3 ka, vec3 kd, vec3 ks, vec3 emissive, vec3 diffuse, vec3 specular) {
   return clamp(ka * uAmbient.rgb + kd * diffuse + ks * specular + emissive, 0.0, 1.0);
 }
 
-// The sRGB transfer function, for frames that encode their output.
+// The sRGB transfer function, for frames that encode their output. Above the linear toe,
+// 1.055·c^(1/2.4) − 0.055 is a minimax polynomial of degree 5 in c^(1/4) over
+// [0.0031308, 1], at most 0.002/255 from the exact curve (tests/unit/srgb.test.ts), so an
+// 8-bit frame moves by 1 only where the exact value lies that close to a rounding step.
+// pow() is exp2(log2()), long polynomials on software rasterisers, three times a fragment:
+// a full 1280×720 frame spent 5.3 ms in it on SwiftShader, and 2.3 ms in this.
 vec3 linearToSrgb(vec3 c) {
   c = clamp(c, 0.0, 1.0);
-  return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+  vec3 q = sqrt(sqrt(c));
+  vec3 curve = ((((-0.0681473941 * q + 0.2895324) * q - 0.577481194) * q + 1.25540324) * q + 0.162026619) * q - 0.0613402544;
+  return mix(c * 12.92, curve, step(vec3(0.0031308), c));
 }

@@ -28,7 +28,6 @@ uniform vec3 uSpecularColor;
 uniform vec3 uEmissiveColor;
 uniform float uShininess;
 uniform float uOpacity;
-uniform int uDoubleSided;
 
 uniform sampler2D uDiffuseMap;
 uniform sampler2D uNormalMap;
@@ -101,7 +100,9 @@ float edgeFactor() {
 
 void main() {
   vec3 N = normalize(vNormal);
-  if (uDoubleSided != 0 && !gl_FrontFacing) N = -N;
+#if DOUBLE_SIDED
+  if (!gl_FrontFacing) N = -N;
+#endif
   // MAPS is defined per program (bits: 1 diffuse, 2 normal, 4 specular, 8 emissive,
   // 16 opacity, 32 bump), so materials without a map pay nothing for it.
   vec4 base = vec4(uDiffuseColor, uOpacity) * vColor;
@@ -122,7 +123,6 @@ void main() {
   vec3 ka = uAmbientColor * vColor.rgb;
 
   vec3 color;
-  bool encode = uAmbient.a > 0.5;
 #if MODE == MODE_PHONG || MODE == MODE_BLINN
 #if (MAPS & 2) != 0
   N = perturbNormal(N, vWorldPosition);
@@ -139,15 +139,16 @@ void main() {
   color = clamp(base.rgb + emissive, 0.0, 1.0);
 #elif MODE == MODE_NORMALS
   color = N * 0.5 + 0.5;
-  encode = false;
   base.a = 1.0;
 #else
   float check = mod(floor(vUv.x * 8.0) + floor(vUv.y * 8.0), 2.0);
   color = mix(vec3(0.18), vec3(0.92), check) * vec3(0.55 + 0.45 * fract(vUv), 1.0);
-  encode = false;
   base.a = 1.0;
 #endif
-  if (encode) color = linearToSrgb(color);
+  // The normal and UV views show their values as they are.
+#if SRGB_OUTPUT && MODE != MODE_NORMALS && MODE != MODE_UV
+  color = linearToSrgb(color);
+#endif
 #if WIREFRAME
   color = mix(color, uWireframe.rgb, edgeFactor());
 #endif

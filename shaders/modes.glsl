@@ -13,6 +13,18 @@
 #ifndef MAPS
 #define MAPS 0
 #endif
+// Per program too, rather than uniforms: software rasterisers run both sides of a branch on
+// a uniform. DOUBLE_SIDED per material (back faces lit from their own side), ORTHOGRAPHIC
+// per camera, SRGB_OUTPUT per renderer (encode the frame as sRGB; lighting is linear).
+#ifndef DOUBLE_SIDED
+#define DOUBLE_SIDED 0
+#endif
+#ifndef ORTHOGRAPHIC
+#define ORTHOGRAPHIC 0
+#endif
+#ifndef SRGB_OUTPUT
+#define SRGB_OUTPUT 1
+#endif
 #ifndef VERTEX_COLORS
 #define VERTEX_COLORS 1
 #endif

@@ -31,5 +31,5 @@ vec4 shadeSurface(vec3 P, vec3 N, vec2 uv, vec4 color) {
   vec3 specular;
   accumulateLights(P, N, viewDirection(P), max(uShininess, 1e-3), diffuse, specular);
   vec3 c = combineLighting(uAmbientColor * color.rgb, base.rgb, uSpecularColor, uEmissiveColor, diffuse, specular);
-  return vec4(uAmbient.a > 0.5 ? linearToSrgb(c) : c, base.a);
+  return vec4(SRGB_OUTPUT != 0 ? linearToSrgb(c) : c, base.a);
 }

@@ -122,6 +122,22 @@ function instanceKey(d: DrawItem): string {
 /** 0: one draw each; 1: drawElementsInstanced; 2: merged into one index buffer (src/render/merging.ts). */
 type Instancing = 0 | 1 | 2;
 
+/**
+ * What picks a mesh program. Each field is a #define, so a program runs only the code its
+ * draws need: a branch on a uniform costs software rasterisers both sides (double-sided
+ * normals, orthographic view direction and sRGB output together were 15% of a fragment).
+ */
+interface ProgramVariant {
+  mode: LightingMode;
+  wire: boolean;
+  lights: LightCounts;
+  maps: number;
+  instanced: Instancing;
+  colors: boolean;
+  doubleSided: boolean;
+  orthographic: boolean;
+}
+
 /** Opaque draws, with each group of INSTANCE_MIN or more identical ones folded into one instanced draw. */
 function groupInstances(items: DrawItem[]): DrawItem[] {
   const groups = new Map<string, DrawItem[]>();
@@ -301,7 +317,7 @@ export class Renderer {
       // Link now, with no lights or maps, so errors reach the caller rather than a frame;
       // until the new files link, the old ones stay in use.
       if (next) {
-        linked = new Program(this.ctx, next, this.programOptions(this.mode, false, [0, 0, 0], 0));
+        linked = new Program(this.ctx, next, this.programOptions(this.variant(this.mode, false, [0, 0, 0], 0)));
         linked.compile();
         linked.check();
         this.checkFrameBlock(linked);
@@ -319,18 +335,25 @@ export class Renderer {
     }
     if (linked) {
       this.verified.add(linked);
-      this.programs.set(this.programKey(this.mode, false, [0, 0, 0], 0), { program: linked, id: this.nextProgramId++ });
+      this.programs.set(this.programKey(this.variant(this.mode, false, [0, 0, 0], 0)), { program: linked, id: this.nextProgramId++ });
     }
   }
 
-  private programKey(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true): string {
-    if (this.stageFiles) return `stages${this.stageSet}:${mode}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}`;
-    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${this.anisotropy > 1 ? '+aniso' : ''}${instanced === 1 ? '+inst' : instanced === 2 ? '+merged' : ''}${colors ? '' : '+nocol'}`;
+  private programKey(v: ProgramVariant): string {
+    const { mode, wire, lights, maps, instanced, colors } = v;
+    const flags = `${this.anisotropy > 1 ? '+aniso' : ''}${v.doubleSided ? '+2sided' : ''}${v.orthographic ? '+ortho' : ''}${this.srgbOutput ? '' : '+linear'}`;
+    if (this.stageFiles) return `stages${this.stageSet}:${mode}/${lights.join(',')}/maps${maps}${flags}`;
+    return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${flags}${instanced === 1 ? '+inst' : instanced === 2 ? '+merged' : ''}${colors ? '' : '+nocol'}`;
+  }
+
+  /** A variant with nothing but the given mode, overlay, lights and maps. */
+  private variant(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): ProgramVariant {
+    return { mode, wire, lights, maps, instanced: 0, colors: true, doubleSided: false, orthographic: false };
   }
 
   /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
   program(mode: LightingMode = this.mode, wire = this.wireframe, lights: LightCounts = [0, 0, 0], maps = 0): Program {
-    return this.programEntry(mode, wire, lights, maps).program;
+    return this.programEntry(this.variant(mode, wire, lights, maps)).program;
   }
 
   /**
@@ -338,18 +361,14 @@ export class Renderer {
    * list: a frame that needs several new programs hands them all to the driver before it
    * waits on the first (KHR_parallel_shader_compile compiles them side by side).
    */
-  private programEntry(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true, unchecked?: Program[]): { program: Program; id: number } {
-    if (this.stageFiles) {
-      wire = false;
-      instanced = 0;
-    }
+  private programEntry(v: ProgramVariant, unchecked?: Program[]): { program: Program; id: number } {
     // User stages may read aColor whatever the mesh has.
-    if (this.stageFiles) colors = true;
-    const key = this.programKey(mode, wire, lights, maps, instanced, colors);
+    if (this.stageFiles) v = { ...v, wire: false, instanced: 0, colors: true };
+    const key = this.programKey(v);
     let entry = this.programs.get(key);
     if (!entry) {
       const files = this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')];
-      const p = new Program(this.ctx, files, this.programOptions(mode, wire, lights, maps, instanced, colors));
+      const p = new Program(this.ctx, files, this.programOptions(v));
       p.compile();
       entry = { program: p, id: this.nextProgramId++ };
       this.programs.set(key, entry);
@@ -379,13 +398,17 @@ export class Renderer {
     }
   }
 
-  private programOptions(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number, instanced: Instancing = 0, colors = true) {
+  private programOptions(v: ProgramVariant) {
+    const { lights } = v;
     return {
-      defines: { MODE: MODE_DEFINE[mode], WIREFRAME: wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: maps, HARDWARE_LOD: this.anisotropy > 1, INSTANCED: instanced, VERTEX_COLORS: colors },
+      defines: {
+        MODE: MODE_DEFINE[v.mode], WIREFRAME: v.wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: v.maps, HARDWARE_LOD: this.anisotropy > 1,
+        INSTANCED: v.instanced, VERTEX_COLORS: v.colors, DOUBLE_SIDED: v.doubleSided, ORTHOGRAPHIC: v.orthographic, SRGB_OUTPUT: this.srgbOutput,
+      },
       includes: SHADER_FILES,
       attributeLocations: { ...ATTRIBUTE_LOCATIONS, ...INSTANCE_LOCATIONS },
       blockBindings: { Frame: FRAME_BINDING },
-      label: `${this.stageFiles ? 'stages' : 'mesh'} (${this.programKey(mode, wire, lights, maps, instanced, colors)})`,
+      label: `${this.stageFiles ? 'stages' : 'mesh'} (${this.programKey(v)})`,
     };
   }
 
@@ -407,9 +430,10 @@ export class Renderer {
     const maps = o.maps ?? 0;
     const pending: Program[] = [];
     for (const mode of modes) {
-      const key = this.programKey(mode, wire, lights, maps);
+      const v = this.variant(mode, wire && !this.stageFiles, lights, maps);
+      const key = this.programKey(v);
       if (this.programs.has(key)) continue;
-      const p = new Program(this.ctx, this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(mode, wire && !this.stageFiles, lights, maps));
+      const p = new Program(this.ctx, this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.programOptions(v));
       p.compile();
       pending.push(p);
       this.programs.set(key, { program: p, id: this.nextProgramId++ });
@@ -526,7 +550,13 @@ export class Renderer {
       // Meshes without vertex colours get programs that do not carry the (white) colour
       // from vertex to fragment: every varying costs each small triangle's setup.
       const instancing: Instancing = !item.instances ? 0 : this.mergeInstances && mergeable(item.mesh.geometry, item.instances.length, this.ctx.caps.maxTextureSize * DATA_TEXTURE_WIDTH) ? 2 : 1;
-      const e = this.programEntry(this.mode, this.wireframe && !this.stageFiles, counts, mapBits(item.material), instancing, item.mesh.geometry.hasAttribute('aColor'), fresh);
+      const e = this.programEntry(
+        {
+          mode: this.mode, wire: this.wireframe && !this.stageFiles, lights: counts, maps: mapBits(item.material), instanced: instancing,
+          colors: item.mesh.geometry.hasAttribute('aColor'), doubleSided: item.material.doubleSided, orthographic: camera.projection === 'orthographic',
+        },
+        fresh,
+      );
       if (instancing === 2) item.merge = true;
       item.program = e.program;
       item.programId = e.id;

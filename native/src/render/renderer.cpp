@@ -48,8 +48,9 @@ const char* modeName(LightingMode m) {
   return "phong";
 }
 
-std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int maps, bool aniso, bool colors) {
-  return std::string(modeName(mode)) + (wire ? "+wire" : "") + "/" + std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]) + "/maps" + std::to_string(maps) + (aniso ? "+aniso" : "") + (colors ? "" : "+nocol");
+std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int maps, bool aniso, bool colors, bool doubleSided, bool orthographic, bool srgb) {
+  return std::string(modeName(mode)) + (wire ? "+wire" : "") + "/" + std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]) + "/maps" + std::to_string(maps) + (aniso ? "+aniso" : "") +
+         (doubleSided ? "+2sided" : "") + (orthographic ? "+ortho" : "") + (srgb ? "" : "+linear") + (colors ? "" : "+nocol");
 }
 
 /** Six inward planes from a view-projection matrix (Gribb & Hartmann), as src/render/frustum.ts. */
@@ -142,7 +143,7 @@ Renderer::Renderer(std::string shaderDir) : shaderDir_(std::move(shaderDir)) {
 
 Renderer::~Renderer() = default;
 
-Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) { return *programEntry(m, wire, lights, maps).first; }
+Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) { return *programEntry({m, wire, lights, maps}).first; }
 
 void Renderer::setStages(std::vector<ShaderFile> files) {
   auto previous = std::move(stages_);
@@ -153,7 +154,7 @@ void Renderer::setStages(std::vector<ShaderFile> files) {
   // the new files link, the old ones stay in use (as in the TS core).
   if (!stages_.empty()) {
     try {
-      programEntry(mode, false, {0, 0, 0}, 0);
+      programEntry({mode, false, {0, 0, 0}, 0});
     } catch (...) {
       stages_ = std::move(previous);
       stageSet_ = previousSet;
@@ -184,18 +185,21 @@ Texture& Renderer::heightMap() {
   return *heightMap_;
 }
 
-std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(LightingMode m, bool wire, const LightCounts& lights, int maps, bool colors) {
+std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(const ProgramVariant& v) {
   const bool staged = !stages_.empty();
-  wire = wire && !staged;
+  const bool wire = v.wire && !staged;
   // User stages may read aColor whatever the mesh has.
-  colors = colors || staged;
-  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(m, wire, lights, maps, anisotropy > 1, colors);
+  const bool colors = v.colors || staged;
+  const LightCounts& lights = v.lights;
+  const int maps = v.maps;
+  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(v.mode, wire, lights, maps, anisotropy > 1, colors, v.doubleSided, v.orthographic, srgbOutput);
   auto it = programs_.find(key);
   if (it != programs_.end()) return it->second;
   ProgramOptions o;
-  o.defines = {{"MODE", std::to_string(static_cast<int>(m))}, {"WIREFRAME", wire ? "1" : "0"}, {"NUM_DIRECTIONAL", std::to_string(lights[0])},
+  o.defines = {{"MODE", std::to_string(static_cast<int>(v.mode))}, {"WIREFRAME", wire ? "1" : "0"}, {"NUM_DIRECTIONAL", std::to_string(lights[0])},
                {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}, {"HARDWARE_LOD", anisotropy > 1 ? "1" : "0"}, {"INSTANCED", "0"},
-               {"VERTEX_COLORS", colors ? "1" : "0"}};
+               {"VERTEX_COLORS", colors ? "1" : "0"}, {"DOUBLE_SIDED", v.doubleSided ? "1" : "0"}, {"ORTHOGRAPHIC", v.orthographic ? "1" : "0"},
+               {"SRGB_OUTPUT", srgbOutput ? "1" : "0"}};
   o.includes = includes_;
   o.label = (staged ? "stages (" : "mesh (") + key + ")";
   o.attributeLocations = ATTRIBUTE_LOCATIONS;
@@ -303,7 +307,8 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
   for (auto* list : {&items, &transparent}) {
     for (auto& item : *list) {
       // Meshes without vertex colours do not carry the (white) colour to the fragments.
-      auto& entry = programEntry(mode, wireframe, counts, mapBits(*item.material), item.mesh->geometry.hasAttribute("aColor"));
+      auto& entry = programEntry({mode, wireframe, counts, mapBits(*item.material), item.mesh->geometry.hasAttribute("aColor"), item.material->doubleSided,
+                                  camera.projection == Projection::Orthographic});
       item.program = entry.first.get();
       item.programId = entry.second;
       // Uploads happen here, before the draws: creating a texture binds behind the cache.

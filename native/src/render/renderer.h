@@ -89,6 +89,16 @@ class Renderer {
  private:
   struct GpuGeometry;
   struct DrawItem;
+  /** What picks a mesh program, each field a #define (as ProgramVariant in src/render/renderer.ts). */
+  struct ProgramVariant {
+    LightingMode mode;
+    bool wire;
+    LightCounts lights;
+    int maps;
+    bool colors = true;
+    bool doubleSided = false;
+    bool orthographic = false;
+  };
   GpuGeometry& gpuGeometry(const Mesh& mesh);
   Texture& texture(const TextureSource& source);
   void draw(const DrawItem& item);
@@ -96,7 +106,7 @@ class Renderer {
   bool overlay() const { return wireframe && stages_.empty(); }
   Texture& heightMap();
   /** The program for a key and its creation order (the draw list sorts by it), linked on first use. */
-  std::pair<std::unique_ptr<Program>, int>& programEntry(LightingMode mode, bool wire, const LightCounts& lights, int maps, bool colors = true);
+  std::pair<std::unique_ptr<Program>, int>& programEntry(const ProgramVariant& v);
   /** Culls, sorts and binds the frame; returns the opaque and the transparent draws. */
   std::pair<std::vector<DrawItem>, std::vector<DrawItem>> prepare(Scene& scene, Camera& camera, Framebuffer* target, int width, int height);
   std::unique_ptr<Program> idProgram_;
