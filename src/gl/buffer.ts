@@ -81,10 +81,19 @@ export class Buffer implements GLResource {
 
   /** Replaces bytes only where they differ from what the GPU has; returns whether it uploaded. */
   updateIfChanged(data: ArrayBufferView, byteOffset = 0): boolean {
-    const src = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
-    const old = this.bytes.subarray(byteOffset, byteOffset + src.byteLength);
-    let same = old.byteLength === src.byteLength;
-    for (let i = 0; same && i < src.byteLength; i++) if (old[i] !== src[i]) same = false;
+    const n = data.byteLength;
+    const start = this.bytes.byteOffset + byteOffset;
+    let same = byteOffset + n <= this.bytes.byteLength;
+    if (same && data.byteOffset % 4 === 0 && start % 4 === 0 && n % 4 === 0) {
+      // Word by word: this runs every frame for the Frame block, mostly on a cold path.
+      const a = new Int32Array(data.buffer, data.byteOffset, n / 4);
+      const b = new Int32Array(this.bytes.buffer, start, n / 4);
+      for (let i = 0; same && i < a.length; i++) if (a[i] !== b[i]) same = false;
+    } else if (same) {
+      const a = new Uint8Array(data.buffer, data.byteOffset, n);
+      const b = this.bytes.subarray(byteOffset, byteOffset + n);
+      for (let i = 0; same && i < n; i++) if (a[i] !== b[i]) same = false;
+    }
     if (same) {
       this.ctx.state.skip();
       return false;
