@@ -22,12 +22,23 @@ in vec3 vDiffuseLight;
 in vec3 vSpecularLight;
 #endif
 
+#if MATERIAL_VARYINGS
+flat in vec4 vMaterialDiffuse;  // rgb diffuse, a opacity
+flat in vec4 vMaterialSpecular; // rgb specular, a shininess
+flat in vec3 vMaterialAmbient;
+flat in vec3 vMaterialEmissive;
+#else
 uniform vec3 uAmbientColor;
 uniform vec3 uDiffuseColor;
 uniform vec3 uSpecularColor;
 uniform vec3 uEmissiveColor;
 uniform float uShininess;
 uniform float uOpacity;
+#define vMaterialDiffuse vec4(uDiffuseColor, uOpacity)
+#define vMaterialSpecular vec4(uSpecularColor, uShininess)
+#define vMaterialAmbient uAmbientColor
+#define vMaterialEmissive uEmissiveColor
+#endif
 
 uniform sampler2D uDiffuseMap;
 uniform sampler2D uNormalMap;
@@ -105,22 +116,22 @@ void main() {
 #endif
   // MAPS is defined per program (bits: 1 diffuse, 2 normal, 4 specular, 8 emissive,
   // 16 opacity, 32 bump), so materials without a map pay nothing for it.
-  vec4 base = vec4(uDiffuseColor, uOpacity) * vColor;
+  vec4 base = vMaterialDiffuse * vColor;
 #if (MAPS & 1) != 0
   base *= sampleMap(uDiffuseMap);
 #endif
 #if (MAPS & 16) != 0
   base.a *= sampleMap(uOpacityMap).g;
 #endif
-  vec3 ks = uSpecularColor;
+  vec3 ks = vMaterialSpecular.rgb;
 #if (MAPS & 4) != 0
   ks *= sampleMap(uSpecularMap).rgb;
 #endif
-  vec3 emissive = uEmissiveColor;
+  vec3 emissive = vMaterialEmissive;
 #if (MAPS & 8) != 0
   emissive *= sampleMap(uEmissiveMap).rgb;
 #endif
-  vec3 ka = uAmbientColor * vColor.rgb;
+  vec3 ka = vMaterialAmbient * vColor.rgb;
 
   vec3 color;
 #if MODE == MODE_PHONG || MODE == MODE_BLINN
@@ -131,7 +142,7 @@ void main() {
 #endif
   vec3 diffuse;
   vec3 specular;
-  accumulateLights(vWorldPosition, N, viewDirection(vWorldPosition), uShininess, diffuse, specular);
+  accumulateLights(vWorldPosition, N, viewDirection(vWorldPosition), vMaterialSpecular.a, diffuse, specular);
   color = combineLighting(ka, base.rgb, ks, emissive, diffuse, specular);
 #elif MODE == MODE_GOURAUD
   color = combineLighting(ka, base.rgb, ks, emissive, vDiffuseLight, vSpecularLight);

@@ -56,7 +56,12 @@ uniform mat3 uNormalMatrix;
 #define MODEL_MATRIX uModel
 #define NORMAL_MATRIX uNormalMatrix
 #endif
+uniform vec3 uAmbientColor;
+uniform vec3 uDiffuseColor;
+uniform vec3 uSpecularColor;
+uniform vec3 uEmissiveColor;
 uniform float uShininess;
+uniform float uOpacity;
 
 out vec3 vWorldPosition;
 out vec3 vNormal;
@@ -74,6 +79,12 @@ out vec3 vBarycentric;
 out vec3 vDiffuseLight;
 out vec3 vSpecularLight;
 #endif
+#if MATERIAL_VARYINGS
+flat out vec4 vMaterialDiffuse;  // rgb diffuse, a opacity
+flat out vec4 vMaterialSpecular; // rgb specular, a shininess
+flat out vec3 vMaterialAmbient;
+flat out vec3 vMaterialEmissive;
+#endif
 
 void main() {
 #if INSTANCED == 2
@@ -90,6 +101,12 @@ void main() {
 #endif
 #if WIREFRAME
   vBarycentric = aBarycentric;
+#endif
+#if MATERIAL_VARYINGS
+  vMaterialDiffuse = vec4(uDiffuseColor, uOpacity);
+  vMaterialSpecular = vec4(uSpecularColor, uShininess);
+  vMaterialAmbient = uAmbientColor;
+  vMaterialEmissive = uEmissiveColor;
 #endif
 #if MODE == MODE_GOURAUD
   // Gouraud: light at the vertices; the rasteriser interpolates the result.

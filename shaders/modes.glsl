@@ -29,3 +29,10 @@
 #define VERTEX_COLORS 1
 #endif
 #define MESH_UVS (MAPS != 0 || MODE == MODE_UV)
+// With MATERIAL_VARYINGS the material's colours go from mesh.vert to mesh.frag flat:
+// SwiftShader paid 15% of a two-light Phong fragment to read the uniforms there, and a
+// flat value costs only each triangle's setup. The core defines it for its own mesh
+// program; mesh.frag under other stages (which need not write them) reads the uniforms.
+#ifndef MATERIAL_VARYINGS
+#define MATERIAL_VARYINGS 0
+#endif

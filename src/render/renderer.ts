@@ -404,6 +404,8 @@ export class Renderer {
       defines: {
         MODE: MODE_DEFINE[v.mode], WIREFRAME: v.wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: v.maps, HARDWARE_LOD: this.anisotropy > 1,
         INSTANCED: v.instanced, VERTEX_COLORS: v.colors, DOUBLE_SIDED: v.doubleSided, ORTHOGRAPHIC: v.orthographic, SRGB_OUTPUT: this.srgbOutput,
+        // The normal and UV views use no material; other stages need not write the varyings.
+        MATERIAL_VARYINGS: !this.stageFiles && v.mode !== 'normals' && v.mode !== 'uv',
       },
       includes: SHADER_FILES,
       attributeLocations: { ...ATTRIBUTE_LOCATIONS, ...INSTANCE_LOCATIONS },

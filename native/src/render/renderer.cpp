@@ -199,7 +199,9 @@ std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(const ProgramVa
   o.defines = {{"MODE", std::to_string(static_cast<int>(v.mode))}, {"WIREFRAME", wire ? "1" : "0"}, {"NUM_DIRECTIONAL", std::to_string(lights[0])},
                {"NUM_POINT", std::to_string(lights[1])}, {"NUM_SPOT", std::to_string(lights[2])}, {"MAPS", std::to_string(maps)}, {"HARDWARE_LOD", anisotropy > 1 ? "1" : "0"}, {"INSTANCED", "0"},
                {"VERTEX_COLORS", colors ? "1" : "0"}, {"DOUBLE_SIDED", v.doubleSided ? "1" : "0"}, {"ORTHOGRAPHIC", v.orthographic ? "1" : "0"},
-               {"SRGB_OUTPUT", srgbOutput ? "1" : "0"}};
+               {"SRGB_OUTPUT", srgbOutput ? "1" : "0"},
+               // The normal and UV views use no material; other stages need not write the varyings.
+               {"MATERIAL_VARYINGS", !staged && v.mode != LightingMode::Normals && v.mode != LightingMode::Uv ? "1" : "0"}};
   o.includes = includes_;
   o.label = (staged ? "stages (" : "mesh (") + key + ")";
   o.attributeLocations = ATTRIBUTE_LOCATIONS;
