@@ -45,9 +45,27 @@ void spotLight(vec3 position, vec3 direction, vec3 color, vec4 att, vec4 cone, v
   addLight(N, L, V, color * attenuation(att, d) * spot, shininess, diffuse, specular);
 }
 
-#define DIRECTIONAL_LIGHT(i) directionalLight(uDirectional[(i) * 2].xyz, uDirectional[(i) * 2 + 1].rgb, N, V, shininess, diffuse, specular)
-#define POINT_LIGHT(i) pointLight(uPoint[(i) * 3].xyz, uPoint[(i) * 3 + 1].rgb, uPoint[(i) * 3 + 2], P, N, V, shininess, diffuse, specular)
-#define SPOT_LIGHT(i) spotLight(uSpot[(i) * 5].xyz, uSpot[(i) * 5 + 1].xyz, uSpot[(i) * 5 + 2].rgb, uSpot[(i) * 5 + 3], uSpot[(i) * 5 + 4], P, N, V, shininess, diffuse, specular)
+// Where the lights, the eye and the ambient light are read: the Frame block, or flat copies
+// of it that mesh.vert made (LIGHT_VARYINGS, defined by mesh.frag).
+#ifndef DIRECTIONAL_DATA
+#define DIRECTIONAL_DATA(k) uDirectional[k]
+#endif
+#ifndef POINT_DATA
+#define POINT_DATA(k) uPoint[k]
+#endif
+#ifndef SPOT_DATA
+#define SPOT_DATA(k) uSpot[k]
+#endif
+#ifndef CAMERA_DATA
+#define CAMERA_DATA uCameraPosition
+#endif
+#ifndef AMBIENT_DATA
+#define AMBIENT_DATA uAmbient
+#endif
+
+#define DIRECTIONAL_LIGHT(i) directionalLight(DIRECTIONAL_DATA((i) * 2).xyz, DIRECTIONAL_DATA((i) * 2 + 1).rgb, N, V, shininess, diffuse, specular)
+#define POINT_LIGHT(i) pointLight(POINT_DATA((i) * 3).xyz, POINT_DATA((i) * 3 + 1).rgb, POINT_DATA((i) * 3 + 2), P, N, V, shininess, diffuse, specular)
+#define SPOT_LIGHT(i) spotLight(SPOT_DATA((i) * 5).xyz, SPOT_DATA((i) * 5 + 1).xyz, SPOT_DATA((i) * 5 + 2).rgb, SPOT_DATA((i) * 5 + 3), SPOT_DATA((i) * 5 + 4), P, N, V, shininess, diffuse, specular)
 
 // P world position, N unit world normal, V unit vector towards the eye.
 void accumulateLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {
@@ -137,12 +155,12 @@ vec3 viewDirection(vec3 P) {
   // Orthographic cameras look along one direction everywhere.
   return normalize(-vec3(uView[0][2], uView[1][2], uView[2][2]));
 #else
-  return normalize(uCameraPosition.xyz - P);
+  return normalize(CAMERA_DATA.xyz - P);
 #endif
 }
 
 vec3 combineLighting(vec3 ka, vec3 kd, vec3 ks, vec3 emissive, vec3 diffuse, vec3 specular) {
-  return clamp(ka * uAmbient.rgb + kd * diffuse + ks * specular + emissive, 0.0, 1.0);
+  return clamp(ka * AMBIENT_DATA.rgb + kd * diffuse + ks * specular + emissive, 0.0, 1.0);
 }
 
 // The sRGB transfer function, for frames that encode their output. Above the linear toe,

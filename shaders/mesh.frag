@@ -1,5 +1,23 @@
 #include "modes.glsl"
 #include "frame.glsl"
+#if LIGHT_VARYINGS
+#if NUM_DIRECTIONAL > 0
+flat in vec4 vDirectionalData[NUM_DIRECTIONAL * 2];
+#define DIRECTIONAL_DATA(k) vDirectionalData[k]
+#endif
+#if NUM_POINT > 0
+flat in vec4 vPointData[NUM_POINT * 3];
+#define POINT_DATA(k) vPointData[k]
+#endif
+#if NUM_SPOT > 0
+flat in vec4 vSpotData[NUM_SPOT * 5];
+#define SPOT_DATA(k) vSpotData[k]
+#endif
+flat in vec4 vCameraData;
+flat in vec4 vAmbientData;
+#define CAMERA_DATA vCameraData
+#define AMBIENT_DATA vAmbientData
+#endif
 #include "lighting.glsl"
 
 in vec3 vWorldPosition;

@@ -79,6 +79,50 @@ out vec3 vBarycentric;
 out vec3 vDiffuseLight;
 out vec3 vSpecularLight;
 #endif
+#if LIGHT_VARYINGS
+#if NUM_DIRECTIONAL > 0
+flat out vec4 vDirectionalData[NUM_DIRECTIONAL * 2];
+#endif
+#if NUM_POINT > 0
+flat out vec4 vPointData[NUM_POINT * 3];
+#endif
+#if NUM_SPOT > 0
+flat out vec4 vSpotData[NUM_SPOT * 5];
+#endif
+flat out vec4 vCameraData;
+flat out vec4 vAmbientData;
+
+// The Frame block's values mesh.frag reads, as they are (the counts modes.glsl allows).
+void copyFrameLights() {
+#if NUM_DIRECTIONAL > 0
+  vDirectionalData[0] = uDirectional[0];
+  vDirectionalData[1] = uDirectional[1];
+#endif
+#if NUM_DIRECTIONAL > 1
+  vDirectionalData[2] = uDirectional[2];
+  vDirectionalData[3] = uDirectional[3];
+#endif
+#if NUM_POINT > 0
+  vPointData[0] = uPoint[0];
+  vPointData[1] = uPoint[1];
+  vPointData[2] = uPoint[2];
+#endif
+#if NUM_POINT > 1
+  vPointData[3] = uPoint[3];
+  vPointData[4] = uPoint[4];
+  vPointData[5] = uPoint[5];
+#endif
+#if NUM_SPOT > 0
+  vSpotData[0] = uSpot[0];
+  vSpotData[1] = uSpot[1];
+  vSpotData[2] = uSpot[2];
+  vSpotData[3] = uSpot[3];
+  vSpotData[4] = uSpot[4];
+#endif
+  vCameraData = uCameraPosition;
+  vAmbientData = uAmbient;
+}
+#endif
 #if MATERIAL_VARYINGS
 flat out vec4 vMaterialDiffuse;  // rgb diffuse, a opacity
 flat out vec4 vMaterialSpecular; // rgb specular, a shininess
@@ -101,6 +145,9 @@ void main() {
 #endif
 #if WIREFRAME
   vBarycentric = aBarycentric;
+#endif
+#if LIGHT_VARYINGS
+  copyFrameLights();
 #endif
 #if MATERIAL_VARYINGS
   vMaterialDiffuse = vec4(uDiffuseColor, uOpacity);

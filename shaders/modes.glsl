@@ -36,3 +36,13 @@
 #ifndef MATERIAL_VARYINGS
 #define MATERIAL_VARYINGS 0
 #endif
+// With LIGHT_VARYINGS (Phong and Blinn, up to 2 directional, 2 point and 1 spot light)
+// mesh.vert copies the frame's lights, eye and ambient light flat to mesh.frag: reading the
+// Frame block once a fragment cost SwiftShader 30% of a two-light Phong fragment. The core
+// defines it where the varyings fit the device's (src/render/renderer.ts, lightVaryings).
+#ifndef LIGHT_VARYINGS
+#define LIGHT_VARYINGS 0
+#endif
+#if LIGHT_VARYINGS && (NUM_DIRECTIONAL > 2 || NUM_POINT > 2 || NUM_SPOT > 1)
+#error LIGHT_VARYINGS carries at most 2 directional, 2 point and 1 spot light
+#endif

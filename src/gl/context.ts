@@ -14,6 +14,8 @@ export interface GLCapabilities {
   maxAnisotropy: number;
   maxTextureUnits: number;
   maxUniformBlockSize: number;
+  /** Vertex-to-fragment rows of four (at least 15 in WebGL2). */
+  maxVaryingVectors: number;
   /** KHR_parallel_shader_compile is there: programs can compile while the page works. */
   parallelCompile: boolean;
   anisotropic: boolean;
@@ -114,6 +116,7 @@ export class GLContext {
         : 1,
       maxTextureUnits: gl.getParameter(gl.MAX_COMBINED_TEXTURE_IMAGE_UNITS) as number,
       maxUniformBlockSize: gl.getParameter(gl.MAX_UNIFORM_BLOCK_SIZE) as number,
+      maxVaryingVectors: (gl.getParameter(gl.MAX_VARYING_VECTORS) as number) || 15,
       parallelCompile: this.parallelExt !== null,
       anisotropic: this.anisotropyExt !== null,
       tessellation: false,

@@ -173,6 +173,20 @@ function mapBits(m: Material): number {
   return bits;
 }
 
+/**
+ * Whether the mesh program copies the frame's lights flat to the fragments (LIGHT_VARYINGS
+ * in shaders/modes.glsl): Phong and Blinn, a few lights, and room among the device's
+ * varyings, counting each as a whole row of four, as the packing rules allow at worst.
+ * Pixels are the same either way: the copies hold the block's values as they are.
+ */
+function lightVaryings(v: { mode: LightingMode; wire: boolean; lights: LightCounts; maps: number; colors: boolean }, maxRows: number): boolean {
+  const [directional, point, spot] = v.lights;
+  if ((v.mode !== 'phong' && v.mode !== 'blinn') || directional > 2 || point > 2 || spot > 1) return false;
+  // Position, normal, UVs, colour, barycentrics, the material's 4, the lights, eye and ambient.
+  const rows = 2 + (v.maps !== 0 ? 1 : 0) + (v.colors ? 1 : 0) + (v.wire ? 1 : 0) + 4 + directional * 2 + point * 3 + spot * 5 + 2;
+  return rows <= maxRows;
+}
+
 /** Directional, point and spot lights in a frame. */
 export type LightCounts = [number, number, number];
 
@@ -406,6 +420,7 @@ export class Renderer {
         INSTANCED: v.instanced, VERTEX_COLORS: v.colors, DOUBLE_SIDED: v.doubleSided, ORTHOGRAPHIC: v.orthographic, SRGB_OUTPUT: this.srgbOutput,
         // The normal and UV views use no material; other stages need not write the varyings.
         MATERIAL_VARYINGS: !this.stageFiles && v.mode !== 'normals' && v.mode !== 'uv',
+        LIGHT_VARYINGS: !this.stageFiles && lightVaryings(v, this.ctx.caps.maxVaryingVectors),
       },
       includes: SHADER_FILES,
       attributeLocations: { ...ATTRIBUTE_LOCATIONS, ...INSTANCE_LOCATIONS },

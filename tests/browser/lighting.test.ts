@@ -152,3 +152,32 @@ describe('Phong and Gouraud on a sphere lit by one point light', () => {
     expect(pixel(phong.img, SIZE, 2, 2)).toEqual([0, 0, 0, 255]);
   });
 });
+
+describe('lights carried flat from vertex to fragment (LIGHT_VARYINGS)', () => {
+  // Up to 2 directional, 2 point and 1 spot light, mesh.vert copies the Frame block's lights
+  // to mesh.frag; with a third point light the fragments read the block. A third light
+  // of intensity 0 adds exactly nothing, so both paths must give the same bytes.
+  const draw = (lights: number, mode: LightingMode) => {
+    const renderer = new Renderer(makeCanvas(SIZE, SIZE), { mode, background: [0, 0, 0, 1] });
+    const scene = new Scene();
+    scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ diffuse: kd, specular: ks, shininess, emissive: [0.05, 0, 0] })]) }));
+    scene.add(new Node({ position: lightPos, light: new PointLight({ color: [1, 0.9, 0.8], intensity: 1, attenuation: [1, 0.1, 0.02] }) }));
+    scene.add(new Node({ position: [-2, 1, 2], light: new PointLight({ color: [0.3, 0.4, 1], intensity: 0.7 }) }));
+    for (let i = 2; i < lights; i++) scene.add(new Node({ position: [0, -3, 1], light: new PointLight({ intensity: 0 }) }));
+    scene.add(new Node({ light: new AmbientLight({ intensity: ambient }) }));
+    const camera = new Camera({ fov: 40, position: eye, target: [0, 0, 0], near: 0.5, far: 20 });
+    const fb = new Framebuffer(renderer.ctx, { width: SIZE, height: SIZE });
+    renderer.render(scene, camera, fb);
+    return { img: fb.readPixels(), flat: renderer.drawList()[0]!.program.options.defines?.LIGHT_VARYINGS };
+  };
+  for (const mode of ['phong', 'blinn'] as const) {
+    test(`${mode}: the same pixels as reading the Frame block`, () => {
+      const two = draw(2, mode);
+      const three = draw(3, mode);
+      expect(two.flat).toBe(true);
+      expect(three.flat).toBe(false);
+      expect(Array.from(two.img)).toEqual(Array.from(three.img));
+      expect(two.img.some((v, i) => i % 4 === 0 && v > 200)).toBe(true); // a lit highlight, not a blank frame
+    });
+  }
+});

@@ -53,6 +53,15 @@ std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int m
          (doubleSided ? "+2sided" : "") + (orthographic ? "+ortho" : "") + (srgb ? "" : "+linear") + (colors ? "" : "+nocol");
 }
 
+/** As lightVaryings in src/render/renderer.ts: Phong and Blinn, a few lights, room among the varyings (each a row of four). */
+bool lightVaryings(LightingMode mode, bool wire, const LightCounts& l, int maps, bool colors) {
+  if ((mode != LightingMode::Phong && mode != LightingMode::Blinn) || l[0] > 2 || l[1] > 2 || l[2] > 1) return false;
+  const int rows = 2 + (maps != 0 ? 1 : 0) + (colors ? 1 : 0) + (wire ? 1 : 0) + 4 + l[0] * 2 + l[1] * 3 + l[2] * 5 + 2;
+  GLint maxRows = 15;
+  glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxRows);
+  return rows <= maxRows;
+}
+
 /** Six inward planes from a view-projection matrix (Gribb & Hartmann), as src/render/frustum.ts. */
 std::array<double, 24> frustumFromMatrix(const glm::mat4& m) {
   std::array<double, 24> out{};
@@ -201,7 +210,8 @@ std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(const ProgramVa
                {"VERTEX_COLORS", colors ? "1" : "0"}, {"DOUBLE_SIDED", v.doubleSided ? "1" : "0"}, {"ORTHOGRAPHIC", v.orthographic ? "1" : "0"},
                {"SRGB_OUTPUT", srgbOutput ? "1" : "0"},
                // The normal and UV views use no material; other stages need not write the varyings.
-               {"MATERIAL_VARYINGS", !staged && v.mode != LightingMode::Normals && v.mode != LightingMode::Uv ? "1" : "0"}};
+               {"MATERIAL_VARYINGS", !staged && v.mode != LightingMode::Normals && v.mode != LightingMode::Uv ? "1" : "0"},
+               {"LIGHT_VARYINGS", !staged && lightVaryings(v.mode, wire, lights, maps, colors) ? "1" : "0"}};
   o.includes = includes_;
   o.label = (staged ? "stages (" : "mesh (") + key + ")";
   o.attributeLocations = ATTRIBUTE_LOCATIONS;
