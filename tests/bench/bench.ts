@@ -128,20 +128,28 @@ async function alternating(c: BenchConfig, draws: [WebGL2RenderingContext, (fram
     }
   }
   const out = draws.map((): number[] => []);
+  // Each round takes the next of all the orders, so each draw follows each other one as
+  // often: a switch of context costs the draw after it. Turning one order instead put
+  // valo after three.js twice as often as the bare loop.
+  const orders = permutations(draws.map((_, k) => k));
   for (let i = 0; i < c.frames; i++) {
-    // The order turns each round, so each draw follows each other one as often (a switch of
-    // context costs the draw after it).
-    for (let j = 0; j < draws.length; j++) {
-      const k = (i + j) % draws.length;
+    for (const k of orders[i % orders.length]!) {
       const [gl, draw] = draws[k]!;
       const t = performance.now();
       draw(c.warmup + i);
       sync(gl);
       out[k]!.push(performance.now() - t);
     }
-    if (i % 4 === 3) await new Promise((r) => setTimeout(r, 0));
+    // The page's turn comes after every round: the draw after it pays for compositing, and
+    // over the orders each draw is first as often.
+    await new Promise((r) => setTimeout(r, 0));
   }
   return out;
+}
+
+function permutations(xs: number[]): number[][] {
+  if (xs.length <= 1) return [xs];
+  return xs.flatMap((x, i) => permutations([...xs.slice(0, i), ...xs.slice(i + 1)]).map((rest) => [x, ...rest]));
 }
 
 /** The eye turned about the vertical through the target by 2° a frame. */
