@@ -136,6 +136,8 @@ interface ProgramVariant {
   colors: boolean;
   doubleSided: boolean;
   orthographic: boolean;
+  /** The frame's lights go to the fragments flat (LIGHT_VARYINGS; see lightVaryings). */
+  flatLights: boolean;
 }
 
 /** Opaque draws, with each group of INSTANCE_MIN or more identical ones folded into one instanced draw. */
@@ -177,15 +179,20 @@ function mapBits(m: Material): number {
  * Whether the mesh program copies the frame's lights flat to the fragments (LIGHT_VARYINGS
  * in shaders/modes.glsl): Phong and Blinn, a few lights, and room among the device's
  * varyings, counting each as a whole row of four, as the packing rules allow at worst.
- * Pixels are the same either way: the copies hold the block's values as they are.
+ * Pixels are the same either way: the copies hold the block's values as they are. Each
+ * triangle pays for the copies in its setup, so large meshes, whose triangles are mostly
+ * small, read the block instead (the 124k-triangle bench scene was 5% slower with them).
  */
-function lightVaryings(v: { mode: LightingMode; wire: boolean; lights: LightCounts; maps: number; colors: boolean }, maxRows: number): boolean {
+function lightVaryings(v: { mode: LightingMode; wire: boolean; lights: LightCounts; maps: number; colors: boolean }, triangles: number, maxRows: number): boolean {
   const [directional, point, spot] = v.lights;
-  if ((v.mode !== 'phong' && v.mode !== 'blinn') || directional > 2 || point > 2 || spot > 1) return false;
+  if ((v.mode !== 'phong' && v.mode !== 'blinn') || directional > 2 || point > 2 || spot > 1 || triangles > FLAT_LIGHTS_MAX_TRIANGLES) return false;
   // Position, normal, UVs, colour, barycentrics, the material's 4, the lights, eye and ambient.
   const rows = 2 + (v.maps !== 0 ? 1 : 0) + (v.colors ? 1 : 0) + (v.wire ? 1 : 0) + 4 + directional * 2 + point * 3 + spot * 5 + 2;
   return rows <= maxRows;
 }
+
+/** The largest submesh, in triangles, whose program carries the lights flat. */
+const FLAT_LIGHTS_MAX_TRIANGLES = 32768;
 
 /** Directional, point and spot lights in a frame. */
 export type LightCounts = [number, number, number];
@@ -355,14 +362,14 @@ export class Renderer {
 
   private programKey(v: ProgramVariant): string {
     const { mode, wire, lights, maps, instanced, colors } = v;
-    const flags = `${this.anisotropy > 1 ? '+aniso' : ''}${v.doubleSided ? '+2sided' : ''}${v.orthographic ? '+ortho' : ''}${this.srgbOutput ? '' : '+linear'}`;
+    const flags = `${this.anisotropy > 1 ? '+aniso' : ''}${v.doubleSided ? '+2sided' : ''}${v.orthographic ? '+ortho' : ''}${this.srgbOutput ? '' : '+linear'}${v.flatLights ? '+flatlights' : ''}`;
     if (this.stageFiles) return `stages${this.stageSet}:${mode}/${lights.join(',')}/maps${maps}${flags}`;
     return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${flags}${instanced === 1 ? '+inst' : instanced === 2 ? '+merged' : ''}${colors ? '' : '+nocol'}`;
   }
 
   /** A variant with nothing but the given mode, overlay, lights and maps. */
   private variant(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): ProgramVariant {
-    return { mode, wire, lights, maps, instanced: 0, colors: true, doubleSided: false, orthographic: false };
+    return { mode, wire, lights, maps, instanced: 0, colors: true, doubleSided: false, orthographic: false, flatLights: false };
   }
 
   /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
@@ -420,7 +427,7 @@ export class Renderer {
         INSTANCED: v.instanced, VERTEX_COLORS: v.colors, DOUBLE_SIDED: v.doubleSided, ORTHOGRAPHIC: v.orthographic, SRGB_OUTPUT: this.srgbOutput,
         // The normal and UV views use no material; other stages need not write the varyings.
         MATERIAL_VARYINGS: !this.stageFiles && v.mode !== 'normals' && v.mode !== 'uv',
-        LIGHT_VARYINGS: !this.stageFiles && lightVaryings(v, this.ctx.caps.maxVaryingVectors),
+        LIGHT_VARYINGS: !this.stageFiles && v.flatLights,
       },
       includes: SHADER_FILES,
       attributeLocations: { ...ATTRIBUTE_LOCATIONS, ...INSTANCE_LOCATIONS },
@@ -567,11 +574,13 @@ export class Renderer {
       // Meshes without vertex colours get programs that do not carry the (white) colour
       // from vertex to fragment: every varying costs each small triangle's setup.
       const instancing: Instancing = !item.instances ? 0 : this.mergeInstances && mergeable(item.mesh.geometry, item.instances.length, this.ctx.caps.maxTextureSize * DATA_TEXTURE_WIDTH) ? 2 : 1;
+      const v: ProgramVariant = {
+        mode: this.mode, wire: this.wireframe && !this.stageFiles, lights: counts, maps: mapBits(item.material), instanced: instancing,
+        colors: item.mesh.geometry.hasAttribute('aColor'), doubleSided: item.material.doubleSided, orthographic: camera.projection === 'orthographic', flatLights: false,
+      };
+      v.flatLights = !this.stageFiles && lightVaryings(v, item.submesh.count / 3, this.ctx.caps.maxVaryingVectors);
       const e = this.programEntry(
-        {
-          mode: this.mode, wire: this.wireframe && !this.stageFiles, lights: counts, maps: mapBits(item.material), instanced: instancing,
-          colors: item.mesh.geometry.hasAttribute('aColor'), doubleSided: item.material.doubleSided, orthographic: camera.projection === 'orthographic',
-        },
+        v,
         fresh,
       );
       if (instancing === 2) item.merge = true;

@@ -53,9 +53,15 @@ std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int m
          (doubleSided ? "+2sided" : "") + (orthographic ? "+ortho" : "") + (srgb ? "" : "+linear") + (colors ? "" : "+nocol");
 }
 
-/** As lightVaryings in src/render/renderer.ts: Phong and Blinn, a few lights, room among the varyings (each a row of four). */
-bool lightVaryings(LightingMode mode, bool wire, const LightCounts& l, int maps, bool colors) {
-  if ((mode != LightingMode::Phong && mode != LightingMode::Blinn) || l[0] > 2 || l[1] > 2 || l[2] > 1) return false;
+/** The largest submesh, in triangles, whose program carries the lights flat (as in src/render/renderer.ts). */
+constexpr int FLAT_LIGHTS_MAX_TRIANGLES = 32768;
+
+/**
+ * As lightVaryings in src/render/renderer.ts: Phong and Blinn, a few lights, a submesh of
+ * not too many (so mostly not tiny) triangles, room among the varyings (each a row of four).
+ */
+bool lightVaryings(LightingMode mode, bool wire, const LightCounts& l, int maps, bool colors, int triangles) {
+  if ((mode != LightingMode::Phong && mode != LightingMode::Blinn) || l[0] > 2 || l[1] > 2 || l[2] > 1 || triangles > FLAT_LIGHTS_MAX_TRIANGLES) return false;
   const int rows = 2 + (maps != 0 ? 1 : 0) + (colors ? 1 : 0) + (wire ? 1 : 0) + 4 + l[0] * 2 + l[1] * 3 + l[2] * 5 + 2;
   GLint maxRows = 15;
   glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxRows);
@@ -201,7 +207,7 @@ std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(const ProgramVa
   const bool colors = v.colors || staged;
   const LightCounts& lights = v.lights;
   const int maps = v.maps;
-  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(v.mode, wire, lights, maps, anisotropy > 1, colors, v.doubleSided, v.orthographic, srgbOutput);
+  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(v.mode, wire, lights, maps, anisotropy > 1, colors, v.doubleSided, v.orthographic, srgbOutput) + (v.flatLights && !staged ? "+flatlights" : "");
   auto it = programs_.find(key);
   if (it != programs_.end()) return it->second;
   ProgramOptions o;
@@ -211,7 +217,7 @@ std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(const ProgramVa
                {"SRGB_OUTPUT", srgbOutput ? "1" : "0"},
                // The normal and UV views use no material; other stages need not write the varyings.
                {"MATERIAL_VARYINGS", !staged && v.mode != LightingMode::Normals && v.mode != LightingMode::Uv ? "1" : "0"},
-               {"LIGHT_VARYINGS", !staged && lightVaryings(v.mode, wire, lights, maps, colors) ? "1" : "0"}};
+               {"LIGHT_VARYINGS", !staged && v.flatLights ? "1" : "0"}};
   o.includes = includes_;
   o.label = (staged ? "stages (" : "mesh (") + key + ")";
   o.attributeLocations = ATTRIBUTE_LOCATIONS;
@@ -319,8 +325,10 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
   for (auto* list : {&items, &transparent}) {
     for (auto& item : *list) {
       // Meshes without vertex colours do not carry the (white) colour to the fragments.
-      auto& entry = programEntry({mode, wireframe, counts, mapBits(*item.material), item.mesh->geometry.hasAttribute("aColor"), item.material->doubleSided,
-                                  camera.projection == Projection::Orthographic});
+      ProgramVariant v{mode, wireframe, counts, mapBits(*item.material), item.mesh->geometry.hasAttribute("aColor"), item.material->doubleSided,
+                       camera.projection == Projection::Orthographic};
+      v.flatLights = stages_.empty() && lightVaryings(v.mode, v.wire, v.lights, v.maps, v.colors, item.submesh->count / 3);
+      auto& entry = programEntry(v);
       item.program = entry.first.get();
       item.programId = entry.second;
       // Uploads happen here, before the draws: creating a texture binds behind the cache.

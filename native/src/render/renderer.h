@@ -98,6 +98,7 @@ class Renderer {
     bool colors = true;
     bool doubleSided = false;
     bool orthographic = false;
+    bool flatLights = false;  // LIGHT_VARYINGS; see lightVaryings in renderer.cpp
   };
   GpuGeometry& gpuGeometry(const Mesh& mesh);
   Texture& texture(const TextureSource& source);
