@@ -179,8 +179,12 @@ async function openValo(bytes: ArrayBuffer, name: string, base: string, c: Bench
   const el = canvas(c);
   const tasks = longTasks();
   const t0 = performance.now();
-  const result = await loadFBX([{ name, data: bytes.slice(0) }], { baseUrl: base });
-  const renderer = new Renderer(el, { mode: 'phong', antialias: false });
+  // The parse runs in a worker, so the page makes its context meanwhile: the Renderer is
+  // created once the worker reports that it has the bytes.
+  let early: Renderer | undefined;
+  const make = () => (early ??= new Renderer(el, { mode: 'phong', antialias: false }));
+  const result = await loadFBX([{ name, data: bytes.slice(0) }], { baseUrl: base, onProgress: () => void make() });
+  const renderer = make();
   const scene = new Scene();
   scene.add(result.scene);
   const b = result.scene.bounds();
