@@ -157,7 +157,15 @@ export class GLContext {
     this.readCapabilities();
     // Set iteration is insertion order: programs and buffers come back before the vertex
     // arrays and framebuffers that refer to them.
-    for (const r of this.resources) r.restore();
+    // One resource that cannot come back (a program the new device cannot link) must not
+    // keep the rest from coming back: it is reported, and its owner makes it anew.
+    for (const r of this.resources) {
+      try {
+        r.restore();
+      } catch (e) {
+        this.warn(`after the context came back, a resource could not be restored: ${(e as Error).message}`);
+      }
+    }
     for (const fn of this.listeners.restored) fn();
   };
 

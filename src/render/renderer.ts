@@ -241,6 +241,8 @@ export class Renderer {
   private mergeView: Omit<MergeView, 'frontCCW'> | null = null;
   private canvasMultisampled: boolean;
   private records: DrawRecord[] = [];
+  /** caps.maxVaryingVectors when the cached programs were made. */
+  private varyingsAtLink: number;
 
   constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
     this.ctx = canvasOrContext instanceof GLContext ? canvasOrContext : new GLContext(canvasOrContext, options);
@@ -248,6 +250,7 @@ export class Renderer {
     this.wireframe = options.wireframe ?? false;
     this.background = options.background ?? [0.08, 0.09, 0.11, 1];
     this.srgbOutput = options.srgbOutput ?? true;
+    this.varyingsAtLink = this.ctx.caps.maxVaryingVectors;
     this.frustumCulling = options.frustumCulling ?? true;
     this.anisotropy = options.anisotropy ?? 1;
     this.frameBuffer = this.track(new Buffer(this.ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
@@ -285,6 +288,13 @@ export class Renderer {
     this.setGenericAttributes();
     this.ctx.on('restored', () => {
       this.canvasMultisampled = this.ctx.gl.getContextAttributes()?.antialias ?? true;
+      // The programs were chosen for the device before (flat lights by its varyings): where
+      // it now has fewer, they are made again for it at the next frame.
+      if (this.ctx.caps.maxVaryingVectors < this.varyingsAtLink) {
+        for (const { program } of this.programs.values()) program.dispose();
+        this.programs.clear();
+      }
+      this.varyingsAtLink = this.ctx.caps.maxVaryingVectors;
       this.setGenericAttributes();
       // The resources are back; draw what was on screen before the loss.
       if (this.last) this.render(this.last.scene, this.last.camera, this.last.target);

@@ -1,5 +1,5 @@
 import { expect, test } from 'vitest';
-import { AmbientLight, Camera, Framebuffer, Material, Mesh, Node, PointLight, Renderer, STAGE_EXAMPLES, Scene, TextureSource, createSphere, createBox, shaderFile } from 'valo';
+import { AmbientLight, Camera, DirectionalLight, Framebuffer, Material, Mesh, Node, PointLight, Renderer, STAGE_EXAMPLES, Scene, TextureSource, createSphere, createBox, shaderFile } from 'valo';
 import { hash, makeCanvas } from './helpers';
 
 /** Resolves in a task after the event, once its dispatch is over: Chrome ignores restoreContext() during it. */
@@ -76,4 +76,43 @@ test('emulated tessellation and geometry stages come back after a context loss, 
     shots.push(before);
   }
   expect(shots[0]).not.toBe(shots[1]);
+});
+
+test('a context that comes back with fewer varyings gets programs made for it, and the same frame', async () => {
+  const canvas = makeCanvas(80, 60);
+  const renderer = new Renderer(canvas, { mode: 'phong' });
+  const scene = new Scene();
+  scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ diffuse: [0.7, 0.3, 0.2], specular: [0.5, 0.5, 0.5], shininess: 30 })]) }));
+  // Two directional and two point lights: flat to the fragments in 18 rows of varyings.
+  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.6 }) }).setEuler(-40, 30, 0));
+  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.3, color: [0.6, 0.7, 1] }) }).setEuler(-10, -120, 0));
+  scene.add(new Node({ light: new PointLight({ intensity: 0.8 }), position: [2, 2, 3] }));
+  scene.add(new Node({ light: new PointLight({ intensity: 0.4, attenuation: [1, 0.2, 0.05] }), position: [-2, 1, 2] }));
+  const camera = new Camera({ position: [0, 0.5, 4.5], target: [0, 0, 0] });
+  const flat = () => renderer.drawList()[0]!.program.options.defines?.LIGHT_VARYINGS;
+  renderer.render(scene, camera);
+  const before = renderer.readPixels();
+  expect(renderer.ctx.caps.maxVaryingVectors).toBeGreaterThanOrEqual(18);
+  expect(flat()).toBe(true);
+
+  const gl = renderer.ctx.gl;
+  const getParameter = gl.getParameter.bind(gl);
+  // The device that comes back offers WebGL2's least: 15 rows.
+  gl.getParameter = ((p: number) => (p === gl.MAX_VARYING_VECTORS ? 15 : getParameter(p))) as typeof gl.getParameter;
+  try {
+    const ext = gl.getExtension('WEBGL_lose_context')!;
+    const lost = waitFor(canvas, 'webglcontextlost');
+    ext.loseContext();
+    await lost;
+    const restored = waitFor(canvas, 'webglcontextrestored');
+    ext.restoreContext();
+    await restored;
+    expect(renderer.ctx.caps.maxVaryingVectors).toBe(15);
+    renderer.render(scene, camera);
+    expect(flat()).toBe(false);
+    expect(hash(renderer.readPixels())).toBe(hash(before));
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+  } finally {
+    gl.getParameter = getParameter;
+  }
 });
