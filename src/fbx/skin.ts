@@ -86,9 +86,40 @@ export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWor
   const view = new DataView(vertices);
   const stride = g.layout.stride;
   const m = mat4.create(), n = mat3.create(), v = vec3.create();
+  const identity = mat4.create();
   let moved = false;
+  // Neighbouring vertices mostly have the same bones and weights (85% of Samba Dancing's
+  // body, nearly all of its joints): their matrices are those of the vertex before, reused.
+  const lastBones = new Int32Array(4).fill(-1);
+  const lastWeights = new Float32Array(4);
+  let lastTotal = 0;
+  let lastNormal = false;
+  /** The vertex at byte `o` through m, and its normal through n. */
+  const posVertex = (o: number, withNormal: boolean) => {
+    vec3.set(v, view.getFloat32(o + pos.offset, true), view.getFloat32(o + pos.offset + 4, true), view.getFloat32(o + pos.offset + 8, true));
+    vec3.transformMat4(v, v, m);
+    for (let c = 0; c < 3; c++) view.setFloat32(o + pos.offset + c * 4, v[c]!, true);
+    if (withNormal && nrm) {
+      vec3.set(v, view.getFloat32(o + nrm.offset, true), view.getFloat32(o + nrm.offset + 4, true), view.getFloat32(o + nrm.offset + 8, true));
+      vec3.normalize(v, vec3.transformMat3(v, v, n));
+      for (let c = 0; c < 3; c++) view.setFloat32(o + nrm.offset + c * 4, v[c]!, true);
+    }
+  };
   for (let i = 0; i < g.vertexCount; i++) {
     const o = i * stride;
+    let same = true;
+    for (let k = 0; k < 4; k++) {
+      const bone = view.getUint16(o + idx.offset + k * 2, true);
+      const w = view.getFloat32(o + wgt.offset + k * 4, true);
+      if (bone !== lastBones[k] || !(w === lastWeights[k])) same = false;
+      lastBones[k] = bone;
+      lastWeights[k] = w;
+    }
+    if (same) {
+      if (lastTotal === 0) continue;
+      posVertex(o, lastNormal);
+      continue;
+    }
     mat4.set(m, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
     let total = 0;
     // Dual quaternion [real, dual] and, beside it, the bones' scales blended linearly.
@@ -107,19 +138,14 @@ export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWor
         for (let c = 8; c < 17; c++) blend[c] = blend[c]! + w * d[c]!;
       } else for (let c = 0; c < 16; c++) m[c] = m[c]! + w * b[c]!;
     }
+    lastTotal = total;
     if (total === 0) continue;
     if (blend) mat4.copy(m, fromDualQuaternion(blend, total));
     else for (let c = 0; c < 16; c++) m[c] = m[c]! / total;
     mat4.multiply(m, toLocal, m);
-    vec3.set(v, view.getFloat32(o + pos.offset, true), view.getFloat32(o + pos.offset + 4, true), view.getFloat32(o + pos.offset + 8, true));
-    vec3.transformMat4(v, v, m);
-    for (let c = 0; c < 3; c++) view.setFloat32(o + pos.offset + c * 4, v[c]!, true);
-    if (nrm && mat3.normalFromMat4(n, m)) {
-      vec3.set(v, view.getFloat32(o + nrm.offset, true), view.getFloat32(o + nrm.offset + 4, true), view.getFloat32(o + nrm.offset + 8, true));
-      vec3.normalize(v, vec3.transformMat3(v, v, n));
-      for (let c = 0; c < 3; c++) view.setFloat32(o + nrm.offset + c * 4, v[c]!, true);
-    }
-    moved ||= !mat4.equals(m, mat4.create());
+    lastNormal = !!nrm && mat3.normalFromMat4(n, m) !== null;
+    posVertex(o, lastNormal);
+    moved ||= !mat4.equals(m, identity);
   }
   return moved ? new Geometry({ vertices, layout: g.layout, indices: g.indices }) : null;
 }
