@@ -7,6 +7,17 @@ function waitFor(target: EventTarget, type: string): Promise<void> {
   return new Promise((resolve) => target.addEventListener(type, () => setTimeout(resolve, 0), { once: true }));
 }
 
+/** Loses the context and has it back, each event's dispatch over. */
+async function loseAndRestore(canvas: HTMLCanvasElement, gl: WebGL2RenderingContext): Promise<void> {
+  const ext = gl.getExtension('WEBGL_lose_context')!;
+  const lost = waitFor(canvas, 'webglcontextlost');
+  ext.loseContext();
+  await lost;
+  const restored = waitFor(canvas, 'webglcontextrestored');
+  ext.restoreContext();
+  await restored;
+}
+
 test('after losing and restoring the context the next frame is byte-identical', async () => {
   const canvas = makeCanvas(80, 60);
   const renderer = new Renderer(canvas, { mode: 'phong' });
@@ -63,13 +74,7 @@ test('emulated tessellation and geometry stages come back after a context loss, 
     renderer.setStages(example.files.map((f) => ({ name: f.slice(f.lastIndexOf('/') + 1), source: shaderFile(f).source })));
     renderer.render(scene, camera);
     const before = hash(renderer.readPixels());
-    const ext = renderer.ctx.gl.getExtension('WEBGL_lose_context')!;
-    const lost = waitFor(canvas, 'webglcontextlost');
-    ext.loseContext();
-    await lost;
-    const restored = waitFor(canvas, 'webglcontextrestored');
-    ext.restoreContext();
-    await restored;
+    await loseAndRestore(canvas, renderer.ctx.gl);
     renderer.render(scene, camera);
     expect(hash(renderer.readPixels()), example.id).toBe(before);
     expect(renderer.ctx.gl.getError()).toBe(renderer.ctx.gl.NO_ERROR);
@@ -100,13 +105,7 @@ test('a context that comes back with fewer varyings gets programs made for it, a
   // The device that comes back offers WebGL2's least: 15 rows.
   gl.getParameter = ((p: number) => (p === gl.MAX_VARYING_VECTORS ? 15 : getParameter(p))) as typeof gl.getParameter;
   try {
-    const ext = gl.getExtension('WEBGL_lose_context')!;
-    const lost = waitFor(canvas, 'webglcontextlost');
-    ext.loseContext();
-    await lost;
-    const restored = waitFor(canvas, 'webglcontextrestored');
-    ext.restoreContext();
-    await restored;
+    await loseAndRestore(canvas, gl);
     expect(renderer.ctx.caps.maxVaryingVectors).toBe(15);
     renderer.render(scene, camera);
     expect(flat()).toBe(false);
