@@ -158,7 +158,7 @@ export class GLContext {
     // Set iteration is insertion order: programs and buffers come back before the vertex
     // arrays and framebuffers that refer to them.
     // One resource that cannot come back (a program the new device cannot link) must not
-    // keep the rest from coming back: it is reported, and its owner makes it anew.
+    // keep the rest from coming back: it is reported; the renderer makes such programs anew.
     for (const r of this.resources) {
       try {
         r.restore();

@@ -191,6 +191,16 @@ function lightVaryings(v: { mode: LightingMode; wire: boolean; lights: LightCoun
   return rows <= maxRows;
 }
 
+/** A program the context restored that links and checks; false for one that did not come back. */
+function restoredWell(p: Program): boolean {
+  try {
+    p.check();
+    return true;
+  } catch {
+    return false;
+  }
+}
+
 /** The largest submesh, in triangles, whose program carries the lights flat. */
 const FLAT_LIGHTS_MAX_TRIANGLES = 32768;
 
@@ -243,6 +253,13 @@ export class Renderer {
   private records: DrawRecord[] = [];
   /** caps.maxVaryingVectors when the cached programs were made. */
   private varyingsAtLink: number;
+  /**
+   * Material and lights go to the fragments as flat varyings (MATERIAL_VARYINGS,
+   * LIGHT_VARYINGS) on software rasterisers, where reading uniforms per fragment is dear.
+   * Elsewhere uniforms are cheap, and ANGLE on D3D11 adds a geometry shader to programs
+   * with flat varyings (GL's provoking vertex); the pixels are the same either way.
+   */
+  private flatVaryings: boolean;
 
   constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
     this.ctx = canvasOrContext instanceof GLContext ? canvasOrContext : new GLContext(canvasOrContext, options);
@@ -251,6 +268,7 @@ export class Renderer {
     this.background = options.background ?? [0.08, 0.09, 0.11, 1];
     this.srgbOutput = options.srgbOutput ?? true;
     this.varyingsAtLink = this.ctx.caps.maxVaryingVectors;
+    this.flatVaryings = this.ctx.caps.softwareRasterizer;
     this.frustumCulling = options.frustumCulling ?? true;
     this.anisotropy = options.anisotropy ?? 1;
     this.frameBuffer = this.track(new Buffer(this.ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
@@ -289,12 +307,16 @@ export class Renderer {
     this.ctx.on('restored', () => {
       this.canvasMultisampled = this.ctx.gl.getContextAttributes()?.antialias ?? true;
       // The programs were chosen for the device before (flat lights by its varyings): where
-      // it now has fewer, they are made again for it at the next frame.
-      if (this.ctx.caps.maxVaryingVectors < this.varyingsAtLink) {
-        for (const { program } of this.programs.values()) program.dispose();
-        this.programs.clear();
+      // it now has fewer, they are made again for it at the next frame, as is any program
+      // that did not come back.
+      const fewer = this.ctx.caps.maxVaryingVectors < this.varyingsAtLink;
+      for (const [key, { program }] of this.programs) {
+        if (!fewer && restoredWell(program)) continue;
+        program.dispose();
+        this.programs.delete(key);
       }
       this.varyingsAtLink = this.ctx.caps.maxVaryingVectors;
+      this.flatVaryings = this.ctx.caps.softwareRasterizer;
       this.setGenericAttributes();
       // The resources are back; draw what was on screen before the loss.
       if (this.last) this.render(this.last.scene, this.last.camera, this.last.target);
@@ -372,14 +394,21 @@ export class Renderer {
 
   private programKey(v: ProgramVariant): string {
     const { mode, wire, lights, maps, instanced, colors } = v;
-    const flags = `${this.anisotropy > 1 ? '+aniso' : ''}${v.doubleSided ? '+2sided' : ''}${v.orthographic ? '+ortho' : ''}${this.srgbOutput ? '' : '+linear'}${v.flatLights ? '+flatlights' : ''}`;
+    const flags = `${this.anisotropy > 1 ? '+aniso' : ''}${v.doubleSided ? '+2sided' : ''}${v.orthographic ? '+ortho' : ''}${this.srgbOutput ? '' : '+linear'}${this.flatVaryings ? '+flat' : ''}${v.flatLights ? '+flatlights' : ''}`;
     if (this.stageFiles) return `stages${this.stageSet}:${mode}/${lights.join(',')}/maps${maps}${flags}`;
     return `${mode}${wire ? '+wire' : ''}/${lights.join(',')}/maps${maps}${flags}${instanced === 1 ? '+inst' : instanced === 2 ? '+merged' : ''}${colors ? '' : '+nocol'}`;
   }
 
-  /** A variant with nothing but the given mode, overlay, lights and maps. */
+  /** The variant a small, single-sided mesh with colours gets for the given mode, overlay, lights and maps. */
   private variant(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): ProgramVariant {
-    return { mode, wire, lights, maps, instanced: 0, colors: true, doubleSided: false, orthographic: false, flatLights: false };
+    const v: ProgramVariant = { mode, wire, lights, maps, instanced: 0, colors: true, doubleSided: false, orthographic: false, flatLights: false };
+    v.flatLights = this.lightsFlat(v, 0);
+    return v;
+  }
+
+  /** Whether a draw of `triangles` with this variant carries the lights flat (see lightVaryings). */
+  private lightsFlat(v: ProgramVariant, triangles: number): boolean {
+    return !this.stageFiles && this.flatVaryings && lightVaryings(v, triangles, this.ctx.caps.maxVaryingVectors);
   }
 
   /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
@@ -436,7 +465,7 @@ export class Renderer {
         MODE: MODE_DEFINE[v.mode], WIREFRAME: v.wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: v.maps, HARDWARE_LOD: this.anisotropy > 1,
         INSTANCED: v.instanced, VERTEX_COLORS: v.colors, DOUBLE_SIDED: v.doubleSided, ORTHOGRAPHIC: v.orthographic, SRGB_OUTPUT: this.srgbOutput,
         // The normal and UV views use no material; other stages need not write the varyings.
-        MATERIAL_VARYINGS: !this.stageFiles && v.mode !== 'normals' && v.mode !== 'uv',
+        MATERIAL_VARYINGS: !this.stageFiles && this.flatVaryings && v.mode !== 'normals' && v.mode !== 'uv',
         LIGHT_VARYINGS: !this.stageFiles && v.flatLights,
       },
       includes: SHADER_FILES,
@@ -588,7 +617,7 @@ export class Renderer {
         mode: this.mode, wire: this.wireframe && !this.stageFiles, lights: counts, maps: mapBits(item.material), instanced: instancing,
         colors: item.mesh.geometry.hasAttribute('aColor'), doubleSided: item.material.doubleSided, orthographic: camera.projection === 'orthographic', flatLights: false,
       };
-      v.flatLights = !this.stageFiles && lightVaryings(v, item.submesh.count / 3, this.ctx.caps.maxVaryingVectors);
+      v.flatLights = this.lightsFlat(v, item.submesh.count / 3);
       const e = this.programEntry(
         v,
         fresh,

@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <iostream>
 
@@ -48,9 +49,20 @@ const char* modeName(LightingMode m) {
   return "phong";
 }
 
-std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int maps, bool aniso, bool colors, bool doubleSided, bool orthographic, bool srgb) {
+std::string programKey(LightingMode mode, bool wire, const LightCounts& l, int maps, bool aniso, bool colors, bool doubleSided, bool orthographic, bool srgb, bool flat, bool flatLights) {
   return std::string(modeName(mode)) + (wire ? "+wire" : "") + "/" + std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]) + "/maps" + std::to_string(maps) + (aniso ? "+aniso" : "") +
-         (doubleSided ? "+2sided" : "") + (orthographic ? "+ortho" : "") + (srgb ? "" : "+linear") + (colors ? "" : "+nocol");
+         (doubleSided ? "+2sided" : "") + (orthographic ? "+ortho" : "") + (srgb ? "" : "+linear") + (flat ? "+flat" : "") + (flatLights ? "+flatlights" : "") + (colors ? "" : "+nocol");
+}
+
+/** Renderer strings of rasterisers that run on the CPU, as SOFTWARE_RENDERERS in src/gl/context.ts. */
+bool softwareRasterizer() {
+  const char* r = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  std::string s = r ? r : "";
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char* name : {"swiftshader", "llvmpipe", "softpipe", "software", "basic render"}) {
+    if (s.find(name) != std::string::npos) return true;
+  }
+  return false;
 }
 
 /** The largest submesh, in triangles, whose program carries the lights flat (as in src/render/renderer.ts). */
@@ -60,11 +72,9 @@ constexpr int FLAT_LIGHTS_MAX_TRIANGLES = 32768;
  * As lightVaryings in src/render/renderer.ts: Phong and Blinn, a few lights, a submesh of
  * not too many (so mostly not tiny) triangles, room among the varyings (each a row of four).
  */
-bool lightVaryings(LightingMode mode, bool wire, const LightCounts& l, int maps, bool colors, int triangles) {
+bool lightVaryings(LightingMode mode, bool wire, const LightCounts& l, int maps, bool colors, int triangles, int maxRows) {
   if ((mode != LightingMode::Phong && mode != LightingMode::Blinn) || l[0] > 2 || l[1] > 2 || l[2] > 1 || triangles > FLAT_LIGHTS_MAX_TRIANGLES) return false;
   const int rows = 2 + (maps != 0 ? 1 : 0) + (colors ? 1 : 0) + (wire ? 1 : 0) + 4 + l[0] * 2 + l[1] * 3 + l[2] * 5 + 2;
-  GLint maxRows = 15;
-  glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxRows);
   return rows <= maxRows;
 }
 
@@ -147,6 +157,8 @@ struct Renderer::DrawItem {
 Renderer::Renderer(std::string shaderDir) : shaderDir_(std::move(shaderDir)) {
   includes_ = loadIncludes(shaderDir_);
   files_ = {{"mesh.vert", readTextFile(shaderDir_ + "/mesh.vert")}, {"mesh.frag", readTextFile(shaderDir_ + "/mesh.frag")}};
+  glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxVaryingVectors_);
+  flatVaryings_ = softwareRasterizer();
   frameBuffer_ = std::make_unique<Buffer>(BufferKind::Uniform, nullptr, FRAME_BYTES);
   // What attributes read when a mesh lacks them: white colour, +Z normal, no edges.
   glVertexAttrib4f(ATTRIBUTE_LOCATIONS.at("aColor"), 1, 1, 1, 1);
@@ -158,7 +170,16 @@ Renderer::Renderer(std::string shaderDir) : shaderDir_(std::move(shaderDir)) {
 
 Renderer::~Renderer() = default;
 
-Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) { return *programEntry({m, wire, lights, maps}).first; }
+Program& Renderer::program(LightingMode m, bool wire, const LightCounts& lights, int maps) {
+  // The variant a small, single-sided mesh with colours gets, as variant() in the TS core.
+  ProgramVariant v{m, wire, lights, maps};
+  v.flatLights = lightsFlat(v, 0);
+  return *programEntry(v).first;
+}
+
+bool Renderer::lightsFlat(const ProgramVariant& v, int triangles) const {
+  return stages_.empty() && flatVaryings_ && lightVaryings(v.mode, v.wire, v.lights, v.maps, v.colors, triangles, maxVaryingVectors_);
+}
 
 void Renderer::setStages(std::vector<ShaderFile> files) {
   auto previous = std::move(stages_);
@@ -207,7 +228,7 @@ std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(const ProgramVa
   const bool colors = v.colors || staged;
   const LightCounts& lights = v.lights;
   const int maps = v.maps;
-  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(v.mode, wire, lights, maps, anisotropy > 1, colors, v.doubleSided, v.orthographic, srgbOutput) + (v.flatLights && !staged ? "+flatlights" : "");
+  const std::string key = (staged ? "stages" + std::to_string(stageSet_) + ":" : "") + programKey(v.mode, wire, lights, maps, anisotropy > 1, colors, v.doubleSided, v.orthographic, srgbOutput, flatVaryings_, v.flatLights && !staged);
   auto it = programs_.find(key);
   if (it != programs_.end()) return it->second;
   ProgramOptions o;
@@ -216,7 +237,7 @@ std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(const ProgramVa
                {"VERTEX_COLORS", colors ? "1" : "0"}, {"DOUBLE_SIDED", v.doubleSided ? "1" : "0"}, {"ORTHOGRAPHIC", v.orthographic ? "1" : "0"},
                {"SRGB_OUTPUT", srgbOutput ? "1" : "0"},
                // The normal and UV views use no material; other stages need not write the varyings.
-               {"MATERIAL_VARYINGS", !staged && v.mode != LightingMode::Normals && v.mode != LightingMode::Uv ? "1" : "0"},
+               {"MATERIAL_VARYINGS", !staged && flatVaryings_ && v.mode != LightingMode::Normals && v.mode != LightingMode::Uv ? "1" : "0"},
                {"LIGHT_VARYINGS", !staged && v.flatLights ? "1" : "0"}};
   o.includes = includes_;
   o.label = (staged ? "stages (" : "mesh (") + key + ")";
@@ -327,7 +348,7 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
       // Meshes without vertex colours do not carry the (white) colour to the fragments.
       ProgramVariant v{mode, wireframe, counts, mapBits(*item.material), item.mesh->geometry.hasAttribute("aColor"), item.material->doubleSided,
                        camera.projection == Projection::Orthographic};
-      v.flatLights = stages_.empty() && lightVaryings(v.mode, v.wire, v.lights, v.maps, v.colors, item.submesh->count / 3);
+      v.flatLights = lightsFlat(v, item.submesh->count / 3);
       auto& entry = programEntry(v);
       item.program = entry.first.get();
       item.programId = entry.second;

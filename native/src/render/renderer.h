@@ -108,6 +108,8 @@ class Renderer {
   Texture& heightMap();
   /** The program for a key and its creation order (the draw list sorts by it), linked on first use. */
   std::pair<std::unique_ptr<Program>, int>& programEntry(const ProgramVariant& v);
+  /** Whether a draw of `triangles` with this variant carries the lights flat (lightVaryings in renderer.cpp). */
+  bool lightsFlat(const ProgramVariant& v, int triangles) const;
   /** Culls, sorts and binds the frame; returns the opaque and the transparent draws. */
   std::pair<std::vector<DrawItem>, std::vector<DrawItem>> prepare(Scene& scene, Camera& camera, Framebuffer* target, int width, int height);
   std::unique_ptr<Program> idProgram_;
@@ -119,6 +121,9 @@ class Renderer {
   /** Bumped by setStages: part of the stage programs' cache keys. */
   int stageSet_ = 0;
   int nextProgramId_ = 1;
+  GLint maxVaryingVectors_ = 15;
+  /** Material and lights go flat to the fragments on software rasterisers (flatVaryings in the TS core). */
+  bool flatVaryings_ = false;
   std::unique_ptr<Texture> heightMap_;
   std::map<std::string, std::pair<std::unique_ptr<Program>, int>> programs_;
   std::map<const Mesh*, std::unique_ptr<GpuGeometry>> geometries_;
