@@ -71,7 +71,7 @@ out vec2 vUv;
 #if VERTEX_COLORS
 out vec4 vColor;
 #endif
-// Only what the mode uses is interpolated: each varying costs every fragment.
+// Only what the mode uses is interpolated: each smooth varying costs every fragment.
 #if WIREFRAME
 out vec3 vBarycentric;
 #endif

@@ -22,13 +22,23 @@ const smoke = args.includes('--smoke');
 const jsonAt = args.indexOf('--json');
 const jsonOut = jsonAt >= 0 ? args[jsonAt + 1] : undefined;
 const option = (name: string) => (args.includes(name) ? args[args.indexOf(name) + 1] : undefined);
+const count = (name: string): number | undefined => {
+  const v = option(name);
+  if (v === undefined) return undefined;
+  const n = Number(v);
+  if (!Number.isInteger(n) || n < 1) {
+    console.error(`bench: ${name} takes a whole number of at least 1, not ${v}.`);
+    process.exit(2);
+  }
+  return n;
+};
 const only = option('--only');
-const rounds = option('--rounds');
-const frames = option('--frames');
+const rounds = count('--rounds');
+const frames = count('--frames');
 
 const config: BenchConfig = smoke
   ? { frames: 1, warmup: 0, rounds: 1, width: 320, height: 180 }
-  : { frames: frames ? Math.max(1, Number(frames)) : 12, warmup: 3, rounds: rounds ? Math.max(1, Number(rounds)) : 3, width: 1280, height: 720 };
+  : { frames: frames ?? 12, warmup: 3, rounds: rounds ?? 3, width: 1280, height: 720 };
 
 let specs: SceneSpec[] = [{ name: 'default scene', url: '/__public/default/valo-default.fbx' }];
 if (!smoke) {
