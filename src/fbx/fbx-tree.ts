@@ -26,6 +26,11 @@ export interface FBXDocument {
   format: FBXFormat;
   version: number;
   nodes: FBXNode[];
+  /**
+   * Compressed arrays already inflated elsewhere (src/fbx/inflate.ts), by the offset of
+   * their data in the bytes this tree was read from; a lazy array takes its bytes from here.
+   */
+  inflated: Map<number, Uint8Array>;
 }
 
 export class FBXFormatError extends Error {
@@ -64,8 +69,9 @@ export function readFBXTree(input: ArrayBuffer | Uint8Array): FBXDocument {
   const bytes = input instanceof Uint8Array ? input : new Uint8Array(input);
   const kind = sniffFormat(bytes);
   if (!kind) throw new FBXFormatError('not an FBX file: no binary FBX header and no ASCII FBX header');
-  if (kind.format === 'ascii') return { ...kind, nodes: new AsciiReader(bytes).read() };
-  return { ...kind, nodes: new BinaryReader(bytes, kind.format === 'binary-be', kind.version).read() };
+  const inflated = new Map<number, Uint8Array>();
+  if (kind.format === 'ascii') return { ...kind, nodes: new AsciiReader(bytes).read(), inflated };
+  return { ...kind, nodes: new BinaryReader(bytes, kind.format === 'binary-be', kind.version, inflated).read(), inflated };
 }
 
 function latin1(b: Uint8Array, from: number, to: number): string {
@@ -100,6 +106,7 @@ class BinaryReader {
     private b: Uint8Array,
     bigEndian: boolean,
     version: number,
+    private inflated: Map<number, Uint8Array>,
   ) {
     this.dv = new DataView(b.buffer, b.byteOffset, b.byteLength);
     this.wide = version >= 7500;
@@ -224,8 +231,14 @@ class BinaryReader {
           // Samba Dancing loads in 396 ms instead of 451 in Node. inflateAll() checks them all.
           const b = this.b;
           const le = this.le;
+          const ready = this.inflated;
           const lazy = () => {
             let inflated: Uint8Array;
+            const given = ready.get(dataAt);
+            if (given?.length === bytes) {
+              ready.delete(dataAt);
+              return typedArray(type, given, le);
+            }
             try {
               inflated = unzlibSync(b.subarray(dataAt, dataAt + clen), { out: new Uint8Array(bytes) });
             } catch (e) {

@@ -2,7 +2,7 @@ import { zlibSync } from 'fflate';
 import { BINARY_MAGIC, type FBXNode, type FBXValue } from './fbx-tree.js';
 
 /**
- * Writes a node tree as binary FBX (7400 layout, 32-bit offsets). The preflight uses it to
+ * Writes a node tree as binary FBX: 32-bit offsets, or 64-bit ones from version 7500. The preflight uses it to
  * hand FBXLoader a repaired file; the default-scene generator uses it to write ours.
  * Types recorded by the reader are kept; otherwise they are inferred from the JS value.
  */
@@ -11,8 +11,9 @@ export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400): Uint8
   w.bytes(latin1Bytes(BINARY_MAGIC));
   w.bytes(Uint8Array.of(0x1a, 0x00));
   w.u32(version);
-  for (const n of nodes) writeNode(w, n);
-  w.bytes(new Uint8Array(13)); // the top-level null record
+  const wide = version >= 7500;
+  for (const n of nodes) writeNode(w, n, wide);
+  w.bytes(new Uint8Array(wide ? 25 : 13)); // the top-level null record
   // Footer as the FBX SDK writes it; FBXLoader stops reading 160 bytes before the end.
   w.bytes(Uint8Array.of(0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66, 0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e));
   w.bytes(new Uint8Array(4));
@@ -29,22 +30,25 @@ function latin1Bytes(s: string): Uint8Array {
 
 const encoder = new TextEncoder();
 
-function writeNode(w: Writer, n: FBXNode): void {
+function writeNode(w: Writer, n: FBXNode, wide: boolean): void {
   const start = w.length;
-  w.u32(0); // end offset, patched below
-  w.u32(n.props.length);
-  w.u32(0); // property list length, patched below
+  const field = wide ? 8 : 4;
+  const put = (v: number) => (wide ? w.i64(BigInt(v)) : w.u32(v));
+  const patch = (at: number, v: number) => (wide ? w.patchU64(at, v) : w.patchU32(at, v));
+  put(0); // end offset, patched below
+  put(n.props.length);
+  put(0); // property list length, patched below
   const name = latin1Bytes(n.name.slice(0, 255));
   w.u8(name.length);
   w.bytes(name);
   const propsStart = w.length;
   n.props.forEach((v, i) => writeProp(w, v, n.types?.[i]));
-  w.patchU32(start + 8, w.length - propsStart);
+  patch(start + 2 * field, w.length - propsStart);
   if (n.children.length) {
-    for (const c of n.children) writeNode(w, c);
-    w.bytes(new Uint8Array(13));
+    for (const c of n.children) writeNode(w, c, wide);
+    w.bytes(new Uint8Array(3 * field + 1));
   }
-  w.patchU32(start, w.length);
+  patch(start, w.length);
 }
 
 function writeProp(w: Writer, v: FBXValue, type?: string): void {
@@ -140,5 +144,6 @@ class Writer {
   f64(v: number): void { this.grow(8); this.dv.setFloat64(this.length, v, true); this.length += 8; }
   i64(v: bigint): void { this.grow(8); this.dv.setBigInt64(this.length, BigInt.asIntN(64, v), true); this.length += 8; }
   patchU32(at: number, v: number): void { this.dv.setUint32(at, v, true); }
+  patchU64(at: number, v: number): void { this.dv.setBigUint64(at, BigInt(v), true); }
   finish(): Uint8Array<ArrayBuffer> { return this.buf.slice(0, this.length); }
 }

@@ -49,6 +49,8 @@ export interface PreflightResult {
   what: string;
   /** What FBXLoader should parse: the original bytes, or a repaired binary rewrite. */
   bytes: ArrayBuffer;
+  /** Whether `bytes` has the layout `tree` was read from, so offsets in one name the same bytes in the other. */
+  layoutAsRead: boolean;
   repaired: boolean;
   /** The node tree as read (and repaired). */
   tree: FBXDocument;
@@ -184,6 +186,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     info,
     what,
     bytes: out.buffer.slice(out.byteOffset, out.byteOffset + out.byteLength) as ArrayBuffer,
+    layoutAsRead: !rewrite,
     repaired,
     tree: doc,
     geometries,

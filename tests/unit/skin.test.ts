@@ -89,6 +89,7 @@ describe('skinned meshes in their stored pose', () => {
     const doc: FBXDocument = {
       format: 'binary',
       version: 7400,
+      inflated: new Map(),
       nodes: [
         { name: 'Objects', props: [], children: [{ name: 'Deformer', props: [10, 'Deformer::', 'Skin'], children: [{ name: 'SkinningType', props: ['DualQuaternion'], children: [] }] }, cluster(12, bindLink[1]!), cluster(11, bindLink[0]!)] },
         {

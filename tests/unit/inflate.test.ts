@@ -1,0 +1,117 @@
+import { describe, expect, test } from 'vitest';
+import { boxMesh, buildFBX, type BuildScene } from '../../src/fbx/fbx-build';
+import { readFBXTree, type FBXNode } from '../../src/fbx/fbx-tree';
+import { writeFBXBinary } from '../../src/fbx/fbx-writer';
+import { runFBXLoader } from '../../src/fbx/fbxloader';
+import { inflateArrays, platformInflater, sizedInflate, streamInflate } from '../../src/fbx/inflate';
+import { loadFBX } from '../../src/fbx/index';
+import { zlibSync } from 'fflate';
+
+function scene(): BuildScene {
+  return {
+    materials: [{ name: 'red', diffuse: [0.8, 0.1, 0.1] }, { name: 'blue', diffuse: [0.1, 0.1, 0.8] }],
+    nodes: [
+      { name: 'Box', mesh: { ...boxMesh(2, 2, 2), materialIndices: [0, 0, 0, 1, 1, 1] }, materials: ['red', 'blue'] },
+      { name: 'Other', translation: [3, 0, 0], mesh: boxMesh(1, 2, 3), materials: ['blue'] },
+    ],
+  };
+}
+
+/** Every node's name, props (arrays as plain lists) and children: what a reader makes of a file. */
+function values(nodes: readonly FBXNode[]): unknown {
+  return nodes.map((n) => ({ name: n.name, props: n.props.map((p) => (ArrayBuffer.isView(p) ? Array.from(p as ArrayLike<number | bigint>, String) : p)), children: values(n.children) }));
+}
+
+/** Whether every array in the file is stored plain: our reader defers only compressed ones, behind a getter. */
+function allPlain(bytes: ArrayBuffer): boolean {
+  const walk = (nodes: readonly FBXNode[]): boolean =>
+    nodes.every((n) => n.props.every((_, i) => Object.getOwnPropertyDescriptor(n.props, i)?.get === undefined) && walk(n.children));
+  return walk(readFBXTree(bytes).nodes);
+}
+
+/** FBXLoader's meshes: names, positions, normals, UVs and groups. */
+function loaderView(bytes: ArrayBuffer): unknown {
+  const out: unknown[] = [];
+  runFBXLoader(bytes).group.traverse((o) => {
+    const g = (o as { geometry?: { attributes: Record<string, { array: ArrayLike<number> }>; groups: unknown } }).geometry;
+    out.push([o.name, o.matrix.elements, g ? Object.entries(g.attributes).map(([k, a]) => [k, Array.from(a.array)]) : null, g?.groups ?? null]);
+  });
+  return out;
+}
+
+describe('inflating arrays before FBXLoader', () => {
+  for (const version of [7400, 7500]) {
+    test(`a ${version} file comes out with every array plain and the same values, for our reader and FBXLoader`, async () => {
+      const bytes = writeFBXBinary(readFBXTree(buildFBX(scene())).nodes, version);
+      const input = bytes.slice().buffer;
+      const before = readFBXTree(input);
+      expect(before.version).toBe(version);
+      const out = await inflateArrays(input);
+      expect(out).not.toBeNull();
+      expect(out!.arrays.size).toBeGreaterThan(4);
+      expect(out!.bytes.byteLength).toBeGreaterThan(input.byteLength);
+      expect(allPlain(out!.bytes)).toBe(true);
+      expect(values(readFBXTree(out!.bytes).nodes)).toEqual(values(before.nodes));
+      expect(loaderView(out!.bytes)).toEqual(loaderView(input));
+      // FBXLoader stops 176 bytes before the end: the footer is exactly that long.
+      const u8 = new Uint8Array(out!.bytes);
+      const nullRecord = version >= 7500 ? 25 : 13;
+      expect(u8.subarray(u8.length - 176 - nullRecord, u8.length - 176).every((b) => b === 0)).toBe(true);
+    });
+  }
+
+  test('each array is handed on by the offset of its data in the input, for the preflight tree to take', async () => {
+    const input = buildFBX(scene()).slice().buffer;
+    const out = (await inflateArrays(input))!;
+    const dv = new DataView(input);
+    for (const [at, raw] of out.arrays) {
+      expect(dv.getUint32(at - 8, true)).toBe(1); // encoding: compressed
+      expect(dv.getUint32(at - 4, true)).toBeGreaterThan(0);
+      expect(raw.length % 4).toBe(0);
+    }
+  });
+
+  test('a damaged or mis-sized array leaves the file as it was', async () => {
+    const input = buildFBX(scene());
+    const doc = readFBXTree(input);
+    // The first compressed array: corrupt its deflate data, then (separately) its stated count.
+    const at = [...(await inflateArrays(input.slice().buffer))!.arrays.keys()][0]!;
+    const damaged = input.slice();
+    for (let i = at + 2; i < at + 12; i++) damaged[i] = 0xff;
+    expect(await inflateArrays(damaged.buffer)).toBeNull();
+    const misSized = input.slice();
+    new DataView(misSized.buffer).setUint32(at - 12, new DataView(input.buffer, input.byteOffset).getUint32(at - 12, true) + 1, true);
+    expect(await inflateArrays(misSized.buffer)).toBeNull();
+    expect(doc.nodes.length).toBeGreaterThan(0);
+  });
+
+  test('files it does not apply to are left alone: ASCII, truncated, no compressed arrays', async () => {
+    expect(await inflateArrays(new TextEncoder().encode('; FBX 7.4.0 project file\nFBXHeaderExtension: {\n}\n').buffer)).toBeNull();
+    const bytes = buildFBX(scene());
+    expect(await inflateArrays(bytes.slice(0, bytes.length >> 1).buffer)).toBeNull();
+    const tiny = writeFBXBinary([{ name: 'GlobalSettings', props: [], children: [{ name: 'Version', props: [1000], children: [] }] }], 7400);
+    expect(await inflateArrays(tiny.slice().buffer)).toBeNull();
+  });
+
+  test('all three inflaters give the stated size and refuse any other', async () => {
+    const raw = new Uint8Array(20000).map((_, i) => (i * 7) & 0xff);
+    const packed = zlibSync(raw);
+    for (const inflate of [platformInflater(), sizedInflate, streamInflate]) {
+      expect(Array.from(await inflate(packed, raw.length))).toEqual(Array.from(raw));
+      await expect(async () => inflate(packed, raw.length + 1)).rejects.toThrow(/inflates to/);
+    }
+    // A stream that goes on past the stated size: Node's zlib and DecompressionStream refuse it;
+    // fflate stops where FBXLoader's own read would.
+    await expect(async () => platformInflater()(packed, raw.length - 1)).rejects.toThrow();
+    await expect(async () => streamInflate(packed, raw.length - 1)).rejects.toThrow(/more than/);
+    expect(Array.from(sizedInflate(packed, raw.length - 1))).toEqual(Array.from(raw.subarray(0, raw.length - 1)));
+  });
+
+  test('a load through the rewrite gives the scene it gave before', async () => {
+    const bytes = buildFBX(scene());
+    const r = await loadFBX([{ name: 'boxes.fbx', data: bytes }], { decodeImages: false });
+    const meshes: string[] = [];
+    r.scene.traverse((n) => void (n.mesh && meshes.push(`${n.name} ${n.mesh.geometry.vertexCount} ${n.mesh.geometry.triangleCount}`)));
+    expect(meshes).toEqual(['Box 24 12', 'Other 24 12']);
+  });
+});
