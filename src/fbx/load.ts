@@ -9,7 +9,7 @@ import { convertObject3D } from './convert.js';
 import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
-import { inflateArrays } from './inflate.js';
+import { loaderBytes } from './loader-bytes.js';
 import { baseName, checkArrays, preflight, type FileInfo } from './preflight.js';
 import { animationPose, type AnimationPoseOptions } from './animation.js';
 import { skinDeformers } from './skin.js';
@@ -141,12 +141,12 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   d.merge(pre.diagnostics);
   ctx.check();
   const info = pre.info;
-  const inflated = await inflateArrays(pre.bytes);
+  const prepared = await loaderBytes(pre.bytes);
   ctx.check();
-  if (inflated && pre.layoutAsRead) for (const [at, raw] of inflated.arrays) pre.tree.inflated.set(at, raw);
+  if (prepared && pre.layoutAsRead) for (const [at, raw] of prepared.arrays) pre.tree.inflated.set(at, raw);
   let run: FBXLoaderRun;
   try {
-    run = runFBXLoader(inflated?.bytes ?? pre.bytes);
+    run = runFBXLoader(prepared?.bytes ?? pre.bytes);
   } catch (first) {
     checkArrays(pre, file);
     if (pre.repaired || pre.info.format === 'ascii') throw loaderError(file, first, d.entries);

@@ -4,13 +4,13 @@ import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { Object3D } from 'three';
 import { runFBXLoader } from '../../src/fbx/fbxloader';
-import { inflateArrays } from '../../src/fbx/inflate';
+import { loaderBytes } from '../../src/fbx/loader-bytes';
 import { preflight } from '../../src/fbx/preflight';
 
 const corpus = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
 
-/** What FBXLoader made: every object's name and matrix, geometry, groups, materials and clips. */
-function digest(group: Object3D & { animations?: { name: string; duration: number; tracks: { name: string; times: ArrayLike<number>; values: ArrayLike<number> }[] }[] }): string {
+/** What FBXLoader made that valo reads: every object's name and matrix, geometry, groups and materials (not its clips). */
+function digest(group: Object3D): string {
   const h = createHash('sha1');
   group.traverse((o) => {
     h.update(`${o.type}|${o.name}|${o.matrix.elements.join(',')}`);
@@ -26,7 +26,6 @@ function digest(group: Object3D & { animations?: { name: string; duration: numbe
       h.update(JSON.stringify(list.map((x) => [x.type, x.name, String(x.map?.userData.valoUrl).replace(/^blob:.*/, 'blob')])));
     }
   });
-  for (const c of group.animations ?? []) h.update(JSON.stringify([c.name, c.duration, c.tracks.map((t) => [t.name, Array.from(t.times), Array.from(t.values)])]));
   return h.digest('hex');
 }
 
@@ -39,10 +38,12 @@ function parse(bytes: ArrayBuffer): string {
 }
 
 // Every corpus file the preflight accepts: FBXLoader must make exactly the same of the
-// rewrite with its arrays inflated as of the file itself (or fail in the same way).
-test.skipIf(!existsSync(corpus))('FBXLoader reads every corpus file the same with its arrays inflated beforehand', async () => {
+// prepared file (arrays inflated, curves left out) as of the file itself. A file it could
+// not read may read now: its failure can have been in the curves it no longer parses.
+test.skipIf(!existsSync(corpus))('FBXLoader reads every corpus file the same from the bytes valo prepares for it', async () => {
   const files = readFileSync(`${corpus}/MANIFEST.tsv`, 'utf8').split('\n').slice(1).map((l) => l.split('\t')[0]!).filter(Boolean);
   let rewritten = 0;
+  let mended = 0;
   const differ: string[] = [];
   for (const file of files) {
     let pre;
@@ -51,12 +52,15 @@ test.skipIf(!existsSync(corpus))('FBXLoader reads every corpus file the same wit
     } catch {
       continue; // refused with a message of its own: never reaches FBXLoader
     }
-    const inflated = await inflateArrays(pre.bytes);
-    if (!inflated) continue;
+    const prepared = await loaderBytes(pre.bytes);
+    if (!prepared) continue;
     rewritten++;
-    if (parse(inflated.bytes) !== parse(pre.bytes)) differ.push(file);
+    const before = parse(pre.bytes);
+    const after = parse(prepared.bytes);
+    if (before.startsWith('error') && !after.startsWith('error')) mended++;
+    else if (after !== before) differ.push(file);
   }
-  console.log(`inflate: ${rewritten} corpus files rewritten, ${differ.length} read differently`);
+  console.log(`loader bytes: ${rewritten} corpus files rewritten, ${differ.length} read differently, ${mended} read where FBXLoader failed before`);
   expect(differ).toEqual([]);
   expect(rewritten).toBeGreaterThan(400);
 }, 10 * 60_000);

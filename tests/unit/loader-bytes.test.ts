@@ -3,7 +3,8 @@ import { boxMesh, buildFBX, type BuildScene } from '../../src/fbx/fbx-build';
 import { readFBXTree, type FBXNode } from '../../src/fbx/fbx-tree';
 import { writeFBXBinary } from '../../src/fbx/fbx-writer';
 import { runFBXLoader } from '../../src/fbx/fbxloader';
-import { inflateArrays, platformInflater, sizedInflate, streamInflate } from '../../src/fbx/inflate';
+import { platformInflater, sizedInflate, streamInflate } from '../../src/fbx/inflate';
+import { loaderBytes } from '../../src/fbx/loader-bytes';
 import { loadFBX } from '../../src/fbx/index';
 import { zlibSync } from 'fflate';
 
@@ -39,14 +40,14 @@ function loaderView(bytes: ArrayBuffer): unknown {
   return out;
 }
 
-describe('inflating arrays before FBXLoader', () => {
+describe('the file FBXLoader reads', () => {
   for (const version of [7400, 7500]) {
     test(`a ${version} file comes out with every array plain and the same values, for our reader and FBXLoader`, async () => {
       const bytes = writeFBXBinary(readFBXTree(buildFBX(scene())).nodes, version);
       const input = bytes.slice().buffer;
       const before = readFBXTree(input);
       expect(before.version).toBe(version);
-      const out = await inflateArrays(input);
+      const out = await loaderBytes(input);
       expect(out).not.toBeNull();
       expect(out!.arrays.size).toBeGreaterThan(4);
       expect(out!.bytes.byteLength).toBeGreaterThan(input.byteLength);
@@ -62,7 +63,7 @@ describe('inflating arrays before FBXLoader', () => {
 
   test('each array is handed on by the offset of its data in the input, for the preflight tree to take', async () => {
     const input = buildFBX(scene()).slice().buffer;
-    const out = (await inflateArrays(input))!;
+    const out = (await loaderBytes(input))!;
     const dv = new DataView(input);
     for (const [at, raw] of out.arrays) {
       expect(dv.getUint32(at - 8, true)).toBe(1); // encoding: compressed
@@ -75,22 +76,22 @@ describe('inflating arrays before FBXLoader', () => {
     const input = buildFBX(scene());
     const doc = readFBXTree(input);
     // The first compressed array: corrupt its deflate data, then (separately) its stated count.
-    const at = [...(await inflateArrays(input.slice().buffer))!.arrays.keys()][0]!;
+    const at = [...(await loaderBytes(input.slice().buffer))!.arrays.keys()][0]!;
     const damaged = input.slice();
     for (let i = at + 2; i < at + 12; i++) damaged[i] = 0xff;
-    expect(await inflateArrays(damaged.buffer)).toBeNull();
+    expect(await loaderBytes(damaged.buffer)).toBeNull();
     const misSized = input.slice();
     new DataView(misSized.buffer).setUint32(at - 12, new DataView(input.buffer, input.byteOffset).getUint32(at - 12, true) + 1, true);
-    expect(await inflateArrays(misSized.buffer)).toBeNull();
+    expect(await loaderBytes(misSized.buffer)).toBeNull();
     expect(doc.nodes.length).toBeGreaterThan(0);
   });
 
   test('files it does not apply to are left alone: ASCII, truncated, no compressed arrays', async () => {
-    expect(await inflateArrays(new TextEncoder().encode('; FBX 7.4.0 project file\nFBXHeaderExtension: {\n}\n').buffer)).toBeNull();
+    expect(await loaderBytes(new TextEncoder().encode('; FBX 7.4.0 project file\nFBXHeaderExtension: {\n}\n').buffer)).toBeNull();
     const bytes = buildFBX(scene());
-    expect(await inflateArrays(bytes.slice(0, bytes.length >> 1).buffer)).toBeNull();
+    expect(await loaderBytes(bytes.slice(0, bytes.length >> 1).buffer)).toBeNull();
     const tiny = writeFBXBinary([{ name: 'GlobalSettings', props: [], children: [{ name: 'Version', props: [1000], children: [] }] }], 7400);
-    expect(await inflateArrays(tiny.slice().buffer)).toBeNull();
+    expect(await loaderBytes(tiny.slice().buffer)).toBeNull();
   });
 
   test('all three inflaters give the stated size and refuse any other', async () => {
@@ -105,6 +106,43 @@ describe('inflating arrays before FBXLoader', () => {
     await expect(async () => platformInflater()(packed, raw.length - 1)).rejects.toThrow();
     await expect(async () => streamInflate(packed, raw.length - 1)).rejects.toThrow(/more than/);
     expect(Array.from(sizedInflate(packed, raw.length - 1))).toEqual(Array.from(raw.subarray(0, raw.length - 1)));
+  });
+
+  test('animation curves are left out for FBXLoader, and valo still poses from them', async () => {
+    const TICKS = 46186158000;
+    const n = (name: string, props: FBXNode['props'] = [], children: FBXNode[] = []): FBXNode => ({ name, props, children });
+    const p = (name: string, ...values: (number | string)[]) => n('P', [name, 'Number', '', 'A', ...values]);
+    const doc = readFBXTree(buildFBX(scene()));
+    const objects = doc.nodes.find((x) => x.name === 'Objects')!;
+    const box = objects.children.find((x) => x.name === 'Model' && String(x.props[1]).startsWith('Box'))!;
+    objects.children.push(
+      n('AnimationStack', [10n, 'Take\u0000\u0001AnimStack', ''], [n('Properties70', [], [p('LocalStart', 0), p('LocalStop', 0)])]),
+      n('AnimationLayer', [11n, 'Layer\u0000\u0001AnimLayer', '']),
+      n('AnimationCurveNode', [12n, 'T\u0000\u0001AnimCurveNode', ''], [n('Properties70', [], [p('d|X', 0), p('d|Y', 0), p('d|Z', 0)])]),
+      n('AnimationCurve', [13n, '\u0000\u0001AnimCurve', ''], [
+        n('Default', [0]),
+        n('KeyVer', [4008]),
+        n('KeyTime', [BigInt64Array.from([0n, BigInt(2 * TICKS)])]),
+        n('KeyValueFloat', [Float32Array.from([0, 8])]),
+        n('KeyAttrFlags', [Int32Array.from([0x104])]),
+        n('KeyAttrDataFloat', [Float32Array.from([0, 0, 0, 0])]),
+        n('KeyAttrRefCount', [Int32Array.from([2])]),
+      ]),
+    );
+    const connections = doc.nodes.find((x) => x.name === 'Connections')!;
+    connections.children.push(n('C', ['OO', 11n, 10n]), n('C', ['OO', 12n, 11n]), n('C', ['OP', 12n, box.props[0]!, 'Lcl Translation']), n('C', ['OP', 13n, 12n, 'd|X']));
+    const input = writeFBXBinary(doc.nodes, 7400);
+    const out = (await loaderBytes(input.slice().buffer))!;
+    const kept = readFBXTree(out.bytes).nodes.find((x) => x.name === 'Objects')!.children.map((x) => x.name);
+    expect(kept).not.toContain('AnimationCurve');
+    expect(kept.filter((x) => x.startsWith('Animation'))).toEqual(['AnimationStack', 'AnimationLayer', 'AnimationCurveNode']);
+    expect((runFBXLoader(input.slice().buffer).group as { animations: unknown[] }).animations.length).toBe(1);
+    expect((runFBXLoader(out.bytes).group as { animations: unknown[] }).animations.length).toBe(0);
+    expect(loaderView(out.bytes)).toEqual(loaderView(input.slice().buffer));
+    const r = await loadFBX([{ name: 'animated.fbx', data: input }], { decodeImages: false, animation: { time: 1 } });
+    let x: number | undefined;
+    r.scene.traverse((node) => void (node.name === 'Box' && (x = node.matrix?.[12])));
+    expect(x).toBeCloseTo(4, 4);
   });
 
   test('a load through the rewrite gives the scene it gave before', async () => {
