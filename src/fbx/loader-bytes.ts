@@ -6,9 +6,11 @@ import { platformInflater, type Inflater } from './inflate.js';
  * - Compressed arrays are inflated (src/fbx/inflate.ts) and stored plain (encoding 0).
  *   FBXLoader inflates with fflate without giving it the size: 190-250 ms of Samba
  *   Dancing's parse in Chromium, and 150 µs for each of the stress scene's 10,000 arrays.
- * - AnimationCurve objects are left out. valo poses from its own read of the file
- *   (src/fbx/animation.ts) and never uses FBXLoader's clips; with no curves FBXLoader
- *   parses no animation at all. Nothing else in FBXLoader reads them.
+ * - What FBXLoader parses and never uses is left out: AnimationCurve objects (valo poses
+ *   from its own read of the file, src/fbx/animation.ts, and never uses FBXLoader's clips;
+ *   with no curves FBXLoader parses no animation at all), and the geometry records it
+ *   does not read (edges, tangents, binormals, smoothing and visibility layers, normal
+ *   weights). valo's own read of the file keeps them all.
  *
  * Everything else is copied as it was: node records, properties and their order. Only the
  * lengths that change move (each array's, its node's property list, and the end offset of
@@ -128,8 +130,23 @@ function endOfContent(offset: number, size: number): boolean {
   return size % 16 === 0 ? ((offset + 160 + 16) & ~0xf) >= size : offset + 160 + 16 >= size;
 }
 
-const OBJECTS = 'Objects';
-const CURVE = 'AnimationCurve';
+/** Where a record sits, as far as leaving records out goes. */
+const enum Place {
+  Other,
+  /** A child of the top-level Objects record. */
+  Object,
+  /** A child of an Objects/Geometry record. */
+  InGeometry,
+  /** A child of an Objects/Geometry/LayerElementNormal record. */
+  InNormals,
+}
+
+/** Records FBXLoader reads nothing from (checked against its parser: geoNode.* and the layer parsers), by where they sit. */
+const UNREAD: Partial<Record<Place, readonly string[]>> = {
+  [Place.Object]: ['AnimationCurve'],
+  [Place.InGeometry]: ['Edges', 'LayerElementBinormal', 'LayerElementTangent', 'LayerElementSmoothing', 'LayerElementVisibility'],
+  [Place.InNormals]: ['NormalsW'],
+};
 
 /** Every node record kept and every edit, in file order; null on anything unexpected. */
 function walk(b: Uint8Array): { nodes: NodeRecord[]; edits: Edit[]; contentEnd: number } | null {
@@ -149,7 +166,7 @@ function walk(b: Uint8Array): { nodes: NodeRecord[]; edits: Edit[]; contentEnd: 
   };
 
   /** Reads the record at p, which must end by `limit`; returns its end, or -1 if it is not sound. */
-  const record = (p: number, limit: number, depth: number, inObjects: boolean): number => {
+  const record = (p: number, limit: number, depth: number, place: Place): number => {
     if (depth > MAX_DEPTH || p + headerSize > limit) return -1;
     const end = word(p);
     const count = word(p + (wide ? 8 : 4));
@@ -160,7 +177,7 @@ function walk(b: Uint8Array): { nodes: NodeRecord[]; edits: Edit[]; contentEnd: 
     const propsStart = nameAt + nameLength;
     const propsEnd = propsStart + propsLength;
     if (end > limit || end < propsEnd || propsStart > end) return -1;
-    if (inObjects && named(nameAt, nameLength, CURVE)) {
+    if (UNREAD[place]?.some((name) => named(nameAt, nameLength, name))) {
       edits.push({ from: p, to: end, size: 0 });
       return end;
     }
@@ -199,9 +216,13 @@ function walk(b: Uint8Array): { nodes: NodeRecord[]; edits: Edit[]; contentEnd: 
     }
     if (q !== propsEnd) return -1;
     nodes.push({ start: p, end, propsStart, propsEnd });
-    const objects = depth === 0 && named(nameAt, nameLength, OBJECTS);
+    const inner =
+      depth === 0 && named(nameAt, nameLength, 'Objects') ? Place.Object
+      : place === Place.Object && named(nameAt, nameLength, 'Geometry') ? Place.InGeometry
+      : place === Place.InGeometry && named(nameAt, nameLength, 'LayerElementNormal') ? Place.InNormals
+      : Place.Other;
     while (q < end) {
-      const next = record(q, end, depth + 1, objects);
+      const next = record(q, end, depth + 1, inner);
       if (next < 0) return -1;
       q = next;
     }
@@ -210,7 +231,7 @@ function walk(b: Uint8Array): { nodes: NodeRecord[]; edits: Edit[]; contentEnd: 
 
   let p = 27;
   while (!endOfContent(p, b.length)) {
-    const next = record(p, b.length, 0, false);
+    const next = record(p, b.length, 0, Place.Other);
     if (next < 0) return null;
     p = next;
   }

@@ -38,8 +38,9 @@ function parse(bytes: ArrayBuffer): string {
 }
 
 // Every corpus file the preflight accepts: FBXLoader must make exactly the same of the
-// prepared file (arrays inflated, curves left out) as of the file itself. A file it could
-// not read may read now: its failure can have been in the curves it no longer parses.
+// prepared file (arrays inflated, unread records left out) as of the file itself. A file it
+// could not read may read now, or fail elsewhere: its damage can have been in a record it
+// no longer parses. Either way valo goes on to its own rewrite (src/fbx/load.ts).
 test.skipIf(!existsSync(corpus))('FBXLoader reads every corpus file the same from the bytes valo prepares for it', async () => {
   const files = readFileSync(`${corpus}/MANIFEST.tsv`, 'utf8').split('\n').slice(1).map((l) => l.split('\t')[0]!).filter(Boolean);
   let rewritten = 0;
@@ -57,7 +58,7 @@ test.skipIf(!existsSync(corpus))('FBXLoader reads every corpus file the same fro
     rewritten++;
     const before = parse(pre.bytes);
     const after = parse(prepared.bytes);
-    if (before.startsWith('error') && !after.startsWith('error')) mended++;
+    if (before.startsWith('error')) mended += after.startsWith('error') ? 0 : 1;
     else if (after !== before) differ.push(file);
   }
   console.log(`loader bytes: ${rewritten} corpus files rewritten, ${differ.length} read differently, ${mended} read where FBXLoader failed before`);

@@ -145,6 +145,23 @@ describe('the file FBXLoader reads', () => {
     expect(x).toBeCloseTo(4, 4);
   });
 
+  test('geometry records FBXLoader never reads are left out; the rest reads the same', async () => {
+    const doc = readFBXTree(buildFBX(scene()));
+    const geometry = doc.nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!;
+    const normals = geometry.children.find((x) => x.name === 'LayerElementNormal')!;
+    normals.children.push({ name: 'NormalsW', props: [new Float64Array(36).fill(1)], children: [] });
+    geometry.children.push(
+      { name: 'Edges', props: [Int32Array.from({ length: 18 }, (_, i) => i)], children: [] },
+      { name: 'LayerElementTangent', props: [0], children: [{ name: 'Tangents', props: [new Float64Array(108)], children: [] }] },
+    );
+    const input = writeFBXBinary(doc.nodes, 7400).slice().buffer;
+    const out = (await loaderBytes(input))!;
+    const after = readFBXTree(out.bytes).nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!;
+    expect(after.children.map((x) => x.name)).toEqual(geometry.children.map((x) => x.name).filter((x) => x !== 'Edges' && x !== 'LayerElementTangent'));
+    expect(after.children.find((x) => x.name === 'LayerElementNormal')!.children.map((x) => x.name)).not.toContain('NormalsW');
+    expect(loaderView(out.bytes)).toEqual(loaderView(input));
+  });
+
   test('a load through the rewrite gives the scene it gave before', async () => {
     const bytes = buildFBX(scene());
     const r = await loadFBX([{ name: 'boxes.fbx', data: bytes }], { decodeImages: false });
