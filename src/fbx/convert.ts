@@ -464,9 +464,10 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
   for (const grp of g.groups) {
     groupOf.fill(grp.materialIndex ?? 0, Math.max(0, Math.floor(grp.start / 3)), Math.min(tris, Math.floor((grp.start + grp.count) / 3)));
   }
-  const order = materialOrder(groupOf, keep);
-  // Already in order with nothing dropped (most meshes): no copies.
-  if (order.length !== tris || order.some((t, o) => t !== o)) {
+  // One material over every triangle with none dropped (most meshes): already in order.
+  const uniform = bad === 0 && (g.groups.length === 0 || (g.groups.length === 1 && groupOf[0] !== -1 && groupOf[tris - 1] !== -1));
+  const order = uniform ? null : materialOrder(groupOf, keep);
+  if (order && (order.length !== tris || order.some((t, o) => t !== o))) {
     // Groups are contiguous in FBXLoader's output, so the order is a few long runs of
     // consecutive triangles: each run is one block copy.
     const runs: number[] = [];
@@ -484,14 +485,18 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
       at.data = out;
     }
   }
-  count = order.length * 3;
   const ranges: { start: number; count: number; materialIndex: number }[] = [];
-  for (let o = 0; o < order.length; ) {
-    const m = groupOf[order[o]!]!;
-    let e = o;
-    while (e < order.length && groupOf[order[e]!] === m) e++;
-    ranges.push({ start: o * 3, count: (e - o) * 3, materialIndex: m });
-    o = e;
+  if (!order) {
+    if (tris) ranges.push({ start: 0, count, materialIndex: groupOf[0]! });
+  } else {
+    count = order.length * 3;
+    for (let o = 0; o < order.length; ) {
+      const m = groupOf[order[o]!]!;
+      let e = o;
+      while (e < order.length && groupOf[order[e]!] === m) e++;
+      ranges.push({ start: o * 3, count: (e - o) * 3, materialIndex: m });
+      o = e;
+    }
   }
   if (count === 0) {
     d.warn('FBX_EMPTY_MESH', ctx.file, 'mesh has no drawable triangles; skipped.', name);
