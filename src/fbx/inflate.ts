@@ -9,8 +9,8 @@ import { unzlibSync } from 'fflate';
  * array of any size. In Node, its own zlib is the fastest at every size.
  */
 
-/** Inflates one zlib stream that must come to exactly `size` bytes; rejects otherwise. */
-export type Inflater = (compressed: Uint8Array, size: number) => Promise<Uint8Array> | Uint8Array;
+/** Inflates one zlib stream into `target`, which it must fill exactly; throws (or rejects) otherwise. */
+export type Inflater = (compressed: Uint8Array, target: Uint8Array) => Promise<void> | void;
 
 /** Compressed arrays from this size go to DecompressionStream, smaller ones to fflate (see above). */
 const STREAM_FROM = 4096;
@@ -20,31 +20,30 @@ export function platformInflater(): Inflater {
   const proc = (globalThis as { process?: { versions?: { node?: string }; getBuiltinModule?: (id: string) => unknown } }).process;
   const zlib = proc?.versions?.node && proc.getBuiltinModule ? (proc.getBuiltinModule('node:zlib') as { inflateSync(b: Uint8Array, o?: { maxOutputLength?: number }): Uint8Array } | undefined) : undefined;
   if (zlib) {
-    return (compressed, size) => {
-      const out = zlib.inflateSync(compressed, { maxOutputLength: size + 1 });
-      if (out.length !== size) throw new Error(`inflates to ${out.length} bytes, expected ${size}`);
-      return new Uint8Array(out.buffer, out.byteOffset, out.byteLength);
+    return (compressed, target) => {
+      const out = zlib.inflateSync(compressed, { maxOutputLength: target.length + 1 });
+      if (out.length !== target.length) throw new Error(`inflates to ${out.length} bytes, expected ${target.length}`);
+      target.set(out);
     };
   }
   const stream = typeof DecompressionStream === 'function';
-  return (compressed, size) => (stream && compressed.length >= STREAM_FROM ? streamInflate(compressed, size) : sizedInflate(compressed, size));
+  return (compressed, target) => (stream && compressed.length >= STREAM_FROM ? streamInflate(compressed, target) : sizedInflate(compressed, target));
 }
 
-export function sizedInflate(compressed: Uint8Array, size: number): Uint8Array {
-  const out = unzlibSync(compressed, { out: new Uint8Array(size) });
+export function sizedInflate(compressed: Uint8Array, target: Uint8Array): void {
+  const out = unzlibSync(compressed, { out: target });
   // fflate fills at most the buffer it is given, as FBXLoader reads at most the stated count; a stream that ends early comes back short.
-  if (out.length !== size) throw new Error(`inflates to ${out.length} bytes, expected ${size}`);
-  return out;
+  if (out.length !== target.length) throw new Error(`inflates to ${out.length} bytes, expected ${target.length}`);
 }
 
-export async function streamInflate(compressed: Uint8Array, size: number): Promise<Uint8Array> {
+export async function streamInflate(compressed: Uint8Array, target: Uint8Array): Promise<void> {
+  const size = target.length;
   const stream = new DecompressionStream('deflate');
   const writer = stream.writable.getWriter();
   // Errors surface on the reader; the writer's own promises would only repeat them.
   writer.write(compressed as Uint8Array<ArrayBuffer>).catch(() => {});
   writer.close().catch(() => {});
   const reader = stream.readable.getReader();
-  const out = new Uint8Array(size);
   let n = 0;
   for (;;) {
     const { done, value } = await reader.read();
@@ -53,9 +52,8 @@ export async function streamInflate(compressed: Uint8Array, size: number): Promi
       void reader.cancel();
       throw new Error(`inflates to more than ${size} bytes`);
     }
-    out.set(value, n);
+    target.set(value, n);
     n += value.length;
   }
   if (n !== size) throw new Error(`inflates to ${n} bytes, expected ${size}`);
-  return out;
 }

@@ -22,7 +22,7 @@ import { platformInflater, type Inflater } from './inflate.js';
 export interface LoaderBytes {
   /** The file as FBXLoader should read it. */
   bytes: ArrayBuffer;
-  /** Each inflated array by the offset of its data in the input (after the 12-byte array header). */
+  /** Each inflated array, a view into `bytes`, by the offset of its data in the input (after the 12-byte array header). */
   arrays: Map<number, Uint8Array>;
 }
 
@@ -77,20 +77,10 @@ export async function loaderBytes(input: ArrayBuffer, inflate: Inflater = platfo
     return lo === 0 ? 0 : growth[lo - 1]!;
   };
 
-  const arrays = new Map<number, Uint8Array>();
-  try {
-    for (const e of edits) {
-      if (!e.array) continue;
-      const raw = await inflate(b.subarray(e.from, e.to), e.size);
-      if (raw.length !== e.size) return null;
-      arrays.set(e.from, raw);
-    }
-  } catch {
-    return null;
-  }
-
+  // The unchanged bytes first, then each array inflated straight into its place.
   const out = new Uint8Array(size);
   const dv = new DataView(out.buffer);
+  const arrays = new Map<number, Uint8Array>();
   let from = 0;
   let to = 0;
   for (const e of edits) {
@@ -99,7 +89,7 @@ export async function loaderBytes(input: ArrayBuffer, inflate: Inflater = platfo
     if (e.array) {
       dv.setUint32(to - 8, 0, true); // encoding: plain
       dv.setUint32(to - 4, e.size, true);
-      out.set(arrays.get(e.from)!, to);
+      arrays.set(e.from, out.subarray(to, to + e.size));
       to += e.size;
     }
     from = e.to;
@@ -108,6 +98,11 @@ export async function loaderBytes(input: ArrayBuffer, inflate: Inflater = platfo
   to += contentEnd - from;
   // The footer as it was, cut or padded to the length at which FBXLoader stops right there.
   out.set(b.subarray(contentEnd, Math.min(b.length, contentEnd + FOOTER)), to);
+  try {
+    for (const e of edits) if (e.array) await inflate(b.subarray(e.from, e.to), arrays.get(e.from)!);
+  } catch {
+    return null;
+  }
 
   const wide = dv.getUint32(23, true) >= 7500;
   for (const n of nodes) {

@@ -94,18 +94,24 @@ describe('the file FBXLoader reads', () => {
     expect(await loaderBytes(tiny.slice().buffer)).toBeNull();
   });
 
-  test('all three inflaters give the stated size and refuse any other', async () => {
+  test('all three inflaters fill their target exactly, within it, and refuse a stream of any other size', async () => {
     const raw = new Uint8Array(20000).map((_, i) => (i * 7) & 0xff);
     const packed = zlibSync(raw);
     for (const inflate of [platformInflater(), sizedInflate, streamInflate]) {
-      expect(Array.from(await inflate(packed, raw.length))).toEqual(Array.from(raw));
-      await expect(async () => inflate(packed, raw.length + 1)).rejects.toThrow(/inflates to/);
+      // A view into a larger buffer, as the prepared file gives: the bytes around it stay as they were.
+      const file = new Uint8Array(raw.length + 8).fill(0xee);
+      await inflate(packed, file.subarray(4, 4 + raw.length));
+      expect(Array.from(file.subarray(4, 4 + raw.length))).toEqual(Array.from(raw));
+      expect([...file.subarray(0, 4), ...file.subarray(4 + raw.length)].every((b) => b === 0xee)).toBe(true);
+      await expect(async () => inflate(packed, new Uint8Array(raw.length + 1))).rejects.toThrow(/inflates to/);
     }
     // A stream that goes on past the stated size: Node's zlib and DecompressionStream refuse it;
     // fflate stops where FBXLoader's own read would.
-    await expect(async () => platformInflater()(packed, raw.length - 1)).rejects.toThrow();
-    await expect(async () => streamInflate(packed, raw.length - 1)).rejects.toThrow(/more than/);
-    expect(Array.from(sizedInflate(packed, raw.length - 1))).toEqual(Array.from(raw.subarray(0, raw.length - 1)));
+    await expect(async () => platformInflater()(packed, new Uint8Array(raw.length - 1))).rejects.toThrow();
+    await expect(async () => streamInflate(packed, new Uint8Array(raw.length - 1))).rejects.toThrow(/more than/);
+    const short = new Uint8Array(raw.length - 1);
+    sizedInflate(packed, short);
+    expect(Array.from(short)).toEqual(Array.from(raw.subarray(0, raw.length - 1)));
   });
 
   test('animation curves are left out for FBXLoader, and valo still poses from them', async () => {
