@@ -643,12 +643,16 @@ export class Renderer {
     // The page gets a turn between each step, so none of them adds to another's task.
     const turn = () => new Promise((r) => setTimeout(r, 0));
     await turn();
+    if (this.ctx.isLost) return;
+    // What the first render of this view would make: culled index lists (here, while the
+    // driver compiles: checking a program waits for it, 3-16 ms on the 124k-triangle
+    // scene, and culling that scene took 8-10 ms), then merged copies.
+    this.cullOnCPU([...items, ...transparent], camera, width, height, target);
+    await turn();
     await Promise.all(fresh.map((p) => p.ready()));
     for (const p of fresh) this.finish(p);
     await turn();
     if (this.ctx.isLost) return;
-    // What the first render of this view would make: culled index lists, merged copies.
-    this.cullOnCPU([...items, ...transparent], camera, width, height, target);
     for (const item of items) {
       if (item.instances && item.merge) this.merged.prepare(instanceKey(item), item.mesh.geometry, item.gpu.vertices, item.submesh, item.instances, this.mergeViewOf(item));
     }
