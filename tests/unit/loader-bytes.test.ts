@@ -168,6 +168,25 @@ describe('the file FBXLoader reads', () => {
     expect(loaderView(out.bytes)).toEqual(loaderView(input));
   });
 
+  test('damaged files never make it throw or hang: it prepares them or leaves them be', async () => {
+    const good = buildFBX(scene());
+    let seed = 7;
+    const rnd = (n: number) => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) % n);
+    let prepared = 0;
+    for (let k = 0; k < 400; k++) {
+      const bad = good.slice();
+      // A few bytes changed, or the file cut short.
+      if (k % 5 === 0) bad.fill(0, good.length - 1 - rnd(good.length - 30));
+      else for (let j = 0, n = 1 + rnd(4); j < n; j++) bad[27 + rnd(bad.length - 27)] = rnd(256);
+      const out = await loaderBytes(bad.buffer);
+      if (!out) continue;
+      prepared++;
+      // What it made is a file our own reader reads end to end, as FBXLoader will.
+      expect(() => readFBXTree(out.bytes)).not.toThrow();
+    }
+    expect(prepared).toBeGreaterThan(50);
+  });
+
   test('a load through the rewrite gives the scene it gave before', async () => {
     const bytes = buildFBX(scene());
     const r = await loadFBX([{ name: 'boxes.fbx', data: bytes }], { decodeImages: false });
