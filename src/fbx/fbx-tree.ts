@@ -289,7 +289,8 @@ export function inflateAll(nodes: readonly FBXNode[]): void {
 }
 
 function typedArray(type: string, raw: Uint8Array, le: boolean): FBXArray {
-  // `raw` is always a fresh copy (sliced or inflated), so its buffer can be kept as it is.
+  // A fresh copy (sliced or inflated here) owns its whole buffer, which is kept as it is;
+  // a view into a larger one (arrays inflated elsewhere, src/fbx/loader-bytes.ts) is copied.
   const whole = raw.byteOffset === 0 && raw.byteLength === raw.buffer.byteLength;
   const buf = whole ? (raw.buffer as ArrayBuffer) : raw.buffer.slice(raw.byteOffset, raw.byteOffset + raw.byteLength);
   if (!le) {

@@ -14,7 +14,7 @@ export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400): Uint8
   const wide = version >= 7500;
   for (const n of nodes) writeNode(w, n, wide);
   w.bytes(new Uint8Array(wide ? 25 : 13)); // the top-level null record
-  // Footer as the FBX SDK writes it; FBXLoader stops reading 160 bytes before the end.
+  // Footer as the FBX SDK writes it; FBXLoader stops reading 160-176 bytes before the end.
   w.bytes(Uint8Array.of(0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66, 0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e));
   w.bytes(new Uint8Array(4));
   w.bytes(new Uint8Array((16 - (w.length % 16)) % 16));

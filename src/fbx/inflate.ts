@@ -9,7 +9,11 @@ import { unzlibSync } from 'fflate';
  * array of any size. In Node, its own zlib is the fastest at every size.
  */
 
-/** Inflates one zlib stream into `target`, which it must fill exactly; throws (or rejects) otherwise. */
+/**
+ * Inflates one zlib stream into `target`, which it must fill; throws (or rejects) when the
+ * stream ends short. One that runs past the target is refused too, except by fflate, which
+ * stops at the end of the target, as FBXLoader's own read stops at the stated count.
+ */
 export type Inflater = (compressed: Uint8Array, target: Uint8Array) => Promise<void> | void;
 
 /** Compressed arrays from this size go to DecompressionStream, smaller ones to fflate (see above). */

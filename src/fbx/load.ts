@@ -10,7 +10,7 @@ import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { loaderBytes } from './loader-bytes.js';
-import { baseName, checkArrays, preflight, type FileInfo } from './preflight.js';
+import { baseName, checkArrays, preflight, type FileInfo, type PreflightResult } from './preflight.js';
 import { animationPose, type AnimationPoseOptions } from './animation.js';
 import { skinDeformers } from './skin.js';
 import { resolveTextures, type TextureReport } from './textures.js';
@@ -141,12 +141,9 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   d.merge(pre.diagnostics);
   ctx.check();
   const info = pre.info;
-  const prepared = await loaderBytes(pre.bytes);
-  ctx.check();
-  if (prepared && pre.layoutAsRead) for (const [at, raw] of prepared.arrays) pre.tree.inflated.set(at, raw);
   let run: FBXLoaderRun;
   try {
-    run = runFBXLoader(prepared?.bytes ?? pre.bytes);
+    run = runFBXLoader(await forLoader(pre));
   } catch (first) {
     checkArrays(pre, file);
     if (pre.repaired || pre.info.format === 'ascii') throw loaderError(file, first, d.entries);
@@ -172,6 +169,8 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
       exporter: info.exporter,
       ...(pose ? { animated: pose.models } : {}),
     });
+    // The arrays valo reads for itself are read: the rest of the prepared file can go.
+    pre.tree.inflated.clear();
     ctx.check();
     const axes = effectiveAxes(info.axes, ctx.options.upAxis ?? 'auto');
     root.name = file;
@@ -205,6 +204,14 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   } finally {
     run.release();
   }
+}
+
+/** The bytes FBXLoader parses (src/fbx/loader-bytes.ts); the arrays inflated for it go to the preflight tree too, where its offsets are theirs. */
+async function forLoader(pre: PreflightResult): Promise<ArrayBuffer> {
+  const prepared = await loaderBytes(pre.bytes);
+  if (!prepared) return pre.bytes;
+  if (pre.layoutAsRead) for (const [at, raw] of prepared.arrays) pre.tree.inflated.set(at, raw);
+  return prepared.bytes;
 }
 
 function loaderError(file: string, e: unknown, diagnostics: Diagnostic[]): FBXLoadError {

@@ -14,9 +14,10 @@ import { platformInflater, type Inflater } from './inflate.js';
  *
  * Everything else is copied as it was: node records, properties and their order. Only the
  * lengths that change move (each array's, its node's property list, and the end offset of
- * every node after an edit). Anything unexpected, an array that does not inflate to its
- * stated size above all, leaves the file as it was, so FBXLoader and the preflight's damage
- * report see the original bytes.
+ * every node after an edit). Anything unexpected in what is kept, an array that does not
+ * inflate to its stated size above all, leaves the file as it was, so FBXLoader and the
+ * preflight's damage report see the original bytes. Records left out are not read at all:
+ * damage confined to them no longer stops FBXLoader, which never read them anyway.
  */
 
 export interface LoaderBytes {
@@ -77,8 +78,15 @@ export async function loaderBytes(input: ArrayBuffer, inflate: Inflater = platfo
     return lo === 0 ? 0 : growth[lo - 1]!;
   };
 
-  // The unchanged bytes first, then each array inflated straight into its place.
-  const out = new Uint8Array(size);
+  // The unchanged bytes first, then each array inflated straight into its place. The sizes
+  // are the file's claims (each at most ~1032 times its compressed bytes): an allocation
+  // that fails leaves the file to FBXLoader as it was, which inflates what is really there.
+  let out: Uint8Array<ArrayBuffer>;
+  try {
+    out = new Uint8Array(size);
+  } catch {
+    return null;
+  }
   const dv = new DataView(out.buffer);
   const arrays = new Map<number, Uint8Array>();
   let from = 0;
@@ -96,7 +104,8 @@ export async function loaderBytes(input: ArrayBuffer, inflate: Inflater = platfo
   }
   out.set(b.subarray(from, contentEnd), to);
   to += contentEnd - from;
-  // The footer as it was, cut or padded to the length at which FBXLoader stops right there.
+  // The footer as it was (FBXLoader's stop test leaves at most 176 bytes after the content),
+  // padded to that length, at which FBXLoader stops right there.
   out.set(b.subarray(contentEnd, Math.min(b.length, contentEnd + FOOTER)), to);
   try {
     for (const e of edits) if (e.array) await inflate(b.subarray(e.from, e.to), arrays.get(e.from)!);

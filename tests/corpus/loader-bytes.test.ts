@@ -14,16 +14,18 @@ function digest(group: Object3D): string {
   const h = createHash('sha1');
   group.traverse((o) => {
     h.update(`${o.type}|${o.name}|${o.matrix.elements.join(',')}`);
-    const g = (o as { geometry?: { attributes: Record<string, { array: ArrayBufferView }>; groups: unknown } }).geometry;
+    const g = (o as { geometry?: { attributes: Record<string, { array: ArrayBufferView }>; morphAttributes: Record<string, { name: string; array: ArrayBufferView }[]>; groups: unknown } }).geometry;
     if (g) {
       for (const [k, a] of Object.entries(g.attributes)) h.update(k).update(new Uint8Array(a.array.buffer, a.array.byteOffset, a.array.byteLength));
+      for (const [k, list] of Object.entries(g.morphAttributes)) for (const a of list) h.update(`${k}:${a.name}`).update(new Uint8Array(a.array.buffer, a.array.byteOffset, a.array.byteLength));
       h.update(JSON.stringify(g.groups));
     }
     const m = (o as { material?: unknown }).material;
     if (m) {
       // Embedded images become blob: URLs, new on every parse.
-      const list = ([] as { type: string; name: string; map?: { userData: { valoUrl?: string } } }[]).concat(m as never);
-      h.update(JSON.stringify(list.map((x) => [x.type, x.name, String(x.map?.userData.valoUrl).replace(/^blob:.*/, 'blob')])));
+      type Colour = { getHex(): number } | undefined;
+      const list = ([] as { type: string; name: string; color?: Colour; specular?: Colour; emissive?: Colour; shininess?: number; opacity?: number; map?: { userData: { valoUrl?: string } } }[]).concat(m as never);
+      h.update(JSON.stringify(list.map((x) => [x.type, x.name, x.color?.getHex(), x.specular?.getHex(), x.emissive?.getHex(), x.shininess, x.opacity, String(x.map?.userData.valoUrl).replace(/^blob:.*/, 'blob')])));
     }
   });
   return h.digest('hex');

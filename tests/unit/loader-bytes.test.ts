@@ -6,7 +6,7 @@ import { runFBXLoader } from '../../src/fbx/fbxloader';
 import { platformInflater, sizedInflate, streamInflate } from '../../src/fbx/inflate';
 import { loaderBytes } from '../../src/fbx/loader-bytes';
 import { loadFBX } from '../../src/fbx/index';
-import { zlibSync } from 'fflate';
+import { unzlibSync, zlibSync } from 'fflate';
 
 function scene(): BuildScene {
   return {
@@ -61,15 +61,26 @@ describe('the file FBXLoader reads', () => {
     });
   }
 
-  test('each array is handed on by the offset of its data in the input, for the preflight tree to take', async () => {
+  test('each array is handed on, inflated, by the offset of its data in the input, for the preflight tree to take', async () => {
     const input = buildFBX(scene()).slice().buffer;
     const out = (await loaderBytes(input))!;
     const dv = new DataView(input);
+    const u8 = new Uint8Array(input);
     for (const [at, raw] of out.arrays) {
       expect(dv.getUint32(at - 8, true)).toBe(1); // encoding: compressed
-      expect(dv.getUint32(at - 4, true)).toBeGreaterThan(0);
-      expect(raw.length % 4).toBe(0);
+      const compressed = dv.getUint32(at - 4, true);
+      expect(Array.from(raw)).toEqual(Array.from(unzlibSync(u8.subarray(at, at + compressed))));
+      // A view of the prepared file, right where FBXLoader reads that array.
+      expect(raw.buffer).toBe(out.bytes);
     }
+    // The tree takes them in place of inflating its own: a marked copy shows which it read.
+    const doc = readFBXTree(input);
+    const vertices = doc.nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!.children.find((x) => x.name === 'Vertices')!;
+    const at = [...out.arrays.keys()].find((k) => out.arrays.get(k)!.length === 24 * 8)!;
+    const marked = new Float64Array(24).fill(42);
+    doc.inflated.set(at, new Uint8Array(marked.buffer));
+    expect(Array.from(vertices.props[0] as Float64Array).every((x) => x === 42)).toBe(true);
+    expect(doc.inflated.size).toBe(0);
   });
 
   test('a damaged or mis-sized array leaves the file as it was', async () => {
@@ -151,22 +162,25 @@ describe('the file FBXLoader reads', () => {
     expect(x).toBeCloseTo(4, 4);
   });
 
-  test('geometry records FBXLoader never reads are left out; the rest reads the same', async () => {
-    const doc = readFBXTree(buildFBX(scene()));
-    const geometry = doc.nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!;
-    const normals = geometry.children.find((x) => x.name === 'LayerElementNormal')!;
-    normals.children.push({ name: 'NormalsW', props: [new Float64Array(36).fill(1)], children: [] });
-    geometry.children.push(
-      { name: 'Edges', props: [Int32Array.from({ length: 18 }, (_, i) => i)], children: [] },
-      { name: 'LayerElementTangent', props: [0], children: [{ name: 'Tangents', props: [new Float64Array(108)], children: [] }] },
-    );
-    const input = writeFBXBinary(doc.nodes, 7400).slice().buffer;
-    const out = (await loaderBytes(input))!;
-    const after = readFBXTree(out.bytes).nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!;
-    expect(after.children.map((x) => x.name)).toEqual(geometry.children.map((x) => x.name).filter((x) => x !== 'Edges' && x !== 'LayerElementTangent'));
-    expect(after.children.find((x) => x.name === 'LayerElementNormal')!.children.map((x) => x.name)).not.toContain('NormalsW');
-    expect(loaderView(out.bytes)).toEqual(loaderView(input));
-  });
+  for (const version of [7400, 7500]) {
+    test(`geometry records FBXLoader never reads are left out of a ${version} file; the rest reads the same`, async () => {
+      const doc = readFBXTree(buildFBX(scene()));
+      const geometry = doc.nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!;
+      const normals = geometry.children.find((x) => x.name === 'LayerElementNormal')!;
+      normals.children.splice(1, 0, { name: 'NormalsW', props: [new Float64Array(36).fill(1)], children: [] });
+      // Between kept records, so what follows each one moves.
+      geometry.children.splice(1, 0, { name: 'Edges', props: [Int32Array.from({ length: 18 }, (_, i) => i)], children: [] });
+      geometry.children.push({ name: 'LayerElementTangent', props: [0], children: [{ name: 'Tangents', props: [new Float64Array(108)], children: [] }] });
+      const input = writeFBXBinary(doc.nodes, version).slice().buffer;
+      const out = (await loaderBytes(input))!;
+      const after = readFBXTree(out.bytes).nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!;
+      const kept = geometry.children.filter((x) => x.name !== 'Edges' && x.name !== 'LayerElementTangent');
+      expect(after.children.map((x) => x.name)).toEqual(kept.map((x) => x.name));
+      expect(after.children.find((x) => x.name === 'LayerElementNormal')!.children.map((x) => x.name)).not.toContain('NormalsW');
+      expect(values(after.children.filter((x) => x.name !== 'LayerElementNormal'))).toEqual(values(kept.filter((x) => x.name !== 'LayerElementNormal')));
+      expect(loaderView(out.bytes)).toEqual(loaderView(input));
+    });
+  }
 
   test('damaged files never make it throw or hang: it prepares them or leaves them be', async () => {
     const good = buildFBX(scene());
