@@ -5,9 +5,12 @@ import { BINARY_MAGIC, type FBXNode, type FBXValue } from './fbx-tree.js';
  * Writes a node tree as binary FBX: 32-bit offsets, or 64-bit ones from version 7500. The preflight uses it to
  * hand FBXLoader a repaired file; the default-scene generator uses it to write ours.
  * Types recorded by the reader are kept; otherwise they are inferred from the JS value.
+ * Arrays are compressed as exporters do unless `compress` is false: a rewrite that only
+ * FBXLoader reads would have them inflated again at once (src/fbx/loader-bytes.ts).
  */
-export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400): Uint8Array<ArrayBuffer> {
+export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400, { compress = true }: { compress?: boolean } = {}): Uint8Array<ArrayBuffer> {
   const w = new Writer();
+  w.compress = compress;
   w.bytes(latin1Bytes(BINARY_MAGIC));
   w.bytes(Uint8Array.of(0x1a, 0x00));
   w.u32(version);
@@ -89,7 +92,7 @@ function writeProp(w: Writer, v: FBXValue, type?: string): void {
       const dv = new DataView(raw.buffer);
       for (let i = 0; i < values.length; i++) set(dv, i * size, values[i]!);
       // Compress arrays worth it, as exporters do, at the fastest level: the file is read once.
-      const packed = raw.length > 128 ? zlibSync(raw, { level: 1 }) : null;
+      const packed = w.compress && raw.length > 128 ? zlibSync(raw, { level: 1 }) : null;
       w.u32(values.length);
       w.u32(packed ? 1 : 0);
       w.u32((packed ?? raw).length);
@@ -118,6 +121,7 @@ function inferType(v: FBXValue): string {
 }
 
 class Writer {
+  compress = true;
   private buf: Uint8Array<ArrayBuffer> = new Uint8Array(1 << 16);
   private dv = new DataView(this.buf.buffer);
   length = 0;

@@ -149,7 +149,7 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
     if (pre.repaired || pre.info.format === 'ascii') throw loaderError(file, first, d.entries);
     // FBXLoader misreads some valid binary layouts that our reader handles; hand it our rewrite.
     try {
-      const rewritten = writeFBXBinary(pre.tree.nodes, 7400);
+      const rewritten = writeFBXBinary(pre.tree.nodes, 7400, { compress: false });
       run = runFBXLoader(rewritten.buffer as ArrayBuffer);
       d.info('FBX_REWRITTEN', file, `FBXLoader could not read the file as stored (${(first as Error).message}); it read valo's rewrite of it.`);
     } catch (second) {

@@ -177,7 +177,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   // ASCII files go to it as a binary rewrite of the tree we read.
   const rewrite = repaired || doc.format === 'ascii' || (upAxisEntry !== undefined && patchAt === undefined);
   if (rewrite && doc.format === 'ascii') binaryNames(doc);
-  let out = rewrite ? writeFBXBinary(doc.nodes, 7400) : bytes;
+  let out = rewrite ? writeFBXBinary(doc.nodes, 7400, { compress: false }) : bytes;
   if (!rewrite && patchAt !== undefined) {
     out = bytes.slice();
     new DataView(out.buffer, out.byteOffset, out.byteLength).setInt32(patchAt + 1, 1, true);
