@@ -25,8 +25,12 @@ function values(nodes: readonly FBXNode[]): unknown {
 
 /** Whether every array in the file is stored plain: our reader defers only compressed ones, behind a getter. */
 function allPlain(bytes: ArrayBuffer): boolean {
-  const walk = (nodes: readonly FBXNode[]): boolean =>
-    nodes.every((n) => n.props.every((_, i) => Object.getOwnPropertyDescriptor(n.props, i)?.get === undefined) && walk(n.children));
+  // By index, never by value: reading a deferred array would settle it into a plain one.
+  const plain = (props: FBXNode['props']) => {
+    for (let i = 0; i < props.length; i++) if (Object.getOwnPropertyDescriptor(props, i)?.get) return false;
+    return true;
+  };
+  const walk = (nodes: readonly FBXNode[]): boolean => nodes.every((n) => plain(n.props) && walk(n.children));
   return walk(readFBXTree(bytes).nodes);
 }
 
@@ -95,6 +99,15 @@ describe('the file FBXLoader reads', () => {
     new DataView(misSized.buffer).setUint32(at - 12, new DataView(input.buffer, input.byteOffset).getUint32(at - 12, true) + 1, true);
     expect(await loaderBytes(misSized.buffer)).toBeNull();
     expect(doc.nodes.length).toBeGreaterThan(0);
+  });
+
+  test('the writer stores arrays plain when told to, for rewrites only FBXLoader reads', () => {
+    const nodes = readFBXTree(buildFBX(scene())).nodes;
+    const packed = writeFBXBinary(nodes, 7400);
+    const plain = writeFBXBinary(nodes, 7400, { compress: false });
+    expect(allPlain(packed.slice().buffer)).toBe(false);
+    expect(allPlain(plain.slice().buffer)).toBe(true);
+    expect(values(readFBXTree(plain).nodes)).toEqual(values(nodes));
   });
 
   test('files it does not apply to are left alone: ASCII, truncated, no compressed arrays', async () => {
