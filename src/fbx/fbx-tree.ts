@@ -27,7 +27,7 @@ export interface FBXDocument {
   version: number;
   nodes: FBXNode[];
   /**
-   * Compressed arrays already inflated elsewhere (src/fbx/inflate.ts), by the offset of
+   * Compressed arrays already inflated elsewhere (src/fbx/loader-bytes.ts), by the offset of
    * their data in the bytes this tree was read from; a lazy array takes its bytes from here.
    */
   inflated: Map<number, Uint8Array>;
