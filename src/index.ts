@@ -61,6 +61,7 @@ export {
   type ReadValoResult,
 } from './format/valo-file.js';
 export { buildMipChain } from './gl/mipmaps.js';
+export { blockByteLength, blockFormatFor, encodeBlocks, type BlockFormat } from './gl/bc.js';
 export { generateDomain, tessellate, type TessDomain, type TessLevels, type TessMode, type TessOrder, type TessSpacing } from './stages/tessellator.js';
 export { StagePipeline, type StageDraw, type StageDrawStats } from './stages/pipeline.js';
 export { STAGE_EXAMPLES, type StageExample } from './stages/examples.js';

@@ -19,6 +19,9 @@ export interface GLCapabilities {
   /** KHR_parallel_shader_compile is there: programs can compile while the page works. */
   parallelCompile: boolean;
   anisotropic: boolean;
+  /** S3TC (BC1–BC3) textures, linear and sRGB: what `Texture`'s `compress` needs. */
+  s3tc: boolean;
+  s3tcSrgb: boolean;
   /** Tessellation and geometry stages in hardware. Never on WebGL2. */
   tessellation: boolean;
   geometry: boolean;
@@ -107,6 +110,8 @@ export class GLContext {
     this.parallelExt = gl.getExtension('KHR_parallel_shader_compile');
     // Needed for float render targets used by later stages; harmless if absent.
     gl.getExtension('EXT_color_buffer_float');
+    const s3tc = gl.getExtension('WEBGL_compressed_texture_s3tc') !== null;
+    const s3tcSrgb = gl.getExtension('WEBGL_compressed_texture_s3tc_srgb') !== null;
     const info = gl.getExtension('WEBGL_debug_renderer_info');
     const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
     this.caps = {
@@ -119,6 +124,8 @@ export class GLContext {
       maxVaryingVectors: (gl.getParameter(gl.MAX_VARYING_VECTORS) as number) || 15,
       parallelCompile: this.parallelExt !== null,
       anisotropic: this.anisotropyExt !== null,
+      s3tc,
+      s3tcSrgb,
       tessellation: false,
       geometry: false,
       renderer,

@@ -1,6 +1,8 @@
 import type { GLContext, GLResource } from './context.js';
 import type { RawImage } from './tga.js';
 import { downscaleRaw, imageSize, isRawImage, toRawImage, type ImageSource } from './image.js';
+import { blockFormatFor, encodeBlocks } from './bc.js';
+import { buildMipChain } from './mipmaps.js';
 
 export type Wrap = 'repeat' | 'clamp' | 'mirror';
 export type Filter = 'nearest' | 'linear';
@@ -23,13 +25,40 @@ export interface TextureOptions {
    * above 1 the same frame differs between devices (and between valo's two cores).
    */
   anisotropy?: number;
+  /**
+   * Store the texture S3TC-compressed (src/gl/bc.ts): BC1, 4 bits a texel, or BC3, 8 bits,
+   * where alpha varies; RGBA8 takes 32. Lossy (about 36 dB PSNR on colour maps; the README
+   * gives the figures), so off by default. It needs the device's S3TC formats (sRGB ones for
+   * sRGB maps) and sides that are multiples of 4 with every mip level 1, 2 or a multiple
+   * of 4; otherwise the texture stays RGBA8. The mip chain is built on the CPU (mipmaps.ts).
+   */
+  compress?: boolean;
   name?: string;
 }
+
+/** A compressed texture's levels, kept so a lost context gets them back without encoding again. */
+interface Blocks {
+  format: 'bc1' | 'bc3';
+  levels: { width: number; height: number; data: Uint8Array }[];
+}
+
+/** WebGL's S3TC rule: level 0 a multiple of 4 on each side, every other level 1, 2 or a multiple of 4. */
+function blockAligned(width: number, height: number): boolean {
+  const ok = (n: number): boolean => n <= 2 || n % 4 === 0;
+  if (width % 4 !== 0 || height % 4 !== 0) return false;
+  for (let w = width, h = height; w > 1 || h > 1; w = Math.max(1, w >> 1), h = Math.max(1, h >> 1)) if (!ok(w) || !ok(h)) return false;
+  return true;
+}
+
+const S3TC = {
+  bc1: { linear: 0x83f0, srgb: 0x8c4c }, // COMPRESSED_(S)RGB_S3TC_DXT1_EXT
+  bc3: { linear: 0x83f3, srgb: 0x8c4f }, // COMPRESSED_(SRGB_ALPHA|RGBA)_S3TC_DXT5_EXT
+} as const;
 
 const WRAP: Record<Wrap, number> = { repeat: 0x2901, clamp: 0x812f, mirror: 0x8370 };
 
 /**
- * A 2D RGBA8 texture. Images are uploaded as stored, top row first; valo's shaders sample
+ * A 2D texture, RGBA8 or (with `compress`) S3TC blocks. Images are uploaded as stored, top row first; valo's shaders sample
  * at (u, 1 - v) so UVs keep the FBX/OpenGL convention without flipping pixels (which
  * WebGL cannot do for ImageBitmap uploads anyway).
  */
@@ -39,6 +68,9 @@ export class Texture implements GLResource {
   width = 0;
   height = 0;
   private source: ImageSource;
+  private blocks: Blocks | null = null;
+  /** Whether the texture is on the GPU compressed, as asked and as the device allowed. */
+  compressed = false;
 
   constructor(
     private readonly ctx: GLContext,
@@ -52,6 +84,7 @@ export class Texture implements GLResource {
 
   /** Bytes on the GPU, mip chain included. */
   get byteLength(): number {
+    if (this.compressed && this.blocks) return this.blocks.levels.reduce((n, l) => n + l.data.length, 0);
     const base = this.width * this.height * 4;
     return this.options.mipmaps === false ? base : Math.round((base * 4) / 3);
   }
@@ -76,25 +109,33 @@ export class Texture implements GLResource {
     state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
     state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
     state.pixelStore(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
-    const internal = (o.colorSpace ?? 'srgb') === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8;
+    const colorSpace = o.colorSpace ?? 'srgb';
+    const internal = colorSpace === 'srgb' ? gl.SRGB8_ALPHA8 : gl.RGBA8;
     const { width, height } = imageSize(this.source);
     this.width = width;
     this.height = height;
-    const s = this.source;
-    if (isRawImage(s)) {
-      gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, s.data);
-    } else {
-      gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, s as TexImageSource);
-    }
-    state.count();
     const mip = o.mipmaps ?? true;
-    const levels = o.mipLevels && this.source === o.source ? o.mipLevels : null;
-    if (mip && levels) {
-      for (const [i, l] of levels.entries()) gl.texImage2D(gl.TEXTURE_2D, i + 1, internal, l.width, l.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, l.data);
+    const caps = this.ctx.caps;
+    this.compressed = o.compress === true && (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) && blockAligned(width, height);
+    if (this.compressed) {
+      const b = (this.blocks ??= this.encode(mip));
+      for (const [i, l] of b.levels.entries()) {
+        gl.compressedTexImage2D(gl.TEXTURE_2D, i, S3TC[b.format][colorSpace], l.width, l.height, 0, l.data);
+        state.count();
+      }
+    } else {
+      const s = this.source;
+      if (isRawImage(s)) gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, s.data);
+      else gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, s as TexImageSource);
       state.count();
-    } else if (mip) {
-      gl.generateMipmap(gl.TEXTURE_2D);
-      state.count();
+      const levels = o.mipLevels && s === o.source ? o.mipLevels : null;
+      if (mip && levels) {
+        for (const [i, l] of levels.entries()) gl.texImage2D(gl.TEXTURE_2D, i + 1, internal, l.width, l.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, l.data);
+        state.count();
+      } else if (mip) {
+        gl.generateMipmap(gl.TEXTURE_2D);
+        state.count();
+      }
     }
     const min = o.minFilter ?? 'linear';
     const minEnum = mip ? (min === 'linear' ? gl.LINEAR_MIPMAP_LINEAR : gl.NEAREST_MIPMAP_NEAREST) : min === 'linear' ? gl.LINEAR : gl.NEAREST;
@@ -107,7 +148,19 @@ export class Texture implements GLResource {
     if (aniso !== null && mip && level > 1) gl.texParameterf(gl.TEXTURE_2D, aniso, level);
   }
 
+  /** Level 0 and, with mipmaps, the chain down to 1×1 (the .valo file's where it came with one), as blocks. */
+  private encode(mip: boolean): Blocks {
+    const base = toRawImage(this.source);
+    const colorSpace = this.options.colorSpace ?? 'srgb';
+    const given = this.options.mipLevels && this.source === this.options.source ? this.options.mipLevels : null;
+    const chain = mip ? (given ?? buildMipChain(base, colorSpace)) : [];
+    const format = blockFormatFor(base);
+    const levels = [base, ...chain].map((l) => ({ width: l.width, height: l.height, data: encodeBlocks(l, format) }));
+    return { format, levels };
+  }
+
   dispose(): void {
+    this.blocks = null;
     disposeTexture(this.ctx, this);
   }
 }

@@ -54,6 +54,14 @@ export interface RendererOptions extends ContextOptions {
    * rasterises in software: SwiftShader runs each instance as a draw of its own.
    */
   mergeInstances?: boolean | 'auto';
+  /**
+   * Store sRGB colour maps (diffuse, specular, emissive) S3TC-compressed where the device
+   * has the formats: BC1 takes an eighth of RGBA8's memory, BC3 (alpha that varies) a
+   * quarter. Lossy, about 36 dB PSNR on colour maps (README, "Textures"), and encoded on the
+   * CPU when the texture is first drawn, about 0.1 s a megapixel; normal, bump and opacity
+   * maps stay exact. Default false.
+   */
+  compressTextures?: boolean;
 }
 
 /** The last frame's real GL calls, plus what the draw list did. */
@@ -221,6 +229,7 @@ export class Renderer {
   frustumCulling: boolean;
   /** For textures uploaded from now on. */
   anisotropy: number;
+  private readonly compressTextures: boolean;
   wireframeColor: [number, number, number] = [0.05, 0.05, 0.05];
   wireframeWidth = 1.2;
   /** Counters of the last rendered frame. */
@@ -271,6 +280,7 @@ export class Renderer {
     this.flatVaryings = this.ctx.caps.softwareRasterizer;
     this.frustumCulling = options.frustumCulling ?? true;
     this.anisotropy = options.anisotropy ?? 1;
+    this.compressTextures = options.compressTextures ?? false;
     this.frameBuffer = this.track(new Buffer(this.ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
     this.batches = new InstanceBatches(
       this.ctx,
@@ -538,6 +548,7 @@ export class Renderer {
           wrapT: source.wrapT,
           name: source.name,
           anisotropy: this.anisotropy,
+          compress: this.compressTextures && source.colorSpace === 'srgb',
           ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}),
         }),
       );

@@ -14,6 +14,8 @@ export interface Figures {
   orbitMs: number;
   loadMs: number;
   gpuBytes: number;
+  /** valo's GPU bytes with `compressTextures` (colour maps as S3TC, lossy), the rest as above (valo only). */
+  gpuBytesCompressed?: number;
   drawCalls: number;
   stateChanges: number;
   longestTaskMs: number;
@@ -172,6 +174,7 @@ interface Opened {
   floor?: () => void;
   counted: () => { draws: number; state: number };
   gpuBytes: () => number;
+  gpuBytesCompressed?: () => number;
   close: () => void;
 }
 
@@ -253,6 +256,18 @@ async function openValo(bytes: ArrayBuffer, name: string, base: string, c: Bench
       return countCalls(gl, () => renderer.render(scene, camera));
     },
     gpuBytes: () => renderer.gpuBytes(),
+    // A second renderer of the same scene and view with compressTextures, made after the
+    // frames are timed: the memory figure of valo's lossy texture option.
+    gpuBytesCompressed: () => {
+      const other = canvas(c);
+      const lean = new Renderer(other, { mode: 'phong', antialias: false, compressTextures: true });
+      vec3.copy(camera.position, v.eye as [number, number, number]);
+      lean.render(scene, camera);
+      const n = lean.gpuBytes();
+      lean.ctx.gl.getExtension('WEBGL_lose_context')?.loseContext();
+      other.remove();
+      return n;
+    },
     close: () => {
       gl.getExtension('WEBGL_lose_context')?.loseContext();
       el.remove();
@@ -374,7 +389,7 @@ async function round(bytes: ArrayBuffer, file: string, base: string, c: BenchCon
       const counted = o.counted();
       return { frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbit), orbitFrames: orbit, loadMs: o.loadMs, gpuBytes: o.gpuBytes(), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs: o.longestTaskMs };
     };
-    return { valo: { ...figures(valo, vt, vo), floorMs: median(ft) }, three: figures(three, tt, to) };
+    return { valo: { ...figures(valo, vt, vo), floorMs: median(ft), gpuBytesCompressed: valo.gpuBytesCompressed!() }, three: figures(three, tt, to) };
   } finally {
     valo.close();
     three.close();
@@ -427,6 +442,7 @@ async function run(specs: SceneSpec[], c: BenchConfig) {
         loadMs: median(runs.map((x) => x.loadMs)), gpuBytes: last.gpuBytes, drawCalls: last.drawCalls, stateChanges: last.stateChanges,
         longestTaskMs: Math.max(...runs.map((x) => x.longestTaskMs)),
         ...(last.floorMs !== undefined ? { floorMs: median(runs.map((x) => x.floorMs!)) } : {}),
+        ...(last.gpuBytesCompressed !== undefined ? { gpuBytesCompressed: last.gpuBytesCompressed } : {}),
       };
     };
     scenes.push({ name: s.name, figures: merge(valo), three: merge(three) });

@@ -88,13 +88,16 @@ try {
   };
 
   const rows: string[] = ['| scene | figure | valo | three.js | ratio |', '|---|---|---|---|---|'];
-  const fmt = (k: keyof Figures, v: number | undefined) => (v === undefined ? '' : k === 'gpuBytes' ? `${(v / 1048576).toFixed(2)} MiB` : k.endsWith('Ms') ? `${v.toFixed(1)} ms` : String(Math.round(v)));
+  const fmt = (k: keyof Figures, v: number | undefined) => (v === undefined ? '' : k.startsWith('gpuBytes') ? (v < 1048576 ? `${(v / 1024).toFixed(1)} KiB` : `${(v / 1048576).toFixed(2)} MiB`) : k.endsWith('Ms') ? `${v.toFixed(1)} ms` : String(Math.round(v)));
   for (const s of report.scenes) {
     const f = s.figures;
     const t = s.three;
     for (const k of ['frameMs', 'orbitMs', 'loadMs', 'gpuBytes', 'drawCalls', 'stateChanges', 'longestTaskMs'] as const) {
       const extra = k === 'frameMs' ? ` (${f.frameMin.toFixed(1)}–${f.frameMax.toFixed(1)} | ${t.frameMin.toFixed(1)}–${t.frameMax.toFixed(1)})` : '';
       rows.push(`| ${s.name} | ${k}${extra} | ${fmt(k, f[k])} | ${fmt(k, t[k])} | ${t[k] ? (f[k] / t[k]).toFixed(2) : '–'} |`);
+      if (k === 'gpuBytes' && f.gpuBytesCompressed !== undefined) {
+        rows.push(`| ${s.name} | gpuBytes with compressTextures (colour maps S3TC, lossy) | ${fmt(k, f.gpuBytesCompressed)} | ${fmt(k, t.gpuBytes)} | ${t.gpuBytes ? (f.gpuBytesCompressed / t.gpuBytes).toFixed(2) : '–'} |`);
+      }
     }
     rows.push(`| ${s.name} | floorMs (bare loop; ratio is valo / floor) | ${fmt('frameMs', f.frameMs)} | ${fmt('floorMs', f.floorMs)} | ${f.floorMs ? (f.frameMs / f.floorMs).toFixed(2) : '–'} |`);
   }
@@ -147,5 +150,5 @@ async function tessellationSection(page: import('playwright').Page) {
 }
 
 function pick(f: Figures) {
-  return { frameMs: f.frameMs, frameMin: f.frameMin, frameMax: f.frameMax, orbitMs: f.orbitMs, loadMs: f.loadMs, gpuBytes: f.gpuBytes, drawCalls: f.drawCalls, stateChanges: f.stateChanges, longestTaskMs: f.longestTaskMs, ...(f.floorMs !== undefined ? { floorMs: f.floorMs } : {}) };
+  return { frameMs: f.frameMs, frameMin: f.frameMin, frameMax: f.frameMax, orbitMs: f.orbitMs, loadMs: f.loadMs, gpuBytes: f.gpuBytes, drawCalls: f.drawCalls, stateChanges: f.stateChanges, longestTaskMs: f.longestTaskMs, ...(f.floorMs !== undefined ? { floorMs: f.floorMs } : {}), ...(f.gpuBytesCompressed !== undefined ? { gpuBytesCompressed: f.gpuBytesCompressed } : {}) };
 }

@@ -115,3 +115,25 @@ test('a context that comes back with fewer varyings gets programs made for it, a
     gl.getParameter = getParameter;
   }
 });
+
+test('compressed colour maps come back from a lost context, and take less memory', async () => {
+  const data = new Uint8Array(64 * 64 * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 13 + (i >> 8) * 7) % 256));
+  const map = new TextureSource({ width: 64, height: 64, data });
+  const scene = new Scene();
+  scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ maps: { diffuse: map } })]) }));
+  scene.add(new Node({ light: new PointLight(), position: [2, 2, 3] }));
+  const camera = new Camera({ position: [0, 0.5, 3.5], target: [0, 0, 0] });
+  const plain = new Renderer(makeCanvas(80, 60), { mode: 'phong' });
+  plain.render(scene, camera);
+  const canvas = makeCanvas(80, 60);
+  const renderer = new Renderer(canvas, { mode: 'phong', compressTextures: true });
+  renderer.render(scene, camera);
+  // RGBA8 with mips is 21,844 bytes; BC1 with mips 2,744.
+  expect(plain.gpuBytes() - renderer.gpuBytes()).toBe(21845 - 2744);
+  const before = hash(renderer.readPixels());
+  expect(before).not.toBe(hash(plain.readPixels()));
+  await loseAndRestore(canvas, renderer.ctx.gl);
+  renderer.render(scene, camera);
+  expect(hash(renderer.readPixels())).toBe(before);
+  expect(renderer.ctx.gl.getError()).toBe(renderer.ctx.gl.NO_ERROR);
+});

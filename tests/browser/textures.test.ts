@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { Buffer, Framebuffer, GLContext, Program, Texture, VertexArray, decodeImage, type ImageSource, type TextureOptions } from 'valo';
+import { Buffer, Framebuffer, GLContext, Program, Texture, VertexArray, blockByteLength, blockFormatFor, decodeImage, encodeBlocks, type ImageSource, type RawImage, type TextureOptions } from 'valo';
+import { decodeBlocks } from '../bc-decode';
 import { makeCanvas, pixel } from './helpers';
 import texturedVert from './fixtures/textured.vert?raw';
 import texturedFrag from './fixtures/textured.frag?raw';
@@ -140,5 +141,77 @@ describe('textures', () => {
     const asked = drawTexture({ width: 4, height: 4, data: new Uint8Array(64) }, 1, { anisotropy: 64 }, ctx).texture;
     ctx.state.bindTexture(0, gl.TEXTURE_2D, asked.handle);
     expect(gl.getTexParameter(gl.TEXTURE_2D, ctx.anisotropyEnum!)).toBe(ctx.caps.maxAnisotropy);
+  });
+});
+
+/** 64×64 of smooth colours and, with `alpha`, an alpha ramp: every block holds many colours. */
+function colourful(alpha = false): RawImage {
+  const n = 64;
+  const data = new Uint8Array(n * n * 4);
+  for (let y = 0; y < n; y++)
+    for (let x = 0; x < n; x++)
+      data.set([128 + 120 * Math.sin(x / 5), 128 + 120 * Math.cos(y / 7), (x * y) % 256, alpha ? 255 - x * 3 : 255], (y * n + x) * 4);
+  return { width: n, height: n, data };
+}
+
+/** The drawn target as an image with the texture's top row first (drawTexture puts v = 0 at the bottom). */
+function asTexture(img: Uint8Array, size: number): Uint8Array {
+  const out = new Uint8Array(img.length);
+  for (let y = 0; y < size; y++) out.set(img.subarray(y * size * 4, (y + 1) * size * 4), (size - 1 - y) * size * 4);
+  return out;
+}
+
+const largest = (a: ArrayLike<number>, b: ArrayLike<number>) => {
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i]! - b[i]!));
+  return m;
+};
+
+describe('compressed textures (S3TC)', () => {
+  const texels = { minFilter: 'nearest', magFilter: 'nearest', mipmaps: false } as const;
+
+  test('the GPU decodes valo\'s BC1 and BC3 blocks as the specification does', () => {
+    for (const alpha of [false, true]) {
+      const img = colourful(alpha);
+      const format = alpha ? 'bc3' : 'bc1';
+      expect(blockFormatFor(img)).toBe(format);
+      const { img: drawn, texture } = drawTexture(img, 64, { ...texels, compress: true });
+      expect(texture.compressed).toBe(true);
+      expect(texture.byteLength).toBe(blockByteLength(64, 64, format));
+      const reference = decodeBlocks(encodeBlocks(img, format), 64, 64, format);
+      // Decoders may round the thirds (and sevenths) either way.
+      expect(largest(asTexture(drawn, 64), reference.data)).toBeLessThanOrEqual(1);
+    }
+  });
+
+  test('sRGB maps take the sRGB formats: the same as the decoded blocks uploaded as SRGB8_ALPHA8', () => {
+    const img = colourful();
+    const compressed = drawTexture(img, 64, { ...texels, colorSpace: 'srgb', compress: true });
+    expect(compressed.texture.compressed).toBe(true);
+    const decoded = decodeBlocks(encodeBlocks(img, 'bc1'), 64, 64, 'bc1');
+    const plain = drawTexture(decoded, 64, { ...texels, colorSpace: 'srgb' }).img;
+    expect(largest(compressed.img, plain)).toBeLessThanOrEqual(2);
+  });
+
+  test('the mip chain is compressed too, and minifies like the RGBA8 one', () => {
+    // A ramp, whose colours lie on one line at every level, as BC1 stores a block.
+    const img: RawImage = { width: 64, height: 64, data: new Uint8Array(64 * 64 * 4) };
+    for (let i = 0; i < 64 * 64; i++) img.data.set([(i % 64) * 4, 100, 200 - (i % 64) * 2, 255], i * 4);
+    const compressed = drawTexture(img, 3, { compress: true });
+    // 64² down to 1², each level at least one 8-byte block.
+    expect(compressed.texture.byteLength).toBe(2048 + 512 + 128 + 32 + 8 + 8 + 8);
+    expect(compressed.ctx.gl.getError()).toBe(compressed.ctx.gl.NO_ERROR);
+    const plain = drawTexture(img, 3, {}).img;
+    expect(largest(compressed.img, plain)).toBeLessThanOrEqual(8);
+  });
+
+  test('sizes S3TC cannot take stay RGBA8', () => {
+    const odd = { width: 6, height: 6, data: new Uint8Array(6 * 6 * 4).fill(90) };
+    const { texture, img } = drawTexture(odd, 2, { ...texels, compress: true });
+    expect(texture.compressed).toBe(false);
+    expect(texture.byteLength).toBe(6 * 6 * 4);
+    expect(pixel(img, 2, 0, 0)).toEqual([90, 90, 90, 90]);
+    // 12 halves to 6, which WebGL's S3TC rule refuses for a mip level.
+    expect(drawTexture({ width: 12, height: 12, data: new Uint8Array(12 * 12 * 4) }, 2, { compress: true }).texture.compressed).toBe(false);
   });
 });

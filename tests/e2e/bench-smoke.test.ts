@@ -19,6 +19,8 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
       for (const k of ['frameMs', 'orbitMs', 'loadMs', 'gpuBytes', 'drawCalls', 'longestTaskMs']) expect(side[k], k).toBeGreaterThanOrEqual(0);
     }
     expect(s.figures.floorMs).toBeGreaterThan(0);
+    // The crate's 64×64 map as BC1: 21,845 bytes as RGBA8 with mips, 2,744 compressed.
+    expect(s.figures.gpuBytes - s.figures.gpuBytesCompressed).toBe(21845 - 2744);
     // valo draws each material once per mesh; three.js draws each group.
     expect(s.figures.drawCalls).toBeLessThanOrEqual(s.three.drawCalls);
   }

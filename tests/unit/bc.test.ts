@@ -1,0 +1,107 @@
+// BC1/BC3 compression (src/gl/bc.ts): the block layout against a decoder written from the
+// EXT_texture_compression_s3tc specification (tests/bc-decode.ts), and the error on the default scene's crate
+// and on the corpus's colour maps. tests/browser/texture-compression.test.ts checks the
+// same blocks as a GPU decodes them.
+import { existsSync, readFileSync } from 'node:fs';
+import { describe, expect, test } from 'vitest';
+import { blockByteLength, blockFormatFor, encodeBlocks } from '../../src/gl/bc.ts';
+import type { RawImage } from '../../src/gl/tga.ts';
+import { decodeBlocks, rgb565 } from '../bc-decode.ts';
+import { decodeTGA } from '../../src/gl/tga.ts';
+import { decodeImageNode } from '../../src/cli/node-images.ts';
+import { crateTGA } from '../../scripts/default-scene.ts';
+
+/** Peak signal-to-noise ratio over RGB (and alpha where asked), with the largest channel error. */
+function error(a: RawImage, b: RawImage, alpha = false): { psnr: number; max: number } {
+  let sum = 0, n = 0, max = 0;
+  for (let i = 0; i < a.data.length; i++) {
+    if (!alpha && (i & 3) === 3) continue;
+    const d = a.data[i]! - b.data[i]!;
+    sum += d * d;
+    n++;
+    max = Math.max(max, Math.abs(d));
+  }
+  const mse = sum / n;
+  return { psnr: mse === 0 ? Infinity : 10 * Math.log10((255 * 255) / mse), max };
+}
+
+const roundTrip = (img: RawImage, format = blockFormatFor(img)) => decodeBlocks(encodeBlocks(img, format), img.width, img.height, format);
+
+describe('BC1 and BC3 encoding', () => {
+  test('sizes: 8 or 16 bytes a 4×4 block, partial blocks whole', () => {
+    expect(blockByteLength(64, 64, 'bc1')).toBe(2048);
+    expect(blockByteLength(2, 1, 'bc1')).toBe(8);
+    expect(blockByteLength(5, 4, 'bc3')).toBe(32);
+    const img = { width: 6, height: 3, data: new Uint8Array(6 * 3 * 4).fill(200) };
+    expect(encodeBlocks(img, 'bc1').length).toBe(16);
+  });
+
+  test('flat blocks come back within 1 of their colour, at any colour', () => {
+    let worst = 0;
+    for (let v = 0; v < 256; v += 5) {
+      const c = [v, (v * 7) % 256, 255 - v];
+      const img = { width: 4, height: 4, data: new Uint8Array(64).map((_, i) => ((i & 3) === 3 ? 255 : c[i & 3]!)) };
+      worst = Math.max(worst, error(img, roundTrip(img)).max);
+    }
+    expect(worst).toBeLessThanOrEqual(1);
+  });
+
+  test('two-colour blocks are exact where the colours are 565 colours', () => {
+    const a = rgb565(0xf800 | (20 << 5) | 3), b = rgb565((3 << 11) | (50 << 5) | 28);
+    const data = new Uint8Array(64);
+    for (let i = 0; i < 16; i++) data.set([...(i % 3 === 0 ? a : b), 255], i * 4);
+    const img = { width: 4, height: 4, data };
+    expect(error(img, roundTrip(img)).max).toBe(0);
+  });
+
+  test('gradients, edge blocks and alpha', () => {
+    const w = 13, h = 7;
+    const data = new Uint8Array(w * h * 4);
+    // Colours on a line through RGB, as BC1 stores each block; alpha runs another way.
+    for (let y = 0; y < h; y++)
+      for (let x = 0; x < w; x++) {
+        const t = x * 13 + y * 5;
+        data.set([t, 40 + t / 2, 255 - t, 255 - x * 10 - y * 3], (y * w + x) * 4);
+      }
+    const img = { width: w, height: h, data };
+    expect(blockFormatFor(img)).toBe('bc3');
+    const e = error(img, roundTrip(img), true);
+    // Four steps over each block's span of 54: off by up to about a sixth of it.
+    expect(e.psnr).toBeGreaterThan(35);
+    expect(e.max).toBeLessThanOrEqual(12);
+    // Opaque images take BC1; alpha that varies takes BC3, whose alpha is within half a step of 1/7.
+    expect(blockFormatFor({ width: 1, height: 1, data: Uint8Array.of(1, 2, 3, 255) })).toBe('bc1');
+    const back = roundTrip(img);
+    for (let i = 3; i < data.length; i += 4) expect(Math.abs(back.data[i]! - data[i]!)).toBeLessThanOrEqual(Math.ceil(255 / 14));
+  });
+
+  test('the default scene\'s crate: error stated in the README', () => {
+    const crate = decodeTGA(crateTGA());
+    const e = error(crate, roundTrip(crate));
+    console.log(`bc1: crate 64x64, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}`);
+    expect(e.psnr).toBeGreaterThan(34);
+  });
+
+  const corpus = '../shared/corpus';
+  test.skipIf(!existsSync(corpus))('corpus colour maps: PSNR and speed', async () => {
+    const files = [
+      'ufbx/images/barbarian.png',
+      'ufbx/images/maze.png',
+      'ufbx/textures/marvelous_quad_diffuse_100-1.png',
+      'threejs-via-cx20/warrior/100820_kl_npc_d_512.png',
+      'threejs-via-cx20/archer/ArcherRi01.png',
+      'threejs-via-cx20/monkey.fbm/UVTexture.png',
+    ];
+    for (const f of files) {
+      const img = await decodeImageNode(readFileSync(`${corpus}/${f}`), f);
+      const format = blockFormatFor(img);
+      const t0 = performance.now();
+      const blocks = encodeBlocks(img, format);
+      const ms = performance.now() - t0;
+      const e = error(img, decodeBlocks(blocks, img.width, img.height, format), format === 'bc3');
+      console.log(`${format}: ${f} ${img.width}x${img.height}, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}, ${((ms / (img.width * img.height)) * 1e6).toFixed(0)} ms a megapixel`);
+      // The maze (one-texel black lines over three colours) is the worst: about 27 dB.
+      expect(e.psnr).toBeGreaterThan(26);
+    }
+  });
+});
