@@ -30,6 +30,8 @@ add_library(valo_core
   src/gl/framebuffer.cpp
   src/gl/state.cpp
   src/gl/texture.cpp
+  src/gl/bc.cpp
+  src/gl/mipmaps.cpp
   src/gl/image.cpp
   src/scene/math.cpp
   src/scene/bounds.cpp
@@ -60,7 +62,7 @@ target_link_libraries(valo-native PRIVATE valo_core SDL2::SDL2)
 
 enable_testing()
 add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp tests/draw_test.cpp tests/state_test.cpp
-  tests/scene_test.cpp tests/valo_file_test.cpp tests/renderer_test.cpp)
+  tests/scene_test.cpp tests/valo_file_test.cpp tests/renderer_test.cpp tests/bc_test.cpp)
 target_link_libraries(valo_tests PRIVATE valo_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(valo_tests PRIVATE VALO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/../tests/browser/fixtures" VALO_PUBLIC="${CMAKE_CURRENT_SOURCE_DIR}/../public")
 include(GoogleTest)

@@ -33,8 +33,10 @@ if (size) {
 let viewer: Viewer;
 try {
   // ?core=wasm: the C++ twin draws the canvas; the TS core then renders nowhere visible.
-  const wasm = params.get('core') === 'wasm' ? await (await import('./wasm-core')).WasmCore.create(canvas) : undefined;
-  viewer = new Viewer(canvas, wasm ? { wasm, renderCanvas: document.createElement('canvas') } : {});
+  // ?compressTextures=1: colour maps as S3TC blocks (lossy), in whichever core draws.
+  const compressTextures = params.get('compressTextures') === '1';
+  const wasm = params.get('core') === 'wasm' ? await (await import('./wasm-core')).WasmCore.create(canvas, { compressTextures }) : undefined;
+  viewer = new Viewer(canvas, wasm ? { wasm, renderCanvas: document.createElement('canvas'), compressTextures } : { compressTextures });
   document.body.dataset.core = viewer.core;
   $('core').textContent = viewer.core === 'wasm' ? 'C++ core (wasm)' : 'TS core';
 } catch (e) {

@@ -58,10 +58,10 @@ export class Viewer {
 
   constructor(
     readonly canvas: HTMLCanvasElement,
-    o: { wasm?: WasmCore; renderCanvas?: HTMLCanvasElement } = {},
+    o: { wasm?: WasmCore; renderCanvas?: HTMLCanvasElement; compressTextures?: boolean } = {},
   ) {
     this.wasm = o.wasm ?? null;
-    this.renderer = new Renderer(o.renderCanvas ?? canvas, { preserveDrawingBuffer: true, antialias: false });
+    this.renderer = new Renderer(o.renderCanvas ?? canvas, { preserveDrawingBuffer: true, antialias: false, compressTextures: o.compressTextures ?? false });
     this.orbit = new OrbitControls(this.camera, canvas, { keyTarget: window });
     this.fly = new FlyControls(this.camera, canvas, { keyTarget: window });
     this.fly.enabled = false;

@@ -26,7 +26,7 @@ export class WasmCore {
   private constructor(private readonly m: ValoNativeModule) {}
 
   /** Loads the module and makes its WebGL2 context on `canvas` (which must have an id). */
-  static async create(canvas: HTMLCanvasElement): Promise<WasmCore> {
+  static async create(canvas: HTMLCanvasElement, o: { compressTextures?: boolean } = {}): Promise<WasmCore> {
     const url = new URL('/wasm/valo-native.js', location.href).href;
     let factory: (o?: object) => Promise<ValoNativeModule>;
     try {
@@ -36,7 +36,7 @@ export class WasmCore {
     }
     const m = await factory();
     const core = new WasmCore(m);
-    if (m.ccall('valo_create', 'number', ['string'], [`#${canvas.id}`]) !== 0) throw core.error('WASM_CONTEXT');
+    if (m.ccall('valo_create', 'number', ['string', 'number'], [`#${canvas.id}`, o.compressTextures ? 1 : 0]) !== 0) throw core.error('WASM_CONTEXT');
     return core;
   }
 

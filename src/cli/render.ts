@@ -17,6 +17,8 @@ export interface RenderOptions {
   mode?: string;
   background?: string;
   grid?: boolean;
+  /** Colour maps as S3TC blocks (RendererOptions.compressTextures). */
+  compressTextures?: boolean;
   /** Stage files (.vert, .tesc, .tese, .geom, .frag) linked in place of the mode's shaders. */
   shaders?: string[];
   /** `wasm` draws with the C++ twin's web build (npm run build:wasm) instead of the TS core. */
@@ -95,6 +97,7 @@ export async function render(o: RenderOptions): Promise<void> {
     if (o.camera) q.set('camera', o.camera);
     if (o.mode) q.set('mode', o.mode);
     if (o.background) q.set('background', o.background);
+    if (o.compressTextures) q.set('compressTextures', '1');
     if (o.core === 'wasm') q.set('core', 'wasm');
     (o.shaders ?? []).forEach((f, i) => q.append('shader', `/__valo/shaders/${i}/${encodeURIComponent(f.split(/[\\/]/).pop()!)}`));
     await page.goto(`${server.url}?${q}`);

@@ -10,6 +10,7 @@ const HELP = `valo: a real-time renderer for FBX scenes
 Usage:
   valo render <file.fbx…> -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]
               [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid] [--core ts|wasm]
+              [--compress-textures]   colour maps as S3TC blocks (lossy; see the README)
               [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   your own stage files in place of the mode's
       Renders the files (textures beside them are found) through the viewer in headless
       Chromium. Without --camera the scene is framed as the viewer frames it.
@@ -43,7 +44,7 @@ async function main(argv: string[]): Promise<number> {
   if (command === 'render') {
     const { positional, flags } = parseArgs(
       rest,
-      { '-o': 'value', '--size': 'value', '--camera': 'value', '--mode': 'value', '--background': 'value', '--grid': 'flag', '--core': 'value', '--shaders': 'value', '--help': 'flag' },
+      { '-o': 'value', '--size': 'value', '--camera': 'value', '--mode': 'value', '--background': 'value', '--grid': 'flag', '--compress-textures': 'flag', '--core': 'value', '--shaders': 'value', '--help': 'flag' },
       { '--out': '-o', '--output': '-o' },
     );
     if (flags.has('--help')) return (console.log(HELP), 0);
@@ -83,6 +84,7 @@ async function main(argv: string[]): Promise<number> {
         ...(shaderFiles.length ? { shaders: shaderFiles } : {}),
         ...(typeof background === 'string' ? { background: background.startsWith('#') ? background : `#${background}` } : {}),
         grid: flags.has('--grid'),
+        compressTextures: flags.has('--compress-textures'),
         core,
       });
     } catch (e) {

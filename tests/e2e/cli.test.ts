@@ -55,6 +55,24 @@ describe('valo command line', () => {
     expect(b.stderr).toMatch(/^valo: broken\.fbx: this is not an FBX file/);
   }, 180_000);
 
+  test('render --compress-textures draws the colour maps from S3TC blocks: only the crates change, a little', () => {
+    const plain = join(tmp, 'plain-bc.png');
+    const out = join(tmp, 'compressed.png');
+    expect(valo('render', DEFAULT, '-o', plain, '--size', '320x240').status).toBe(0);
+    const r = valo('render', DEFAULT, '-o', out, '--size', '320x240', '--compress-textures');
+    expect(r.status, r.stderr).toBe(0);
+    const [a, b] = [PNG.sync.read(readFileSync(plain)), PNG.sync.read(readFileSync(out))];
+    let differ = 0, largest = 0;
+    for (let i = 0; i < a.data.length; i++) {
+      const d = Math.abs(a.data[i]! - b.data[i]!);
+      if (d) differ++;
+      largest = Math.max(largest, d);
+    }
+    expect(differ).toBeGreaterThan(0);
+    expect(differ).toBeLessThan(a.width * a.height * 0.1);
+    expect(largest).toBeLessThan(40);
+  });
+
   test('render --shaders links your stage files in place of the mode; their errors exit 1 at the file and line', () => {
     const S = 'shaders/stages';
     const plain = join(tmp, 'plain.png');

@@ -83,8 +83,8 @@ afterAll(async () => {
   process.stdout.write(lines.join('\n') + '\n');
 });
 
-async function renderInPage(c: SceneCase, mode: string, core: 'ts' | 'wasm'): Promise<Buffer> {
-  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
+async function renderInPage(c: SceneCase, mode: string, core: 'ts' | 'wasm', extra = ''): Promise<Buffer> {
+  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}${extra}`;
   const page = await h.open(q, WIDTH, HEIGHT);
   try {
     const state = await page.evaluate(() => [document.body.dataset.state, document.body.dataset.core, document.getElementById('error-message')?.textContent]);
@@ -150,6 +150,28 @@ describe('parity of the C++ twin with the TS core', () => {
       expect(problems, `images in ${failures}`).toEqual([]);
     }, 600_000);
   }
+
+  test('compressed colour maps (S3TC): the three cores encode and draw them alike', async () => {
+    const c = cases[0]!; // the default scene: the crate's 64×64 map
+    const reference = await renderInPage(c, 'phong', 'ts', '&compressTextures=1');
+    const plain = references.get('0/phong') ?? (await renderInPage(c, 'phong', 'ts'));
+    // The crates change, and nothing else.
+    const change = compareImages(PNG.sync.read(plain), PNG.sync.read(reference));
+    expect(change.identical).toBeLessThan(change.pixels);
+    expect(change.identical / change.pixels).toBeGreaterThan(0.9);
+    const out = join(work, 'compressed-native.png');
+    const ids = join(work, 'compressed-ids.png');
+    const r = run(NATIVE_RENDER, [c.valo, '-o', out, '--size', `${WIDTH}x${HEIGHT}`, '--camera', c.camera, '--mode', 'phong', '--compress-textures', '--triangle-ids', ids], 120_000);
+    expect(r.status, r.stderr).toBe(0);
+    const native = compareImages(PNG.sync.read(reference), PNG.sync.read(readFileSync(out)), PNG.sync.read(readFileSync(ids)));
+    rows.push({ scene: 'default scene, compressTextures', mode: 'phong', core: 'native', p: native });
+    expect(native.within1 / native.pixels).toBeGreaterThanOrEqual(NATIVE_WITHIN1);
+    expect(native.offEdge).toBe(0);
+    const wasm = compareImages(PNG.sync.read(reference), PNG.sync.read(await renderInPage(c, 'phong', 'wasm', '&compressTextures=1')));
+    rows.push({ scene: 'default scene, compressTextures', mode: 'phong', core: 'wasm', p: wasm });
+    expect(wasm.identical / wasm.pixels).toBeGreaterThanOrEqual(WASM_IDENTICAL);
+    expect(wasm.maxDiff).toBeLessThanOrEqual(1);
+  }, 180_000);
 
   test('the wasm core follows the page: file lights off and a brighter ambient change both cores alike', async () => {
     const c = cases[0]!;

@@ -8,6 +8,7 @@ import { blockByteLength, blockFormatFor, encodeBlocks } from '../../src/gl/bc.t
 import type { RawImage } from '../../src/gl/tga.ts';
 import { decodeBlocks, rgb565 } from '../bc-decode.ts';
 import { decodeTGA } from '../../src/gl/tga.ts';
+import { buildMipChain } from '../../src/gl/mipmaps.ts';
 import { decodeImageNode } from '../../src/cli/node-images.ts';
 import { crateTGA } from '../../scripts/default-scene.ts';
 
@@ -24,6 +25,17 @@ function error(a: RawImage, b: RawImage, alpha = false): { psnr: number; max: nu
   const mse = sum / n;
   return { psnr: mse === 0 ? Infinity : 10 * Math.log10((255 * 255) / mse), max };
 }
+
+/** 37×21 RGBA from integer arithmetic alone, made alike in native/tests/bc_test.cpp. */
+function twinPattern(): RawImage {
+  const w = 37, h = 21;
+  const data = new Uint8Array(w * h * 4);
+  for (let y = 0; y < h; y++)
+    for (let x = 0; x < w; x++) data.set([(x * 7 + y * 3) % 256, (x * x + y * 11) % 256, (x * y * 5) % 256, (255 - x * 6 + y) % 256], (y * w + x) * 4);
+  return { width: w, height: h, data };
+}
+const CRATE_DIGESTS = 'fed6b3ce 9ef709d2 fd0cbc57 457909fa 1d171b70 c81ba2d7 55d05c79';
+const PATTERN_DIGEST = '55842703';
 
 const roundTrip = (img: RawImage, format = blockFormatFor(img)) => decodeBlocks(encodeBlocks(img, format), img.width, img.height, format);
 
@@ -80,6 +92,18 @@ describe('BC1 and BC3 encoding', () => {
     const e = error(crate, roundTrip(crate));
     console.log(`bc1: crate 64x64, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}`);
     expect(e.psnr).toBeGreaterThan(34);
+  });
+
+  test('the digests native/tests/bc_test.cpp holds the C++ twin to: both cores write the same blocks', () => {
+    const fnv = (b: Uint8Array) => {
+      let h = 2166136261;
+      for (const x of b) h = Math.imul(h ^ x, 16777619);
+      return (h >>> 0).toString(16);
+    };
+    const crate = decodeTGA(crateTGA());
+    const crateDigests = [crate, ...buildMipChain(crate, 'srgb')].map((l) => fnv(encodeBlocks(l, 'bc1')));
+    expect(crateDigests.join(' ')).toBe(CRATE_DIGESTS);
+    expect(fnv(encodeBlocks(twinPattern(), 'bc3'))).toBe(PATTERN_DIGEST);
   });
 
   const corpus = '../shared/corpus';

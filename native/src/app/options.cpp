@@ -39,6 +39,7 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
       const long c = std::stol(v, nullptr, 16);
       o.background = std::array<float, 4>{((c >> 16) & 255) / 255.0f, ((c >> 8) & 255) / 255.0f, (c & 255) / 255.0f, 1.0f};
     } else if (a == "--grid") o.grid = true;
+    else if (a == "--compress-textures") o.compressTextures = true;
     else if (a == "--triangle-ids") o.triangleIds = value(i, a);
     else if (a == "--shaders") {
       const std::string v = value(i, a);

@@ -19,6 +19,8 @@ struct RenderOptions {
   std::string mode = "phong";
   std::optional<std::array<float, 4>> background;
   bool grid = false;
+  /** --compress-textures: colour maps as S3TC blocks (Renderer::compressTextures). */
+  bool compressTextures = false;
   /** --shaders a.vert,a.tesc,…: stage files that replace the render mode's mesh.vert + mesh.frag. */
   std::vector<std::string> shaders;
   /** valo-native-render: also write the coverage pass here. */

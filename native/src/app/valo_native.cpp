@@ -22,6 +22,7 @@ namespace {
 const char* kUsage =
     "usage: valo-native <file.fbx|file.valo>... [--size 1280x720] [--camera px,py,pz,tx,ty,tz,fov] [--mode phong|gouraud|...]\n"
     "                   [--background #rrggbb] [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag] [--frames N] [--screenshot out.png]\n"
+    "                   [--compress-textures]   colour maps as S3TC blocks (lossy)\n"
     "keys: left drag orbits, right/shift drag pans, wheel zooms, 1-7 modes, E edges, F fly (WASD Q/E), R reset, Esc quits\n";
 
 const char* const kModes[] = {"phong", "gouraud", "blinn", "unlit", "normals", "uv", "wireframe"};
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
     applyMode(renderer, o.mode);
     applyStages(renderer, o);
     if (o.background) renderer.background = *o.background;
+    renderer.compressTextures = o.compressTextures;
     Viewer viewer;
     viewer.fixed = o.camera;
     int width = o.width, height = o.height;

@@ -16,7 +16,8 @@ static const char* kUsage =
     "                          [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb]\n"
     "                          [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   stage files in place of the mode's shaders\n"
     "                                                 (the extension picks the stage; --mode still sets MODE)\n"
-    "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n";
+    "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n"
+    "                          [--compress-textures]   colour maps as S3TC blocks (lossy)\n";
 
 int main(int argc, char** argv) {
   using namespace valo;
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
     applyMode(renderer, o.mode);
     applyStages(renderer, o);
     if (o.background) renderer.background = *o.background;
+    renderer.compressTextures = o.compressTextures;
     Viewer viewer;
     viewer.fixed = o.camera;
     // Several files overlay at their own origins, as in the viewer.

@@ -44,7 +44,7 @@ int guarded(F&& f) {
 extern "C" {
 
 /** Makes a WebGL2 context on the canvas (a CSS selector) as the TS core makes its own. */
-EMSCRIPTEN_KEEPALIVE int valo_create(const char* canvas) {
+EMSCRIPTEN_KEEPALIVE int valo_create(const char* canvas, int compressTextures) {
   EmscriptenWebGLContextAttributes a;
   emscripten_webgl_init_context_attributes(&a);
   a.majorVersion = 2;
@@ -62,8 +62,9 @@ EMSCRIPTEN_KEEPALIVE int valo_create(const char* canvas) {
   }
   emscripten_webgl_make_context_current(core.context);
   emscripten_webgl_enable_extension(core.context, "EXT_texture_filter_anisotropic");
-  return guarded([] {
+  return guarded([compressTextures] {
     core.renderer = std::make_unique<valo::Renderer>("/shaders");
+    core.renderer->compressTextures = compressTextures != 0;
     core.viewer = std::make_unique<valo::Viewer>();
   });
 }

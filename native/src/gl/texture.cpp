@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "errors.h"
+#include "gl/bc.h"
+#include "gl/mipmaps.h"
 
 #ifdef __EMSCRIPTEN__
 #include <emscripten/html5.h>
@@ -21,6 +23,40 @@ GLint wrapEnum(Wrap w) {
     case Wrap::Repeat: break;
   }
   return GL_REPEAT;
+}
+
+// COMPRESSED_(S)RGB_S3TC_DXT1_EXT and COMPRESSED_(RGBA|SRGB_ALPHA)_S3TC_DXT5_EXT.
+constexpr GLenum kBc1[2] = {0x83F0, 0x8C4C};
+constexpr GLenum kBc3[2] = {0x83F3, 0x8C4F};
+
+struct S3tc {
+  bool linear = false;
+  bool srgb = false;
+};
+
+const S3tc& s3tc() {
+  static const S3tc value = [] {
+    S3tc v;
+#ifdef __EMSCRIPTEN__
+    const auto ctx = emscripten_webgl_get_current_context();
+    v.linear = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc");
+    v.srgb = v.linear && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc_srgb");
+#else
+    v.linear = epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
+    v.srgb = v.linear && (epoxy_has_gl_extension("GL_EXT_texture_sRGB") || epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc_srgb"));
+#endif
+    return v;
+  }();
+  return value;
+}
+
+/** WebGL's S3TC rule, kept on desktop too so both cores compress the same textures. */
+bool blockAligned(int width, int height) {
+  auto ok = [](int n) { return n <= 2 || n % 4 == 0; };
+  if (width % 4 != 0 || height % 4 != 0) return false;
+  for (int w = width, h = height; w > 1 || h > 1; w = std::max(1, w >> 1), h = std::max(1, h >> 1))
+    if (!ok(w) || !ok(h)) return false;
+  return true;
 }
 }  // namespace
 
@@ -57,8 +93,31 @@ Texture::Texture(const std::uint8_t* pixels, int width, int height, const std::v
   glBindTexture(GL_TEXTURE_2D, handle_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const GLint internal = o.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
-  glTexImage2D(GL_TEXTURE_2D, 0, internal, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-  if (o.mipmaps && !levels.empty()) {
+  const bool srgb = o.colorSpace == ColorSpace::Srgb;
+  compressed_ = o.compress && (srgb ? s3tc().srgb : s3tc().linear) && blockAligned(width, height);
+  if (compressed_) {
+    const BlockFormat format = blockFormatFor(pixels, width, height);
+    const GLenum glFormat = (format == BlockFormat::Bc1 ? kBc1 : kBc3)[srgb ? 1 : 0];
+    std::vector<std::vector<std::uint8_t>> built;
+    if (o.mipmaps && levels.empty()) built = buildMipChain(pixels, width, height, o.colorSpace);
+    const auto& chain = levels.empty() ? built : levels;
+    int w = width, h = height;
+    for (std::size_t i = 0; i <= (o.mipmaps ? chain.size() : 0); ++i) {
+      if (i > 0) {
+        w = std::max(1, w / 2);
+        h = std::max(1, h / 2);
+        if (chain[i - 1].size() != static_cast<size_t>(w) * h * 4) throw ValoError("TEXTURE_MIPS", o.name + ": mip level " + std::to_string(i) + " is not " + std::to_string(w) + "x" + std::to_string(h) + " RGBA8.");
+      }
+      const auto blocks = encodeBlocks(i == 0 ? pixels : chain[i - 1].data(), w, h, format);
+      glCompressedTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(i), glFormat, w, h, 0, static_cast<GLsizei>(blocks.size()), blocks.data());
+      bytes_ += blocks.size();
+    }
+  } else {
+    glTexImage2D(GL_TEXTURE_2D, 0, internal, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+  }
+  if (compressed_) {
+    // Every level is there.
+  } else if (o.mipmaps && !levels.empty()) {
     int w = width, h = height;
     for (size_t i = 0; i < levels.size(); ++i) {
       w = std::max(1, w / 2);
@@ -76,8 +135,10 @@ Texture::Texture(const std::uint8_t* pixels, int width, int height, const std::v
   const float level = std::min(o.anisotropy, maxAnisotropy());
   if (o.mipmaps && level > 1) glTexParameterf(GL_TEXTURE_2D, kAnisotropy, level);
   glBindTexture(GL_TEXTURE_2D, 0);
-  bytes_ = static_cast<std::size_t>(width) * height * 4;
-  if (o.mipmaps) bytes_ = bytes_ * 4 / 3;
+  if (!compressed_) {
+    bytes_ = static_cast<std::size_t>(width) * height * 4;
+    if (o.mipmaps) bytes_ = bytes_ * 4 / 3;
+  }
 }
 
 Texture::~Texture() {

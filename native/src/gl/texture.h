@@ -1,5 +1,5 @@
-// Mirrors src/gl/texture.ts: an RGBA8 image on the GPU, sRGB or linear, with mipmaps and
-// the device's full anisotropic filtering, as the TS core sets it up.
+// Mirrors src/gl/texture.ts: an RGBA8 image on the GPU, or S3TC blocks when asked, sRGB or
+// linear, with mipmaps and anisotropic filtering, as the TS core sets it up.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -20,6 +20,10 @@ struct TextureOptions {
   /** Up to the device's maximum; 1 (off) by default, as in the TS core: the extension leaves
    * its sample pattern to each implementation, so frames would differ between devices. */
   float anisotropy = 1;
+  /** S3TC blocks (gl/bc.h): BC1, or BC3 where alpha varies; lossy, so off by default. As in the
+   * TS core it needs the device's S3TC formats (sRGB ones for sRGB maps) and sides that are
+   * multiples of 4 with every mip level 1, 2 or a multiple of 4; otherwise RGBA8. */
+  bool compress = false;
   std::string name = "texture";
 };
 
@@ -36,13 +40,16 @@ class Texture {
   GLuint handle() const { return handle_; }
   int width() const { return width_; }
   int height() const { return height_; }
-  /** Bytes on the GPU, the mip chain included (4/3 of the base level). */
+  /** Bytes on the GPU, the mip chain included (4/3 of the base level as RGBA8). */
   std::size_t byteLength() const { return bytes_; }
+  /** On the GPU as S3TC blocks, as asked and as the device allowed. */
+  bool compressed() const { return compressed_; }
 
  private:
   GLuint handle_ = 0;
   int width_, height_;
   std::size_t bytes_ = 0;
+  bool compressed_ = false;
 };
 
 /** The largest anisotropy the context offers, or 0 without the extension. */

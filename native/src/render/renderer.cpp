@@ -286,6 +286,7 @@ Texture& Renderer::texture(const TextureSource& s) {
     o.wrapT = s.wrapT;
     o.name = s.name;
     o.anisotropy = anisotropy;
+    o.compress = compressTextures && s.colorSpace == ColorSpace::Srgb;
     slot = std::make_unique<Texture>(s.pixels.data(), s.width, s.height, s.mipLevels, o);
     state.reset();
   }

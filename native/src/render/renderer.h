@@ -51,6 +51,8 @@ class Renderer {
   bool frustumCulling = true;
   /** Anisotropic filtering for textures uploaded from now on; 1 (off) by default, as in the TS core. */
   float anisotropy = 1;
+  /** sRGB colour maps uploaded from now on as S3TC blocks where the device has them (compressTextures in the TS core); lossy, off by default. */
+  bool compressTextures = false;
   glm::vec3 wireframeColor{0.05f};
   /** Edge width in pixels. */
   float wireframeWidth = 1.2f;
