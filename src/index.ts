@@ -18,7 +18,7 @@ export {
 export { stageFromFileName, assembleSource, parseShaderLog, type ShaderFile, type AssembledSource } from './gl/shader-source.js';
 export { Buffer, type BufferKind, type BufferUsage, type BufferOptions } from './gl/buffer.js';
 export { VertexArray, type VertexLayout, type VertexAttribute, type AttributeType } from './gl/vertex-array.js';
-export { Texture, type TextureOptions, type Wrap, type Filter, type ColorSpace } from './gl/texture.js';
+export { Texture, canCompress, encodeTexture, type TextureOptions, type TextureBlocks, type Wrap, type Filter, type ColorSpace } from './gl/texture.js';
 export { decodeImage, sniffImageFormat, type ImageSource, type ImageFormat, type RawImage } from './gl/image.js';
 export { decodeTGA } from './gl/tga.js';
 export { Framebuffer, readPixels, type FramebufferOptions } from './gl/framebuffer.js';
@@ -61,7 +61,7 @@ export {
   type ReadValoResult,
 } from './format/valo-file.js';
 export { buildMipChain } from './gl/mipmaps.js';
-export { blockByteLength, blockFormatFor, encodeBlocks, type BlockFormat } from './gl/bc.js';
+export { blockByteLength, blockFormatFor, encodeBlocks, encodeBlocksAsync, type BlockFormat } from './gl/bc.js';
 export { generateDomain, tessellate, type TessDomain, type TessLevels, type TessMode, type TessOrder, type TessSpacing } from './stages/tessellator.js';
 export { StagePipeline, type StageDraw, type StageDrawStats } from './stages/pipeline.js';
 export { STAGE_EXAMPLES, type StageExample } from './stages/examples.js';

@@ -227,12 +227,11 @@ function alphaBlock(out: Uint8Array, o: number): void {
   out[o + 5] = hi & 255; out[o + 6] = (hi >> 8) & 255; out[o + 7] = (hi >> 16) & 255;
 }
 
-/** Compresses an RGBA8 image (top row first, as uploaded) to BC1 or BC3 blocks, row by row of blocks. */
-export function encodeBlocks(img: RawImage, format: BlockFormat): Uint8Array {
-  const bw = Math.ceil(img.width / 4), bh = Math.ceil(img.height / 4);
+/** Encodes rows of blocks [from, to) of `img` into `out`. */
+function encodeRows(img: RawImage, format: BlockFormat, out: Uint8Array, from: number, to: number): void {
+  const bw = Math.ceil(img.width / 4);
   const size = format === 'bc1' ? 8 : 16;
-  const out = new Uint8Array(bw * bh * size);
-  for (let by = 0; by < bh; by++)
+  for (let by = from; by < to; by++)
     for (let bx = 0; bx < bw; bx++) {
       gather(img, bx, by);
       const o = (by * bw + bx) * size;
@@ -241,5 +240,30 @@ export function encodeBlocks(img: RawImage, format: BlockFormat): Uint8Array {
         colourBlock(out, o + 8);
       } else colourBlock(out, o);
     }
+}
+
+/** Compresses an RGBA8 image (top row first, as uploaded) to BC1 or BC3 blocks, row by row of blocks. */
+export function encodeBlocks(img: RawImage, format: BlockFormat): Uint8Array {
+  const out = new Uint8Array(blockByteLength(img.width, img.height, format));
+  encodeRows(img, format, out, 0, Math.ceil(img.height / 4));
+  return out;
+}
+
+/**
+ * The same blocks, encoded in slices of about `sliceMs` with the page given a turn between
+ * them, so a large texture (about 0.1 s a megapixel) never holds it in one task.
+ */
+export async function encodeBlocksAsync(img: RawImage, format: BlockFormat, sliceMs = 8): Promise<Uint8Array> {
+  const out = new Uint8Array(blockByteLength(img.width, img.height, format));
+  const rows = Math.ceil(img.height / 4);
+  for (let from = 0; from < rows; ) {
+    const t0 = performance.now();
+    // At least one row of blocks a slice, however short the slice.
+    do {
+      encodeRows(img, format, out, from, from + 1);
+      from++;
+    } while (from < rows && performance.now() - t0 < sliceMs);
+    if (from < rows) await new Promise((r) => setTimeout(r, 0));
+  }
   return out;
 }

@@ -1,7 +1,7 @@
 import type { GLContext, GLResource } from './context.js';
 import type { RawImage } from './tga.js';
 import { downscaleRaw, imageSize, isRawImage, toRawImage, type ImageSource } from './image.js';
-import { blockFormatFor, encodeBlocks } from './bc.js';
+import { blockFormatFor, encodeBlocks, encodeBlocksAsync, type BlockFormat } from './bc.js';
 import { buildMipChain } from './mipmaps.js';
 
 export type Wrap = 'repeat' | 'clamp' | 'mirror';
@@ -33,13 +33,40 @@ export interface TextureOptions {
    * of 4; otherwise the texture stays RGBA8. The mip chain is built on the CPU (mipmaps.ts).
    */
   compress?: boolean;
+  /** The blocks `compress` uploads, encoded beforehand (`encodeTexture`); made here otherwise. */
+  blocks?: TextureBlocks;
   name?: string;
 }
 
-/** A compressed texture's levels, kept so a lost context gets them back without encoding again. */
-interface Blocks {
-  format: 'bc1' | 'bc3';
+/** A compressed texture's levels, level 0 first. The texture keeps them, so a lost context gets them back without encoding again. */
+export interface TextureBlocks {
+  format: BlockFormat;
   levels: { width: number; height: number; data: Uint8Array }[];
+}
+
+/** Whether `compress` can apply: the device has the formats and the sizes suit WebGL's S3TC rule. */
+export function canCompress(caps: { s3tc: boolean; s3tcSrgb: boolean }, source: ImageSource, colorSpace: ColorSpace): boolean {
+  const { width, height } = imageSize(source);
+  return (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) && blockAligned(width, height);
+}
+
+/** The levels to encode: level 0 and, with mipmaps, the given chain or one built on the CPU. */
+function levelsOf(source: ImageSource, o: { colorSpace?: ColorSpace; mipmaps?: boolean; mipLevels?: readonly RawImage[] }): RawImage[] {
+  const base = toRawImage(source);
+  const chain = (o.mipmaps ?? true) ? (o.mipLevels ?? buildMipChain(base, o.colorSpace ?? 'srgb')) : [];
+  return [base, ...chain];
+}
+
+/**
+ * A texture's S3TC blocks, encoded a slice at a time so the page is never held
+ * (Renderer.prepare does this for `compressTextures`); hand them to `TextureOptions.blocks`.
+ */
+export async function encodeTexture(source: ImageSource, o: { colorSpace?: ColorSpace; mipmaps?: boolean; mipLevels?: readonly RawImage[] } = {}): Promise<TextureBlocks> {
+  const levels = levelsOf(source, o);
+  const format = blockFormatFor(levels[0]!);
+  const out: TextureBlocks['levels'] = [];
+  for (const l of levels) out.push({ width: l.width, height: l.height, data: await encodeBlocksAsync(l, format) });
+  return { format, levels: out };
 }
 
 /** WebGL's S3TC rule: level 0 a multiple of 4 on each side, every other level 1, 2 or a multiple of 4. */
@@ -68,7 +95,7 @@ export class Texture implements GLResource {
   width = 0;
   height = 0;
   private source: ImageSource;
-  private blocks: Blocks | null = null;
+  private blocks: TextureBlocks | null;
   /** Whether the texture is on the GPU compressed, as asked and as the device allowed. */
   compressed = false;
 
@@ -76,8 +103,12 @@ export class Texture implements GLResource {
     private readonly ctx: GLContext,
     options: TextureOptions,
   ) {
-    this.options = { ...options };
+    const { blocks, ...rest } = options;
+    this.options = rest;
     this.source = this.fitToDevice(options.source);
+    // Blocks made for another size than the one uploaded (a downscaled image) are not used.
+    const size = imageSize(this.source);
+    this.blocks = blocks && blocks.levels[0]?.width === size.width && blocks.levels[0].height === size.height ? blocks : null;
     ctx.track(this);
     this.restore();
   }
@@ -116,7 +147,7 @@ export class Texture implements GLResource {
     this.height = height;
     const mip = o.mipmaps ?? true;
     const caps = this.ctx.caps;
-    this.compressed = o.compress === true && (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) && blockAligned(width, height);
+    this.compressed = o.compress === true && canCompress(caps, this.source, colorSpace);
     if (this.compressed) {
       const b = (this.blocks ??= this.encode(mip));
       for (const [i, l] of b.levels.entries()) {
@@ -149,14 +180,12 @@ export class Texture implements GLResource {
   }
 
   /** Level 0 and, with mipmaps, the chain down to 1×1 (the .valo file's where it came with one), as blocks. */
-  private encode(mip: boolean): Blocks {
-    const base = toRawImage(this.source);
-    const colorSpace = this.options.colorSpace ?? 'srgb';
-    const given = this.options.mipLevels && this.source === this.options.source ? this.options.mipLevels : null;
-    const chain = mip ? (given ?? buildMipChain(base, colorSpace)) : [];
-    const format = blockFormatFor(base);
-    const levels = [base, ...chain].map((l) => ({ width: l.width, height: l.height, data: encodeBlocks(l, format) }));
-    return { format, levels };
+  private encode(mip: boolean): TextureBlocks {
+    const o = this.options;
+    const given = o.mipLevels && this.source === o.source ? o.mipLevels : undefined;
+    const levels = levelsOf(this.source, { mipmaps: mip, ...(o.colorSpace ? { colorSpace: o.colorSpace } : {}), ...(given ? { mipLevels: given } : {}) });
+    const format = blockFormatFor(levels[0]!);
+    return { format, levels: levels.map((l) => ({ width: l.width, height: l.height, data: encodeBlocks(l, format) })) };
   }
 
   dispose(): void {

@@ -5,7 +5,7 @@ import { GLContext, type CanvasLike, type ContextOptions } from '../gl/context.j
 import { readPixels, type Framebuffer } from '../gl/framebuffer.js';
 import { Program } from '../gl/program.js';
 import { createStats, resetStats, type GLStats } from '../gl/stats.js';
-import { Texture } from '../gl/texture.js';
+import { Texture, canCompress, encodeTexture, type TextureBlocks } from '../gl/texture.js';
 import { VertexArray } from '../gl/vertex-array.js';
 import { emptyBounds, transformBounds } from '../scene/bounds.js';
 import type { Camera } from '../scene/camera.js';
@@ -248,6 +248,8 @@ export class Renderer {
   private heightMap: Texture | null = null;
   private geometries = new WeakMap<Geometry, GpuGeometry>();
   private textures = new WeakMap<TextureSource, Texture>();
+  /** Colour maps' S3TC blocks that prepare() encoded ahead of their first draw (compressTextures). */
+  private encoded = new WeakMap<TextureSource, TextureBlocks>();
   private frameData = new Float32Array(FRAME_FLOATS);
   private frameBuffer: Buffer;
   private nextGeometryId = 1;
@@ -549,10 +551,12 @@ export class Renderer {
           name: source.name,
           anisotropy: this.anisotropy,
           compress: this.compressTextures && source.colorSpace === 'srgb',
+          ...(this.encoded.has(source) ? { blocks: this.encoded.get(source)! } : {}),
           ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}),
         }),
       );
       this.textures.set(source, t);
+      this.encoded.delete(source);
     }
     return t;
   }
@@ -660,12 +664,30 @@ export class Renderer {
     // scene, and culling that scene took 8-10 ms), then merged copies.
     this.cullOnCPU([...items, ...transparent], camera, width, height, target);
     await turn();
+    // Colour maps to compress, a slice at a time, rather than all at once in the first render.
+    await this.encodeMaps(scene);
+    if (this.ctx.isLost) return;
     await Promise.all(fresh.map((p) => p.ready()));
     for (const p of fresh) this.finish(p);
     await turn();
     if (this.ctx.isLost) return;
     for (const item of items) {
       if (item.instances && item.merge) this.merged.prepare(instanceKey(item), item.mesh.geometry, item.gpu.vertices, item.submesh, item.instances, this.mergeViewOf(item));
+    }
+  }
+
+  /** Encodes the S3TC blocks of the scene's colour maps that are not on the GPU yet (compressTextures). */
+  private async encodeMaps(scene: Scene): Promise<void> {
+    if (!this.compressTextures) return;
+    const pending = new Set<TextureSource>();
+    scene.traverse((n) => {
+      for (const m of n.mesh?.materials ?? [])
+        for (const source of Object.values(m.maps)) {
+          if (source && source.colorSpace === 'srgb' && !this.textures.has(source) && !this.encoded.has(source) && canCompress(this.ctx.caps, source.image, 'srgb')) pending.add(source);
+        }
+    });
+    for (const source of pending) {
+      this.encoded.set(source, await encodeTexture(source.image, { colorSpace: 'srgb', ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}) }));
     }
   }
 
@@ -851,5 +873,6 @@ export class Renderer {
     this.ctx.dispose();
     this.programs.clear();
     this.allocations.clear();
+    this.encoded = new WeakMap();
   }
 }

@@ -137,3 +137,25 @@ test('compressed colour maps come back from a lost context, and take less memory
   expect(hash(renderer.readPixels())).toBe(before);
   expect(renderer.ctx.gl.getError()).toBe(renderer.ctx.gl.NO_ERROR);
 });
+
+test('prepare() encodes the colour maps a slice at a time; the first render then uploads those blocks', async () => {
+  const n = 256;
+  const data = new Uint8Array(n * n * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 29 + (i >> 10) * 3) % 256));
+  const map = new TextureSource({ width: n, height: n, data });
+  const scene = new Scene();
+  scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ maps: { diffuse: map } })]) }));
+  scene.add(new Node({ light: new PointLight(), position: [2, 2, 3] }));
+  const camera = new Camera({ position: [0, 0.5, 3.5], target: [0, 0, 0] });
+  const direct = new Renderer(makeCanvas(80, 60), { mode: 'phong', compressTextures: true });
+  direct.render(scene, camera);
+  // Read before any await: the canvas is cleared once the page composites it.
+  const directFrame = hash(direct.readPixels());
+  const prepared = new Renderer(makeCanvas(80, 60), { mode: 'phong', compressTextures: true });
+  const encoded = (prepared as unknown as { encoded: WeakMap<TextureSource, unknown> }).encoded;
+  await prepared.prepare(scene, camera);
+  expect(encoded.has(map)).toBe(true);
+  prepared.render(scene, camera);
+  expect(encoded.has(map)).toBe(false); // handed to the texture
+  expect(hash(prepared.readPixels())).toBe(directFrame);
+  expect(prepared.gpuBytes()).toBe(direct.gpuBytes());
+});

@@ -4,7 +4,7 @@
 // same blocks as a GPU decodes them.
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
-import { blockByteLength, blockFormatFor, encodeBlocks } from '../../src/gl/bc.ts';
+import { blockByteLength, blockFormatFor, encodeBlocks, encodeBlocksAsync } from '../../src/gl/bc.ts';
 import type { RawImage } from '../../src/gl/tga.ts';
 import { decodeBlocks, rgb565 } from '../bc-decode.ts';
 import { decodeTGA } from '../../src/gl/tga.ts';
@@ -85,6 +85,16 @@ describe('BC1 and BC3 encoding', () => {
     expect(blockFormatFor({ width: 1, height: 1, data: Uint8Array.of(1, 2, 3, 255) })).toBe('bc1');
     const back = roundTrip(img);
     for (let i = 3; i < data.length; i += 4) expect(Math.abs(back.data[i]! - data[i]!)).toBeLessThanOrEqual(Math.ceil(255 / 14));
+  });
+
+  test('encoding a slice at a time gives the same blocks, with turns between the slices', async () => {
+    const img = twinPattern();
+    let turns = 0;
+    const counting = setInterval(() => turns++, 0);
+    const sliced = await encodeBlocksAsync(img, 'bc3', 0); // one row of blocks a slice
+    clearInterval(counting);
+    expect(Array.from(sliced)).toEqual(Array.from(encodeBlocks(img, 'bc3')));
+    expect(turns).toBeGreaterThan(0);
   });
 
   test('the default scene\'s crate: error stated in the README', () => {
