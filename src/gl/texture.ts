@@ -106,9 +106,11 @@ export class Texture implements GLResource {
     const { blocks, ...rest } = options;
     this.options = rest;
     this.source = this.fitToDevice(options.source);
-    // Blocks made for another size than the one uploaded (a downscaled image) are not used.
+    // Blocks made for another size (a downscaled image) or another chain are not used.
     const size = imageSize(this.source);
-    this.blocks = blocks && blocks.levels[0]?.width === size.width && blocks.levels[0].height === size.height ? blocks : null;
+    const levels = (options.mipmaps ?? true) ? Math.floor(Math.log2(Math.max(size.width, size.height))) + 1 : 1;
+    const fits = blocks?.levels[0]?.width === size.width && blocks.levels[0].height === size.height && blocks.levels.length >= levels;
+    this.blocks = fits ? { format: blocks!.format, levels: blocks!.levels.slice(0, levels) } : null;
     ctx.track(this);
     this.restore();
   }

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { Buffer, Framebuffer, GLContext, Program, Texture, VertexArray, blockByteLength, blockFormatFor, decodeImage, encodeBlocks, type ImageSource, type RawImage, type TextureOptions } from 'valo';
+import { Buffer, Framebuffer, GLContext, Program, Texture, VertexArray, blockByteLength, blockFormatFor, decodeImage, encodeBlocks, encodeTexture, type ImageSource, type RawImage, type TextureOptions } from 'valo';
 import { decodeBlocks } from '../bc-decode';
 import { makeCanvas, pixel } from './helpers';
 import texturedVert from './fixtures/textured.vert?raw';
@@ -203,6 +203,22 @@ describe('compressed textures (S3TC)', () => {
     expect(compressed.ctx.gl.getError()).toBe(compressed.ctx.gl.NO_ERROR);
     const plain = drawTexture(img, 3, {}).img;
     expect(largest(compressed.img, plain)).toBeLessThanOrEqual(8);
+  });
+
+  test('blocks encoded beforehand are uploaded as they are; ones without the chain the texture needs are not', async () => {
+    const img = colourful();
+    const full = await encodeTexture(img, { colorSpace: 'linear' });
+    expect(full.levels.map((l) => l.width)).toEqual([64, 32, 16, 8, 4, 2, 1]);
+    const own = drawTexture(img, 3, { compress: true });
+    const given = drawTexture(img, 3, { compress: true, blocks: full });
+    expect(Array.from(given.img)).toEqual(Array.from(own.img));
+    // Level 0 alone cannot serve a mipmapped texture: it encodes its own chain.
+    const partial = await encodeTexture(img, { colorSpace: 'linear', mipmaps: false });
+    const fixed = drawTexture(img, 3, { compress: true, blocks: partial });
+    expect(fixed.texture.byteLength).toBe(own.texture.byteLength);
+    expect(Array.from(fixed.img)).toEqual(Array.from(own.img));
+    // And a mipmap-free texture takes level 0 of a full set.
+    expect(drawTexture(img, 3, { compress: true, mipmaps: false, blocks: full }).texture.byteLength).toBe(2048);
   });
 
   test('sizes S3TC cannot take stay RGBA8', () => {
