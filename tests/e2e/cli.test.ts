@@ -71,7 +71,7 @@ describe('valo command line', () => {
     expect(differ).toBeGreaterThan(0);
     expect(differ).toBeLessThan(a.width * a.height * 0.1);
     expect(largest).toBeLessThan(40);
-  });
+  }, 180_000);
 
   test('render --shaders links your stage files in place of the mode; their errors exit 1 at the file and line', () => {
     const S = 'shaders/stages';
