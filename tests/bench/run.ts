@@ -38,7 +38,7 @@ const frames = count('--frames');
 
 const config: BenchConfig = smoke
   ? { frames: 1, warmup: 0, rounds: 1, width: 320, height: 180 }
-  : { frames: frames ?? 12, warmup: 3, rounds: rounds ?? 3, width: 1280, height: 720 };
+  : { frames: frames ?? 12, warmup: 3, rounds: rounds ?? 5, width: 1280, height: 720 };
 
 let specs: SceneSpec[] = [{ name: 'default scene', url: '/__public/default/valo-default.fbx' }];
 if (!smoke) {
