@@ -18,7 +18,7 @@ export {
 export { stageFromFileName, assembleSource, parseShaderLog, type ShaderFile, type AssembledSource } from './gl/shader-source.js';
 export { Buffer, type BufferKind, type BufferUsage, type BufferOptions } from './gl/buffer.js';
 export { VertexArray, type VertexLayout, type VertexAttribute, type AttributeType } from './gl/vertex-array.js';
-export { Texture, canCompress, encodeTexture, type TextureOptions, type TextureBlocks, type Wrap, type Filter, type ColorSpace } from './gl/texture.js';
+export { Texture, blockFormatOn, canCompress, encodeTexture, type BlockCaps, type TextureOptions, type TextureBlocks, type Wrap, type Filter, type ColorSpace } from './gl/texture.js';
 export { decodeImage, sniffImageFormat, type ImageSource, type ImageFormat, type RawImage } from './gl/image.js';
 export { decodeTGA } from './gl/tga.js';
 export { Framebuffer, readPixels, type FramebufferOptions } from './gl/framebuffer.js';

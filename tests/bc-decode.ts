@@ -1,6 +1,7 @@
-// A BC1/BC3 decoder written from the EXT_texture_compression_s3tc specification, for the
-// tests of src/gl/bc.ts: the unit tests measure the encoder's error with it, and the
-// browser test holds a GPU's decoding to it.
+// BC1/BC3 and ETC2 decoders written from the specifications (EXT_texture_compression_s3tc;
+// the OpenGL ES 3.0 specification's ETC2 section, for the individual and differential modes
+// valo writes), for the tests of src/gl/bc.ts and src/gl/etc.ts: the unit tests measure the
+// encoders' error with them, and the browser tests hold a GPU's decoding to them.
 import type { BlockFormat } from '../src/gl/bc.ts';
 import type { RawImage } from '../src/gl/tga.ts';
 
@@ -10,6 +11,7 @@ export const rgb565 = (c: number) => [expand5(c >> 11), expand6((c >> 5) & 63), 
 
 /** Decodes BC1/BC3 blocks to RGBA8 as the specification describes (exact thirds, rounded). */
 export function decodeBlocks(data: Uint8Array, width: number, height: number, format: BlockFormat): RawImage {
+  if (format === 'etc2') return decodeEtc(data, width, height);
   const out = new Uint8Array(width * height * 4);
   const size = format === 'bc1' ? 8 : 16;
   const bw = Math.ceil(width / 4);
@@ -43,6 +45,45 @@ export function decodeBlocks(data: Uint8Array, width: number, height: number, fo
         const d = (y * width + x) * 4;
         out.set(p, d);
         if (alphas) out[d + 3] = alphas[Number((abits >> BigInt(3 * i)) & 7n)]!;
+      }
+    }
+  return { width, height, data: out };
+}
+
+const ETC_TABLES = [[2, 8], [5, 17], [9, 29], [13, 42], [18, 60], [24, 80], [33, 106], [47, 183]];
+
+/** ETC2 RGB blocks in the individual and differential modes; T, H and planar blocks throw (valo never writes them). */
+function decodeEtc(data: Uint8Array, width: number, height: number): RawImage {
+  const out = new Uint8Array(width * height * 4);
+  const bw = Math.ceil(width / 4);
+  for (let by = 0; by < Math.ceil(height / 4); by++)
+    for (let bx = 0; bx < bw; bx++) {
+      const o = (by * bw + bx) * 8;
+      const b = data.subarray(o, o + 8);
+      const diff = (b[3]! >> 1) & 1, flip = b[3]! & 1;
+      const tables = [b[3]! >> 5, (b[3]! >> 2) & 7];
+      let bases: number[][];
+      if (diff) {
+        const c1 = [b[0]! >> 3, b[1]! >> 3, b[2]! >> 3];
+        const d = [b[0]! & 7, b[1]! & 7, b[2]! & 7].map((v) => (v >= 4 ? v - 8 : v));
+        const c2 = c1.map((v, i) => v + d[i]!);
+        if (c2.some((v) => v < 0 || v > 31)) throw new Error(`block ${bx},${by}: a T, H or planar block`);
+        bases = [c1, c2].map((c) => c.map((v) => (v << 3) | (v >> 2)));
+      } else {
+        bases = [[b[0]! >> 4, b[1]! >> 4, b[2]! >> 4], [b[0]! & 15, b[1]! & 15, b[2]! & 15]].map((c) => c.map((v) => v * 17));
+      }
+      const msb = (b[4]! << 8) | b[5]!, lsb = (b[6]! << 8) | b[7]!;
+      for (let p = 0; p < 16; p++) {
+        const x = p >> 2, y = p & 3;
+        const half = flip ? (y < 2 ? 0 : 1) : x < 2 ? 0 : 1;
+        const [a, big] = ETC_TABLES[tables[half]!]!;
+        const m = (((msb >> p) & 1) << 1) | ((lsb >> p) & 1);
+        const offset = [a!, big!, -a!, -big!][m]!;
+        const px = bx * 4 + x, py = by * 4 + y;
+        if (px >= width || py >= height) continue;
+        const d = (py * width + px) * 4;
+        for (let c = 0; c < 3; c++) out[d + c] = Math.max(0, Math.min(255, bases[half]![c]! + offset));
+        out[d + 3] = 255;
       }
     }
   return { width, height, data: out };

@@ -5,13 +5,16 @@
 // chosen indices (the method of stb_dxt and squish's range fit); flat blocks use endpoint
 // pairs whose one-third point hits the colour exactly. Errors are measured in
 // tests/unit/bc.test.ts and stated in the README.
+// Devices without S3TC (phones) get ETC2 instead, from src/gl/etc.ts.
+import { encodeEtcRows } from './etc.js';
 import type { RawImage } from './tga.js';
 
-export type BlockFormat = 'bc1' | 'bc3';
+/** S3TC's BC1 and BC3, and ETC2 RGB (opaque images only). */
+export type BlockFormat = 'bc1' | 'bc3' | 'etc2';
 
-/** Bytes of one mip level: 8 (BC1) or 16 (BC3) per 4×4 block, partial blocks whole. */
+/** Bytes of one mip level: 8 (BC1, ETC2) or 16 (BC3) per 4×4 block, partial blocks whole. */
 export function blockByteLength(width: number, height: number, format: BlockFormat): number {
-  return Math.ceil(width / 4) * Math.ceil(height / 4) * (format === 'bc1' ? 8 : 16);
+  return Math.ceil(width / 4) * Math.ceil(height / 4) * (format === 'bc3' ? 16 : 8);
 }
 
 /** BC3 where some texel is not fully opaque, BC1 otherwise. */
@@ -229,8 +232,9 @@ function alphaBlock(out: Uint8Array, o: number): void {
 
 /** Encodes rows of blocks [from, to) of `img` into `out`. */
 function encodeRows(img: RawImage, format: BlockFormat, out: Uint8Array, from: number, to: number): void {
+  if (format === 'etc2') return encodeEtcRows(img, out, from, to);
   const bw = Math.ceil(img.width / 4);
-  const size = format === 'bc1' ? 8 : 16;
+  const size = format === 'bc3' ? 16 : 8;
   for (let by = from; by < to; by++)
     for (let bx = 0; bx < bw; bx++) {
       gather(img, bx, by);

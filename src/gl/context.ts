@@ -19,9 +19,10 @@ export interface GLCapabilities {
   /** KHR_parallel_shader_compile is there: programs can compile while the page works. */
   parallelCompile: boolean;
   anisotropic: boolean;
-  /** S3TC (BC1–BC3) textures, linear and sRGB: what `Texture`'s `compress` needs. */
+  /** S3TC (BC1–BC3) textures, linear and sRGB, and ETC2: what `Texture`'s `compress` uses. */
   s3tc: boolean;
   s3tcSrgb: boolean;
+  etc: boolean;
   /** Tessellation and geometry stages in hardware. Never on WebGL2. */
   tessellation: boolean;
   geometry: boolean;
@@ -112,6 +113,7 @@ export class GLContext {
     gl.getExtension('EXT_color_buffer_float');
     const s3tc = gl.getExtension('WEBGL_compressed_texture_s3tc') !== null;
     const s3tcSrgb = gl.getExtension('WEBGL_compressed_texture_s3tc_srgb') !== null;
+    const etc = gl.getExtension('WEBGL_compressed_texture_etc') !== null;
     const info = gl.getExtension('WEBGL_debug_renderer_info');
     const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
     this.caps = {
@@ -126,6 +128,7 @@ export class GLContext {
       anisotropic: this.anisotropyExt !== null,
       s3tc,
       s3tcSrgb,
+      etc,
       tessellation: false,
       geometry: false,
       renderer,

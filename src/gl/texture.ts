@@ -26,11 +26,13 @@ export interface TextureOptions {
    */
   anisotropy?: number;
   /**
-   * Store the texture S3TC-compressed (src/gl/bc.ts): BC1, 4 bits a texel, or BC3, 8 bits,
-   * where alpha varies; RGBA8 takes 32. Lossy (about 36 dB PSNR on colour maps; the README
-   * gives the figures), so off by default. It needs the device's S3TC formats (sRGB ones for
-   * sRGB maps) and sides that are multiples of 4 with every mip level 1, 2 or a multiple
-   * of 4; otherwise the texture stays RGBA8. The mip chain is built on the CPU (mipmaps.ts).
+   * Store the texture block-compressed (src/gl/bc.ts): where the device has S3TC (sRGB
+   * formats too for sRGB maps), BC1, 4 bits a texel, or BC3, 8 bits, where alpha varies;
+   * else, where it has ETC2 (phones), ETC2 RGB for opaque images. RGBA8 takes 32 bits.
+   * Lossy (about 36 dB PSNR on colour maps; the README gives the figures), so off by
+   * default. Sides must be multiples of 4 with every mip level 1, 2 or a multiple of 4;
+   * otherwise, or with no format that fits, the texture stays RGBA8. The mip chain is
+   * built on the CPU (mipmaps.ts).
    */
   compress?: boolean;
   /** The blocks `compress` uploads, encoded beforehand (`encodeTexture`); made here otherwise. */
@@ -44,32 +46,51 @@ export interface TextureBlocks {
   levels: { width: number; height: number; data: Uint8Array }[];
 }
 
-/** Whether `compress` can apply: the device has the formats and the sizes suit WebGL's S3TC rule. */
-export function canCompress(caps: { s3tc: boolean; s3tcSrgb: boolean }, source: ImageSource, colorSpace: ColorSpace): boolean {
+/** The device's block formats: what `compress` can use. */
+export type BlockCaps = { s3tc: boolean; s3tcSrgb: boolean; etc: boolean };
+
+/** Whether `compress` may apply: the device has some block format and the sizes suit WebGL's block rule. */
+export function canCompress(caps: BlockCaps, source: ImageSource, colorSpace: ColorSpace): boolean {
   const { width, height } = imageSize(source);
-  return (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) && blockAligned(width, height);
+  return ((colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) || caps.etc) && blockAligned(width, height);
 }
 
-/** The levels to encode: level 0 and, with mipmaps, the given chain or one built on the CPU. */
-function levelsOf(source: ImageSource, o: { colorSpace?: ColorSpace; mipmaps?: boolean; mipLevels?: readonly RawImage[] }): RawImage[] {
+/** The format for an image: S3TC where the device has it, else ETC2 for opaque images; null for none. */
+export function blockFormatOn(caps: BlockCaps, colorSpace: ColorSpace, image: RawImage): BlockFormat | null {
+  const s3tc = blockFormatFor(image);
+  if (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) return s3tc;
+  return caps.etc && s3tc === 'bc1' ? 'etc2' : null;
+}
+
+type EncodeOptions = { colorSpace?: ColorSpace; mipmaps?: boolean; mipLevels?: readonly RawImage[] };
+
+/** The format and the levels to encode (level 0 and, with mipmaps, the given chain or one built on the CPU); null where no format fits. */
+function plan(caps: BlockCaps, source: ImageSource, o: EncodeOptions): { format: BlockFormat; levels: RawImage[] } | null {
   const base = toRawImage(source);
+  const format = blockFormatOn(caps, o.colorSpace ?? 'srgb', base);
+  if (!format) return null;
   const chain = (o.mipmaps ?? true) ? (o.mipLevels ?? buildMipChain(base, o.colorSpace ?? 'srgb')) : [];
-  return [base, ...chain];
+  return { format, levels: [base, ...chain] };
 }
 
 /**
- * A texture's S3TC blocks, encoded a slice at a time so the page is never held
- * (Renderer.prepare does this for `compressTextures`); hand them to `TextureOptions.blocks`.
+ * A texture's blocks in the device's format (`blockFormatOn`), encoded a slice at a time
+ * so the page is never held (Renderer.prepare does this for `compressTextures`); hand them
+ * to `TextureOptions.blocks`. Null where no format fits.
  */
-export async function encodeTexture(source: ImageSource, o: { colorSpace?: ColorSpace; mipmaps?: boolean; mipLevels?: readonly RawImage[] } = {}): Promise<TextureBlocks> {
-  const levels = levelsOf(source, o);
-  const format = blockFormatFor(levels[0]!);
+export async function encodeTexture(caps: BlockCaps, source: ImageSource, o: EncodeOptions = {}): Promise<TextureBlocks | null> {
+  const p = plan(caps, source, o);
+  if (!p) return null;
   const out: TextureBlocks['levels'] = [];
-  for (const l of levels) out.push({ width: l.width, height: l.height, data: await encodeBlocksAsync(l, format) });
-  return { format, levels: out };
+  for (const l of p.levels) out.push({ width: l.width, height: l.height, data: await encodeBlocksAsync(l, p.format) });
+  return { format: p.format, levels: out };
 }
 
-/** WebGL's S3TC rule: level 0 a multiple of 4 on each side, every other level 1, 2 or a multiple of 4. */
+function blockFormatOk(caps: BlockCaps, colorSpace: ColorSpace, format: BlockFormat): boolean {
+  return format === 'etc2' ? caps.etc : colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc;
+}
+
+/** WebGL's S3TC rule (kept for ETC2 too): level 0 a multiple of 4 on each side, every other level 1, 2 or a multiple of 4. */
 function blockAligned(width: number, height: number): boolean {
   const ok = (n: number): boolean => n <= 2 || n % 4 === 0;
   if (width % 4 !== 0 || height % 4 !== 0) return false;
@@ -80,6 +101,7 @@ function blockAligned(width: number, height: number): boolean {
 const S3TC = {
   bc1: { linear: 0x83f0, srgb: 0x8c4c }, // COMPRESSED_(S)RGB_S3TC_DXT1_EXT
   bc3: { linear: 0x83f3, srgb: 0x8c4f }, // COMPRESSED_(SRGB_ALPHA|RGBA)_S3TC_DXT5_EXT
+  etc2: { linear: 0x9274, srgb: 0x9275 }, // COMPRESSED_(S)RGB8_ETC2
 } as const;
 
 const WRAP: Record<Wrap, number> = { repeat: 0x2901, clamp: 0x812f, mirror: 0x8370 };
@@ -149,9 +171,11 @@ export class Texture implements GLResource {
     this.height = height;
     const mip = o.mipmaps ?? true;
     const caps = this.ctx.caps;
-    this.compressed = o.compress === true && canCompress(caps, this.source, colorSpace);
+    // Blocks in a format this device lacks (kept from before a context loss on another device) are made anew.
+    if (this.blocks && !blockFormatOk(caps, colorSpace, this.blocks.format)) this.blocks = null;
+    this.compressed = o.compress === true && canCompress(caps, this.source, colorSpace) && (this.blocks ??= this.encode(mip)) !== null;
     if (this.compressed) {
-      const b = (this.blocks ??= this.encode(mip));
+      const b = this.blocks!;
       for (const [i, l] of b.levels.entries()) {
         gl.compressedTexImage2D(gl.TEXTURE_2D, i, S3TC[b.format][colorSpace], l.width, l.height, 0, l.data);
         state.count();
@@ -182,11 +206,12 @@ export class Texture implements GLResource {
   }
 
   /** Level 0 and, with mipmaps, the chain down to 1×1 (the .valo file's where it came with one), as blocks. */
-  private encode(mip: boolean): TextureBlocks {
+  private encode(mip: boolean): TextureBlocks | null {
     const o = this.options;
     const given = o.mipLevels && this.source === o.source ? o.mipLevels : undefined;
-    const levels = levelsOf(this.source, { mipmaps: mip, ...(o.colorSpace ? { colorSpace: o.colorSpace } : {}), ...(given ? { mipLevels: given } : {}) });
-    const format = blockFormatFor(levels[0]!);
+    const p = plan(this.ctx.caps, this.source, { mipmaps: mip, ...(o.colorSpace ? { colorSpace: o.colorSpace } : {}), ...(given ? { mipLevels: given } : {}) });
+    if (!p) return null;
+    const { format, levels } = p;
     return { format, levels: levels.map((l) => ({ width: l.width, height: l.height, data: encodeBlocks(l, format) })) };
   }
 

@@ -687,7 +687,8 @@ export class Renderer {
         }
     });
     for (const source of pending) {
-      this.encoded.set(source, await encodeTexture(source.image, { colorSpace: 'srgb', ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}) }));
+      const blocks = await encodeTexture(this.ctx.caps, source.image, { colorSpace: 'srgb', ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}) });
+      if (blocks) this.encoded.set(source, blocks);
     }
   }
 

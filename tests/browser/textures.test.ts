@@ -207,18 +207,36 @@ describe('compressed textures (S3TC)', () => {
 
   test('blocks encoded beforehand are uploaded as they are; ones without the chain the texture needs are not', async () => {
     const img = colourful();
-    const full = await encodeTexture(img, { colorSpace: 'linear' });
+    const caps = new GLContext(makeCanvas()).caps;
+    const full = (await encodeTexture(caps, img, { colorSpace: 'linear' }))!;
     expect(full.levels.map((l) => l.width)).toEqual([64, 32, 16, 8, 4, 2, 1]);
     const own = drawTexture(img, 3, { compress: true });
     const given = drawTexture(img, 3, { compress: true, blocks: full });
     expect(Array.from(given.img)).toEqual(Array.from(own.img));
     // Level 0 alone cannot serve a mipmapped texture: it encodes its own chain.
-    const partial = await encodeTexture(img, { colorSpace: 'linear', mipmaps: false });
+    const partial = (await encodeTexture(caps, img, { colorSpace: 'linear', mipmaps: false }))!;
     const fixed = drawTexture(img, 3, { compress: true, blocks: partial });
     expect(fixed.texture.byteLength).toBe(own.texture.byteLength);
     expect(Array.from(fixed.img)).toEqual(Array.from(own.img));
     // And a mipmap-free texture takes level 0 of a full set.
     expect(drawTexture(img, 3, { compress: true, mipmaps: false, blocks: full }).texture.byteLength).toBe(2048);
+  });
+
+  test('without S3TC, opaque maps take ETC2, decoded by the GPU as the specification does; maps with alpha stay RGBA8', () => {
+    for (const colorSpace of ['linear', 'srgb'] as const) {
+      const ctx = new GLContext(makeCanvas());
+      expect(ctx.caps.etc).toBe(true); // SwiftShader has WEBGL_compressed_texture_etc
+      ctx.caps.s3tc = ctx.caps.s3tcSrgb = false; // as on a phone
+      const img = colourful();
+      const { img: drawn, texture } = drawTexture(img, 64, { ...texels, colorSpace, compress: true }, ctx);
+      expect(texture.compressed).toBe(true);
+      expect(texture.byteLength).toBe(blockByteLength(64, 64, 'etc2'));
+      const reference = decodeBlocks(encodeBlocks(img, 'etc2'), 64, 64, 'etc2');
+      if (colorSpace === 'linear') expect(largest(asTexture(drawn, 64), reference.data)).toBe(0);
+      else expect(largest(drawn, drawTexture(reference, 64, { ...texels, colorSpace }, ctx).img)).toBe(0);
+      expect(drawTexture(colourful(true), 64, { ...texels, colorSpace, compress: true }, ctx).texture.compressed).toBe(false);
+      expect(ctx.gl.getError()).toBe(ctx.gl.NO_ERROR);
+    }
   });
 
   test('sizes S3TC cannot take stay RGBA8', () => {

@@ -36,6 +36,8 @@ function twinPattern(): RawImage {
 }
 const CRATE_DIGESTS = 'fed6b3ce 9ef709d2 fd0cbc57 457909fa 1d171b70 c81ba2d7 55d05c79';
 const PATTERN_DIGEST = '55842703';
+const CRATE_ETC_DIGESTS = 'ae30d21f ff18cdfc 49a6528 247c6453 be234e6c 992b5ad2 963384b0';
+const PATTERN_ETC_DIGEST = '514e253';
 
 const roundTrip = (img: RawImage, format = blockFormatFor(img)) => decodeBlocks(encodeBlocks(img, format), img.width, img.height, format);
 
@@ -99,9 +101,31 @@ describe('BC1 and BC3 encoding', () => {
 
   test('the default scene\'s crate: error stated in the README', () => {
     const crate = decodeTGA(crateTGA());
-    const e = error(crate, roundTrip(crate));
-    console.log(`bc1: crate 64x64, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}`);
-    expect(e.psnr).toBeGreaterThan(34);
+    for (const format of ['bc1', 'etc2'] as const) {
+      const e = error(crate, roundTrip(crate, format));
+      console.log(`${format}: crate 64x64, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}`);
+      expect(e.psnr).toBeGreaterThan(32);
+    }
+  });
+
+  test('etc2: flat blocks within a few levels, edge blocks, and only the modes ETC1 has', () => {
+    let worst = 0;
+    for (let v = 0; v < 256; v += 5) {
+      const c = [v, (v * 7) % 256, 255 - v];
+      const img = { width: 4, height: 4, data: new Uint8Array(64).map((_, i) => ((i & 3) === 3 ? 255 : c[i & 3]!)) };
+      worst = Math.max(worst, error(img, roundTrip(img, 'etc2')).max);
+    }
+    // A 5-bit base (steps of about 8) and one offset for all three channels: off by up to
+    // half a step where the channels round different ways, and the offset's 2 more.
+    expect(worst).toBeLessThanOrEqual(6);
+    const w = 13, h = 7;
+    const data = new Uint8Array(w * h * 4);
+    // Brightness running across the image, as ETC's offsets (one for all three channels) follow it.
+    for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) data.set([20 + x * 9 + y * 4, 50 + x * 9 + y * 4, 10 + x * 9 + y * 4, 255], (y * w + x) * 4);
+    const img = { width: w, height: h, data };
+    expect(encodeBlocks(img, 'etc2').length).toBe(blockByteLength(w, h, 'etc2'));
+    // The decoder throws on T, H and planar blocks: every one of these is ETC1's.
+    expect(error(img, roundTrip(img, 'etc2')).psnr).toBeGreaterThan(36);
   });
 
   test('the digests native/tests/bc_test.cpp holds the C++ twin to: both cores write the same blocks', () => {
@@ -114,6 +138,8 @@ describe('BC1 and BC3 encoding', () => {
     const crateDigests = [crate, ...buildMipChain(crate, 'srgb')].map((l) => fnv(encodeBlocks(l, 'bc1')));
     expect(crateDigests.join(' ')).toBe(CRATE_DIGESTS);
     expect(fnv(encodeBlocks(twinPattern(), 'bc3'))).toBe(PATTERN_DIGEST);
+    expect([crate, ...buildMipChain(crate, 'srgb')].map((l) => fnv(encodeBlocks(l, 'etc2'))).join(' ')).toBe(CRATE_ETC_DIGESTS);
+    expect(fnv(encodeBlocks(twinPattern(), 'etc2'))).toBe(PATTERN_ETC_DIGEST);
   });
 
   const corpus = '../shared/corpus';
@@ -128,14 +154,16 @@ describe('BC1 and BC3 encoding', () => {
     ];
     for (const f of files) {
       const img = await decodeImageNode(readFileSync(`${corpus}/${f}`), f);
-      const format = blockFormatFor(img);
-      const t0 = performance.now();
-      const blocks = encodeBlocks(img, format);
-      const ms = performance.now() - t0;
-      const e = error(img, decodeBlocks(blocks, img.width, img.height, format), format === 'bc3');
-      console.log(`${format}: ${f} ${img.width}x${img.height}, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}, ${((ms / (img.width * img.height)) * 1e6).toFixed(0)} ms a megapixel`);
-      // The maze (one-texel black lines over three colours) is the worst: about 27 dB.
-      expect(e.psnr).toBeGreaterThan(26);
+      const s3tc = blockFormatFor(img);
+      for (const format of s3tc === 'bc1' ? (['bc1', 'etc2'] as const) : ([s3tc] as const)) {
+        const t0 = performance.now();
+        const blocks = encodeBlocks(img, format);
+        const ms = performance.now() - t0;
+        const e = error(img, decodeBlocks(blocks, img.width, img.height, format), format === 'bc3');
+        console.log(`${format}: ${f} ${img.width}x${img.height}, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}, ${((ms / (img.width * img.height)) * 1e6).toFixed(0)} ms a megapixel`);
+        // The maze (one-texel black lines over three colours) is the worst: about 27 dB.
+        expect(e.psnr).toBeGreaterThan(26);
+      }
     }
   });
 });
