@@ -31,6 +31,7 @@ add_library(valo_core
   src/gl/state.cpp
   src/gl/texture.cpp
   src/gl/bc.cpp
+  src/gl/etc.cpp
   src/gl/mipmaps.cpp
   src/gl/image.cpp
   src/scene/math.cpp

@@ -16,7 +16,7 @@ for lib in glm nlohmann stb; do ln -sfn "/usr/include/$lib" "$inc/$lib"; done
 src=native/src
 sources=(
   gl/shader_source.cpp gl/program.cpp gl/buffer.cpp gl/vertex_array.cpp gl/framebuffer.cpp gl/state.cpp
-  gl/texture.cpp gl/bc.cpp gl/mipmaps.cpp gl/image.cpp scene/math.cpp scene/bounds.cpp scene/node.cpp scene/camera.cpp
+  gl/texture.cpp gl/bc.cpp gl/etc.cpp gl/mipmaps.cpp gl/image.cpp scene/math.cpp scene/bounds.cpp scene/node.cpp scene/camera.cpp
   render/frame_uniforms.cpp render/renderer.cpp render/height_map.cpp format/valo_file.cpp app/viewer.cpp app/options.cpp app/web_main.cpp
 )
 # Rebuild only when a source, header or shader is newer than the module.

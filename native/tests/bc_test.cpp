@@ -41,6 +41,13 @@ TEST(BlockCompression, WritesTheSameBlocksAsTheTsCore) {
     digests += " " + fnv(encodeBlocks(level.data(), w, h, BlockFormat::Bc1));
   }
   EXPECT_EQ(digests, "fed6b3ce 9ef709d2 fd0cbc57 457909fa 1d171b70 c81ba2d7 55d05c79");
+  std::string etc = fnv(encodeBlocks(map.pixels.data(), map.width, map.height, BlockFormat::Etc2));
+  w = map.width, h = map.height;
+  for (const auto& level : map.mipLevels) {
+    w = std::max(1, w / 2), h = std::max(1, h / 2);
+    etc += " " + fnv(encodeBlocks(level.data(), w, h, BlockFormat::Etc2));
+  }
+  EXPECT_EQ(etc, "ae30d21f ff18cdfc 49a6528 247c6453 be234e6c 992b5ad2 963384b0");
 
   // 37x21 from integer arithmetic, as twinPattern() in tests/unit/bc.test.ts.
   const int pw = 37, ph = 21;
@@ -52,6 +59,7 @@ TEST(BlockCompression, WritesTheSameBlocksAsTheTsCore) {
     }
   EXPECT_EQ(blockFormatFor(pattern.data(), pw, ph), BlockFormat::Bc3);
   EXPECT_EQ(fnv(encodeBlocks(pattern.data(), pw, ph, BlockFormat::Bc3)), "55842703");
+  EXPECT_EQ(fnv(encodeBlocks(pattern.data(), pw, ph, BlockFormat::Etc2)), "514e253");
   EXPECT_EQ(blockByteLength(pw, ph, BlockFormat::Bc3), 10u * 6 * 16);
 }
 
@@ -80,6 +88,21 @@ TEST(BlockCompression, CompressedTexturesUploadOnLlvmpipe) {
     EXPECT_EQ(compressed, GL_TRUE);
     EXPECT_EQ(format, 0x8C4C);  // COMPRESSED_SRGB_S3TC_DXT1_EXT
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  }
+  // ETC2, which the twin uses where a device has no S3TC: llvmpipe decodes the TS core's
+  // blocks to what tests/unit/bc.test.ts's decoder makes of them.
+  {
+    GLuint etc = 0;
+    glGenTextures(1, &etc);
+    glBindTexture(GL_TEXTURE_2D, etc);
+    const auto blocks = encodeBlocks(map.pixels.data(), 64, 64, BlockFormat::Etc2);
+    glCompressedTexImage2D(GL_TEXTURE_2D, 0, 0x9274, 64, 64, 0, static_cast<GLsizei>(blocks.size()), blocks.data());
+    std::vector<std::uint8_t> back(64 * 64 * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, back.data());
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    EXPECT_EQ(fnv(back), "c64dafcb");
+    glDeleteTextures(1, &etc);
   }
   // Sizes WebGL's S3TC rule refuses stay RGBA8, on desktop too.
   std::vector<std::uint8_t> odd(12 * 12 * 4, 200);

@@ -38,6 +38,7 @@ const CRATE_DIGESTS = 'fed6b3ce 9ef709d2 fd0cbc57 457909fa 1d171b70 c81ba2d7 55d
 const PATTERN_DIGEST = '55842703';
 const CRATE_ETC_DIGESTS = 'ae30d21f ff18cdfc 49a6528 247c6453 be234e6c 992b5ad2 963384b0';
 const PATTERN_ETC_DIGEST = '514e253';
+const CRATE_ETC_DECODED = 'c64dafcb';
 
 const roundTrip = (img: RawImage, format = blockFormatFor(img)) => decodeBlocks(encodeBlocks(img, format), img.width, img.height, format);
 
@@ -140,6 +141,8 @@ describe('BC1 and BC3 encoding', () => {
     expect(fnv(encodeBlocks(twinPattern(), 'bc3'))).toBe(PATTERN_DIGEST);
     expect([crate, ...buildMipChain(crate, 'srgb')].map((l) => fnv(encodeBlocks(l, 'etc2'))).join(' ')).toBe(CRATE_ETC_DIGESTS);
     expect(fnv(encodeBlocks(twinPattern(), 'etc2'))).toBe(PATTERN_ETC_DIGEST);
+    // What llvmpipe must read back from the crate's ETC2 blocks (ETC decodes exactly).
+    expect(fnv(decodeBlocks(encodeBlocks(crate, 'etc2'), 64, 64, 'etc2').data as Uint8Array)).toBe(CRATE_ETC_DECODED);
   });
 
   const corpus = '../shared/corpus';

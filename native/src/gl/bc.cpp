@@ -1,5 +1,7 @@
 #include "gl/bc.h"
 
+#include "gl/etc.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -181,7 +183,7 @@ struct Block {
 }  // namespace
 
 std::size_t blockByteLength(int width, int height, BlockFormat format) {
-  return static_cast<std::size_t>((width + 3) / 4) * ((height + 3) / 4) * (format == BlockFormat::Bc1 ? 8 : 16);
+  return static_cast<std::size_t>((width + 3) / 4) * ((height + 3) / 4) * (format == BlockFormat::Bc3 ? 16 : 8);
 }
 
 BlockFormat blockFormatFor(const std::uint8_t* rgba, int width, int height) {
@@ -193,8 +195,12 @@ BlockFormat blockFormatFor(const std::uint8_t* rgba, int width, int height) {
 
 std::vector<std::uint8_t> encodeBlocks(const std::uint8_t* rgba, int width, int height, BlockFormat format) {
   const int bw = (width + 3) / 4, bh = (height + 3) / 4;
-  const std::size_t size = format == BlockFormat::Bc1 ? 8 : 16;
+  const std::size_t size = format == BlockFormat::Bc3 ? 16 : 8;
   std::vector<std::uint8_t> out(static_cast<std::size_t>(bw) * bh * size);
+  if (format == BlockFormat::Etc2) {
+    encodeEtcRows(rgba, width, height, out.data(), 0, bh);
+    return out;
+  }
   Block block;
   for (int by = 0; by < bh; ++by)
     for (int bx = 0; bx < bw; ++bx) {

@@ -1,6 +1,7 @@
 // Mirrors src/gl/bc.ts: S3TC block compression, BC1 for opaque images and BC3 where alpha
 // varies, byte for byte the same blocks as the TS core (tests/unit/bc.test.ts and
-// native/tests/bc_test.cpp hold both to one digest).
+// native/tests/bc_test.cpp hold both to one digest); ETC2 RGB (gl/etc.h) for devices
+// without S3TC.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -8,9 +9,9 @@
 
 namespace valo {
 
-enum class BlockFormat { Bc1, Bc3 };
+enum class BlockFormat { Bc1, Bc3, Etc2 };
 
-/** Bytes of one mip level: 8 (BC1) or 16 (BC3) per 4x4 block, partial blocks whole. */
+/** Bytes of one mip level: 8 (BC1, ETC2) or 16 (BC3) per 4x4 block, partial blocks whole. */
 std::size_t blockByteLength(int width, int height, BlockFormat format);
 /** BC3 where some texel is not fully opaque, BC1 otherwise. */
 BlockFormat blockFormatFor(const std::uint8_t* rgba, int width, int height);

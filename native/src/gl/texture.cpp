@@ -28,26 +28,41 @@ GLint wrapEnum(Wrap w) {
 // COMPRESSED_(S)RGB_S3TC_DXT1_EXT and COMPRESSED_(RGBA|SRGB_ALPHA)_S3TC_DXT5_EXT.
 constexpr GLenum kBc1[2] = {0x83F0, 0x8C4C};
 constexpr GLenum kBc3[2] = {0x83F3, 0x8C4F};
+constexpr GLenum kEtc2[2] = {0x9274, 0x9275};  // COMPRESSED_(S)RGB8_ETC2
 
-struct S3tc {
+struct BlockCaps {
   bool linear = false;
   bool srgb = false;
+  bool etc = false;
 };
 
-const S3tc& s3tc() {
-  static const S3tc value = [] {
-    S3tc v;
+const BlockCaps& blockCaps() {
+  static const BlockCaps value = [] {
+    BlockCaps v;
 #ifdef __EMSCRIPTEN__
     const auto ctx = emscripten_webgl_get_current_context();
     v.linear = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc");
     v.srgb = v.linear && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc_srgb");
+    v.etc = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_etc");
 #else
     v.linear = epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
     v.srgb = v.linear && (epoxy_has_gl_extension("GL_EXT_texture_sRGB") || epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc_srgb"));
+    v.etc = epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_ES3_compatibility");
 #endif
     return v;
   }();
   return value;
+}
+
+/** The format for an image, as blockFormatOn in src/gl/texture.ts: S3TC where the device has it, else ETC2 for opaque images. */
+bool blockFormatOn(const BlockCaps& caps, bool srgb, const std::uint8_t* pixels, int width, int height, BlockFormat& format) {
+  const BlockFormat s3tcFormat = blockFormatFor(pixels, width, height);
+  if (srgb ? caps.srgb : caps.linear) {
+    format = s3tcFormat;
+    return true;
+  }
+  format = BlockFormat::Etc2;
+  return caps.etc && s3tcFormat == BlockFormat::Bc1;
 }
 
 /** WebGL's S3TC rule, kept on desktop too so both cores compress the same textures. */
@@ -94,10 +109,10 @@ Texture::Texture(const std::uint8_t* pixels, int width, int height, const std::v
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const GLint internal = o.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
   const bool srgb = o.colorSpace == ColorSpace::Srgb;
-  compressed_ = o.compress && (srgb ? s3tc().srgb : s3tc().linear) && blockAligned(width, height);
+  BlockFormat format = BlockFormat::Bc1;
+  compressed_ = o.compress && blockAligned(width, height) && blockFormatOn(blockCaps(), srgb, pixels, width, height, format);
   if (compressed_) {
-    const BlockFormat format = blockFormatFor(pixels, width, height);
-    const GLenum glFormat = (format == BlockFormat::Bc1 ? kBc1 : kBc3)[srgb ? 1 : 0];
+    const GLenum glFormat = (format == BlockFormat::Bc1 ? kBc1 : format == BlockFormat::Bc3 ? kBc3 : kEtc2)[srgb ? 1 : 0];
     std::vector<std::vector<std::uint8_t>> built;
     if (o.mipmaps && levels.empty()) built = buildMipChain(pixels, width, height, o.colorSpace);
     const auto& chain = levels.empty() ? built : levels;
