@@ -33,7 +33,7 @@ if (size) {
 let viewer: Viewer;
 try {
   // ?core=wasm: the C++ twin draws the canvas; the TS core then renders nowhere visible.
-  // ?compressTextures=1: colour maps as S3TC blocks (lossy), in whichever core draws.
+  // ?compressTextures=1: colour maps block-compressed (lossy), in whichever core draws.
   const compressTextures = params.get('compressTextures') === '1';
   const wasm = params.get('core') === 'wasm' ? await (await import('./wasm-core')).WasmCore.create(canvas, { compressTextures }) : undefined;
   viewer = new Viewer(canvas, wasm ? { wasm, renderCanvas: document.createElement('canvas'), compressTextures } : { compressTextures });

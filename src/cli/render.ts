@@ -17,7 +17,7 @@ export interface RenderOptions {
   mode?: string;
   background?: string;
   grid?: boolean;
-  /** Colour maps as S3TC blocks (RendererOptions.compressTextures). */
+  /** Colour maps block-compressed (RendererOptions.compressTextures). */
   compressTextures?: boolean;
   /** Stage files (.vert, .tesc, .tese, .geom, .frag) linked in place of the mode's shaders. */
   shaders?: string[];

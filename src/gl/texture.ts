@@ -107,9 +107,9 @@ const S3TC = {
 const WRAP: Record<Wrap, number> = { repeat: 0x2901, clamp: 0x812f, mirror: 0x8370 };
 
 /**
- * A 2D texture, RGBA8 or (with `compress`) S3TC blocks. Images are uploaded as stored, top row first; valo's shaders sample
- * at (u, 1 - v) so UVs keep the FBX/OpenGL convention without flipping pixels (which
- * WebGL cannot do for ImageBitmap uploads anyway).
+ * A 2D texture, RGBA8 or (with `compress`) S3TC or ETC2 blocks. Images are uploaded as
+ * stored, top row first; valo's shaders sample at (u, 1 - v) so UVs keep the FBX/OpenGL
+ * convention without flipping pixels (which WebGL cannot do for ImageBitmap uploads anyway).
  */
 export class Texture implements GLResource {
   handle: WebGLTexture | null = null;

@@ -55,11 +55,12 @@ export interface RendererOptions extends ContextOptions {
    */
   mergeInstances?: boolean | 'auto';
   /**
-   * Store sRGB colour maps (diffuse, specular, emissive) S3TC-compressed where the device
-   * has the formats: BC1 takes an eighth of RGBA8's memory, BC3 (alpha that varies) a
-   * quarter. Lossy, about 36 dB PSNR on colour maps (README, "Textures"), and encoded on the
-   * CPU when the texture is first drawn, about 0.1 s a megapixel; normal, bump and opacity
-   * maps stay exact. Default false.
+   * Store sRGB colour maps (diffuse, specular, emissive) block-compressed (`Texture`'s
+   * `compress`): S3TC where the device has it, BC1 an eighth of RGBA8's memory and BC3
+   * (alpha that varies) a quarter; else ETC2 for opaque maps (phones). Lossy, 33-38 dB PSNR
+   * on colour maps (README, "Compressed textures"); normal, bump and opacity maps stay
+   * exact. Encoded on the CPU: by `prepare()` a slice at a time, else at the first draw
+   * (BC1 about 0.1 s a megapixel, ETC2 0.3-0.5 s). Default false.
    */
   compressTextures?: boolean;
 }
@@ -248,7 +249,7 @@ export class Renderer {
   private heightMap: Texture | null = null;
   private geometries = new WeakMap<Geometry, GpuGeometry>();
   private textures = new WeakMap<TextureSource, Texture>();
-  /** Colour maps' S3TC blocks that prepare() encoded ahead of their first draw (compressTextures). */
+  /** Colour maps' blocks that prepare() encoded ahead of their first draw (compressTextures). */
   private encoded = new WeakMap<TextureSource, TextureBlocks>();
   private frameData = new Float32Array(FRAME_FLOATS);
   private frameBuffer: Buffer;
@@ -676,7 +677,7 @@ export class Renderer {
     }
   }
 
-  /** Encodes the S3TC blocks of the scene's colour maps that are not on the GPU yet (compressTextures). */
+  /** Encodes the blocks of the scene's colour maps that are not on the GPU yet (compressTextures). */
   private async encodeMaps(scene: Scene): Promise<void> {
     if (!this.compressTextures) return;
     const pending = new Set<TextureSource>();

@@ -19,7 +19,7 @@ struct RenderOptions {
   std::string mode = "phong";
   std::optional<std::array<float, 4>> background;
   bool grid = false;
-  /** --compress-textures: colour maps as S3TC blocks (Renderer::compressTextures). */
+  /** --compress-textures: colour maps block-compressed (Renderer::compressTextures). */
   bool compressTextures = false;
   /** --shaders a.vert,a.tesc,…: stage files that replace the render mode's mesh.vert + mesh.frag. */
   std::vector<std::string> shaders;

@@ -22,7 +22,7 @@ namespace {
 const char* kUsage =
     "usage: valo-native <file.fbx|file.valo>... [--size 1280x720] [--camera px,py,pz,tx,ty,tz,fov] [--mode phong|gouraud|...]\n"
     "                   [--background #rrggbb] [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag] [--frames N] [--screenshot out.png]\n"
-    "                   [--compress-textures]   colour maps as S3TC blocks (lossy)\n"
+    "                   [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy)\n"
     "keys: left drag orbits, right/shift drag pans, wheel zooms, 1-7 modes, E edges, F fly (WASD Q/E), R reset, Esc quits\n";
 
 const char* const kModes[] = {"phong", "gouraud", "blinn", "unlit", "normals", "uv", "wireframe"};

@@ -17,7 +17,7 @@ static const char* kUsage =
     "                          [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   stage files in place of the mode's shaders\n"
     "                                                 (the extension picks the stage; --mode still sets MODE)\n"
     "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n"
-    "                          [--compress-textures]   colour maps as S3TC blocks (lossy)\n";
+    "                          [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy)\n";
 
 int main(int argc, char** argv) {
   using namespace valo;

@@ -1,4 +1,4 @@
-// Mirrors src/gl/texture.ts: an RGBA8 image on the GPU, or S3TC blocks when asked, sRGB or
+// Mirrors src/gl/texture.ts: an RGBA8 image on the GPU, or S3TC/ETC2 blocks when asked, sRGB or
 // linear, with mipmaps and anisotropic filtering, as the TS core sets it up.
 #pragma once
 #include <cstdint>
@@ -20,9 +20,10 @@ struct TextureOptions {
   /** Up to the device's maximum; 1 (off) by default, as in the TS core: the extension leaves
    * its sample pattern to each implementation, so frames would differ between devices. */
   float anisotropy = 1;
-  /** S3TC blocks (gl/bc.h): BC1, or BC3 where alpha varies; lossy, so off by default. As in the
-   * TS core it needs the device's S3TC formats (sRGB ones for sRGB maps) and sides that are
-   * multiples of 4 with every mip level 1, 2 or a multiple of 4; otherwise RGBA8. */
+  /** Block-compressed (gl/bc.h): S3TC where the device has it (sRGB formats for sRGB maps), BC1
+   * or BC3 where alpha varies; else ETC2 for opaque images. Lossy, so off by default. As in
+   * the TS core, sides must be multiples of 4 with every mip level 1, 2 or a multiple of 4;
+   * otherwise, or with no format that fits, RGBA8. */
   bool compress = false;
   std::string name = "texture";
 };
@@ -42,7 +43,7 @@ class Texture {
   int height() const { return height_; }
   /** Bytes on the GPU, the mip chain included (4/3 of the base level as RGBA8). */
   std::size_t byteLength() const { return bytes_; }
-  /** On the GPU as S3TC blocks, as asked and as the device allowed. */
+  /** On the GPU as blocks, as asked and as the device allowed. */
   bool compressed() const { return compressed_; }
 
  private:

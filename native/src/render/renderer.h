@@ -51,7 +51,7 @@ class Renderer {
   bool frustumCulling = true;
   /** Anisotropic filtering for textures uploaded from now on; 1 (off) by default, as in the TS core. */
   float anisotropy = 1;
-  /** sRGB colour maps uploaded from now on as S3TC blocks where the device has them (compressTextures in the TS core); lossy, off by default. */
+  /** sRGB colour maps uploaded from now on block-compressed, S3TC or ETC2 as the device has them (compressTextures in the TS core); lossy, off by default. */
   bool compressTextures = false;
   glm::vec3 wireframeColor{0.05f};
   /** Edge width in pixels. */
