@@ -60,6 +60,13 @@ TEST(BlockCompression, WritesTheSameBlocksAsTheTsCore) {
   EXPECT_EQ(blockFormatFor(pattern.data(), pw, ph), BlockFormat::Bc3);
   EXPECT_EQ(fnv(encodeBlocks(pattern.data(), pw, ph, BlockFormat::Bc3)), "55842703");
   EXPECT_EQ(fnv(encodeBlocks(pattern.data(), pw, ph, BlockFormat::Etc2)), "514e253");
+  // A red and green checker, whose axis comes from the channel that varies most.
+  std::vector<std::uint8_t> checker(64);
+  for (int i = 0; i < 16; ++i) {
+    const std::uint8_t red[4] = {255, 0, 0, 255}, green[4] = {0, 255, 0, 255};
+    std::copy(i % 2 ? red : green, (i % 2 ? red : green) + 4, &checker[i * 4]);
+  }
+  EXPECT_EQ(fnv(encodeBlocks(checker.data(), 4, 4, BlockFormat::Bc1)), "ca3b2304");
   EXPECT_EQ(blockByteLength(pw, ph, BlockFormat::Bc3), 10u * 6 * 16);
 }
 

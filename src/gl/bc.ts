@@ -3,7 +3,7 @@
 // (`Texture`'s `compress`, the Renderer's `compressTextures`). Each 4×4 block takes its
 // endpoints on the colours' principal axis, then refines them by least squares for the
 // chosen indices (the method of stb_dxt and squish's range fit); flat blocks use endpoint
-// pairs whose one-third point hits the colour exactly. Errors are measured in
+// pairs whose one-third point comes within 1 of the colour. Errors are measured in
 // tests/unit/bc.test.ts and stated in the README.
 // Devices without S3TC (phones) get ETC2 instead, from src/gl/etc.ts.
 import { encodeEtcRows } from './etc.js';
@@ -159,14 +159,22 @@ function colourBlock(out: Uint8Array, o: number): void {
       const r = px[i * 4]! - mr, g = px[i * 4 + 1]! - mg, b = px[i * 4 + 2]! - mb;
       crr += r * r; crg += r * g; crb += r * b; cgg += g * g; cgb += g * b; cbb += b * b;
     }
-    // The principal axis by power iteration, starting from the bounding box's diagonal.
+    // The principal axis by power iteration, starting from the bounding box's diagonal, or,
+    // where the covariance maps that to nothing (a red and green checker), from the channel
+    // that varies most.
     let ax = maxR - minR, ay = maxG - minG, az = maxB - minB;
     for (let k = 0; k < 6; k++) {
       const x = crr * ax + crg * ay + crb * az;
       const y = crg * ax + cgg * ay + cgb * az;
       const z = crb * ax + cgb * ay + cbb * az;
       const m = Math.max(Math.abs(x), Math.abs(y), Math.abs(z));
-      if (m < 1e-12) break;
+      if (m < 1e-12) {
+        if (k > 0) break;
+        ax = crr >= cgg && crr >= cbb ? 1 : 0;
+        ay = ax === 0 && cgg >= cbb ? 1 : 0;
+        az = ax === 0 && ay === 0 ? 1 : 0;
+        continue;
+      }
       ax = x / m; ay = y / m; az = z / m;
     }
     let lo = Infinity, hi = -Infinity, iLo = 0, iHi = 0;

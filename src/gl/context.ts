@@ -19,7 +19,7 @@ export interface GLCapabilities {
   /** KHR_parallel_shader_compile is there: programs can compile while the page works. */
   parallelCompile: boolean;
   anisotropic: boolean;
-  /** S3TC (BC1–BC3) textures, linear and sRGB, and ETC2: what `Texture`'s `compress` uses. */
+  /** S3TC (BC1, BC3) textures, linear and sRGB, and ETC2: what `Texture`'s `compress` uses. */
   s3tc: boolean;
   s3tcSrgb: boolean;
   etc: boolean;

@@ -29,10 +29,10 @@ export interface TextureOptions {
    * Store the texture block-compressed (src/gl/bc.ts): where the device has S3TC (sRGB
    * formats too for sRGB maps), BC1, 4 bits a texel, or BC3, 8 bits, where alpha varies;
    * else, where it has ETC2 (phones), ETC2 RGB for opaque images. RGBA8 takes 32 bits.
-   * Lossy (about 36 dB PSNR on colour maps; the README gives the figures), so off by
-   * default. Sides must be multiples of 4 with every mip level 1, 2 or a multiple of 4;
-   * otherwise, or with no format that fits, the texture stays RGBA8. The mip chain is
-   * built on the CPU (mipmaps.ts).
+   * Lossy (33-38 dB PSNR on colour maps; the README gives the figures), so off by default.
+   * Sides must be powers of two of at least 4 (WebGL's S3TC rule for every mip level;
+   * multiples of 4 without mipmaps); otherwise, or with no format that fits, the texture
+   * stays RGBA8. The mip chain is built on the CPU (mipmaps.ts).
    */
   compress?: boolean;
   /** The blocks `compress` uploads, encoded beforehand (`encodeTexture`); made here otherwise. */
@@ -50,9 +50,9 @@ export interface TextureBlocks {
 export type BlockCaps = { s3tc: boolean; s3tcSrgb: boolean; etc: boolean };
 
 /** Whether `compress` may apply: the device has some block format and the sizes suit WebGL's block rule. */
-export function canCompress(caps: BlockCaps, source: ImageSource, colorSpace: ColorSpace): boolean {
+export function canCompress(caps: BlockCaps, source: ImageSource, colorSpace: ColorSpace, mipmaps = true): boolean {
   const { width, height } = imageSize(source);
-  return ((colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) || caps.etc) && blockAligned(width, height);
+  return ((colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) || caps.etc) && blockAligned(width, height, mipmaps);
 }
 
 /** The format for an image: S3TC where the device has it, else ETC2 for opaque images; null for none. */
@@ -90,10 +90,14 @@ function blockFormatOk(caps: BlockCaps, colorSpace: ColorSpace, format: BlockFor
   return format === 'etc2' ? caps.etc : colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc;
 }
 
-/** WebGL's S3TC rule (kept for ETC2 too): level 0 a multiple of 4 on each side, every other level 1, 2 or a multiple of 4. */
-function blockAligned(width: number, height: number): boolean {
+/**
+ * WebGL's S3TC rule (kept for ETC2 too): level 0 a multiple of 4 on each side, every other
+ * level 1, 2 or a multiple of 4, which with a mip chain means powers of two of at least 4.
+ */
+function blockAligned(width: number, height: number, mipmaps: boolean): boolean {
   const ok = (n: number): boolean => n <= 2 || n % 4 === 0;
   if (width % 4 !== 0 || height % 4 !== 0) return false;
+  if (!mipmaps) return true;
   for (let w = width, h = height; w > 1 || h > 1; w = Math.max(1, w >> 1), h = Math.max(1, h >> 1)) if (!ok(w) || !ok(h)) return false;
   return true;
 }
@@ -130,7 +134,7 @@ export class Texture implements GLResource {
     this.source = this.fitToDevice(options.source);
     // Blocks made for another size (a downscaled image) or another chain are not used.
     const size = imageSize(this.source);
-    const levels = (options.mipmaps ?? true) ? Math.floor(Math.log2(Math.max(size.width, size.height))) + 1 : 1;
+    const levels = (options.mipmaps ?? true) ? 32 - Math.clz32(Math.max(size.width, size.height)) : 1;
     const fits = blocks?.levels[0]?.width === size.width && blocks.levels[0].height === size.height && blocks.levels.length >= levels;
     this.blocks = fits ? { format: blocks!.format, levels: blocks!.levels.slice(0, levels) } : null;
     ctx.track(this);
@@ -173,7 +177,7 @@ export class Texture implements GLResource {
     const caps = this.ctx.caps;
     // Blocks in a format this device lacks (kept from before a context loss on another device) are made anew.
     if (this.blocks && !blockFormatOk(caps, colorSpace, this.blocks.format)) this.blocks = null;
-    this.compressed = o.compress === true && canCompress(caps, this.source, colorSpace) && (this.blocks ??= this.encode(mip)) !== null;
+    this.compressed = o.compress === true && canCompress(caps, this.source, colorSpace, mip) && (this.blocks ??= this.encode(mip)) !== null;
     if (this.compressed) {
       const b = this.blocks!;
       for (const [i, l] of b.levels.entries()) {

@@ -688,8 +688,11 @@ export class Renderer {
         }
     });
     for (const source of pending) {
+      // A render() meanwhile may have made the texture itself; a lost context waits for its restore.
+      if (this.ctx.isLost) return;
+      if (this.textures.has(source)) continue;
       const blocks = await encodeTexture(this.ctx.caps, source.image, { colorSpace: 'srgb', ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}) });
-      if (blocks) this.encoded.set(source, blocks);
+      if (blocks && !this.textures.has(source)) this.encoded.set(source, blocks);
     }
   }
 

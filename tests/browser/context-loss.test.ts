@@ -1,5 +1,5 @@
 import { expect, test } from 'vitest';
-import { AmbientLight, Camera, DirectionalLight, Framebuffer, Material, Mesh, Node, PointLight, Renderer, STAGE_EXAMPLES, Scene, TextureSource, createSphere, createBox, shaderFile } from 'valo';
+import { AmbientLight, Camera, DirectionalLight, Framebuffer, Material, Mesh, Node, PointLight, Renderer, STAGE_EXAMPLES, Scene, TextureSource, createSphere, createBox, encodeTexture, shaderFile } from 'valo';
 import { hash, makeCanvas } from './helpers';
 
 /** Resolves in a task after the event, once its dispatch is over: Chrome ignores restoreContext() during it. */
@@ -128,7 +128,7 @@ test('compressed colour maps come back from a lost context, and take less memory
   const canvas = makeCanvas(80, 60);
   const renderer = new Renderer(canvas, { mode: 'phong', compressTextures: true });
   renderer.render(scene, camera);
-  // RGBA8 with mips is 21,844 bytes; BC1 with mips 2,744.
+  // RGBA8 with mips is 21,845 bytes; BC1 with mips 2,744.
   expect(plain.gpuBytes() - renderer.gpuBytes()).toBe(21845 - 2744);
   const before = hash(renderer.readPixels());
   expect(before).not.toBe(hash(plain.readPixels()));
@@ -158,4 +158,12 @@ test('prepare() encodes the colour maps a slice at a time; the first render then
   expect(encoded.has(map)).toBe(false); // handed to the texture
   expect(hash(prepared.readPixels())).toBe(directFrame);
   expect(prepared.gpuBytes()).toBe(direct.gpuBytes());
+  // The render takes what prepare() left: other blocks put in their place show up.
+  const marked = new Renderer(makeCanvas(80, 60), { mode: 'phong', compressTextures: true });
+  await marked.prepare(scene, camera);
+  const grey = new TextureSource({ width: n, height: n, data: new Uint8Array(n * n * 4).fill(128) });
+  const markerBlocks = (await encodeTexture(marked.ctx.caps, grey.image, { colorSpace: 'srgb' }))!;
+  (marked as unknown as { encoded: WeakMap<TextureSource, unknown> }).encoded.set(map, markerBlocks);
+  marked.render(scene, camera);
+  expect(hash(marked.readPixels())).not.toBe(directFrame);
 });

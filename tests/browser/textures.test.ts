@@ -18,13 +18,13 @@ async function checkerBytes(type: 'image/png' | 'image/jpeg' | 'image/webp'): Pr
   return new Uint8Array(await blob.arrayBuffer());
 }
 
-/** Draws `source` over a `size`×`size` target and returns the pixels. */
-function drawTexture(source: ImageSource, size: number, options: Partial<TextureOptions> = {}, ctx = new GLContext(makeCanvas())) {
+/** Draws `source` (or an existing texture) over a `size`×`size` target and returns the pixels. */
+function drawTexture(source: ImageSource, size: number, options: Partial<TextureOptions> = {}, ctx = new GLContext(makeCanvas()), existing?: Texture) {
   const program = Program.createSync(ctx, [
     { name: 'textured.vert', source: texturedVert },
     { name: 'textured.frag', source: texturedFrag },
   ]);
-  const texture = new Texture(ctx, { source, colorSpace: 'linear', ...options });
+  const texture = existing ?? new Texture(ctx, { source, colorSpace: 'linear', ...options });
   const fb = new Framebuffer(ctx, { width: size, height: size });
   const vertices = new Buffer(ctx, { kind: 'vertex', data: new Float32Array([-1, -1, 0, 0, 0, 1, -1, 0, 1, 0, 1, 1, 0, 1, 1, -1, 1, 0, 0, 1]) });
   const indices = new Buffer(ctx, { kind: 'index', data: new Uint16Array([0, 1, 2, 0, 2, 3]) });
@@ -185,12 +185,38 @@ describe('compressed textures (S3TC)', () => {
   });
 
   test('sRGB maps take the sRGB formats: the same as the decoded blocks uploaded as SRGB8_ALPHA8', () => {
+    for (const alpha of [false, true]) {
+      const img = colourful(alpha);
+      const format = alpha ? 'bc3' : 'bc1';
+      const compressed = drawTexture(img, 64, { ...texels, colorSpace: 'srgb', compress: true });
+      expect(compressed.texture.compressed).toBe(true);
+      expect(compressed.texture.byteLength).toBe(blockByteLength(64, 64, format));
+      const decoded = decodeBlocks(encodeBlocks(img, format), 64, 64, format);
+      const plain = drawTexture(decoded, 64, { ...texels, colorSpace: 'srgb' }).img;
+      expect(largest(compressed.img, plain)).toBeLessThanOrEqual(2);
+    }
+  });
+
+  test('non-square chains: each level its own blocks, down to 1×1', () => {
+    const img: RawImage = { width: 64, height: 16, data: new Uint8Array(64 * 16 * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 7) % 256)) };
+    const t = drawTexture(img, 3, { compress: true });
+    expect(t.texture.compressed).toBe(true);
+    // 64×16, 32×8, 16×4, 8×2, 4×1, 2×1, 1×1.
+    expect(t.texture.byteLength).toBe(512 + 128 + 32 + 16 + 8 + 8 + 8);
+    expect(t.ctx.gl.getError()).toBe(t.ctx.gl.NO_ERROR);
+  });
+
+  test('a context that comes back without the kept format gets the blocks made anew in one it has', () => {
+    const ctx = new GLContext(makeCanvas());
     const img = colourful();
-    const compressed = drawTexture(img, 64, { ...texels, colorSpace: 'srgb', compress: true });
-    expect(compressed.texture.compressed).toBe(true);
-    const decoded = decodeBlocks(encodeBlocks(img, 'bc1'), 64, 64, 'bc1');
-    const plain = drawTexture(decoded, 64, { ...texels, colorSpace: 'srgb' }).img;
-    expect(largest(compressed.img, plain)).toBeLessThanOrEqual(2);
+    const { texture } = drawTexture(img, 64, { ...texels, compress: true }, ctx);
+    ctx.caps.s3tc = ctx.caps.s3tcSrgb = false; // the new device has ETC2 only
+    texture.restore();
+    expect(texture.compressed).toBe(true);
+    const reference = decodeBlocks(encodeBlocks(img, 'etc2'), 64, 64, 'etc2');
+    const restored = drawTexture(img, 64, {}, ctx, texture);
+    expect(largest(asTexture(restored.img, 64), reference.data)).toBe(0);
+    expect(ctx.gl.getError()).toBe(ctx.gl.NO_ERROR);
   });
 
   test('the mip chain is compressed too, and minifies like the RGBA8 one', () => {
@@ -211,10 +237,14 @@ describe('compressed textures (S3TC)', () => {
     const full = (await encodeTexture(caps, img, { colorSpace: 'linear' }))!;
     expect(full.levels.map((l) => l.width)).toEqual([64, 32, 16, 8, 4, 2, 1]);
     const own = drawTexture(img, 3, { compress: true });
+    // Another image's blocks show that image: the texture uploads what it is given.
+    const grey: RawImage = { width: 64, height: 64, data: new Uint8Array(64 * 64 * 4).fill(128).map((v, i) => (i % 4 === 3 ? 255 : v)) };
+    const marker = (await encodeTexture(caps, grey, { colorSpace: 'linear' }))!;
+    expect(pixel(drawTexture(img, 3, { compress: true, blocks: marker }).img, 3, 1, 1)).toEqual([128, 128, 128, 255]);
     const given = drawTexture(img, 3, { compress: true, blocks: full });
     expect(Array.from(given.img)).toEqual(Array.from(own.img));
     // Level 0 alone cannot serve a mipmapped texture: it encodes its own chain.
-    const partial = (await encodeTexture(caps, img, { colorSpace: 'linear', mipmaps: false }))!;
+    const partial = (await encodeTexture(caps, grey, { colorSpace: 'linear', mipmaps: false }))!;
     const fixed = drawTexture(img, 3, { compress: true, blocks: partial });
     expect(fixed.texture.byteLength).toBe(own.texture.byteLength);
     expect(Array.from(fixed.img)).toEqual(Array.from(own.img));

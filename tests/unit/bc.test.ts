@@ -1,6 +1,6 @@
 // BC1/BC3 compression (src/gl/bc.ts): the block layout against a decoder written from the
 // EXT_texture_compression_s3tc specification (tests/bc-decode.ts), and the error on the default scene's crate
-// and on the corpus's colour maps. tests/browser/texture-compression.test.ts checks the
+// and on the corpus's colour maps. tests/browser/textures.test.ts checks the
 // same blocks as a GPU decodes them.
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
@@ -36,6 +36,7 @@ function twinPattern(): RawImage {
 }
 const CRATE_DIGESTS = 'fed6b3ce 9ef709d2 fd0cbc57 457909fa 1d171b70 c81ba2d7 55d05c79';
 const PATTERN_DIGEST = '55842703';
+const CHECKER_DIGEST = 'ca3b2304';
 const CRATE_ETC_DIGESTS = 'ae30d21f ff18cdfc 49a6528 247c6453 be234e6c 992b5ad2 963384b0';
 const PATTERN_ETC_DIGEST = '514e253';
 const CRATE_ETC_DECODED = 'c64dafcb';
@@ -67,6 +68,16 @@ describe('BC1 and BC3 encoding', () => {
     for (let i = 0; i < 16; i++) data.set([...(i % 3 === 0 ? a : b), 255], i * 4);
     const img = { width: 4, height: 4, data };
     expect(error(img, roundTrip(img)).max).toBe(0);
+  });
+
+  test('blocks whose colours the bounding box\'s diagonal does not separate: a red and green checker', () => {
+    for (const [a, b] of [[[255, 0, 0], [0, 255, 0]], [[200, 100, 0], [100, 200, 0]]] as const) {
+      const data = new Uint8Array(64);
+      for (let i = 0; i < 16; i++) data.set([...((i + (i >> 2)) % 2 ? a : b), 255], i * 4);
+      const img = { width: 4, height: 4, data };
+      // Two colours on one line: within 565's rounding (4 and 2 levels), not one flat colour.
+      expect(error(img, roundTrip(img)).max).toBeLessThanOrEqual(4);
+    }
   });
 
   test('gradients, edge blocks and alpha', () => {
@@ -139,6 +150,10 @@ describe('BC1 and BC3 encoding', () => {
     const crateDigests = [crate, ...buildMipChain(crate, 'srgb')].map((l) => fnv(encodeBlocks(l, 'bc1')));
     expect(crateDigests.join(' ')).toBe(CRATE_DIGESTS);
     expect(fnv(encodeBlocks(twinPattern(), 'bc3'))).toBe(PATTERN_DIGEST);
+    // A red and green checker, whose axis comes from the channel that varies most.
+    const checker = new Uint8Array(64);
+    for (let i = 0; i < 16; i++) checker.set(i % 2 ? [255, 0, 0, 255] : [0, 255, 0, 255], i * 4);
+    expect(fnv(encodeBlocks({ width: 4, height: 4, data: checker }, 'bc1'))).toBe(CHECKER_DIGEST);
     expect([crate, ...buildMipChain(crate, 'srgb')].map((l) => fnv(encodeBlocks(l, 'etc2'))).join(' ')).toBe(CRATE_ETC_DIGESTS);
     expect(fnv(encodeBlocks(twinPattern(), 'etc2'))).toBe(PATTERN_ETC_DIGEST);
     // What llvmpipe must read back from the crate's ETC2 blocks (ETC decodes exactly).

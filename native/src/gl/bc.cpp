@@ -13,7 +13,7 @@ namespace {
 
 int expand5(int v) { return (v << 3) | (v >> 2); }
 int expand6(int v) { return (v << 2) | (v >> 4); }
-// JavaScript's Math.round, so both cores pick the same endpoints.
+// Math.round's rounding of halves upwards (the two agree for every value these see), so both cores pick the same endpoints.
 double jsRound(double x) { return std::floor(x + 0.5); }
 
 // For each 8-bit value, the endpoint pair (hi << 8 | lo) whose one-third point comes nearest.
@@ -113,13 +113,21 @@ struct Block {
         const double r = px[i * 4] - mr, g = px[i * 4 + 1] - mg, b = px[i * 4 + 2] - mb;
         crr += r * r; crg += r * g; crb += r * b; cgg += g * g; cgb += g * b; cbb += b * b;
       }
+      // From the bounding box's diagonal, or, where the covariance maps that to nothing (a
+      // red and green checker), from the channel that varies most.
       double ax = maxR - minR, ay = maxG - minG, az = maxB - minB;
       for (int k = 0; k < 6; ++k) {
         const double x = crr * ax + crg * ay + crb * az;
         const double y = crg * ax + cgg * ay + cgb * az;
         const double z = crb * ax + cgb * ay + cbb * az;
         const double m = std::max({std::abs(x), std::abs(y), std::abs(z)});
-        if (m < 1e-12) break;
+        if (m < 1e-12) {
+          if (k > 0) break;
+          ax = crr >= cgg && crr >= cbb ? 1 : 0;
+          ay = ax == 0 && cgg >= cbb ? 1 : 0;
+          az = ax == 0 && ay == 0 ? 1 : 0;
+          continue;
+        }
         ax = x / m; ay = y / m; az = z / m;
       }
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;

@@ -22,7 +22,7 @@ constexpr int kHalves[2][2][8] = {
 
 int expand4(int v) { return (v << 4) | v; }
 int expand5(int v) { return (v << 3) | (v >> 2); }
-// JavaScript's Math.round, so both cores pick the same bases.
+// Math.round's rounding of halves upwards, as in the TS core, so both cores pick the same bases.
 int quantise(double v, int max) { return static_cast<int>(std::max(0.0, std::min(static_cast<double>(max), std::floor((v * max) / 255 + 0.5)))); }
 
 struct Block {

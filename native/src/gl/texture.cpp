@@ -42,12 +42,13 @@ const BlockCaps& blockCaps() {
 #ifdef __EMSCRIPTEN__
     const auto ctx = emscripten_webgl_get_current_context();
     v.linear = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc");
-    v.srgb = v.linear && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc_srgb");
+    v.srgb = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc_srgb");
     v.etc = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_etc");
 #else
     v.linear = epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
     v.srgb = v.linear && (epoxy_has_gl_extension("GL_EXT_texture_sRGB") || epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc_srgb"));
-    v.etc = epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_ES3_compatibility");
+    // ETC2 is core in OpenGL 4.3 and OpenGL ES 3.0.
+    v.etc = epoxy_is_desktop_gl() ? epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_ES3_compatibility") : epoxy_gl_version() >= 30;
 #endif
     return v;
   }();
@@ -65,10 +66,12 @@ bool blockFormatOn(const BlockCaps& caps, bool srgb, const std::uint8_t* pixels,
   return caps.etc && s3tcFormat == BlockFormat::Bc1;
 }
 
-/** WebGL's S3TC rule, kept on desktop too so both cores compress the same textures. */
-bool blockAligned(int width, int height) {
+/** WebGL's S3TC rule, kept on desktop too so both cores compress the same textures: with a
+ * mip chain, powers of two of at least 4; without, multiples of 4. */
+bool blockAligned(int width, int height, bool mipmaps) {
   auto ok = [](int n) { return n <= 2 || n % 4 == 0; };
   if (width % 4 != 0 || height % 4 != 0) return false;
+  if (!mipmaps) return true;
   for (int w = width, h = height; w > 1 || h > 1; w = std::max(1, w >> 1), h = std::max(1, h >> 1))
     if (!ok(w) || !ok(h)) return false;
   return true;
@@ -110,7 +113,7 @@ Texture::Texture(const std::uint8_t* pixels, int width, int height, const std::v
   const GLint internal = o.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
   const bool srgb = o.colorSpace == ColorSpace::Srgb;
   BlockFormat format = BlockFormat::Bc1;
-  compressed_ = o.compress && blockAligned(width, height) && blockFormatOn(blockCaps(), srgb, pixels, width, height, format);
+  compressed_ = o.compress && blockAligned(width, height, o.mipmaps) && blockFormatOn(blockCaps(), srgb, pixels, width, height, format);
   if (compressed_) {
     const GLenum glFormat = (format == BlockFormat::Bc1 ? kBc1 : format == BlockFormat::Bc3 ? kBc3 : kEtc2)[srgb ? 1 : 0];
     std::vector<std::vector<std::uint8_t>> built;
@@ -129,19 +132,17 @@ Texture::Texture(const std::uint8_t* pixels, int width, int height, const std::v
     }
   } else {
     glTexImage2D(GL_TEXTURE_2D, 0, internal, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-  }
-  if (compressed_) {
-    // Every level is there.
-  } else if (o.mipmaps && !levels.empty()) {
-    int w = width, h = height;
-    for (size_t i = 0; i < levels.size(); ++i) {
-      w = std::max(1, w / 2);
-      h = std::max(1, h / 2);
-      if (levels[i].size() != static_cast<size_t>(w) * h * 4) throw ValoError("TEXTURE_MIPS", o.name + ": mip level " + std::to_string(i + 1) + " is not " + std::to_string(w) + "x" + std::to_string(h) + " RGBA8.");
-      glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(i + 1), internal, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, levels[i].data());
+    if (o.mipmaps && !levels.empty()) {
+      int w = width, h = height;
+      for (size_t i = 0; i < levels.size(); ++i) {
+        w = std::max(1, w / 2);
+        h = std::max(1, h / 2);
+        if (levels[i].size() != static_cast<size_t>(w) * h * 4) throw ValoError("TEXTURE_MIPS", o.name + ": mip level " + std::to_string(i + 1) + " is not " + std::to_string(w) + "x" + std::to_string(h) + " RGBA8.");
+        glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(i + 1), internal, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, levels[i].data());
+      }
+    } else if (o.mipmaps) {
+      glGenerateMipmap(GL_TEXTURE_2D);
     }
-  } else if (o.mipmaps) {
-    glGenerateMipmap(GL_TEXTURE_2D);
   }
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, o.mipmaps ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);

@@ -22,7 +22,7 @@ struct TextureOptions {
   float anisotropy = 1;
   /** Block-compressed (gl/bc.h): S3TC where the device has it (sRGB formats for sRGB maps), BC1
    * or BC3 where alpha varies; else ETC2 for opaque images. Lossy, so off by default. As in
-   * the TS core, sides must be multiples of 4 with every mip level 1, 2 or a multiple of 4;
+   * the TS core, sides must be powers of two of at least 4 (multiples of 4 without mipmaps);
    * otherwise, or with no format that fits, RGBA8. */
   bool compress = false;
   std::string name = "texture";
