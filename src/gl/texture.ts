@@ -49,16 +49,19 @@ export interface TextureBlocks {
 /** The device's block formats: what `compress` can use. */
 export type BlockCaps = { s3tc: boolean; s3tcSrgb: boolean; etc: boolean };
 
+/** S3TC in the formats a map of this colour space needs. */
+const hasS3tc = (caps: BlockCaps, colorSpace: ColorSpace): boolean => (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc);
+
 /** Whether `compress` may apply: the device has some block format and the sizes suit WebGL's block rule. */
 export function canCompress(caps: BlockCaps, source: ImageSource, colorSpace: ColorSpace, mipmaps = true): boolean {
   const { width, height } = imageSize(source);
-  return ((colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) || caps.etc) && blockAligned(width, height, mipmaps);
+  return (hasS3tc(caps, colorSpace) || caps.etc) && blockAligned(width, height, mipmaps);
 }
 
 /** The format for an image: S3TC where the device has it, else ETC2 for opaque images; null for none. */
 export function blockFormatOn(caps: BlockCaps, colorSpace: ColorSpace, image: RawImage): BlockFormat | null {
   const s3tc = blockFormatFor(image);
-  if (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc) return s3tc;
+  if (hasS3tc(caps, colorSpace)) return s3tc;
   return caps.etc && s3tc === 'bc1' ? 'etc2' : null;
 }
 
@@ -86,8 +89,9 @@ export async function encodeTexture(caps: BlockCaps, source: ImageSource, o: Enc
   return { format: p.format, levels: out };
 }
 
+/** Whether the device takes blocks of this format (kept ones may come from another device). */
 function blockFormatOk(caps: BlockCaps, colorSpace: ColorSpace, format: BlockFormat): boolean {
-  return format === 'etc2' ? caps.etc : colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc;
+  return format === 'etc2' ? caps.etc : hasS3tc(caps, colorSpace);
 }
 
 /**
@@ -102,7 +106,8 @@ function blockAligned(width: number, height: number, mipmaps: boolean): boolean 
   return true;
 }
 
-const S3TC = {
+/** GL internal formats of each block format, linear and sRGB. */
+const BLOCK_GL_FORMATS = {
   bc1: { linear: 0x83f0, srgb: 0x8c4c }, // COMPRESSED_(S)RGB_S3TC_DXT1_EXT
   bc3: { linear: 0x83f3, srgb: 0x8c4f }, // COMPRESSED_(SRGB_ALPHA|RGBA)_S3TC_DXT5_EXT
   etc2: { linear: 0x9274, srgb: 0x9275 }, // COMPRESSED_(S)RGB8_ETC2
@@ -181,7 +186,7 @@ export class Texture implements GLResource {
     if (this.compressed) {
       const b = this.blocks!;
       for (const [i, l] of b.levels.entries()) {
-        gl.compressedTexImage2D(gl.TEXTURE_2D, i, S3TC[b.format][colorSpace], l.width, l.height, 0, l.data);
+        gl.compressedTexImage2D(gl.TEXTURE_2D, i, BLOCK_GL_FORMATS[b.format][colorSpace], l.width, l.height, 0, l.data);
         state.count();
       }
     } else {
@@ -189,7 +194,7 @@ export class Texture implements GLResource {
       if (isRawImage(s)) gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, s.data);
       else gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, s as TexImageSource);
       state.count();
-      const levels = o.mipLevels && s === o.source ? o.mipLevels : null;
+      const levels = this.givenLevels;
       if (mip && levels) {
         for (const [i, l] of levels.entries()) gl.texImage2D(gl.TEXTURE_2D, i + 1, internal, l.width, l.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, l.data);
         state.count();
@@ -209,10 +214,15 @@ export class Texture implements GLResource {
     if (aniso !== null && mip && level > 1) gl.texParameterf(gl.TEXTURE_2D, aniso, level);
   }
 
+  /** The mip chain the options came with, unless the image was downscaled away from it. */
+  private get givenLevels(): readonly RawImage[] | undefined {
+    return this.source === this.options.source ? this.options.mipLevels : undefined;
+  }
+
   /** Level 0 and, with mipmaps, the chain down to 1×1 (the .valo file's where it came with one), as blocks. */
   private encode(mip: boolean): TextureBlocks | null {
     const o = this.options;
-    const given = o.mipLevels && this.source === o.source ? o.mipLevels : undefined;
+    const given = this.givenLevels;
     const p = plan(this.ctx.caps, this.source, { mipmaps: mip, ...(o.colorSpace ? { colorSpace: o.colorSpace } : {}), ...(given ? { mipLevels: given } : {}) });
     if (!p) return null;
     const { format, levels } = p;
