@@ -372,7 +372,7 @@ async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Prom
  * three.js, and again), both contexts live, so a busier moment of the machine lands on
  * both alike; then the orbit, alternating the same way.
  */
-async function round(bytes: ArrayBuffer, file: string, base: string, c: BenchConfig): Promise<{ valo: Figures & { frames: number[]; orbitFrames: number[] }; three: Figures & { frames: number[]; orbitFrames: number[] } }> {
+async function round(bytes: ArrayBuffer, file: string, base: string, c: BenchConfig, lastRound = true): Promise<{ valo: Figures & { frames: number[]; orbitFrames: number[] }; three: Figures & { frames: number[]; orbitFrames: number[] } }> {
   const valo = await openValo(bytes, file, base, c);
   const three = await openThree(bytes, base, c);
   try {
@@ -389,7 +389,9 @@ async function round(bytes: ArrayBuffer, file: string, base: string, c: BenchCon
       const counted = o.counted();
       return { frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbit), orbitFrames: orbit, loadMs: o.loadMs, gpuBytes: o.gpuBytes(), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs: o.longestTaskMs };
     };
-    return { valo: { ...figures(valo, vt, vo), floorMs: median(ft), gpuBytesCompressed: valo.gpuBytesCompressed!() }, three: figures(three, tt, to) };
+    // The compressed figure is the same every round: the last one (what merge() reports) measures it.
+    const compressed = lastRound ? { gpuBytesCompressed: valo.gpuBytesCompressed!() } : {};
+    return { valo: { ...figures(valo, vt, vo), floorMs: median(ft), ...compressed }, three: figures(three, tt, to) };
   } finally {
     valo.close();
     three.close();
@@ -421,7 +423,7 @@ async function run(specs: SceneSpec[], c: BenchConfig) {
     const once = { ...c, frames: 1, warmup: 0 };
     const base = s.url ? new URL('.', new URL(s.url, location.href)).href : location.href;
     const bytes = await bytesOf(s);
-    await round(bytes, s.url ? decodeURIComponent(s.url.split('/').pop()!) : `${s.name}.fbx`, base, once);
+    await round(bytes, s.url ? decodeURIComponent(s.url.split('/').pop()!) : `${s.name}.fbx`, base, once, false);
   }
   for (const s of specs) {
     const bytes = await bytesOf(s);
@@ -430,9 +432,9 @@ async function run(specs: SceneSpec[], c: BenchConfig) {
     const valo: (Figures & { frames: number[]; orbitFrames: number[] })[] = [];
     const three: (Figures & { frames: number[]; orbitFrames: number[] })[] = [];
     for (let r = 0; r < c.rounds; r++) {
-      const r = await round(bytes, file, base, c);
-      valo.push(r.valo);
-      three.push(r.three);
+      const out = await round(bytes, file, base, c, r === c.rounds - 1);
+      valo.push(out.valo);
+      three.push(out.three);
     }
     const merge = (runs: (Figures & { frames: number[]; orbitFrames: number[] })[]): Figures => {
       const all = runs.flatMap((x) => x.frames);
