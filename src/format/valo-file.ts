@@ -331,9 +331,25 @@ export interface ReadValoResult {
   document: ValoDocument;
 }
 
+/** The limits of native/FORMAT.md, "What a reader checks". */
+export const VALO_LIMITS = {
+  jsonBytes: 64 * 1024 * 1024,
+  listEntries: 1_048_576,
+  textureSide: 16384,
+  attributes: 16,
+  stride: 255,
+  nodeDepth: 1024,
+} as const;
+
+const TYPE_BYTES: Record<AttributeType, number> = { float: 4, half: 2, byte: 1, ubyte: 1, short: 2, ushort: 2, int: 4, uint: 4 };
+const LONE_SURROGATE = /[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/;
+type Json = Record<string, unknown>;
+
 /**
- * Reads .valo bytes into a Scene. Damaged or foreign files throw a ValoError whose code
- * starts with VALO_ and whose message names the file and the problem.
+ * Reads .valo bytes into a Scene. It checks every rule of native/FORMAT.md ("What a reader
+ * checks") in its order, as the C++ reader does, so both give a file the same verdict.
+ * Damaged or hostile files throw a ValoError whose code starts with VALO_ and whose message
+ * names the file and the problem.
  */
 export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): ReadValoResult {
   // A plain view: Node's Buffer.slice shares memory, and we need real copies below.
@@ -341,6 +357,7 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
   const fail = (code: string, why: string): never => {
     throw new ValoError(code, `${file}: ${why}`);
   };
+  // 1. Header.
   if (bytes.byteLength < HEADER_BYTES || !isValoFile(bytes)) {
     if (bytes.byteLength >= 8 && bytes[0] === 0x56 && bytes[1] === 0x41 && bytes[2] === 0x4c && bytes[3] === 0x4f) {
       fail('VALO_DAMAGED', 'the .valo signature is damaged (was the file transferred as text?). Convert the model again with `npx valo convert`.');
@@ -357,147 +374,257 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
   if (jsonOffset < HEADER_BYTES || jsonOffset + jsonLength > bytes.byteLength || binOffset % ALIGN || binOffset < jsonOffset + jsonLength || binOffset + binLength > bytes.byteLength) {
     fail('VALO_TRUNCATED', `the header's chunk sizes do not fit the file's ${bytes.byteLength} bytes; it is truncated or damaged.`);
   }
-  let doc: ValoDocument;
+  if (jsonLength > VALO_LIMITS.jsonBytes) fail('VALO_LIMIT', `the scene description is ${jsonLength} bytes; readers take at most ${VALO_LIMITS.jsonBytes}.`);
+
+  // 2. JSON. Non-finite numbers and lone surrogates fail here, as they do in nlohmann's parser.
+  let doc: Json;
   try {
-    doc = JSON.parse(new TextDecoder('utf-8', { fatal: true }).decode(bytes.subarray(jsonOffset, jsonOffset + jsonLength))) as ValoDocument;
+    const text = new TextDecoder('utf-8', { fatal: true }).decode(bytes.subarray(jsonOffset, jsonOffset + jsonLength));
+    doc = JSON.parse(text, (key, value: unknown) => {
+      if (typeof value === 'number' && !Number.isFinite(value)) throw new Error(`the number at "${key}" is outside the double range`);
+      if ((typeof value === 'string' && LONE_SURROGATE.test(value)) || LONE_SURROGATE.test(key)) throw new Error('a string holds a lone UTF-16 surrogate');
+      return value;
+    }) as Json;
   } catch (e) {
     return fail('VALO_JSON', `the scene description is not valid JSON (${(e as Error).message}).`);
   }
-  const bin = bytes.subarray(binOffset, binOffset + binLength);
-  const slice = (v: ValoView | undefined, what: string): Uint8Array => {
-    if (!v || !Number.isInteger(v.offset) || !Number.isInteger(v.length) || v.offset < 0 || v.length < 0 || v.offset + v.length > binLength || v.offset % ALIGN) {
-      fail('VALO_RANGE', `${what} points outside the binary chunk.`);
-    }
-    return bin.subarray(v!.offset, v!.offset + v!.length);
-  };
-  const list = <T>(x: T[] | undefined, what: string): T[] => (Array.isArray(x) ? x : fail('VALO_JSON', `"${what}" is missing or not a list.`));
-  const rgb = (x: unknown, what: string): RGB => {
-    if (!Array.isArray(x) || x.length !== 3 || !x.every((c) => typeof c === 'number' && Number.isFinite(c))) fail('VALO_JSON', `${what} is not an RGB triple.`);
-    return [...(x as RGB)];
-  };
-  const num = (x: unknown, what: string): number => (typeof x === 'number' && Number.isFinite(x) ? x : fail('VALO_JSON', `${what} is not a number.`));
+  if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) fail('VALO_JSON', 'the scene description is not a JSON object.');
 
-  const textures = list(doc.textures, 'textures').map((t, i) => {
-    const what = `texture ${i} (${t.name})`;
-    const w = num(t.width, `${what} width`);
-    const h = num(t.height, `${what} height`);
-    const data = slice(t.pixels, what);
-    if (data.byteLength !== w * h * 4 || w < 1 || h < 1) fail('VALO_RANGE', `${what} has ${data.byteLength} bytes of pixels; ${w}×${h} RGBA8 needs ${w * h * 4}.`);
-    const image: RawImage = { width: w, height: h, data };
-    const mipLevels: RawImage[] = [];
-    let [lw, lh] = [w, h];
-    for (const [k, v] of list(t.mipmaps, `${what} mipmaps`).entries()) {
-      [lw, lh] = [Math.max(1, lw >> 1), Math.max(1, lh >> 1)];
-      const level = slice(v, `${what} mip level ${k + 1}`);
-      if (level.byteLength !== lw * lh * 4) fail('VALO_RANGE', `${what} mip level ${k + 1} has ${level.byteLength} bytes; ${lw}×${lh} RGBA8 needs ${lw * lh * 4}.`);
-      mipLevels.push({ width: lw, height: lh, data: level });
+  const bin = bytes.subarray(binOffset, binOffset + binLength);
+  const isObject = (x: unknown): x is Json => typeof x === 'object' && x !== null && !Array.isArray(x);
+  const object = (x: unknown, what: string): Json => (isObject(x) ? x : fail('VALO_JSON', `${what} is missing or not an object.`));
+  const str = (o: Json, key: string, what: string): string => {
+    const v = o[key];
+    return typeof v === 'string' ? v : fail('VALO_JSON', `${what} has no string "${key}".`);
+  };
+  const bool = (o: Json, key: string, what: string): boolean => {
+    const v = o[key];
+    return typeof v === 'boolean' ? v : fail('VALO_JSON', `${what} has no boolean "${key}".`);
+  };
+  const optBool = (o: Json, key: string, what: string): boolean | undefined => (o[key] === undefined ? undefined : bool(o, key, what));
+  const num = (x: unknown, what: string): number => (typeof x === 'number' ? x : fail('VALO_JSON', `${what} is not a number.`));
+  const int = (x: unknown, what: string, min: number): number => {
+    const v = num(x, what);
+    return Number.isInteger(v) && v >= min ? v : fail('VALO_RANGE', `${what} is ${v}; it must be a whole number of at least ${min}.`);
+  };
+  const oneOf = <T extends string>(x: unknown, allowed: readonly T[], what: string): T =>
+    allowed.includes(x as T) ? (x as T) : fail('VALO_JSON', `${what} is ${JSON.stringify(x) ?? 'missing'}; it must be one of ${allowed.join(', ')}.`);
+  const index = (x: unknown, count: number, what: string, of: string): number => {
+    const v = num(x, what);
+    return Number.isInteger(v) && v >= 0 && v < count ? v : fail('VALO_RANGE', `${what} is ${v}, but ${of} has ${count}.`);
+  };
+  const numbers = (x: unknown, n: number, what: string): number[] =>
+    Array.isArray(x) && x.length === n && x.every((c) => typeof c === 'number') ? (x as number[]) : fail('VALO_JSON', `${what} is not a list of ${n} numbers.`);
+  const view = (x: unknown, what: string): { v: ValoView; data: Uint8Array } => {
+    const o = object(x, what);
+    const offset = num(o.offset, `${what} offset`);
+    const length = num(o.length, `${what} length`);
+    if (!Number.isInteger(offset) || !Number.isInteger(length) || offset < 0 || length < 0 || offset % ALIGN || offset + length > binLength) {
+      fail('VALO_RANGE', `${what} points outside the binary chunk (bytes ${offset} to ${offset + length} of ${binLength}).`);
     }
-    if (lw > 1 || lh > 1) fail('VALO_RANGE', `${what}'s mip chain stops at ${lw}×${lh}; it must go down to 1×1.`);
-    return new TextureSource(image, {
-      name: String(t.name),
-      colorSpace: t.colorSpace === 'linear' ? 'linear' : 'srgb',
-      wrapS: t.wrapS ?? 'repeat',
-      wrapT: t.wrapT ?? 'repeat',
-      mipLevels,
+    return { v: { offset, length }, data: bin.subarray(offset, offset + length) };
+  };
+  let budget = binLength;
+  const spend = (n: number, what: string): void => {
+    budget -= n;
+    if (budget < 0) fail('VALO_LIMIT', `${what} would take the bytes the file's views name past its ${binLength}-byte binary chunk (views name the same bytes more than once).`);
+  };
+
+  // 3. The lists.
+  const listOf = (key: string): Json[] => {
+    const x = doc[key];
+    if (!Array.isArray(x)) fail('VALO_JSON', `"${key}" is missing or not a list.`);
+    if ((x as unknown[]).length > VALO_LIMITS.listEntries) fail('VALO_LIMIT', `"${key}" has ${(x as unknown[]).length} entries; readers take at most ${VALO_LIMITS.listEntries}.`);
+    return x as Json[];
+  };
+  const lists = { textures: listOf('textures'), materials: listOf('materials'), meshes: listOf('meshes'), lights: listOf('lights'), cameras: listOf('cameras'), nodes: listOf('nodes') };
+  if (!lists.nodes.length) fail('VALO_JSON', 'the file has no nodes.');
+
+  // 4. Textures.
+  const textures = lists.textures.map((entry, i) => {
+    const t = object(entry, `texture ${i}`);
+    const name = str(t, 'name', `texture ${i}`);
+    const what = `texture ${i} (${name})`;
+    const side = (key: string) => {
+      const v = int(t[key], `${what} ${key}`, 1);
+      return v <= VALO_LIMITS.textureSide ? v : fail('VALO_LIMIT', `${what} ${key} is ${v}; readers take at most ${VALO_LIMITS.textureSide}.`);
+    };
+    const w = side('width');
+    const h = side('height');
+    const { data } = view(t.pixels, `${what} pixels`);
+    if (data.byteLength !== w * h * 4) fail('VALO_RANGE', `${what} has ${data.byteLength} bytes of pixels; ${w}×${h} RGBA8 needs ${w * h * 4}.`);
+    const levels = t.mipmaps;
+    if (!Array.isArray(levels)) fail('VALO_JSON', `${what} has no "mipmaps" list.`);
+    const want = Math.floor(Math.log2(Math.max(w, h)));
+    if ((levels as unknown[]).length !== want) fail('VALO_RANGE', `${what} has ${(levels as unknown[]).length} mip levels; ${w}×${h} needs ${want}, down to 1×1.`);
+    const mipLevels: RawImage[] = (levels as unknown[]).map((lv, k) => {
+      const [lw, lh] = [Math.max(1, w >> (k + 1)), Math.max(1, h >> (k + 1))];
+      const level = view(lv, `${what} mip level ${k + 1}`).data;
+      if (level.byteLength !== lw * lh * 4) fail('VALO_RANGE', `${what} mip level ${k + 1} has ${level.byteLength} bytes; ${lw}×${lh} RGBA8 needs ${lw * lh * 4}.`);
+      return { width: lw, height: lh, data: level };
     });
+    const colorSpace = oneOf(t.colorSpace, ['srgb', 'linear'] as const, `${what} colorSpace`);
+    const wrapS = oneOf(t.wrapS, ['repeat', 'clamp', 'mirror'] as const, `${what} wrapS`);
+    const wrapT = oneOf(t.wrapT, ['repeat', 'clamp', 'mirror'] as const, `${what} wrapT`);
+    spend(data.byteLength + mipLevels.reduce((n, l) => n + l.data.byteLength, 0), what);
+    return new TextureSource({ width: w, height: h, data }, { name, colorSpace, wrapS, wrapT, mipLevels });
   });
-  const materials = list(doc.materials, 'materials').map((m, i) => {
-    const what = `material ${i} (${m.name})`;
+
+  // 5. Materials.
+  const materials = lists.materials.map((entry, i) => {
+    const m = object(entry, `material ${i}`);
+    const name = str(m, 'name', `material ${i}`);
+    const what = `material ${i} (${name})`;
+    const rgb = (key: string) => [...numbers(m[key], 3, `${what} ${key}`)] as RGB;
+    const [ambient, diffuse, specular, emissive] = [rgb('ambient'), rgb('diffuse'), rgb('specular'), rgb('emissive')];
+    const shininess = num(m.shininess, `${what} shininess`);
+    const opacity = num(m.opacity, `${what} opacity`);
+    const doubleSided = bool(m, 'doubleSided', what);
+    const slots = object(m.maps, `${what} maps`);
     const maps: MaterialMaps = {};
     for (const slot of MAP_SLOTS) {
-      const ti = m.maps?.[slot];
-      if (ti === undefined) continue;
-      const t = textures[ti];
-      if (!t) fail('VALO_RANGE', `${what}'s ${slot} map is texture ${ti}, but the file has ${textures.length}.`);
-      maps[slot] = t;
+      if (slots[slot] === undefined) continue;
+      maps[slot] = textures[index(slots[slot], textures.length, `${what}'s ${slot} map`, 'the file')]!;
     }
-    return new Material({
-      name: String(m.name),
-      ambient: rgb(m.ambient, `${what} ambient`),
-      diffuse: rgb(m.diffuse, `${what} diffuse`),
-      specular: rgb(m.specular, `${what} specular`),
-      emissive: rgb(m.emissive, `${what} emissive`),
-      shininess: num(m.shininess, `${what} shininess`),
-      opacity: num(m.opacity, `${what} opacity`),
-      doubleSided: m.doubleSided === true,
-      maps,
-    });
+    return new Material({ name, ambient, diffuse, specular, emissive, shininess, opacity, doubleSided, maps });
   });
-  // Meshes whose views name the same bytes share one Geometry, so one GPU buffer.
-  const shared = new Map<string, Geometry>();
-  const meshes = list(doc.meshes, 'meshes').map((m, i) => {
-    const what = `mesh ${i} (${m.name})`;
-    const vertexBytes = slice(m.vertices, `${what} vertices`);
-    const indexBytes = slice(m.indices, `${what} indices`);
-    const wide = m.indexType === 'uint32';
-    if (!wide && m.indexType !== 'uint16') fail('VALO_JSON', `${what} has index type ${String(m.indexType)}; .valo has uint16 and uint32.`);
-    if (indexBytes.byteLength !== m.indexCount * (wide ? 4 : 2)) fail('VALO_RANGE', `${what}: ${m.indexCount} indices do not fill ${indexBytes.byteLength} bytes.`);
-    for (const a of list(m.attributes, `${what} attributes`)) {
-      if (!ATTRIBUTE_TYPES.includes(a.type)) fail('VALO_JSON', `${what} attribute ${a.name} has unknown type ${String(a.type)}.`);
-    }
-    const key = JSON.stringify([m.vertices, m.indices, m.indexType, m.stride, m.attributes, m.bounds]);
-    let geometry = shared.get(key);
-    if (!geometry) {
-      // Copies keep each buffer aligned and independent of the file's bytes.
-      const vertices = vertexBytes.slice().buffer;
-      const ib = indexBytes.slice().buffer;
-      const indices = wide ? new Uint32Array(ib) : new Uint16Array(ib);
-      const bounds: Bounds = { min: m.bounds.min.slice(0, 3) as Bounds['min'], max: m.bounds.max.slice(0, 3) as Bounds['max'] };
-      try {
-        geometry = new Geometry({ vertices, layout: { stride: num(m.stride, `${what} stride`), attributes: m.attributes }, indices, bounds });
-      } catch (e) {
-        return fail('VALO_RANGE', `${what}: ${(e as Error).message}`);
-      }
-      shared.set(key, geometry);
-    }
-    const mats = list(m.materials, `${what} materials`).map((mi) => materials[mi] ?? fail('VALO_RANGE', `${what} uses material ${mi}, but the file has ${materials.length}.`));
-    try {
-      return new Mesh(geometry, mats, list(m.submeshes, `${what} submeshes`).map((s) => ({ start: s.start, count: s.count, materialIndex: s.material })), String(m.name));
-    } catch (e) {
-      return fail('VALO_RANGE', (e as Error).message);
-    }
-  });
-  const lights = list(doc.lights, 'lights').map((l): Light => {
-    const base = { color: rgb(l.color, 'light colour'), intensity: num(l.intensity, 'light intensity') };
-    const v3 = (x: number[] | undefined) => (x ? ([x[0] ?? 0, x[1] ?? 0, x[2] ?? -1] as [number, number, number]) : undefined);
-    const att = (x: number[] | undefined) => (x ? ([x[0] ?? 1, x[1] ?? 0, x[2] ?? 0] as [number, number, number]) : undefined);
-    switch (l.kind) {
-      case 'ambient':
-        return new AmbientLight(base);
-      case 'directional':
-        return new DirectionalLight({ ...base, ...(l.direction ? { direction: v3(l.direction)! } : {}) });
-      case 'point':
-        return new PointLight({ ...base, ...(l.attenuation ? { attenuation: att(l.attenuation)! } : {}) });
-      case 'spot':
-        return new SpotLight({ ...base, attenuation: att(l.attenuation)!, direction: v3(l.direction)!, innerAngle: l.innerAngle, outerAngle: l.outerAngle });
-      default:
-        return fail('VALO_JSON', `a light has unknown kind ${String((l as { kind: unknown }).kind)}.`);
-    }
-  });
-  const cameras = list(doc.cameras, 'cameras');
 
+  // 6. Meshes. Meshes whose views name the same bytes share one Geometry, so one GPU buffer.
+  interface Shape {
+    vertices: ValoView;
+    indices: ValoView;
+    stride: number;
+    vertexCount: number;
+    attributes: VertexAttribute[];
+    wide: boolean;
+    indexCount: number;
+    bounds: Bounds;
+    geometry: Geometry;
+  }
+  const shapes: Shape[] = [];
+  const sameView = (a: ValoView, b: ValoView) => a.offset === b.offset && a.length === b.length;
+  const sameNumbers = (a: ArrayLike<number>, b: ArrayLike<number>) => a.length === b.length && Array.prototype.every.call(a, (x: number, k: number) => x === b[k]);
+  const sameAttribute = (a: VertexAttribute, b: VertexAttribute) =>
+    a.name === b.name && a.size === b.size && a.type === b.type && a.offset === b.offset && !!a.normalized === !!b.normalized && !!a.integer === !!b.integer;
+  const meshes = lists.meshes.map((entry, i) => {
+    const m = object(entry, `mesh ${i}`);
+    const name = str(m, 'name', `mesh ${i}`);
+    const what = `mesh ${i} (${name})`;
+    const vertices = view(m.vertices, `${what} vertices`);
+    const stride = int(m.stride, `${what} stride`, 1);
+    if (stride > VALO_LIMITS.stride) fail('VALO_RANGE', `${what} stride is ${stride}; WebGL takes at most ${VALO_LIMITS.stride}.`);
+    const vertexCount = int(m.vertexCount, `${what} vertexCount`, 0);
+    if (vertexCount * stride !== vertices.v.length) fail('VALO_RANGE', `${what}: ${vertexCount} vertices of ${stride} bytes do not fill ${vertices.v.length} bytes.`);
+    if (!Array.isArray(m.attributes)) fail('VALO_JSON', `${what} has no "attributes" list.`);
+    const rawAttributes = m.attributes as unknown[];
+    if (rawAttributes.length > VALO_LIMITS.attributes) fail('VALO_LIMIT', `${what} has ${rawAttributes.length} attributes; readers take at most ${VALO_LIMITS.attributes}.`);
+    const attributes = rawAttributes.map((x, k): VertexAttribute => {
+      const a = object(x, `${what} attribute ${k}`);
+      const aname = str(a, 'name', `${what} attribute ${k}`);
+      const at = `${what} attribute ${aname}`;
+      const size = num(a.size, `${at} size`);
+      const type = oneOf(a.type, ATTRIBUTE_TYPES, `${at} type`);
+      const offset = num(a.offset, `${at} offset`);
+      const normalized = optBool(a, 'normalized', at);
+      const integer = optBool(a, 'integer', at);
+      const bytes = TYPE_BYTES[type];
+      if (!Number.isInteger(size) || size < 1 || size > 4) fail('VALO_RANGE', `${at} has size ${size}; sizes are 1 to 4.`);
+      if (!Number.isInteger(offset) || offset < 0 || offset % bytes || stride % bytes || offset + size * bytes > stride) {
+        fail('VALO_RANGE', `${at} (offset ${offset}, ${size} × ${type}) does not lie aligned inside the ${stride}-byte vertex.`);
+      }
+      if (integer && (type === 'float' || type === 'half')) fail('VALO_RANGE', `${at} is marked integer but has type ${type}.`);
+      return { name: aname, size: size as VertexAttribute['size'], type, offset, ...(normalized !== undefined ? { normalized } : {}), ...(integer !== undefined ? { integer } : {}) };
+    });
+    const wide = oneOf(m.indexType, ['uint16', 'uint32'] as const, `${what} indexType`) === 'uint32';
+    const indexCount = int(m.indexCount, `${what} indexCount`, 0);
+    const indices = view(m.indices, `${what} indices`);
+    if (indices.v.length !== indexCount * (wide ? 4 : 2)) fail('VALO_RANGE', `${what}: ${indexCount} indices do not fill ${indices.v.length} bytes.`);
+    const b = object(m.bounds, `${what} bounds`);
+    const bounds: Bounds = { min: [...numbers(b.min, 3, `${what} bounds min`)] as Bounds['min'], max: [...numbers(b.max, 3, `${what} bounds max`)] as Bounds['max'] };
+    if (!Array.isArray(m.materials)) fail('VALO_JSON', `${what} has no "materials" list.`);
+    const mats = (m.materials as unknown[]).map((x, k) => materials[index(x, materials.length, `${what} material ${k}`, 'the file')]!);
+    if (!Array.isArray(m.submeshes)) fail('VALO_JSON', `${what} has no "submeshes" list.`);
+    const submeshes = (m.submeshes as unknown[]).map((x, k) => {
+      const s = object(x, `${what} submesh ${k}`);
+      const at = `${what} submesh ${k}`;
+      const [start, count, material] = [num(s.start, `${at} start`), num(s.count, `${at} count`), num(s.material, `${at} material`)];
+      if (!Number.isInteger(start) || !Number.isInteger(count) || start < 0 || count < 0 || count % 3 || start + count > indexCount) {
+        fail('VALO_RANGE', `${at} [${start}, +${count}) is not a whole range of triangles in ${indexCount} indices.`);
+      }
+      return { start, count, materialIndex: index(material, mats.length, `${at} material`, 'the mesh') };
+    });
+    let shape = shapes.find((s) => sameView(s.vertices, vertices.v) && sameView(s.indices, indices.v));
+    if (shape) {
+      const same =
+        shape.stride === stride && shape.vertexCount === vertexCount && shape.wide === wide && shape.indexCount === indexCount &&
+        shape.attributes.length === attributes.length && shape.attributes.every((a, k) => sameAttribute(a, attributes[k]!)) &&
+        sameNumbers(shape.bounds.min, bounds.min) && sameNumbers(shape.bounds.max, bounds.max);
+      if (!same) fail('VALO_RANGE', `${what} names the bytes of an earlier mesh with another layout, count or bounds.`);
+    } else {
+      spend(vertices.v.length + indices.v.length, what);
+      // Copies keep each buffer aligned and independent of the file's bytes.
+      const ib = indices.data.slice().buffer;
+      const ids = wide ? new Uint32Array(ib) : new Uint16Array(ib);
+      for (const v of ids) if (v >= vertexCount) fail('VALO_RANGE', `${what}: index ${v} points past the ${vertexCount} vertices.`);
+      const geometry = new Geometry({ vertices: vertices.data.slice().buffer, layout: { stride, attributes }, indices: ids, bounds });
+      shape = { vertices: vertices.v, indices: indices.v, stride, vertexCount, attributes, wide, indexCount, bounds, geometry };
+      shapes.push(shape);
+    }
+    return new Mesh(shape.geometry, mats, submeshes, name);
+  });
+
+  // 7. Lights.
+  const lights = lists.lights.map((entry, i): Light => {
+    const l = object(entry, `light ${i}`);
+    const what = `light ${i}`;
+    const kind = oneOf(l.kind, ['ambient', 'directional', 'point', 'spot'] as const, `${what} kind`);
+    const color = [...numbers(l.color, 3, `${what} color`)] as RGB;
+    const intensity = num(l.intensity, `${what} intensity`);
+    const v3 = (key: string) => [...numbers(l[key], 3, `${what} ${key}`)] as [number, number, number];
+    if (kind === 'ambient') return new AmbientLight({ color, intensity });
+    if (kind === 'directional') return new DirectionalLight({ color, intensity, direction: v3('direction') });
+    if (kind === 'point') return new PointLight({ color, intensity, attenuation: v3('attenuation') });
+    const direction = v3('direction');
+    const attenuation = v3('attenuation');
+    return new SpotLight({ color, intensity, direction, attenuation, innerAngle: num(l.innerAngle, `${what} innerAngle`), outerAngle: num(l.outerAngle, `${what} outerAngle`) });
+  });
+
+  // 8. Cameras.
+  const cameras = lists.cameras.map((entry, i): ValoCamera => {
+    const c = object(entry, `camera ${i}`);
+    const what = `camera ${i}`;
+    const projection = oneOf(c.projection, ['perspective', 'orthographic'] as const, `${what} projection`);
+    return { projection, fov: num(c.fov, `${what} fov`), near: num(c.near, `${what} near`), far: num(c.far, `${what} far`), orthoHeight: num(c.orthoHeight, `${what} orthoHeight`) };
+  });
+
+  // 9. Nodes.
   const nodes: Node[] = [];
+  const depths: number[] = [];
   const scene = new Scene();
-  for (const [i, n] of list(doc.nodes, 'nodes').entries()) {
+  for (const [i, entry] of lists.nodes.entries()) {
+    const n = object(entry, `node ${i}`);
+    const name = str(n, 'name', `node ${i}`);
+    const what = `node ${i} (${name})`;
+    const parent = num(n.parent, `${what} parent`);
+    if (i === 0 && parent !== -1) fail('VALO_JSON', 'the first node must be the root (parent -1).');
+    if (i > 0 && (!Number.isInteger(parent) || parent < 0 || parent >= i)) fail('VALO_RANGE', `${what} has parent ${parent}; parents must come first.`);
+    const matrix = numbers(n.matrix, 16, `${what} matrix`);
     const node = i === 0 ? scene : new Node();
-    node.name = String(n.name ?? '');
-    if (!Array.isArray(n.matrix) || n.matrix.length !== 16 || !n.matrix.every((x) => Number.isFinite(x))) fail('VALO_JSON', `node ${i} (${node.name}) has no 16-number matrix.`);
-    node.matrix = mat4.clone(n.matrix as unknown as mat4);
-    node.visible = n.visible !== false;
-    if (n.mesh !== undefined) node.mesh = meshes[n.mesh] ?? fail('VALO_RANGE', `node ${i} uses mesh ${n.mesh}, but the file has ${meshes.length}.`);
-    if (n.light !== undefined) node.light = lights[n.light] ?? fail('VALO_RANGE', `node ${i} uses light ${n.light}, but the file has ${lights.length}.`);
+    node.name = name;
+    node.matrix = mat4.clone(matrix as unknown as mat4);
+    node.visible = bool(n, 'visible', what);
+    if (n.mesh !== undefined) node.mesh = meshes[index(n.mesh, meshes.length, `${what} mesh`, 'the file')]!;
+    if (n.light !== undefined) node.light = lights[index(n.light, lights.length, `${what} light`, 'the file')]!;
     if (n.camera !== undefined) {
-      const c = cameras[n.camera] ?? fail('VALO_RANGE', `node ${i} uses camera ${n.camera}, but the file has ${cameras.length}.`);
+      const c = cameras[index(n.camera, cameras.length, `${what} camera`, 'the file')]!;
       node.camera = new Camera({ projection: c.projection, fov: c.fov, near: c.near, far: c.far, orthoHeight: c.orthoHeight });
     }
-    if (i > 0) {
-      const parent = nodes[n.parent];
-      if (!parent) fail('VALO_RANGE', `node ${i} (${node.name}) has parent ${n.parent}; parents must come first.`);
-      parent!.add(node);
-    } else if (n.parent !== -1) fail('VALO_JSON', 'the first node must be the root (parent -1).');
+    const depth = i === 0 ? 0 : depths[parent]! + 1;
+    if (depth > VALO_LIMITS.nodeDepth) fail('VALO_LIMIT', `${what} lies ${depth} levels deep; readers take at most ${VALO_LIMITS.nodeDepth}.`);
+    if (i > 0) nodes[parent]!.add(node);
     nodes.push(node);
+    depths.push(depth);
   }
-  if (!nodes.length) fail('VALO_JSON', 'the file has no nodes.');
   scene.updateWorldMatrix();
-  return { scene, document: doc };
+  return { scene, document: doc as unknown as ValoDocument };
 }
