@@ -45,6 +45,7 @@ export {
 } from './scene/bounds.js';
 
 export { Renderer, type RendererOptions, type RenderStats, type DrawRecord } from './render/renderer.js';
+export type { Releasable } from './render/resources.js';
 export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
 export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';

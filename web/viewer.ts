@@ -72,8 +72,16 @@ export class Viewer {
 
   /** Shows a loaded scene in place of the current one, and frames it. */
   setContent(result: LoadResult): void {
-    if (this.content) this.world.remove(this.content);
-    if (this.helpers) this.world.remove(this.helpers);
+    // The scene this one replaces gives its GPU memory back. A failed load never gets here,
+    // so the scene on screen stays as it was.
+    if (this.content) {
+      this.world.remove(this.content);
+      this.renderer.release(this.content);
+    }
+    if (this.helpers) {
+      this.world.remove(this.helpers);
+      this.renderer.release(this.helpers);
+    }
     this.result = result;
     this.content = result.scene;
     this.world.add(result.scene);

@@ -117,6 +117,15 @@ export class FacingCuller {
     this.entries.clear();
   }
 
+  /** Drops the lists of nodes drawn from `vertices`, a geometry's buffer about to be deleted. */
+  releaseVertices(vertices: Buffer): void {
+    for (const [node, e] of this.entries) {
+      if (e.vao.vertices !== vertices) continue;
+      this.drop(e);
+      this.entries.delete(node);
+    }
+  }
+
   private build(node: Node, old: Entry | undefined, geometry: Geometry, vertices: Buffer, submeshes: readonly Submesh[], key: Float64Array, model: mat4, viewProjection: mat4, width: number, height: number, frontCCW: boolean, centres: boolean): Entry {
     const src = geometry.indices;
     if (this.scratch.length < src.length) this.scratch = new Uint32Array(src.length);

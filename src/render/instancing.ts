@@ -74,6 +74,15 @@ export class InstanceBatches {
     this.batches.clear();
   }
 
+  /** Drops the batches that draw from `vertices`, a geometry's buffer about to be deleted. */
+  releaseVertices(vertices: Buffer): void {
+    for (const [k, b] of this.batches) {
+      if (b.vao.vertices !== vertices) continue;
+      this.drop(b);
+      this.batches.delete(k);
+    }
+  }
+
   private drop(b: Batch): void {
     b.vao.dispose();
     this.release(b.buffer);

@@ -141,6 +141,20 @@ export class MergedBatches {
     this.vertexTextures.clear();
   }
 
+  /** Drops the batches that draw from `vertices` (a geometry's buffer about to be deleted), and that geometry's vertex texture. */
+  releaseVertices(vertices: Buffer, geometry: Geometry | null): void {
+    for (const [k, b] of this.batches) {
+      if (b.vao.vertices !== vertices) continue;
+      this.drop(b);
+      this.batches.delete(k);
+    }
+    const t = geometry && this.vertexTextures.get(geometry);
+    if (t) {
+      this.release(t.texture);
+      this.vertexTextures.delete(geometry);
+    }
+  }
+
   /** Every copy's triangles that can show in `view`, in copy order, into `out`; null when the positions are not plain floats. */
   private cullInto(geometry: Geometry, submesh: Submesh, nodes: readonly Node[], view: MergeView, out: Uint32Array): { written: number; dropped: number } | null {
     const pos = packedPositions(geometry);

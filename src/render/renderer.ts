@@ -5,14 +5,14 @@ import { GLContext, type CanvasLike, type ContextOptions } from '../gl/context.j
 import { readPixels, type Framebuffer } from '../gl/framebuffer.js';
 import { Program } from '../gl/program.js';
 import { createStats, resetStats, type GLStats } from '../gl/stats.js';
-import { Texture, canCompress, encodeTexture, type TextureBlocks } from '../gl/texture.js';
+import { Texture, canCompress, encodeTexture } from '../gl/texture.js';
 import { VertexArray } from '../gl/vertex-array.js';
 import { emptyBounds, transformBounds } from '../scene/bounds.js';
 import type { Camera } from '../scene/camera.js';
 import { ATTRIBUTE_LOCATIONS, type Geometry } from '../scene/geometry.js';
 import type { Material, TextureSource } from '../scene/material.js';
 import type { Mesh, Submesh } from '../scene/mesh.js';
-import type { Node } from '../scene/node.js';
+import { Node } from '../scene/node.js';
 import type { Scene } from '../scene/scene.js';
 import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
 import { INSTANCE_LOCATIONS, INSTANCE_MIN, InstanceBatches } from './instancing.js';
@@ -22,8 +22,8 @@ import { DATA_TEXTURE_WIDTH, type DataTexture } from '../gl/data-texture.js';
 import { FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, type SceneLight } from './frame-uniforms.js';
 import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
 import { SHADER_FILES, shaderFile } from './shader-library.js';
-import { expandForWireframe } from './wireframe.js';
 import { heightMapImage } from './height-map.js';
+import { GpuResources, type GpuGeometry, type Releasable } from './resources.js';
 import type { ShaderFile } from '../gl/shader-source.js';
 
 export interface RendererOptions extends ContextOptions {
@@ -74,13 +74,6 @@ export interface RenderStats extends GLStats {
   cpuCulled: number;
 }
 
-interface GpuGeometry {
-  id: number;
-  vertices: Buffer;
-  indices: Buffer;
-  vao: VertexArray;
-  wire?: { vertices: Buffer; vao: VertexArray; count: number };
-}
 
 /** One draw of the last frame, as the renderer issued it (for benchmarks and debugging). */
 export interface DrawRecord {
@@ -247,16 +240,12 @@ export class Renderer {
   private stageSet = 0;
   private nextProgramId = 1;
   private heightMap: Texture | null = null;
-  private geometries = new WeakMap<Geometry, GpuGeometry>();
-  private textures = new WeakMap<TextureSource, Texture>();
+  private resources: GpuResources;
   /** Colour maps' blocks that prepare() encoded ahead of their first draw (compressTextures). */
-  private encoded = new WeakMap<TextureSource, TextureBlocks>();
   private frameData = new Float32Array(FRAME_FLOATS);
   private frameBuffer: Buffer;
-  private nextGeometryId = 1;
   private warnedLights = false;
   private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
-  private allocations = new Set<Buffer | Texture | DataTexture>();
   private batches: InstanceBatches;
   private facing: FacingCuller;
   private merged: MergedBatches;
@@ -284,14 +273,17 @@ export class Renderer {
     this.frustumCulling = options.frustumCulling ?? true;
     this.anisotropy = options.anisotropy ?? 1;
     this.compressTextures = options.compressTextures ?? false;
+    this.resources = new GpuResources(this.ctx, { anisotropy: this.anisotropy, compressTextures: this.compressTextures }, (g, gpu) => {
+      // The caches built on a geometry's buffers go before the buffers do.
+      this.batches.releaseVertices(gpu.vertices);
+      this.merged.releaseVertices(gpu.vertices, g);
+      this.facing.releaseVertices(gpu.vertices);
+    });
     this.frameBuffer = this.track(new Buffer(this.ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
     this.batches = new InstanceBatches(
       this.ctx,
       (bytes) => this.track(new Buffer(this.ctx, { kind: 'vertex', data: bytes, usage: 'dynamic' })),
-      (b) => {
-        this.allocations.delete(b);
-        b.dispose();
-      },
+      (b) => this.resources.forget(b),
     );
     // Unknown while the context is lost: taken as multisampled, which only culls less.
     this.canvasMultisampled = this.ctx.gl.getContextAttributes()?.antialias ?? true;
@@ -302,18 +294,12 @@ export class Renderer {
     this.merged = new MergedBatches(
       this.ctx,
       (r) => this.track(r),
-      (r) => {
-        this.allocations.delete(r);
-        r.dispose();
-      },
+      (r) => this.resources.forget(r),
     );
     this.facing = new FacingCuller(
       this.ctx,
       (data) => this.track(new Buffer(this.ctx, { kind: 'index', data, usage: 'dynamic' })),
-      (b) => {
-        this.allocations.delete(b);
-        b.dispose();
-      },
+      (b) => this.resources.forget(b),
       ATTRIBUTE_LOCATIONS,
     );
     this.setGenericAttributes();
@@ -341,8 +327,7 @@ export class Renderer {
   }
 
   private track<T extends Buffer | Texture | DataTexture>(r: T): T {
-    this.allocations.add(r);
-    return r;
+    return this.resources.track(r);
   }
 
   /** Values attributes take when a mesh lacks them: white vertex colour, +Z normal, no edges. */
@@ -519,47 +504,11 @@ export class Renderer {
   }
 
   private gpuGeometry(g: Geometry): GpuGeometry {
-    let gpu = this.geometries.get(g);
-    if (!gpu) {
-      const vertices = this.track(new Buffer(this.ctx, { kind: 'vertex', data: g.vertices }));
-      const indices = this.track(new Buffer(this.ctx, { kind: 'index', data: g.indices }));
-      const vao = new VertexArray(this.ctx, { layout: g.layout, vertices, indices, locations: ATTRIBUTE_LOCATIONS });
-      gpu = { id: this.nextGeometryId++, vertices, indices, vao };
-      this.geometries.set(g, gpu);
-    }
-    return gpu;
-  }
-
-  private wireGeometry(g: Geometry, gpu: GpuGeometry): NonNullable<GpuGeometry['wire']> {
-    if (!gpu.wire) {
-      const w = expandForWireframe(g);
-      const vertices = this.track(new Buffer(this.ctx, { kind: 'vertex', data: w.vertices }));
-      const vao = new VertexArray(this.ctx, { layout: w.layout, vertices, locations: ATTRIBUTE_LOCATIONS });
-      gpu.wire = { vertices, vao, count: w.count };
-    }
-    return gpu.wire;
+    return this.resources.geometry(g);
   }
 
   private texture(source: TextureSource): Texture {
-    let t = this.textures.get(source);
-    if (!t) {
-      t = this.track(
-        new Texture(this.ctx, {
-          source: source.image,
-          colorSpace: source.colorSpace,
-          wrapS: source.wrapS,
-          wrapT: source.wrapT,
-          name: source.name,
-          anisotropy: this.anisotropy,
-          compress: this.compressTextures && source.colorSpace === 'srgb',
-          ...(this.encoded.has(source) ? { blocks: this.encoded.get(source)! } : {}),
-          ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}),
-        }),
-      );
-      this.textures.set(source, t);
-      this.encoded.delete(source);
-    }
-    return t;
+    return this.resources.texture(source);
   }
 
   /** The height texture user stages sample as uHeightMap (render/height-map.ts). */
@@ -568,11 +517,22 @@ export class Renderer {
     return this.heightMap;
   }
 
-  /** Bytes of every buffer and texture this renderer has allocated. */
+  /** Bytes of the buffers and textures this renderer holds now: what it allocated less what it freed. */
   gpuBytes(): number {
-    let n = 0;
-    for (const r of this.allocations) if (r.handle) n += r.byteLength;
-    return n;
+    return this.resources.bytes();
+  }
+
+  /**
+   * Gives back the GPU memory of a scene, node, mesh, geometry or texture that is no longer
+   * drawn: for a node, every mesh below it (hidden ones too), their geometries and their
+   * materials' textures. Returns the bytes freed. Anything released that is drawn again is
+   * simply uploaded again. Resources are not freed on a timer, since a scene out of view may
+   * come back and a re-upload would stall that frame; what the page lets go of without
+   * release() is freed once the garbage collector has taken it.
+   */
+  release(target: Releasable): number {
+    if (this.last && target instanceof Node && target === this.last.scene) this.last = null;
+    return this.resources.release(target);
   }
 
   /**
@@ -684,15 +644,15 @@ export class Renderer {
     scene.traverse((n) => {
       for (const m of n.mesh?.materials ?? [])
         for (const source of Object.values(m.maps)) {
-          if (source && source.colorSpace === 'srgb' && !this.textures.has(source) && !this.encoded.has(source) && canCompress(this.ctx.caps, source.image, 'srgb')) pending.add(source);
+          if (source && source.colorSpace === 'srgb' && !this.resources.hasTexture(source) && !this.resources.encoded.has(source) && canCompress(this.ctx.caps, source.image, 'srgb')) pending.add(source);
         }
     });
     for (const source of pending) {
       // A render() meanwhile may have made the texture itself; a lost context waits for its restore.
       if (this.ctx.isLost) return;
-      if (this.textures.has(source)) continue;
+      if (this.resources.hasTexture(source)) continue;
       const blocks = await encodeTexture(this.ctx.caps, source.image, { colorSpace: 'srgb', ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}) });
-      if (blocks && !this.textures.has(source)) this.encoded.set(source, blocks);
+      if (blocks && !this.resources.hasTexture(source)) this.resources.encoded.set(source, blocks);
     }
   }
 
@@ -702,6 +662,7 @@ export class Renderer {
   }
 
   render(scene: Scene, camera: Camera, target?: Framebuffer): void {
+    this.resources.sweep();
     this.last = { scene, camera, target };
     const ctx = this.ctx;
     if (ctx.isLost) return;
@@ -837,7 +798,7 @@ export class Renderer {
       const bytes = item.gpu.indices.indexType === gl.UNSIGNED_INT ? 4 : 2;
       state.drawElements(gl.TRIANGLES, submesh.count, item.gpu.indices.indexType, submesh.start * bytes);
     } else if (this.wireframe) {
-      const wire = this.wireGeometry(item.mesh.geometry, item.gpu);
+      const wire = this.resources.wire(item.mesh.geometry, item.gpu);
       wire.vao.bind();
       state.drawArrays(gl.TRIANGLES, submesh.start, submesh.count);
     } else if (item.instances && item.merge) {
@@ -877,7 +838,6 @@ export class Renderer {
     this.facing.clear();
     this.ctx.dispose();
     this.programs.clear();
-    this.allocations.clear();
-    this.encoded = new WeakMap();
+    this.resources.clear();
   }
 }

@@ -1,0 +1,203 @@
+// The GPU side of a scene: one set of buffers and a vertex array per Geometry, one texture
+// per TextureSource, and the count of live bytes. Resources follow the scene: release()
+// deletes what a scene, node, mesh, geometry or texture had on the GPU, and what the page
+// drops without releasing goes once the garbage collector has taken it.
+import { Buffer } from '../gl/buffer.js';
+import type { GLContext } from '../gl/context.js';
+import type { DataTexture } from '../gl/data-texture.js';
+import { Texture, type TextureBlocks } from '../gl/texture.js';
+import { VertexArray } from '../gl/vertex-array.js';
+import { ATTRIBUTE_LOCATIONS, type Geometry } from '../scene/geometry.js';
+import type { TextureSource } from '../scene/material.js';
+import type { Mesh } from '../scene/mesh.js';
+import { Node } from '../scene/node.js';
+import { expandForWireframe } from './wireframe.js';
+
+export interface GpuGeometry {
+  id: number;
+  vertices: Buffer;
+  indices: Buffer;
+  vao: VertexArray;
+  wire?: { vertices: Buffer; vao: VertexArray; count: number };
+}
+
+/** What can be released: a whole scene or subtree, a mesh, a geometry or a texture. */
+export type Releasable = Node | Mesh | Geometry | TextureSource;
+
+export type Allocation = Buffer | Texture | DataTexture;
+
+export interface TextureSettings {
+  anisotropy: number;
+  compressTextures: boolean;
+}
+
+/** The textures a subtree's meshes use, and their geometries. */
+function contents(target: Releasable): { geometries: Set<Geometry>; textures: Set<TextureSource> } {
+  const geometries = new Set<Geometry>();
+  const textures = new Set<TextureSource>();
+  const addMesh = (m: Mesh) => {
+    geometries.add(m.geometry);
+    for (const mat of m.materials) for (const t of Object.values(mat.maps)) if (t) textures.add(t);
+  };
+  if (target instanceof Node) {
+    // Hidden nodes too: their meshes were uploaded when they last showed.
+    const stack: Node[] = [target];
+    while (stack.length) {
+      const n = stack.pop()!;
+      if (n.mesh) addMesh(n.mesh);
+      stack.push(...n.children);
+    }
+  } else if ('submeshes' in target) addMesh(target);
+  else if ('layout' in target) geometries.add(target);
+  else textures.add(target);
+  return { geometries, textures };
+}
+
+export class GpuResources {
+  private allocations = new Set<Allocation>();
+  private geometries = new WeakMap<Geometry, GpuGeometry>();
+  private textures = new WeakMap<TextureSource, Texture>();
+  /** Blocks encoded ahead of the upload (Renderer.prepare with compressTextures). */
+  encoded = new WeakMap<TextureSource, TextureBlocks>();
+  private nextGeometryId = 1;
+  /** GL objects whose owner the garbage collector took; deleted at the next sweep(). */
+  private collected: (GpuGeometry | Texture)[] = [];
+  private registry = new FinalizationRegistry<GpuGeometry | Texture>((held) => this.collected.push(held));
+
+  constructor(
+    private readonly ctx: GLContext,
+    private readonly settings: TextureSettings,
+    /** Called before a geometry's buffers go, so the caches built on them go first. */
+    private readonly onGeometryReleased: (g: Geometry | null, gpu: GpuGeometry) => void,
+  ) {}
+
+  /** Counts `r` as live until forget(). */
+  track<T extends Allocation>(r: T): T {
+    this.allocations.add(r);
+    return r;
+  }
+
+  /** Deletes `r`'s GL object and stops counting it. */
+  forget(r: Allocation): void {
+    this.allocations.delete(r);
+    r.dispose();
+  }
+
+  /** Bytes of every live buffer and texture: what was allocated less what was freed. */
+  bytes(): number {
+    let n = 0;
+    for (const r of this.allocations) if (r.handle) n += r.byteLength;
+    return n;
+  }
+
+  geometry(g: Geometry): GpuGeometry {
+    let gpu = this.geometries.get(g);
+    if (!gpu) {
+      const vertices = this.track(new Buffer(this.ctx, { kind: 'vertex', data: g.vertices }));
+      const indices = this.track(new Buffer(this.ctx, { kind: 'index', data: g.indices }));
+      const vao = new VertexArray(this.ctx, { layout: g.layout, vertices, indices, locations: ATTRIBUTE_LOCATIONS });
+      gpu = { id: this.nextGeometryId++, vertices, indices, vao };
+      this.geometries.set(g, gpu);
+      this.registry.register(g, gpu, gpu);
+    }
+    return gpu;
+  }
+
+  hasGeometry(g: Geometry): boolean {
+    return this.geometries.has(g);
+  }
+
+  /** The geometry's triangles apart, with barycentric edges (the wireframe overlay). */
+  wire(g: Geometry, gpu: GpuGeometry): NonNullable<GpuGeometry['wire']> {
+    if (!gpu.wire) {
+      const w = expandForWireframe(g);
+      const vertices = this.track(new Buffer(this.ctx, { kind: 'vertex', data: w.vertices }));
+      const vao = new VertexArray(this.ctx, { layout: w.layout, vertices, locations: ATTRIBUTE_LOCATIONS });
+      gpu.wire = { vertices, vao, count: w.count };
+    }
+    return gpu.wire;
+  }
+
+  texture(source: TextureSource): Texture {
+    let t = this.textures.get(source);
+    if (!t) {
+      const blocks = this.encoded.get(source);
+      t = this.track(
+        new Texture(this.ctx, {
+          source: source.image,
+          colorSpace: source.colorSpace,
+          wrapS: source.wrapS,
+          wrapT: source.wrapT,
+          name: source.name,
+          anisotropy: this.settings.anisotropy,
+          compress: this.settings.compressTextures && source.colorSpace === 'srgb',
+          ...(blocks ? { blocks } : {}),
+          ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}),
+        }),
+      );
+      this.textures.set(source, t);
+      this.encoded.delete(source);
+      this.registry.register(source, t, t);
+    }
+    return t;
+  }
+
+  hasTexture(source: TextureSource): boolean {
+    return this.textures.has(source);
+  }
+
+  /**
+   * Deletes what `target` has on the GPU: for a node, every mesh below it (hidden ones too),
+   * their geometries and their materials' textures. Returns the bytes freed. Anything
+   * released that is drawn again is uploaded again.
+   */
+  release(target: Releasable): number {
+    const before = this.bytes();
+    const { geometries, textures } = contents(target);
+    for (const g of geometries) {
+      const gpu = this.geometries.get(g);
+      if (!gpu) continue;
+      this.geometries.delete(g);
+      this.registry.unregister(gpu);
+      this.dropGeometry(g, gpu);
+    }
+    for (const s of textures) {
+      this.encoded.delete(s);
+      const t = this.textures.get(s);
+      if (!t) continue;
+      this.textures.delete(s);
+      this.registry.unregister(t);
+      this.forget(t);
+    }
+    return before - this.bytes();
+  }
+
+  /** Deletes what belonged to geometries and textures the garbage collector has taken. */
+  sweep(): void {
+    if (!this.collected.length) return;
+    for (const held of this.collected.splice(0)) {
+      if (held instanceof Texture) this.forget(held);
+      else this.dropGeometry(null, held);
+    }
+  }
+
+  private dropGeometry(g: Geometry | null, gpu: GpuGeometry): void {
+    this.onGeometryReleased(g, gpu);
+    gpu.vao.dispose();
+    this.forget(gpu.vertices);
+    this.forget(gpu.indices);
+    if (gpu.wire) {
+      gpu.wire.vao.dispose();
+      this.forget(gpu.wire.vertices);
+    }
+  }
+
+  /** Forgets everything; the context's own dispose() deletes the GL objects. */
+  clear(): void {
+    this.allocations.clear();
+    this.geometries = new WeakMap();
+    this.textures = new WeakMap();
+    this.encoded = new WeakMap();
+    this.collected = [];
+  }
+}
