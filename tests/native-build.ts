@@ -17,3 +17,14 @@ export function buildNative(): void {
   const build = run('cmake', ['--build', 'build/native', '-j2']);
   if (build.status !== 0) throw new Error(`cmake build failed:\n${build.stderr}${build.stdout.slice(-4000)}`);
 }
+
+export const NATIVE_SANITIZED = join(ROOT, 'build/native-asan');
+
+/** The twin built with AddressSanitizer and UBSan (VALO_SANITIZE=ON), for the fuzz harness and its ctest run. */
+export function buildNativeSanitized(): string {
+  const configure = run('cmake', ['-S', 'native', '-B', 'build/native-asan', '-DCMAKE_BUILD_TYPE=RelWithDebInfo', '-DVALO_SANITIZE=ON'], 900_000);
+  if (configure.status !== 0) throw new Error(`cmake configure (sanitizers) failed:\n${configure.stderr}${configure.stdout}`);
+  const build = run('cmake', ['--build', 'build/native-asan', '-j2'], 1_800_000);
+  if (build.status !== 0) throw new Error(`cmake build (sanitizers) failed:\n${build.stderr}${build.stdout.slice(-4000)}`);
+  return NATIVE_SANITIZED;
+}

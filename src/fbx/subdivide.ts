@@ -70,6 +70,9 @@ export function readPolygonMesh(geometry: FBXNode): PolygonMesh | null {
     } else face.push(i);
   }
   if (face.length) return null;
+  // A damaged cage that names vertices it lacks is left to FBXLoader's own triangles.
+  const vcount = positions.length / 3;
+  if (faces.some((f) => f.some((v) => !Number.isInteger(v) || v >= vcount))) return null;
   const corners = faces.reduce((n, f) => n + f.length, 0);
   let uvs: number[][] | undefined;
   const uvLayer = geometry.children.find((c) => c.name === 'LayerElementUV' && Number(c.props[0] ?? 0) === 0);
