@@ -71,6 +71,24 @@ export class Harness {
   }
 }
 
+export const b64 = (b: Uint8Array) => Buffer.from(b).toString('base64');
+
+/** Drops files on the page the way a person does: a drop event carrying a DataTransfer. */
+export async function drop(page: Page, files: { name: string; data: Uint8Array }[]): Promise<void> {
+  await page.evaluate((list) => {
+    const dt = new DataTransfer();
+    for (const f of list) dt.items.add(new File([Uint8Array.from(atob(f.data), (c) => c.charCodeAt(0))], f.name));
+    window.dispatchEvent(new DragEvent('dragenter', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, files.map((f) => ({ name: f.name, data: b64(f.data) })));
+}
+
+/** Waits until the page has finished loading; its state then: ready or error. */
+export async function settled(page: Page): Promise<string> {
+  await page.waitForFunction(() => document.body.dataset.state !== 'loading', undefined, { timeout: 90_000 });
+  return (await page.evaluate(() => document.body.dataset.state))!;
+}
+
 export interface Comparison {
   differing: number;
   total: number;

@@ -7,28 +7,11 @@ import { PNG } from 'pngjs';
 import { STAGE_EXAMPLES } from '../../src/stages/examples.ts';
 import { boxMesh, buildFBX } from '../../src/fbx/fbx-build.ts';
 import { crateTGA } from '../../scripts/default-scene.ts';
-import { CORPUS, Harness } from './screenshot-harness.ts';
+import { CORPUS, Harness, b64, drop, settled } from './screenshot-harness.ts';
 
 const h = new Harness();
 beforeAll(() => h.start(), 60_000);
 afterAll(() => h.stop());
-
-const b64 = (b: Uint8Array) => Buffer.from(b).toString('base64');
-
-/** Drops files on the page the way a person does: a drop event carrying a DataTransfer. */
-async function drop(page: Page, files: { name: string; data: Uint8Array }[]): Promise<void> {
-  await page.evaluate((list) => {
-    const dt = new DataTransfer();
-    for (const f of list) dt.items.add(new File([Uint8Array.from(atob(f.data), (c) => c.charCodeAt(0))], f.name));
-    window.dispatchEvent(new DragEvent('dragenter', { dataTransfer: dt, bubbles: true, cancelable: true }));
-    window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, files.map((f) => ({ name: f.name, data: b64(f.data) })));
-}
-
-async function settled(page: Page): Promise<string> {
-  await page.waitForFunction(() => document.body.dataset.state !== 'loading', undefined, { timeout: 90_000 });
-  return (await page.evaluate(() => document.body.dataset.state))!;
-}
 
 async function canvasHash(page: Page): Promise<string> {
   return page.evaluate(
@@ -359,4 +342,36 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
     expect(await page.textContent('#error-message')).toContain('fuzz_0010.fbx');
     await page.close();
   }, 180_000);
+
+  test('a context lost in the middle of a load ends, once it is back, in the loaded scene', async () => {
+    const files = [
+      { name: 'crate.fbx', data: crateModel() },
+      { name: 'crate.tga', data: crateTGA() },
+    ];
+    const plain = await h.open('grid=0', 480, 360);
+    await drop(plain, files);
+    expect(await settled(plain)).toBe('ready');
+    const expected = await canvasHash(plain);
+    await plain.close();
+
+    const page = await h.open('grid=0', 480, 360);
+    await drop(page, files);
+    // Lost while the worker parses, back a little later: the page then shows the new scene.
+    await page.evaluate(async () => {
+      const canvas = document.getElementById('view') as HTMLCanvasElement;
+      const ext = (canvas.getContext('webgl2') as WebGL2RenderingContext).getExtension('WEBGL_lose_context')!;
+      const event = (type: string) => new Promise<void>((r) => canvas.addEventListener(type, () => setTimeout(r, 0), { once: true }));
+      const lost = event('webglcontextlost');
+      ext.loseContext();
+      await lost;
+      await new Promise((r) => setTimeout(r, 150));
+      const restored = event('webglcontextrestored');
+      ext.restoreContext();
+      await restored;
+    });
+    expect(await settled(page)).toBe('ready');
+    expect(await treeText(page)).toContain('Dropped_crate');
+    expect(await canvasHash(page)).toBe(expected);
+    await page.close();
+  }, 120_000);
 });
