@@ -131,7 +131,13 @@ async function resolveOne(
         try {
           const res = await fetch(url);
           if (res.ok) {
-            bytes = new Uint8Array(await res.arrayBuffer());
+            const body = new Uint8Array(await res.arrayBuffer());
+            // A dev server or single-page host answers a missing file with its page: not an image.
+            if (isWebPage(res.headers.get('content-type'), body)) {
+              tried[tried.length - 1] = `${url} (the server answered with a web page)`;
+              continue;
+            }
+            bytes = body;
             status = 'resolved';
             from = url;
             break;
@@ -160,6 +166,14 @@ async function resolveOne(
   // Without a decoder (Node), the map is known but carries a placeholder image.
   const source = new TextureSource(image ?? missingTexture(), { name, colorSpace, wrapS: req.wrapS, wrapT: req.wrapT });
   return { source, report: { name, status, ...(from ? { from } : {}), tried } };
+}
+
+/** An HTML answer where an image was asked for: by its type, or by its first bytes where the type is missing. */
+export function isWebPage(contentType: string | null, body: Uint8Array): boolean {
+  if (contentType && /^\s*(text\/html|application\/xhtml)/i.test(contentType)) return true;
+  if (contentType && !/^\s*(text\/plain|application\/octet-stream)/i.test(contentType)) return false;
+  const head = new TextDecoder('latin1').decode(body.subarray(0, 64)).trimStart().toLowerCase();
+  return head.startsWith('<!doctype html') || head.startsWith('<html');
 }
 
 /** A relative path as a URL on `base`'s origin, or null if it would leave that origin or is not http(s). */

@@ -107,6 +107,23 @@ describe('FBX bridge', () => {
     expect(map.image.width).toBe(64);
   });
 
+  test('a texture URL a server answers with its web page is missing, with the URL tried, not an unknown image format', async () => {
+    const { createServer } = await import('node:http');
+    // As a dev server or single-page host does: every path gets the page.
+    const server = createServer((_, res) => res.writeHead(200, { 'content-type': 'text/html' }).end('<!doctype html><html><body>viewer</body></html>'));
+    await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
+    const base = `http://127.0.0.1:${(server.address() as { port: number }).port}/models/`;
+    try {
+      const r = await load(scene(), [], { baseUrl: base, decodeImages: true, imageDecoder: async () => { throw new Error('never decoded'); } });
+      expect(r.files[0]!.textures[0]!.status).toBe('missing');
+      expect(r.diagnostics.entries.some((e) => e.code === 'FBX_TEXTURE_DECODE')).toBe(false);
+      const d = r.diagnostics.entries.find((e) => e.code === 'FBX_TEXTURE_MISSING')!;
+      expect(d.message).toContain(`${base}Wood.PNG (the server answered with a web page)`);
+    } finally {
+      server.close();
+    }
+  });
+
   test('an out-of-range material index is reported', async () => {
     const s = scene();
     s.nodes[0]!.mesh!.materialIndices = [0, 0, 0, 1, 1, 5];
