@@ -629,6 +629,8 @@ export class Renderer {
     await this.encodeMaps(scene);
     if (this.ctx.isLost) return;
     await Promise.all(fresh.map((p) => p.ready()));
+    // A program lost while it compiled is checked by the first render after the restore.
+    if (this.ctx.isLost) return;
     for (const p of fresh) this.finish(p);
     await turn();
     if (this.ctx.isLost) return;

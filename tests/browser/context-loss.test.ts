@@ -1,5 +1,5 @@
 import { expect, test } from 'vitest';
-import { AmbientLight, Camera, DirectionalLight, Framebuffer, Material, Mesh, Node, PointLight, Renderer, STAGE_EXAMPLES, Scene, TextureSource, createSphere, createBox, encodeTexture, shaderFile } from 'valo';
+import { AmbientLight, Camera, DirectionalLight, Framebuffer, Material, Mesh, Node, PointLight, Renderer, SpotLight, STAGE_EXAMPLES, Scene, TextureSource, createSphere, createBox, encodeTexture, shaderFile } from 'valo';
 import { hash, makeCanvas } from './helpers';
 
 /** Resolves in a task after the event, once its dispatch is over: Chrome ignores restoreContext() during it. */
@@ -151,7 +151,7 @@ test('prepare() encodes the colour maps a slice at a time; the first render then
   // Read before any await: the canvas is cleared once the page composites it.
   const directFrame = hash(direct.readPixels());
   const prepared = new Renderer(makeCanvas(80, 60), { mode: 'phong', compressTextures: true });
-  const encoded = (prepared as unknown as { encoded: WeakMap<TextureSource, unknown> }).encoded;
+  const encoded = (prepared as unknown as { resources: { encoded: WeakMap<TextureSource, unknown> } }).resources.encoded;
   await prepared.prepare(scene, camera);
   expect(encoded.has(map)).toBe(true);
   prepared.render(scene, camera);
@@ -163,7 +163,41 @@ test('prepare() encodes the colour maps a slice at a time; the first render then
   await marked.prepare(scene, camera);
   const grey = new TextureSource({ width: n, height: n, data: new Uint8Array(n * n * 4).fill(128) });
   const markerBlocks = (await encodeTexture(marked.ctx.caps, grey.image, { colorSpace: 'srgb' }))!;
-  (marked as unknown as { encoded: WeakMap<TextureSource, unknown> }).encoded.set(map, markerBlocks);
+  (marked as unknown as { resources: { encoded: WeakMap<TextureSource, unknown> } }).resources.encoded.set(map, markerBlocks);
   marked.render(scene, camera);
   expect(hash(marked.readPixels())).not.toBe(directFrame);
+});
+
+test('a context lost in the middle of prepare() ends, once it is back, in the scene prepare() was making', async () => {
+  const build = () => {
+    const scene = new Scene();
+    const data = new Uint8Array(8 * 8 * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 53) % 256));
+    scene.add(new Node({ mesh: new Mesh(createSphere(1, 48, 24), [new Material({ maps: { diffuse: new TextureSource({ width: 8, height: 8, data }) } })]) }));
+    for (let i = 0; i < 9; i++) scene.add(new Node({ mesh: new Mesh(createBox(0.3, 0.3, 0.3), [new Material({ diffuse: [0.3, 0.5, 0.8] })]), position: [-1.6 + i * 0.4, -1.1, 0.4] }));
+    scene.add(new Node({ light: new PointLight({ intensity: 1.1 }), position: [2, 3, 4] }));
+    scene.add(new Node({ light: new SpotLight({ intensity: 0.8 }), position: [-2, 2, 3] }).setEuler(-20, -30, 0));
+    return { scene, camera: new Camera({ position: [0, 0.5, 4], target: [0, 0, 0] }) };
+  };
+  const reference = (() => {
+    const renderer = new Renderer(makeCanvas(80, 60), { compressTextures: true });
+    const { scene, camera } = build();
+    renderer.render(scene, camera);
+    const img = hash(renderer.readPixels());
+    renderer.dispose();
+    return img;
+  })();
+  // Lost at once (programs compiling), after one turn (culling) and after two (maps encoding, programs checked).
+  for (const turns of [0, 1, 2, 3]) {
+    const canvas = makeCanvas(80, 60);
+    const renderer = new Renderer(canvas, { compressTextures: true });
+    const gl = canvas.getContext('webgl2')!;
+    const { scene, camera } = build();
+    const prepared = renderer.prepare(scene, camera);
+    for (let t = 0; t < turns; t++) await new Promise((r) => setTimeout(r, 0));
+    await loseAndRestore(canvas, gl);
+    await prepared;
+    renderer.render(scene, camera);
+    expect(hash(renderer.readPixels()), `lost after ${turns} turns`).toBe(reference);
+    renderer.dispose();
+  }
 });
