@@ -153,6 +153,17 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   if (!doc.nodes.some((n) => n.name === 'Objects' || n.name === 'FBXHeaderExtension' || n.name === 'GlobalSettings')) {
     throw new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: it holds no FBX header, settings or objects (it may be truncated). Export it again.`);
   }
+  try {
+    return readTree(bytes, doc, file, what);
+  } catch (e) {
+    // Arrays are inflated when first read: one damaged array surfaces here, where it is read.
+    if (e instanceof FBXFormatError) throw damagedError(file, what, e);
+    throw e;
+  }
+}
+
+/** The preflight's reading and repairs of a tree the reader could parse. */
+function readTree(bytes: Uint8Array, doc: FBXDocument, file: string, what: string): PreflightResult {
   const diagnostics = new Diagnostics();
   const info = readInfo(doc, file);
   diagnostics.info('FBX_FILE', file, `${what}, exported by ${info.exporter || 'an unknown tool'}`);
