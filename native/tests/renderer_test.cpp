@@ -3,6 +3,8 @@
 // tests/browser/renderer.test.ts asks of the TS core).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "app/viewer.h"
 #include "errors.h"
 #include "format/valo_file.h"
@@ -176,4 +178,64 @@ TEST_F(DefaultScene, AStageCompileErrorNamesTheFileAndLineAndKeepsThePreviousSta
   EXPECT_EQ(renderer.stages().back().source, good.back().source);
   renderer.render(viewer.world, viewer.camera, &target);
   EXPECT_EQ(target.readPixels(), before);
+}
+
+TEST_F(DefaultScene, ReleaseGivesTheGpuMemoryBackAndTheSceneDrawsTheSameAgain) {
+  const std::size_t baseline = renderer.gpuBytes();  // the frame's uniform block
+  renderer.render(viewer.world, viewer.camera, &target);
+  const auto pixels = target.readPixels();
+  const std::size_t loaded = renderer.gpuBytes();
+  EXPECT_GT(loaded, baseline);
+
+  renderer.release(viewer.world);
+  EXPECT_EQ(renderer.gpuBytes(), baseline);
+  renderer.render(viewer.world, viewer.camera, &target);  // uploaded again
+  EXPECT_EQ(target.readPixels(), pixels);
+  EXPECT_EQ(renderer.gpuBytes(), loaded);
+
+  // Geometries are uploaded once however many meshes share them (Crate and Crate_on_top do).
+  Node* crate = viewer.world.find("Crate");
+  ASSERT_TRUE(crate && crate->mesh);
+  std::size_t geometryBytes = 0;
+  std::vector<const Geometry*> seen;
+  viewer.world.traverse([&](Node& n) {
+    if (n.mesh && std::find(seen.begin(), seen.end(), n.mesh->geometry.get()) == seen.end()) {
+      seen.push_back(n.mesh->geometry.get());
+      geometryBytes += n.mesh->geometry->vertices.size() + n.mesh->geometry->indices.size();
+    }
+    return true;
+  });
+  EXPECT_EQ(seen.size(), 6u);
+  renderer.release(*crate->mesh->materials[0]->maps.at(MapSlot::Diffuse));
+  EXPECT_EQ(renderer.gpuBytes(), baseline + geometryBytes);
+  renderer.release(*crate->mesh->geometry);
+  EXPECT_EQ(renderer.gpuBytes(), baseline + geometryBytes - crate->mesh->geometry->vertices.size() - crate->mesh->geometry->indices.size());
+  renderer.render(viewer.world, viewer.camera, &target);
+  EXPECT_EQ(target.readPixels(), pixels);
+  EXPECT_EQ(renderer.gpuBytes(), loaded);
+
+  // The overlay's expanded buffers go with their geometry.
+  renderer.wireframe = true;
+  renderer.render(viewer.world, viewer.camera, &target);
+  EXPECT_GT(renderer.gpuBytes(), loaded);
+  renderer.release(*crate->mesh);
+  renderer.release(viewer.world);
+  EXPECT_EQ(renderer.gpuBytes(), baseline);
+  renderer.wireframe = false;
+  renderer.render(viewer.world, viewer.camera, &target);
+  EXPECT_EQ(target.readPixels(), pixels);
+}
+
+TEST_F(DefaultScene, ANewSceneReplacesTheOldOneAndItsGpuMemory) {
+  const std::size_t baseline = renderer.gpuBytes();
+  renderer.render(viewer.world, viewer.camera, &target);
+  const auto pixels = target.readPixels();
+  const std::size_t loaded = renderer.gpuBytes();
+  const std::size_t children = viewer.world.children().size();
+  viewer.setContent(readValoFile(VALO_PUBLIC "/default/valo-default.valo"), 320, 240, &renderer);
+  EXPECT_EQ(viewer.world.children().size(), children);  // in place of the old content, not beside it
+  EXPECT_EQ(renderer.gpuBytes(), baseline);
+  renderer.render(viewer.world, viewer.camera, &target);
+  EXPECT_EQ(target.readPixels(), pixels);
+  EXPECT_EQ(renderer.gpuBytes(), loaded);
 }

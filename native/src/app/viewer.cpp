@@ -35,7 +35,12 @@ Viewer::Viewer() {
   camera.update();
 }
 
-void Viewer::setContent(std::unique_ptr<Scene> content, int width, int height) {
+void Viewer::setContent(std::unique_ptr<Scene> content, int width, int height, Renderer* renderer) {
+  if (content_) {
+    fileLights_.clear();  // they point into the old content
+    const std::unique_ptr<Node> old = world.remove(*content_);
+    if (renderer && old) renderer->release(*old);
+  }
   content_ = &world.add(std::move(content));
   fileLights_.clear();
   content_->traverse([&](Node& n) {

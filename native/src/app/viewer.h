@@ -30,8 +30,12 @@ class Viewer {
   Camera camera;
   std::optional<FixedView> fixed;
 
-  /** Shows a scene in place of the current one; frames it for a `width` × `height` view. */
-  void setContent(std::unique_ptr<Scene> content, int width, int height);
+  /**
+   * Shows a scene in place of the current one; frames it for a `width` × `height` view. The
+   * scene it replaces is dropped, and with `renderer` gives its GPU memory back (as
+   * setContent in web/viewer.ts); the context must then be current.
+   */
+  void setContent(std::unique_ptr<Scene> content, int width, int height, Renderer* renderer = nullptr);
   /** The fixed view if one was given, else a fit of the whole content. */
   void home(int width, int height);
   void setAmbient(double level);

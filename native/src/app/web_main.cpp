@@ -74,6 +74,12 @@ EMSCRIPTEN_KEEPALIVE int valo_load(const std::uint8_t* bytes, int length, const 
   return guarded([&] {
     std::vector<std::uint8_t> data(bytes, bytes + length);
     auto scene = valo::readValo(data, name);
+    // The scene this one replaces gives its GPU memory back (as setContent in web/viewer.ts).
+    // A failed read never gets here, so the scene on screen stays.
+    if (core.viewer && core.viewer->content()) {
+      emscripten_webgl_make_context_current(core.context);
+      core.renderer->release(*core.viewer->content());
+    }
     core.viewer = std::make_unique<valo::Viewer>();
     core.viewer->setContent(std::move(scene), width, height);
   });

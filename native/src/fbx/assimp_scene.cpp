@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -84,11 +85,19 @@ struct Loader {
       if (const aiTexture* t = scene->GetEmbeddedTexture(p.c_str())) {
         if (t->mHeight == 0) image = decodeImage(reinterpret_cast<const std::uint8_t*>(t->pcData), t->mWidth, p);
         else {
+          // Raw texels: the sides as GL takes them, and width * height * 4 bytes exactly (an
+          // unsigned product could wrap and leave the renderer reading past the pixels).
+          if (t->mWidth > 16384 || t->mHeight > 16384) {
+            throw ValoError("IMAGE_DECODE", p + ": an embedded texture of " + std::to_string(t->mWidth) + "x" + std::to_string(t->mHeight) + " texels; sides go up to 16384");
+          }
           image.width = static_cast<int>(t->mWidth);
           image.height = static_cast<int>(t->mHeight);
-          for (unsigned i = 0; i < t->mWidth * t->mHeight; ++i) {
+          const size_t texels = static_cast<size_t>(t->mWidth) * t->mHeight;
+          image.data.resize(texels * 4);
+          for (size_t i = 0; i < texels; ++i) {
             const aiTexel& x = t->pcData[i];
-            image.data.insert(image.data.end(), {x.r, x.g, x.b, x.a});
+            std::uint8_t* out = &image.data[i * 4];
+            out[0] = x.r, out[1] = x.g, out[2] = x.b, out[3] = x.a;
           }
         }
       } else {
@@ -101,6 +110,10 @@ struct Loader {
         candidates.push_back(dir + "/" + lower(baseName(normalized)));
         bool found = false;
         for (const auto& c : candidates) {
+          // A path that names a directory (an empty or "dir/" texture path) is no texture;
+          // reading one would throw from the stream.
+          std::error_code ec;
+          if (!std::filesystem::is_regular_file(c, ec)) continue;
           std::ifstream in(c, std::ios::binary);
           if (!in) continue;
           std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -110,7 +123,7 @@ struct Loader {
         }
         if (!found) throw ValoError("FBX_TEXTURE_MISSING", p + ": texture not found beside the model");
       }
-    } catch (const ValoError& e) {
+    } catch (const std::exception& e) {  // ValoError, and I/O errors of the image file
       std::cerr << "valo: warning: " << file << ": " << e.what() << "; a checker is shown instead.\n";
       image = checker();
     }
@@ -174,7 +187,7 @@ struct Loader {
     }
     auto out = std::make_shared<Mesh>();
     out->name = node->mName.C_Str();
-    Geometry& g = out->geometry;
+    Geometry& g = *out->geometry;
     GLuint offset = 0;
     g.layout.attributes.push_back({"aPosition", 3, GL_FLOAT, false, offset});
     offset += 12;
@@ -217,10 +230,10 @@ struct Loader {
       out->submeshes.push_back({start, static_cast<int>(indices.size()) - start, it->second});
     }
     if (indices.empty()) return nullptr;
-    g.vertexCount = static_cast<int>(vertices.size() / (offset / 4));
+    g.vertexCount = static_cast<std::int64_t>(vertices.size() / (offset / 4));
     g.vertices.resize(vertices.size() * 4);
     std::memcpy(g.vertices.data(), vertices.data(), g.vertices.size());
-    g.indexCount = static_cast<int>(indices.size());
+    g.indexCount = static_cast<std::int64_t>(indices.size());
     if (g.vertexCount <= 0x10000) {
       g.indexType = GL_UNSIGNED_SHORT;
       g.indices.resize(indices.size() * 2);

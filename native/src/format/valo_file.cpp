@@ -1,10 +1,19 @@
+// Checks the rules of native/FORMAT.md ("What a reader checks") in their order, as
+// src/format/valo-file.ts does, so that both readers give a damaged file the same code.
+// Every JSON value is looked up with find() and type-checked before use, and every number
+// is read as a double and compared in double, as JavaScript compares it.
 #include "format/valo_file.h"
 
-#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
+#include <map>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -18,74 +27,231 @@ using json = nlohmann::json;
 constexpr std::uint8_t kMagic[8] = {0x56, 0x41, 0x4c, 0x4f, 0x00, 0x0d, 0x0a, 0x1a};
 constexpr std::uint32_t kVersion = 1;
 constexpr std::uint32_t kHeader = 32;
-constexpr std::uint32_t kAlign = 16;
+constexpr double kAlign = 16;
+constexpr double kMaxJsonBytes = 64.0 * 1024 * 1024;
+constexpr double kMaxListLength = 1048576;
+constexpr double kMaxSide = 16384;
+constexpr double kMaxStride = 255;  // WebGL's limit
+constexpr std::size_t kMaxAttributes = 16;
+constexpr int kMaxDepth = 1024;
+
+const char* const kJson = "VALO_JSON";
+const char* const kRange = "VALO_RANGE";
+const char* const kLimit = "VALO_LIMIT";
 
 std::uint32_t u32(const std::vector<std::uint8_t>& b, size_t at) {
   return static_cast<std::uint32_t>(b[at]) | static_cast<std::uint32_t>(b[at + 1]) << 8 | static_cast<std::uint32_t>(b[at + 2]) << 16 | static_cast<std::uint32_t>(b[at + 3]) << 24;
 }
 
-struct Reader {
-  const std::string& file;
-  const std::uint8_t* bin;
-  std::uint64_t binLength;
+/** Number.isInteger. */
+bool isInteger(double x) { return std::isfinite(x) && std::trunc(x) == x; }
 
-  [[noreturn]] void fail(const std::string& code, const std::string& why) const { throw ValoError(code, file + ": " + why); }
+/** A number for a message, as JavaScript would print it (shortest text that reads back). */
+std::string text(double x) {
+  char b[40];
+  if (isInteger(x) && std::fabs(x) < 1e21) {
+    std::snprintf(b, sizeof b, "%.0f", x == 0 ? 0.0 : x);
+    return b;
+  }
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(b, sizeof b, "%.*g", precision, x);
+    if (std::strtod(b, nullptr) == x) break;
+  }
+  return b;
+}
 
-  std::pair<const std::uint8_t*, size_t> view(const json& v, const std::string& what) const {
-    if (!v.is_object() || !v["offset"].is_number_unsigned() || !v["length"].is_number_unsigned()) fail("VALO_RANGE", what + " points outside the binary chunk.");
-    const std::uint64_t offset = v["offset"], length = v["length"];
-    if (offset + length > binLength || offset % kAlign) fail("VALO_RANGE", what + " points outside the binary chunk.");
-    return {bin + offset, static_cast<size_t>(length)};
+/** Math.fround: doubles past the float range become infinities rather than undefined behaviour. */
+float toFloat(double x) {
+  constexpr double kOverflow = 0x1.ffffffp127;  // halfway between FLT_MAX and 2^128 rounds up
+  if (x >= kOverflow) return std::numeric_limits<float>::infinity();
+  if (x <= -kOverflow) return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(x);
+}
+
+/** A file's name for an item in a message: at most 60 bytes, cut on a UTF-8 character boundary. */
+std::string shortName(const std::string& name) {
+  if (name.size() <= 60) return name;
+  size_t end = 60;
+  while (end > 0 && (static_cast<unsigned char>(name[end]) & 0xc0) == 0x80) --end;
+  return name.substr(0, end) + "…";
+}
+
+const char* typeName(const json& v) {
+  switch (v.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "a list";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "not a JSON value";
   }
-  const json& list(const json& doc, const char* key) const {
-    if (!doc.contains(key) || !doc[key].is_array()) fail("VALO_JSON", std::string("\"") + key + "\" is missing or not a list.");
-    return doc[key];
-  }
-  double num(const json& x, const std::string& what) const {
-    if (!x.is_number() || !std::isfinite(x.get<double>())) fail("VALO_JSON", what + " is not a number.");
-    return x.get<double>();
-  }
-  glm::vec3 rgb(const json& x, const std::string& what) const {
-    if (!x.is_array() || x.size() != 3) fail("VALO_JSON", what + " is not an RGB triple.");
-    return {static_cast<float>(num(x[0], what)), static_cast<float>(num(x[1], what)), static_cast<float>(num(x[2], what))};
-  }
-  glm::dvec3 drgb(const json& x, const std::string& what) const {
-    if (!x.is_array() || x.size() != 3) fail("VALO_JSON", what + " is not an RGB triple.");
-    return {num(x[0], what), num(x[1], what), num(x[2], what)};
-  }
-  glm::vec3 vec3(const json& x, glm::vec3 fallback) const {
-    if (!x.is_array()) return fallback;
-    for (size_t i = 0; i < 3 && i < x.size(); ++i) fallback[static_cast<int>(i)] = static_cast<float>(num(x[i], "a vector component"));
-    return fallback;
-  }
+}
+
+struct AttributeType {
+  const char* name;
+  GLenum gl;
+  double bytes;
+  bool integer;
 };
-
-GLenum attributeType(const std::string& t) {
-  if (t == "float") return GL_FLOAT;
-  if (t == "half") return GL_HALF_FLOAT;
-  if (t == "byte") return GL_BYTE;
-  if (t == "ubyte") return GL_UNSIGNED_BYTE;
-  if (t == "short") return GL_SHORT;
-  if (t == "ushort") return GL_UNSIGNED_SHORT;
-  if (t == "int") return GL_INT;
-  if (t == "uint") return GL_UNSIGNED_INT;
-  return 0;
-}
-
-Wrap wrap(const json& j) {
-  const std::string w = j.is_string() ? j.get<std::string>() : "repeat";
-  return w == "clamp" ? Wrap::Clamp : w == "mirror" ? Wrap::Mirror : Wrap::Repeat;
-}
+const AttributeType kAttributeTypes[] = {{"float", GL_FLOAT, 4, false}, {"half", GL_HALF_FLOAT, 2, false},      {"byte", GL_BYTE, 1, true}, {"ubyte", GL_UNSIGNED_BYTE, 1, true},
+                                         {"short", GL_SHORT, 2, true},  {"ushort", GL_UNSIGNED_SHORT, 2, true}, {"int", GL_INT, 4, true},   {"uint", GL_UNSIGNED_INT, 4, true}};
 
 const std::pair<const char*, MapSlot> kSlots[] = {{"diffuse", MapSlot::Diffuse}, {"normal", MapSlot::Normal}, {"bump", MapSlot::Bump},
                                                   {"specular", MapSlot::Specular}, {"emissive", MapSlot::Emissive}, {"opacity", MapSlot::Opacity}};
 
-}  // namespace
+/** A byte range of the binary chunk, checked (integers, aligned, inside). */
+struct View {
+  double offset;
+  double length;
+  bool operator==(const View& o) const { return offset == o.offset && length == o.length; }
+};
 
-bool isValoFile(const std::vector<std::uint8_t>& b) { return b.size() >= 8 && std::memcmp(b.data(), kMagic, 8) == 0; }
+/** An attribute as the file gives it, for rule 6.10's comparison; absent flags are false. */
+struct AttributeSpec {
+  std::string name;
+  double size;
+  size_t type;
+  double offset;
+  bool normalized;
+  bool integer;
+  bool operator==(const AttributeSpec& o) const {
+    return name == o.name && size == o.size && type == o.type && offset == o.offset && normalized == o.normalized && integer == o.integer;
+  }
+};
 
-std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const std::string& file) {
-  Reader r{file, nullptr, 0};
+/** What rule 6.10 compares between meshes that name the same vertex and index bytes. */
+struct GeometrySpec {
+  size_t mesh;
+  std::string what;
+  double stride;
+  double vertexCount;
+  std::vector<AttributeSpec> attributes;
+  bool uint32;
+  double indexCount;
+  std::array<double, 6> bounds;
+  std::shared_ptr<Geometry> geometry;
+};
+
+struct Reader {
+  const std::string& file;
+  const std::uint8_t* bin = nullptr;
+  double binLength = 0;
+  /** Bytes copied out of the file so far (the copy budget). */
+  double copied = 0;
+
+  [[noreturn]] void fail(const char* code, const std::string& why) const { throw ValoError(code, file + ": " + why); }
+
+  // Lookups. `o` is an object whenever these are called: entries are checked first.
+  static const json* member(const json& o, const char* key) {
+    const auto it = o.find(key);
+    return it == o.end() ? nullptr : &*it;
+  }
+  const json& present(const json& o, const char* key, const std::string& what, const char* expected) const {
+    const json* v = member(o, key);
+    if (!v) fail(kJson, what + " has no \"" + key + "\" (" + expected + ").");
+    return *v;
+  }
+  [[noreturn]] void wrongType(const json& v, const std::string& what, const char* expected) const { fail(kJson, what + " is " + typeName(v) + ", not " + expected + "."); }
+
+  const json& entry(const json& v, const std::string& what) const {
+    if (!v.is_object()) wrongType(v, what, "an object");
+    return v;
+  }
+  double numberValue(const json& v, const std::string& what) const {
+    if (!v.is_number()) wrongType(v, what, "a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail(kJson, what + " is not a finite number.");
+    return x;
+  }
+  double number(const json& o, const char* key, const std::string& what) const { return numberValue(present(o, key, what, "a number"), what + " " + key); }
+  const std::string& string(const json& o, const char* key, const std::string& what) const {
+    const json& v = present(o, key, what, "a string");
+    if (!v.is_string()) wrongType(v, what + " " + key, "a string");
+    return v.get_ref<const std::string&>();
+  }
+  bool boolean(const json& o, const char* key, const std::string& what) const {
+    const json& v = present(o, key, what, "true or false");
+    if (!v.is_boolean()) wrongType(v, what + " " + key, "true or false");
+    return v.get<bool>();
+  }
+  /** Absent is false; present must be a boolean. */
+  bool optionalBoolean(const json& o, const char* key, const std::string& what) const {
+    const json* v = member(o, key);
+    if (!v) return false;
+    if (!v->is_boolean()) wrongType(*v, what + " " + key, "true or false");
+    return v->get<bool>();
+  }
+  const json::array_t& list(const json& o, const char* key, const std::string& what) const {
+    const json& v = present(o, key, what, "a list");
+    if (!v.is_array()) wrongType(v, what + " " + key, "a list");
+    return v.get_ref<const json::array_t&>();
+  }
+  const json& object(const json& o, const char* key, const std::string& what) const {
+    const json& v = present(o, key, what, "an object");
+    if (!v.is_object()) wrongType(v, what + " " + key, "an object");
+    return v;
+  }
+  /** The position of the value in `names`. */
+  size_t oneOf(const json& o, const char* key, std::initializer_list<const char*> names, const std::string& what) const {
+    std::string expected;
+    for (const char* n : names) expected += std::string(expected.empty() ? "" : ", ") + n;
+    expected = "one of " + expected;
+    const json& v = present(o, key, what, expected.c_str());
+    if (v.is_string()) {
+      size_t i = 0;
+      for (const char* n : names) {
+        if (v.get_ref<const std::string&>() == n) return i;
+        ++i;
+      }
+      fail(kJson, what + " " + key + " is \"" + shortName(v.get_ref<const std::string&>()) + "\", not " + expected + ".");
+    }
+    wrongType(v, what + " " + key, expected.c_str());
+  }
+  /** RGB and vec3: a list of exactly 3 numbers. */
+  glm::dvec3 triple(const json& o, const char* key, const std::string& what, const char* kind) const {
+    const json& v = present(o, key, what, kind);
+    const std::string name = what + " " + key;
+    if (!v.is_array()) wrongType(v, name, kind);
+    const auto& a = v.get_ref<const json::array_t&>();
+    if (a.size() != 3) fail(kJson, name + " has " + std::to_string(a.size()) + " entries, not 3 (" + kind + ").");
+    return {numberValue(a[0], name + "[0]"), numberValue(a[1], name + "[1]"), numberValue(a[2], name + "[2]")};
+  }
+  /** An index into `owner`'s list of `length` `items`: a number (else JSON), an integer in range (else RANGE). */
+  size_t index(const json& v, size_t length, const std::string& what, const char* owner, const std::string& items) const {
+    const double i = numberValue(v, what);
+    if (!isInteger(i) || i < 0 || i >= static_cast<double>(length)) {
+      fail(kRange, what + " is " + text(i) + ", but " + owner + " has " + std::to_string(length) + " " + (length == 1 ? items.substr(0, items.size() - 1) : items) + ".");
+    }
+    return static_cast<size_t>(i);
+  }
+  View viewValue(const json& v, const std::string& what) const {
+    if (!v.is_object()) wrongType(v, what, "a view ({ \"offset\", \"length\" })");
+    const double offset = number(v, "offset", what), length = number(v, "length", what);
+    if (!isInteger(offset) || !isInteger(length) || offset < 0 || length < 0) fail(kRange, what + " has offset " + text(offset) + " and length " + text(length) + "; both must be whole numbers of at least 0.");
+    if (std::fmod(offset, kAlign) != 0) fail(kRange, what + " starts at " + text(offset) + ", which is not a multiple of 16.");
+    if (offset + length > binLength) fail(kRange, what + " (bytes " + text(offset) + " to " + text(offset + length) + ") points outside the binary chunk's " + text(binLength) + " bytes.");
+    return {offset, length};
+  }
+  View view(const json& o, const char* key, const std::string& what) const { return viewValue(present(o, key, what, "a view"), what + " " + key); }
+  /** The copy budget: what the reader copies out of the file may not exceed the binary chunk. */
+  void take(double bytes, const std::string& what) {
+    copied += bytes;
+    if (copied > binLength) {
+      fail(kLimit, what + " would bring the bytes copied out of the file to " + text(copied) + ", more than its binary chunk's " + text(binLength) +
+                       " (the file names the same bytes many times over).");
+    }
+  }
+  std::vector<std::uint8_t> copy(const View& v) const {
+    const auto* start = bin + static_cast<size_t>(v.offset);
+    return {start, start + static_cast<size_t>(v.length)};
+  }
+};
+
+/** Rule 1: the header; returns the JSON chunk and the binary chunk as offset and length. */
+std::array<std::uint64_t, 4> checkHeader(const Reader& r, const std::vector<std::uint8_t>& bytes) {
   if (bytes.size() < kHeader || !isValoFile(bytes)) {
     if (bytes.size() >= 8 && std::memcmp(bytes.data(), kMagic, 4) == 0) {
       r.fail("VALO_DAMAGED", "the .valo signature is damaged (was the file transferred as text?). Convert the model again with `npx valo convert`.");
@@ -96,217 +262,343 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
   if (version != kVersion) {
     r.fail("VALO_VERSION", ".valo version " + std::to_string(version) + "; this valo reads version 1. Convert the model again with this version's `npx valo convert`.");
   }
+  // u32 sums fit a uint64 (and a double) exactly.
   const std::uint64_t jsonOffset = u32(bytes, 16), jsonLength = u32(bytes, 20), binOffset = u32(bytes, 24), binLength = u32(bytes, 28);
-  if (jsonOffset < kHeader || jsonOffset + jsonLength > bytes.size() || binOffset % kAlign || binOffset < jsonOffset + jsonLength || binOffset + binLength > bytes.size()) {
+  if (jsonOffset < kHeader || jsonOffset + jsonLength > bytes.size() || binOffset % 16 || binOffset < jsonOffset + jsonLength || binOffset + binLength > bytes.size()) {
     r.fail("VALO_TRUNCATED", "the header's chunk sizes do not fit the file's " + std::to_string(bytes.size()) + " bytes; it is truncated or damaged.");
+  }
+  if (static_cast<double>(jsonLength) > kMaxJsonBytes) {
+    r.fail(kLimit, "the scene description is " + std::to_string(jsonLength) + " bytes of JSON; readers take at most 64 MiB.");
+  }
+  return {jsonOffset, jsonLength, binOffset, binLength};
+}
+
+/** Rule 2: UTF-8 JSON (an optional BOM), whitespace around one object, nothing else. */
+json parseDescription(const Reader& r, const std::uint8_t* start, size_t length) {
+  // nlohmann's lexer takes a NUL byte for the end of the input and ignores what follows;
+  // JSON text cannot hold one (not even in a string), so any NUL is an error here.
+  if (const void* nul = std::memchr(start, 0, length)) {
+    r.fail(kJson, "the scene description is not valid JSON (a NUL byte at byte " + std::to_string(static_cast<const std::uint8_t*>(nul) - start) + " of the JSON chunk).");
   }
   json doc;
   try {
-    doc = json::parse(bytes.begin() + static_cast<long>(jsonOffset), bytes.begin() + static_cast<long>(jsonOffset + jsonLength));
-  } catch (const std::exception& e) {
-    r.fail("VALO_JSON", std::string("the scene description is not valid JSON (") + e.what() + ").");
+    // Strict: trailing non-whitespace, invalid UTF-8, lone surrogate escapes and numbers past
+    // the double range (1e400) all throw; a leading UTF-8 BOM is skipped.
+    doc = json::parse(start, start + length);
+  } catch (const json::exception& e) {
+    std::string why = e.what();
+    if (why.size() > 200) why = shortName(why.substr(0, 200));
+    r.fail(kJson, "the scene description is not valid JSON (" + why + ").");
   }
-  if (!doc.is_object()) r.fail("VALO_JSON", "the scene description is not a JSON object.");
-  r.bin = bytes.data() + binOffset;
-  r.binLength = binLength;
+  if (!doc.is_object()) r.fail(kJson, std::string("the scene description is ") + typeName(doc) + ", not a JSON object.");
+  return doc;
+}
 
-  try {
-    std::vector<std::shared_ptr<TextureSource>> textures;
-    for (const auto& t : r.list(doc, "textures")) {
-      const std::string what = "texture " + std::to_string(textures.size()) + " (" + t.value("name", "") + ")";
-      auto s = std::make_shared<TextureSource>();
-      s->name = t.value("name", "texture");
-      s->width = static_cast<int>(r.num(t["width"], what + " width"));
-      s->height = static_cast<int>(r.num(t["height"], what + " height"));
-      const auto [data, length] = r.view(t["pixels"], what);
-      if (s->width < 1 || s->height < 1 || length != static_cast<size_t>(s->width) * s->height * 4) {
-        r.fail("VALO_RANGE", what + " has " + std::to_string(length) + " bytes of pixels; " + std::to_string(s->width) + "x" + std::to_string(s->height) + " RGBA8 needs " +
-                                 std::to_string(static_cast<size_t>(s->width) * s->height * 4) + ".");
-      }
-      s->pixels.assign(data, data + length);
-      int lw = s->width, lh = s->height;
-      size_t level = 0;
-      for (const auto& v : r.list(t, "mipmaps")) {
-        ++level;
-        lw = std::max(1, lw / 2);
-        lh = std::max(1, lh / 2);
-        const auto [ldata, llength] = r.view(v, what + " mip level " + std::to_string(level));
-        if (llength != static_cast<size_t>(lw) * lh * 4) {
-          r.fail("VALO_RANGE", what + " mip level " + std::to_string(level) + " has " + std::to_string(llength) + " bytes; " + std::to_string(lw) + "x" + std::to_string(lh) + " RGBA8 needs " +
-                                   std::to_string(static_cast<size_t>(lw) * lh * 4) + ".");
-        }
-        s->mipLevels.emplace_back(ldata, ldata + llength);
-      }
-      if (lw > 1 || lh > 1) r.fail("VALO_RANGE", what + "'s mip chain stops at " + std::to_string(lw) + "x" + std::to_string(lh) + "; it must go down to 1x1.");
-      s->colorSpace = t.value("colorSpace", "srgb") == "linear" ? ColorSpace::Linear : ColorSpace::Srgb;
-      s->wrapS = wrap(t.value("wrapS", json()));
-      s->wrapT = wrap(t.value("wrapT", json()));
-      textures.push_back(std::move(s));
+}  // namespace
+
+bool isValoFile(const std::vector<std::uint8_t>& b) { return b.size() >= 8 && std::memcmp(b.data(), kMagic, 8) == 0; }
+
+std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const std::string& file) {
+  Reader r{file};
+  const auto [jsonOffset, jsonLength, binOffset, binLength] = checkHeader(r, bytes);
+  const json doc = parseDescription(r, bytes.data() + jsonOffset, static_cast<size_t>(jsonLength));
+  r.bin = bytes.data() + binOffset;
+  r.binLength = static_cast<double>(binLength);
+
+  // 3. The lists, each present, a list and not too long.
+  std::map<std::string, const json::array_t*> lists;
+  for (const char* key : {"textures", "materials", "meshes", "lights", "cameras", "nodes"}) {
+    const json* v = Reader::member(doc, key);
+    if (!v) r.fail(kJson, std::string("the scene description has no \"") + key + "\" list.");
+    if (!v->is_array()) r.wrongType(*v, std::string("the scene description's \"") + key + "\"", "a list");
+    const auto& l = v->get_ref<const json::array_t&>();
+    if (static_cast<double>(l.size()) > kMaxListLength) r.fail(kLimit, std::string("the file has ") + std::to_string(l.size()) + " " + key + "; readers take at most 1048576.");
+    lists[key] = &l;
+  }
+  if (lists["nodes"]->empty()) r.fail(kJson, "the file has no nodes (node 0 is the root).");
+
+  // 4. Textures.
+  std::vector<std::shared_ptr<TextureSource>> textures;
+  for (const json& entry : *lists["textures"]) {
+    std::string what = "texture " + std::to_string(textures.size());
+    const json& t = r.entry(entry, what);
+    const std::string& name = r.string(t, "name", what);
+    what += " (" + shortName(name) + ")";
+    double side[2];
+    for (int k = 0; k < 2; ++k) {
+      const char* key = k == 0 ? "width" : "height";
+      const double s = r.number(t, key, what);
+      if (!isInteger(s) || s < 1) r.fail(kRange, what + " " + key + " is " + text(s) + "; it must be a whole number of at least 1.");
+      if (s > kMaxSide) r.fail(kLimit, what + " " + key + " is " + text(s) + "; readers take at most 16384.");
+      side[k] = s;
     }
-    std::vector<std::shared_ptr<Material>> materials;
-    for (const auto& m : r.list(doc, "materials")) {
-      const std::string what = "material " + std::to_string(materials.size()) + " (" + m.value("name", "") + ")";
-      auto mat = std::make_shared<Material>();
-      mat->name = m.value("name", "material");
-      mat->ambient = r.rgb(m["ambient"], what + " ambient");
-      mat->diffuse = r.rgb(m["diffuse"], what + " diffuse");
-      mat->specular = r.rgb(m["specular"], what + " specular");
-      mat->emissive = r.rgb(m["emissive"], what + " emissive");
-      mat->shininess = static_cast<float>(r.num(m["shininess"], what + " shininess"));
-      mat->opacity = static_cast<float>(r.num(m["opacity"], what + " opacity"));
-      mat->doubleSided = m.value("doubleSided", false);
-      if (m.contains("maps") && m["maps"].is_object()) {
-        for (const auto& [key, slot] : kSlots) {
-          if (!m["maps"].contains(key)) continue;
-          const auto ti = m["maps"][key];
-          if (!ti.is_number_unsigned() || ti.get<size_t>() >= textures.size()) {
-            r.fail("VALO_RANGE", what + "'s " + key + " map is texture " + ti.dump() + ", but the file has " + std::to_string(textures.size()) + ".");
-          }
-          mat->maps[slot] = textures[ti.get<size_t>()];
-        }
-      }
-      materials.push_back(std::move(mat));
+    const double w = side[0], h = side[1];
+    const View pixels = r.view(t, "pixels", what);
+    if (pixels.length != w * h * 4) r.fail(kRange, what + " has " + text(pixels.length) + " bytes of pixels; " + text(w) + "x" + text(h) + " RGBA8 needs " + text(w * h * 4) + ".");
+    const auto& mipmaps = r.list(t, "mipmaps", what);
+    size_t levels = 0;
+    for (double s = std::max(w, h); s >= 2; s = std::floor(s / 2)) ++levels;  // floor(log2(max(w, h)))
+    if (mipmaps.size() != levels) {
+      r.fail(kRange, what + " has " + std::to_string(mipmaps.size()) + " mip levels; " + text(w) + "x" + text(h) + " needs " + std::to_string(levels) + ", down to 1x1.");
     }
-    std::vector<std::shared_ptr<Mesh>> meshes;
-    for (const auto& m : r.list(doc, "meshes")) {
-      const std::string what = "mesh " + std::to_string(meshes.size()) + " (" + m.value("name", "") + ")";
-      auto mesh = std::make_shared<Mesh>();
-      mesh->name = m.value("name", "mesh");
-      Geometry& g = mesh->geometry;
-      const auto [vdata, vlength] = r.view(m["vertices"], what + " vertices");
-      const auto [idata, ilength] = r.view(m["indices"], what + " indices");
-      const std::string indexType = m.value("indexType", "");
-      if (indexType != "uint16" && indexType != "uint32") r.fail("VALO_JSON", what + " has index type " + indexType + "; .valo has uint16 and uint32.");
-      g.indexType = indexType == "uint32" ? GL_UNSIGNED_INT : GL_UNSIGNED_SHORT;
-      const int indexBytes = indexType == "uint32" ? 4 : 2;
-      g.indexCount = static_cast<int>(r.num(m["indexCount"], what + " indexCount"));
-      if (ilength != static_cast<size_t>(g.indexCount) * indexBytes) r.fail("VALO_RANGE", what + ": " + std::to_string(g.indexCount) + " indices do not fill " + std::to_string(ilength) + " bytes.");
-      g.layout.stride = static_cast<GLsizei>(r.num(m["stride"], what + " stride"));
-      if (g.layout.stride <= 0 || vlength % static_cast<size_t>(g.layout.stride)) {
-        r.fail("VALO_RANGE", what + ": vertex data of " + std::to_string(vlength) + " bytes is not a whole number of " + std::to_string(g.layout.stride) + "-byte vertices.");
+    std::vector<View> levelViews;
+    double levelBytes = 0;
+    for (size_t k = 1; k <= levels; ++k) {
+      const std::string level = what + " mip level " + std::to_string(k);
+      const View v = r.viewValue(mipmaps[k - 1], level);
+      const double lw = std::max(1.0, std::floor(std::ldexp(w, -static_cast<int>(k)))), lh = std::max(1.0, std::floor(std::ldexp(h, -static_cast<int>(k))));
+      if (v.length != lw * lh * 4) r.fail(kRange, level + " has " + text(v.length) + " bytes; " + text(lw) + "x" + text(lh) + " RGBA8 needs " + text(lw * lh * 4) + ".");
+      levelViews.push_back(v);
+      levelBytes += v.length;
+    }
+    auto s = std::make_shared<TextureSource>();
+    s->colorSpace = r.oneOf(t, "colorSpace", {"srgb", "linear"}, what) == 1 ? ColorSpace::Linear : ColorSpace::Srgb;
+    const Wrap wraps[] = {Wrap::Repeat, Wrap::Clamp, Wrap::Mirror};
+    s->wrapS = wraps[r.oneOf(t, "wrapS", {"repeat", "clamp", "mirror"}, what)];
+    s->wrapT = wraps[r.oneOf(t, "wrapT", {"repeat", "clamp", "mirror"}, what)];
+    r.take(pixels.length + levelBytes, what);
+    s->name = name;
+    s->width = static_cast<int>(w);
+    s->height = static_cast<int>(h);
+    s->pixels = r.copy(pixels);
+    for (const View& v : levelViews) s->mipLevels.push_back(r.copy(v));
+    textures.push_back(std::move(s));
+  }
+
+  // 5. Materials.
+  std::vector<std::shared_ptr<Material>> materials;
+  for (const json& entry : *lists["materials"]) {
+    std::string what = "material " + std::to_string(materials.size());
+    const json& m = r.entry(entry, what);
+    auto mat = std::make_shared<Material>();
+    mat->name = r.string(m, "name", what);
+    what += " (" + shortName(mat->name) + ")";
+    glm::vec3* colours[] = {&mat->ambient, &mat->diffuse, &mat->specular, &mat->emissive};
+    int c = 0;
+    for (const char* key : {"ambient", "diffuse", "specular", "emissive"}) {
+      const glm::dvec3 v = r.triple(m, key, what, "an RGB triple");
+      *colours[c++] = {toFloat(v.x), toFloat(v.y), toFloat(v.z)};
+    }
+    mat->shininess = toFloat(r.number(m, "shininess", what));
+    mat->opacity = toFloat(r.number(m, "opacity", what));
+    mat->doubleSided = r.boolean(m, "doubleSided", what);
+    const json& maps = r.object(m, "maps", what);
+    for (const auto& [key, slot] : kSlots) {
+      const json* ti = Reader::member(maps, key);
+      if (!ti) continue;
+      mat->maps[slot] = textures[r.index(*ti, textures.size(), what + " " + key + " map", "the file", "textures")];
+    }
+    materials.push_back(std::move(mat));
+  }
+
+  // 6. Meshes.
+  std::vector<std::shared_ptr<Mesh>> meshes;
+  std::map<std::array<double, 4>, GeometrySpec> geometries;  // by vertex and index view
+  for (const json& entry : *lists["meshes"]) {
+    std::string what = "mesh " + std::to_string(meshes.size());
+    const json& m = r.entry(entry, what);
+    auto mesh = std::make_shared<Mesh>();
+    mesh->name = r.string(m, "name", what);
+    what += " (" + shortName(mesh->name) + ")";
+    GeometrySpec spec;
+    spec.mesh = meshes.size();
+    spec.what = what;
+    const View vertices = r.view(m, "vertices", what);
+    spec.stride = r.number(m, "stride", what);
+    if (!isInteger(spec.stride) || spec.stride < 1 || spec.stride > kMaxStride) r.fail(kRange, what + " stride is " + text(spec.stride) + "; it must be a whole number from 1 to 255.");
+    spec.vertexCount = r.number(m, "vertexCount", what);
+    if (!isInteger(spec.vertexCount) || spec.vertexCount < 0) r.fail(kRange, what + " vertexCount is " + text(spec.vertexCount) + "; it must be a whole number of at least 0.");
+    if (spec.vertexCount * spec.stride != vertices.length) {
+      r.fail(kRange, what + ": " + text(spec.vertexCount) + " vertices of " + text(spec.stride) + " bytes do not fill its " + text(vertices.length) + " bytes of vertices.");
+    }
+
+    const auto& attributes = r.list(m, "attributes", what);
+    if (attributes.size() > kMaxAttributes) r.fail(kLimit, what + " has " + std::to_string(attributes.size()) + " attributes; readers take at most 16.");
+    for (size_t k = 0; k < attributes.size(); ++k) {
+      std::string at = what + " attribute " + std::to_string(k);
+      const json& a = r.entry(attributes[k], at);
+      AttributeSpec as;
+      as.name = r.string(a, "name", at);
+      at += " (" + shortName(as.name) + ")";
+      as.size = r.number(a, "size", at);
+      as.type = r.oneOf(a, "type", {"float", "half", "byte", "ubyte", "short", "ushort", "int", "uint"}, at);
+      as.offset = r.number(a, "offset", at);
+      as.normalized = r.optionalBoolean(a, "normalized", at);
+      as.integer = r.optionalBoolean(a, "integer", at);
+      const AttributeType& type = kAttributeTypes[as.type];
+      if (!isInteger(as.size) || as.size < 1 || as.size > 4) r.fail(kRange, at + " size is " + text(as.size) + "; it must be 1, 2, 3 or 4.");
+      if (!isInteger(as.offset) || as.offset < 0 || std::fmod(as.offset, type.bytes) != 0) {
+        r.fail(kRange, at + " offset is " + text(as.offset) + "; it must be a whole number of at least 0 and a multiple of " + type.name + "'s " + text(type.bytes) + " bytes.");
       }
-      g.vertexCount = static_cast<int>(vlength / static_cast<size_t>(g.layout.stride));
-      for (const auto& a : r.list(m, "attributes")) {
-        const std::string type = a.value("type", "");
-        const GLenum gl = attributeType(type);
-        if (!gl) r.fail("VALO_JSON", what + " attribute " + a.value("name", "") + " has unknown type " + type + ".");
-        VertexAttribute attr{a.value("name", ""), a.value("size", 0), gl, a.value("normalized", false), a.value("offset", 0u)};
-        attr.integer = a.value("integer", false);
-        if (attr.size < 1 || attr.size > 4) r.fail("VALO_JSON", what + " attribute " + attr.name + " has size " + std::to_string(attr.size) + ".");
-        g.layout.attributes.push_back(attr);
+      if (std::fmod(spec.stride, type.bytes) != 0) r.fail(kRange, at + ": the stride " + text(spec.stride) + " is not a multiple of " + type.name + "'s " + text(type.bytes) + " bytes.");
+      if (as.offset + as.size * type.bytes > spec.stride) {
+        r.fail(kRange, at + " (bytes " + text(as.offset) + " to " + text(as.offset + as.size * type.bytes) + ") runs past the " + text(spec.stride) + "-byte vertex.");
       }
-      g.vertices.assign(vdata, vdata + vlength);
-      g.indices.assign(idata, idata + ilength);
-      for (int i = 0; i < g.indexCount; ++i) {
+      if (as.integer && !type.integer) r.fail(kRange, at + " is read as an integer, but its type " + type.name + " is not an integer type.");
+      spec.attributes.push_back(std::move(as));
+    }
+
+    spec.uint32 = r.oneOf(m, "indexType", {"uint16", "uint32"}, what) == 1;
+    spec.indexCount = r.number(m, "indexCount", what);
+    if (!isInteger(spec.indexCount) || spec.indexCount < 0) r.fail(kRange, what + " indexCount is " + text(spec.indexCount) + "; it must be a whole number of at least 0.");
+    const View indices = r.view(m, "indices", what);
+    const double indexBytes = spec.uint32 ? 4 : 2;
+    if (indices.length != spec.indexCount * indexBytes) {
+      r.fail(kRange, what + ": " + text(spec.indexCount) + (spec.uint32 ? " uint32" : " uint16") + " indices need " + text(spec.indexCount * indexBytes) + " bytes, but its index view has " +
+                         text(indices.length) + ".");
+    }
+
+    const json& bounds = r.object(m, "bounds", what);
+    const glm::dvec3 min = r.triple(bounds, "min", what + " bounds", "a vec3"), max = r.triple(bounds, "max", what + " bounds", "a vec3");
+    spec.bounds = {min.x, min.y, min.z, max.x, max.y, max.z};
+
+    const auto& meshMaterials = r.list(m, "materials", what);
+    for (size_t k = 0; k < meshMaterials.size(); ++k) {
+      const size_t i = r.index(meshMaterials[k], materials.size(), what + " material " + std::to_string(k), "the file", "materials");
+      mesh->materials.push_back(materials[i]);
+    }
+
+    const auto& submeshes = r.list(m, "submeshes", what);
+    for (size_t k = 0; k < submeshes.size(); ++k) {
+      const std::string at = what + " submesh " + std::to_string(k);
+      const json& s = r.entry(submeshes[k], at);
+      const double start = r.number(s, "start", at), count = r.number(s, "count", at), material = r.number(s, "material", at);
+      if (!isInteger(start) || !isInteger(count) || start < 0 || count < 0 || std::fmod(count, 3) != 0 || start + count > spec.indexCount) {
+        r.fail(kRange, at + " [" + text(start) + ", +" + text(count) + ") is not a whole range of triangles in the " + text(spec.indexCount) + " indices.");
+      }
+      if (!isInteger(material) || material < 0 || material >= static_cast<double>(mesh->materials.size())) {
+        r.fail(kRange, at + " uses material " + text(material) + ", but the mesh has " + std::to_string(mesh->materials.size()) + ".");
+      }
+      mesh->submeshes.push_back({static_cast<std::int64_t>(start), static_cast<std::int64_t>(count), static_cast<int>(material)});
+    }
+
+    // 10. The same vertex and index bytes as an earlier mesh: the same geometry, one copy.
+    const std::array<double, 4> key{vertices.offset, vertices.length, indices.offset, indices.length};
+    if (const auto it = geometries.find(key); it != geometries.end()) {
+      const GeometrySpec& first = it->second;
+      const char* differs = first.stride != spec.stride                 ? "stride"
+                            : first.vertexCount != spec.vertexCount     ? "vertexCount"
+                            : !(first.attributes == spec.attributes)    ? "attributes"
+                            : first.uint32 != spec.uint32               ? "indexType"
+                            : first.indexCount != spec.indexCount       ? "indexCount"
+                            : first.bounds != spec.bounds               ? "bounds"
+                                                                        : nullptr;
+      if (differs) r.fail(kRange, what + " names the vertices and indices of " + first.what + " but has other " + differs + "; meshes that share bytes share their geometry.");
+      mesh->geometry = first.geometry;
+    } else {
+      r.take(vertices.length + indices.length, what);
+      const std::uint8_t* ib = r.bin + static_cast<size_t>(indices.offset);
+      const auto count = static_cast<size_t>(spec.indexCount);
+      for (size_t i = 0; i < count; ++i) {
         std::uint32_t v;
-        if (indexBytes == 4) std::memcpy(&v, &g.indices[static_cast<size_t>(i) * 4], 4);
+        if (spec.uint32) std::memcpy(&v, ib + i * 4, 4);
         else {
           std::uint16_t s;
-          std::memcpy(&s, &g.indices[static_cast<size_t>(i) * 2], 2);
+          std::memcpy(&s, ib + i * 2, 2);
           v = s;
         }
-        if (v >= static_cast<std::uint32_t>(g.vertexCount)) r.fail("VALO_RANGE", what + ": index " + std::to_string(v) + " points past the " + std::to_string(g.vertexCount) + " vertices.");
+        if (static_cast<double>(v) >= spec.vertexCount) r.fail(kRange, what + ": index " + std::to_string(i) + " is " + std::to_string(v) + ", past its " + text(spec.vertexCount) + " vertices.");
       }
-      const auto& b = m["bounds"];
-      if (!b.is_object()) r.fail("VALO_JSON", what + " has no bounds.");
-      g.bounds.min = r.vec3(b["min"], glm::vec3(0));
-      g.bounds.max = r.vec3(b["max"], glm::vec3(0));
-      for (const auto& mi : r.list(m, "materials")) {
-        if (!mi.is_number_unsigned() || mi.get<size_t>() >= materials.size()) {
-          r.fail("VALO_RANGE", what + " uses material " + mi.dump() + ", but the file has " + std::to_string(materials.size()) + ".");
-        }
-        mesh->materials.push_back(materials[mi.get<size_t>()]);
+      Geometry& g = *mesh->geometry;
+      g.vertices = r.copy(vertices);
+      g.indices = r.copy(indices);
+      g.layout.stride = static_cast<GLsizei>(spec.stride);
+      for (const AttributeSpec& a : spec.attributes) {
+        VertexAttribute attr{a.name, static_cast<GLint>(a.size), kAttributeTypes[a.type].gl, a.normalized, static_cast<GLuint>(a.offset)};
+        attr.integer = a.integer;
+        g.layout.attributes.push_back(std::move(attr));
       }
-      for (const auto& s : r.list(m, "submeshes")) {
-        Submesh sub{s.value("start", -1), s.value("count", -1), s.value("material", -1)};
-        if (sub.start < 0 || sub.count < 0 || sub.start + sub.count > g.indexCount || sub.count % 3) {
-          r.fail("VALO_RANGE", mesh->name + ": submesh [" + std::to_string(sub.start) + ", +" + std::to_string(sub.count) + ") is not a whole range of triangles in " + std::to_string(g.indexCount) + " indices.");
-        }
-        if (sub.materialIndex < 0 || sub.materialIndex >= static_cast<int>(mesh->materials.size())) {
-          r.fail("VALO_RANGE", mesh->name + ": submesh uses material " + std::to_string(sub.materialIndex) + ", but the mesh has " + std::to_string(mesh->materials.size()) + ".");
-        }
-        mesh->submeshes.push_back(sub);
-      }
-      meshes.push_back(std::move(mesh));
+      g.indexType = spec.uint32 ? GL_UNSIGNED_INT : GL_UNSIGNED_SHORT;
+      g.indexCount = static_cast<std::int64_t>(spec.indexCount);
+      g.vertexCount = static_cast<std::int64_t>(spec.vertexCount);
+      g.bounds.min = {toFloat(min.x), toFloat(min.y), toFloat(min.z)};
+      g.bounds.max = {toFloat(max.x), toFloat(max.y), toFloat(max.z)};
+      spec.geometry = mesh->geometry;
+      geometries.emplace(key, std::move(spec));
     }
-    std::vector<Light> lights;
-    for (const auto& l : r.list(doc, "lights")) {
-      Light light;
-      const std::string kind = l.value("kind", "");
-      if (kind == "ambient") light.kind = LightKind::Ambient;
-      else if (kind == "directional") light.kind = LightKind::Directional;
-      else if (kind == "point") light.kind = LightKind::Point;
-      else if (kind == "spot") light.kind = LightKind::Spot;
-      else r.fail("VALO_JSON", "a light has unknown kind " + kind + ".");
-      light.color = r.drgb(l["color"], "light colour");
-      light.intensity = r.num(l["intensity"], "light intensity");
-      light.direction = r.vec3(l.value("direction", json()), light.direction);
-      light.attenuation = r.vec3(l.value("attenuation", json()), light.attenuation);
-      light.innerAngle = static_cast<float>(l.value("innerAngle", 20.0));
-      light.outerAngle = static_cast<float>(l.value("outerAngle", 30.0));
-      lights.push_back(light);
-    }
-    std::vector<CameraInfo> cameras;
-    for (const auto& c : r.list(doc, "cameras")) {
-      CameraInfo info;
-      info.projection = c.value("projection", "perspective") == "orthographic" ? Projection::Orthographic : Projection::Perspective;
-      info.fov = static_cast<float>(c.value("fov", 45.0));
-      info.near = static_cast<float>(c.value("near", 0.1));
-      info.far = static_cast<float>(c.value("far", 1000.0));
-      info.orthoHeight = static_cast<float>(c.value("orthoHeight", 10.0));
-      cameras.push_back(info);
-    }
-
-    auto scene = std::make_unique<Scene>();
-    std::vector<Node*> nodes;
-    const auto& list = r.list(doc, "nodes");
-    if (list.empty()) r.fail("VALO_JSON", "the file has no nodes.");
-    for (const auto& n : list) {
-      const size_t i = nodes.size();
-      const std::string name = n.value("name", "");
-      const std::string what = "node " + std::to_string(i) + " (" + name + ")";
-      std::unique_ptr<Node> owned;
-      Node* node = scene.get();
-      if (i > 0) {
-        owned = std::make_unique<Node>(name);
-        node = owned.get();
-      } else {
-        if (n.value("parent", 0) != -1) r.fail("VALO_JSON", "the first node must be the root (parent -1).");
-        node->name = name;
-      }
-      const auto& mtx = n["matrix"];
-      if (!mtx.is_array() || mtx.size() != 16) r.fail("VALO_JSON", what + " has no 16-number matrix.");
-      glm::mat4 m;
-      for (int k = 0; k < 16; ++k) m[k / 4][k % 4] = static_cast<float>(r.num(mtx[static_cast<size_t>(k)], what + " matrix"));
-      node->matrix = m;
-      node->visible = n.value("visible", true);
-      if (n.contains("mesh")) {
-        const auto& mi = n["mesh"];
-        if (!mi.is_number_unsigned() || mi.get<size_t>() >= meshes.size()) r.fail("VALO_RANGE", what + " uses mesh " + mi.dump() + ", but the file has " + std::to_string(meshes.size()) + ".");
-        node->mesh = meshes[mi.get<size_t>()];
-      }
-      if (n.contains("light")) {
-        const auto& li = n["light"];
-        if (!li.is_number_unsigned() || li.get<size_t>() >= lights.size()) r.fail("VALO_RANGE", what + " uses light " + li.dump() + ", but the file has " + std::to_string(lights.size()) + ".");
-        node->light = lights[li.get<size_t>()];
-      }
-      if (n.contains("camera")) {
-        const auto& ci = n["camera"];
-        if (!ci.is_number_unsigned() || ci.get<size_t>() >= cameras.size()) r.fail("VALO_RANGE", what + " uses camera " + ci.dump() + ", but the file has " + std::to_string(cameras.size()) + ".");
-        node->camera = cameras[ci.get<size_t>()];
-      }
-      if (i > 0) {
-        const int parent = n.value("parent", -2);
-        if (parent < 0 || static_cast<size_t>(parent) >= nodes.size()) r.fail("VALO_RANGE", what + " has parent " + std::to_string(parent) + "; parents must come first.");
-        node = &nodes[static_cast<size_t>(parent)]->add(std::move(owned));
-      }
-      nodes.push_back(node);
-    }
-    scene->updateWorldMatrix();
-    return scene;
-  } catch (const json::exception& e) {
-    r.fail("VALO_JSON", std::string("the scene description is incomplete (") + e.what() + ").");
+    meshes.push_back(std::move(mesh));
   }
+
+  // 7. Lights.
+  std::vector<Light> lights;
+  for (const json& entry : *lists["lights"]) {
+    const std::string what = "light " + std::to_string(lights.size());
+    const json& l = r.entry(entry, what);
+    Light light;
+    const LightKind kinds[] = {LightKind::Ambient, LightKind::Directional, LightKind::Point, LightKind::Spot};
+    light.kind = kinds[r.oneOf(l, "kind", {"ambient", "directional", "point", "spot"}, what)];
+    light.color = r.triple(l, "color", what, "an RGB triple");
+    light.intensity = r.number(l, "intensity", what);
+    auto vec3 = [&](const char* key) {
+      const glm::dvec3 v = r.triple(l, key, what, "a vec3");
+      return glm::vec3(toFloat(v.x), toFloat(v.y), toFloat(v.z));
+    };
+    if (light.kind == LightKind::Directional || light.kind == LightKind::Spot) light.direction = vec3("direction");
+    if (light.kind == LightKind::Point || light.kind == LightKind::Spot) light.attenuation = vec3("attenuation");
+    if (light.kind == LightKind::Spot) {
+      light.innerAngle = toFloat(r.number(l, "innerAngle", what));
+      light.outerAngle = toFloat(r.number(l, "outerAngle", what));
+    }
+    lights.push_back(light);
+  }
+
+  // 8. Cameras.
+  std::vector<CameraInfo> cameras;
+  for (const json& entry : *lists["cameras"]) {
+    const std::string what = "camera " + std::to_string(cameras.size());
+    const json& c = r.entry(entry, what);
+    CameraInfo info;
+    info.projection = r.oneOf(c, "projection", {"perspective", "orthographic"}, what) == 1 ? Projection::Orthographic : Projection::Perspective;
+    info.fov = toFloat(r.number(c, "fov", what));
+    info.near = toFloat(r.number(c, "near", what));
+    info.far = toFloat(r.number(c, "far", what));
+    info.orthoHeight = toFloat(r.number(c, "orthoHeight", what));
+    cameras.push_back(info);
+  }
+
+  // 9. Nodes, parents first; node 0 is the scene itself.
+  auto scene = std::make_unique<Scene>();
+  const auto& nodeList = *lists["nodes"];
+  std::vector<Node*> nodes;
+  std::vector<int> depth;
+  for (size_t i = 0; i < nodeList.size(); ++i) {
+    std::string what = "node " + std::to_string(i);
+    const json& n = r.entry(nodeList[i], what);
+    const std::string& name = r.string(n, "name", what);
+    what += " (" + shortName(name) + ")";
+    const double parent = r.number(n, "parent", what);
+    if (i == 0 && parent != -1) r.fail(kJson, what + " has parent " + text(parent) + "; node 0 is the root, with parent -1.");
+    if (i > 0 && (!isInteger(parent) || parent < 0 || parent >= static_cast<double>(i))) {
+      r.fail(kRange, what + " has parent " + text(parent) + "; a parent is an earlier node (0 to " + std::to_string(i - 1) + ").");
+    }
+    const auto& matrix = r.list(n, "matrix", what);
+    if (matrix.size() != 16) r.fail(kJson, what + " matrix has " + std::to_string(matrix.size()) + " entries, not 16.");
+    glm::mat4 local;
+    for (size_t k = 0; k < 16; ++k) local[static_cast<int>(k / 4)][static_cast<int>(k % 4)] = toFloat(r.numberValue(matrix[k], what + " matrix[" + std::to_string(k) + "]"));
+    const bool visible = r.boolean(n, "visible", what);
+    std::shared_ptr<Mesh> mesh;
+    std::optional<Light> light;
+    std::optional<CameraInfo> camera;
+    if (const json* v = Reader::member(n, "mesh")) mesh = meshes[r.index(*v, meshes.size(), what + " mesh", "the file", "meshes")];
+    if (const json* v = Reader::member(n, "light")) light = lights[r.index(*v, lights.size(), what + " light", "the file", "lights")];
+    if (const json* v = Reader::member(n, "camera")) camera = cameras[r.index(*v, cameras.size(), what + " camera", "the file", "cameras")];
+    const auto p = static_cast<size_t>(i == 0 ? 0 : parent);
+    depth.push_back(i == 0 ? 0 : depth[p] + 1);
+    // The readers walk the tree recursively (world matrices, drawing, destruction).
+    if (depth.back() > kMaxDepth) r.fail(kLimit, what + " is " + std::to_string(depth.back()) + " levels below the root; readers take at most 1024.");
+
+    Node* node = scene.get();
+    if (i == 0) node->name = name;
+    else node = &nodes[p]->add(std::make_unique<Node>(name));
+    node->matrix = local;
+    node->visible = visible;
+    node->mesh = std::move(mesh);
+    node->light = light;
+    node->camera = camera;
+    nodes.push_back(node);
+  }
+  scene->updateWorldMatrix();
+  return scene;
 }
 
 std::unique_ptr<Scene> readValoFile(const std::string& path) {

@@ -1,6 +1,7 @@
 #include "gl/image.h"
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #ifndef __EMSCRIPTEN__
@@ -43,6 +44,8 @@ void writePng(const std::string& path, const std::uint8_t* rgba, int width, int 
 
 RawImage decodeImage(const std::uint8_t* bytes, std::size_t length, const std::string& name) {
   int w = 0, h = 0, channels = 0;
+  // stb_image takes an int length.
+  if (length > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw ValoError("IMAGE_DECODE", name + ": the image is larger than 2 GiB.");
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_memory(bytes, static_cast<int>(length), &w, &h, &channels, 4), &stbi_image_free);
   if (!data) throw ValoError("IMAGE_DECODE", name + ": the image could not be decoded (" + stbi_failure_reason() + "). valo reads PNG, JPEG, BMP, GIF and TGA here.");
   RawImage out;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstring>
 #include <iostream>
+#include <limits>
 
 #include "errors.h"
 #include "render/height_map.h"
@@ -107,9 +109,10 @@ bool boundsInFrustum(const std::array<double, 24>& f, const Bounds& b) {
 
 /** One vertex per triangle corner with a barycentric coordinate, as src/render/wireframe.ts. */
 std::vector<std::uint8_t> expandForWireframe(const Geometry& g, VertexLayout& layout) {
-  const int stride = g.layout.stride + 12;
-  std::vector<std::uint8_t> out(static_cast<size_t>(g.indexCount) * stride);
-  for (int i = 0; i < g.indexCount; ++i) {
+  const size_t inStride = static_cast<size_t>(g.layout.stride), stride = inStride + 12;
+  const auto count = static_cast<size_t>(g.indexCount);
+  std::vector<std::uint8_t> out(count * stride);
+  for (size_t i = 0; i < count; ++i) {
     std::uint32_t v;
     if (g.indexType == GL_UNSIGNED_INT) std::memcpy(&v, &g.indices[i * 4], 4);
     else {
@@ -117,12 +120,12 @@ std::vector<std::uint8_t> expandForWireframe(const Geometry& g, VertexLayout& la
       std::memcpy(&s, &g.indices[i * 2], 2);
       v = s;
     }
-    std::memcpy(&out[static_cast<size_t>(i) * stride], &g.vertices[static_cast<size_t>(v) * g.layout.stride], g.layout.stride);
+    std::memcpy(&out[i * stride], &g.vertices[static_cast<size_t>(v) * inStride], inStride);
     float bary[3] = {i % 3 == 0 ? 1.f : 0.f, i % 3 == 1 ? 1.f : 0.f, i % 3 == 2 ? 1.f : 0.f};
-    std::memcpy(&out[static_cast<size_t>(i) * stride + g.layout.stride], bary, 12);
+    std::memcpy(&out[i * stride + inStride], bary, 12);
   }
   layout = g.layout;
-  layout.stride = stride;
+  layout.stride = static_cast<GLsizei>(stride);
   layout.attributes.push_back({"aBarycentric", 3, GL_FLOAT, false, static_cast<GLuint>(g.layout.stride)});
   return out;
 }
@@ -137,10 +140,17 @@ LightingMode lightingModeFromName(const std::string& name) {
 
 struct Renderer::GpuGeometry {
   int id;
+  std::weak_ptr<const Geometry> source;
   std::unique_ptr<Buffer> vertices, indices;
   std::unique_ptr<VertexArray> vao;
   std::unique_ptr<Buffer> wireVertices;
   std::unique_ptr<VertexArray> wireVao;
+};
+
+struct Renderer::GpuTexture {
+  GpuTexture(const std::shared_ptr<TextureSource>& s, const TextureOptions& o) : source(s), texture(s->pixels.data(), s->width, s->height, s->mipLevels, o) {}
+  std::weak_ptr<const TextureSource> source;
+  Texture texture;
 };
 
 struct Renderer::DrawItem {
@@ -252,12 +262,18 @@ std::pair<std::unique_ptr<Program>, int>& Renderer::programEntry(const ProgramVa
   return programs_[key] = {std::move(p), nextProgramId_++};
 }
 
-Renderer::GpuGeometry& Renderer::gpuGeometry(const Mesh& mesh) {
-  auto& slot = geometries_[&mesh];
+Renderer::GpuGeometry& Renderer::gpuGeometry(const std::shared_ptr<Geometry>& geometry) {
+  auto& slot = geometries_[geometry.get()];
+  if (slot && slot->source.expired()) {
+    // Left by a geometry that was freed without release(): its GL objects go now.
+    slot.reset();
+    forgetBindings();
+  }
+  const Geometry& g = *geometry;
   if (!slot) {
-    const Geometry& g = mesh.geometry;
     slot = std::make_unique<GpuGeometry>();
     slot->id = nextGeometryId_++;
+    slot->source = geometry;
     slot->vertices = std::make_unique<Buffer>(BufferKind::Vertex, g.vertices.data(), g.vertices.size());
     slot->indices = std::make_unique<Buffer>(BufferKind::Index, g.indices.data(), g.indices.size(), g.indexType);
     std::map<std::string, GLint> locations;
@@ -267,7 +283,7 @@ Renderer::GpuGeometry& Renderer::gpuGeometry(const Mesh& mesh) {
   }
   if (overlay() && !slot->wireVao) {
     VertexLayout layout{0, {}};
-    const auto data = expandForWireframe(mesh.geometry, layout);
+    const auto data = expandForWireframe(g, layout);
     slot->wireVertices = std::make_unique<Buffer>(BufferKind::Vertex, data.data(), data.size());
     std::map<std::string, GLint> locations;
     for (const auto& [name, loc] : ATTRIBUTE_LOCATIONS) locations[name] = static_cast<GLint>(loc);
@@ -277,9 +293,14 @@ Renderer::GpuGeometry& Renderer::gpuGeometry(const Mesh& mesh) {
   return *slot;
 }
 
-Texture& Renderer::texture(const TextureSource& s) {
-  auto& slot = textures_[&s];
+Texture& Renderer::texture(const std::shared_ptr<TextureSource>& source) {
+  auto& slot = textures_[source.get()];
+  if (slot && slot->source.expired()) {
+    slot.reset();
+    forgetBindings();
+  }
   if (!slot) {
+    const TextureSource& s = *source;
     TextureOptions o;
     o.colorSpace = s.colorSpace;
     o.wrapS = s.wrapS;
@@ -287,21 +308,55 @@ Texture& Renderer::texture(const TextureSource& s) {
     o.name = s.name;
     o.anisotropy = anisotropy;
     o.compress = compressTextures && s.colorSpace == ColorSpace::Srgb;
-    slot = std::make_unique<Texture>(s.pixels.data(), s.width, s.height, s.mipLevels, o);
+    slot = std::make_unique<GpuTexture>(source, o);
     state.reset();
   }
-  return *slot;
+  return slot->texture;
 }
 
 std::size_t Renderer::gpuBytes() const {
   std::size_t n = frameBuffer_->byteLength();
-  for (const auto& [mesh, g] : geometries_) {
+  for (const auto& [geometry, g] : geometries_) {
     n += g->vertices->byteLength() + g->indices->byteLength();
     if (g->wireVertices) n += g->wireVertices->byteLength();
   }
-  for (const auto& [source, t] : textures_) n += t->byteLength();
+  for (const auto& [source, t] : textures_) n += t->texture.byteLength();
   if (heightMap_) n += heightMap_->byteLength();
   return n;
+}
+
+void Renderer::forgetBindings() {
+  // The cache assumes unit 0 is active after a reset, as it is after a texture upload.
+  glActiveTexture(GL_TEXTURE0);
+  state.reset();
+}
+
+void Renderer::release(const Geometry& geometry) {
+  if (geometries_.erase(&geometry)) forgetBindings();
+}
+
+void Renderer::release(const TextureSource& texture) {
+  if (textures_.erase(&texture)) forgetBindings();
+}
+
+void Renderer::release(const Mesh& mesh) {
+  if (mesh.geometry) release(*mesh.geometry);
+  for (const auto& material : mesh.materials) {
+    if (!material) continue;
+    for (const auto& [slot, source] : material->maps)
+      if (source) release(*source);
+  }
+}
+
+void Renderer::release(const Node& node) {
+  // A stack rather than recursion: subtrees may be deep.
+  std::vector<const Node*> pending{&node};
+  while (!pending.empty()) {
+    const Node* n = pending.back();
+    pending.pop_back();
+    if (n->mesh) release(*n->mesh);
+    for (const auto& child : n->children()) pending.push_back(child.get());
+  }
 }
 
 std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Renderer::prepare(Scene& scene, Camera& camera, Framebuffer* target, int width, int height) {
@@ -321,14 +376,14 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
   scene.traverse([&](Node& node) {
     if (!node.visible) return false;
     if (node.light) lights.push_back({&*node.light, &node});
-    if (!node.mesh) return true;
+    if (!node.mesh || !node.mesh->geometry) return true;
     const Mesh& mesh = *node.mesh;
-    const Bounds world = transformBounds(mesh.geometry.bounds, node.worldMatrix);
+    const Bounds world = transformBounds(mesh.geometry->bounds, node.worldMatrix);
     if (frustumCulling && !boundsInFrustum(frustum, world)) {
       culled += static_cast<int>(mesh.submeshes.size());
       return true;
     }
-    GpuGeometry& gpu = gpuGeometry(mesh);
+    GpuGeometry& gpu = gpuGeometry(mesh.geometry);
     const glm::vec3 eye = math::transformPoint(boundsCenter(world), camera.viewMatrix);
     for (const auto& sub : mesh.submeshes) {
       const Material* m = mesh.materials.at(static_cast<size_t>(sub.materialIndex)).get();
@@ -347,14 +402,14 @@ std::pair<std::vector<Renderer::DrawItem>, std::vector<Renderer::DrawItem>> Rend
   for (auto* list : {&items, &transparent}) {
     for (auto& item : *list) {
       // Meshes without vertex colours do not carry the (white) colour to the fragments.
-      ProgramVariant v{mode, wireframe, counts, mapBits(*item.material), item.mesh->geometry.hasAttribute("aColor"), item.material->doubleSided,
+      ProgramVariant v{mode, wireframe, counts, mapBits(*item.material), item.mesh->geometry->hasAttribute("aColor"), item.material->doubleSided,
                        camera.projection == Projection::Orthographic};
-      v.flatLights = lightsFlat(v, item.submesh->count / 3);
+      v.flatLights = lightsFlat(v, static_cast<int>(std::min<std::int64_t>(item.submesh->count / 3, std::numeric_limits<int>::max())));
       auto& entry = programEntry(v);
       item.program = entry.first.get();
       item.programId = entry.second;
       // Uploads happen here, before the draws: creating a texture binds behind the cache.
-      for (const auto& [slot, source] : item.material->maps) texture(*source);
+      for (const auto& [slot, source] : item.material->maps) texture(source);
       if (!stages_.empty() && item.program->samplerUnit("uHeightMap") >= 0) heightMap();
     }
   }
@@ -463,7 +518,7 @@ void Renderer::renderTriangleIds(Scene& scene, Camera& camera, Framebuffer& targ
     idProgram_->setUniform("uDrawId", ++id);
     state.bindVertexArray(item.gpu->vao->handle());
     const int bytes = item.gpu->indices->indexType() == GL_UNSIGNED_INT ? 4 : 2;
-    state.drawElements(GL_TRIANGLES, item.submesh->count, item.gpu->indices->indexType(), static_cast<std::size_t>(item.submesh->start) * bytes);
+    state.drawElements(GL_TRIANGLES, static_cast<GLsizei>(item.submesh->count), item.gpu->indices->indexType(), static_cast<std::size_t>(item.submesh->start) * bytes);
   }
 }
 #endif
@@ -494,7 +549,7 @@ void Renderer::draw(const DrawItem& item) {
     const int unit = p.samplerUnit(s.sampler);
     // Samplers the program compiled out are not bound at all.
     if (it == m.maps.end() || unit < 0) continue;
-    state.bindTexture(static_cast<GLuint>(unit), GL_TEXTURE_2D, texture(*it->second).handle());
+    state.bindTexture(static_cast<GLuint>(unit), GL_TEXTURE_2D, texture(it->second).handle());
   }
   GLenum primitive = GL_TRIANGLES;
   if (!stages_.empty()) {
@@ -512,11 +567,11 @@ void Renderer::draw(const DrawItem& item) {
   }
   if (overlay()) {
     state.bindVertexArray(item.gpu->wireVao->handle());
-    state.drawArrays(GL_TRIANGLES, item.submesh->start, item.submesh->count);
+    state.drawArrays(GL_TRIANGLES, static_cast<GLint>(item.submesh->start), static_cast<GLsizei>(item.submesh->count));
   } else {
     state.bindVertexArray(item.gpu->vao->handle());
     const int bytes = item.gpu->indices->indexType() == GL_UNSIGNED_INT ? 4 : 2;
-    state.drawElements(primitive, item.submesh->count, item.gpu->indices->indexType(), static_cast<std::size_t>(item.submesh->start) * bytes);
+    state.drawElements(primitive, static_cast<GLsizei>(item.submesh->count), item.gpu->indices->indexType(), static_cast<std::size_t>(item.submesh->start) * bytes);
   }
 }
 

@@ -85,8 +85,18 @@ class Renderer {
    */
   void renderTriangleIds(Scene& scene, Camera& camera, Framebuffer& target);
 #endif
-  /** Bytes of every buffer and texture this renderer has allocated. */
+  /** Bytes of the buffers and textures this renderer holds now: what it allocated less what release() freed. */
   std::size_t gpuBytes() const;
+  /**
+   * Deletes the buffers, vertex arrays and textures this renderer made for an object, as
+   * renderer.release() in the TS core: for a node (or scene) those of its subtree's meshes,
+   * for a mesh its geometry's and its materials' textures. An object still in use is simply
+   * uploaded again when it is next drawn. Needs the context current.
+   */
+  void release(const Node& node);
+  void release(const Mesh& mesh);
+  void release(const Geometry& geometry);
+  void release(const TextureSource& texture);
 
  private:
   struct GpuGeometry;
@@ -102,8 +112,10 @@ class Renderer {
     bool orthographic = false;
     bool flatLights = false;  // LIGHT_VARYINGS; see lightVaryings in renderer.cpp
   };
-  GpuGeometry& gpuGeometry(const Mesh& mesh);
-  Texture& texture(const TextureSource& source);
+  GpuGeometry& gpuGeometry(const std::shared_ptr<Geometry>& geometry);
+  Texture& texture(const std::shared_ptr<TextureSource>& source);
+  /** After GL objects are deleted: GL unbinds them and may hand their names out again, so the cache must forget what it knew. */
+  void forgetBindings();
   void draw(const DrawItem& item);
   /** The overlay is drawn: wireframe is on and no stage files replace the mesh program. */
   bool overlay() const { return wireframe && stages_.empty(); }
@@ -128,8 +140,11 @@ class Renderer {
   bool flatVaryings_ = false;
   std::unique_ptr<Texture> heightMap_;
   std::map<std::string, std::pair<std::unique_ptr<Program>, int>> programs_;
-  std::map<const Mesh*, std::unique_ptr<GpuGeometry>> geometries_;
-  std::map<const TextureSource*, std::unique_ptr<Texture>> textures_;
+  // By the object's address; each entry also holds a weak_ptr to it, so an entry left by a
+  // freed object is not taken for a new one that got its address.
+  std::map<const Geometry*, std::unique_ptr<GpuGeometry>> geometries_;
+  struct GpuTexture;
+  std::map<const TextureSource*, std::unique_ptr<GpuTexture>> textures_;
   std::unique_ptr<Buffer> frameBuffer_;
   std::array<float, FRAME_FLOATS> frameData_{};
   std::array<float, FRAME_FLOATS> frameUploaded_{};

@@ -17,8 +17,9 @@ struct Geometry {
   VertexLayout layout{0, {}};
   std::vector<std::uint8_t> indices;
   GLenum indexType = GL_UNSIGNED_SHORT;
-  int indexCount = 0;
-  int vertexCount = 0;
+  // 64-bit: a .valo file may hold more than 2^31 of either (FORMAT.md sets no such limit).
+  std::int64_t indexCount = 0;
+  std::int64_t vertexCount = 0;
   Bounds bounds;
   bool hasAttribute(const std::string& name) const {
     for (const auto& a : layout.attributes)
@@ -28,14 +29,15 @@ struct Geometry {
 };
 
 struct Submesh {
-  int start;  // first index
-  int count;
+  std::int64_t start;  // first index
+  std::int64_t count;
   int materialIndex;
 };
 
 struct Mesh {
   std::string name = "mesh";
-  Geometry geometry;
+  /** Shared by meshes that draw the same triangles with other materials: one copy, one GPU buffer. Never null. */
+  std::shared_ptr<Geometry> geometry = std::make_shared<Geometry>();
   std::vector<std::shared_ptr<Material>> materials;
   std::vector<Submesh> submeshes;
 };

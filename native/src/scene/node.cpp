@@ -10,6 +10,17 @@ Node& Node::add(std::unique_ptr<Node> child) {
   return *children_.back();
 }
 
+std::unique_ptr<Node> Node::remove(Node& child) {
+  for (auto it = children_.begin(); it != children_.end(); ++it) {
+    if (it->get() != &child) continue;
+    std::unique_ptr<Node> out = std::move(*it);
+    children_.erase(it);
+    out->parent_ = nullptr;
+    return out;
+  }
+  return nullptr;
+}
+
 void Node::traverse(const std::function<bool(Node&)>& fn) {
   if (!fn(*this)) return;
   for (auto& c : children_) c->traverse(fn);
@@ -38,7 +49,7 @@ Bounds Node::worldBounds() {
   Bounds b;
   traverse([&](Node& n) {
     if (!n.visible) return false;
-    if (n.mesh) b.unite(transformBounds(n.mesh->geometry.bounds, n.worldMatrix));
+    if (n.mesh && n.mesh->geometry) b.unite(transformBounds(n.mesh->geometry->bounds, n.worldMatrix));
     return true;
   });
   return b;

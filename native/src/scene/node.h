@@ -53,6 +53,8 @@ class Node {
   Node* parent() const { return parent_; }
   const std::vector<std::unique_ptr<Node>>& children() const { return children_; }
   Node& add(std::unique_ptr<Node> child);
+  /** Detaches a child and hands it back; nullptr when `child` is not one of this node's. */
+  std::unique_ptr<Node> remove(Node& child);
   /** Depth-first, parents first; return false to skip a subtree. */
   void traverse(const std::function<bool(Node&)>& fn);
   Node* find(const std::string& name);
