@@ -8,6 +8,16 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+# AddressSanitizer and UBSan on every target (a RelWithDebInfo build gives readable reports):
+#   cmake -S native -B build/native-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVALO_SANITIZE=ON
+option(VALO_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(VALO_SANITIZE)
+  set(VALO_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${VALO_SANITIZE_FLAGS})
+  add_link_options(${VALO_SANITIZE_FLAGS})
+  add_compile_definitions(VALO_SANITIZE=1)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
@@ -60,6 +70,9 @@ add_executable(valo-tess-bench src/app/valo_tess_bench.cpp)
 target_link_libraries(valo-tess-bench PRIVATE valo_core)
 add_executable(valo-native src/app/valo_native.cpp)
 target_link_libraries(valo-native PRIVATE valo_core SDL2::SDL2)
+add_executable(valo-fuzz-target src/app/valo_fuzz_target.cpp)
+target_link_libraries(valo-fuzz-target PRIVATE valo_core)
+target_compile_options(valo-fuzz-target PRIVATE -Wall -Wextra -Wpedantic)
 
 enable_testing()
 add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp tests/draw_test.cpp tests/state_test.cpp
@@ -67,7 +80,57 @@ add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp te
 target_link_libraries(valo_tests PRIVATE valo_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(valo_tests PRIVATE VALO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/../tests/browser/fixtures" VALO_PUBLIC="${CMAKE_CURRENT_SOURCE_DIR}/../public")
 include(GoogleTest)
-gtest_discover_tests(valo_tests)
+# The sanitizer build's tests: eglTerminate unloads Mesa's DRI driver, and LeakSanitizer then
+# reports what the driver's globals held (its one-time initialisation) as leaked, with
+# "<unknown module>" frames that no suppression can name. Preloading the driver keeps it
+# mapped, so its globals are scanned and nothing is reported; libasan must come first.
+# sanitizer/lsan.supp is where third-party leaks would be suppressed (it has none).
+set(VALO_TEST_ENV "")
+if(VALO_SANITIZE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE VALO_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+  find_file(VALO_MESA_DRIVER swrast_dri.so PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib64/dri /usr/lib/dri NO_DEFAULT_PATH)
+  set(VALO_TEST_ENV "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp")
+  if(VALO_MESA_DRIVER)
+    list(APPEND VALO_TEST_ENV "LD_PRELOAD=${VALO_LIBASAN} ${VALO_MESA_DRIVER}")
+  else()
+    message(WARNING "swrast_dri.so not found: the sanitizer build's GL tests may report Mesa's driver globals as leaks")
+  endif()
+endif()
+gtest_discover_tests(valo_tests TEST_LIST VALO_GTESTS)
+if(VALO_SANITIZE)
+  # After discovery (PROPERTIES would split the two variables into separate arguments).
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/valo_tests_environment.cmake" "set_tests_properties(\${VALO_GTESTS} PROPERTIES ENVIRONMENT [==[${VALO_TEST_ENV}]==])\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/valo_tests_environment.cmake")
+endif()
+# The fuzz target's verdicts: real inputs, and test-only targets that crash, hang, throw,
+# flood stderr or (in the sanitizer build) trip ASan, UBSan and LSan.
+add_executable(valo_fuzz_selftest src/app/valo_fuzz_target.cpp)
+target_link_libraries(valo_fuzz_selftest PRIVATE valo_core)
+target_compile_definitions(valo_fuzz_selftest PRIVATE VALO_FUZZ_SELF_TEST=1)
+function(valo_fuzz_test name exe target input expect)
+  add_test(NAME valo-fuzz-target.${name} COMMAND sh -c "printf '%s\\n' \"$1\" | \"$0\" --target ${target} --timeout-ms 3000" $<TARGET_FILE:${exe}> "${input}")
+  set_tests_properties(valo-fuzz-target.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expect}" ENVIRONMENT "${VALO_TEST_ENV}")
+endfunction()
+set(VALO_DEFAULT "${CMAKE_CURRENT_SOURCE_DIR}/../public/default")
+valo_fuzz_test(ReadsTheDefaultValo valo-fuzz-target valo "${VALO_DEFAULT}/valo-default.valo" "valo-default.valo\tok\t14 nodes, 7 meshes, 174 triangles")
+valo_fuzz_test(ReadsTheDefaultFbx valo-fuzz-target fbx "${VALO_DEFAULT}/valo-default.fbx" "valo-default.fbx\tok\t")
+valo_fuzz_test(RefusesAFbxAsValo valo-fuzz-target valo "${VALO_DEFAULT}/valo-default.fbx" "\terror:VALO_NOT_VALO\t")
+valo_fuzz_test(MissingFile valo-fuzz-target valo "${VALO_DEFAULT}/no-such-file.valo" "\terror:FILE_READ\t")
+valo_fuzz_test(EmptyPath valo-fuzz-target fbx "" "^\terror:FILE_READ\t")
+valo_fuzz_test(Directory valo-fuzz-target fbx "${VALO_DEFAULT}" "\terror:FILE_READ\t.*not a regular file")
+valo_fuzz_test(Exception valo_fuzz_selftest self-throw x "^x\texception\tthrown on purpose\n$")
+valo_fuzz_test(Abort valo_fuzz_selftest self-abort x "^x\tcrash\tSIGABRT")
+valo_fuzz_test(Hang valo_fuzz_selftest self-hang x "^x\thang\tno verdict after 3000 ms")
+valo_fuzz_test(NoisyStderr valo_fuzz_selftest self-noisy x "^x\tok\tnoisy\n$")
+if(VALO_SANITIZE)
+  valo_fuzz_test(Segv valo_fuzz_selftest self-segv x "^x\tsanitizer\tERROR: AddressSanitizer: SEGV")
+  valo_fuzz_test(HeapOverflow valo_fuzz_selftest self-heap-overflow x "^x\tsanitizer\tERROR: AddressSanitizer: heap-buffer-overflow")
+  valo_fuzz_test(UndefinedBehaviour valo_fuzz_selftest self-ub x "^x\tsanitizer\t.*runtime error: signed integer overflow")
+  valo_fuzz_test(Leak valo_fuzz_selftest self-leak x "^x\tsanitizer\tERROR: LeakSanitizer: detected memory leaks")
+else()
+  valo_fuzz_test(Segv valo_fuzz_selftest self-segv x "^x\tcrash\tSIGSEGV")
+endif()
+
 # 16 patches at level 2: equal spacing makes 6 triangles of each.
 add_test(NAME valo-tess-bench.CountsTheGeneratedTriangles COMMAND valo-tess-bench --patches 16 --level 2 --frames 1)
-set_tests_properties(valo-tess-bench.CountsTheGeneratedTriangles PROPERTIES PASS_REGULAR_EXPRESSION "\"trianglesPerFrame\":96,")
+set_tests_properties(valo-tess-bench.CountsTheGeneratedTriangles PROPERTIES PASS_REGULAR_EXPRESSION "\"trianglesPerFrame\":96," ENVIRONMENT "${VALO_TEST_ENV}")
