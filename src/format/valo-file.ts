@@ -346,6 +346,26 @@ const LONE_SURROGATE = /[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[
 type Json = Record<string, unknown>;
 
 /**
+ * Non-finite numbers and lone surrogates, which nlohmann's parser refuses, refused here too.
+ * A walk with a stack of its own: JSON.parse takes any depth, and so must this.
+ */
+function checkValues(root: unknown): void {
+  const stack: unknown[] = [root];
+  while (stack.length) {
+    const v = stack.pop();
+    if (typeof v === 'number' && !Number.isFinite(v)) throw new Error('a number is outside the double range');
+    if (typeof v === 'string' && LONE_SURROGATE.test(v)) throw new Error('a string holds a lone UTF-16 surrogate');
+    if (Array.isArray(v)) for (const x of v) stack.push(x);
+    else if (typeof v === 'object' && v !== null) {
+      for (const [k, x] of Object.entries(v)) {
+        if (LONE_SURROGATE.test(k)) throw new Error('a key holds a lone UTF-16 surrogate');
+        stack.push(x);
+      }
+    }
+  }
+}
+
+/**
  * Reads .valo bytes into a Scene. It checks every rule of native/FORMAT.md ("What a reader
  * checks") in its order, as the C++ reader does, so both give a file the same verdict.
  * Damaged or hostile files throw a ValoError whose code starts with VALO_ and whose message
@@ -380,11 +400,8 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
   let doc: Json;
   try {
     const text = new TextDecoder('utf-8', { fatal: true }).decode(bytes.subarray(jsonOffset, jsonOffset + jsonLength));
-    doc = JSON.parse(text, (key, value: unknown) => {
-      if (typeof value === 'number' && !Number.isFinite(value)) throw new Error(`the number at "${key}" is outside the double range`);
-      if ((typeof value === 'string' && LONE_SURROGATE.test(value)) || LONE_SURROGATE.test(key)) throw new Error('a string holds a lone UTF-16 surrogate');
-      return value;
-    }) as Json;
+    doc = JSON.parse(text) as Json;
+    checkValues(doc);
   } catch (e) {
     return fail('VALO_JSON', `the scene description is not valid JSON (${(e as Error).message}).`);
   }

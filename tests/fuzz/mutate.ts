@@ -102,7 +102,7 @@ function parentOf(root: unknown, path: Path): Record<string | number, unknown> {
   return x;
 }
 
-const VALO_MUTATIONS = ['json-number', 'json-number', 'json-number', 'json-drop', 'json-drop', 'json-type', 'json-list', 'header', 'bin-bytes', 'raw-bytes', 'truncate', 'alias', 'deep', 'json-text'] as const;
+const VALO_MUTATIONS = ['json-number', 'json-number', 'json-number', 'json-drop', 'json-drop', 'json-type', 'json-list', 'header', 'bin-bytes', 'raw-bytes', 'truncate', 'alias', 'deep', 'json-text', 'json-nest'] as const;
 
 /** A mutant of a .valo file: its JSON, header or binary chunk changed in one way. */
 export function mutateValo(source: Uint8Array, r: Recipe): Mutant {
@@ -183,6 +183,16 @@ export function mutateValo(source: Uint8Array, r: Recipe): Mutant {
       const start = nodes.length;
       for (let k = 0; k < count; k++) nodes.push({ name: `n${k}`, parent: start + k - 1 < 0 ? 0 : start + k - 1, matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], visible: true });
       return { bytes: valoBytes(p), mutation: `deep chain of ${count} nodes` };
+    }
+    case 'json-nest': {
+      // Nesting far deeper than a recursive parser or reviver survives, where a reader ignores it or not.
+      const depth = pick(rand, [3000, 100_000]);
+      const [open, close] = rand() < 0.5 ? ['[', ']'] : ['{"a":', '}'];
+      const deep = open.repeat(depth) + (open === '[' ? '' : '0') + close.repeat(depth);
+      const text = JSON.stringify(p.json);
+      const at = rand() < 0.5 ? '"extra":' : '"name":';
+      const mutated = at === '"extra":' ? `{"extra":${deep},${text.slice(1)}` : text.replace('"name":', `"name":${deep},"was":`);
+      return { bytes: valoBytes(p, mutated), mutation: `json-nest ${depth} ${open} at ${at}` };
     }
     case 'json-text': {
       // Text-level damage the JSON parsers must agree on.
