@@ -1,7 +1,9 @@
-// `npm run bench [-- --json FILE] [--smoke] [--only TEXT] [--rounds N] [--frames N]`: valo against three.js
-// in one Chromium page, on the same FBX bytes, alternating runs. Prints a table of figures and
-// ratios (valo / three). --only keeps the scenes whose names start with TEXT (and skips the
-// tessellation section), for quick looks at one scene; the README's table is a full run.
+// `npm run bench [-- --json FILE] [--markdown FILE] [--smoke] [--only TEXT] [--rounds N] [--frames N]`:
+// valo against three.js in one Chromium page, on the same FBX bytes, alternating runs. Prints a
+// table of figures and ratios (valo / three). --only keeps the scenes whose names start with
+// TEXT (and skips the tessellation section), for quick looks at one scene. --markdown FILE
+// writes what the run printed between FILE's `<!-- bench:start -->` and `<!-- bench:end -->`
+// (`npm run bench -- --markdown docs/benchmarks.md`, a full run: not with --smoke or --only).
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -14,6 +16,7 @@ import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
 import { stressScene } from './stress-scene.ts';
 import type { BenchConfig, Figures, SceneSpec, TessBenchConfig, TessFigure } from './bench.ts';
 import { NATIVE_BUILD, buildNative, run as runCommand } from '../native-build.ts';
+import { checkBenchFile, writeBenchRegion } from './markdown.ts';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const CORPUS = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
@@ -35,6 +38,28 @@ const count = (name: string): number | undefined => {
 const only = option('--only');
 const rounds = count('--rounds');
 const frames = count('--frames');
+const markdownOut = option('--markdown');
+if (args.includes('--markdown')) {
+  if (!markdownOut || markdownOut.startsWith('--')) {
+    console.error('bench: --markdown takes a file, for example docs/benchmarks.md.');
+    process.exit(2);
+  }
+  if (smoke || only) {
+    console.error('bench: --markdown writes the documented table, so it takes a full run: not with --smoke or --only.');
+    process.exit(2);
+  }
+  const problem = checkBenchFile(markdownOut);
+  if (problem) {
+    console.error(`bench: --markdown ${problem}`);
+    process.exit(2);
+  }
+}
+/** What the run prints: to the console, and kept for --markdown. */
+const printed: string[] = [];
+const say = (text: string) => {
+  console.log(text);
+  printed.push(text);
+};
 
 const config: BenchConfig = smoke
   ? { frames: 1, warmup: 0, rounds: 1, width: 320, height: 180 }
@@ -93,7 +118,7 @@ try {
     const f = s.figures;
     const t = s.three;
     for (const k of ['frameMs', 'orbitMs', 'loadMs', 'gpuBytes', 'drawCalls', 'stateChanges', 'longestTaskMs'] as const) {
-      const extra = k === 'frameMs' ? ` (${f.frameMin.toFixed(1)}–${f.frameMax.toFixed(1)} | ${t.frameMin.toFixed(1)}–${t.frameMax.toFixed(1)})` : '';
+      const extra = k === 'frameMs' ? ` (${f.frameMin.toFixed(1)}–${f.frameMax.toFixed(1)} \\| ${t.frameMin.toFixed(1)}–${t.frameMax.toFixed(1)})` : ''; // valo's min–max, then three's; \| keeps it one Markdown cell
       rows.push(`| ${s.name} | ${k}${extra} | ${fmt(k, f[k])} | ${fmt(k, t[k])} | ${t[k] ? (f[k] / t[k]).toFixed(2) : '–'} |`);
       if (k === 'gpuBytes' && f.gpuBytesCompressed !== undefined) {
         rows.push(`| ${s.name} | gpuBytes with compressTextures (colour maps S3TC, lossy) | ${fmt(k, f.gpuBytesCompressed)} | ${fmt(k, t.gpuBytes)} | ${t.gpuBytes ? (f.gpuBytesCompressed / t.gpuBytes).toFixed(2) : '–'} |`);
@@ -101,13 +126,17 @@ try {
     }
     rows.push(`| ${s.name} | floorMs (bare loop; ratio is valo / floor) | ${fmt('frameMs', f.frameMs)} | ${fmt('floorMs', f.floorMs)} | ${f.floorMs ? (f.frameMs / f.floorMs).toFixed(2) : '–'} |`);
   }
-  console.log(`valo vs three.js, ${config.width}x${config.height}, ${config.frames} frames x ${config.rounds} rounds after ${config.warmup} warm-up, Chromium on SwiftShader\n`);
-  console.log(rows.join('\n'));
+  say(`valo vs three.js, ${config.width}x${config.height}, ${config.frames} frames x ${config.rounds} rounds after ${config.warmup} warm-up, Chromium on SwiftShader\n`);
+  say(rows.join('\n'));
 
   const tess = only ? undefined : await tessellationSection(page);
   if (jsonOut) {
     writeFileSync(jsonOut, JSON.stringify({ scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })), tessellation: tess }, null, 2));
     console.log(`\nwrote ${jsonOut}`);
+  }
+  if (markdownOut) {
+    writeBenchRegion(markdownOut, printed.join('\n'));
+    console.log(`\nwrote the bench region of ${markdownOut}`);
   }
 } finally {
   await browser.close();
@@ -140,8 +169,8 @@ async function tessellationSection(page: import('playwright').Page) {
     f
       ? `| ${path} | ${f.trianglesPerFrame} | ${f.ms.median.toFixed(1)} ms (${f.ms.min.toFixed(1)}–${f.ms.max.toFixed(1)}) | ${Math.round(f.trianglesPerSecond).toLocaleString('en')} | ${hw ? (f.trianglesPerSecond / hw.trianglesPerSecond).toFixed(2) : '–'} | ${where} |`
       : `| ${path} | – | – | – | – | ${where} |`;
-  console.log(`\ntessellation throughput: ${tc.patches} triangle patches at level ${tc.level}, equal spacing, ${tc.frames} frames after ${tc.warmup} warm-up; ratio against the hardware path\n`);
-  console.log(['| path | triangles a frame | time a frame | triangles / s | ratio | where |', '|---|---|---|---|---|---|',
+  say(`\ntessellation throughput: ${tc.patches} triangle patches at level ${tc.level}, equal spacing, ${tc.frames} frames after ${tc.warmup} warm-up; ratio against the hardware path\n`);
+  say(['| path | triangles a frame | time a frame | triangles / s | ratio | where |', '|---|---|---|---|---|---|',
     row('CPU generator (uncached)', web.cpu, 'Chromium main thread'),
     row('transform feedback (emulated stages)', web.transformFeedback, `Chromium, ${web.device}`),
     row('hardware (desktop twin)', hw, hw ? `valo-tess-bench, ${hw.device}` : `not available: ${'error' in hardware ? hardware.error : ''}`),
