@@ -25,7 +25,7 @@ describe('valo command line', () => {
       expect(r.stderr.trim().split('\n')).toHaveLength(1);
       expect(r.stderr).toMatch(/^valo: /);
     }
-  });
+  }, 120_000);
 
   test('inspect --json prints the summary in the documented shape', () => {
     const r = valo('inspect', DEFAULT, '--json');

@@ -1,9 +1,12 @@
 // The fuzz harness's fixed-seed pass: every target, a few hundred mutants each. Anything but
 // ok or a typed error fails, with the recipe that replays it (npm run fuzz -- --replay).
+// The native targets run the twin built with the sanitizers (build/native-asan); its whole
+// ctest suite under them is `ctest --test-dir build/native-asan` (docs/reliability.md),
+// left out of npm test for the minutes it takes on llvmpipe.
 import { expect, test } from 'vitest';
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
-import { NATIVE_SANITIZED, ROOT, buildNativeSanitized, run } from '../native-build';
+import { ROOT, buildNativeSanitized } from '../native-build';
 import { FUZZ_TARGETS, corpusFBX, corpusValo, formatReport, fuzz, ownSources, type FuzzSource } from '../fuzz/fuzz';
 
 const CORPUS = join(ROOT, '../shared/corpus');
@@ -17,13 +20,6 @@ async function allSources() {
   sources = { fbx: [...own.fbx, ...(corpus ? corpusFBX(CORPUS, 12) : [])], valo: [...own.valo, ...(corpus ? await corpusValo(CORPUS, 4) : [])] };
   return sources;
 }
-
-test('the twin built with AddressSanitizer and UBSan passes its ctest suite', () => {
-  buildNativeSanitized();
-  const ctest = run('ctest', ['--test-dir', NATIVE_SANITIZED, '--output-on-failure'], 1_200_000);
-  process.stdout.write(ctest.stdout.split('\n').filter((l) => /tests passed/.test(l)).join('\n') + '\n');
-  expect(ctest.status, ctest.stdout.slice(-4000)).toBe(0);
-}, 2_400_000);
 
 for (const target of FUZZ_TARGETS) {
   test(`fuzz ${target}: ${COUNT} mutants, each ok or a typed error`, async () => {
