@@ -27,7 +27,15 @@
 
 #include "errors.h"
 #include "fbx/assimp_scene.h"
+#ifdef VALO_FUZZ_SELF_TEST
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#endif
 #include "format/valo_file.h"
+#ifdef VALO_SANITIZE
+#include "lsan_suppressions.h"  // generated from native/sanitizer/lsan.supp
+#endif
 
 #ifdef VALO_SANITIZE
 // Distinct exit codes tell a sanitizer report from the child's own exits. Leaks count (LSan
@@ -38,6 +46,9 @@ extern "C" __attribute__((visibility("default"), used)) const char* __asan_defau
   return "exitcode=86:detect_leaks=1:allocator_may_return_null=1:max_allocation_size_mb=4096:abort_on_error=0";
 }
 extern "C" __attribute__((visibility("default"), used)) const char* __ubsan_default_options() { return "halt_on_error=1:exitcode=87:print_stacktrace=1"; }
+// native/sanitizer/lsan.supp, compiled in: leaks inside Assimp are not ours (the file says
+// why); a leak in valo's own code is still reported (the valo-fuzz-target.Leak test).
+extern "C" __attribute__((visibility("default"), used)) const char* __lsan_default_suppressions() { return kValoLsanSuppressions; }
 #endif
 
 namespace {
@@ -183,6 +194,15 @@ std::string selfTest(const std::string& target) {
     static int* volatile leaked;
     leaked = new int[100];
     leaked = nullptr;
+  }
+  if (target == "self-assimp-leak") {
+    // Assimp's FBX parser leaks its Element tree when it gives up half-way (an ASCII file
+    // whose brace is never closed): sanitizer/lsan.supp suppresses that, so this ends `ok`.
+    // Straight to Assimp: valo's own check (fbx/fbx_check.h) would refuse the file first.
+    const char text[] = "FBXHeaderExtension: { A: 1 { }\n";
+    Assimp::Importer importer;
+    const aiScene* s = importer.ReadFileFromMemory(text, sizeof text - 1, 0, "fbx");
+    return s ? "Assimp read it" : std::string("Assimp refused it: ") + importer.GetErrorString();
   }
   return "no misbehaviour";
 }

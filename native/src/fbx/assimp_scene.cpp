@@ -14,6 +14,7 @@
 #include <map>
 
 #include "errors.h"
+#include "fbx/fbx_check.h"
 #include "gl/image.h"
 
 namespace valo {
@@ -286,11 +287,37 @@ struct Loader {
 }  // namespace
 
 std::unique_ptr<Scene> loadAssimpScene(const std::string& path) {
+  const std::string file = baseName(path);
+  // FBX is checked before Assimp sees it (fbx/fbx_check.h), and Assimp then reads the very
+  // bytes that were checked, from memory. Other formats go to Assimp by path: they may name
+  // files beside them (an OBJ's .mtl, a glTF's .bin).
+  const auto dot = path.find_last_of('.');
+  const bool namedFbx = dot != std::string::npos && path.find_first_of("/\\", dot) == std::string::npos && lower(path.substr(dot)) == ".fbx";
+  std::error_code ec;
+  std::ifstream in(path, std::ios::binary);
+  if (!in || !std::filesystem::is_regular_file(path, ec)) throw ValoError("FILE_READ", file + ": cannot open the file (" + path + ").");
+  const auto readUpTo = [&](std::vector<std::uint8_t>& into, std::size_t n) {
+    const std::size_t had = into.size();
+    into.resize(had + n);
+    in.read(reinterpret_cast<char*>(into.data() + had), static_cast<std::streamsize>(n));
+    into.resize(had + static_cast<std::size_t>(in.gcount()));
+    if (in.bad()) throw ValoError("FILE_READ", file + ": cannot read the file (" + path + ").");
+  };
+  // The head says whether this is FBX; only then is the whole file read.
+  std::vector<std::uint8_t> bytes;
+  readUpTo(bytes, 4096);
+  FbxKind kind = sniffFbx(bytes.data(), bytes.size(), namedFbx);
+  if (kind != FbxKind::Other) {
+    const auto size = std::filesystem::file_size(path, ec);
+    while (in) readUpTo(bytes, ec || size <= bytes.size() ? std::size_t{1} << 20 : static_cast<std::size_t>(size - bytes.size()));
+    kind = checkFbx(bytes.data(), bytes.size(), file, namedFbx);
+  }
+  in.close();
   Assimp::Importer importer;
   // Welding by exact equality of every attribute keeps per-polygon-vertex seams.
-  const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals | aiProcess_SortByPType |
-                                                 aiProcess_ValidateDataStructure);
-  const std::string file = baseName(path);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenNormals | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+  const aiScene* s = kind == FbxKind::Other ? importer.ReadFile(path, flags) : importer.ReadFileFromMemory(bytes.data(), bytes.size(), flags, "fbx");
+  std::vector<std::uint8_t>().swap(bytes);  // Assimp is done with them; the scene is what is kept
   if (!s || !s->mRootNode) {
     throw ValoError("FBX_PARSE", file + ": Assimp could not read this file (" + importer.GetErrorString() + "). It may be damaged; re-export it as binary FBX 7.x, or convert it with `npx valo convert`.");
   }

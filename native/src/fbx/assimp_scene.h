@@ -11,7 +11,11 @@
 
 namespace valo {
 
-/** Throws ValoError (FBX_PARSE) with Assimp's reason when the file cannot be read. */
+/**
+ * Throws ValoError: FILE_READ when the file cannot be read, FBX_DAMAGED or FBX_BIG_ENDIAN when
+ * an FBX file fails the structural check that runs before Assimp (fbx/fbx_check.h), FBX_PARSE
+ * with Assimp's reason when Assimp cannot read it.
+ */
 std::unique_ptr<Scene> loadAssimpScene(const std::string& path);
 
 }  // namespace valo
