@@ -14,7 +14,7 @@ import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { FBXNode } from './fbx-tree.js';
 import { tessellateNurbsSurface } from './nurbs.js';
 import { readPolygonMesh, subdivide, subdivisionSettings, triangulate } from './subdivide.js';
-import { effectiveTransform, fbxLocalMatrix, geometricMatrix, type FBXTransformData, type ModelTransformInfo } from './transform.js';
+import { effectiveTransform, fbxLocalMatrix, finiteTransform, geometricMatrix, type FBXTransformData, type ModelTransformInfo } from './transform.js';
 import { Camera } from '../scene/camera.js';
 import { Geometry } from '../scene/geometry.js';
 import { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light } from '../scene/light.js';
@@ -248,7 +248,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const id = (o as Object3D & { ID?: number }).ID;
     const raw = (o.userData as { transformData?: FBXTransformData }).transformData;
     const info = id === undefined ? undefined : ctx.models?.get(String(id));
-    const td = raw && effectiveTransform(withAnimatedChannels(raw, id === undefined ? undefined : ctx.animated?.get(String(id))), info?.flags);
+    const finite = raw && finiteTransform(withAnimatedChannels(raw, id === undefined ? undefined : ctx.animated?.get(String(id))));
+    if (finite?.dropped.length) {
+      ctx.diagnostics.warn('FBX_NONFINITE', ctx.file, `non-finite ${finite.dropped.join(', ')} in the transform; the default was used.`, o.name);
+    }
+    const td = finite && effectiveTransform(finite.transform, info?.flags);
     // Cameras and lights keep FBXLoader's matrices, which turn them to look along three.js's
     // axes. Bones take their own, like any model: FBXLoader resets bones outside a cluster to
     // the bind pose, and skins are posed from the transforms the file stores.

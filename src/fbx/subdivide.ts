@@ -59,7 +59,9 @@ export function readPolygonMesh(geometry: FBXNode): PolygonMesh | null {
   const get = (name: string, n: FBXNode = geometry) => n.children.find((c) => c.name === name);
   const positions = numbers(get('Vertices')?.props[0]);
   const index = numbers(get('PolygonVertexIndex')?.props[0]);
-  if (!positions.length || !index.length) return null;
+  // A damaged cage (a partial vertex, or a face naming vertices it lacks) is left to
+  // FBXLoader's own triangles.
+  if (!positions.length || !index.length || positions.length % 3 !== 0) return null;
   const faces: number[][] = [];
   let face: number[] = [];
   for (const i of index) {
@@ -70,9 +72,8 @@ export function readPolygonMesh(geometry: FBXNode): PolygonMesh | null {
     } else face.push(i);
   }
   if (face.length) return null;
-  // A damaged cage that names vertices it lacks is left to FBXLoader's own triangles.
   const vcount = positions.length / 3;
-  if (faces.some((f) => f.some((v) => !Number.isInteger(v) || v >= vcount))) return null;
+  if (faces.some((f) => f.some((v) => !Number.isInteger(v) || v < 0 || v >= vcount))) return null;
   const corners = faces.reduce((n, f) => n + f.length, 0);
   let uvs: number[][] | undefined;
   const uvLayer = geometry.children.find((c) => c.name === 'LayerElementUV' && Number(c.props[0] ?? 0) === 0);

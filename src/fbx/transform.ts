@@ -24,6 +24,21 @@ export interface FBXTransformData {
   inheritType?: number;
 }
 
+/**
+ * The transform without the properties that hold a non-finite number (a damaged file, or
+ * an exporter's 1e999), which then take their defaults, and the names of those dropped.
+ */
+export function finiteTransform(t: FBXTransformData): { transform: FBXTransformData; dropped: string[] } {
+  const transform: FBXTransformData = { ...t };
+  const dropped: string[] = [];
+  for (const key of Object.keys(t) as (keyof FBXTransformData)[]) {
+    const v = t[key];
+    const ok = Array.isArray(v) ? v.every(Number.isFinite) : typeof v !== 'number' || Number.isFinite(v);
+    if (!ok) dropped.push(key), delete transform[key];
+  }
+  return { transform, dropped };
+}
+
 const DEG = Math.PI / 180;
 
 /** Rotation from Euler angles in degrees, applied as three.js's intrinsic `order` (M = R1 · R2 · R3). */

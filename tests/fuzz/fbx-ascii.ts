@@ -3,7 +3,12 @@
 import type { FBXNode, FBXValue } from '../../src/fbx/fbx-tree.ts';
 
 function scalar(v: number | bigint | string | boolean): string {
-  if (typeof v === 'string') return `"${v.replace(/"/g, '&quot;')}"`;
+  if (typeof v === 'string') {
+    // Binary files name objects `Name\0\x01Class`; ASCII files write `Class::Name`.
+    const at = v.indexOf('\0\x01');
+    const text = at < 0 ? v : `${v.slice(at + 2)}::${v.slice(0, at)}`;
+    return `"${text.replace(/"/g, '&quot;')}"`;
+  }
   if (typeof v === 'boolean') return v ? 'T' : 'F';
   return String(v);
 }

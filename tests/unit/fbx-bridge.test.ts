@@ -211,6 +211,16 @@ describe('FBX bridge', () => {
     await expect(loadFBX([{ name: 'old.fbx', data: old }])).rejects.toThrow(/re-export it as FBX 2011 or later, binary/);
   });
 
+  test('a non-finite transform property takes its default, with a warning naming the model', async () => {
+    const r = await load(scene({ nodes: [{ ...scene().nodes[0]!, rotation: [Infinity, 0, 0], translation: [1, 2, 3] }] }));
+    const d = r.diagnostics.entries.find((e) => e.code === 'FBX_NONFINITE')!;
+    expect(d).toMatchObject({ level: 'warning', subject: 'Box' });
+    expect(d.message).toMatch(/non-finite rotation/);
+    r.scene.updateWorldMatrix();
+    expect(Array.from(meshNodes(r)[0]!.worldMatrix).every(Number.isFinite)).toBe(true);
+    expect([...r.scene.bounds().min, ...r.scene.bounds().max].every(Number.isFinite)).toBe(true);
+  });
+
   test('cancelling stops the load with a typed error', async () => {
     const c = new AbortController();
     c.abort();

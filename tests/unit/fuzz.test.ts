@@ -21,6 +21,22 @@ async function allSources() {
   return sources;
 }
 
+test('the ASCII source is the default scene: the bridge reads the same meshes and triangles from both forms', async () => {
+  const { loadFBX } = await import('../../src/fbx/index');
+  const own = await ownSources();
+  const read = async (s: FuzzSource) => {
+    const f = (await loadFBX([{ name: s.name, data: s.bytes }], { decodeImages: false })).files[0]!;
+    return { format: f.info.format, meshes: f.meshes, triangles: f.triangles };
+  };
+  // Object names in ASCII form (`Model::Box`), not the binary `Box\0\x01Model` that stops Assimp's tokenizer.
+  const text = new TextDecoder().decode(own.fbx[1]!.bytes);
+  expect(text).toMatch(/Model: \d+, "Model::/);
+  expect(text).not.toMatch(/\0/);
+  const [binary, ascii] = await Promise.all(own.fbx.map(read));
+  expect(binary!.format).toBe('binary');
+  expect(ascii).toEqual({ ...binary, format: 'ascii' });
+});
+
 for (const target of FUZZ_TARGETS) {
   test(`fuzz ${target}: ${COUNT} mutants, each ok or a typed error`, async () => {
     const s = await allSources();

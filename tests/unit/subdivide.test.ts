@@ -1,5 +1,6 @@
 import { describe, expect, test } from 'vitest';
-import { edgeKey, subdivide, subdivideOnce, triangulate, type PolygonMesh } from '../../src/fbx/subdivide';
+import { edgeKey, readPolygonMesh, subdivide, subdivideOnce, triangulate, type PolygonMesh } from '../../src/fbx/subdivide';
+import type { FBXNode } from '../../src/fbx/fbx-tree';
 
 const cube: PolygonMesh = {
   positions: [-1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, 1, 1, -1, 1, 1],
@@ -63,5 +64,21 @@ describe('Catmull-Clark subdivision', () => {
     expect([...sharp.edgeSharpness!.values()]).toEqual([9, 9]);
     const corner = subdivideOnce({ ...cube, vertexSharpness: [5, 0, 0, 0, 0, 0, 0, 0] }, true);
     expect(at(corner, 0)).toEqual([-1, -1, -1]);
+  });
+
+  test('a damaged cage is left to the loader: a partial vertex, or a face naming a vertex it lacks', () => {
+    const geometry = (vertices: number[], index: number[]): FBXNode => ({
+      name: 'Geometry',
+      props: [],
+      children: [
+        { name: 'Vertices', props: [vertices], children: [] },
+        { name: 'PolygonVertexIndex', props: [index], children: [] },
+      ],
+    });
+    const quad = [0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0];
+    expect(readPolygonMesh(geometry(quad, [0, 1, 2, ~3]))?.faces).toEqual([[0, 1, 2, 3]]);
+    expect(readPolygonMesh(geometry([...quad, 0.5], [0, 1, 2, ~3]))).toBeNull();
+    expect(readPolygonMesh(geometry(quad, [0, 1, 2, -1e308]))).toBeNull(); // it closes the face with ~-1e308, which is -1
+    expect(readPolygonMesh(geometry(quad, [0, 1, 2, ~4]))).toBeNull();
   });
 });
