@@ -7,6 +7,10 @@ export { type GLStats } from './gl/stats.js';
 export {
   Program,
   WEBGL2_PROLOGUE,
+  fileStages,
+  checkStageFiles,
+  type GPUProgram,
+  type ProgramDraw,
   type ProgramOptions,
   type ProgramInfo,
   type AttributeInfo,
@@ -18,9 +22,11 @@ export {
 export { stageFromFileName, assembleSource, parseShaderLog, type ShaderFile, type AssembledSource } from './gl/shader-source.js';
 export { Buffer, type BufferKind, type BufferUsage, type BufferOptions } from './gl/buffer.js';
 export { VertexArray, type VertexLayout, type VertexAttribute, type AttributeType } from './gl/vertex-array.js';
-export { Texture, blockFormatOn, canCompress, encodeTexture, type BlockCaps, type TextureOptions, type TextureBlocks, type Wrap, type Filter, type ColorSpace } from './gl/texture.js';
-export { decodeImage, sniffImageFormat, type ImageSource, type ImageFormat, type RawImage } from './gl/image.js';
-export { decodeTGA } from './gl/tga.js';
+export { Texture, canCompress, type BlockCaps, type BlockFormat, type EncodeOptions, type TextureEncoder, type TextureOptions, type TextureBlocks, type Wrap, type Filter } from './gl/texture.js';
+export { isRawImage, imageSize, toRawImage, downscaleRaw, type ImageSource, type RawImage, type ColorSpace } from './gl/image-source.js';
+export { decodeImage, sniffImageFormat, type ImageFormat } from './image/decode.js';
+export { decodeTGA } from './image/tga.js';
+export { blockFormatOn, encodeTexture, encodeTextureSync } from './image/compress.js';
 export { Framebuffer, readPixels, type FramebufferOptions } from './gl/framebuffer.js';
 
 export { Node, type NodeOptions } from './scene/node.js';
@@ -44,7 +50,7 @@ export {
   boundsRadius,
 } from './scene/bounds.js';
 
-export { Renderer, type RendererOptions, type RenderStats, type DrawRecord } from './render/renderer.js';
+export { Renderer, type RendererOptions, type RenderStats, type DrawRecord, type LightCounts } from './render/renderer.js';
 export type { Releasable } from './render/resources.js';
 export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
@@ -61,9 +67,10 @@ export {
   type WriteValoOptions,
   type ReadValoResult,
 } from './format/valo-file.js';
-export { buildMipChain } from './gl/mipmaps.js';
-export { blockByteLength, blockFormatFor, encodeBlocks, encodeBlocksAsync, type BlockFormat } from './gl/bc.js';
+export { buildMipChain } from './image/mipmaps.js';
+export { blockByteLength, blockFormatFor, encodeBlocks, encodeBlocksAsync } from './image/bc.js';
 export { generateDomain, tessellate, type TessDomain, type TessLevels, type TessMode, type TessOrder, type TessSpacing } from './stages/tessellator.js';
-export { StagePipeline, type StageDraw, type StageDrawStats } from './stages/pipeline.js';
+export { StagePipeline, type StageDrawStats } from './stages/pipeline.js';
+export { createProgram, linkProgram, linkProgramAsync, needsEmulation } from './stages/create-program.js';
 export { STAGE_EXAMPLES, type StageExample } from './stages/examples.js';
 export { STAGE_FILES, shaderFile } from './render/shader-library.js';

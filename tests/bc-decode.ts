@@ -1,9 +1,9 @@
 // BC1/BC3 and ETC2 decoders written from the specifications (EXT_texture_compression_s3tc;
 // the OpenGL ES 3.0 specification's ETC2 section, for the individual and differential modes
-// valo writes), for the tests of src/gl/bc.ts and src/gl/etc.ts: the unit tests measure the
+// valo writes), for the tests of src/image/bc.ts and src/image/etc.ts: the unit tests measure the
 // encoders' error with them, and the browser tests hold a GPU's decoding to them.
-import type { BlockFormat } from '../src/gl/bc.ts';
-import type { RawImage } from '../src/gl/tga.ts';
+import type { BlockFormat } from '../src/gl/texture.ts';
+import type { RawImage } from '../src/gl/image-source.ts';
 
 const expand5 = (v: number) => (v << 3) | (v >> 2);
 const expand6 = (v: number) => (v << 2) | (v >> 4);

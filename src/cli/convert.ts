@@ -2,7 +2,8 @@
 // both cores read without parsing (native/FORMAT.md).
 import { readFile, writeFile } from 'node:fs/promises';
 import { basename } from 'node:path';
-import { loadInProcess, type LoadResult } from '../fbx/load.js';
+import { loadInProcess } from '../fbx/load.js';
+import type { LoadResult } from '../fbx/inputs.js';
 import { writeValo } from '../format/valo-file.js';
 import { diskResolver } from './inspect.js';
 import { decodeImageNode } from './node-images.js';

@@ -1,7 +1,8 @@
 import { readFile, readdir } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
-import { loadInProcess, type LoadResult } from '../fbx/load.js';
+import { loadInProcess } from '../fbx/load.js';
+import type { LoadResult } from '../fbx/inputs.js';
 
 export interface InspectSummary {
   file: string;

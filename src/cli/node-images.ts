@@ -3,8 +3,9 @@
 import { PNG } from 'pngjs';
 import jpeg from 'jpeg-js';
 import { ValoError } from '../errors.js';
-import { sniffImageFormat, type RawImage } from '../gl/image.js';
-import { decodeTGA } from '../gl/tga.js';
+import type { RawImage } from '../gl/image-source.js';
+import { sniffImageFormat } from '../image/decode.js';
+import { decodeTGA } from '../image/tga.js';
 
 export async function decodeImageNode(bytes: Uint8Array, name: string): Promise<RawImage> {
   const format = sniffImageFormat(bytes, name);

@@ -1,4 +1,4 @@
-import type { ImageSource } from '../gl/image.js';
+import type { ImageSource } from '../gl/image-source.js';
 import type { VertexLayout } from '../gl/vertex-array.js';
 import type { Bounds } from '../scene/bounds.js';
 import { Camera, type CameraOptions } from '../scene/camera.js';

@@ -1,4 +1,5 @@
-import { decodeImage, type ImageSource, type RawImage } from '../gl/image.js';
+import type { ImageSource, RawImage } from '../gl/image-source.js';
+import { decodeImage } from '../image/decode.js';
 import { TextureSource } from '../scene/material.js';
 import type { Diagnostics } from './diagnostics.js';
 import type { TextureRequest } from './convert.js';

@@ -1,7 +1,7 @@
 import { ValoError } from '../errors.js';
 import FBXWorker from './worker.ts?worker&inline';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
-import { abortError, compose, readInputs, type LoadedFile, type LoadInput, type LoadOptions, type LoadResult } from './load.js';
+import { abortError, compose, readInputs, type LoadedFile, type LoadInput, type LoadOptions, type LoadResult } from './inputs.js';
 import { unpackScene } from './scene-transfer.js';
 import type { WorkerRequest, WorkerResponse } from './worker-protocol.js';
 

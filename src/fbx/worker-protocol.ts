@@ -1,5 +1,5 @@
 import type { Diagnostic } from './diagnostics.js';
-import type { LoadOptions, LoadProgress } from './load.js';
+import type { LoadOptions, LoadProgress } from './inputs.js';
 import type { FileInfo } from './preflight.js';
 import type { PackedScene } from './scene-transfer.js';
 import type { TextureReport } from './textures.js';

@@ -4,8 +4,8 @@
 // file's own bytes, uploaded as they are.
 import { mat4 } from 'gl-matrix';
 import { ValoError } from '../errors.js';
-import { imageSize, isRawImage, type ImageSource, type RawImage } from '../gl/image.js';
-import { buildMipChain } from '../gl/mipmaps.js';
+import { imageSize, isRawImage, type ImageSource, type RawImage } from '../gl/image-source.js';
+import { buildMipChain } from '../image/mipmaps.js';
 import type { AttributeType, VertexAttribute } from '../gl/vertex-array.js';
 import type { Bounds } from '../scene/bounds.js';
 import { Camera } from '../scene/camera.js';
@@ -79,7 +79,7 @@ export interface ValoTexture {
   width: number;
   height: number;
   pixels: ValoView;
-  /** Levels 1 and down to 1×1, each max(1, floor(size / 2)) of the one above (src/gl/mipmaps.ts). */
+  /** Levels 1 and down to 1×1, each max(1, floor(size / 2)) of the one above (src/image/mipmaps.ts). */
   mipmaps: ValoView[];
   colorSpace: 'srgb' | 'linear';
   wrapS: 'repeat' | 'clamp' | 'mirror';

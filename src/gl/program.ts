@@ -1,6 +1,6 @@
 import { ShaderError, type ShaderStage } from '../errors.js';
 import type { GLContext, GLResource } from './context.js';
-import { StagePipeline } from '../stages/pipeline.js';
+import type { VertexArray } from './vertex-array.js';
 import {
   assembleSource,
   shaderErrorFromLog,
@@ -70,6 +70,67 @@ export interface ProgramInfo {
 
 export type UniformValue = number | boolean | ArrayLike<number>;
 
+/** One draw of triangles: a vertex array, and a range of its indices (or, without `indexType`, of its vertices). */
+export interface ProgramDraw {
+  vertexArray: VertexArray;
+  /** The type of the vertex array's element buffer (UNSIGNED_SHORT or UNSIGNED_INT); absent for drawArrays. */
+  indexType?: number;
+  /** First index (or vertex) and how many. */
+  start: number;
+  count: number;
+  /** Draws this many instances with drawElementsInstanced. */
+  instances?: number;
+  /** The geometry's vertex count and CPU indices: emulated stages fetch their patches through them. */
+  vertexCount?: number;
+  indices?: Uint16Array | Uint32Array;
+}
+
+/**
+ * What the renderer draws through: a `Program` linked in hardware, or the tessellation and
+ * geometry stages run by emulation (`StagePipeline`). `createProgram` in src/stages/ picks
+ * one for the files and the context, as three.js's WebGLPrograms does above its programs.
+ */
+export interface GPUProgram extends GLResource {
+  readonly info: ProgramInfo;
+  readonly options: ProgramOptions;
+  readonly attributes: ReadonlyMap<string, AttributeInfo>;
+  readonly uniforms: ReadonlyMap<string, UniformInfo>;
+  readonly uniformBlocks: ReadonlyMap<string, UniformBlockInfo>;
+  readonly samplers: ReadonlyMap<string, SamplerInfo>;
+  /** Step 1: hand the sources to the driver. Does not wait. */
+  compile(): void;
+  /** Step 2: resolves once the driver is done, without blocking where it can say so. */
+  ready(): Promise<void>;
+  /** Step 3: throws a ShaderError at the user's file and line, else reflects. */
+  check(): void;
+  setUniform(name: string, value: UniformValue): void;
+  bindTexture(name: string, texture: WebGLTexture | null): void;
+  /** Makes the program current, before its uniforms are set and it draws. */
+  use(): void;
+  draw(d: ProgramDraw): void;
+}
+
+/** The stage of each file: its extension's, or the one an emulation pass assembled it for. */
+export function fileStages(files: readonly ShaderFile[]): ShaderStage[] {
+  return files.map((f) => f.emulated?.stage ?? stageFromFileName(f.name));
+}
+
+/** A program takes one vertex and one fragment file, and at most one of each other stage. */
+export function checkStageFiles(label: string, stages: readonly ShaderStage[]): void {
+  for (const stage of ['tess-control', 'tess-evaluation', 'geometry'] as const) {
+    const count = stages.filter((s) => s === stage).length;
+    if (count > 1) {
+      throw new ShaderError('STAGE_MISSING', `${label}: a program takes at most one ${stage} shader file, got ${count}.`, { stage: 'link', file: label, line: 0, log: '' });
+    }
+  }
+  for (const needed of ['vertex', 'fragment'] as const) {
+    const count = stages.filter((s) => s === needed).length;
+    if (count !== 1) {
+      throw new ShaderError('STAGE_MISSING', `${label}: a program needs exactly one ${needed} shader file, got ${count}.`, { stage: 'link', file: label, line: 0, log: '' });
+    }
+  }
+}
+
 const GL_SAMPLER_TARGET: Record<number, number> = {
   0x8b5e: 0x0de1, // SAMPLER_2D -> TEXTURE_2D
   0x8b62: 0x0de1, // SAMPLER_2D_SHADOW
@@ -98,19 +159,18 @@ interface CompiledStage {
 }
 
 /**
- * A linked GPU program. Compile, link and check are separate steps (as in PicoGL.js), so
- * many programs can compile at once where KHR_parallel_shader_compile exists. After the
- * check it is reflected, and uniform values are cached so unchanged ones are not re-sent.
+ * A linked GPU program of a vertex and a fragment shader. Compile, link and check are
+ * separate steps (as in PicoGL.js), so many programs can compile at once where
+ * KHR_parallel_shader_compile exists. After the check it is reflected, and uniform values
+ * are cached so unchanged ones are not re-sent.
  */
-export class Program implements GLResource {
+export class Program implements GPUProgram {
   handle: WebGLProgram | null = null;
   readonly info: ProgramInfo;
   readonly attributes = new Map<string, AttributeInfo>();
   readonly uniforms = new Map<string, UniformInfo>();
   readonly uniformBlocks = new Map<string, UniformBlockInfo>();
   readonly samplers = new Map<string, SamplerInfo>();
-  /** Set when the context lacks a stage the files need: the stages then run as passes (src/stages/). */
-  readonly emulation?: StagePipeline;
   private stages: CompiledStage[] = [];
   private cache = new Map<string, Float32Array | Int32Array | Uint32Array>();
   private checked = false;
@@ -120,26 +180,18 @@ export class Program implements GLResource {
     readonly files: readonly ShaderFile[],
     readonly options: ProgramOptions = {},
   ) {
-    const stages = files.map((f) => f.emulated?.stage ?? stageFromFileName(f.name));
-    this.info = {
-      label: options.label ?? files.map((f) => f.name).join('+'),
-      files: files.map((f) => f.name),
-      stages,
-      emulated: false,
-    };
-    this.validateStages(files.map((f, i) => (f.emulated ? 'vertex' : stages[i]!)));
-    if (this.needsEmulation(stages.filter((_, i) => !files[i]!.emulated))) {
-      this.emulation = new StagePipeline(ctx, files, options);
-      this.info.emulated = true;
-      this.info.emulation = this.emulation.description;
-      return;
+    const stages = fileStages(files);
+    this.info = { label: options.label ?? files.map((f) => f.name).join('+'), files: files.map((f) => f.name), stages, emulated: false };
+    checkStageFiles(this.info.label, files.map((f, i) => (f.emulated ? 'vertex' : stages[i]!)));
+    const other = files.find((f, i) => !f.emulated && stages[i] !== 'vertex' && stages[i] !== 'fragment');
+    if (other) {
+      throw new ShaderError(
+        'STAGE_UNSUPPORTED',
+        `${other.name}: a Program links vertex and fragment shaders only; make programs with other stages with createProgram (valo/stages), which runs them by emulation where the context lacks them.`,
+        { stage: stageFromFileName(other.name), file: other.name, line: 0, log: '' },
+      );
     }
     ctx.track(this);
-  }
-
-  private needsEmulation(stages: ShaderStage[]): boolean {
-    const caps = this.ctx.caps;
-    return stages.some((s) => ((s === 'tess-control' || s === 'tess-evaluation') && !caps.tessellation) || (s === 'geometry' && !caps.geometry));
   }
 
   /** Creates a program and waits for it without blocking, where the driver allows. */
@@ -159,28 +211,8 @@ export class Program implements GLResource {
     return p;
   }
 
-  private validateStages(stages: ShaderStage[]): void {
-    for (const stage of ['tess-control', 'tess-evaluation', 'geometry'] as const) {
-      const count = stages.filter((s) => s === stage).length;
-      if (count > 1) {
-        throw new ShaderError('STAGE_MISSING', `${this.info.label}: a program takes at most one ${stage} shader file, got ${count}.`, { stage: 'link', file: this.info.label, line: 0, log: '' });
-      }
-    }
-    for (const needed of ['vertex', 'fragment'] as const) {
-      const count = stages.filter((s) => s === needed).length;
-      if (count !== 1) {
-        throw new ShaderError(
-          'STAGE_MISSING',
-          `${this.info.label}: a program needs exactly one ${needed} shader file, got ${count}.`,
-          { stage: 'link', file: this.info.label, line: 0, log: '' },
-        );
-      }
-    }
-  }
-
   /** Step 1: hand the sources to the driver and start the link. Does not wait. */
   compile(): void {
-    if (this.emulation) return this.emulation.compile();
     const gl = this.ctx.gl;
     const handle = gl.createProgram();
     if (!handle) throw new ShaderError('PROGRAM_CREATE', `${this.info.label}: GL gave no program object (context lost?).`, { stage: 'link', file: this.info.label, line: 0, log: '' });
@@ -210,7 +242,6 @@ export class Program implements GLResource {
 
   /** Resolves once the driver is done, polling COMPLETION_STATUS_KHR instead of blocking. */
   async ready(): Promise<void> {
-    if (this.emulation) return this.emulation.ready();
     const ext = this.ctx.parallelExt;
     const gl = this.ctx.gl;
     if (!ext || !this.handle) return;
@@ -222,24 +253,6 @@ export class Program implements GLResource {
   /** Step 3: read the results, throw a ShaderError with the user's file and line, reflect. */
   check(): void {
     if (this.checked) return;
-    if (this.emulation) {
-      this.emulation.check();
-      // The draw program's reflection stands for the whole chain (the Frame block, samplers).
-      const d = this.emulation.drawProgram;
-      for (const [from, to] of [[d.attributes, this.attributes], [d.uniforms, this.uniforms], [d.uniformBlocks, this.uniformBlocks], [d.samplers, this.samplers]] as const) {
-        (to as Map<string, unknown>).clear();
-        for (const [k, v] of from as Map<string, unknown>) (to as Map<string, unknown>).set(k, v);
-      }
-      // Every pass's names are here too (a uniform only the control shader reads, say), so
-      // has() answers for the whole chain; setUniform and bindTexture reach every pass.
-      for (const p of this.emulation.programs) {
-        for (const [k, v] of p.uniformBlocks) if (!this.uniformBlocks.has(k)) this.uniformBlocks.set(k, v);
-        for (const [k, v] of p.uniforms) if (!this.uniforms.has(k) && !k.startsWith('_valo_')) this.uniforms.set(k, v);
-        for (const [k, v] of p.samplers) if (!this.samplers.has(k) && !k.startsWith('_valo_')) this.samplers.set(k, v);
-      }
-      this.checked = true;
-      return;
-    }
     const gl = this.ctx.gl;
     const handle = this.handle!;
     try {
@@ -323,7 +336,6 @@ export class Program implements GLResource {
 
   /** Sets a uniform, skipping the GL call if the cached value is the same. Unknown names are ignored. */
   setUniform(name: string, value: UniformValue): void {
-    if (this.emulation) return this.emulation.setUniform(name, value);
     const u = this.uniforms.get(name);
     if (!u) return;
     const state = this.ctx.state;
@@ -353,27 +365,32 @@ export class Program implements GLResource {
 
   /** Binds a texture to the unit this program gave the sampler. */
   bindTexture(name: string, texture: WebGLTexture | null): void {
-    if (this.emulation) return this.emulation.bindTexture(name, texture);
     const s = this.samplers.get(name);
     if (!s) return;
     this.ctx.state.bindTexture(s.unit, s.target, texture);
   }
 
   use(): void {
-    // An emulated chain binds each pass's own program as it runs.
-    if (this.emulation) return;
     this.ctx.state.useProgram(this.handle);
   }
 
+  /** Draws triangles through the state cache; use() the program first, with its uniforms set. */
+  draw(d: ProgramDraw): void {
+    const state = this.ctx.state;
+    const TRIANGLES = 0x0004;
+    d.vertexArray.bind();
+    if (d.indexType === undefined) return state.drawArrays(TRIANGLES, d.start, d.count);
+    const offset = d.start * (d.indexType === 0x1405 ? 4 : 2);
+    if (d.instances !== undefined) state.drawElementsInstanced(TRIANGLES, d.count, d.indexType, offset, d.instances);
+    else state.drawElements(TRIANGLES, d.count, d.indexType, offset);
+  }
+
   restore(): void {
-    // The emulation's programs are tracked, and restored, on their own.
-    if (this.emulation) return;
     this.compile();
     this.check();
   }
 
   dispose(): void {
-    if (this.emulation) return this.emulation.dispose();
     if (this.handle) this.ctx.gl.deleteProgram(this.handle);
     this.handle = null;
     this.ctx.untrack(this);

@@ -1,13 +1,11 @@
 import type { GLContext, GLResource } from './context.js';
-import type { RawImage } from './tga.js';
-import { downscaleRaw, imageSize, isRawImage, toRawImage, type ImageSource } from './image.js';
-import { blockFormatFor, encodeBlocks, encodeBlocksAsync, type BlockFormat } from './bc.js';
-import { buildMipChain } from './mipmaps.js';
+import { downscaleRaw, imageSize, isRawImage, toRawImage, type ColorSpace, type ImageSource, type RawImage } from './image-source.js';
 
+export type { ColorSpace } from './image-source.js';
 export type Wrap = 'repeat' | 'clamp' | 'mirror';
 export type Filter = 'nearest' | 'linear';
-/** `srgb` colour maps are decoded to linear by the sampler; data maps (normals, masks) stay `linear`. */
-export type ColorSpace = 'srgb' | 'linear';
+/** S3TC's BC1 and BC3, and ETC2 RGB (opaque images only). */
+export type BlockFormat = 'bc1' | 'bc3' | 'etc2';
 
 export interface TextureOptions {
   source: ImageSource;
@@ -26,17 +24,23 @@ export interface TextureOptions {
    */
   anisotropy?: number;
   /**
-   * Store the texture block-compressed (src/gl/bc.ts): where the device has S3TC (sRGB
-   * formats too for sRGB maps), BC1, 4 bits a texel, or BC3, 8 bits, where alpha varies;
-   * else, where it has ETC2 (phones), ETC2 RGB for opaque images. RGBA8 takes 32 bits.
-   * Lossy (33-38 dB PSNR on colour maps; the README gives the figures), so off by default.
-   * Sides must be powers of two of at least 4 (WebGL's S3TC rule for every mip level;
-   * multiples of 4 without mipmaps); otherwise, or with no format that fits, the texture
-   * stays RGBA8. The mip chain is built on the CPU (mipmaps.ts).
+   * Store the texture block-compressed: where the device has S3TC (sRGB formats too for
+   * sRGB maps), BC1, 4 bits a texel, or BC3, 8 bits, where alpha varies; else, where it has
+   * ETC2 (phones), ETC2 RGB for opaque images. RGBA8 takes 32 bits. Lossy (docs/api.md,
+   * "Compressed textures"), so off by default. Sides must be powers of two of at least 4
+   * (WebGL's S3TC rule for every mip level; multiples of 4 without mipmaps); otherwise, or
+   * with no format that fits, the texture stays RGBA8. The blocks come from `blocks`, or
+   * from `encoder`.
    */
   compress?: boolean;
-  /** The blocks `compress` uploads, encoded beforehand (`encodeTexture`); made here otherwise. */
+  /** The blocks `compress` uploads, encoded beforehand (`encodeTexture`). */
   blocks?: TextureBlocks;
+  /**
+   * Makes the blocks where none were given, or where the kept ones suit no format of this
+   * device (a context restored on another): valo's CPU encoder is `encodeTextureSync`
+   * (src/image/compress.ts). Without one, such a texture stays RGBA8.
+   */
+  encoder?: TextureEncoder;
   name?: string;
 }
 
@@ -49,44 +53,19 @@ export interface TextureBlocks {
 /** The device's block formats: what `compress` can use. */
 export type BlockCaps = { s3tc: boolean; s3tcSrgb: boolean; etc: boolean };
 
+/** What an encoder is asked for: the colour space, and whether (and which) mip chain goes with level 0. */
+export type EncodeOptions = { colorSpace?: ColorSpace; mipmaps?: boolean; mipLevels?: readonly RawImage[] };
+
+/** Makes a texture's blocks in a format the device takes, or null where none fits. */
+export type TextureEncoder = (caps: BlockCaps, source: ImageSource, o: EncodeOptions) => TextureBlocks | null;
+
 /** S3TC in the formats a map of this colour space needs. */
-const hasS3tc = (caps: BlockCaps, colorSpace: ColorSpace): boolean => (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc);
+export const hasS3tc = (caps: BlockCaps, colorSpace: ColorSpace): boolean => (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc);
 
 /** Whether `compress` may apply: the device has some block format and the sizes suit WebGL's block rule. */
 export function canCompress(caps: BlockCaps, source: ImageSource, colorSpace: ColorSpace, mipmaps = true): boolean {
   const { width, height } = imageSize(source);
   return (hasS3tc(caps, colorSpace) || caps.etc) && blockAligned(width, height, mipmaps);
-}
-
-/** The format for an image: S3TC where the device has it, else ETC2 for opaque images; null for none. */
-export function blockFormatOn(caps: BlockCaps, colorSpace: ColorSpace, image: RawImage): BlockFormat | null {
-  const s3tc = blockFormatFor(image);
-  if (hasS3tc(caps, colorSpace)) return s3tc;
-  return caps.etc && s3tc === 'bc1' ? 'etc2' : null;
-}
-
-type EncodeOptions = { colorSpace?: ColorSpace; mipmaps?: boolean; mipLevels?: readonly RawImage[] };
-
-/** The format and the levels to encode (level 0 and, with mipmaps, the given chain or one built on the CPU); null where no format fits. */
-function plan(caps: BlockCaps, source: ImageSource, o: EncodeOptions): { format: BlockFormat; levels: RawImage[] } | null {
-  const base = toRawImage(source);
-  const format = blockFormatOn(caps, o.colorSpace ?? 'srgb', base);
-  if (!format) return null;
-  const chain = (o.mipmaps ?? true) ? (o.mipLevels ?? buildMipChain(base, o.colorSpace ?? 'srgb')) : [];
-  return { format, levels: [base, ...chain] };
-}
-
-/**
- * A texture's blocks in the device's format (`blockFormatOn`), encoded a slice at a time
- * so the page is never held (Renderer.prepare does this for `compressTextures`); hand them
- * to `TextureOptions.blocks`. Null where no format fits.
- */
-export async function encodeTexture(caps: BlockCaps, source: ImageSource, o: EncodeOptions = {}): Promise<TextureBlocks | null> {
-  const p = plan(caps, source, o);
-  if (!p) return null;
-  const out: TextureBlocks['levels'] = [];
-  for (const l of p.levels) out.push({ width: l.width, height: l.height, data: await encodeBlocksAsync(l, p.format) });
-  return { format: p.format, levels: out };
 }
 
 /** Whether the device takes blocks of this format (kept ones may come from another device). */
@@ -183,6 +162,9 @@ export class Texture implements GLResource {
     // Blocks in a format this device lacks (kept from before a context loss on another device) are made anew.
     if (this.blocks && !blockFormatOk(caps, colorSpace, this.blocks.format)) this.blocks = null;
     this.compressed = o.compress === true && canCompress(caps, this.source, colorSpace, mip) && (this.blocks ??= this.encode(mip)) !== null;
+    if (o.compress && !this.compressed && !o.encoder && canCompress(caps, this.source, colorSpace, mip)) {
+      this.ctx.warn(`${o.name ?? 'texture'}: compress needs its blocks (TextureOptions.blocks) or an encoder; it stays RGBA8.`);
+    }
     if (this.compressed) {
       const b = this.blocks!;
       for (const [i, l] of b.levels.entries()) {
@@ -222,11 +204,9 @@ export class Texture implements GLResource {
   /** Level 0 and, with mipmaps, the chain down to 1×1 (the .valo file's where it came with one), as blocks. */
   private encode(mip: boolean): TextureBlocks | null {
     const o = this.options;
+    if (!o.encoder) return null;
     const given = this.givenLevels;
-    const p = plan(this.ctx.caps, this.source, { mipmaps: mip, ...(o.colorSpace ? { colorSpace: o.colorSpace } : {}), ...(given ? { mipLevels: given } : {}) });
-    if (!p) return null;
-    const { format, levels } = p;
-    return { format, levels: levels.map((l) => ({ width: l.width, height: l.height, data: encodeBlocks(l, format) })) };
+    return o.encoder(this.ctx.caps, this.source, { mipmaps: mip, ...(o.colorSpace ? { colorSpace: o.colorSpace } : {}), ...(given ? { mipLevels: given } : {}) });
   }
 
   dispose(): void {

@@ -1,4 +1,9 @@
+// The frame: its uniform block packed (std140, shaders/frame.glsl), its target bound and
+// cleared, and the state transparent draws blend with.
 import { mat4, vec3 } from 'gl-matrix';
+import type { Buffer } from '../gl/buffer.js';
+import type { GLContext } from '../gl/context.js';
+import type { Framebuffer } from '../gl/framebuffer.js';
 import type { Camera } from '../scene/camera.js';
 import type { Light } from '../scene/light.js';
 import type { Node } from '../scene/node.js';
@@ -98,4 +103,40 @@ export function packFrame(out: Float32Array, camera: Camera, lights: readonly Sc
   out[VIEWPORT] = s.viewport[0];
   out[VIEWPORT + 1] = s.viewport[1];
   return { dropped };
+}
+
+/** Binds the frame's block and target, clears it, and sets the opaque draws' state. */
+export function beginFrame(ctx: GLContext, block: Buffer, binding: number, o: { target: Framebuffer | undefined; width: number; height: number; background: readonly [number, number, number, number] }): void {
+  const gl = ctx.gl;
+  const state = ctx.state;
+  state.bindBufferBase(gl.UNIFORM_BUFFER, binding, block.handle);
+  if (o.target) o.target.bind();
+  else {
+    state.bindFramebuffer(gl.FRAMEBUFFER, null);
+    state.viewport(0, 0, o.width, o.height);
+  }
+  state.enable('scissorTest', false);
+  state.enable('stencilTest', false);
+  state.colorMask(true, true, true, true);
+  state.depthMask(true);
+  state.stencilMask(0xff);
+  state.clearColor(...o.background);
+  state.clearDepth(1);
+  state.clearStencil(0);
+  state.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+  state.enable('depthTest', true);
+  state.depthFunc(gl.LEQUAL);
+  state.enable('blend', false);
+}
+
+/** Transparent draws blend over the opaque ones and leave the depth buffer as it is. */
+export function transparentDraws(ctx: GLContext, draw: () => void): void {
+  const gl = ctx.gl;
+  const state = ctx.state;
+  state.enable('blend', true);
+  state.blendEquation(gl.FUNC_ADD);
+  state.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+  state.depthMask(false);
+  draw();
+  state.depthMask(true);
 }

@@ -1,4 +1,4 @@
-import type { RawImage } from '../gl/tga.js';
+import type { RawImage } from '../gl/image-source.js';
 
 export const HEIGHT_MAP_SIZE = 128;
 

@@ -5,12 +5,14 @@
 import { Buffer } from '../gl/buffer.js';
 import type { GLContext } from '../gl/context.js';
 import type { DataTexture } from '../gl/data-texture.js';
-import { Texture, type TextureBlocks } from '../gl/texture.js';
+import { Texture, canCompress, type TextureBlocks } from '../gl/texture.js';
+import { encodeTexture, encodeTextureSync } from '../image/compress.js';
 import { VertexArray } from '../gl/vertex-array.js';
 import { ATTRIBUTE_LOCATIONS, type Geometry } from '../scene/geometry.js';
 import type { TextureSource } from '../scene/material.js';
 import type { Mesh } from '../scene/mesh.js';
 import { Node } from '../scene/node.js';
+import { heightMapImage } from './height-map.js';
 import { expandForWireframe } from './wireframe.js';
 
 export interface GpuGeometry {
@@ -60,6 +62,7 @@ export class GpuResources {
   /** Blocks encoded ahead of the upload (Renderer.prepare with compressTextures). */
   encoded = new WeakMap<TextureSource, TextureBlocks>();
   private nextGeometryId = 1;
+  private heightMapTexture: Texture | null = null;
   /** GL objects whose owner the garbage collector took; deleted at the next sweep(). */
   private collected: (GpuGeometry | Texture)[] = [];
   private registry = new FinalizationRegistry<GpuGeometry | Texture>((held) => this.collected.push(held));
@@ -131,6 +134,7 @@ export class GpuResources {
           name: source.name,
           anisotropy: this.settings.anisotropy,
           compress: this.settings.compressTextures && source.colorSpace === 'srgb',
+          encoder: encodeTextureSync,
           ...(blocks ? { blocks } : {}),
           ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}),
         }),
@@ -144,6 +148,36 @@ export class GpuResources {
 
   hasTexture(source: TextureSource): boolean {
     return this.textures.has(source);
+  }
+
+  /** The height texture user stages sample as uHeightMap (render/height-map.ts). */
+  heightMap(): Texture {
+    this.heightMapTexture ??= this.track(
+      new Texture(this.ctx, { source: heightMapImage(), colorSpace: 'linear', mipmaps: false, minFilter: 'linear', magFilter: 'linear', wrapS: 'repeat', wrapT: 'repeat', name: 'height map' }),
+    );
+    return this.heightMapTexture;
+  }
+
+  /**
+   * Encodes, a slice at a time, the blocks of the colour maps under `root` that are not on
+   * the GPU yet (compressTextures), so the first draw uploads them rather than encoding.
+   */
+  async encodeMaps(root: Node): Promise<void> {
+    if (!this.settings.compressTextures) return;
+    const pending = new Set<TextureSource>();
+    root.traverse((n) => {
+      for (const m of n.mesh?.materials ?? [])
+        for (const source of Object.values(m.maps)) {
+          if (source && source.colorSpace === 'srgb' && !this.hasTexture(source) && !this.encoded.has(source) && canCompress(this.ctx.caps, source.image, 'srgb')) pending.add(source);
+        }
+    });
+    for (const source of pending) {
+      // A render() meanwhile may have made the texture itself; a lost context waits for its restore.
+      if (this.ctx.isLost) return;
+      if (this.hasTexture(source)) continue;
+      const blocks = await encodeTexture(this.ctx.caps, source.image, { colorSpace: 'srgb', ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}) });
+      if (blocks && !this.hasTexture(source)) this.encoded.set(source, blocks);
+    }
   }
 
   /**
@@ -199,5 +233,6 @@ export class GpuResources {
     this.textures = new WeakMap();
     this.encoded = new WeakMap();
     this.collected = [];
+    this.heightMapTexture = null;
   }
 }

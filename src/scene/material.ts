@@ -1,5 +1,5 @@
-import type { ImageSource, RawImage } from '../gl/image.js';
-import type { ColorSpace, Wrap } from '../gl/texture.js';
+import type { ColorSpace, ImageSource, RawImage } from '../gl/image-source.js';
+import type { Wrap } from '../gl/texture.js';
 
 export type RGB = [number, number, number];
 

@@ -1,6 +1,8 @@
 import { ValoError } from '../errors.js';
 import type { Geometry } from './geometry.js';
 import { Material } from './material.js';
+// Type only, and the one back-reference in scene/: a node holds its mesh, and a skinned
+// mesh's bones are nodes.
 import type { Node } from './node.js';
 
 /** A range of the index buffer drawn with one material. */

@@ -13,9 +13,22 @@
 // Transform feedback can hold only so many components, so a pass whose records are wider
 // runs once per chunk of texels.
 import { ShaderError, ValoError, type ShaderStage } from '../errors.js';
-import type { GLContext, GLResource } from '../gl/context.js';
-import { Program, type ProgramOptions, type UniformValue } from '../gl/program.js';
-import { stageFromFileName, type ShaderFile } from '../gl/shader-source.js';
+import type { GLContext } from '../gl/context.js';
+import {
+  Program,
+  checkStageFiles,
+  fileStages,
+  type AttributeInfo,
+  type GPUProgram,
+  type ProgramDraw,
+  type ProgramInfo,
+  type ProgramOptions,
+  type SamplerInfo,
+  type UniformBlockInfo,
+  type UniformInfo,
+  type UniformValue,
+} from '../gl/program.js';
+import type { ShaderFile } from '../gl/shader-source.js';
 import { parseStage } from './glsl.js';
 import {
   RECORD_TEXTURE_WIDTH,
@@ -35,18 +48,6 @@ import {
   type VertexCapture,
 } from './rewrite.js';
 import { tessellate } from './tessellator.js';
-
-/** What one draw through the stages needs from the renderer. */
-export interface StageDraw {
-  /** The mesh's vertex array; its attributes feed the vertex stage. */
-  vertexArray: WebGLVertexArrayObject | null;
-  vertexCount: number;
-  /** The geometry's indices (CPU copy); patches and primitives are fetched through them. */
-  indices: Uint16Array | Uint32Array;
-  /** First index and index count of the submesh: its triangles are the patches. */
-  start: number;
-  count: number;
-}
 
 /** How much work the last draw made, for benchmarks and the viewer. */
 export interface StageDrawStats {
@@ -76,10 +77,17 @@ interface Scratch {
 
 const GL_RASTERIZER_DISCARD = 0x8c89;
 
-/** The stages of a program, run by emulation. Program delegates to it when the context lacks them. */
-export class StagePipeline implements GLResource {
-  /** Says how each stage runs, for `program.info`. */
+/** The stages of a program, run by emulation where the context lacks them (`createProgram` picks it). */
+export class StagePipeline implements GPUProgram {
+  /** Says how each stage runs; `info.emulation` too. */
   readonly description: string;
+  readonly info: ProgramInfo;
+  readonly options: ProgramOptions;
+  /** The draw program's names, then every pass's own, so `has()` answers for the whole chain. */
+  readonly attributes = new Map<string, AttributeInfo>();
+  readonly uniforms = new Map<string, UniformInfo>();
+  readonly uniformBlocks = new Map<string, UniformBlockInfo>();
+  readonly samplers = new Map<string, SamplerInfo>();
   readonly lastDraw: StageDrawStats = { patches: 0, domainPoints: 0, generated: 0, drawn: 0 };
   private readonly perChunk: number;
   private readonly label: string;
@@ -110,17 +118,20 @@ export class StagePipeline implements GLResource {
     options: ProgramOptions,
   ) {
     const gl = ctx.gl;
+    this.options = options;
     // One texel a varying: as many as one transform feedback captures, and as the vertex
     // shader can output beside gl_Position.
     const tf = (gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS) as number) / 4;
     const varyings = Math.min(gl.getParameter(gl.MAX_VARYING_VECTORS) as number, (gl.getParameter(gl.MAX_VERTEX_OUTPUT_COMPONENTS) as number) / 4) - 1;
     this.perChunk = Math.max(1, Math.floor(Math.min(tf, varyings)));
+    const label = options.label ?? files.map((f) => f.name).join('+');
+    const stages = fileStages(files);
+    checkStageFiles(label, stages);
     const byStage = new Map<ShaderStage, ShaderFile>();
-    for (const f of files) byStage.set(stageFromFileName(f.name), f);
+    files.forEach((f, i) => byStage.set(stages[i]!, f));
     const file = (s: ShaderStage) => byStage.get(s);
     const vert = file('vertex')!, frag = file('fragment')!;
     const tesc = file('tess-control'), tese = file('tess-evaluation'), geom = file('geometry');
-    const label = options.label ?? files.map((f) => f.name).join('+');
     this.label = label;
     if (tesc && !tese) throw missing(label, `${tesc.name} has no tessellation evaluation shader to go with it; add a .tese file.`);
     if (tese && !tesc) {
@@ -169,6 +180,7 @@ export class StagePipeline implements GLResource {
       }
       this.draw_ ??= sub('draw', [vert, frag], src);
       this.description = parts.join('; ');
+      this.info = { label, files: files.map((f) => f.name), stages, emulated: true, emulation: this.description };
     } catch (e) {
       // A later stage failed to rewrite: the passes made so far go.
       for (const p of this.all) p.dispose();
@@ -201,7 +213,23 @@ export class StagePipeline implements GLResource {
 
   check(): void {
     for (const p of this.all) p.check();
+    // The draw program's reflection stands for the chain (the Frame block, samplers); every
+    // pass's names are there too (a uniform only the control shader reads, say), and
+    // setUniform and bindTexture reach every pass.
+    const d = this.draw_;
+    const into = <T>(to: Map<string, T>, pick: (p: Program) => ReadonlyMap<string, T>, internal: boolean, passes = true) => {
+      to.clear();
+      for (const [k, v] of pick(d)) to.set(k, v);
+      if (passes) for (const p of this.all) for (const [k, v] of pick(p)) if (!to.has(k) && !(internal && k.startsWith('_valo_'))) to.set(k, v);
+    };
+    into(this.attributes, (p) => p.attributes, false, false);
+    into(this.uniformBlocks, (p) => p.uniformBlocks, false);
+    into(this.uniforms, (p) => p.uniforms, true);
+    into(this.samplers, (p) => p.samplers, true);
   }
+
+  /** Each pass binds its own program as it runs. */
+  use(): void {}
 
   setUniform(name: string, value: UniformValue): void {
     for (const p of this.all) p.setUniform(name, value);
@@ -212,16 +240,20 @@ export class StagePipeline implements GLResource {
     this.textures.set(name, texture);
   }
 
-  private use(p: Program, internal: Record<string, WebGLTexture | null> = {}): void {
+  private usePass(p: Program, internal: Record<string, WebGLTexture | null> = {}): void {
     p.use();
     for (const [name, t] of this.textures) p.bindTexture(name, t);
     for (const [name, t] of Object.entries(internal)) p.bindTexture(name, t);
   }
 
-  draw(d: StageDraw): void {
+  /** Runs the passes over the draw's triangles, as patches. It needs the geometry's CPU indices and vertex count. */
+  draw(d: ProgramDraw): void {
     const ctx = this.ctx;
     const gl = ctx.gl;
     const state = ctx.state;
+    if (!d.indices || d.vertexCount === undefined || d.instances !== undefined) {
+      throw new ValoError('STAGE_DRAW', `${this.label}: emulated stages draw one indexed mesh at a time, with its CPU indices and vertex count.`);
+    }
     if (d.count < 3) return;
     this.emptyVao ??= gl.createVertexArray();
     const indexTexture = this.indexTexture(d.indices);
@@ -232,7 +264,7 @@ export class StagePipeline implements GLResource {
 
     gl.enable(GL_RASTERIZER_DISCARD);
     try {
-      const vertexRecords = this.capture('v', this.vertex, d.vertexArray, d.vertexCount, {});
+      const vertexRecords = this.capture('v', this.vertex, d.vertexArray.handle, d.vertexCount, {});
       let input = { records: vertexRecords, layout: this.vertex.source.layout!, indices: indexTexture, first: d.start, primitives: d.count / 3 };
       if (this.control && this.evaluation) {
         const patches = d.count / PATCH_VERTICES;
@@ -249,7 +281,7 @@ export class StagePipeline implements GLResource {
         if (!this.geometry) {
           gl.disable(GL_RASTERIZER_DISCARD);
           if (!domain.indices.length) return;
-          this.use(this.draw_, controlInputs);
+          this.usePass(this.draw_, controlInputs);
           state.bindVertexArray(this.domainVao);
           state.drawElements(e.pointMode ? gl.POINTS : e.mode === 'isolines' ? gl.LINES : gl.TRIANGLES, domain.indices.length, gl.UNSIGNED_INT, 0);
           return;
@@ -270,7 +302,7 @@ export class StagePipeline implements GLResource {
       if (!indices.length) return;
       const outputs: Record<string, WebGLTexture | null> = {};
       recordSamplers('_valo_g', g.layout, this.perChunk).forEach((n, i) => (outputs[n] = records[i]!));
-      this.use(this.draw_, outputs);
+      this.usePass(this.draw_, outputs);
       if (!this.drawVao) {
         this.drawVao = gl.createVertexArray();
         this.drawIndexBuffer = gl.createBuffer();
@@ -296,7 +328,7 @@ export class StagePipeline implements GLResource {
     pass.programs.forEach((program, c) => {
       const texels = Math.min(this.perChunk, layout.texels - c * this.perChunk);
       const s = this.scratchFor(`${tag}${c}`, count * texels);
-      this.use(program, internal);
+      this.usePass(program, internal);
       state.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, s.buffer);
       gl.beginTransformFeedback(gl.POINTS);
       state.drawArrays(gl.POINTS, 0, count);

@@ -4,7 +4,7 @@ import { vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
 import { TGALoader } from 'three/examples/jsm/loaders/TGALoader.js';
-import { Buffer, Camera, DirectionalLight, GLContext, Node, PointLight, Program, Renderer, Scene, VertexArray, boundsCenter, boundsRadius, generateDomain, loadFBX } from 'valo';
+import { Buffer, Camera, DirectionalLight, GLContext, Node, PointLight, Program, Renderer, Scene, StagePipeline, VertexArray, boundsCenter, boundsRadius, generateDomain, linkProgram, loadFBX } from 'valo';
 
 export interface Figures {
   frameMs: number;
@@ -212,7 +212,8 @@ async function openValo(bytes: ArrayBuffer, name: string, base: string, c: Bench
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
     let program: WebGLProgram | null = null;
     for (const d of draws) {
-      const p = d.program;
+      // The bench scene draws with the mode shaders: plain programs.
+      const p = d.program as Program;
       if (p.handle !== program) gl.useProgram((program = p.handle));
       gl.bindVertexArray(d.vertexArray);
       gl.uniform3fv(p.uniforms.get('uDiffuseColor')!.location, d.material.diffuse);
@@ -508,7 +509,8 @@ async function tessellation(c: TessBenchConfig): Promise<{ cpu: TessFigure; tran
   canvas.width = canvas.height = 64;
   const ctx = new GLContext(canvas);
   const gl = ctx.gl;
-  const program = Program.createSync(ctx, TESS_FILES(L));
+  const program = linkProgram(ctx, TESS_FILES(L));
+  if (!(program instanceof StagePipeline)) throw new Error('tessellation is emulated on WebGL2');
   // Patches spread over the unit square, as the desktop bench lays them out.
   const side = Math.ceil(Math.sqrt(c.patches));
   const positions = new Float32Array(c.patches * 9);
@@ -518,17 +520,17 @@ async function tessellation(c: TessBenchConfig): Promise<{ cpu: TessFigure; tran
   }
   const indices = Uint32Array.from({ length: c.patches * 3 }, (_, i) => i);
   const vertices = new Buffer(ctx, { kind: 'vertex', data: positions });
-  const vao = new VertexArray(ctx, { layout: { stride: 12, attributes: [{ name: 'aPosition', size: 3, type: 'float', offset: 0 }] }, vertices, locations: program.emulation!.programs[0]! });
+  const vao = new VertexArray(ctx, { layout: { stride: 12, attributes: [{ name: 'aPosition', size: 3, type: 'float', offset: 0 }] }, vertices, locations: program.programs[0]! });
   const pixel = new Uint8Array(4);
   const tfMs: number[] = [];
   for (let f = 0; f < c.warmup + c.frames; f++) {
     const t0 = performance.now();
-    program.emulation!.draw({ vertexArray: vao.handle, vertexCount: c.patches * 3, indices, start: 0, count: indices.length });
+    program.draw({ vertexArray: vao, vertexCount: c.patches * 3, indices, start: 0, count: indices.length });
     gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
     if (f >= c.warmup) tfMs.push(performance.now() - t0);
     await new Promise((r) => setTimeout(r, 0));
   }
-  const generated = program.emulation!.lastDraw.generated;
+  const generated = program.lastDraw.generated;
   const info = gl.getExtension('WEBGL_debug_renderer_info');
   const device = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
   ctx.dispose();

@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { Buffer, Framebuffer, GLContext, Program, Texture, VertexArray, blockByteLength, blockFormatFor, decodeImage, encodeBlocks, encodeTexture, type ImageSource, type RawImage, type TextureOptions } from 'valo';
+import { Buffer, Framebuffer, GLContext, Program, Texture, VertexArray, blockByteLength, blockFormatFor, decodeImage, encodeBlocks, encodeTexture, encodeTextureSync, type ImageSource, type RawImage, type TextureOptions } from 'valo';
 import { decodeBlocks } from '../bc-decode';
 import { makeCanvas, pixel } from './helpers';
 import texturedVert from './fixtures/textured.vert?raw';
@@ -24,7 +24,8 @@ function drawTexture(source: ImageSource, size: number, options: Partial<Texture
     { name: 'textured.vert', source: texturedVert },
     { name: 'textured.frag', source: texturedFrag },
   ]);
-  const texture = existing ?? new Texture(ctx, { source, colorSpace: 'linear', ...options });
+  // valo's CPU encoder makes the blocks `compress` asks for, unless the test hands its own.
+  const texture = existing ?? new Texture(ctx, { source, colorSpace: 'linear', encoder: encodeTextureSync, ...options });
   const fb = new Framebuffer(ctx, { width: size, height: size });
   const vertices = new Buffer(ctx, { kind: 'vertex', data: new Float32Array([-1, -1, 0, 0, 0, 1, -1, 0, 1, 0, 1, 1, 0, 1, 1, -1, 1, 0, 0, 1]) });
   const indices = new Buffer(ctx, { kind: 'index', data: new Uint16Array([0, 1, 2, 0, 2, 3]) });
@@ -250,6 +251,11 @@ describe('compressed textures (S3TC)', () => {
     expect(Array.from(fixed.img)).toEqual(Array.from(own.img));
     // And a mipmap-free texture takes level 0 of a full set.
     expect(drawTexture(img, 3, { compress: true, mipmaps: false, blocks: full }).texture.byteLength).toBe(2048);
+    // With neither blocks nor an encoder there is nothing to upload compressed: RGBA8, and a warning says why.
+    const warnings: string[] = [];
+    const bare = drawTexture(img, 3, { compress: true, encoder: undefined, name: 'bare.png' }, new GLContext(makeCanvas(), { onWarning: (m) => warnings.push(m) }));
+    expect(bare.texture.compressed).toBe(false);
+    expect(warnings).toEqual(['bare.png: compress needs its blocks (TextureOptions.blocks) or an encoder; it stays RGBA8.']);
   });
 
   test('without S3TC, opaque maps take ETC2, decoded by the GPU as the specification does; maps with alpha stay RGBA8', () => {

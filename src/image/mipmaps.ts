@@ -2,8 +2,7 @@
 // (as GL asks of generateMipmap for sRGB textures). GPUs each build their own chain a little
 // differently; a .valo file carries this one, so every device and both cores sample the
 // same texels.
-import type { RawImage } from './tga.js';
-import type { ColorSpace } from './texture.js';
+import type { ColorSpace, RawImage } from '../gl/image-source.js';
 
 const TO_LINEAR = new Float64Array(256);
 for (let i = 0; i < 256; i++) {

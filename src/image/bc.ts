@@ -4,13 +4,11 @@
 // endpoints on the colours' principal axis, then refines them by least squares for the
 // chosen indices (the method of stb_dxt and squish's range fit); flat blocks use endpoint
 // pairs whose one-third point comes within 1 of the colour. Errors are measured in
-// tests/unit/bc.test.ts and stated in the README.
-// Devices without S3TC (phones) get ETC2 instead, from src/gl/etc.ts.
+// tests/unit/bc.test.ts and given in docs/api.md.
+// Devices without S3TC (phones) get ETC2 instead, from etc.ts.
+import type { RawImage } from '../gl/image-source.js';
+import type { BlockFormat } from '../gl/texture.js';
 import { encodeEtcRows } from './etc.js';
-import type { RawImage } from './tga.js';
-
-/** S3TC's BC1 and BC3, and ETC2 RGB (opaque images only). */
-export type BlockFormat = 'bc1' | 'bc3' | 'etc2';
 
 /** Bytes of one mip level: 8 (BC1, ETC2) or 16 (BC3) per 4×4 block, partial blocks whole. */
 export function blockByteLength(width: number, height: number, format: BlockFormat): number {

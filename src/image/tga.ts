@@ -1,11 +1,5 @@
 import { ValoError } from '../errors.js';
-
-/** Pixels in memory: RGBA8, top row first. */
-export interface RawImage {
-  width: number;
-  height: number;
-  data: Uint8Array | Uint8ClampedArray;
-}
+import type { RawImage } from '../gl/image-source.js';
 
 /**
  * Decodes Truevision TGA, which browsers cannot: colour-mapped, true-colour and greyscale,

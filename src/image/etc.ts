@@ -4,7 +4,7 @@
 // 4×4 block, split side by side or one above the other, whichever fits better, takes its
 // mean colour as the base and the intensity table whose four offsets come nearest.
 // Opaque images only: ETC2's alpha (EAC) is not written, so those stay RGBA8.
-import type { RawImage } from './tga.js';
+import type { RawImage } from '../gl/image-source.js';
 
 /** ETC1's intensity tables: each row's small and large offset (index 0: +a, 1: +b, 2: −a, 3: −b). */
 const TABLES = [

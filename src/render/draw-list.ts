@@ -1,0 +1,164 @@
+// The frame's draw list: the submeshes in view (collect), repeated ones folded into one
+// draw (group), ordered to change program, material and vertex array as rarely as possible
+// (sort), and large meshes' hidden triangles left out on the CPU (cull).
+import { mat3, vec3 } from 'gl-matrix';
+import type { GPUProgram } from '../gl/program.js';
+import type { Framebuffer } from '../gl/framebuffer.js';
+import type { VertexArray } from '../gl/vertex-array.js';
+import { emptyBounds, transformBounds } from '../scene/bounds.js';
+import type { Camera } from '../scene/camera.js';
+import type { Material } from '../scene/material.js';
+import type { Mesh, Submesh } from '../scene/mesh.js';
+import type { Node } from '../scene/node.js';
+import type { Scene } from '../scene/scene.js';
+import { FACING_MIN_TRIANGLES, type FacingCuller, type FacingRange } from './facing.js';
+import { MAX_LIGHTS, type SceneLight } from './frame-uniforms.js';
+import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
+import { INSTANCE_MIN } from './instancing.js';
+import type { MergedBatches, MergedDraw, MergeView } from './merging.js';
+import type { LightCounts } from './programs.js';
+import type { GpuGeometry } from './resources.js';
+
+export interface DrawItem {
+  node: Node;
+  mesh: Mesh;
+  submesh: Submesh;
+  material: Material;
+  gpu: GpuGeometry;
+  program: GPUProgram;
+  programId: number;
+  depth: number;
+  /** Its node's winding is not mirrored: GL keeps counter-clockwise triangles. */
+  ccw: boolean;
+  instances?: Node[];
+  /** The instanced vertex array it was drawn with. */
+  vao?: VertexArray;
+  /** Its front-facing triangles for this view, where they were culled on the CPU. */
+  facing?: FacingRange;
+  /** Its instances go in one merged index buffer rather than an instanced draw; `merged` is that draw. */
+  merge?: boolean;
+  merged?: MergedDraw;
+}
+
+/** What instances of one draw share: geometry, index range, material and winding. */
+export function instanceKey(d: DrawItem): string {
+  return `${d.gpu.id}/${d.submesh.start}/${d.submesh.count}/${d.material.id}/${d.ccw ? 'ccw' : 'cw'}`;
+}
+
+/** Opaque draws, with each group of INSTANCE_MIN or more identical ones folded into one instanced draw. */
+export function groupInstances(items: DrawItem[]): DrawItem[] {
+  const groups = new Map<string, DrawItem[]>();
+  for (const d of items) {
+    const k = instanceKey(d);
+    const list = groups.get(k);
+    if (list) list.push(d);
+    else groups.set(k, [d]);
+  }
+  const out: DrawItem[] = [];
+  for (const list of groups.values()) {
+    if (list.length < INSTANCE_MIN) out.push(...list);
+    else out.push({ ...list[0]!, instances: list.map((d) => d.node) });
+  }
+  return out;
+}
+
+export interface CollectOptions {
+  frustumCulling: boolean;
+  /** Fold repeated opaque draws into instanced ones. */
+  group: boolean;
+  geometry: (mesh: Mesh) => GpuGeometry;
+  /** The program for an item, given the frame's light counts. */
+  program: (item: DrawItem, lights: LightCounts) => { program: GPUProgram; id: number };
+}
+
+export interface DrawList {
+  items: DrawItem[];
+  transparent: DrawItem[];
+  lights: SceneLight[];
+  culled: number;
+}
+
+/** The frame's draw items, each with its program: meshes in view, submesh by submesh, repeated ones grouped. */
+export function collectDraws(scene: Scene, camera: Camera, width: number, height: number, o: CollectOptions): DrawList {
+  camera.aspect = width / Math.max(height, 1);
+  camera.update();
+  scene.updateWorldMatrix();
+
+  const lights: SceneLight[] = [];
+  let items: DrawItem[] = [];
+  const transparent: DrawItem[] = [];
+  const frustum = frustumFromMatrix(camera.viewProjection);
+  let culled = 0;
+  const eye = vec3.create();
+  // Scratch: this runs for every mesh every frame.
+  const world = emptyBounds();
+  scene.traverse((node) => {
+    if (!node.visible) return false;
+    if (node.light) lights.push({ light: node.light, node });
+    const mesh = node.mesh;
+    if (!mesh) return;
+    transformBounds(mesh.geometry.bounds, node.worldMatrix, world);
+    if (o.frustumCulling && !boundsInFrustum(frustum, world)) {
+      culled += mesh.submeshes.length;
+      return;
+    }
+    const gpu = o.geometry(mesh);
+    vec3.transformMat4(eye, vec3.lerp(eye, world.min, world.max, 0.5), camera.viewMatrix);
+    const ccw = !(mat3.determinant(node.normalMatrix) < 0);
+    for (const submesh of mesh.submeshes) {
+      const material = mesh.materials[submesh.materialIndex]!;
+      const item = { node, mesh, submesh, material, gpu, depth: eye[2]!, ccw };
+      (material.transparent ? transparent : items).push(item as DrawItem);
+    }
+  });
+  // One program per light count: the shaders loop over exactly the lights there are.
+  const counts: LightCounts = [0, 0, 0];
+  for (const { light } of lights) {
+    if (light.kind === 'ambient') continue;
+    const k = light.kind === 'directional' ? 0 : light.kind === 'point' ? 1 : 2;
+    counts[k] = Math.min(counts[k] + 1, MAX_LIGHTS);
+  }
+  if (o.group) items = groupInstances(items);
+  for (const item of [...items, ...transparent]) {
+    const e = o.program(item, counts);
+    item.program = e.program;
+    item.programId = e.id;
+  }
+  return { items, transparent, lights, culled };
+}
+
+/** Opaque draws by program, material and vertex array; transparent ones back to front. */
+export function sortDraws(list: DrawList): void {
+  list.items.sort((a, b) => a.programId - b.programId || a.material.id - b.material.id || a.gpu.id - b.gpu.id);
+  // View space looks down -Z: most negative is furthest.
+  list.transparent.sort((a, b) => a.depth - b.depth);
+}
+
+export interface CullView {
+  camera: Camera;
+  width: number;
+  height: number;
+  target: Framebuffer | undefined;
+  /** The canvas has more than one sample a pixel (valo's framebuffers have one). */
+  canvasMultisampled: boolean;
+}
+
+/**
+ * Each large single-sided mesh drawn plainly gets the triangles that can show in this
+ * view (src/render/facing.ts); instanced copies share one index range, and merged copies
+ * are culled as they are drawn, by the view returned here.
+ */
+export function cullOnCPU(items: readonly DrawItem[], v: CullView, facing: FacingCuller, merged: MergedBatches, enabled: boolean): Omit<MergeView, 'frontCCW'> | null {
+  facing.beginFrame();
+  merged.beginFrame();
+  if (!enabled) return null;
+  const singleSample = v.target !== undefined || !v.canvasMultisampled;
+  const { viewProjection } = v.camera;
+  for (const item of items) {
+    const g = item.mesh.geometry;
+    if (item.instances || item.material.doubleSided || g.indices.length < FACING_MIN_TRIANGLES * 3) continue;
+    const range = facing.range(item.node, g, item.gpu.vertices, item.mesh.submeshes, item.submesh, item.node.worldMatrix, viewProjection, v.width, v.height, item.ccw, singleSample);
+    if (range) item.facing = range;
+  }
+  return { viewProjection, width: v.width, height: v.height, centres: singleSample };
+}

@@ -1,0 +1,54 @@
+// What a Renderer is made with, and the counters of its last frame.
+import type { ContextOptions } from '../gl/context.js';
+import type { GLStats } from '../gl/stats.js';
+import type { LightingMode } from './modes.js';
+
+export interface RendererOptions extends ContextOptions {
+  mode?: LightingMode;
+  /** Barycentric wireframe drawn over the shaded surface. */
+  wireframe?: boolean;
+  /** Clear colour, RGBA in 0..1 as shown on screen. */
+  background?: [number, number, number, number];
+  /** Encode output as sRGB; lighting is computed in linear space either way. Default true. */
+  srgbOutput?: boolean;
+  /** Skip meshes whose world bounds are outside the view. Default true. */
+  frustumCulling?: boolean;
+  /**
+   * Anisotropic filtering for material maps, up to the device's maximum. Default 1 (off):
+   * its sample pattern is left to each implementation, so frames would differ by device.
+   */
+  anisotropy?: number;
+  /**
+   * Leave out, on the CPU, the triangles of large meshes that face away or cover no pixel,
+   * keeping the picture bit for bit. `auto` (default) does it where the device rasterises in software
+   * (SwiftShader, llvmpipe), which pays for every triangle it is handed; a GPU culls them
+   * for nothing.
+   */
+  cpuCulling?: boolean | 'auto';
+  /**
+   * Draw repeated meshes as one index buffer over all their copies, rather than with
+   * drawElementsInstanced (src/render/merging.ts). `auto` (default) does it where the device
+   * rasterises in software: SwiftShader runs each instance as a draw of its own.
+   */
+  mergeInstances?: boolean | 'auto';
+  /**
+   * Store sRGB colour maps (diffuse, specular, emissive) block-compressed (`Texture`'s
+   * `compress`): S3TC where the device has it, BC1 an eighth of RGBA8's memory and BC3
+   * (alpha that varies) a quarter; else ETC2 for opaque maps (phones). Lossy (docs/api.md,
+   * "Compressed textures", gives the quality and the encode times); normal, bump and
+   * opacity maps stay exact. Encoded on the CPU: by `prepare()` a slice at a time, else at
+   * the first draw. Default false.
+   */
+  compressTextures?: boolean;
+}
+
+/** The last frame's real GL calls, plus what the draw list did. */
+export interface RenderStats extends GLStats {
+  /** Submesh draws that passed culling. */
+  objects: number;
+  culled: number;
+  /** Triangles left out before the draw (`cpuCulling`): facing away, or covering no pixel. */
+  cpuCulled: number;
+}
+
+
