@@ -16,8 +16,9 @@ import { MAX_LIGHTS, type SceneLight } from './frame-uniforms.js';
 import { boundsInFrustum, frustumFromMatrix } from './frustum.js';
 import { INSTANCE_MIN } from './instancing.js';
 import type { MergedBatches, MergedDraw, MergeView } from './merging.js';
-import type { LightCounts } from './programs.js';
-import type { GpuGeometry } from './resources.js';
+import type { LightingMode } from './modes.js';
+import type { LightCounts, ProgramVariants } from './programs.js';
+import type { GpuGeometry, GpuResources } from './resources.js';
 
 export interface DrawItem {
   node: Node;
@@ -64,11 +65,13 @@ export function groupInstances(items: DrawItem[]): DrawItem[] {
 
 export interface CollectOptions {
   frustumCulling: boolean;
-  /** Fold repeated opaque draws into instanced ones. */
-  group: boolean;
-  geometry: (mesh: Mesh) => GpuGeometry;
-  /** The program for an item, given the frame's light counts. */
-  program: (item: DrawItem, lights: LightCounts) => { program: GPUProgram; id: number };
+  mode: LightingMode;
+  wireframe: boolean;
+  mergeInstances: boolean;
+  resources: GpuResources;
+  programs: ProgramVariants;
+  /** Programs made for this list, compiled but not yet checked. */
+  fresh: GPUProgram[];
 }
 
 export interface DrawList {
@@ -102,7 +105,7 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
       culled += mesh.submeshes.length;
       return;
     }
-    const gpu = o.geometry(mesh);
+    const gpu = o.resources.geometry(mesh.geometry);
     vec3.transformMat4(eye, vec3.lerp(eye, world.min, world.max, 0.5), camera.viewMatrix);
     const ccw = !(mat3.determinant(node.normalMatrix) < 0);
     for (const submesh of mesh.submeshes) {
@@ -118,11 +121,22 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
     const k = light.kind === 'directional' ? 0 : light.kind === 'point' ? 1 : 2;
     counts[k] = Math.min(counts[k] + 1, MAX_LIGHTS);
   }
-  if (o.group) items = groupInstances(items);
+  // The wireframe overlay draws expanded, unindexed copies, and the user's stages whole
+  // meshes: neither is instanced.
+  const stages = o.programs.stages !== null;
+  if (!o.wireframe && !stages) items = groupInstances(items);
+  const settings = { ...o, lights: counts, orthographic: camera.projection === 'orthographic' };
   for (const item of [...items, ...transparent]) {
-    const e = o.program(item, counts);
+    const d = {
+      geometry: item.mesh.geometry,
+      material: item.material,
+      triangles: item.submesh.count / 3,
+      instances: item.instances?.length ?? 0,
+    };
+    const e = o.programs.forDraw(d, settings, o.fresh);
     item.program = e.program;
     item.programId = e.id;
+    if (e.instanced === 2) item.merge = true;
   }
   return { items, transparent, lights, culled };
 }
@@ -148,7 +162,13 @@ export interface CullView {
  * view (src/render/facing.ts); instanced copies share one index range, and merged copies
  * are culled as they are drawn, by the view returned here.
  */
-export function cullOnCPU(items: readonly DrawItem[], v: CullView, facing: FacingCuller, merged: MergedBatches, enabled: boolean): Omit<MergeView, 'frontCCW'> | null {
+export function cullOnCPU(
+  items: readonly DrawItem[],
+  v: CullView,
+  facing: FacingCuller,
+  merged: MergedBatches,
+  enabled: boolean,
+): Omit<MergeView, 'frontCCW'> | null {
   facing.beginFrame();
   merged.beginFrame();
   if (!enabled) return null;
@@ -157,7 +177,19 @@ export function cullOnCPU(items: readonly DrawItem[], v: CullView, facing: Facin
   for (const item of items) {
     const g = item.mesh.geometry;
     if (item.instances || item.material.doubleSided || g.indices.length < FACING_MIN_TRIANGLES * 3) continue;
-    const range = facing.range(item.node, g, item.gpu.vertices, item.mesh.submeshes, item.submesh, item.node.worldMatrix, viewProjection, v.width, v.height, item.ccw, singleSample);
+    const range = facing.range(
+      item.node,
+      g,
+      item.gpu.vertices,
+      item.mesh.submeshes,
+      item.submesh,
+      item.node.worldMatrix,
+      viewProjection,
+      v.width,
+      v.height,
+      item.ccw,
+      singleSample,
+    );
     if (range) item.facing = range;
   }
   return { viewProjection, width: v.width, height: v.height, centres: singleSample };

@@ -1,29 +1,62 @@
 // How one draw item reaches the GPU. The material's state is applied in one place
 // (setMaterial, as three.js's WebGLState.setMaterial does), then the item takes one of the
 // draw paths: a table, one entry per way a submesh can be drawn.
+import { Buffer } from '../gl/buffer.js';
 import type { GLContext } from '../gl/context.js';
-import type { ProgramDraw } from '../gl/program.js';
-import type { Texture } from '../gl/texture.js';
-import type { Material, TextureSource } from '../scene/material.js';
-import { instanceKey, type DrawItem } from './draw-list.js';
-import { MAP_SLOTS } from './programs.js';
-import type { InstanceBatches } from './instancing.js';
-import type { MergedBatches, MergedDraw, MergeView } from './merging.js';
-import type { GpuResources } from './resources.js';
+import type { GPUProgram, ProgramDraw } from '../gl/program.js';
+import { ATTRIBUTE_LOCATIONS } from '../scene/geometry.js';
+import type { Material } from '../scene/material.js';
 import type { Node } from '../scene/node.js';
-import type { GPUProgram } from '../gl/program.js';
+import { instanceKey, type DrawItem } from './draw-list.js';
+import { FacingCuller } from './facing.js';
+import { InstanceBatches } from './instancing.js';
+import { MergedBatches, type MergedDraw, type MergeView } from './merging.js';
+import { MAP_SLOTS } from './programs.js';
+import type { GpuResources } from './resources.js';
 
-/** What the draw paths draw with: the renderer's caches, and the textures behind its materials. */
+/** What the draw paths draw with: the scene's GPU resources and the caches built on them. */
 export interface DrawContext {
   ctx: GLContext;
   resources: GpuResources;
+  /** Per-instance matrices for instanced draws (instancing.ts). */
   batches: InstanceBatches;
+  /** Copies merged into one index buffer (merging.ts). */
   merged: MergedBatches;
+  /** Front-facing triangles kept on the CPU (facing.ts). */
+  facing: FacingCuller;
   /** What merged copies are culled for this frame, or null to draw them all. */
   mergeView: Omit<MergeView, 'frontCCW'> | null;
-  texture: (source: TextureSource) => Texture;
-  /** The height texture user stages sample as uHeightMap. */
-  heightMap: () => Texture;
+}
+
+/** The draw caches, their buffers counted by `resources`, and freed before a geometry's own buffers go. */
+export function createDrawContext(ctx: GLContext, resources: GpuResources): DrawContext {
+  const forget = (r: Parameters<GpuResources['forget']>[0]) => resources.forget(r);
+  const buffer = (kind: 'vertex' | 'index') => (data: number | Uint16Array | Uint32Array) =>
+    resources.track(new Buffer(ctx, { kind, data, usage: 'dynamic' }));
+  const c: DrawContext = {
+    ctx,
+    resources,
+    batches: new InstanceBatches(ctx, buffer('vertex'), forget),
+    merged: new MergedBatches(ctx, (r) => resources.track(r), forget),
+    facing: new FacingCuller(ctx, buffer('index'), forget, ATTRIBUTE_LOCATIONS),
+    mergeView: null,
+  };
+  resources.onGeometryReleased = (g, gpu) => {
+    c.batches.releaseVertices(gpu.vertices);
+    c.merged.releaseVertices(gpu.vertices, g);
+    c.facing.releaseVertices(gpu.vertices);
+  };
+  return c;
+}
+
+/** Values attributes take when a mesh lacks them: white vertex colour, +Z normal, no edges. */
+export function setGenericAttributes(ctx: GLContext): void {
+  const gl = ctx.gl;
+  gl.vertexAttrib4f(ATTRIBUTE_LOCATIONS.aColor, 1, 1, 1, 1);
+  gl.vertexAttrib3f(ATTRIBUTE_LOCATIONS.aNormal, 0, 0, 1);
+  gl.vertexAttrib2f(ATTRIBUTE_LOCATIONS.aUv, 0, 0);
+  gl.vertexAttrib2f(ATTRIBUTE_LOCATIONS.aUv2, 0, 0);
+  gl.vertexAttrib3f(ATTRIBUTE_LOCATIONS.aBarycentric, 1, 1, 1);
 }
 
 /** A material's state on the program and the context: faces culled and their winding, colours, maps. */
@@ -46,10 +79,10 @@ export function setMaterial(c: DrawContext, item: DrawItem): void {
   for (const [slot, sampler] of MAP_SLOTS) {
     const source = m.maps[slot];
     // Samplers the program compiled out are not bound at all.
-    if (source) program.bindTexture(sampler, c.texture(source).handle);
+    if (source) program.bindTexture(sampler, c.resources.texture(source).handle);
   }
   // User stages may sample a height texture (render/height-map.ts).
-  if (program.samplers.has('uHeightMap')) program.bindTexture('uHeightMap', c.heightMap().handle);
+  if (program.samplers.has('uHeightMap')) program.bindTexture('uHeightMap', c.resources.heightMap().handle);
 }
 
 export type DrawPath = 'stages' | 'wireframe' | 'merged' | 'instanced' | 'culled' | 'single';
@@ -62,20 +95,40 @@ export function drawPathOf(item: DrawItem, o: { stages: boolean; wireframe: bool
   return item.facing ? 'culled' : 'single';
 }
 
-const single = (item: DrawItem): ProgramDraw => ({ vertexArray: item.gpu.vao, indexType: item.gpu.indices.indexType, start: item.submesh.start, count: item.submesh.count });
+const single = (item: DrawItem): ProgramDraw => ({
+  vertexArray: item.gpu.vao,
+  indexType: item.gpu.indices.indexType,
+  start: item.submesh.start,
+  count: item.submesh.count,
+});
 
 /** An item's instances merged into one index buffer, culled for this view where it is single-sided; made or reused. */
 export function mergedCopies(c: DrawContext, item: DrawItem): MergedDraw {
   const view = c.mergeView && !item.material.doubleSided ? { ...c.mergeView, frontCCW: item.ccw } : undefined;
-  return c.merged.prepare(instanceKey(item), item.mesh.geometry, item.gpu.vertices, item.submesh, item.instances!, view);
+  return c.merged.prepare(
+    instanceKey(item),
+    item.mesh.geometry,
+    item.gpu.vertices,
+    item.submesh,
+    item.instances!,
+    view,
+  );
 }
 
 /** Each path's draw; a path may bind what its program reads besides the material. */
 export const DRAW_PATHS: Record<DrawPath, (c: DrawContext, item: DrawItem) => ProgramDraw> = {
   // Emulated stages fetch their patches through the geometry's own indices.
-  stages: (_, item) => ({ ...single(item), vertexCount: item.mesh.geometry.vertexCount, indices: item.mesh.geometry.indices }),
+  stages: (_, item) => ({
+    ...single(item),
+    vertexCount: item.mesh.geometry.vertexCount,
+    indices: item.mesh.geometry.indices,
+  }),
   // Expanded, unindexed copies with barycentrics (render/wireframe.ts).
-  wireframe: (c, item) => ({ vertexArray: c.resources.wire(item.mesh.geometry, item.gpu).vao, start: item.submesh.start, count: item.submesh.count }),
+  wireframe: (c, item) => ({
+    vertexArray: c.resources.wire(item.mesh.geometry, item.gpu).vao,
+    start: item.submesh.start,
+    count: item.submesh.count,
+  }),
   // Every copy in one index buffer; mesh.vert fetches vertices and matrices from float textures.
   merged: (c, item) => {
     const merged = mergedCopies(c, item);
@@ -90,7 +143,12 @@ export const DRAW_PATHS: Record<DrawPath, (c: DrawContext, item: DrawItem) => Pr
     return { ...single(item), vertexArray: item.vao, instances: item.instances!.length };
   },
   // The front-facing triangles the CPU kept for this view (render/facing.ts).
-  culled: (_, item) => ({ ...single(item), vertexArray: item.facing!.vao, start: item.facing!.start, count: item.facing!.count }),
+  culled: (_, item) => ({
+    ...single(item),
+    vertexArray: item.facing!.vao,
+    start: item.facing!.start,
+    count: item.facing!.count,
+  }),
   single: (_, item) => single(item),
 };
 
@@ -132,7 +190,15 @@ export function drawRecord(d: DrawItem, UNSIGNED_INT: number): DrawRecord {
     indexType: d.merged ? UNSIGNED_INT : d.gpu.indices.indexType,
     start: d.merged ? 0 : (d.facing?.start ?? d.submesh.start),
     count: d.merged?.count ?? d.facing?.count ?? d.submesh.count,
-    ...(d.merged ? { merged: { vertices: d.merged.vertices.handle, instances: d.merged.instances.handle, vertexCount: d.merged.vertexCount } } : {}),
+    ...(d.merged
+      ? {
+          merged: {
+            vertices: d.merged.vertices.handle,
+            instances: d.merged.instances.handle,
+            vertexCount: d.merged.vertexCount,
+          },
+        }
+      : {}),
     node: d.node,
     material: d.material,
     ...(d.instances ? { instances: d.instances } : {}),

@@ -43,7 +43,12 @@ export interface SceneLight {
  * Packs the Frame uniform block. Lights beyond MAX_LIGHTS of a kind are dropped; the
  * renderer warns once.
  */
-export function packFrame(out: Float32Array, camera: Camera, lights: readonly SceneLight[], s: FrameSettings): { dropped: number } {
+export function packFrame(
+  out: Float32Array,
+  camera: Camera,
+  lights: readonly SceneLight[],
+  s: FrameSettings,
+): { dropped: number } {
   out.fill(0);
   const ints = new Int32Array(out.buffer, out.byteOffset, out.length);
   out.set(camera.viewMatrix, VIEW);
@@ -106,7 +111,17 @@ export function packFrame(out: Float32Array, camera: Camera, lights: readonly Sc
 }
 
 /** Binds the frame's block and target, clears it, and sets the opaque draws' state. */
-export function beginFrame(ctx: GLContext, block: Buffer, binding: number, o: { target: Framebuffer | undefined; width: number; height: number; background: readonly [number, number, number, number] }): void {
+export function beginFrame(
+  ctx: GLContext,
+  block: Buffer,
+  binding: number,
+  o: {
+    target: Framebuffer | undefined;
+    width: number;
+    height: number;
+    background: readonly [number, number, number, number];
+  },
+): void {
   const gl = ctx.gl;
   const state = ctx.state;
   state.bindBufferBase(gl.UNIFORM_BUFFER, binding, block.handle);

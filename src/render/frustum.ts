@@ -24,7 +24,10 @@ export function frustumFromMatrix(m: ReadonlyMat4, out: Frustum = new Float64Arr
 /** False only when the box is wholly outside one plane. */
 export function boundsInFrustum(f: Frustum, b: Bounds): boolean {
   for (let p = 0; p < 6; p++) {
-    const a = f[p * 4]!, bb = f[p * 4 + 1]!, c = f[p * 4 + 2]!, d = f[p * 4 + 3]!;
+    const a = f[p * 4]!,
+      bb = f[p * 4 + 1]!,
+      c = f[p * 4 + 2]!,
+      d = f[p * 4 + 3]!;
     // The corner furthest along the plane normal.
     const x = a >= 0 ? b.max[0]! : b.min[0]!;
     const y = bb >= 0 ? b.max[1]! : b.min[1]!;

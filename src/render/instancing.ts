@@ -18,8 +18,20 @@ const FLOATS = 16 + 9;
 const INSTANCE_LAYOUT: VertexLayout = {
   stride: FLOATS * 4,
   attributes: [
-    ...[0, 1, 2, 3].map((c) => ({ name: 'aInstanceModel', size: 4 as const, type: 'float' as const, offset: c * 16, column: c })),
-    ...[0, 1, 2].map((c) => ({ name: 'aInstanceNormal', size: 3 as const, type: 'float' as const, offset: 64 + c * 12, column: c })),
+    ...[0, 1, 2, 3].map((c) => ({
+      name: 'aInstanceModel',
+      size: 4 as const,
+      type: 'float' as const,
+      offset: c * 16,
+      column: c,
+    })),
+    ...[0, 1, 2].map((c) => ({
+      name: 'aInstanceNormal',
+      size: 3 as const,
+      type: 'float' as const,
+      offset: 64 + c * 12,
+      column: c,
+    })),
   ],
 };
 

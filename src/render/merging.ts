@@ -15,11 +15,11 @@ import type { Geometry } from '../scene/geometry.js';
 import type { Submesh } from '../scene/mesh.js';
 import type { Node } from '../scene/node.js';
 import type { mat4 } from 'gl-matrix';
-import { VisibleTriangles, evictStale, packedPositions } from './facing.js';
+import { evictStale } from './facing.js';
+import { VisibleTriangles, packedPositions } from './visible-triangles.js';
 
 /** Texels a copy takes in the instance texture: the model matrix's columns, the normal matrix's, one spare. */
 const INSTANCE_TEXELS = 8;
-
 
 export interface MergedDraw {
   vao: VertexArray;
@@ -67,7 +67,12 @@ export function mergeable(g: Geometry, copies: number, maxTexels: number): boole
   if (g.layout.stride % 4 || !ok('aPosition', 3) || !ok('aNormal', 3)) return false;
   if (find('aUv') && !ok('aUv', 2)) return false;
   // Merged indices are 32-bit: every copy's vertices must be reachable.
-  return !find('aColor') && g.vertexCount * 2 <= maxTexels && copies * INSTANCE_TEXELS <= maxTexels && g.vertexCount * copies < 2 ** 31;
+  return (
+    !find('aColor') &&
+    g.vertexCount * 2 <= maxTexels &&
+    copies * INSTANCE_TEXELS <= maxTexels &&
+    g.vertexCount * copies < 2 ** 31
+  );
 }
 
 export class MergedBatches {
@@ -92,10 +97,21 @@ export class MergedBatches {
    * triangles that can show in it are drawn, as FacingCuller draws single meshes; they are
    * chosen again when the view or a copy moves.
    */
-  prepare(key: string, geometry: Geometry, vertices: Buffer, submesh: Submesh, nodes: readonly Node[], view?: MergeView): MergedDraw {
+  prepare(
+    key: string,
+    geometry: Geometry,
+    vertices: Buffer,
+    submesh: Submesh,
+    nodes: readonly Node[],
+    view?: MergeView,
+  ): MergedDraw {
     let b = this.batches.get(key);
     const count = submesh.count * nodes.length;
-    const sameNodes = b !== undefined && b.geometry === geometry && b.nodes.length === nodes.length && b.nodes.every((n, i) => n === nodes[i]);
+    const sameNodes =
+      b !== undefined &&
+      b.geometry === geometry &&
+      b.nodes.length === nodes.length &&
+      b.nodes.every((n, i) => n === nodes[i]);
     if (!b || !sameNodes) {
       if (b) this.drop(b);
       // The buffer holds every copy's indices, or, with a view, those that can show in it.
@@ -105,15 +121,32 @@ export class MergedBatches {
         const n = geometry.vertexCount;
         const src = geometry.indices;
         for (let c = 0; c < nodes.length; c++) {
-          const base = c * n, at = c * submesh.count;
+          const base = c * n,
+            at = c * submesh.count;
           for (let i = 0; i < submesh.count; i++) merged[at + i] = src[submesh.start + i]! + base;
         }
       }
       const indices = this.track(new Buffer(this.ctx, { kind: 'index', data: merged, usage: 'dynamic' }));
-      const vao = new VertexArray(this.ctx, { layout: { stride: geometry.layout.stride, attributes: [] }, vertices, indices, locations: {} });
+      const vao = new VertexArray(this.ctx, {
+        layout: { stride: geometry.layout.stride, attributes: [] },
+        vertices,
+        indices,
+        locations: {},
+      });
       const matrices = new Float32Array(nodes.length * INSTANCE_TEXELS * 4);
       const instances = this.track(new DataTexture(this.ctx, nodes.length * INSTANCE_TEXELS));
-      b = { geometry, nodes: [...nodes], indices, vao, instances, matrices, count: culled?.written ?? count, view: culled ? viewKey(view!) : null, dropped: culled?.dropped ?? 0, used: this.frame };
+      b = {
+        geometry,
+        nodes: [...nodes],
+        indices,
+        vao,
+        instances,
+        matrices,
+        count: culled?.written ?? count,
+        view: culled ? viewKey(view!) : null,
+        dropped: culled?.dropped ?? 0,
+        used: this.frame,
+      };
       this.batches.set(key, b);
       this.writeMatrices(b, true);
     } else {
@@ -123,7 +156,13 @@ export class MergedBatches {
     }
     this.dropped += b.dropped;
     b.used = this.frame;
-    return { vao: b.vao, count: b.count, vertices: this.vertexTexture(geometry), instances: b.instances, vertexCount: geometry.vertexCount };
+    return {
+      vao: b.vao,
+      count: b.count,
+      vertices: this.vertexTexture(geometry),
+      instances: b.instances,
+      vertexCount: geometry.vertexCount,
+    };
   }
 
   /** Starts a frame: counts afresh, and lets go of batches and vertex textures long out of view. */
@@ -156,14 +195,36 @@ export class MergedBatches {
   }
 
   /** Every copy's triangles that can show in `view`, in copy order, into `out`; null when the positions are not plain floats. */
-  private cullInto(geometry: Geometry, submesh: Submesh, nodes: readonly Node[], view: MergeView, out: Uint32Array): { written: number; dropped: number } | null {
+  private cullInto(
+    geometry: Geometry,
+    submesh: Submesh,
+    nodes: readonly Node[],
+    view: MergeView,
+    out: Uint32Array,
+  ): { written: number; dropped: number } | null {
     const pos = packedPositions(geometry);
     if (!pos) return null;
     const before = this.visible.dropped;
     let written = 0;
     for (let c = 0; c < nodes.length; c++) {
-      this.visible.project(pos, geometry.vertexCount, nodes[c]!.worldMatrix, view.viewProjection, view.width, view.height, view.frontCCW, view.centres);
-      written = this.visible.append(geometry.indices, submesh.start, submesh.count, c * geometry.vertexCount, out, written);
+      this.visible.project(
+        pos,
+        geometry.vertexCount,
+        nodes[c]!.worldMatrix,
+        view.viewProjection,
+        view.width,
+        view.height,
+        view.frontCCW,
+        view.centres,
+      );
+      written = this.visible.append(
+        geometry.indices,
+        submesh.start,
+        submesh.count,
+        c * geometry.vertexCount,
+        out,
+        written,
+      );
     }
     if (written === 0) out.fill(0, 0, 3);
     return { written, dropped: this.visible.dropped - before };
@@ -184,7 +245,9 @@ export class MergedBatches {
   private uncull(b: Batch, submesh: Submesh): void {
     const n = b.geometry.vertexCount;
     const out = new Uint32Array(submesh.count * b.nodes.length);
-    for (let c = 0; c < b.nodes.length; c++) for (let i = 0; i < submesh.count; i++) out[c * submesh.count + i] = b.geometry.indices[submesh.start + i]! + c * n;
+    for (let c = 0; c < b.nodes.length; c++)
+      for (let i = 0; i < submesh.count; i++)
+        out[c * submesh.count + i] = b.geometry.indices[submesh.start + i]! + c * n;
     if (out.length) b.indices.update(out);
     b.count = out.length;
     b.dropped = 0;
@@ -198,7 +261,8 @@ export class MergedBatches {
     for (let c = 0; c < b.nodes.length; c++) {
       const node = b.nodes[c]!;
       const o = c * INSTANCE_TEXELS * 4;
-      const w = node.worldMatrix, q = node.normalMatrix;
+      const w = node.worldMatrix,
+        q = node.normalMatrix;
       for (let i = 0; i < 16; i++) {
         if (m[o + i] !== w[i]) {
           m[o + i] = w[i]!;
@@ -229,12 +293,14 @@ export class MergedBatches {
     const words = new Float32Array(g.vertices);
     const stride = g.layout.stride / 4;
     const at = (n: string) => g.layout.attributes.find((a) => a.name === n);
-    const p = at('aPosition')!.offset / 4, nrm = at('aNormal')!.offset / 4;
+    const p = at('aPosition')!.offset / 4,
+      nrm = at('aNormal')!.offset / 4;
     const uv = at('aUv');
     const u = uv ? uv.offset / 4 : -1;
     const data = new Float32Array(g.vertexCount * 8);
     for (let v = 0; v < g.vertexCount; v++) {
-      const s = v * stride, d = v * 8;
+      const s = v * stride,
+        d = v * 8;
       data[d] = words[s + p]!;
       data[d + 1] = words[s + p + 1]!;
       data[d + 2] = words[s + p + 2]!;

@@ -50,5 +50,3 @@ export interface RenderStats extends GLStats {
   /** Triangles left out before the draw (`cpuCulling`): facing away, or covering no pixel. */
   cpuCulled: number;
 }
-
-

@@ -76,7 +76,21 @@ interface Entry {
 
 /** The key's fields in a fixed order, as the map's index; every field counts, none by prefix. */
 function keyIndex(k: ProgramKey): string {
-  return [k.stages, k.mode, k.wire, k.lights.join(','), k.maps, k.instanced, k.colors, k.doubleSided, k.orthographic, k.flatLights, k.anisotropic, k.srgbOutput, k.flatMaterial].join('|');
+  return [
+    k.stages,
+    k.mode,
+    k.wire,
+    k.lights.join(','),
+    k.maps,
+    k.instanced,
+    k.colors,
+    k.doubleSided,
+    k.orthographic,
+    k.flatLights,
+    k.anisotropic,
+    k.srgbOutput,
+    k.flatMaterial,
+  ].join('|');
 }
 
 /** A short name for a program's label and its errors. */
@@ -98,9 +112,17 @@ const FLAT_LIGHTS_MAX_TRIANGLES = 32768;
  */
 function lightVaryings(v: ProgramVariant, triangles: number, maxRows: number): boolean {
   const [directional, point, spot] = v.lights;
-  if ((v.mode !== 'phong' && v.mode !== 'blinn') || directional > 2 || point > 2 || spot > 1 || triangles > FLAT_LIGHTS_MAX_TRIANGLES) return false;
+  if (
+    (v.mode !== 'phong' && v.mode !== 'blinn') ||
+    directional > 2 ||
+    point > 2 ||
+    spot > 1 ||
+    triangles > FLAT_LIGHTS_MAX_TRIANGLES
+  )
+    return false;
   // Position, normal, UVs, colour, barycentrics, the material's 4, the lights, eye and ambient.
-  const rows = 2 + (v.maps !== 0 ? 1 : 0) + (v.colors ? 1 : 0) + (v.wire ? 1 : 0) + 4 + directional * 2 + point * 3 + spot * 5 + 2;
+  const rows =
+    2 + (v.maps !== 0 ? 1 : 0) + (v.colors ? 1 : 0) + (v.wire ? 1 : 0) + 4 + directional * 2 + point * 3 + spot * 5 + 2;
   return rows <= maxRows;
 }
 
@@ -192,7 +214,17 @@ export class ProgramVariants {
 
   /** The variant a small, single-sided mesh with colours gets for the given mode, overlay, lights and maps. */
   variant(mode: LightingMode, wire: boolean, lights: LightCounts, maps: number): ProgramVariant {
-    const v: ProgramVariant = { mode, wire, lights, maps, instanced: 0, colors: true, doubleSided: false, orthographic: false, flatLights: false };
+    const v: ProgramVariant = {
+      mode,
+      wire,
+      lights,
+      maps,
+      instanced: 0,
+      colors: true,
+      doubleSided: false,
+      orthographic: false,
+      flatLights: false,
+    };
     v.flatLights = this.lightsFlat(v, 0);
     return v;
   }
@@ -206,7 +238,13 @@ export class ProgramVariants {
     const { anisotropy, srgbOutput } = this.settings();
     // User stages may read aColor whatever the mesh has, and draw whole meshes, one at a time.
     const base = this.stageFiles ? { ...v, wire: false, instanced: 0 as const, colors: true } : v;
-    return { ...base, stages: this.stageFiles ? this.stageSet : null, anisotropic: anisotropy > 1, srgbOutput, flatMaterial: this.flatVaryings };
+    return {
+      ...base,
+      stages: this.stageFiles ? this.stageSet : null,
+      anisotropic: anisotropy > 1,
+      srgbOutput,
+      flatMaterial: this.flatVaryings,
+    };
   }
 
   /**
@@ -219,11 +257,22 @@ export class ProgramVariants {
     o: { mode: LightingMode; wireframe: boolean; lights: LightCounts; mergeInstances: boolean; orthographic: boolean },
     unchecked: GPUProgram[],
   ): { program: GPUProgram; id: number; instanced: Instancing } {
-    const instanced: Instancing = !d.instances ? 0 : o.mergeInstances && mergeable(d.geometry, d.instances, this.ctx.caps.maxTextureSize * DATA_TEXTURE_WIDTH) ? 2 : 1;
+    const instanced: Instancing = !d.instances
+      ? 0
+      : o.mergeInstances && mergeable(d.geometry, d.instances, this.ctx.caps.maxTextureSize * DATA_TEXTURE_WIDTH)
+        ? 2
+        : 1;
     // Meshes without vertex colours get programs that do not carry the (white) colour to the fragments.
     const v: ProgramVariant = {
-      mode: o.mode, wire: o.wireframe && !this.stageFiles, lights: o.lights, maps: mapBits(d.material), instanced,
-      colors: d.geometry.hasAttribute('aColor'), doubleSided: d.material.doubleSided, orthographic: o.orthographic, flatLights: false,
+      mode: o.mode,
+      wire: o.wireframe && !this.stageFiles,
+      lights: o.lights,
+      maps: mapBits(d.material),
+      instanced,
+      colors: d.geometry.hasAttribute('aColor'),
+      doubleSided: d.material.doubleSided,
+      orthographic: o.orthographic,
+      flatLights: false,
     };
     v.flatLights = this.lightsFlat(v, d.triangles);
     return { ...this.get(v, unchecked), instanced };
@@ -235,7 +284,11 @@ export class ProgramVariants {
     const index = keyIndex(key);
     let entry = this.entries.get(index);
     if (!entry) {
-      const p = createProgram(this.ctx, this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')], this.options(key));
+      const p = createProgram(
+        this.ctx,
+        this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')],
+        this.options(key),
+      );
       p.compile();
       entry = { key, program: p, id: this.nextId++ };
       this.entries.set(index, entry);
@@ -267,7 +320,10 @@ export class ProgramVariants {
   }
 
   /** Compiles the programs for the given modes side by side, without blocking the page. */
-  async compile(modes: readonly LightingMode[] = LIGHTING_MODES, o: { wireframe: boolean; lights?: LightCounts; maps?: number }): Promise<void> {
+  async compile(
+    modes: readonly LightingMode[] = LIGHTING_MODES,
+    o: { wireframe: boolean; lights?: LightCounts; maps?: number },
+  ): Promise<void> {
     const pending: GPUProgram[] = [];
     for (const mode of modes) {
       const v = this.variant(mode, o.wireframe && !this.stageFiles, o.lights ?? [0, 0, 0], o.maps ?? 0);
@@ -282,8 +338,18 @@ export class ProgramVariants {
     const stages = k.stages !== null;
     return {
       defines: {
-        MODE: MODE_DEFINE[k.mode], WIREFRAME: k.wire, NUM_DIRECTIONAL: lights[0], NUM_POINT: lights[1], NUM_SPOT: lights[2], MAPS: k.maps, HARDWARE_LOD: k.anisotropic,
-        INSTANCED: k.instanced, VERTEX_COLORS: k.colors, DOUBLE_SIDED: k.doubleSided, ORTHOGRAPHIC: k.orthographic, SRGB_OUTPUT: k.srgbOutput,
+        MODE: MODE_DEFINE[k.mode],
+        WIREFRAME: k.wire,
+        NUM_DIRECTIONAL: lights[0],
+        NUM_POINT: lights[1],
+        NUM_SPOT: lights[2],
+        MAPS: k.maps,
+        HARDWARE_LOD: k.anisotropic,
+        INSTANCED: k.instanced,
+        VERTEX_COLORS: k.colors,
+        DOUBLE_SIDED: k.doubleSided,
+        ORTHOGRAPHIC: k.orthographic,
+        SRGB_OUTPUT: k.srgbOutput,
         // The normal and UV views use no material; other stages need not write the varyings.
         MATERIAL_VARYINGS: !stages && k.flatMaterial && k.mode !== 'normals' && k.mode !== 'uv',
         LIGHT_VARYINGS: !stages && k.flatLights,
@@ -319,6 +385,9 @@ export class ProgramVariants {
 function checkFrameBlock(p: GPUProgram): void {
   const block = p.uniformBlocks.get('Frame');
   if (block && block.size !== FRAME_BYTES) {
-    throw new ValoError('FRAME_LAYOUT', `shaders/frame.glsl's Frame block is ${block.size} bytes but the renderer packs ${FRAME_BYTES}; keep them in step.`);
+    throw new ValoError(
+      'FRAME_LAYOUT',
+      `shaders/frame.glsl's Frame block is ${block.size} bytes but the renderer packs ${FRAME_BYTES}; keep them in step.`,
+    );
   }
 }

@@ -1,23 +1,28 @@
-import { GLContext, type CanvasLike } from '../gl/context.js';
 import { Buffer } from '../gl/buffer.js';
+import { GLContext, type CanvasLike } from '../gl/context.js';
 import { readPixels, type Framebuffer } from '../gl/framebuffer.js';
 import type { GPUProgram } from '../gl/program.js';
 import type { ShaderFile } from '../gl/shader-source.js';
 import { createStats, resetStats } from '../gl/stats.js';
 import type { Camera } from '../scene/camera.js';
-import { ATTRIBUTE_LOCATIONS } from '../scene/geometry.js';
 import { Node } from '../scene/node.js';
 import type { Scene } from '../scene/scene.js';
 import { collectDraws, cullOnCPU, sortDraws, type DrawItem } from './draw-list.js';
-import { drawItem, drawPathOf, drawRecord, mergedCopies, type DrawContext, type DrawRecord } from './draw-paths.js';
-import { FacingCuller } from './facing.js';
+import {
+  createDrawContext,
+  drawItem,
+  drawPathOf,
+  drawRecord,
+  mergedCopies,
+  setGenericAttributes,
+  type DrawContext,
+  type DrawRecord,
+} from './draw-paths.js';
 import { beginFrame, FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, transparentDraws } from './frame-uniforms.js';
-import { InstanceBatches } from './instancing.js';
-import { MergedBatches } from './merging.js';
 import { LIGHTING_MODES, type LightingMode } from './modes.js';
+import type { RendererOptions, RenderStats } from './options.js';
 import { FRAME_BINDING, ProgramVariants, type LightCounts } from './programs.js';
 import { GpuResources, type Releasable } from './resources.js';
-import type { RendererOptions, RenderStats } from './options.js';
 
 export type { DrawRecord } from './draw-paths.js';
 export type { LightCounts } from './programs.js';
@@ -49,50 +54,39 @@ export class Renderer {
 
   private readonly programs: ProgramVariants;
   private readonly resources: GpuResources;
-  private readonly batches: InstanceBatches;
-  private readonly facing: FacingCuller;
-  private readonly merged: MergedBatches;
+  private readonly draws: DrawContext;
   private readonly frameData = new Float32Array(FRAME_FLOATS);
   private readonly frameBuffer: Buffer;
-  private readonly drawContext: DrawContext;
   private warnedLights = false;
   private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
   private canvasMultisampled: boolean;
   private records: DrawRecord[] = [];
 
   constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
-    const ctx = (this.ctx = canvasOrContext instanceof GLContext ? canvasOrContext : new GLContext(canvasOrContext, options));
+    const ctx = (this.ctx =
+      canvasOrContext instanceof GLContext ? canvasOrContext : new GLContext(canvasOrContext, options));
     this.mode = options.mode ?? 'phong';
     this.wireframe = options.wireframe ?? false;
     this.background = options.background ?? [0.08, 0.09, 0.11, 1];
     this.srgbOutput = options.srgbOutput ?? true;
     this.frustumCulling = options.frustumCulling ?? true;
     this.anisotropy = options.anisotropy ?? 1;
-    const software = ctx.caps.softwareRasterizer;
-    const culling = options.cpuCulling ?? 'auto';
-    this.cpuCulling = culling === 'auto' ? software : culling;
-    const merge = options.mergeInstances ?? 'auto';
-    this.mergeInstances = merge === 'auto' ? software : merge;
+    const auto = (o: boolean | 'auto' | undefined) =>
+      (o ?? 'auto') === 'auto' ? ctx.caps.softwareRasterizer : o === true;
+    this.cpuCulling = auto(options.cpuCulling);
+    this.mergeInstances = auto(options.mergeInstances);
     this.programs = new ProgramVariants(ctx, () => ({ anisotropy: this.anisotropy, srgbOutput: this.srgbOutput }));
-    const resources = (this.resources = new GpuResources(ctx, { anisotropy: this.anisotropy, compressTextures: options.compressTextures ?? false }, (g, gpu) => {
-      // The caches built on a geometry's buffers go before the buffers do.
-      this.batches.releaseVertices(gpu.vertices);
-      this.merged.releaseVertices(gpu.vertices, g);
-      this.facing.releaseVertices(gpu.vertices);
-    }));
-    const forget = (r: Parameters<GpuResources['forget']>[0]) => resources.forget(r);
-    this.frameBuffer = resources.track(new Buffer(ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
-    this.batches = new InstanceBatches(ctx, (bytes) => resources.track(new Buffer(ctx, { kind: 'vertex', data: bytes, usage: 'dynamic' })), forget);
-    this.merged = new MergedBatches(ctx, (r) => resources.track(r), forget);
-    this.facing = new FacingCuller(ctx, (data) => resources.track(new Buffer(ctx, { kind: 'index', data, usage: 'dynamic' })), forget, ATTRIBUTE_LOCATIONS);
-    this.drawContext = { ctx, resources, batches: this.batches, merged: this.merged, mergeView: null, texture: (s) => resources.texture(s), heightMap: () => resources.heightMap() };
+    const compressTextures = options.compressTextures ?? false;
+    this.resources = new GpuResources(ctx, { anisotropy: this.anisotropy, compressTextures });
+    this.draws = createDrawContext(ctx, this.resources);
+    this.frameBuffer = this.resources.track(new Buffer(ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
     // Unknown while the context is lost: taken as multisampled, which only culls less.
     this.canvasMultisampled = ctx.gl.getContextAttributes()?.antialias ?? true;
-    this.setGenericAttributes();
+    setGenericAttributes(ctx);
     ctx.on('restored', () => {
       this.canvasMultisampled = ctx.gl.getContextAttributes()?.antialias ?? true;
       this.programs.restored();
-      this.setGenericAttributes();
+      setGenericAttributes(ctx);
       // The resources are back; draw what was on screen before the loss.
       if (this.last) this.render(this.last.scene, this.last.camera, this.last.target);
     });
@@ -100,16 +94,6 @@ export class Renderer {
 
   get canvas(): CanvasLike {
     return this.ctx.canvas;
-  }
-
-  /** Values attributes take when a mesh lacks them: white vertex colour, +Z normal, no edges. */
-  private setGenericAttributes(): void {
-    const gl = this.ctx.gl;
-    gl.vertexAttrib4f(ATTRIBUTE_LOCATIONS.aColor, 1, 1, 1, 1);
-    gl.vertexAttrib3f(ATTRIBUTE_LOCATIONS.aNormal, 0, 0, 1);
-    gl.vertexAttrib2f(ATTRIBUTE_LOCATIONS.aUv, 0, 0);
-    gl.vertexAttrib2f(ATTRIBUTE_LOCATIONS.aUv2, 0, 0);
-    gl.vertexAttrib3f(ATTRIBUTE_LOCATIONS.aBarycentric, 1, 1, 1);
   }
 
   /** Resizes the canvas drawing buffer, in device pixels. */
@@ -135,12 +119,20 @@ export class Renderer {
   }
 
   /** Links (or returns) the program for a mode, overlay and number of lights of each kind. */
-  program(mode: LightingMode = this.mode, wire = this.wireframe, lights: LightCounts = [0, 0, 0], maps = 0): GPUProgram {
+  program(
+    mode: LightingMode = this.mode,
+    wire = this.wireframe,
+    lights: LightCounts = [0, 0, 0],
+    maps = 0,
+  ): GPUProgram {
     return this.programs.get(this.programs.variant(mode, wire, lights, maps)).program;
   }
 
   /** Compiles the programs for the given modes side by side (KHR_parallel_shader_compile) without blocking the page. */
-  async compile(modes: readonly LightingMode[] = LIGHTING_MODES, o: { wireframe?: boolean; lights?: LightCounts; maps?: number } = {}): Promise<void> {
+  async compile(
+    modes: readonly LightingMode[] = LIGHTING_MODES,
+    o: { wireframe?: boolean; lights?: LightCounts; maps?: number } = {},
+  ): Promise<void> {
     await this.programs.compile(modes, { ...o, wireframe: o.wireframe ?? this.wireframe });
   }
 
@@ -164,25 +156,15 @@ export class Renderer {
 
   /** The frame's draw list, each item with its program; programs made here go to `fresh` unchecked. */
   private collect(scene: Scene, camera: Camera, width: number, height: number, fresh: GPUProgram[]) {
-    const stages = this.programs.stages !== null;
-    return collectDraws(scene, camera, width, height, {
-      frustumCulling: this.frustumCulling,
-      // The wireframe overlay draws expanded, unindexed copies, and the user's stages whole meshes: neither is instanced.
-      group: !this.wireframe && !stages,
-      geometry: (mesh) => this.resources.geometry(mesh.geometry),
-      program: (item, lights) => {
-        const triangles = item.submesh.count / 3;
-        const d = { geometry: item.mesh.geometry, material: item.material, triangles, instances: item.instances?.length ?? 0 };
-        const e = this.programs.forDraw(d, { mode: this.mode, wireframe: this.wireframe, lights, mergeInstances: this.mergeInstances, orthographic: camera.projection === 'orthographic' }, fresh);
-        if (e.instanced === 2) item.merge = true;
-        return e;
-      },
-    });
+    const { frustumCulling, mode, wireframe, mergeInstances, resources, programs } = this;
+    const o = { frustumCulling, mode, wireframe, mergeInstances, resources, programs, fresh };
+    return collectDraws(scene, camera, width, height, o);
   }
 
-  private cull(items: readonly DrawItem[], camera: Camera, width: number, height: number, target: Framebuffer | undefined): void {
+  private cull(items: readonly DrawItem[], camera: Camera, w: number, h: number, target?: Framebuffer): void {
     const enabled = this.cpuCulling && !this.wireframe && this.programs.stages === null;
-    this.drawContext.mergeView = cullOnCPU(items, { camera, width, height, target, canvasMultisampled: this.canvasMultisampled }, this.facing, this.merged, enabled);
+    const view = { camera, width: w, height: h, target, canvasMultisampled: this.canvasMultisampled };
+    this.draws.mergeView = cullOnCPU(items, view, this.draws.facing, this.draws.merged, enabled);
   }
 
   /**
@@ -213,7 +195,7 @@ export class Renderer {
     await turn();
     if (lost()) return;
     // Merged copies, as the first render would make them.
-    for (const item of items) if (item.instances && item.merge) mergedCopies(this.drawContext, item);
+    for (const item of items) if (item.instances && item.merge) mergedCopies(this.draws, item);
   }
 
   render(scene: Scene, camera: Camera, target?: Framebuffer): void {
@@ -232,17 +214,30 @@ export class Renderer {
     const drawn = [...items, ...transparent];
     this.cull(drawn, camera, width, height, target);
 
-    const { dropped } = packFrame(this.frameData, camera, list.lights, { srgbOutput: this.srgbOutput, wireframeColor: this.wireframeColor, wireframeWidth: this.wireframeWidth, viewport: [width, height] });
+    const { dropped } = packFrame(this.frameData, camera, list.lights, {
+      srgbOutput: this.srgbOutput,
+      wireframeColor: this.wireframeColor,
+      wireframeWidth: this.wireframeWidth,
+      viewport: [width, height],
+    });
     if (dropped && !this.warnedLights) {
       this.warnedLights = true;
-      ctx.warn(`the scene has more lights of one kind than the ${MAX_LIGHTS} the shaders take; ${dropped} were left out.`);
+      ctx.warn(
+        `the scene has more lights of one kind than the ${MAX_LIGHTS} the shaders take; ${dropped} were left out.`,
+      );
     }
     this.frameBuffer.updateIfChanged(this.frameData);
     beginFrame(ctx, this.frameBuffer, FRAME_BINDING, { target, width, height, background: this.background });
     const paths = { stages: this.programs.stages !== null, wireframe: this.wireframe };
-    for (const item of items) drawItem(this.drawContext, item, drawPathOf(item, paths));
-    if (transparent.length) transparentDraws(ctx, () => transparent.forEach((item) => drawItem(this.drawContext, item, drawPathOf(item, paths))));
-    this.stats = { ...ctx.stats, objects: drawn.reduce((n, d) => n + (d.instances?.length ?? 1), 0), culled: list.culled, cpuCulled: this.facing.dropped + this.merged.dropped };
+    for (const item of items) drawItem(this.draws, item, drawPathOf(item, paths));
+    if (transparent.length)
+      transparentDraws(ctx, () => transparent.forEach((item) => drawItem(this.draws, item, drawPathOf(item, paths))));
+    this.stats = {
+      ...ctx.stats,
+      objects: drawn.reduce((n, d) => n + (d.instances?.length ?? 1), 0),
+      culled: list.culled,
+      cpuCulled: this.draws.facing.dropped + this.draws.merged.dropped,
+    };
     this.records = drawn.map((d) => drawRecord(d, ctx.gl.UNSIGNED_INT));
   }
 
@@ -259,9 +254,9 @@ export class Renderer {
   }
 
   dispose(): void {
-    this.batches.clear();
-    this.merged.clear();
-    this.facing.clear();
+    this.draws.batches.clear();
+    this.draws.merged.clear();
+    this.draws.facing.clear();
     this.ctx.dispose();
     this.programs.clear();
     this.resources.clear();

@@ -67,11 +67,12 @@ export class GpuResources {
   private collected: (GpuGeometry | Texture)[] = [];
   private registry = new FinalizationRegistry<GpuGeometry | Texture>((held) => this.collected.push(held));
 
+  /** Called before a geometry's buffers go, so the caches built on them go first. */
+  onGeometryReleased: (g: Geometry | null, gpu: GpuGeometry) => void = () => {};
+
   constructor(
     private readonly ctx: GLContext,
     private readonly settings: TextureSettings,
-    /** Called before a geometry's buffers go, so the caches built on them go first. */
-    private readonly onGeometryReleased: (g: Geometry | null, gpu: GpuGeometry) => void,
   ) {}
 
   /** Counts `r` as live until forget(). */
@@ -153,7 +154,16 @@ export class GpuResources {
   /** The height texture user stages sample as uHeightMap (render/height-map.ts). */
   heightMap(): Texture {
     this.heightMapTexture ??= this.track(
-      new Texture(this.ctx, { source: heightMapImage(), colorSpace: 'linear', mipmaps: false, minFilter: 'linear', magFilter: 'linear', wrapS: 'repeat', wrapT: 'repeat', name: 'height map' }),
+      new Texture(this.ctx, {
+        source: heightMapImage(),
+        colorSpace: 'linear',
+        mipmaps: false,
+        minFilter: 'linear',
+        magFilter: 'linear',
+        wrapS: 'repeat',
+        wrapT: 'repeat',
+        name: 'height map',
+      }),
     );
     return this.heightMapTexture;
   }
@@ -168,14 +178,24 @@ export class GpuResources {
     root.traverse((n) => {
       for (const m of n.mesh?.materials ?? [])
         for (const source of Object.values(m.maps)) {
-          if (source && source.colorSpace === 'srgb' && !this.hasTexture(source) && !this.encoded.has(source) && canCompress(this.ctx.caps, source.image, 'srgb')) pending.add(source);
+          if (
+            source &&
+            source.colorSpace === 'srgb' &&
+            !this.hasTexture(source) &&
+            !this.encoded.has(source) &&
+            canCompress(this.ctx.caps, source.image, 'srgb')
+          )
+            pending.add(source);
         }
     });
     for (const source of pending) {
       // A render() meanwhile may have made the texture itself; a lost context waits for its restore.
       if (this.ctx.isLost) return;
       if (this.hasTexture(source)) continue;
-      const blocks = await encodeTexture(this.ctx.caps, source.image, { colorSpace: 'srgb', ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}) });
+      const blocks = await encodeTexture(this.ctx.caps, source.image, {
+        colorSpace: 'srgb',
+        ...(source.mipLevels ? { mipLevels: source.mipLevels } : {}),
+      });
       if (blocks && !this.hasTexture(source)) this.encoded.set(source, blocks);
     }
   }

@@ -1,9 +1,14 @@
 /** The GLSL files in shaders/, by file name. Vite inlines them, so the bundle needs no fetches. */
-const raw = import.meta.glob('../../shaders/*.{vert,frag,glsl}', { query: '?raw', import: 'default', eager: true }) as Record<
-  string,
-  string
->;
-const stages = import.meta.glob('../../shaders/stages/*.{vert,tesc,tese,geom,frag,glsl}', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
+const raw = import.meta.glob('../../shaders/*.{vert,frag,glsl}', {
+  query: '?raw',
+  import: 'default',
+  eager: true,
+}) as Record<string, string>;
+const stages = import.meta.glob('../../shaders/stages/*.{vert,tesc,tese,geom,frag,glsl}', {
+  query: '?raw',
+  import: 'default',
+  eager: true,
+}) as Record<string, string>;
 
 /** Files `#include` can name: the top level of shaders/. */
 export const SHADER_FILES: Readonly<Record<string, string>> = Object.fromEntries(
