@@ -12,7 +12,12 @@ export default defineConfig({
         test: {
           // Node: pure maths and decoders, plus the served page driven through Playwright.
           name: 'unit',
-          include: ['tests/unit/**/*.test.ts', 'tests/e2e/**/*.test.ts', 'tests/corpus/**/*.test.ts', 'tests/parity/**/*.test.ts'],
+          include: [
+            'tests/unit/**/*.test.ts',
+            'tests/e2e/**/*.test.ts',
+            'tests/corpus/**/*.test.ts',
+            'tests/parity/**/*.test.ts',
+          ],
           environment: 'node',
           // One file at a time: the page tests each run a vite server and Chromium, and on two
           // cores they would starve one another (and share vite's dependency cache).

@@ -68,9 +68,11 @@ if (existsSync(manifest)) {
     const m = /^(.*)_\d+_(?:ascii|binary)\.fbx$/i.exec(cols[0]!);
     if (!m) continue;
     const base = m[1]!;
-    const own = (r: string) => r === `${base}.obj` || (r.startsWith(`${base}_`) && /^[A-Za-z0-9]*_?\d+\.obj$/.test(r.slice(base.length + 1)));
+    const own = (r: string) =>
+      r === `${base}.obj` || (r.startsWith(`${base}_`) && /^[A-Za-z0-9]*_?\d+\.obj$/.test(r.slice(base.length + 1)));
     const candidates = refs.filter(own);
-    const pick = candidates.find((r) => r === `${base}.obj`) ?? candidates.find((r) => frames.get(r.split('/').pop()!) === 0);
+    const pick =
+      candidates.find((r) => r === `${base}.obj`) ?? candidates.find((r) => frames.get(r.split('/').pop()!) === 0);
     if (pick && existsSync(join(dir, pick))) {
       references.set(cols[0]!, join(dir, pick));
       const obj = pick.split('/').pop()!;
@@ -113,7 +115,11 @@ async function pool(): Promise<void> {
         // A hung or dead worker is replaced; the file is recorded as such.
         await worker.terminate();
         worker = spawn();
-        rows.push(outcome === 'timeout' ? { path, status: 'timeout', ms } : { path, status: 'crash', error: outcome.message, ms });
+        rows.push(
+          outcome === 'timeout'
+            ? { path, status: 'timeout', ms }
+            : { path, status: 'crash', error: outcome.message, ms },
+        );
       } else rows.push({ ...outcome, ms });
     }
     await worker.terminate();
@@ -144,11 +150,20 @@ const lines = [
   `Reference geometry: ${refOk.length} of ${withRef.length} ok files with a reference .obj match within tolerance (${withRef.length ? ((100 * refOk.length) / withRef.length).toFixed(1) : '0'}%).`,
 ];
 const crashes = rows.filter((r) => r.status === 'crash' || r.status === 'timeout');
-if (crashes.length) lines.push('', '## Crashes and time-outs', '', ...crashes.map((r) => `- ${r.path}: ${r.status} ${r.error?.split('\n')[0] ?? ''}`));
+if (crashes.length)
+  lines.push(
+    '',
+    '## Crashes and time-outs',
+    '',
+    ...crashes.map((r) => `- ${r.path}: ${r.status} ${r.error?.split('\n')[0] ?? ''}`),
+  );
 const mismatches = withRef.filter((r) => !r.reference!.ok);
 if (mismatches.length) {
   lines.push('', '## Reference mismatches', '', '| file | aabb | area | max dist |', '|---|---|---|---|');
-  for (const r of mismatches) lines.push(`| ${r.path} | ${r.reference!.aabbRelErr.toExponential(2)} | ${r.reference!.areaRelErr.toExponential(2)} | ${r.reference!.maxDistRel.toExponential(2)} |`);
+  for (const r of mismatches)
+    lines.push(
+      `| ${r.path} | ${r.reference!.aabbRelErr.toExponential(2)} | ${r.reference!.areaRelErr.toExponential(2)} | ${r.reference!.maxDistRel.toExponential(2)} |`,
+    );
 }
 const slow = [...rows].sort((a, b) => b.ms - a.ms).slice(0, 5);
 lines.push('', `Slowest: ${slow.map((r) => `${r.path} ${r.ms} ms`).join(', ')}`);
@@ -158,19 +173,45 @@ if (baselinePath && existsSync(baselinePath) && !updateBaseline) {
   const base = JSON.parse(readFileSync(baselinePath, 'utf8')) as { ok: string[]; referenceOk: string[] };
   const now = new Map(rows.map((r) => [r.path, r]));
   regressions = [
-    ...base.ok.filter((p) => now.get(p)?.status !== 'ok').map((p) => `${p}: was ok, now ${now.get(p)?.status ?? 'missing'} ${now.get(p)?.error?.split('\n')[0] ?? ''}`),
-    ...base.referenceOk.filter((p) => now.get(p) && !now.get(p)!.reference?.ok).map((p) => `${p}: matched its reference before, not now`),
+    ...base.ok
+      .filter((p) => now.get(p)?.status !== 'ok')
+      .map((p) => `${p}: was ok, now ${now.get(p)?.status ?? 'missing'} ${now.get(p)?.error?.split('\n')[0] ?? ''}`),
+    ...base.referenceOk
+      .filter((p) => now.get(p) && !now.get(p)!.reference?.ok)
+      .map((p) => `${p}: matched its reference before, not now`),
   ];
-  lines.push('', regressions.length ? `## Regressions against ${baselinePath}\n\n${regressions.map((r) => `- ${r}`).join('\n')}` : `No regressions against ${baselinePath}.`);
+  lines.push(
+    '',
+    regressions.length
+      ? `## Regressions against ${baselinePath}\n\n${regressions.map((r) => `- ${r}`).join('\n')}`
+      : `No regressions against ${baselinePath}.`,
+  );
 }
 console.log(lines.join('\n'));
 
 if (jsonOut) {
-  const report = { files: rows.map((r) => ({ path: r.path, status: r.status, ms: r.ms, ...(r.error ? { error: r.error } : {}), ...(r.code ? { code: r.code } : {}), ...(r.triangles !== undefined ? { triangles: r.triangles } : {}), ...(r.reference ? { reference: { ...r.reference, path: relative(dir, r.reference.path) } } : {}) })) };
+  const report = {
+    files: rows.map((r) => ({
+      path: r.path,
+      status: r.status,
+      ms: r.ms,
+      ...(r.error ? { error: r.error } : {}),
+      ...(r.code ? { code: r.code } : {}),
+      ...(r.triangles !== undefined ? { triangles: r.triangles } : {}),
+      ...(r.reference ? { reference: { ...r.reference, path: relative(dir, r.reference.path) } } : {}),
+    })),
+  };
   writeFileSync(jsonOut, JSON.stringify(report, null, 1));
 }
 if (baselinePath && updateBaseline) {
-  writeFileSync(baselinePath, JSON.stringify({ ok: rows.filter((r) => r.status === 'ok').map((r) => r.path), referenceOk: refOk.map((r) => r.path) }, null, 1) + '\n');
+  writeFileSync(
+    baselinePath,
+    JSON.stringify(
+      { ok: rows.filter((r) => r.status === 'ok').map((r) => r.path), referenceOk: refOk.map((r) => r.path) },
+      null,
+      1,
+    ) + '\n',
+  );
   console.log(`\nBaseline written to ${baselinePath}.`);
 }
 process.exit(crashes.length || regressions.length ? 1 : 0);

@@ -29,16 +29,51 @@ function withFlatNormals(m: Omit<BuildMesh, 'normals'>): BuildMesh {
 
 /** A house in Z-up coordinates: walls (material 0) and a gabled roof (material 1) in one mesh. */
 function house(): BuildMesh {
-  const w = 1.2, d = 1, h = 1, r = 0.7;
+  const w = 1.2,
+    d = 1,
+    h = 1,
+    r = 0.7;
   const positions = [
-    -w, -d, 0, w, -d, 0, w, d, 0, -w, d, 0, // base
-    -w, -d, h, w, -d, h, w, d, h, -w, d, h, // eaves
-    -w, 0, h + r, w, 0, h + r, // ridge
+    -w,
+    -d,
+    0,
+    w,
+    -d,
+    0,
+    w,
+    d,
+    0,
+    -w,
+    d,
+    0, // base
+    -w,
+    -d,
+    h,
+    w,
+    -d,
+    h,
+    w,
+    d,
+    h,
+    -w,
+    d,
+    h, // eaves
+    -w,
+    0,
+    h + r,
+    w,
+    0,
+    h + r, // ridge
   ];
   const polygons = [
-    [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7], // walls
-    [4, 5, 9, 8], [6, 7, 8, 9], // roof slopes
-    [5, 6, 9], [7, 4, 8], // gables (walls)
+    [0, 1, 5, 4],
+    [1, 2, 6, 5],
+    [2, 3, 7, 6],
+    [3, 0, 4, 7], // walls
+    [4, 5, 9, 8],
+    [6, 7, 8, 9], // roof slopes
+    [5, 6, 9],
+    [7, 4, 8], // gables (walls)
   ];
   return withFlatNormals({ positions, polygons, materialIndices: [0, 0, 0, 0, 1, 1, 0, 0] });
 }
@@ -46,8 +81,42 @@ function house(): BuildMesh {
 /** An icosahedron subdivided once and pushed onto the sphere: a low-poly ball, flat-shaded. */
 function ball(radius: number): BuildMesh {
   const t = (1 + Math.sqrt(5)) / 2;
-  const v: number[][] = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]];
-  let faces = [[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1]];
+  const v: number[][] = [
+    [-1, t, 0],
+    [1, t, 0],
+    [-1, -t, 0],
+    [1, -t, 0],
+    [0, -1, t],
+    [0, 1, t],
+    [0, -1, -t],
+    [0, 1, -t],
+    [t, 0, -1],
+    [t, 0, 1],
+    [-t, 0, -1],
+    [-t, 0, 1],
+  ];
+  let faces = [
+    [0, 11, 5],
+    [0, 5, 1],
+    [0, 1, 7],
+    [0, 7, 10],
+    [0, 10, 11],
+    [1, 5, 9],
+    [5, 11, 4],
+    [11, 10, 2],
+    [10, 7, 6],
+    [7, 1, 8],
+    [3, 9, 4],
+    [3, 4, 2],
+    [3, 2, 6],
+    [3, 6, 8],
+    [3, 8, 9],
+    [4, 9, 5],
+    [2, 4, 11],
+    [6, 2, 10],
+    [8, 6, 7],
+    [9, 8, 1],
+  ];
   const mid = new Map<string, number>();
   const midpoint = (a: number, b: number) => {
     const key = a < b ? `${a},${b}` : `${b},${a}`;
@@ -55,8 +124,15 @@ function ball(radius: number): BuildMesh {
     return mid.get(key)!;
   };
   faces = faces.flatMap(([a, b, c]) => {
-    const ab = midpoint(a!, b!), bc = midpoint(b!, c!), ca = midpoint(c!, a!);
-    return [[a!, ab, ca], [b!, bc, ab], [c!, ca, bc], [ab, bc, ca]];
+    const ab = midpoint(a!, b!),
+      bc = midpoint(b!, c!),
+      ca = midpoint(c!, a!);
+    return [
+      [a!, ab, ca],
+      [b!, bc, ab],
+      [c!, ca, bc],
+      [ab, bc, ca],
+    ];
   });
   const positions = v.flatMap((p) => {
     const l = Math.hypot(p[0]!, p[1]!, p[2]!);
@@ -68,7 +144,8 @@ function ball(radius: number): BuildMesh {
 /** A cone standing on the XY plane along +Z. */
 function cone(radius: number, height: number, sides: number): BuildMesh {
   const positions = [0, 0, height];
-  for (let i = 0; i < sides; i++) positions.push(Math.cos((i / sides) * Math.PI * 2) * radius, Math.sin((i / sides) * Math.PI * 2) * radius, 0);
+  for (let i = 0; i < sides; i++)
+    positions.push(Math.cos((i / sides) * Math.PI * 2) * radius, Math.sin((i / sides) * Math.PI * 2) * radius, 0);
   const polygons = Array.from({ length: sides }, (_, i) => [0, 1 + i, 1 + ((i + 1) % sides)]);
   polygons.push(Array.from({ length: sides }, (_, i) => sides - i));
   return withFlatNormals({ positions, polygons });
@@ -79,12 +156,22 @@ function ground(size: number, tiles: number): BuildMesh {
   const positions: number[] = [];
   const polygons: number[][] = [];
   const uvs: number[] = [];
-  for (let y = 0; y <= tiles; y++) for (let x = 0; x <= tiles; x++) positions.push((x / tiles - 0.5) * size, (y / tiles - 0.5) * size, 0);
+  for (let y = 0; y <= tiles; y++)
+    for (let x = 0; x <= tiles; x++) positions.push((x / tiles - 0.5) * size, (y / tiles - 0.5) * size, 0);
   for (let y = 0; y < tiles; y++)
     for (let x = 0; x < tiles; x++) {
       const a = y * (tiles + 1) + x;
       polygons.push([a, a + 1, a + tiles + 2, a + tiles + 1]);
-      uvs.push(x / tiles, y / tiles, (x + 1) / tiles, y / tiles, (x + 1) / tiles, (y + 1) / tiles, x / tiles, (y + 1) / tiles);
+      uvs.push(
+        x / tiles,
+        y / tiles,
+        (x + 1) / tiles,
+        y / tiles,
+        (x + 1) / tiles,
+        (y + 1) / tiles,
+        x / tiles,
+        (y + 1) / tiles,
+      );
     }
   return { positions, polygons, uvs, normals: polygons.flatMap(() => [0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1]) };
 }
@@ -114,7 +201,13 @@ export function defaultScene(): BuildScene {
       { name: 'red plastic', diffuse: [0.85, 0.1, 0.08], specular: [1, 1, 1], shininess: 80 },
       { name: 'leaves', diffuse: [0.16, 0.5, 0.2], specular: [0.05, 0.05, 0.05], shininess: 6, lambert: true },
       { name: 'bark', diffuse: [0.36, 0.24, 0.14], specular: [0.05, 0.05, 0.05], shininess: 6, lambert: true },
-      { name: 'crate', diffuse: [1, 1, 1], specular: [0.2, 0.2, 0.2], shininess: 12, diffuseMap: { path: 'crate.tga' } },
+      {
+        name: 'crate',
+        diffuse: [1, 1, 1],
+        specular: [0.2, 0.2, 0.2],
+        shininess: 12,
+        diffuseMap: { path: 'crate.tga' },
+      },
       { name: 'grass', diffuse: [0.36, 0.46, 0.3], specular: [0.02, 0.02, 0.02], shininess: 4 },
     ],
     nodes: [
@@ -122,7 +215,13 @@ export function defaultScene(): BuildScene {
         name: 'Scenario',
         children: [
           { name: 'Ground', mesh: ground(8, 4), materials: ['grass'] },
-          { name: 'House', translation: [-1.6, 0.8, 0], rotation: [0, 0, 15], mesh: house(), materials: ['plaster', 'roof tiles'] },
+          {
+            name: 'House',
+            translation: [-1.6, 0.8, 0],
+            rotation: [0, 0, 15],
+            mesh: house(),
+            materials: ['plaster', 'roof tiles'],
+          },
           { name: 'Ball', translation: [0.9, -1.4, 0.55], mesh: ball(0.55), materials: ['red plastic'] },
           {
             name: 'Crate stack',
@@ -130,7 +229,14 @@ export function defaultScene(): BuildScene {
             rotation: [0, 0, -20],
             children: [
               { name: 'Crate', translation: [0, 0, 0.4], mesh: boxMesh(0.8, 0.8, 0.8), materials: ['crate'] },
-              { name: 'Crate on top', translation: [0.1, 0, 1.2], rotation: [0, 0, 30], scale: [0.8, 0.8, 0.8], mesh: boxMesh(0.8, 0.8, 0.8), materials: ['crate'] },
+              {
+                name: 'Crate on top',
+                translation: [0.1, 0, 1.2],
+                rotation: [0, 0, 30],
+                scale: [0.8, 0.8, 0.8],
+                mesh: boxMesh(0.8, 0.8, 0.8),
+                materials: ['crate'],
+              },
             ],
           },
           {
@@ -141,9 +247,19 @@ export function defaultScene(): BuildScene {
               { name: 'Crown', translation: [0, 0, 0.5], mesh: cone(0.6, 1.6, 8), materials: ['leaves'] },
             ],
           },
-          { name: 'Sun', translation: [4, -3, 6], rotation: [35, 0, 50], light: { type: 'directional', color: [1, 0.96, 0.88], intensity: 0.8 } },
+          {
+            name: 'Sun',
+            translation: [4, -3, 6],
+            rotation: [35, 0, 50],
+            light: { type: 'directional', color: [1, 0.96, 0.88], intensity: 0.8 },
+          },
           { name: 'Lamp', translation: [-3, -3, 3], light: { type: 'point', color: [0.9, 0.95, 1], intensity: 0.5 } },
-          { name: 'Camera', translation: [6, -7, 4.5], rotation: [65, 0, 40], camera: { fov: 40, near: 0.1, far: 100 } },
+          {
+            name: 'Camera',
+            translation: [6, -7, 4.5],
+            rotation: [65, 0, 40],
+            camera: { fov: 40, near: 0.1, far: 100 },
+          },
         ],
       },
     ],

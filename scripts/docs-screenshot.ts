@@ -22,7 +22,9 @@ try {
   const png = PNG.sync.write(PNG.sync.read(shot), { deflateLevel: 9, filterType: -1 });
   mkdirSync(dirname(out), { recursive: true });
   writeFileSync(out, png.length < shot.length ? png : shot);
-  console.log(`wrote ${relative(process.cwd(), out) || out} (${Math.round(Math.min(png.length, shot.length) / 1024)} KiB)`);
+  console.log(
+    `wrote ${relative(process.cwd(), out) || out} (${Math.round(Math.min(png.length, shot.length) / 1024)} KiB)`,
+  );
 } finally {
   await harness.stop();
 }

@@ -4,7 +4,16 @@
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { buildNativeSanitized, ROOT } from '../tests/native-build.ts';
-import { FUZZ_TARGETS, corpusFBX, corpusValo, formatReport, fuzz, ownSources, type FuzzFailure, type FuzzTarget } from '../tests/fuzz/fuzz.ts';
+import {
+  FUZZ_TARGETS,
+  corpusFBX,
+  corpusValo,
+  formatReport,
+  fuzz,
+  ownSources,
+  type FuzzFailure,
+  type FuzzTarget,
+} from '../tests/fuzz/fuzz.ts';
 
 const args = process.argv.slice(2);
 const flag = (name: string) => {
@@ -18,18 +27,31 @@ const targetFlag = flag('--target');
 const corpus = resolve(flag('--corpus') ?? join(ROOT, '../shared/corpus'));
 const replay = flag('--replay');
 if (args.length) {
-  console.error(`fuzz: unknown arguments ${args.join(' ')}\nusage: npm run fuzz -- [--seconds N] [--count N] [--seed S] [--target ${FUZZ_TARGETS.join('|')}] [--corpus DIR] [--replay FILE]`);
+  console.error(
+    `fuzz: unknown arguments ${args.join(' ')}\nusage: npm run fuzz -- [--seconds N] [--count N] [--seed S] [--target ${FUZZ_TARGETS.join('|')}] [--corpus DIR] [--replay FILE]`,
+  );
   process.exit(2);
 }
-const replayed: FuzzFailure[] = replay ? (JSON.parse(readFileSync(replay, 'utf8')) as { failures: FuzzFailure[] }).failures : [];
-const targets: FuzzTarget[] = replay ? [...new Set(replayed.map((f) => f.target))] : targetFlag ? targetFlag.split(',').map((t) => t as FuzzTarget) : [...FUZZ_TARGETS];
-for (const t of targets) if (!FUZZ_TARGETS.includes(t)) throw new Error(`fuzz: unknown target ${t}; targets are ${FUZZ_TARGETS.join(', ')}`);
+const replayed: FuzzFailure[] = replay
+  ? (JSON.parse(readFileSync(replay, 'utf8')) as { failures: FuzzFailure[] }).failures
+  : [];
+const targets: FuzzTarget[] = replay
+  ? [...new Set(replayed.map((f) => f.target))]
+  : targetFlag
+    ? targetFlag.split(',').map((t) => t as FuzzTarget)
+    : [...FUZZ_TARGETS];
+for (const t of targets)
+  if (!FUZZ_TARGETS.includes(t)) throw new Error(`fuzz: unknown target ${t}; targets are ${FUZZ_TARGETS.join(', ')}`);
 
 const own = await ownSources();
 const hasCorpus = existsSync(join(corpus, 'MANIFEST.tsv'));
 const fbxSources = [...own.fbx, ...(hasCorpus ? corpusFBX(corpus, 24) : [])];
-const valoSources = targets.some((t) => t.endsWith('valo')) ? [...own.valo, ...(hasCorpus ? await corpusValo(corpus, 8) : [])] : [];
-console.log(`fuzz: seed ${seed}; ${fbxSources.length} FBX and ${valoSources.length} .valo sources${hasCorpus ? ` (corpus ${corpus})` : ' (no corpus: the default scene only)'}`);
+const valoSources = targets.some((t) => t.endsWith('valo'))
+  ? [...own.valo, ...(hasCorpus ? await corpusValo(corpus, 8) : [])]
+  : [];
+console.log(
+  `fuzz: seed ${seed}; ${fbxSources.length} FBX and ${valoSources.length} .valo sources${hasCorpus ? ` (corpus ${corpus})` : ' (no corpus: the default scene only)'}`,
+);
 const nativeBuild = targets.some((t) => t.startsWith('native')) ? buildNativeSanitized() : undefined;
 
 const failures: FuzzFailure[] = [];
@@ -44,11 +66,18 @@ for (const target of targets) {
     ...(process.stdout.isTTY ? { onProgress: (r) => void process.stdout.write(`\r${formatReport(r)}`) } : {}),
   });
   console.log(`${process.stdout.isTTY ? '\r' : ''}${formatReport(report)}`);
-  for (const f of report.failures) console.log(`  ${f.verdict}: ${f.recipe.source} seed ${f.recipe.seed} index ${f.recipe.index} (${f.mutation}): ${f.detail}`);
+  for (const f of report.failures)
+    console.log(
+      `  ${f.verdict}: ${f.recipe.source} seed ${f.recipe.seed} index ${f.recipe.index} (${f.mutation}): ${f.detail}`,
+    );
   failures.push(...report.failures);
 }
 mkdirSync(join(ROOT, 'build/fuzz'), { recursive: true });
 const out = join(ROOT, 'build/fuzz/failures.json');
 writeFileSync(out, JSON.stringify({ seed, failures }, null, 2));
-console.log(failures.length ? `fuzz: ${failures.length} failures, recipes in ${out} (replay: npm run fuzz -- --replay ${out})` : 'fuzz: no crash, hang, untyped exception, sanitizer report or disagreement');
+console.log(
+  failures.length
+    ? `fuzz: ${failures.length} failures, recipes in ${out} (replay: npm run fuzz -- --replay ${out})`
+    : 'fuzz: no crash, hang, untyped exception, sanitizer report or disagreement',
+);
 process.exit(failures.length ? 1 : 0);

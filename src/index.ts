@@ -19,11 +19,36 @@ export {
   type SamplerInfo,
   type UniformValue,
 } from './gl/program.js';
-export { stageFromFileName, assembleSource, parseShaderLog, type ShaderFile, type AssembledSource } from './gl/shader-source.js';
+export {
+  stageFromFileName,
+  assembleSource,
+  parseShaderLog,
+  type ShaderFile,
+  type AssembledSource,
+} from './gl/shader-source.js';
 export { Buffer, type BufferKind, type BufferUsage, type BufferOptions } from './gl/buffer.js';
 export { VertexArray, type VertexLayout, type VertexAttribute, type AttributeType } from './gl/vertex-array.js';
-export { Texture, canCompress, type BlockCaps, type BlockFormat, type EncodeOptions, type TextureEncoder, type TextureOptions, type TextureBlocks, type Wrap, type Filter } from './gl/texture.js';
-export { isRawImage, imageSize, toRawImage, downscaleRaw, type ImageSource, type RawImage, type ColorSpace } from './gl/image-source.js';
+export {
+  Texture,
+  canCompress,
+  type BlockCaps,
+  type BlockFormat,
+  type EncodeOptions,
+  type TextureEncoder,
+  type TextureOptions,
+  type TextureBlocks,
+  type Wrap,
+  type Filter,
+} from './gl/texture.js';
+export {
+  isRawImage,
+  imageSize,
+  toRawImage,
+  downscaleRaw,
+  type ImageSource,
+  type RawImage,
+  type ColorSpace,
+} from './gl/image-source.js';
 export { decodeImage, sniffImageFormat, type ImageFormat } from './image/decode.js';
 export { decodeTGA } from './image/tga.js';
 export { blockFormatOn, encodeTexture, encodeTextureSync } from './image/compress.js';
@@ -31,7 +56,14 @@ export { Framebuffer, readPixels, type FramebufferOptions } from './gl/framebuff
 
 export { Node, type NodeOptions } from './scene/node.js';
 export { Scene } from './scene/scene.js';
-export { Geometry, ATTRIBUTE_LOCATIONS, makeIndices, type GeometryAttributes, type GeometryOptions, type AttributeName } from './scene/geometry.js';
+export {
+  Geometry,
+  ATTRIBUTE_LOCATIONS,
+  makeIndices,
+  type GeometryAttributes,
+  type GeometryOptions,
+  type AttributeName,
+} from './scene/geometry.js';
 export { Mesh, type Submesh } from './scene/mesh.js';
 export { Material, TextureSource, type MaterialOptions, type MaterialMaps, type RGB } from './scene/material.js';
 export { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light, type Attenuation } from './scene/light.js';
@@ -50,7 +82,13 @@ export {
   boundsRadius,
 } from './scene/bounds.js';
 
-export { Renderer, type RendererOptions, type RenderStats, type DrawRecord, type LightCounts } from './render/renderer.js';
+export {
+  Renderer,
+  type RendererOptions,
+  type RenderStats,
+  type DrawRecord,
+  type LightCounts,
+} from './render/renderer.js';
 export type { Releasable } from './render/resources.js';
 export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
@@ -69,7 +107,15 @@ export {
 } from './format/valo-file.js';
 export { buildMipChain } from './image/mipmaps.js';
 export { blockByteLength, blockFormatFor, encodeBlocks, encodeBlocksAsync } from './image/bc.js';
-export { generateDomain, tessellate, type TessDomain, type TessLevels, type TessMode, type TessOrder, type TessSpacing } from './stages/tessellator.js';
+export {
+  generateDomain,
+  tessellate,
+  type TessDomain,
+  type TessLevels,
+  type TessMode,
+  type TessOrder,
+  type TessSpacing,
+} from './stages/tessellator.js';
 export { StagePipeline, type StageDrawStats } from './stages/pipeline.js';
 export { createProgram, linkProgram, linkProgramAsync, needsEmulation } from './stages/create-program.js';
 export { STAGE_EXAMPLES, type StageExample } from './stages/examples.js';

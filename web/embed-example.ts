@@ -1,4 +1,16 @@
-import { AmbientLight, Camera, Material, Mesh, Node, OrbitControls, PointLight, Renderer, Scene, createBox, createSphere } from 'valo';
+import {
+  AmbientLight,
+  Camera,
+  Material,
+  Mesh,
+  Node,
+  OrbitControls,
+  PointLight,
+  Renderer,
+  Scene,
+  createBox,
+  createSphere,
+} from 'valo';
 
 /** Draws a lit sphere and box into `canvas` with orbit controls. Call `stop()` to end it. */
 export function embed(canvas: HTMLCanvasElement) {

@@ -36,7 +36,12 @@ export function createHelpers(bounds: Bounds): Node {
   root.add(gridNode);
   const t = step * 0.015;
   const len = half * 0.5;
-  const axis = (name: string, size: [number, number, number], at: [number, number, number], rgb: [number, number, number]) =>
+  const axis = (
+    name: string,
+    size: [number, number, number],
+    at: [number, number, number],
+    rgb: [number, number, number],
+  ) =>
     root.add(new Node({ name, mesh: new Mesh(createBox(...size), [glow(name, rgb)], undefined, name), position: at }));
   axis('x axis', [len, t, t], [len / 2, y, 0], [0.7, 0.15, 0.15]);
   axis('y axis', [t, len, t], [0, y + len / 2, 0], [0.15, 0.6, 0.15]);

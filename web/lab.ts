@@ -168,7 +168,12 @@ export class ShaderLab {
     files.sort((a, b) => stageRank(a.name) - stageRank(b.name));
     this.el.fold.setAttribute('aria-expanded', 'true');
     this.cancelPending();
-    this.origin = { kind: 'files', label: files.map((f) => f.name).join(', '), files: files.map((f) => ({ ...f })), fromMode: false };
+    this.origin = {
+      kind: 'files',
+      label: files.map((f) => f.name).join(', '),
+      files: files.map((f) => ({ ...f })),
+      fromMode: false,
+    };
     this.files = files;
     this.build();
     this.apply();

@@ -1,4 +1,13 @@
-import { STAGE_EXAMPLES, ValoError, loadFBX, type Diagnostic, type DiagnosticLevel, type LoadInput, type LoadResult, type Node } from 'valo';
+import {
+  STAGE_EXAMPLES,
+  ValoError,
+  loadFBX,
+  type Diagnostic,
+  type DiagnosticLevel,
+  type LoadInput,
+  type LoadResult,
+  type Node,
+} from 'valo';
 import { FBXLoadError } from 'valo';
 import { droppedFiles, sameOrigin } from './input';
 import { ShaderLab } from './lab';
@@ -35,8 +44,14 @@ try {
   // ?core=wasm: the C++ twin draws the canvas; the TS core then renders nowhere visible.
   // ?compressTextures=1: colour maps block-compressed (lossy), in whichever core draws.
   const compressTextures = params.get('compressTextures') === '1';
-  const wasm = params.get('core') === 'wasm' ? await (await import('./wasm-core')).WasmCore.create(canvas, { compressTextures }) : undefined;
-  viewer = new Viewer(canvas, wasm ? { wasm, renderCanvas: document.createElement('canvas'), compressTextures } : { compressTextures });
+  const wasm =
+    params.get('core') === 'wasm'
+      ? await (await import('./wasm-core')).WasmCore.create(canvas, { compressTextures })
+      : undefined;
+  viewer = new Viewer(
+    canvas,
+    wasm ? { wasm, renderCanvas: document.createElement('canvas'), compressTextures } : { compressTextures },
+  );
   document.body.dataset.core = viewer.core;
   $('core').textContent = viewer.core === 'wasm' ? 'C++ core (wasm)' : 'TS core';
 } catch (e) {
@@ -119,7 +134,10 @@ async function load(input: LoadInput, what: string, baseUrl?: string): Promise<v
     } else {
       // The previous scene stays on screen; nothing is lost.
       setState('error');
-      showError(e instanceof ValoError ? e.message : `Unexpected error: ${String(e)}`, e instanceof FBXLoadError ? e.diagnostics : []);
+      showError(
+        e instanceof ValoError ? e.message : `Unexpected error: ${String(e)}`,
+        e instanceof FBXLoadError ? e.diagnostics : [],
+      );
       console.error(e);
     }
   } finally {
@@ -145,7 +163,8 @@ async function loadUrls(urls: string[]): Promise<void> {
     const files = await Promise.all(
       parsed.map(async ([, u]) => {
         const res = await fetch(u!);
-        if (!res.ok) throw new ValoError('FETCH', `${u!.pathname}: the server answered ${res.status} ${res.statusText}.`);
+        if (!res.ok)
+          throw new ValoError('FETCH', `${u!.pathname}: the server answered ${res.status} ${res.statusText}.`);
         return { name: decodeURIComponent(u!.pathname.split('/').pop() || 'model.fbx'), data: await res.arrayBuffer() };
       }),
     );
@@ -218,7 +237,8 @@ const lab = new ShaderLab(
     picker: $<HTMLInputElement>('lab-picker'),
   },
   () => syncModeMenu(),
-  () => modeSelect.querySelector<HTMLOptionElement>(`option[value="${viewer.getMode()}"]`)?.textContent ?? viewer.getMode(),
+  () =>
+    modeSelect.querySelector<HTMLOptionElement>(`option[value="${viewer.getMode()}"]`)?.textContent ?? viewer.getMode(),
 );
 if (viewer.core === 'wasm') {
   stageGroup.disabled = true;
@@ -248,7 +268,10 @@ modeSelect.addEventListener('change', () => chooseMode(modeSelect.value));
 const requestedStages = params.get('stages');
 if (requestedStages && viewer.core === 'ts') {
   if (STAGE_EXAMPLES.some((e) => e.id === requestedStages)) chooseMode(`stages:${requestedStages}`);
-  else lab.message(`?stages=${requestedStages}: no such stage set; the examples are ${STAGE_EXAMPLES.map((e) => e.id).join(', ')}.`);
+  else
+    lab.message(
+      `?stages=${requestedStages}: no such stage set; the examples are ${STAGE_EXAMPLES.map((e) => e.id).join(', ')}.`,
+    );
 }
 syncModeMenu();
 
@@ -266,8 +289,12 @@ $<HTMLSelectElement>('cameras').addEventListener('change', (e) => {
   if (cam) viewer.useFileCamera(cam);
   else viewer.home();
 });
-$<HTMLInputElement>('ambient').addEventListener('input', (e) => viewer.setAmbient(Number((e.target as HTMLInputElement).value)));
-$<HTMLInputElement>('file-lights').addEventListener('change', (e) => viewer.setFileLights((e.target as HTMLInputElement).checked));
+$<HTMLInputElement>('ambient').addEventListener('input', (e) =>
+  viewer.setAmbient(Number((e.target as HTMLInputElement).value)),
+);
+$<HTMLInputElement>('file-lights').addEventListener('change', (e) =>
+  viewer.setFileLights((e.target as HTMLInputElement).checked),
+);
 $<HTMLInputElement>('background').addEventListener('input', (e) => setBackground((e.target as HTMLInputElement).value));
 function setBackground(hex: string): void {
   const v = parseInt(hex.slice(1), 16);
@@ -306,7 +333,10 @@ function screenshot(): void {
     if (!blob) return;
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
-    a.download = `${(viewer.result?.files[0]?.file ?? 'valo').replace(/\.[^.]+$/, '').split('/').pop()}.png`;
+    a.download = `${(viewer.result?.files[0]?.file ?? 'valo')
+      .replace(/\.[^.]+$/, '')
+      .split('/')
+      .pop()}.png`;
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }, 'image/png');
@@ -317,7 +347,15 @@ $('help').addEventListener('click', () => help.showModal());
 
 window.addEventListener('keydown', (e) => {
   const t = e.target;
-  if (t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement || e.ctrlKey || e.metaKey || e.altKey) return;
+  if (
+    t instanceof HTMLInputElement ||
+    t instanceof HTMLSelectElement ||
+    t instanceof HTMLTextAreaElement ||
+    e.ctrlKey ||
+    e.metaKey ||
+    e.altKey
+  )
+    return;
   const k = e.key;
   if (k === '?') help.open ? help.close() : help.showModal();
   else if (k === 'f' || k === 'F') {
@@ -372,7 +410,8 @@ function frame(now: number): void {
   last = now;
   avg = avg ? avg * 0.9 + ms * 0.1 : ms;
   const s = viewer.frameStats();
-  $('stats').textContent = `${avg.toFixed(1)} ms · ${s.drawCalls} draws · ${s.triangles.toLocaleString()} triangles · ${formatBytes(s.gpuBytes)} GPU`;
+  $('stats').textContent =
+    `${avg.toFixed(1)} ms · ${s.drawCalls} draws · ${s.triangles.toLocaleString()} triangles · ${formatBytes(s.gpuBytes)} GPU`;
   if (readyPending) {
     readyPending = false;
     setState('ready');
@@ -396,7 +435,8 @@ async function loadStages(urls: string[]): Promise<boolean> {
         const url = sameOrigin(u);
         if (!url) throw new ValoError('FETCH', `${u}: valo loads shader files from this page's own address only.`);
         const res = await fetch(url);
-        if (!res.ok) throw new ValoError('FETCH', `${url.pathname}: the server answered ${res.status} ${res.statusText}.`);
+        if (!res.ok)
+          throw new ValoError('FETCH', `${url.pathname}: the server answered ${res.status} ${res.statusText}.`);
         return { name: decodeURIComponent(url.pathname.split('/').pop() || 'shader'), source: await res.text() };
       }),
     );

@@ -1,7 +1,11 @@
 import type { Diagnostic, DiagnosticLevel, Node } from 'valo';
 
 /** Every name from a file goes into the page as text, never as HTML. */
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
+function el<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  className?: string,
+  text?: string,
+): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   if (className) e.className = className;
   if (text !== undefined) e.textContent = text;
@@ -31,7 +35,9 @@ export function renderTree(list: HTMLElement, root: Node, h: TreeHandlers): void
     vis.addEventListener('click', (e) => e.stopPropagation());
     vis.addEventListener('change', () => h.toggle(node, vis.checked));
     row.append(vis, el('span', 'name', node.name || '(unnamed)'));
-    const kinds = [node.mesh && 'mesh', node.light && `${node.light.kind} light`, node.camera && 'camera'].filter(Boolean) as string[];
+    const kinds = [node.mesh && 'mesh', node.light && `${node.light.kind} light`, node.camera && 'camera'].filter(
+      Boolean,
+    ) as string[];
     if (kinds.length) row.append(el('span', 'kind', kinds.join(', ')));
     row.addEventListener('click', () => {
       for (const r of rows.values()) r.classList.remove('selected');
@@ -41,7 +47,8 @@ export function renderTree(list: HTMLElement, root: Node, h: TreeHandlers): void
     rows.set(node, row);
     li.append(row);
     if (node.mesh) {
-      for (const m of node.mesh.materials) li.append(el('div', 'mat', `◆ ${m.name}${m.maps.diffuse ? ` (${m.maps.diffuse.name})` : ''}`));
+      for (const m of node.mesh.materials)
+        li.append(el('div', 'mat', `◆ ${m.name}${m.maps.diffuse ? ` (${m.maps.diffuse.name})` : ''}`));
     }
     if (node.children.length) {
       const ul = el('ul');
@@ -54,7 +61,11 @@ export function renderTree(list: HTMLElement, root: Node, h: TreeHandlers): void
   if (count > MAX_TREE_NODES) list.append(el('li', 'kind', `… ${count - MAX_TREE_NODES} more nodes not listed`));
 }
 
-export function renderDiagnostics(list: HTMLElement, entries: readonly Diagnostic[], levels: ReadonlySet<DiagnosticLevel>): void {
+export function renderDiagnostics(
+  list: HTMLElement,
+  entries: readonly Diagnostic[],
+  levels: ReadonlySet<DiagnosticLevel>,
+): void {
   list.replaceChildren();
   const shown = entries.filter((d) => levels.has(d.level));
   for (const d of shown.slice(0, 500)) {
@@ -64,13 +75,16 @@ export function renderDiagnostics(list: HTMLElement, entries: readonly Diagnosti
     li.title = d.file;
     list.append(li);
   }
-  if (!shown.length) list.append(el('li', 'info', entries.length ? 'Nothing at the chosen levels.' : 'Nothing to report.'));
+  if (!shown.length)
+    list.append(el('li', 'info', entries.length ? 'Nothing at the chosen levels.' : 'Nothing to report.'));
   if (shown.length > 500) list.append(el('li', 'info', `… and ${shown.length - 500} more`));
 }
 
 /** Collapsible panels: each .fold button toggles its section. */
 export function wireFolds(root: ParentNode): void {
   for (const b of root.querySelectorAll<HTMLButtonElement>('.fold')) {
-    b.addEventListener('click', () => b.setAttribute('aria-expanded', String(b.getAttribute('aria-expanded') !== 'true')));
+    b.addEventListener('click', () =>
+      b.setAttribute('aria-expanded', String(b.getAttribute('aria-expanded') !== 'true')),
+    );
   }
 }

@@ -61,7 +61,11 @@ export class Viewer {
     o: { wasm?: WasmCore; renderCanvas?: HTMLCanvasElement; compressTextures?: boolean } = {},
   ) {
     this.wasm = o.wasm ?? null;
-    this.renderer = new Renderer(o.renderCanvas ?? canvas, { preserveDrawingBuffer: true, antialias: false, compressTextures: o.compressTextures ?? false });
+    this.renderer = new Renderer(o.renderCanvas ?? canvas, {
+      preserveDrawingBuffer: true,
+      antialias: false,
+      compressTextures: o.compressTextures ?? false,
+    });
     this.orbit = new OrbitControls(this.camera, canvas, { keyTarget: window });
     this.fly = new FlyControls(this.camera, canvas, { keyTarget: window });
     this.fly.enabled = false;
@@ -86,7 +90,12 @@ export class Viewer {
     this.content = result.scene;
     this.world.add(result.scene);
     if (this.wasm) {
-      this.wasm.load(result.scene, result.files.map((f) => f.file).join(', ') || 'scene', this.canvas.width, this.canvas.height);
+      this.wasm.load(
+        result.scene,
+        result.files.map((f) => f.file).join(', ') || 'scene',
+        this.canvas.width,
+        this.canvas.height,
+      );
     }
     this.fileLights.clear();
     result.scene.traverse((n) => {

@@ -8,7 +8,12 @@ interface ValoNativeModule {
   HEAPU8: Uint8Array;
   _malloc(n: number): number;
   _free(p: number): void;
-  ccall(name: string, ret: 'number' | 'string' | null, types: ('number' | 'string')[], args: (number | string)[]): number | string;
+  ccall(
+    name: string,
+    ret: 'number' | 'string' | null,
+    types: ('number' | 'string')[],
+    args: (number | string)[],
+  ): number | string;
 }
 
 export interface WasmFrame {
@@ -32,11 +37,16 @@ export class WasmCore {
     try {
       factory = ((await import(/* @vite-ignore */ url)) as { default: typeof factory }).default;
     } catch (e) {
-      throw new ValoError('WASM_MISSING', `the wasm core is not built (${url} did not load). Run \`npm run build:wasm\`, then reload.`, { cause: e });
+      throw new ValoError(
+        'WASM_MISSING',
+        `the wasm core is not built (${url} did not load). Run \`npm run build:wasm\`, then reload.`,
+        { cause: e },
+      );
     }
     const m = await factory();
     const core = new WasmCore(m);
-    if (m.ccall('valo_create', 'number', ['string', 'number'], [`#${canvas.id}`, o.compressTextures ? 1 : 0]) !== 0) throw core.error('WASM_CONTEXT');
+    if (m.ccall('valo_create', 'number', ['string', 'number'], [`#${canvas.id}`, o.compressTextures ? 1 : 0]) !== 0)
+      throw core.error('WASM_CONTEXT');
     return core;
   }
 
@@ -50,7 +60,14 @@ export class WasmCore {
     const p = this.m._malloc(bytes.byteLength);
     try {
       this.m.HEAPU8.set(bytes, p);
-      if (this.m.ccall('valo_load', 'number', ['number', 'number', 'string', 'number', 'number'], [p, bytes.byteLength, name, width, height]) !== 0) {
+      if (
+        this.m.ccall(
+          'valo_load',
+          'number',
+          ['number', 'number', 'string', 'number', 'number'],
+          [p, bytes.byteLength, name, width, height],
+        ) !== 0
+      ) {
         throw this.error('WASM_LOAD');
       }
     } finally {
@@ -60,18 +77,45 @@ export class WasmCore {
 
   render(f: WasmFrame, width: number, height: number): void {
     const c = f.camera;
-    this.m.ccall(
-      'valo_set_camera',
-      null,
-      Array(14).fill('number') as 'number'[],
-      [...c.position, ...c.target, ...c.up, c.fov, c.near, c.far, c.projection === 'orthographic' ? 1 : 0, c.orthoHeight],
-    );
+    this.m.ccall('valo_set_camera', null, Array(14).fill('number') as 'number'[], [
+      ...c.position,
+      ...c.target,
+      ...c.up,
+      c.fov,
+      c.near,
+      c.far,
+      c.projection === 'orthographic' ? 1 : 0,
+      c.orthoHeight,
+    ]);
     const [r, g, b] = f.background;
-    const types: ('string' | 'number')[] = ['string', 'number', 'number', 'number', 'number', 'number', 'number', 'number', 'number'];
-    if (this.m.ccall('valo_set_view', 'number', types, [f.mode, f.overlay ? 1 : 0, r!, g!, b!, f.ambient, f.keyAzimuth, f.keyElevation, f.fileLights ? 1 : 0]) !== 0) {
+    const types: ('string' | 'number')[] = [
+      'string',
+      'number',
+      'number',
+      'number',
+      'number',
+      'number',
+      'number',
+      'number',
+      'number',
+    ];
+    if (
+      this.m.ccall('valo_set_view', 'number', types, [
+        f.mode,
+        f.overlay ? 1 : 0,
+        r!,
+        g!,
+        b!,
+        f.ambient,
+        f.keyAzimuth,
+        f.keyElevation,
+        f.fileLights ? 1 : 0,
+      ]) !== 0
+    ) {
       throw this.error('WASM_VIEW');
     }
-    if (this.m.ccall('valo_render', 'number', ['number', 'number'], [width, height]) !== 0) throw this.error('WASM_RENDER');
+    if (this.m.ccall('valo_render', 'number', ['number', 'number'], [width, height]) !== 0)
+      throw this.error('WASM_RENDER');
   }
 
   /** Draw calls, triangles and GPU bytes of the last frame. */

@@ -12,7 +12,11 @@ export interface Parsed {
 }
 
 /** `--name value`, `--name=value`, `-o value` and bare `--flag`; only the names in `spec` are allowed. */
-export function parseArgs(argv: readonly string[], spec: Record<string, 'value' | 'flag'>, aliases: Record<string, string> = {}): Parsed {
+export function parseArgs(
+  argv: readonly string[],
+  spec: Record<string, 'value' | 'flag'>,
+  aliases: Record<string, string> = {},
+): Parsed {
   const positional: string[] = [];
   const flags = new Map<string, string | true>();
   for (let i = 0; i < argv.length; i++) {

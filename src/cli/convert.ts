@@ -10,7 +10,10 @@ import { decodeImageNode } from './node-images.js';
 
 export async function convertFile(input: string, output: string): Promise<{ result: LoadResult; bytes: number }> {
   const data = await readFile(input);
-  const result = await loadInProcess([{ name: basename(input), data }], { resolveFile: diskResolver(input), imageDecoder: decodeImageNode });
+  const result = await loadInProcess([{ name: basename(input), data }], {
+    resolveFile: diskResolver(input),
+    imageDecoder: decodeImageNode,
+  });
   const out = writeValo(result.scene, { source: basename(input) });
   await writeFile(output, new Uint8Array(out));
   return { result, bytes: out.byteLength };

@@ -36,7 +36,10 @@ export function diskResolver(modelPath: string) {
 
 export async function inspectFile(path: string): Promise<{ summary: InspectSummary; result: LoadResult }> {
   const bytes = await readFile(path);
-  const result = await loadInProcess([{ name: basename(path), data: bytes }], { decodeImages: false, resolveFile: diskResolver(path) });
+  const result = await loadInProcess([{ name: basename(path), data: bytes }], {
+    decodeImages: false,
+    resolveFile: diskResolver(path),
+  });
   const f = result.files[0]!;
   const meshes: InspectSummary['meshes'] = [];
   const materials = new Set<unknown>();
@@ -44,7 +47,12 @@ export async function inspectFile(path: string): Promise<{ summary: InspectSumma
   result.scene.traverse((n) => {
     if (n !== result.scene && n !== f.root) nodes++;
     if (n.mesh) {
-      meshes.push({ name: n.mesh.name, vertices: n.mesh.geometry.vertexCount, triangles: n.mesh.geometry.triangleCount, submeshes: n.mesh.submeshes.length });
+      meshes.push({
+        name: n.mesh.name,
+        vertices: n.mesh.geometry.vertexCount,
+        triangles: n.mesh.geometry.triangleCount,
+        submeshes: n.mesh.submeshes.length,
+      });
       for (const m of n.mesh.materials) materials.add(m);
     }
   });
@@ -64,7 +72,11 @@ export async function inspectFile(path: string): Promise<{ summary: InspectSumma
     materials: materials.size,
     textures: f.textures.map((t) => ({ name: t.name, status: t.status })),
     bounds: { min: finite(b.min as Float32Array), max: finite(b.max as Float32Array) },
-    diagnostics: result.diagnostics.entries.map((d) => ({ level: d.level, code: d.code, message: d.subject ? `${d.subject}: ${d.message}` : d.message })),
+    diagnostics: result.diagnostics.entries.map((d) => ({
+      level: d.level,
+      code: d.code,
+      message: d.subject ? `${d.subject}: ${d.message}` : d.message,
+    })),
   };
   return { summary, result };
 }
@@ -79,7 +91,8 @@ export function formatSummary(s: InspectSummary): string {
   ];
   if (s.meshes.length) {
     lines.push('  meshes:');
-    for (const m of s.meshes.slice(0, 50)) lines.push(`    ${m.name}: ${m.vertices} vertices, ${m.triangles} triangles, ${m.submeshes} submesh(es)`);
+    for (const m of s.meshes.slice(0, 50))
+      lines.push(`    ${m.name}: ${m.vertices} vertices, ${m.triangles} triangles, ${m.submeshes} submesh(es)`);
     if (s.meshes.length > 50) lines.push(`    … ${s.meshes.length - 50} more`);
   }
   if (s.textures.length) {

@@ -12,14 +12,22 @@ export async function decodeImageNode(bytes: Uint8Array, name: string): Promise<
   try {
     if (format === 'png') {
       const png = PNG.sync.read(Buffer.from(bytes.buffer, bytes.byteOffset, bytes.byteLength));
-      return { width: png.width, height: png.height, data: new Uint8Array(png.data.buffer, png.data.byteOffset, png.data.byteLength) };
+      return {
+        width: png.width,
+        height: png.height,
+        data: new Uint8Array(png.data.buffer, png.data.byteOffset, png.data.byteLength),
+      };
     }
     if (format === 'jpeg') {
       const img = jpeg.decode(bytes, { useTArray: true, formatAsRGBA: true, maxMemoryUsageInMB: 1024 });
       return { width: img.width, height: img.height, data: img.data };
     }
   } catch (e) {
-    throw new ValoError('IMAGE_DECODE', `${name}: the ${format!.toUpperCase()} data could not be decoded; the file may be damaged.`, { cause: e });
+    throw new ValoError(
+      'IMAGE_DECODE',
+      `${name}: the ${format!.toUpperCase()} data could not be decoded; the file may be damaged.`,
+      { cause: e },
+    );
   }
   if (format === 'tga') return decodeTGA(bytes, name);
   throw new ValoError(

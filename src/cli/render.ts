@@ -29,8 +29,15 @@ export interface RenderOptions {
 export class RenderLoadError extends Error {}
 
 const TYPES: Record<string, string> = {
-  '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png',
-  '.json': 'application/json', '.wasm': 'application/wasm', '.fbx': 'application/octet-stream', '.valo': 'application/octet-stream',
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+  '.json': 'application/json',
+  '.wasm': 'application/wasm',
+  '.fbx': 'application/octet-stream',
+  '.valo': 'application/octet-stream',
 };
 
 /** Serves one directory without leaving it. */
@@ -48,7 +55,10 @@ function serveDir(dir: string, url: string, res: ServerResponse): boolean {
  * there is one, otherwise vite's dev server over web/. Models are served from their own
  * folders under /__valo/models/N/, so textures beside them resolve as on a web server.
  */
-async function startServer(files: string[], shaders: string[] = []): Promise<{ url: string; close: () => Promise<void> }> {
+async function startServer(
+  files: string[],
+  shaders: string[] = [],
+): Promise<{ url: string; close: () => Promise<void> }> {
   const dirs = files.map((f) => dirname(resolve(f)));
   const shaderDirs = shaders.map((f) => dirname(resolve(f)));
   const models = (req: IncomingMessage, res: ServerResponse): boolean => {
@@ -76,7 +86,12 @@ async function startServer(files: string[], shaders: string[] = []): Promise<{ u
     server: { port: 0, strictPort: false, hmr: false },
     logLevel: 'silent',
     // Ahead of vite's own middleware, which would answer every path with the page.
-    plugins: [{ name: 'valo-models', configureServer: (s) => void s.middlewares.use((req, res, next) => (models(req, res) ? undefined : next())) }],
+    plugins: [
+      {
+        name: 'valo-models',
+        configureServer: (s) => void s.middlewares.use((req, res, next) => (models(req, res) ? undefined : next())),
+      },
+    ],
   });
   await vite.listen();
   return { url: vite.resolvedUrls!.local[0]!, close: () => vite.close() };
@@ -99,9 +114,15 @@ export async function render(o: RenderOptions): Promise<void> {
     if (o.background) q.set('background', o.background);
     if (o.compressTextures) q.set('compressTextures', '1');
     if (o.core === 'wasm') q.set('core', 'wasm');
-    (o.shaders ?? []).forEach((f, i) => q.append('shader', `/__valo/shaders/${i}/${encodeURIComponent(f.split(/[\\/]/).pop()!)}`));
+    (o.shaders ?? []).forEach((f, i) =>
+      q.append('shader', `/__valo/shaders/${i}/${encodeURIComponent(f.split(/[\\/]/).pop()!)}`),
+    );
     await page.goto(`${server.url}?${q}`);
-    await page.waitForFunction(() => document.body.dataset.state === 'ready' || document.body.dataset.state === 'error', undefined, { timeout: o.timeoutMs ?? 120_000 });
+    await page.waitForFunction(
+      () => document.body.dataset.state === 'ready' || document.body.dataset.state === 'error',
+      undefined,
+      { timeout: o.timeoutMs ?? 120_000 },
+    );
     if ((await page.evaluate(() => document.body.dataset.state)) === 'error') {
       throw new RenderLoadError((await page.textContent('#error-message')) ?? 'the model could not be loaded');
     }
@@ -109,7 +130,11 @@ export async function render(o: RenderOptions): Promise<void> {
     const dataUrl = await page.evaluate(
       () =>
         new Promise<string>((r) =>
-          requestAnimationFrame(() => requestAnimationFrame(() => r((document.getElementById('view') as HTMLCanvasElement).toDataURL('image/png')))),
+          requestAnimationFrame(() =>
+            requestAnimationFrame(() =>
+              r((document.getElementById('view') as HTMLCanvasElement).toDataURL('image/png')),
+            ),
+          ),
         ),
     );
     await writeFile(o.out, Buffer.from(dataUrl.split(',')[1]!, 'base64'));

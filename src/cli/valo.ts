@@ -44,7 +44,18 @@ async function main(argv: string[]): Promise<number> {
   if (command === 'render') {
     const { positional, flags } = parseArgs(
       rest,
-      { '-o': 'value', '--size': 'value', '--camera': 'value', '--mode': 'value', '--background': 'value', '--grid': 'flag', '--compress-textures': 'flag', '--core': 'value', '--shaders': 'value', '--help': 'flag' },
+      {
+        '-o': 'value',
+        '--size': 'value',
+        '--camera': 'value',
+        '--mode': 'value',
+        '--background': 'value',
+        '--grid': 'flag',
+        '--compress-textures': 'flag',
+        '--core': 'value',
+        '--shaders': 'value',
+        '--help': 'flag',
+      },
       { '--out': '-o', '--output': '-o' },
     );
     if (flags.has('--help')) return (console.log(HELP), 0);
@@ -53,25 +64,40 @@ async function main(argv: string[]): Promise<number> {
     const out = flags.get('-o');
     if (typeof out !== 'string') throw new UsageError('render needs -o out.png');
     const size = /^(\d{1,5})x(\d{1,5})$/.exec(String(flags.get('--size') ?? '800x600'));
-    if (!size || +size[1]! < 1 || +size[2]! < 1 || +size[1]! > 8192 || +size[2]! > 8192) throw new UsageError('--size is WIDTHxHEIGHT, for example 800x600');
+    if (!size || +size[1]! < 1 || +size[2]! < 1 || +size[1]! > 8192 || +size[2]! > 8192)
+      throw new UsageError('--size is WIDTHxHEIGHT, for example 800x600');
     const camera = flags.get('--camera');
-    if (camera !== undefined && (typeof camera !== 'string' || camera.split(',').length !== 7 || !camera.split(',').every((v) => Number.isFinite(Number(v))))) {
+    if (
+      camera !== undefined &&
+      (typeof camera !== 'string' ||
+        camera.split(',').length !== 7 ||
+        !camera.split(',').every((v) => Number.isFinite(Number(v))))
+    ) {
       throw new UsageError('--camera is px,py,pz,tx,ty,tz,fov (seven numbers)');
     }
     const mode = flags.get('--mode');
-    if (mode !== undefined && !MODES.includes(String(mode))) throw new UsageError(`--mode is one of ${MODES.join(', ')}`);
+    if (mode !== undefined && !MODES.includes(String(mode)))
+      throw new UsageError(`--mode is one of ${MODES.join(', ')}`);
     const background = flags.get('--background');
-    if (background !== undefined && !/^#?[0-9a-f]{6}$/i.test(String(background))) throw new UsageError('--background is a colour like #202428');
+    if (background !== undefined && !/^#?[0-9a-f]{6}$/i.test(String(background)))
+      throw new UsageError('--background is a colour like #202428');
     const core = flags.get('--core') ?? 'ts';
     if (core !== 'ts' && core !== 'wasm') throw new UsageError('--core is ts or wasm');
     const shaders = flags.get('--shaders');
     const shaderFiles = typeof shaders === 'string' ? shaders.split(',') : [];
-    if (shaderFiles.some((f) => !f)) throw new UsageError('--shaders is a comma-separated list of stage files, for example a.vert,a.tesc,a.tese,a.frag');
+    if (shaderFiles.some((f) => !f))
+      throw new UsageError(
+        '--shaders is a comma-separated list of stage files, for example a.vert,a.tesc,a.tese,a.frag',
+      );
     for (const f of shaderFiles) {
       if (!existsSync(f)) throw new UsageError(`${f}: no such file`);
-      if (!/\.(vert|vs|frag|fs|tesc|tcs|tese|tes|geom|gs)$/i.test(f)) throw new UsageError(`${f}: the extension must name the stage (.vert, .tesc, .tese, .geom or .frag)`);
+      if (!/\.(vert|vs|frag|fs|tesc|tcs|tese|tes|geom|gs)$/i.test(f))
+        throw new UsageError(`${f}: the extension must name the stage (.vert, .tesc, .tese, .geom or .frag)`);
     }
-    if (shaderFiles.length && core === 'wasm') throw new UsageError('--shaders runs on the TS core; the wasm build links only .vert and .frag (use valo-native-render --shaders for the C++ twin)');
+    if (shaderFiles.length && core === 'wasm')
+      throw new UsageError(
+        '--shaders runs on the TS core; the wasm build links only .vert and .frag (use valo-native-render --shaders for the C++ twin)',
+      );
     const { render, RenderLoadError } = await import('./render.js');
     try {
       await render({
@@ -82,7 +108,9 @@ async function main(argv: string[]): Promise<number> {
         ...(typeof camera === 'string' ? { camera } : {}),
         ...(typeof mode === 'string' ? { mode } : {}),
         ...(shaderFiles.length ? { shaders: shaderFiles } : {}),
-        ...(typeof background === 'string' ? { background: background.startsWith('#') ? background : `#${background}` } : {}),
+        ...(typeof background === 'string'
+          ? { background: background.startsWith('#') ? background : `#${background}` }
+          : {}),
         grid: flags.has('--grid'),
         compressTextures: flags.has('--compress-textures'),
         core,
@@ -97,7 +125,11 @@ async function main(argv: string[]): Promise<number> {
     return 0;
   }
   if (command === 'convert') {
-    const { positional, flags } = parseArgs(rest, { '-o': 'value', '--help': 'flag' }, { '--out': '-o', '--output': '-o' });
+    const { positional, flags } = parseArgs(
+      rest,
+      { '-o': 'value', '--help': 'flag' },
+      { '--out': '-o', '--output': '-o' },
+    );
     if (flags.has('--help')) return (console.log(HELP), 0);
     if (positional.length !== 1) throw new UsageError('convert takes one file: valo convert <file.fbx> -o out.valo');
     const out = flags.get('-o');

@@ -22,7 +22,12 @@ export interface AnimatedChannels {
 }
 
 const key = (v: unknown) => String(Number(v));
-const numbers = (v: unknown): number[] => (ArrayBuffer.isView(v) ? Array.from(v as unknown as ArrayLike<number | bigint>, Number) : Array.isArray(v) ? v.map(Number) : []);
+const numbers = (v: unknown): number[] =>
+  ArrayBuffer.isView(v)
+    ? Array.from(v as unknown as ArrayLike<number | bigint>, Number)
+    : Array.isArray(v)
+      ? v.map(Number)
+      : [];
 
 /** `Name` from binary `Name\0\1Class` or ASCII `Class::Name`. */
 function objectName(n: FBXNode): string {
@@ -65,32 +70,51 @@ export function evaluateCurve(curve: FBXNode, ticks: number): number | undefined
  * Each animated model's Lcl channels at the given time of the chosen stack, by model id.
  * Null when the file has no such stack.
  */
-export function animationPose(doc: FBXDocument, o: AnimationPoseOptions = {}): { stack: string; time: number; models: Map<string, AnimatedChannels> } | null {
+export function animationPose(
+  doc: FBXDocument,
+  o: AnimationPoseOptions = {},
+): { stack: string; time: number; models: Map<string, AnimatedChannels> } | null {
   const objects = doc.nodes.find((n) => n.name === 'Objects')?.children ?? [];
   const stacks = objects.filter((n) => n.name === 'AnimationStack');
   if (!stacks.length) return null;
-  const active = String(properties(doc.nodes.find((n) => n.name === 'Documents')?.children.find((c) => c.name === 'Document')).get('ActiveAnimStackName')?.[0] ?? '');
-  const named = (name: string) => stacks.find((s) => objectName(s) === name) ?? stacks.find((s) => objectName(s).includes(name));
-  const stack = o.stack !== undefined ? named(o.stack) : ((active && named(active)) || stacks[0]);
+  const active = String(
+    properties(doc.nodes.find((n) => n.name === 'Documents')?.children.find((c) => c.name === 'Document')).get(
+      'ActiveAnimStackName',
+    )?.[0] ?? '',
+  );
+  const named = (name: string) =>
+    stacks.find((s) => objectName(s) === name) ?? stacks.find((s) => objectName(s).includes(name));
+  const stack = o.stack !== undefined ? named(o.stack) : (active && named(active)) || stacks[0];
   if (!stack) return null;
   const start = Number(properties(stack).get('LocalStart')?.[0] ?? 0);
   const ticks = o.time !== undefined ? Math.round(o.time * TICKS) : Number.isFinite(start) ? start : 0;
 
   const byId = new Map<string, FBXNode>();
-  for (const n of objects) if (n.name === 'AnimationLayer' || n.name === 'AnimationCurveNode' || n.name === 'AnimationCurve') byId.set(key(n.props[0]), n);
-  const connections = (doc.nodes.find((n) => n.name === 'Connections')?.children ?? []).filter((c) => c.name === 'C' || c.name === 'Connect');
+  for (const n of objects)
+    if (n.name === 'AnimationLayer' || n.name === 'AnimationCurveNode' || n.name === 'AnimationCurve')
+      byId.set(key(n.props[0]), n);
+  const connections = (doc.nodes.find((n) => n.name === 'Connections')?.children ?? []).filter(
+    (c) => c.name === 'C' || c.name === 'Connect',
+  );
   const stackId = key(stack.props[0]);
-  const layer = connections.find((c) => key(c.props[2]) === stackId && byId.get(key(c.props[1]))?.name === 'AnimationLayer');
+  const layer = connections.find(
+    (c) => key(c.props[2]) === stackId && byId.get(key(c.props[1]))?.name === 'AnimationLayer',
+  );
   if (!layer) return { stack: objectName(stack), time: ticks / TICKS, models: new Map() };
   const layerId = key(layer.props[1]);
-  const curveNodes = new Set(connections.filter((c) => key(c.props[2]) === layerId && byId.get(key(c.props[1]))?.name === 'AnimationCurveNode').map((c) => key(c.props[1])));
+  const curveNodes = new Set(
+    connections
+      .filter((c) => key(c.props[2]) === layerId && byId.get(key(c.props[1]))?.name === 'AnimationCurveNode')
+      .map((c) => key(c.props[1])),
+  );
   // Curves by the curve node and channel (d|X, d|Y, d|Z) they drive.
   const curves = new Map<string, FBXNode>();
   const targets: { node: string; model: string; prop: string }[] = [];
   for (const c of connections) {
     const [from, to, prop] = [key(c.props[1]), key(c.props[2]), String(c.props[3] ?? '')];
     if (curveNodes.has(to) && byId.get(from)?.name === 'AnimationCurve') curves.set(`${to}/${prop}`, byId.get(from)!);
-    else if (curveNodes.has(from) && /^Lcl (Translation|Rotation|Scaling)$/.test(prop)) targets.push({ node: from, model: to, prop });
+    else if (curveNodes.has(from) && /^Lcl (Translation|Rotation|Scaling)$/.test(prop))
+      targets.push({ node: from, model: to, prop });
   }
   const models = new Map<string, AnimatedChannels>();
   for (const t of targets) {

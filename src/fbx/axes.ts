@@ -6,9 +6,25 @@ export type UpAxisOption = 'auto' | 'y' | 'z';
 const INDEX: Record<Axis, number> = { x: 0, y: 1, z: 2 };
 
 /** Y up, Z front, X right: valo's world, as OpenGL and Maya have it. */
-export const Y_UP: AxisSystem = { up: 'y', upSign: 1, front: 'z', frontSign: 1, coord: 'x', coordSign: 1, defaulted: false };
+export const Y_UP: AxisSystem = {
+  up: 'y',
+  upSign: 1,
+  front: 'z',
+  frontSign: 1,
+  coord: 'x',
+  coordSign: 1,
+  defaulted: false,
+};
 /** 3ds Max and most CAD tools: Z up, -Y front, X right. */
-export const Z_UP: AxisSystem = { up: 'z', upSign: 1, front: 'y', frontSign: -1, coord: 'x', coordSign: 1, defaulted: false };
+export const Z_UP: AxisSystem = {
+  up: 'z',
+  upSign: 1,
+  front: 'y',
+  frontSign: -1,
+  coord: 'x',
+  coordSign: 1,
+  defaulted: false,
+};
 
 /** The axis system to convert from, after the caller's override. */
 export function effectiveAxes(file: AxisSystem, option: UpAxisOption = 'auto'): AxisSystem {

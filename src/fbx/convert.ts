@@ -14,7 +14,14 @@ import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { FBXNode } from './fbx-tree.js';
 import { tessellateNurbsSurface } from './nurbs.js';
 import { readPolygonMesh, subdivide, subdivisionSettings, triangulate } from './subdivide.js';
-import { effectiveTransform, fbxLocalMatrix, finiteTransform, geometricMatrix, type FBXTransformData, type ModelTransformInfo } from './transform.js';
+import {
+  effectiveTransform,
+  fbxLocalMatrix,
+  finiteTransform,
+  geometricMatrix,
+  type FBXTransformData,
+  type ModelTransformInfo,
+} from './transform.js';
 import { Camera } from '../scene/camera.js';
 import { Geometry } from '../scene/geometry.js';
 import { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light } from '../scene/light.js';
@@ -62,7 +69,8 @@ export interface Converted {
 const WRAP: Record<number, TextureRequest['wrapS']> = { 1000: 'repeat', 1001: 'clamp', 1002: 'mirror' };
 
 type ThreeColor = { r: number; g: number; b: number };
-const rgb = (c: ThreeColor | undefined, scale = 1): RGB | undefined => (c ? [c.r * scale, c.g * scale, c.b * scale] : undefined);
+const rgb = (c: ThreeColor | undefined, scale = 1): RGB | undefined =>
+  c ? [c.r * scale, c.g * scale, c.b * scale] : undefined;
 
 /**
  * Turns FBXLoader's output into valo's scene: the same hierarchy and local matrices (pivots,
@@ -125,7 +133,12 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
       if (!t || !url) continue;
       textures.push({ url, material: out, slot, wrapS: WRAP[t.wrapS] ?? 'repeat', wrapT: WRAP[t.wrapT] ?? 'repeat' });
       if (t.repeat.x !== 1 || t.repeat.y !== 1 || t.offset.x !== 0 || t.offset.y !== 0) {
-        ctx.diagnostics.info('FBX_TEXTURE_TRANSFORM', ctx.file, `${slot} map has a UV scale or offset, which valo does not apply yet.`, out.name);
+        ctx.diagnostics.info(
+          'FBX_TEXTURE_TRANSFORM',
+          ctx.file,
+          `${slot} map has a UV scale or offset, which valo does not apply yet.`,
+          out.name,
+        );
       }
     }
     materials.set(m, out);
@@ -163,15 +176,28 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
         if (last && last.materialIndex === m) last.count += 3;
         else groups.push({ start: tri * 3, count: 3, materialIndex: m });
       });
-      const attribute = (array: Float32Array, itemSize: number) => ({ array, itemSize, count: array.length / itemSize });
+      const attribute = (array: Float32Array, itemSize: number) => ({
+        array,
+        itemSize,
+        count: array.length / itemSize,
+      });
       out = {
-        attributes: { position: attribute(t.position, 3), normal: attribute(t.normal, 3), ...(t.uv ? { uv: attribute(t.uv, 2) } : {}) },
+        attributes: {
+          position: attribute(t.position, 3),
+          normal: attribute(t.normal, 3),
+          ...(t.uv ? { uv: attribute(t.uv, 2) } : {}),
+        },
         groups,
         index: null,
         morphAttributes: {},
         morphTargetsRelative: false,
       } as unknown as BufferGeometry;
-      ctx.diagnostics.info('FBX_SUBDIVISION', ctx.file, `subdivision surface: ${settings.levels} Catmull-Clark level(s), ${t.position.length / 9} triangles.`, o.name);
+      ctx.diagnostics.info(
+        'FBX_SUBDIVISION',
+        ctx.file,
+        `subdivision surface: ${settings.levels} Catmull-Clark level(s), ${t.position.length / 9} triangles.`,
+        o.name,
+      );
     }
     smooth.set(info.geometry, out);
     return out;
@@ -190,11 +216,21 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
       t.position.set(vec3.transformMat4(v, [t.position[i]!, t.position[i + 1]!, t.position[i + 2]!], offset), i);
       t.normal.set(vec3.normalize(v, vec3.transformMat3(v, [t.normal[i]!, t.normal[i + 1]!, t.normal[i + 2]!], nm)), i);
     }
-    const mesh = new Mesh(Geometry.fromAttributes({ position: t.position, normal: t.normal }), [new Material({ name: 'default' })], undefined, name || 'nurbs');
+    const mesh = new Mesh(
+      Geometry.fromAttributes({ position: t.position, normal: t.normal }),
+      [new Material({ name: 'default' })],
+      undefined,
+      name || 'nurbs',
+    );
     stats.meshes++;
     stats.triangles += t.position.length / 9;
     stats.vertices += mesh.geometry.vertexCount;
-    ctx.diagnostics.info('FBX_NURBS', ctx.file, `NURBS surface tessellated to ${t.position.length / 9} triangles (FBXLoader reads NURBS curves only); it gets a default material.`, name);
+    ctx.diagnostics.info(
+      'FBX_NURBS',
+      ctx.file,
+      `NURBS surface tessellated to ${t.position.length / 9} triangles (FBXLoader reads NURBS curves only); it gets a default material.`,
+      name,
+    );
     return mesh;
   };
 
@@ -224,14 +260,20 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     stats.triangles += count / 3;
     stats.vertices += entry.geometry.vertexCount;
     const info = geometryInfo.get(o.name);
-    const modes = info ? `; normals ${info.normals ?? 'none'}, UVs ${info.uvs.join(' + ') || 'none'}${info.colors ? `, colours ${info.colors}` : ''}` : '';
+    const modes = info
+      ? `; normals ${info.normals ?? 'none'}, UVs ${info.uvs.join(' + ') || 'none'}${info.colors ? `, colours ${info.colors}` : ''}`
+      : '';
     ctx.diagnostics.info(
       'FBX_MESH',
       ctx.file,
       `${g.attributes.position!.count} corners welded to ${entry.geometry.vertexCount} vertices, ${count / 3} triangles, ${submeshes.length} submesh(es), ${mats.length} material(s)${modes}`,
       mesh.name,
     );
-    if (info && info.modelMaterials !== null && (info.maxMaterialIndex >= Math.max(info.modelMaterials, 1) || info.minMaterialIndex < 0)) {
+    if (
+      info &&
+      info.modelMaterials !== null &&
+      (info.maxMaterialIndex >= Math.max(info.modelMaterials, 1) || info.minMaterialIndex < 0)
+    ) {
       ctx.diagnostics.warn(
         'FBX_MATERIAL_INDEX',
         ctx.file,
@@ -248,26 +290,49 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const id = (o as Object3D & { ID?: number }).ID;
     const raw = (o.userData as { transformData?: FBXTransformData }).transformData;
     const info = id === undefined ? undefined : ctx.models?.get(String(id));
-    const finite = raw && finiteTransform(withAnimatedChannels(raw, id === undefined ? undefined : ctx.animated?.get(String(id))));
+    const finite =
+      raw && finiteTransform(withAnimatedChannels(raw, id === undefined ? undefined : ctx.animated?.get(String(id))));
     if (finite?.dropped.length) {
-      ctx.diagnostics.warn('FBX_NONFINITE', ctx.file, `non-finite ${finite.dropped.join(', ')} in the transform; the default was used.`, o.name);
+      ctx.diagnostics.warn(
+        'FBX_NONFINITE',
+        ctx.file,
+        `non-finite ${finite.dropped.join(', ')} in the transform; the default was used.`,
+        o.name,
+      );
     }
     const td = finite && effectiveTransform(finite.transform, info?.flags);
     // Cameras and lights keep FBXLoader's matrices, which turn them to look along three.js's
     // axes. Bones take their own, like any model: FBXLoader resets bones outside a cluster to
     // the bind pose, and skins are posed from the transforms the file stores.
     const special = o as Object3D & { isCamera?: boolean; isLight?: boolean };
-    node.matrix = td && !special.isCamera && !special.isLight ? fbxLocalMatrix(td, parentScaling, parentWorld) : mat4.clone(o.matrix.elements as unknown as mat4);
+    node.matrix =
+      td && !special.isCamera && !special.isLight
+        ? fbxLocalMatrix(td, parentScaling, parentWorld)
+        : mat4.clone(o.matrix.elements as unknown as mat4);
     const world = mat4.multiply(mat4.create(), parentWorld, node.matrix);
     node.visible = o.visible;
     nodes.set(o, node);
-    const kind = o as Object3D & { isMesh?: boolean; isSkinnedMesh?: boolean; isLine?: boolean; isPoints?: boolean; isCamera?: boolean; isLight?: boolean };
+    const kind = o as Object3D & {
+      isMesh?: boolean;
+      isSkinnedMesh?: boolean;
+      isLine?: boolean;
+      isPoints?: boolean;
+      isCamera?: boolean;
+      isLight?: boolean;
+    };
     if (kind.isMesh) {
       const mesh = convertMesh(o as ThreeMesh);
       // FBXLoader bakes one model's geometric transform into a shared geometry; a model with
       // another one draws it through a child node that swaps the baked offset for its own.
       const baked = info?.bakedBy !== undefined ? ctx.models?.get(info.bakedBy) : undefined;
-      const fix = info && baked && mat4.multiply(mat4.create(), geometricMatrix(info.geometric), mat4.invert(mat4.create(), geometricMatrix(baked.geometric, baked.loaderOrder)) ?? mat4.create());
+      const fix =
+        info &&
+        baked &&
+        mat4.multiply(
+          mat4.create(),
+          geometricMatrix(info.geometric),
+          mat4.invert(mat4.create(), geometricMatrix(baked.geometric, baked.loaderOrder)) ?? mat4.create(),
+        );
       if (mesh && fix && !mat4.equals(fix, mat4.create())) {
         const offset = new Node({ name: `${o.name} (geometric transform)` });
         offset.matrix = fix;
@@ -279,7 +344,12 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
         if (kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, mesh, node]);
       }
     } else if (kind.isLine || kind.isPoints) {
-      ctx.diagnostics.info('FBX_UNSUPPORTED_PRIMITIVE', ctx.file, `${kind.isLine ? 'curves' : 'points'} are kept as a node but not drawn.`, o.name);
+      ctx.diagnostics.info(
+        'FBX_UNSUPPORTED_PRIMITIVE',
+        ctx.file,
+        `${kind.isLine ? 'curves' : 'points'} are kept as a node but not drawn.`,
+        o.name,
+      );
     } else if (kind.isCamera) {
       node.camera = convertCamera(o);
     } else if (kind.isLight) {
@@ -302,19 +372,40 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     // A bone FBXLoader made outside the converted tree stands in as the mesh's own node, so
     // indices keep their meaning.
     const own = nodes.get(three)!;
-    mesh.skin = { bones: bones.map((b) => nodes.get(b) ?? own), inverseBindMatrices: inverse, bindMatrix: Float32Array.from(three.bindMatrix.elements) };
+    mesh.skin = {
+      bones: bones.map((b) => nodes.get(b) ?? own),
+      inverseBindMatrices: inverse,
+      bindMatrix: Float32Array.from(three.bindMatrix.elements),
+    };
     const geometry = ctx.models?.get(String((three as SkinnedMesh & { ID?: number }).ID))?.geometry;
     const deformer = geometry === undefined ? undefined : ctx.skins?.get(geometry);
-    const posed = deformer && poseSkinnedGeometry(mesh.geometry, deformer, bones.map((b) => nodes.get(b)?.worldMatrix), holder.worldMatrix);
+    const posed =
+      deformer &&
+      poseSkinnedGeometry(
+        mesh.geometry,
+        deformer,
+        bones.map((b) => nodes.get(b)?.worldMatrix),
+        holder.worldMatrix,
+      );
     if (posed) {
       const out = new Mesh(posed, mesh.materials, mesh.submeshes, mesh.name);
       out.skin = mesh.skin;
       if (mesh.morphTargets) out.morphTargets = mesh.morphTargets;
       holder.mesh = out;
-      ctx.diagnostics.info('FBX_SKIN_POSE', ctx.file, `skinned mesh drawn in the pose the file stores (${deformer.clusters.length} bone(s), ${deformer.method} skinning).`, mesh.name);
+      ctx.diagnostics.info(
+        'FBX_SKIN_POSE',
+        ctx.file,
+        `skinned mesh drawn in the pose the file stores (${deformer.clusters.length} bone(s), ${deformer.method} skinning).`,
+        mesh.name,
+      );
     }
   }
-  if (shared) ctx.diagnostics.info('FBX_SHARED_GEOMETRY', ctx.file, `${shared} mesh(es) have the same vertices, normals, UVs and materials as an earlier one and share its geometry.`);
+  if (shared)
+    ctx.diagnostics.info(
+      'FBX_SHARED_GEOMETRY',
+      ctx.file,
+      `${shared} mesh(es) have the same vertices, normals, UVs and materials as an earlier one and share its geometry.`,
+    );
   return { root, textures, stats };
 }
 
@@ -326,9 +417,15 @@ class IdenticalGeometries {
     const arrays = IdenticalGeometries.arrays(g);
     if (!arrays) return undefined;
     // Only geometries of the same shape are compared byte for byte.
-    const signature = JSON.stringify([arrays.map((a) => [a.name, a.itemSize, a.bytes.length]), g.groups, g.morphTargetsRelative]);
+    const signature = JSON.stringify([
+      arrays.map((a) => [a.name, a.itemSize, a.bytes.length]),
+      g.groups,
+      g.morphTargetsRelative,
+    ]);
     const list = this.bySignature.get(signature);
-    const twin = list?.find((other) => IdenticalGeometries.arrays(other)!.every((a, i) => equalBytes(a.bytes, arrays[i]!.bytes)));
+    const twin = list?.find((other) =>
+      IdenticalGeometries.arrays(other)!.every((a, i) => equalBytes(a.bytes, arrays[i]!.bytes)),
+    );
     if (!twin) {
       if (list) list.push(g);
       else this.bySignature.set(signature, [g]);
@@ -360,13 +457,19 @@ function equalBytes(a: Uint8Array, b: Uint8Array): boolean {
   return true;
 }
 
-function attr(a: BufferAttribute | InterleavedBufferAttribute | undefined): { data: Float32Array | Uint16Array; size: number } | null {
+function attr(
+  a: BufferAttribute | InterleavedBufferAttribute | undefined,
+): { data: Float32Array | Uint16Array; size: number } | null {
   if (!a) return null;
   const n = a.count;
   const size = a.itemSize;
   // FBXLoader writes plain Float32/Uint16 attributes; copy out anything else.
   const src = (a as BufferAttribute).array;
-  if ((src instanceof Float32Array || src instanceof Uint16Array) && !(a as InterleavedBufferAttribute).isInterleavedBufferAttribute && src.length === n * size) {
+  if (
+    (src instanceof Float32Array || src instanceof Uint16Array) &&
+    !(a as InterleavedBufferAttribute).isInterleavedBufferAttribute &&
+    src.length === n * size
+  ) {
     return { data: src, size };
   }
   const out = new Float32Array(n * size);
@@ -377,7 +480,11 @@ function attr(a: BufferAttribute | InterleavedBufferAttribute | undefined): { da
 /** Index ranges per material group; -1 for triangles FBXLoader put in no group. */
 type GroupRange = { start: number; count: number; materialIndex: number };
 
-function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): { geometry: Geometry; morph?: MorphTarget[]; ranges: GroupRange[] } | null {
+function convertGeometry(
+  g: BufferGeometry,
+  name: string,
+  ctx: ConvertContext,
+): { geometry: Geometry; morph?: MorphTarget[]; ranges: GroupRange[] } | null {
   const d = ctx.diagnostics;
   const pos = attr(g.attributes.position);
   if (!pos || pos.data.length === 0) {
@@ -413,16 +520,27 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
     }
     // In float32, as the vectors were: "zero area" means what it did.
     const f = Math.fround;
-    const ax = position[o]!, ay = position[o + 1]!, az = position[o + 2]!;
-    const ux = f(position[o + 3]! - ax), uy = f(position[o + 4]! - ay), uz = f(position[o + 5]! - az);
-    const vx = f(position[o + 6]! - ax), vy = f(position[o + 7]! - ay), vz = f(position[o + 8]! - az);
+    const ax = position[o]!,
+      ay = position[o + 1]!,
+      az = position[o + 2]!;
+    const ux = f(position[o + 3]! - ax),
+      uy = f(position[o + 4]! - ay),
+      uz = f(position[o + 5]! - az);
+    const vx = f(position[o + 6]! - ax),
+      vy = f(position[o + 7]! - ay),
+      vz = f(position[o + 8]! - az);
     if (f(uy * vz - uz * vy) === 0 && f(uz * vx - ux * vz) === 0 && f(ux * vy - uy * vx) === 0) degenerate++;
   }
   if (bad) d.warn('FBX_NONFINITE', ctx.file, `${bad} triangle(s) with non-finite positions were dropped.`, name);
   if (degenerate) d.info('FBX_DEGENERATE', ctx.file, `${degenerate} triangle(s) have zero area.`, name);
 
   const attributes: WeldAttribute[] = [];
-  const push = (wname: string, a: { data: Float32Array | Uint16Array; size: number } | null, type: 'float' | 'ushort' = 'float', integer = false) => {
+  const push = (
+    wname: string,
+    a: { data: Float32Array | Uint16Array; size: number } | null,
+    type: 'float' | 'ushort' = 'float',
+    integer = false,
+  ) => {
     if (!a) return;
     const data = expand(a.data, a.size).subarray(0, count * a.size);
     attributes.push({ name: wname, size: a.size as 1 | 2 | 3 | 4, data, type, ...(integer ? { integer: true } : {}) });
@@ -434,16 +552,32 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
     d.warn('FBX_NORMALS_COMPUTED', ctx.file, 'mesh has no normals; computed flat normals from the faces.', name);
     push('aNormal', { data: flatNormals(position), size: 3 });
   }
-  const uvNames = Object.keys(g.attributes).filter((k) => /^uv\d*$/.test(k)).sort();
+  const uvNames = Object.keys(g.attributes)
+    .filter((k) => /^uv\d*$/.test(k))
+    .sort();
   uvNames.forEach((k, i) => push(i === 0 ? 'aUv' : `aUv${i + 1}`, attr(g.attributes[k])));
   const color = attr(g.attributes.color);
-  if (color) push('aColor', color.size === 4 ? color : { data: withAlpha(color.data as Float32Array, color.size), size: 4 });
+  if (color)
+    push('aColor', color.size === 4 ? color : { data: withAlpha(color.data as Float32Array, color.size), size: 4 });
   const skinIndex = attr(g.attributes.skinIndex);
-  if (skinIndex) push('aSkinIndex', skinIndex.data instanceof Uint16Array ? skinIndex : { data: Uint16Array.from(skinIndex.data), size: 4 }, 'ushort', true);
+  if (skinIndex)
+    push(
+      'aSkinIndex',
+      skinIndex.data instanceof Uint16Array ? skinIndex : { data: Uint16Array.from(skinIndex.data), size: 4 },
+      'ushort',
+      true,
+    );
   push('aSkinWeight', attr(g.attributes.skinWeight));
   const morphs = (g.morphAttributes.position ?? []).map((m, i) => ({ name: m.name || `morph${i}`, data: attr(m) }));
   for (const [i, m] of morphs.entries()) {
-    if (m.data) attributes.push({ name: `morph${i}`, size: 3, data: expand(m.data.data, 3).subarray(0, count * 3), type: 'float', keyOnly: true });
+    if (m.data)
+      attributes.push({
+        name: `morph${i}`,
+        size: 3,
+        data: expand(m.data.data, 3).subarray(0, count * 3),
+        type: 'float',
+        keyOnly: true,
+      });
   }
   // Blend shapes at the weights the file stores (DeformPercent): the mesh as its author left
   // it. FBXLoader reads the weights but leaves them to animation.
@@ -457,7 +591,12 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
       if (delta && wgt) for (let k = 0; k < out.length; k++) out[k]! += wgt * delta[k]!;
     });
     posAttr.data = out;
-    d.info('FBX_BLEND_SHAPES', ctx.file, `blend shapes applied at their stored weights: ${morphs.map((m, i) => `${m.name} ${Math.round(weights[i]! * 100)}%`).join(', ')}.`, name);
+    d.info(
+      'FBX_BLEND_SHAPES',
+      ctx.file,
+      `blend shapes applied at their stored weights: ${morphs.map((m, i) => `${m.name} ${Math.round(weights[i]! * 100)}%`).join(', ')}.`,
+      name,
+    );
   }
 
   // Each triangle's material group, then one pass that drops the bad triangles and orders
@@ -466,10 +605,15 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
   const tris = count / 3;
   const groupOf = new Int32Array(tris).fill(g.groups.length ? -1 : 0);
   for (const grp of g.groups) {
-    groupOf.fill(grp.materialIndex ?? 0, Math.max(0, Math.floor(grp.start / 3)), Math.min(tris, Math.floor((grp.start + grp.count) / 3)));
+    groupOf.fill(
+      grp.materialIndex ?? 0,
+      Math.max(0, Math.floor(grp.start / 3)),
+      Math.min(tris, Math.floor((grp.start + grp.count) / 3)),
+    );
   }
   // One material over every triangle with none dropped (most meshes): already in order.
-  const uniform = bad === 0 && (g.groups.length === 0 || (g.groups.length === 1 && groupOf[0] !== -1 && groupOf[tris - 1] !== -1));
+  const uniform =
+    bad === 0 && (g.groups.length === 0 || (g.groups.length === 1 && groupOf[0] !== -1 && groupOf[tris - 1] !== -1));
   const order = uniform ? null : materialOrder(groupOf, keep);
   if (order && (order.length !== tris || order.some((t, o) => t !== o))) {
     // Groups are contiguous in FBXLoader's output, so the order is a few long runs of
@@ -485,7 +629,8 @@ function convertGeometry(g: BufferGeometry, name: string, ctx: ConvertContext): 
       const size = at.size * 3;
       const out = new (at.data.constructor as { new (n: number): Float32Array | Uint16Array })(order.length * size);
       const src = at.data;
-      for (let r = 0; r < runs.length; r += 3) out.set(src.subarray(runs[r + 1]! * size, (runs[r + 1]! + runs[r + 2]!) * size), runs[r]! * size);
+      for (let r = 0; r < runs.length; r += 3)
+        out.set(src.subarray(runs[r + 1]! * size, (runs[r + 1]! + runs[r + 2]!) * size), runs[r]! * size);
       at.data = out;
     }
   }
@@ -532,7 +677,10 @@ function materialOrder(groupOf: Int32Array, keep: ArrayLike<boolean | number>): 
 
 function flatNormals(p: Float32Array): Float32Array {
   const out = new Float32Array(p.length);
-  const a = vec3.create(), b = vec3.create(), c = vec3.create(), n = vec3.create();
+  const a = vec3.create(),
+    b = vec3.create(),
+    c = vec3.create(),
+    n = vec3.create();
   for (let t = 0; t + 8 < p.length; t += 9) {
     vec3.set(a, p[t]!, p[t + 1]!, p[t + 2]!);
     vec3.set(b, p[t + 3]!, p[t + 4]!, p[t + 5]!);
@@ -554,7 +702,15 @@ function withAlpha(rgbData: Float32Array, size: number): Float32Array {
 }
 
 function convertCamera(o: Object3D): Camera {
-  const c = o as Object3D & { isPerspectiveCamera?: boolean; fov?: number; near?: number; far?: number; aspect?: number; top?: number; bottom?: number };
+  const c = o as Object3D & {
+    isPerspectiveCamera?: boolean;
+    fov?: number;
+    near?: number;
+    far?: number;
+    aspect?: number;
+    top?: number;
+    bottom?: number;
+  };
   // valo cameras look at a target; the node's transform places them (looking down local -Z).
   return new Camera({
     projection: c.isPerspectiveCamera ? 'perspective' : 'orthographic',
@@ -572,7 +728,11 @@ function convertCamera(o: Object3D): Camera {
 function localDirectionTo(o: Object3D, target: Object3D | undefined): [number, number, number] {
   o.updateWorldMatrix(true, false);
   const w = o.matrixWorld.elements;
-  const t = target ? (target.parent ? (target.updateWorldMatrix(true, false), target.matrixWorld.elements.slice(12, 15)) : target.position.toArray()) : [0, 0, 0];
+  const t = target
+    ? target.parent
+      ? (target.updateWorldMatrix(true, false), target.matrixWorld.elements.slice(12, 15))
+      : target.position.toArray()
+    : [0, 0, 0];
   const dir = vec3.fromValues(t[0]! - w[12]!, t[1]! - w[13]!, t[2]! - w[14]!);
   if (vec3.length(dir) === 0) return [0, 0, -1];
   const inv = mat4.invert(mat4.create(), w as unknown as mat4);
@@ -583,7 +743,15 @@ function localDirectionTo(o: Object3D, target: Object3D | undefined): [number, n
 }
 
 function convertLight(o: Object3D): Light | null {
-  const l = o as Object3D & { type: string; color: ThreeColor; intensity: number; distance?: number; angle?: number; penumbra?: number; target?: Object3D };
+  const l = o as Object3D & {
+    type: string;
+    color: ThreeColor;
+    intensity: number;
+    distance?: number;
+    angle?: number;
+    penumbra?: number;
+    target?: Object3D;
+  };
   const color = rgb(l.color) ?? [1, 1, 1];
   const attenuation: [number, number, number] = l.distance ? [1, 1 / l.distance, 0] : [1, 0, 0];
   switch (l.type) {
@@ -595,7 +763,14 @@ function convertLight(o: Object3D): Light | null {
       return new PointLight({ color, intensity: l.intensity, attenuation });
     case 'SpotLight': {
       const outer = ((l.angle ?? Math.PI / 6) * 180) / Math.PI;
-      return new SpotLight({ color, intensity: l.intensity, attenuation, direction: localDirectionTo(o, l.target), outerAngle: outer, innerAngle: outer * (1 - (l.penumbra ?? 0)) });
+      return new SpotLight({
+        color,
+        intensity: l.intensity,
+        attenuation,
+        direction: localDirectionTo(o, l.target),
+        outerAngle: outer,
+        innerAngle: outer * (1 - (l.penumbra ?? 0)),
+      });
     }
     default:
       return null;

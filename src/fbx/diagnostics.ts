@@ -46,7 +46,13 @@ export class Diagnostics {
 export class FBXLoadError extends ValoError {
   readonly file: string;
   readonly diagnostics: Diagnostic[];
-  constructor(code: string, file: string, message: string, diagnostics: Diagnostic[] = [], options?: { cause?: unknown }) {
+  constructor(
+    code: string,
+    file: string,
+    message: string,
+    diagnostics: Diagnostic[] = [],
+    options?: { cause?: unknown },
+  ) {
     super(code, `${file}: ${message}`, options);
     this.name = 'FBXLoadError';
     this.file = file;

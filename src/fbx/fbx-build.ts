@@ -58,13 +58,20 @@ export interface BuildScene {
   nodes: BuildNode[];
 }
 
-const n = (name: string, props: FBXValue[] = [], children: FBXNode[] = [], types?: string): FBXNode => (types ? { name, props, children, types } : { name, props, children });
+const n = (name: string, props: FBXValue[] = [], children: FBXNode[] = [], types?: string): FBXNode =>
+  types ? { name, props, children, types } : { name, props, children };
 /** A Properties70 entry; integer-typed properties are written as I, the rest as D. */
 const P = (name: string, type: string, label: string, flags: string, ...values: FBXValue[]): FBXNode => {
   const integer = type === 'int' || type === 'enum' || type === 'bool';
-  return n('P', [name, type, label, flags, ...values], [], 'SSSS' + values.map((v) => (typeof v === 'string' ? 'S' : integer ? 'I' : 'D')).join(''));
+  return n(
+    'P',
+    [name, type, label, flags, ...values],
+    [],
+    'SSSS' + values.map((v) => (typeof v === 'string' ? 'S' : integer ? 'I' : 'D')).join(''),
+  );
 };
-const P3 = (name: string, type: string, v: [number, number, number], flags = 'A') => P(name, type, '', flags, v[0], v[1], v[2]);
+const P3 = (name: string, type: string, v: [number, number, number], flags = 'A') =>
+  P(name, type, '', flags, v[0], v[1], v[2]);
 const objName = (name: string, cls: string) => `${name}\u0000\u0001${cls}`;
 
 export function buildFBX(scene: BuildScene): Uint8Array<ArrayBuffer> {
@@ -73,63 +80,80 @@ export function buildFBX(scene: BuildScene): Uint8Array<ArrayBuffer> {
   const objects: FBXNode[] = [];
   const connections: FBXNode[] = [];
   const OO = (child: bigint, parent: bigint) => connections.push(n('C', ['OO', child, parent], [], 'SLL'));
-  const OP = (child: bigint, parent: bigint, prop: string) => connections.push(n('C', ['OP', child, parent, prop], [], 'SLLS'));
+  const OP = (child: bigint, parent: bigint, prop: string) =>
+    connections.push(n('C', ['OP', child, parent, prop], [], 'SLLS'));
 
   const materialIds = new Map<string, bigint>();
   for (const m of scene.materials ?? []) {
     const mid = id();
     materialIds.set(m.name, mid);
     objects.push(
-      n('Material', [mid, objName(m.name, 'Material'), ''], [
-        n('Version', [102], [], 'I'),
-        n('ShadingModel', [m.lambert ? 'lambert' : 'phong'], [], 'S'),
-        n('MultiLayer', [0], [], 'I'),
-        n('Properties70', [], [
-          P3('DiffuseColor', 'Color', m.diffuse),
-          P('DiffuseFactor', 'Number', '', 'A', 1),
-          P3('AmbientColor', 'Color', m.diffuse),
-          ...(m.lambert
-            ? []
-            : [
-                P3('SpecularColor', 'Color', m.specular ?? [0.5, 0.5, 0.5]),
-                P('SpecularFactor', 'Number', '', 'A', 1),
-                P('Shininess', 'Number', '', 'A', m.shininess ?? 32),
-                P('ShininessExponent', 'Number', '', 'A', m.shininess ?? 32),
-              ]),
-          P3('EmissiveColor', 'Color', m.emissive ?? [0, 0, 0]),
-          P('EmissiveFactor', 'Number', '', 'A', 1),
-          P('Opacity', 'Number', '', 'A', m.opacity ?? 1),
-          P('TransparencyFactor', 'Number', '', 'A', 1 - (m.opacity ?? 1)),
-        ]),
-      ]),
+      n(
+        'Material',
+        [mid, objName(m.name, 'Material'), ''],
+        [
+          n('Version', [102], [], 'I'),
+          n('ShadingModel', [m.lambert ? 'lambert' : 'phong'], [], 'S'),
+          n('MultiLayer', [0], [], 'I'),
+          n(
+            'Properties70',
+            [],
+            [
+              P3('DiffuseColor', 'Color', m.diffuse),
+              P('DiffuseFactor', 'Number', '', 'A', 1),
+              P3('AmbientColor', 'Color', m.diffuse),
+              ...(m.lambert
+                ? []
+                : [
+                    P3('SpecularColor', 'Color', m.specular ?? [0.5, 0.5, 0.5]),
+                    P('SpecularFactor', 'Number', '', 'A', 1),
+                    P('Shininess', 'Number', '', 'A', m.shininess ?? 32),
+                    P('ShininessExponent', 'Number', '', 'A', m.shininess ?? 32),
+                  ]),
+              P3('EmissiveColor', 'Color', m.emissive ?? [0, 0, 0]),
+              P('EmissiveFactor', 'Number', '', 'A', 1),
+              P('Opacity', 'Number', '', 'A', m.opacity ?? 1),
+              P('TransparencyFactor', 'Number', '', 'A', 1 - (m.opacity ?? 1)),
+            ],
+          ),
+        ],
+      ),
     );
     if (m.diffuseMap) {
       const tid = id();
       const vid = id();
       const file = m.diffuseMap.path;
       objects.push(
-        n('Texture', [tid, objName(file.split(/[\\/]/).pop()!, 'Texture'), ''], [
-          n('Type', ['TextureVideoClip'], [], 'S'),
-          n('Version', [202], [], 'I'),
-          n('TextureName', [objName(file, 'Texture')], [], 'S'),
-          n('Media', [objName(file, 'Video')], [], 'S'),
-          n('FileName', [file], [], 'S'),
-          n('RelativeFilename', [file], [], 'S'),
-          n('ModelUVTranslation', [0, 0], [], 'DD'),
-          n('ModelUVScaling', [1, 1], [], 'DD'),
-          n('Texture_Alpha_Source', ['None'], [], 'S'),
-          n('Cropping', [0, 0, 0, 0], [], 'IIII'),
-        ]),
+        n(
+          'Texture',
+          [tid, objName(file.split(/[\\/]/).pop()!, 'Texture'), ''],
+          [
+            n('Type', ['TextureVideoClip'], [], 'S'),
+            n('Version', [202], [], 'I'),
+            n('TextureName', [objName(file, 'Texture')], [], 'S'),
+            n('Media', [objName(file, 'Video')], [], 'S'),
+            n('FileName', [file], [], 'S'),
+            n('RelativeFilename', [file], [], 'S'),
+            n('ModelUVTranslation', [0, 0], [], 'DD'),
+            n('ModelUVScaling', [1, 1], [], 'DD'),
+            n('Texture_Alpha_Source', ['None'], [], 'S'),
+            n('Cropping', [0, 0, 0, 0], [], 'IIII'),
+          ],
+        ),
       );
       objects.push(
-        n('Video', [vid, objName(file, 'Video'), 'Clip'], [
-          n('Type', ['Clip'], [], 'S'),
-          n('Properties70', [], [P('Path', 'KString', 'XRefUrl', '', file)]),
-          n('UseMipMap', [0], [], 'I'),
-          n('Filename', [file], [], 'S'),
-          n('RelativeFilename', [file], [], 'S'),
-          ...(m.diffuseMap.embedded ? [n('Content', [m.diffuseMap.embedded], [], 'R')] : []),
-        ]),
+        n(
+          'Video',
+          [vid, objName(file, 'Video'), 'Clip'],
+          [
+            n('Type', ['Clip'], [], 'S'),
+            n('Properties70', [], [P('Path', 'KString', 'XRefUrl', '', file)]),
+            n('UseMipMap', [0], [], 'I'),
+            n('Filename', [file], [], 'S'),
+            n('RelativeFilename', [file], [], 'S'),
+            ...(m.diffuseMap.embedded ? [n('Content', [m.diffuseMap.embedded], [], 'R')] : []),
+          ],
+        ),
       );
       OO(vid, tid);
       OP(tid, mid, 'DiffuseColor');
@@ -140,18 +164,26 @@ export function buildFBX(scene: BuildScene): Uint8Array<ArrayBuffer> {
     const mid = id();
     const kind = node.mesh ? 'Mesh' : node.light ? 'Light' : node.camera ? 'Camera' : 'Null';
     objects.push(
-      n('Model', [mid, objName(node.name, 'Model'), kind], [
-        n('Version', [232], [], 'I'),
-        n('Properties70', [], [
-          P('RotationOrder', 'enum', '', '', 0),
-          P('InheritType', 'enum', '', '', 1),
-          P3('Lcl Translation', 'Lcl Translation', node.translation ?? [0, 0, 0]),
-          P3('Lcl Rotation', 'Lcl Rotation', node.rotation ?? [0, 0, 0]),
-          P3('Lcl Scaling', 'Lcl Scaling', node.scale ?? [1, 1, 1]),
-        ]),
-        n('Shading', [true], [], 'C'),
-        n('Culling', ['CullingOff'], [], 'S'),
-      ]),
+      n(
+        'Model',
+        [mid, objName(node.name, 'Model'), kind],
+        [
+          n('Version', [232], [], 'I'),
+          n(
+            'Properties70',
+            [],
+            [
+              P('RotationOrder', 'enum', '', '', 0),
+              P('InheritType', 'enum', '', '', 1),
+              P3('Lcl Translation', 'Lcl Translation', node.translation ?? [0, 0, 0]),
+              P3('Lcl Rotation', 'Lcl Rotation', node.rotation ?? [0, 0, 0]),
+              P3('Lcl Scaling', 'Lcl Scaling', node.scale ?? [1, 1, 1]),
+            ],
+          ),
+          n('Shading', [true], [], 'C'),
+          n('Culling', ['CullingOff'], [], 'S'),
+        ],
+      ),
     );
     OO(mid, parent);
     if (node.mesh) {
@@ -168,28 +200,49 @@ export function buildFBX(scene: BuildScene): Uint8Array<ArrayBuffer> {
       const aid = id();
       const type = { point: 0, directional: 1, spot: 2 }[node.light.type];
       objects.push(
-        n('NodeAttribute', [aid, objName(node.name, 'NodeAttribute'), 'Light'], [
-          n('Properties70', [], [P('LightType', 'enum', '', '', type), P3('Color', 'Color', node.light.color), P('Intensity', 'Number', '', 'A', node.light.intensity * 100), P('CastShadows', 'bool', '', '', 0)]),
-          n('TypeFlags', ['Light'], [], 'S'),
-          n('GeometryVersion', [124], [], 'I'),
-        ]),
+        n(
+          'NodeAttribute',
+          [aid, objName(node.name, 'NodeAttribute'), 'Light'],
+          [
+            n(
+              'Properties70',
+              [],
+              [
+                P('LightType', 'enum', '', '', type),
+                P3('Color', 'Color', node.light.color),
+                P('Intensity', 'Number', '', 'A', node.light.intensity * 100),
+                P('CastShadows', 'bool', '', '', 0),
+              ],
+            ),
+            n('TypeFlags', ['Light'], [], 'S'),
+            n('GeometryVersion', [124], [], 'I'),
+          ],
+        ),
       );
       OO(aid, mid);
     }
     if (node.camera) {
       const aid = id();
       objects.push(
-        n('NodeAttribute', [aid, objName(node.name, 'NodeAttribute'), 'Camera'], [
-          n('Properties70', [], [
-            P('FieldOfView', 'FieldOfView', '', 'A', node.camera.fov),
-            P('NearPlane', 'double', 'Number', '', node.camera.near ?? 1),
-            P('FarPlane', 'double', 'Number', '', node.camera.far ?? 10000),
-            P('AspectWidth', 'double', 'Number', '', 16),
-            P('AspectHeight', 'double', 'Number', '', 9),
-          ]),
-          n('TypeFlags', ['Camera'], [], 'S'),
-          n('GeometryVersion', [124], [], 'I'),
-        ]),
+        n(
+          'NodeAttribute',
+          [aid, objName(node.name, 'NodeAttribute'), 'Camera'],
+          [
+            n(
+              'Properties70',
+              [],
+              [
+                P('FieldOfView', 'FieldOfView', '', 'A', node.camera.fov),
+                P('NearPlane', 'double', 'Number', '', node.camera.near ?? 1),
+                P('FarPlane', 'double', 'Number', '', node.camera.far ?? 10000),
+                P('AspectWidth', 'double', 'Number', '', 16),
+                P('AspectHeight', 'double', 'Number', '', 9),
+              ],
+            ),
+            n('TypeFlags', ['Camera'], [], 'S'),
+            n('GeometryVersion', [124], [], 'I'),
+          ],
+        ),
       );
       OO(aid, mid);
     }
@@ -199,23 +252,35 @@ export function buildFBX(scene: BuildScene): Uint8Array<ArrayBuffer> {
 
   const z = scene.upAxis === 'z';
   const nodes: FBXNode[] = [
-    n('FBXHeaderExtension', [], [
-      n('FBXHeaderVersion', [1003], [], 'I'),
-      n('FBXVersion', [7400], [], 'I'),
-      n('Creator', [scene.creator ?? 'valo fbx-build'], [], 'S'),
-    ]),
-    n('GlobalSettings', [], [
-      n('Version', [1000], [], 'I'),
-      n('Properties70', [], [
-        P('UpAxis', 'int', 'Integer', '', z ? 2 : 1),
-        P('UpAxisSign', 'int', 'Integer', '', 1),
-        P('FrontAxis', 'int', 'Integer', '', z ? 1 : 2),
-        P('FrontAxisSign', 'int', 'Integer', '', z ? -1 : 1),
-        P('CoordAxis', 'int', 'Integer', '', 0),
-        P('CoordAxisSign', 'int', 'Integer', '', 1),
-        P('UnitScaleFactor', 'double', 'Number', '', scene.unitScale ?? 1),
-      ]),
-    ]),
+    n(
+      'FBXHeaderExtension',
+      [],
+      [
+        n('FBXHeaderVersion', [1003], [], 'I'),
+        n('FBXVersion', [7400], [], 'I'),
+        n('Creator', [scene.creator ?? 'valo fbx-build'], [], 'S'),
+      ],
+    ),
+    n(
+      'GlobalSettings',
+      [],
+      [
+        n('Version', [1000], [], 'I'),
+        n(
+          'Properties70',
+          [],
+          [
+            P('UpAxis', 'int', 'Integer', '', z ? 2 : 1),
+            P('UpAxisSign', 'int', 'Integer', '', 1),
+            P('FrontAxis', 'int', 'Integer', '', z ? 1 : 2),
+            P('FrontAxisSign', 'int', 'Integer', '', z ? -1 : 1),
+            P('CoordAxis', 'int', 'Integer', '', 0),
+            P('CoordAxisSign', 'int', 'Integer', '', 1),
+            P('UnitScaleFactor', 'double', 'Number', '', scene.unitScale ?? 1),
+          ],
+        ),
+      ],
+    ),
     n('Documents', [], [n('Count', [1], [], 'I')]),
     n('Objects', [], objects),
     n('Connections', [], connections),
@@ -230,24 +295,36 @@ function geometry(gid: bigint, name: string, m: BuildMesh): FBXNode {
   const layers: FBXNode[] = [];
   const layerRefs: FBXNode[] = [];
   /** One layer element and its entry in Layer 0; `index` makes it IndexToDirect (identity). */
-  const layer = (type: string, setName: string, mapping: string, data: [name: string, value: FBXValue, code: string], index?: string) => {
+  const layer = (
+    type: string,
+    setName: string,
+    mapping: string,
+    data: [name: string, value: FBXValue, code: string],
+    index?: string,
+  ) => {
     const [dataName, value, code] = data;
     // Materials is itself an index array, into the model's materials.
     const reference = index || type === 'LayerElementMaterial' ? 'IndexToDirect' : 'Direct';
     layers.push(
-      n(type, [0], [
-        n('Version', [101], [], 'I'),
-        n('Name', [setName], [], 'S'),
-        n('MappingInformationType', [mapping], [], 'S'),
-        n('ReferenceInformationType', [reference], [], 'S'),
-        n(dataName, [value], [], code),
-        ...(index ? [n(index, [Int32Array.from({ length: corners }, (_, i) => i)], [], 'i')] : []),
-      ], 'I'),
+      n(
+        type,
+        [0],
+        [
+          n('Version', [101], [], 'I'),
+          n('Name', [setName], [], 'S'),
+          n('MappingInformationType', [mapping], [], 'S'),
+          n('ReferenceInformationType', [reference], [], 'S'),
+          n(dataName, [value], [], code),
+          ...(index ? [n(index, [Int32Array.from({ length: corners }, (_, i) => i)], [], 'i')] : []),
+        ],
+        'I',
+      ),
     );
     layerRefs.push(n('LayerElement', [], [n('Type', [type], [], 'S'), n('TypedIndex', [0], [], 'I')]));
   };
   const check = (what: string, values: number[], per: number) => {
-    if (values.length !== corners * per) throw new Error(`buildFBX: ${name} needs ${corners * per} ${what} values, got ${values.length}`);
+    if (values.length !== corners * per)
+      throw new Error(`buildFBX: ${name} needs ${corners * per} ${what} values, got ${values.length}`);
   };
   if (m.normals) {
     check('normal', m.normals, 3);
@@ -261,27 +338,56 @@ function geometry(gid: bigint, name: string, m: BuildMesh): FBXNode {
     check('colour', m.colors, 4);
     layer('LayerElementColor', 'Col', 'ByPolygonVertex', ['Colors', Float64Array.from(m.colors), 'd'], 'ColorIndex');
   }
-  layer('LayerElementMaterial', '', m.materialIndices ? 'ByPolygon' : 'AllSame', ['Materials', Int32Array.from(m.materialIndices ?? [0]), 'i']);
-  return n('Geometry', [gid, objName(name, 'Geometry'), 'Mesh'], [
-    n('Vertices', [Float64Array.from(m.positions)], [], 'd'),
-    n('PolygonVertexIndex', [Int32Array.from(pvi)], [], 'i'),
-    n('GeometryVersion', [124], [], 'I'),
-    ...layers,
-    n('Layer', [0], [n('Version', [100], [], 'I'), ...layerRefs], 'I'),
-  ], 'LSS');
+  layer('LayerElementMaterial', '', m.materialIndices ? 'ByPolygon' : 'AllSame', [
+    'Materials',
+    Int32Array.from(m.materialIndices ?? [0]),
+    'i',
+  ]);
+  return n(
+    'Geometry',
+    [gid, objName(name, 'Geometry'), 'Mesh'],
+    [
+      n('Vertices', [Float64Array.from(m.positions)], [], 'd'),
+      n('PolygonVertexIndex', [Int32Array.from(pvi)], [], 'i'),
+      n('GeometryVersion', [124], [], 'I'),
+      ...layers,
+      n('Layer', [0], [n('Version', [100], [], 'I'), ...layerRefs], 'I'),
+    ],
+    'LSS',
+  );
 }
 
 /** A box as FBX polygons: 6 quads, hard edges (a normal per corner), UVs per face. */
 export function boxMesh(w = 1, h = 1, d = 1): BuildMesh {
-  const x = w / 2, y = h / 2, z = d / 2;
+  const x = w / 2,
+    y = h / 2,
+    z = d / 2;
   const positions = [-x, -y, z, x, -y, z, x, y, z, -x, y, z, -x, -y, -z, x, -y, -z, x, y, -z, -x, y, -z];
   const faces: [number[], [number, number, number]][] = [
-    [[0, 1, 2, 3], [0, 0, 1]],
-    [[5, 4, 7, 6], [0, 0, -1]],
-    [[1, 5, 6, 2], [1, 0, 0]],
-    [[4, 0, 3, 7], [-1, 0, 0]],
-    [[3, 2, 6, 7], [0, 1, 0]],
-    [[4, 5, 1, 0], [0, -1, 0]],
+    [
+      [0, 1, 2, 3],
+      [0, 0, 1],
+    ],
+    [
+      [5, 4, 7, 6],
+      [0, 0, -1],
+    ],
+    [
+      [1, 5, 6, 2],
+      [1, 0, 0],
+    ],
+    [
+      [4, 0, 3, 7],
+      [-1, 0, 0],
+    ],
+    [
+      [3, 2, 6, 7],
+      [0, 1, 0],
+    ],
+    [
+      [4, 5, 1, 0],
+      [0, -1, 0],
+    ],
   ];
   return {
     positions,

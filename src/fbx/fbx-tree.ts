@@ -71,7 +71,11 @@ export function readFBXTree(input: ArrayBuffer | Uint8Array): FBXDocument {
   if (!kind) throw new FBXFormatError('not an FBX file: no binary FBX header and no ASCII FBX header');
   const inflated = new Map<number, Uint8Array>();
   if (kind.format === 'ascii') return { ...kind, nodes: new AsciiReader(bytes).read(), inflated };
-  return { ...kind, nodes: new BinaryReader(bytes, kind.format === 'binary-be', kind.version, inflated).read(), inflated };
+  return {
+    ...kind,
+    nodes: new BinaryReader(bytes, kind.format === 'binary-be', kind.version, inflated).read(),
+    inflated,
+  };
 }
 
 function latin1(b: Uint8Array, from: number, to: number): string {
@@ -126,7 +130,8 @@ class BinaryReader {
   }
 
   private need(at: number, n: number, what: string): void {
-    if (at < 0 || at + n > this.b.length) throw new FBXFormatError(`truncated at byte ${at}: ${what} runs past the end of the file`);
+    if (at < 0 || at + n > this.b.length)
+      throw new FBXFormatError(`truncated at byte ${at}: ${what} runs past the end of the file`);
   }
 
   private u32(at: number): number {
@@ -138,7 +143,8 @@ class BinaryReader {
     if (!this.wide) return this.u32(at);
     this.need(at, 8, 'a 64-bit field');
     const v = this.dv.getBigUint64(at, this.le);
-    if (v > BigInt(this.b.length)) throw new FBXFormatError(`node at byte ${at} claims an offset past the end of the file`);
+    if (v > BigInt(this.b.length))
+      throw new FBXFormatError(`node at byte ${at} claims an offset past the end of the file`);
     return Number(v);
   }
 
@@ -152,14 +158,16 @@ class BinaryReader {
     const listLen = this.offset(at + 2 * w);
     const nameLen = this.b[at + 3 * w]!;
     if (end === 0) return null;
-    if (end <= at || end > this.b.length) throw new FBXFormatError(`node at byte ${at} ends at ${end}, outside the file`);
+    if (end <= at || end > this.b.length)
+      throw new FBXFormatError(`node at byte ${at} ends at ${end}, outside the file`);
     const nameAt = at + headerLen;
     this.need(nameAt, nameLen, 'a node name');
     const name = latin1(this.b, nameAt, nameAt + nameLen);
     let p = nameAt + nameLen;
     const propsEnd = p + listLen;
     if (propsEnd > end) throw new FBXFormatError(`node ${name} at byte ${at}: properties run past the node`);
-    if (count > listLen) throw new FBXFormatError(`node ${name} at byte ${at}: ${count} properties cannot fit in ${listLen} bytes`);
+    if (count > listLen)
+      throw new FBXFormatError(`node ${name} at byte ${at}: ${count} properties cannot fit in ${listLen} bytes`);
     const props: FBXValue[] = [];
     let types = '';
     const offsets = name === 'P' ? ([] as number[]) : undefined;
@@ -195,13 +203,21 @@ class BinaryReader {
       return { value: get(), end: p + n };
     };
     switch (type) {
-      case 'Y': return fixed(2, () => dv.getInt16(p, le));
-      case 'C': return fixed(1, () => this.b[p] !== 0);
-      case 'B': case 'Z': return fixed(1, () => this.b[p]!); // byte-sized values (MotionBuilder audio)
-      case 'I': return fixed(4, () => dv.getInt32(p, le));
-      case 'F': return fixed(4, () => dv.getFloat32(p, le));
-      case 'D': return fixed(8, () => dv.getFloat64(p, le));
-      case 'L': return fixed(8, () => dv.getBigInt64(p, le));
+      case 'Y':
+        return fixed(2, () => dv.getInt16(p, le));
+      case 'C':
+        return fixed(1, () => this.b[p] !== 0);
+      case 'B':
+      case 'Z':
+        return fixed(1, () => this.b[p]!); // byte-sized values (MotionBuilder audio)
+      case 'I':
+        return fixed(4, () => dv.getInt32(p, le));
+      case 'F':
+        return fixed(4, () => dv.getFloat32(p, le));
+      case 'D':
+        return fixed(8, () => dv.getFloat64(p, le));
+      case 'L':
+        return fixed(8, () => dv.getBigInt64(p, le));
       case 'S':
       case 'R': {
         const len = this.u32(p);
@@ -209,7 +225,12 @@ class BinaryReader {
         const raw = this.b.subarray(p + 4, p + 4 + len);
         return { value: type === 'S' ? utf8String(raw) : raw.slice(), end: p + 4 + len };
       }
-      case 'f': case 'd': case 'l': case 'i': case 'b': case 'c': {
+      case 'f':
+      case 'd':
+      case 'l':
+      case 'i':
+      case 'b':
+      case 'c': {
         const n = this.u32(p);
         const encoding = this.u32(p + 4);
         const clen = this.u32(p + 8);
@@ -220,11 +241,13 @@ class BinaryReader {
         if (bytes > MAX_ARRAY_BYTES) throw new FBXFormatError(`node ${owner}: array of ${n} elements is too large`);
         let raw: Uint8Array;
         if (encoding === 0) {
-          if (clen !== bytes) throw new FBXFormatError(`node ${owner}: array at byte ${at} holds ${clen} bytes, expected ${bytes}`);
+          if (clen !== bytes)
+            throw new FBXFormatError(`node ${owner}: array at byte ${at} holds ${clen} bytes, expected ${bytes}`);
           raw = this.b.slice(dataAt, dataAt + clen);
         } else if (encoding === 1) {
           // Deflate expands at most ~1032:1; a larger claim is a lie we need not allocate for.
-          if (bytes > clen * 1032 + 1024) throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} claims an impossible size`);
+          if (bytes > clen * 1032 + 1024)
+            throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} claims an impossible size`);
           // Inflated when first read, small ones too: FBXLoader inflates every array again for
           // itself, and valo reads few of them (skins, curves, blend shapes). Deferring the
           // many small ones (an animated character's curves) costs less than inflating them:
@@ -242,9 +265,14 @@ class BinaryReader {
             try {
               inflated = unzlibSync(b.subarray(dataAt, dataAt + clen), { out: new Uint8Array(bytes) });
             } catch (e) {
-              throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} is damaged (${(e as Error).message})`);
+              throw new FBXFormatError(
+                `node ${owner}: compressed array at byte ${at} is damaged (${(e as Error).message})`,
+              );
             }
-            if (inflated.length !== bytes) throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} inflates to ${inflated.length} bytes, expected ${bytes}`);
+            if (inflated.length !== bytes)
+              throw new FBXFormatError(
+                `node ${owner}: compressed array at byte ${at} inflates to ${inflated.length} bytes, expected ${bytes}`,
+              );
             return typedArray(type, inflated, le);
           };
           return { value: EMPTY[type]!, lazy, end: dataAt + clen };
@@ -259,11 +287,19 @@ class BinaryReader {
   }
 }
 
-const EMPTY: Record<string, FBXArray> = { f: new Float32Array(0), d: new Float64Array(0), l: new BigInt64Array(0), i: new Int32Array(0), b: new Uint8Array(0), c: new Uint8Array(0) };
+const EMPTY: Record<string, FBXArray> = {
+  f: new Float32Array(0),
+  d: new Float64Array(0),
+  l: new BigInt64Array(0),
+  i: new Int32Array(0),
+  b: new Uint8Array(0),
+  c: new Uint8Array(0),
+};
 
 /** A property that becomes its value when first read (or written). */
 function lazyProp(props: FBXValue[], i: number, make: () => FBXValue): void {
-  const settle = (value: FBXValue) => Object.defineProperty(props, i, { value, writable: true, enumerable: true, configurable: true });
+  const settle = (value: FBXValue) =>
+    Object.defineProperty(props, i, { value, writable: true, enumerable: true, configurable: true });
   Object.defineProperty(props, i, {
     enumerable: true,
     configurable: true,
@@ -299,11 +335,16 @@ function typedArray(type: string, raw: Uint8Array, le: boolean): FBXArray {
     for (let i = 0; i < u.length; i += size) u.subarray(i, i + size).reverse();
   }
   switch (type) {
-    case 'f': return new Float32Array(buf);
-    case 'd': return new Float64Array(buf);
-    case 'l': return new BigInt64Array(buf);
-    case 'i': return new Int32Array(buf);
-    default: return new Uint8Array(buf);
+    case 'f':
+      return new Float32Array(buf);
+    case 'd':
+      return new Float64Array(buf);
+    case 'l':
+      return new BigInt64Array(buf);
+    case 'i':
+      return new Int32Array(buf);
+    default:
+      return new Uint8Array(buf);
   }
 }
 
@@ -345,7 +386,8 @@ class AsciiReader {
         this.next();
         continue;
       }
-      if (t.t !== 'name') throw new FBXFormatError(`expected a node name at character ${this.i}, found '${String(t.v ?? t.t)}'`);
+      if (t.t !== 'name')
+        throw new FBXFormatError(`expected a node name at character ${this.i}, found '${String(t.v ?? t.t)}'`);
       this.next();
       nodes.push(this.node(t.v, depth));
     }
@@ -452,7 +494,9 @@ class AsciiReader {
       this.i += m[0].length;
       return { t: 'star', v: Number(m[1]) };
     }
-    const special = /^([-+]?)(?:(inf(?:inity)?)|nan(?:\([^)]*\))?|\d*\.#(INF|IND|NAN|QNAN|SNAN)\w*)(?![A-Za-z_])/i.exec(s.slice(this.i, this.i + 64));
+    const special = /^([-+]?)(?:(inf(?:inity)?)|nan(?:\([^)]*\))?|\d*\.#(INF|IND|NAN|QNAN|SNAN)\w*)(?![A-Za-z_])/i.exec(
+      s.slice(this.i, this.i + 64),
+    );
     if (special) {
       // Non-finite values as MSVC, glibc and others print them.
       this.i += special[0].length;

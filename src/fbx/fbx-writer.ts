@@ -8,7 +8,11 @@ import { BINARY_MAGIC, type FBXNode, type FBXValue } from './fbx-tree.js';
  * Arrays are compressed as exporters do unless `compress` is false: a rewrite that only
  * FBXLoader reads would have them inflated again at once (src/fbx/loader-bytes.ts).
  */
-export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400, { compress = true }: { compress?: boolean } = {}): Uint8Array<ArrayBuffer> {
+export function writeFBXBinary(
+  nodes: readonly FBXNode[],
+  version = 7400,
+  { compress = true }: { compress?: boolean } = {},
+): Uint8Array<ArrayBuffer> {
   const w = new Writer();
   w.compress = compress;
   w.bytes(latin1Bytes(BINARY_MAGIC));
@@ -18,12 +22,16 @@ export function writeFBXBinary(nodes: readonly FBXNode[], version = 7400, { comp
   for (const n of nodes) writeNode(w, n, wide);
   w.bytes(new Uint8Array(wide ? 25 : 13)); // the top-level null record
   // Footer as the FBX SDK writes it; FBXLoader stops reading 160-176 bytes before the end.
-  w.bytes(Uint8Array.of(0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66, 0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e));
+  w.bytes(
+    Uint8Array.of(0xfa, 0xbc, 0xab, 0x09, 0xd0, 0xc8, 0xd4, 0x66, 0xb1, 0x76, 0xfb, 0x83, 0x1c, 0xf7, 0x26, 0x7e),
+  );
   w.bytes(new Uint8Array(4));
   w.bytes(new Uint8Array((16 - (w.length % 16)) % 16));
   w.u32(version);
   w.bytes(new Uint8Array(120));
-  w.bytes(Uint8Array.of(0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e, 0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b));
+  w.bytes(
+    Uint8Array.of(0xf8, 0x5a, 0x8c, 0x6a, 0xde, 0xf5, 0xd9, 0x7e, 0xec, 0xe9, 0x0c, 0xe3, 0x75, 0x8f, 0x29, 0x0b),
+  );
   return w.finish();
 }
 
@@ -60,19 +68,31 @@ function writeProp(w: Writer, v: FBXValue, type?: string): void {
     d: [8, (dv, i, x) => dv.setFloat64(i, Number(x), true)],
     f: [4, (dv, i, x) => dv.setFloat32(i, Number(x), true)],
     i: [4, (dv, i, x) => dv.setInt32(i, Number(x), true)],
-    l: [8, (dv, i, x) => dv.setBigInt64(i, BigInt.asIntN(64, typeof x === 'bigint' ? x : BigInt(Math.trunc(Number(x)))), true)],
+    l: [
+      8,
+      (dv, i, x) =>
+        dv.setBigInt64(i, BigInt.asIntN(64, typeof x === 'bigint' ? x : BigInt(Math.trunc(Number(x)))), true),
+    ],
     b: [1, (dv, i, x) => dv.setUint8(i, Number(x))],
     c: [1, (dv, i, x) => dv.setUint8(i, Number(x))],
   };
   w.u8(t.charCodeAt(0));
   switch (t) {
-    case 'Y': return w.i16(Number(v));
-    case 'C': return w.u8(v ? 1 : 0);
-    case 'B': case 'Z': return w.u8(Number(v));
-    case 'I': return w.i32(Number(v));
-    case 'F': return w.f32(Number(v));
-    case 'D': return w.f64(Number(v));
-    case 'L': return w.i64(typeof v === 'bigint' ? v : BigInt(Math.trunc(Number(v))));
+    case 'Y':
+      return w.i16(Number(v));
+    case 'C':
+      return w.u8(v ? 1 : 0);
+    case 'B':
+    case 'Z':
+      return w.u8(Number(v));
+    case 'I':
+      return w.i32(Number(v));
+    case 'F':
+      return w.f32(Number(v));
+    case 'D':
+      return w.f64(Number(v));
+    case 'L':
+      return w.i64(typeof v === 'bigint' ? v : BigInt(Math.trunc(Number(v))));
     case 'S': {
       const b = encoder.encode(String(v));
       w.u32(b.length);
@@ -140,14 +160,48 @@ class Writer {
     this.buf.set(b, this.length);
     this.length += b.length;
   }
-  u8(v: number): void { this.grow(1); this.dv.setUint8(this.length, v); this.length += 1; }
-  i16(v: number): void { this.grow(2); this.dv.setInt16(this.length, v, true); this.length += 2; }
-  u32(v: number): void { this.grow(4); this.dv.setUint32(this.length, v, true); this.length += 4; }
-  i32(v: number): void { this.grow(4); this.dv.setInt32(this.length, v, true); this.length += 4; }
-  f32(v: number): void { this.grow(4); this.dv.setFloat32(this.length, v, true); this.length += 4; }
-  f64(v: number): void { this.grow(8); this.dv.setFloat64(this.length, v, true); this.length += 8; }
-  i64(v: bigint): void { this.grow(8); this.dv.setBigInt64(this.length, BigInt.asIntN(64, v), true); this.length += 8; }
-  patchU32(at: number, v: number): void { this.dv.setUint32(at, v, true); }
-  patchU64(at: number, v: number): void { this.dv.setBigUint64(at, BigInt(v), true); }
-  finish(): Uint8Array<ArrayBuffer> { return this.buf.slice(0, this.length); }
+  u8(v: number): void {
+    this.grow(1);
+    this.dv.setUint8(this.length, v);
+    this.length += 1;
+  }
+  i16(v: number): void {
+    this.grow(2);
+    this.dv.setInt16(this.length, v, true);
+    this.length += 2;
+  }
+  u32(v: number): void {
+    this.grow(4);
+    this.dv.setUint32(this.length, v, true);
+    this.length += 4;
+  }
+  i32(v: number): void {
+    this.grow(4);
+    this.dv.setInt32(this.length, v, true);
+    this.length += 4;
+  }
+  f32(v: number): void {
+    this.grow(4);
+    this.dv.setFloat32(this.length, v, true);
+    this.length += 4;
+  }
+  f64(v: number): void {
+    this.grow(8);
+    this.dv.setFloat64(this.length, v, true);
+    this.length += 8;
+  }
+  i64(v: bigint): void {
+    this.grow(8);
+    this.dv.setBigInt64(this.length, BigInt.asIntN(64, v), true);
+    this.length += 8;
+  }
+  patchU32(at: number, v: number): void {
+    this.dv.setUint32(at, v, true);
+  }
+  patchU64(at: number, v: number): void {
+    this.dv.setBigUint64(at, BigInt(v), true);
+  }
+  finish(): Uint8Array<ArrayBuffer> {
+    return this.buf.slice(0, this.length);
+  }
 }

@@ -21,8 +21,15 @@ const STREAM_FROM = 4096;
 
 /** Node's zlib in Node; elsewhere fflate for small arrays and DecompressionStream (where there is one) for large. */
 export function platformInflater(): Inflater {
-  const proc = (globalThis as { process?: { versions?: { node?: string }; getBuiltinModule?: (id: string) => unknown } }).process;
-  const zlib = proc?.versions?.node && proc.getBuiltinModule ? (proc.getBuiltinModule('node:zlib') as { inflateSync(b: Uint8Array, o?: { maxOutputLength?: number }): Uint8Array } | undefined) : undefined;
+  const proc = (
+    globalThis as { process?: { versions?: { node?: string }; getBuiltinModule?: (id: string) => unknown } }
+  ).process;
+  const zlib =
+    proc?.versions?.node && proc.getBuiltinModule
+      ? (proc.getBuiltinModule('node:zlib') as
+          | { inflateSync(b: Uint8Array, o?: { maxOutputLength?: number }): Uint8Array }
+          | undefined)
+      : undefined;
   if (zlib) {
     return (compressed, target) => {
       const out = zlib.inflateSync(compressed, { maxOutputLength: target.length + 1 });
@@ -31,7 +38,8 @@ export function platformInflater(): Inflater {
     };
   }
   const stream = typeof DecompressionStream === 'function';
-  return (compressed, target) => (stream && compressed.length >= STREAM_FROM ? streamInflate(compressed, target) : sizedInflate(compressed, target));
+  return (compressed, target) =>
+    stream && compressed.length >= STREAM_FROM ? streamInflate(compressed, target) : sizedInflate(compressed, target);
 }
 
 export function sizedInflate(compressed: Uint8Array, target: Uint8Array): void {

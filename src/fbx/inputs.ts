@@ -4,7 +4,14 @@
 import { unzipSync } from 'fflate';
 import { ValoError } from '../errors.js';
 import type { ImageSource } from '../gl/image-source.js';
-import { boundsRadius, emptyBounds, transformBounds, unionBounds, isEmptyBounds, type Bounds } from '../scene/bounds.js';
+import {
+  boundsRadius,
+  emptyBounds,
+  transformBounds,
+  unionBounds,
+  isEmptyBounds,
+  type Bounds,
+} from '../scene/bounds.js';
 import { Node } from '../scene/node.js';
 import { Scene } from '../scene/scene.js';
 import type { AnimationPoseOptions } from './animation.js';
@@ -83,8 +90,13 @@ export function abortError(): ValoError {
 }
 
 /** Reads every input into named byte arrays, unpacking zips. */
-export async function readInputs(input: LoadInput, maxBytes = DEFAULT_MAX_BYTES): Promise<{ name: string; bytes: Uint8Array }[]> {
-  const list: (Blob | NamedFile | ArrayBuffer | Uint8Array)[] = Array.isArray(input) ? [...input] : [input as Blob | NamedFile];
+export async function readInputs(
+  input: LoadInput,
+  maxBytes = DEFAULT_MAX_BYTES,
+): Promise<{ name: string; bytes: Uint8Array }[]> {
+  const list: (Blob | NamedFile | ArrayBuffer | Uint8Array)[] = Array.isArray(input)
+    ? [...input]
+    : [input as Blob | NamedFile];
   const out: { name: string; bytes: Uint8Array }[] = [];
   let total = 0;
   for (const item of list) {
@@ -100,18 +112,41 @@ export async function readInputs(input: LoadInput, maxBytes = DEFAULT_MAX_BYTES)
     }
     const size = data instanceof Blob ? data.size : data.byteLength;
     total += size;
-    if (total > maxBytes) throw new FBXLoadError('FBX_TOO_LARGE', name, `the input is larger than the ${Math.round(maxBytes / 1048576)} MiB limit. Raise maxBytes to load it.`);
-    const bytes = data instanceof Blob ? new Uint8Array(await data.arrayBuffer()) : data instanceof Uint8Array ? data : new Uint8Array(data);
+    if (total > maxBytes)
+      throw new FBXLoadError(
+        'FBX_TOO_LARGE',
+        name,
+        `the input is larger than the ${Math.round(maxBytes / 1048576)} MiB limit. Raise maxBytes to load it.`,
+      );
+    const bytes =
+      data instanceof Blob
+        ? new Uint8Array(await data.arrayBuffer())
+        : data instanceof Uint8Array
+          ? data
+          : new Uint8Array(data);
     if (/\.zip$/i.test(name) || (bytes[0] === 0x50 && bytes[1] === 0x4b && bytes[2] === 0x03 && bytes[3] === 0x04)) {
       let entries: Record<string, Uint8Array>;
       try {
-        entries = unzipSync(bytes, { filter: (f) => !f.name.endsWith('/') && !f.name.startsWith('__MACOSX/') && f.originalSize <= maxBytes });
+        entries = unzipSync(bytes, {
+          filter: (f) => !f.name.endsWith('/') && !f.name.startsWith('__MACOSX/') && f.originalSize <= maxBytes,
+        });
       } catch (e) {
-        throw new FBXLoadError('ZIP_DAMAGED', name, `the zip archive could not be read (${(e as Error).message}).`, [], { cause: e });
+        throw new FBXLoadError(
+          'ZIP_DAMAGED',
+          name,
+          `the zip archive could not be read (${(e as Error).message}).`,
+          [],
+          { cause: e },
+        );
       }
       for (const [entry, content] of Object.entries(entries)) {
         total += content.byteLength;
-        if (total > maxBytes) throw new FBXLoadError('FBX_TOO_LARGE', name, `the zip unpacks to more than the ${Math.round(maxBytes / 1048576)} MiB limit.`);
+        if (total > maxBytes)
+          throw new FBXLoadError(
+            'FBX_TOO_LARGE',
+            name,
+            `the zip unpacks to more than the ${Math.round(maxBytes / 1048576)} MiB limit.`,
+          );
         out.push({ name: entry, bytes: content });
       }
     } else out.push({ name, bytes });
@@ -150,4 +185,3 @@ function fileBounds(root: Node): Bounds {
   });
   return b;
 }
-

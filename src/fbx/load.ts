@@ -11,7 +11,17 @@ import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { loaderBytes } from './loader-bytes.js';
 import { baseName, checkArrays, preflight, type FileInfo, type PreflightResult } from './preflight.js';
 import { animationPose } from './animation.js';
-import { abortError, compose, readInputs, type LoadedFile, type LoadInput, type LoadOptions, type LoadProgress, type LoadResult, type NamedFile } from './inputs.js';
+import {
+  abortError,
+  compose,
+  readInputs,
+  type LoadedFile,
+  type LoadInput,
+  type LoadOptions,
+  type LoadProgress,
+  type LoadResult,
+  type NamedFile,
+} from './inputs.js';
 import { skinDeformers } from './skin.js';
 import { resolveTextures } from './textures.js';
 import { blendShapeWeights, geometryLookup, modelTransformInfo } from './transform.js';
@@ -45,7 +55,11 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
     try {
       const rewritten = writeFBXBinary(pre.tree.nodes, 7400, { compress: false });
       run = runFBXLoader(rewritten.buffer as ArrayBuffer);
-      d.info('FBX_REWRITTEN', file, `FBXLoader could not read the file as stored (${(first as Error).message}); it read valo's rewrite of it.`);
+      d.info(
+        'FBX_REWRITTEN',
+        file,
+        `FBXLoader could not read the file as stored (${(first as Error).message}); it read valo's rewrite of it.`,
+      );
     } catch (second) {
       throw loaderError(file, second, d.entries);
     }
@@ -55,10 +69,26 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
     reportLoaderWarnings(run.warnings, file, d);
     const pose = ctx.options.animation ? animationPose(pre.tree, ctx.options.animation) : null;
     if (ctx.options.animation) {
-      if (pose) d.info('FBX_ANIMATION_POSE', file, `posed at ${pose.time.toFixed(4)} s of animation stack "${pose.stack}" (${pose.models.size} animated model(s)).`);
-      else d.warn('FBX_ANIMATION_POSE', file, `no animation stack${ctx.options.animation.stack !== undefined ? ` named "${ctx.options.animation.stack}"` : ''}; the stored pose is shown.`);
+      if (pose)
+        d.info(
+          'FBX_ANIMATION_POSE',
+          file,
+          `posed at ${pose.time.toFixed(4)} s of animation stack "${pose.stack}" (${pose.models.size} animated model(s)).`,
+        );
+      else
+        d.warn(
+          'FBX_ANIMATION_POSE',
+          file,
+          `no animation stack${ctx.options.animation.stack !== undefined ? ` named "${ctx.options.animation.stack}"` : ''}; the stored pose is shown.`,
+        );
     }
-    const { root, textures, stats } = convertObject3D(run.group, { file, diagnostics: d, geometries: pre.geometries, models: modelTransformInfo(pre.tree), skins: skinDeformers(pre.tree), morphWeights: blendShapeWeights(pre.tree),
+    const { root, textures, stats } = convertObject3D(run.group, {
+      file,
+      diagnostics: d,
+      geometries: pre.geometries,
+      models: modelTransformInfo(pre.tree),
+      skins: skinDeformers(pre.tree),
+      morphWeights: blendShapeWeights(pre.tree),
       geometryNode: geometryLookup(pre.tree),
       exporter: info.exporter,
       ...(pose ? { animated: pose.models } : {}),
@@ -74,7 +104,11 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
       file,
       `axes ${describeAxes(info.axes)}${info.axes.defaulted ? ' (not stated; FBX default)' : ''}${ctx.options.upAxis && ctx.options.upAxis !== 'auto' ? `; treated as ${ctx.options.upAxis.toUpperCase()}-up by option` : ''}; shown Y-up.`,
     );
-    d.info('FBX_UNITS', file, `1 file unit = ${info.unitScale} cm${ctx.options.unitScale && ctx.options.unitScale !== 1 ? `; scaled by ${ctx.options.unitScale}` : ''}.`);
+    d.info(
+      'FBX_UNITS',
+      file,
+      `1 file unit = ${info.unitScale} cm${ctx.options.unitScale && ctx.options.unitScale !== 1 ? `; scaled by ${ctx.options.unitScale}` : ''}.`,
+    );
     const reports = await resolveTextures(
       textures,
       {
@@ -124,9 +158,15 @@ function reportLoaderWarnings(warnings: string[], file: string, d: Diagnostics):
   for (const w of warnings) seen.set(w, (seen.get(w) ?? 0) + 1);
   for (const [w, n] of seen) {
     const times = n > 1 ? ` (${n} times)` : '';
-    if (/more than 4 skinning weights/.test(w)) d.warn('FBX_SKIN_INFLUENCES', file, `some vertices have more than 4 bone influences; the smallest were dropped${times}.`);
+    if (/more than 4 skinning weights/.test(w))
+      d.warn(
+        'FBX_SKIN_INFLUENCES',
+        file,
+        `some vertices have more than 4 bone influences; the smallest were dropped${times}.`,
+      );
     else if (/Z-UP/.test(w)) continue;
-    else d.info('FBX_LOADER_WARNING', file, `${w.replace(/^THREE\.FBXLoader: /, '').replace(/^FBXLoader: /, '')}${times}`);
+    else
+      d.info('FBX_LOADER_WARNING', file, `${w.replace(/^THREE\.FBXLoader: /, '').replace(/^FBXLoader: /, '')}${times}`);
   }
 }
 
@@ -136,13 +176,21 @@ function loadValoFile(bytes: Uint8Array, file: string, d: Diagnostics): LoadedFi
   try {
     scene = readValo(bytes, file).scene;
   } catch (e) {
-    throw new FBXLoadError((e as ValoError).code ?? 'VALO_DAMAGED', file, (e as Error).message.replace(`${file}: `, ''), d.entries, { cause: e });
+    throw new FBXLoadError(
+      (e as ValoError).code ?? 'VALO_DAMAGED',
+      file,
+      (e as Error).message.replace(`${file}: `, ''),
+      d.entries,
+      { cause: e },
+    );
   }
   const root = new Node({ name: file });
   root.matrix = scene.matrix;
   for (const c of [...scene.children]) root.add(c);
   if (scene.mesh) root.mesh = scene.mesh;
-  let meshes = 0, triangles = 0, vertices = 0;
+  let meshes = 0,
+    triangles = 0,
+    vertices = 0;
   root.traverse((n) => {
     if (!n.mesh) return;
     meshes++;
@@ -161,7 +209,8 @@ export async function loadInProcess(input: LoadInput, options: LoadOptions = {})
   const diagnostics = new Diagnostics();
   const check = () => {
     if (options.signal?.aborted) throw abortError();
-    if (Date.now() - started > timeout) throw new ValoError('FBX_TIMEOUT', `Loading took longer than ${Math.round(timeout / 1000)} s and was stopped.`);
+    if (Date.now() - started > timeout)
+      throw new ValoError('FBX_TIMEOUT', `Loading took longer than ${Math.round(timeout / 1000)} s and was stopped.`);
   };
   const progress = (p: LoadProgress) => options.onProgress?.(p);
   check();
@@ -175,7 +224,12 @@ export async function loadInProcess(input: LoadInput, options: LoadOptions = {})
   }
   const models = inputs.filter((f) => /\.fbx$/i.test(f.name));
   if (!models.length && inputs.length === 1) models.push(inputs[0]!); // a lone buffer or odd name: try it
-  if (!models.length) throw new FBXLoadError('FBX_NONE', inputs.map((f) => f.name).join(', ') || 'input', 'no .fbx file among the given files.');
+  if (!models.length)
+    throw new FBXLoadError(
+      'FBX_NONE',
+      inputs.map((f) => f.name).join(', ') || 'input',
+      'no .fbx file among the given files.',
+    );
   const files = new Map<string, Uint8Array>();
   for (const f of inputs) if (!models.includes(f)) files.set(baseName(f.name).toLowerCase(), f.bytes);
   const loaded: LoadedFile[] = [];
@@ -208,7 +262,12 @@ async function isValoInput(input: LoadInput): Promise<boolean> {
   const list = Array.isArray(input) ? input : [input];
   for (const item of list as (Blob | NamedFile | ArrayBuffer | Uint8Array)[]) {
     const data = item instanceof ArrayBuffer || item instanceof Uint8Array || item instanceof Blob ? item : item.data;
-    const head = data instanceof Blob ? new Uint8Array(await data.slice(0, 8).arrayBuffer()) : data instanceof Uint8Array ? data : new Uint8Array(data, 0, Math.min(8, data.byteLength));
+    const head =
+      data instanceof Blob
+        ? new Uint8Array(await data.slice(0, 8).arrayBuffer())
+        : data instanceof Uint8Array
+          ? data
+          : new Uint8Array(data, 0, Math.min(8, data.byteLength));
     if (isValoFile(head)) return true;
   }
   return false;

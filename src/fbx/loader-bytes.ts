@@ -54,7 +54,10 @@ interface Edit {
  * done: an ASCII or big-endian file, neither compressed arrays nor curves, or any array or
  * record that is not what the file says.
  */
-export async function loaderBytes(input: ArrayBuffer, inflate: Inflater = platformInflater()): Promise<LoaderBytes | null> {
+export async function loaderBytes(
+  input: ArrayBuffer,
+  inflate: Inflater = platformInflater(),
+): Promise<LoaderBytes | null> {
   const b = new Uint8Array(input);
   const walked = walk(b);
   if (!walked) return null;
@@ -148,7 +151,13 @@ const enum Place {
 /** Records FBXLoader reads nothing from (checked against its parser: geoNode.* and the layer parsers), by where they sit. */
 const UNREAD: Partial<Record<Place, readonly string[]>> = {
   [Place.Object]: ['AnimationCurve'],
-  [Place.InGeometry]: ['Edges', 'LayerElementBinormal', 'LayerElementTangent', 'LayerElementSmoothing', 'LayerElementVisibility'],
+  [Place.InGeometry]: [
+    'Edges',
+    'LayerElementBinormal',
+    'LayerElementTangent',
+    'LayerElementSmoothing',
+    'LayerElementVisibility',
+  ],
   [Place.InNormals]: ['NormalsW'],
 };
 
@@ -191,15 +200,34 @@ function walk(b: Uint8Array): { nodes: NodeRecord[]; edits: Edit[]; contentEnd: 
       const type = b[q]!;
       q += 1;
       switch (type) {
-        case 0x43: case 0x42: case 0x5a: q += 1; break; // C B Z
-        case 0x59: q += 2; break; // Y
-        case 0x49: case 0x46: q += 4; break; // I F
-        case 0x44: case 0x4c: q += 8; break; // D L
-        case 0x53: case 0x52: // S R
+        case 0x43:
+        case 0x42:
+        case 0x5a:
+          q += 1;
+          break; // C B Z
+        case 0x59:
+          q += 2;
+          break; // Y
+        case 0x49:
+        case 0x46:
+          q += 4;
+          break; // I F
+        case 0x44:
+        case 0x4c:
+          q += 8;
+          break; // D L
+        case 0x53:
+        case 0x52: // S R
           if (q + 4 > propsEnd) return -1;
           q += 4 + dv.getUint32(q, true);
           break;
-        case 0x66: case 0x64: case 0x6c: case 0x69: case 0x62: case 0x63: { // f d l i b c
+        case 0x66:
+        case 0x64:
+        case 0x6c:
+        case 0x69:
+        case 0x62:
+        case 0x63: {
+          // f d l i b c
           if (q + 12 > propsEnd) return -1;
           const n = dv.getUint32(q, true);
           const encoding = dv.getUint32(q + 4, true);
@@ -221,10 +249,13 @@ function walk(b: Uint8Array): { nodes: NodeRecord[]; edits: Edit[]; contentEnd: 
     if (q !== propsEnd) return -1;
     nodes.push({ start: p, end, propsStart, propsEnd });
     const inner =
-      depth === 0 && named(nameAt, nameLength, 'Objects') ? Place.Object
-      : place === Place.Object && named(nameAt, nameLength, 'Geometry') ? Place.InGeometry
-      : place === Place.InGeometry && named(nameAt, nameLength, 'LayerElementNormal') ? Place.InNormals
-      : Place.Other;
+      depth === 0 && named(nameAt, nameLength, 'Objects')
+        ? Place.Object
+        : place === Place.Object && named(nameAt, nameLength, 'Geometry')
+          ? Place.InGeometry
+          : place === Place.InGeometry && named(nameAt, nameLength, 'LayerElementNormal')
+            ? Place.InNormals
+            : Place.Other;
     while (q < end) {
       const next = record(q, end, depth + 1, inner);
       if (next < 0) return -1;

@@ -4,7 +4,8 @@
 import type { FBXNode } from './fbx-tree.js';
 import type { PolygonMesh } from './subdivide.js';
 
-const numbers = (v: unknown): number[] => (ArrayBuffer.isView(v) ? Array.from(v as unknown as ArrayLike<number>, Number) : Array.isArray(v) ? v.map(Number) : []);
+const numbers = (v: unknown): number[] =>
+  ArrayBuffer.isView(v) ? Array.from(v as unknown as ArrayLike<number>, Number) : Array.isArray(v) ? v.map(Number) : [];
 
 /** The non-zero B-spline basis functions at `t` (Cox–de Boor), as weights for every control point. */
 function basis(knots: number[], degree: number, count: number, t: number): Float64Array {
@@ -37,10 +38,12 @@ function basis(knots: number[], degree: number, count: number, t: number): Float
 
 /** Parameters to sample: `step` per knot span across the surface's range, ends included. */
 function samples(knots: number[], degree: number, count: number, step: number): number[] {
-  const lo = knots[degree]!, hi = knots[count]!;
+  const lo = knots[degree]!,
+    hi = knots[count]!;
   const breaks = [...new Set(knots.slice(degree, count + 1))].filter((k) => k >= lo && k <= hi).sort((a, b) => a - b);
   const out: number[] = [];
-  for (let s = 0; s + 1 < breaks.length; s++) for (let k = 0; k < step; k++) out.push(breaks[s]! + ((breaks[s + 1]! - breaks[s]!) * k) / step);
+  for (let s = 0; s + 1 < breaks.length; s++)
+    for (let k = 0; k < step; k++) out.push(breaks[s]! + ((breaks[s + 1]! - breaks[s]!) * k) / step);
   out.push(hi);
   return out;
 }
@@ -60,7 +63,8 @@ export function tessellateNurbsSurface(g: FBXNode): PolygonMesh | null {
   const ku = numbers(field('KnotVectorU')?.props[0]);
   const kv = numbers(field('KnotVectorV')?.props[0]);
   if (!order0 || !order1 || !du || !dv || points.length < du * dv * 4) return null;
-  const pu = order0 - 1, pv = order1 - 1;
+  const pu = order0 - 1,
+    pv = order1 - 1;
   // A periodic direction repeats its first `degree` rows of control points past the end.
   const form = field('Form')?.props.map(String) ?? [];
   const nu = form[0] === 'Periodic' ? du + pu : du;
@@ -74,7 +78,10 @@ export function tessellateNurbsSurface(g: FBXNode): PolygonMesh | null {
     const bv = basis(kv, pv, nv, v);
     for (const u of us) {
       const bu = basis(ku, pu, nu, u);
-      let x = 0, y = 0, z = 0, w = 0;
+      let x = 0,
+        y = 0,
+        z = 0,
+        w = 0;
       for (let j = 0; j < nv; j++) {
         if (!bv[j]) continue;
         for (let i = 0; i < nu; i++) {

@@ -1,4 +1,15 @@
-import { FBXFormatError, child, inflateAll, properties, readFBXTree, sniffFormat, type FBXDocument, type FBXFormat, type FBXNode, type FBXValue } from './fbx-tree.js';
+import {
+  FBXFormatError,
+  child,
+  inflateAll,
+  properties,
+  readFBXTree,
+  sniffFormat,
+  type FBXDocument,
+  type FBXFormat,
+  type FBXNode,
+  type FBXValue,
+} from './fbx-tree.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
 
@@ -96,7 +107,13 @@ function objectName(v: FBXValue | undefined): string {
  */
 function damagedError(file: string, what: string, e: unknown): FBXLoadError {
   const why = e instanceof FBXFormatError ? e.message : String(e);
-  return new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: ${why}. Export it again, and make sure it was copied as a binary file, not as text.`, [], { cause: e });
+  return new FBXLoadError(
+    'FBX_DAMAGED',
+    file,
+    `the ${what} file is damaged: ${why}. Export it again, and make sure it was copied as a binary file, not as text.`,
+    [],
+    { cause: e },
+  );
 }
 
 /**
@@ -132,9 +149,14 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
       'this binary FBX file was saved as text: every byte above 0x7F was re-encoded as UTF-8, which destroys the data. Download or copy the original again in binary mode (for git, mark *.fbx as binary in .gitattributes).',
     );
   }
-  const advice = 're-export it as FBX 2011 or later, binary (FBX 7.x), from your modelling tool or the Autodesk FBX Converter.';
+  const advice =
+    're-export it as FBX 2011 or later, binary (FBX 7.x), from your modelling tool or the Autodesk FBX Converter.';
   if (kind.format === 'binary-be') {
-    throw new FBXLoadError('FBX_BIG_ENDIAN', file, `big-endian binary FBX ${kind.version}; FBXLoader reads little-endian binary FBX from version 6400 and ASCII FBX from 7000. To open it, ${advice}`);
+    throw new FBXLoadError(
+      'FBX_BIG_ENDIAN',
+      file,
+      `big-endian binary FBX ${kind.version}; FBXLoader reads little-endian binary FBX from version 6400 and ASCII FBX from 7000. To open it, ${advice}`,
+    );
   }
   const min = kind.format === 'ascii' ? FBXLOADER_MIN_ASCII : FBXLOADER_MIN_BINARY;
   if (kind.version < min) {
@@ -151,7 +173,11 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     throw damagedError(file, what, e);
   }
   if (!doc.nodes.some((n) => n.name === 'Objects' || n.name === 'FBXHeaderExtension' || n.name === 'GlobalSettings')) {
-    throw new FBXLoadError('FBX_DAMAGED', file, `the ${what} file is damaged: it holds no FBX header, settings or objects (it may be truncated). Export it again.`);
+    throw new FBXLoadError(
+      'FBX_DAMAGED',
+      file,
+      `the ${what} file is damaged: it holds no FBX header, settings or objects (it may be truncated). Export it again.`,
+    );
   }
   try {
     return readTree(bytes, doc, file, what);
@@ -171,12 +197,16 @@ function readTree(bytes: Uint8Array, doc: FBXDocument, file: string, what: strin
   // FBXLoader turns the whole scene when UpAxis is 2, and on a file with one top-level group
   // it does so by overwriting that group's own rotation. valo converts axes itself, so
   // FBXLoader is handed the file with UpAxis set to Y.
-  const upAxisEntry = child(doc.nodes.find((n) => n.name === 'GlobalSettings'), 'Properties70')?.children.find(
-    (p) => p.name === 'P' && p.props[0] === 'UpAxis' && num(p.props[4], 1) === 2,
-  );
+  const upAxisEntry = child(
+    doc.nodes.find((n) => n.name === 'GlobalSettings'),
+    'Properties70',
+  )?.children.find((p) => p.name === 'P' && p.props[0] === 'UpAxis' && num(p.props[4], 1) === 2);
   // A binary file needs only its four bytes changed: rewriting a large Z-up file whole took
   // longer than FBXLoader's own parse of it.
-  const patchAt = upAxisEntry && !repaired && doc.format === 'binary' && upAxisEntry.types?.[4] === 'I' ? upAxisEntry.at?.[4] : undefined;
+  const patchAt =
+    upAxisEntry && !repaired && doc.format === 'binary' && upAxisEntry.types?.[4] === 'I'
+      ? upAxisEntry.at?.[4]
+      : undefined;
   if (upAxisEntry) {
     upAxisEntry.props[4] = 1;
     if (upAxisEntry.types) upAxisEntry.types = upAxisEntry.types.slice(0, 4) + 'I' + upAxisEntry.types.slice(5);
@@ -246,7 +276,11 @@ function readInfo(doc: FBXDocument, file: string): FileInfo {
   const header = doc.nodes.find((n) => n.name === 'FBXHeaderExtension');
   const scene = child(header, 'SceneInfo');
   const sp = properties(scene);
-  const app = [str(sp.get('LastSaved|ApplicationVendor')?.[0]), str(sp.get('LastSaved|ApplicationName')?.[0]), str(sp.get('LastSaved|ApplicationVersion')?.[0])]
+  const app = [
+    str(sp.get('LastSaved|ApplicationVendor')?.[0]),
+    str(sp.get('LastSaved|ApplicationName')?.[0]),
+    str(sp.get('LastSaved|ApplicationVersion')?.[0]),
+  ]
     .filter(Boolean)
     .join(' ');
   const creator = str(child(header, 'Creator')?.props[0]) || str(doc.nodes.find((n) => n.name === 'Creator')?.props[0]);
@@ -326,26 +360,41 @@ function repair(doc: FBXDocument, file: string, d: Diagnostics): { changed: bool
   for (const [oid, o] of g.byId) {
     const kind = str(o.props[2]);
     if (o.name === 'Geometry' && kind === 'Mesh' && !liveParents(oid).some((p) => isClass(p.parent, 'Model'))) {
-      drop(oid, 'FBX_REPAIR_ORPHAN_GEOMETRY', 'removed a mesh geometry that no model uses (FBXLoader cannot place it).');
+      drop(
+        oid,
+        'FBX_REPAIR_ORPHAN_GEOMETRY',
+        'removed a mesh geometry that no model uses (FBXLoader cannot place it).',
+      );
     }
     if (o.name === 'AnimationCurve') {
       const first = liveParents(oid)[0];
       const curveNode = first && g.byId.get(first.parent);
-      const kept = curveNode?.name === 'AnimationCurveNode' && /S|R|T|DeformPercent/.test(objectName(curveNode.props[1]));
+      const kept =
+        curveNode?.name === 'AnimationCurveNode' && /S|R|T|DeformPercent/.test(objectName(curveNode.props[1]));
       const hasKeys = child(o, 'KeyTime') !== undefined && child(o, 'KeyValueFloat') !== undefined;
       if (!hasKeys) drop(oid, 'FBX_REPAIR_ANIMATION', 'removed an animation curve without keys.');
       else if (first && !kept && /X|Y|Z/.test(first.prop)) {
-        drop(oid, 'FBX_REPAIR_ANIMATION', `removed an animation curve of ${objectName(curveNode?.props[1]) || 'a non-transform property'} (light, material or custom property animation is not supported).`);
+        drop(
+          oid,
+          'FBX_REPAIR_ANIMATION',
+          `removed an animation curve of ${objectName(curveNode?.props[1]) || 'a non-transform property'} (light, material or custom property animation is not supported).`,
+        );
       }
     }
     if (o.name === 'Texture') {
-      if (!g.children.has(oid) && !g.parents.has(oid)) drop(oid, 'FBX_REPAIR_TEXTURE', 'removed a texture that nothing uses.');
+      if (!g.children.has(oid) && !g.parents.has(oid))
+        drop(oid, 'FBX_REPAIR_TEXTURE', 'removed a texture that nothing uses.');
       else if (!child(o, 'FileName')) {
         const rel = child(o, 'RelativeFilename');
         if (rel && typeof rel.props[0] === 'string') {
           o.children.push({ name: 'FileName', props: [rel.props[0]], children: [] });
           changed = true;
-          d.warn('FBX_REPAIR_TEXTURE', file, 'texture had no FileName; used its RelativeFilename.', objectName(o.props[1]));
+          d.warn(
+            'FBX_REPAIR_TEXTURE',
+            file,
+            'texture had no FileName; used its RelativeFilename.',
+            objectName(o.props[1]),
+          );
         } else drop(oid, 'FBX_REPAIR_TEXTURE', 'removed a texture with no file name.');
       } else if (!g.children.has(oid)) {
         // FBXLoader looks up the texture's children (its image) unconditionally.
@@ -379,14 +428,24 @@ function repair(doc: FBXDocument, file: string, d: Diagnostics): { changed: bool
           ref.props[0] = 'Direct';
           ref.types = 'S';
           changed = true;
-          d.warn('FBX_REPAIR_LAYER', file, `${layer.name} says IndexToDirect but has no ${index}; read it as Direct.`, objectName(o.props[1]));
+          d.warn(
+            'FBX_REPAIR_LAYER',
+            file,
+            `${layer.name} says IndexToDirect but has no ${index}; read it as Direct.`,
+            objectName(o.props[1]),
+          );
         }
       }
       const before = o.children.length;
       o.children = o.children.filter((c) => !(c.name in required) || child(c, required[c.name]!) !== undefined);
       if (o.children.length !== before) {
         changed = true;
-        d.warn('FBX_REPAIR_LAYER', file, `removed ${before - o.children.length} layer element(s) without data.`, objectName(o.props[1]));
+        d.warn(
+          'FBX_REPAIR_LAYER',
+          file,
+          `removed ${before - o.children.length} layer element(s) without data.`,
+          objectName(o.props[1]),
+        );
       }
     }
   }
@@ -397,12 +456,18 @@ function repair(doc: FBXDocument, file: string, d: Diagnostics): { changed: bool
       if (removeObjects.has(id(c.props[1])) || removeObjects.has(id(c.props[2]))) removeConnections.add(c);
     }
   }
-  if (g.connections && removeConnections.size) g.connections.children = g.connections.children.filter((c) => !removeConnections.has(c));
+  if (g.connections && removeConnections.size)
+    g.connections.children = g.connections.children.filter((c) => !removeConnections.has(c));
 
   // Property types FBXLoader does not know; only matters if we rewrite anyway, but a
   // file holding them cannot be parsed as it is.
   const unknownTypes = fixPropertyTypes(doc.nodes);
-  if (unknownTypes) d.info('FBX_REPAIR_TYPES', file, `rewrote ${unknownTypes} value(s) of byte-sized types that FBXLoader cannot read.`);
+  if (unknownTypes)
+    d.info(
+      'FBX_REPAIR_TYPES',
+      file,
+      `rewrote ${unknownTypes} value(s) of byte-sized types that FBXLoader cannot read.`,
+    );
   return { changed: changed || removeObjects.size > 0 || removeConnections.size > 0 || unknownTypes > 0, graph: g };
 }
 
@@ -427,7 +492,9 @@ function readGeometries(g: Graph | null): GeometryInfo[] {
   for (const [oid, o] of g.byId) {
     if (o.name !== 'Geometry' || str(o.props[2]) !== 'Mesh') continue;
     const mapping = (layer: FBXNode | undefined) =>
-      layer ? `${str(child(layer, 'MappingInformationType')?.props[0]) || '?'}/${str(child(layer, 'ReferenceInformationType')?.props[0]) || '?'}` : null;
+      layer
+        ? `${str(child(layer, 'MappingInformationType')?.props[0]) || '?'}/${str(child(layer, 'ReferenceInformationType')?.props[0]) || '?'}`
+        : null;
     const materials = child(child(o, 'LayerElementMaterial'), 'Materials')?.props[0];
     let maxIndex = -1;
     let minIndex = 0;
@@ -440,7 +507,9 @@ function readGeometries(g: Graph | null): GeometryInfo[] {
       }
     }
     const model = (g.parents.get(oid) ?? []).map((p) => p.parent).find((p) => g.byId.get(p)?.name === 'Model');
-    const modelMaterials = model ? (g.children.get(model) ?? []).filter((c) => g.byId.get(c)?.name === 'Material').length : null;
+    const modelMaterials = model
+      ? (g.children.get(model) ?? []).filter((c) => g.byId.get(c)?.name === 'Material').length
+      : null;
     out.push({
       id: oid,
       name: objectName(g.byId.get(model ?? '')?.props[1]) || objectName(o.props[1]),

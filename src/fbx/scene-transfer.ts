@@ -25,7 +25,15 @@ export interface PackedNode {
   scale: number[];
   visible: boolean;
   mesh?: number;
-  light?: { kind: Light['kind']; color: RGB; intensity: number; direction?: [number, number, number]; attenuation?: [number, number, number]; innerAngle?: number; outerAngle?: number };
+  light?: {
+    kind: Light['kind'];
+    color: RGB;
+    intensity: number;
+    direction?: [number, number, number];
+    attenuation?: [number, number, number];
+    innerAngle?: number;
+    outerAngle?: number;
+  };
   camera?: CameraOptions;
 }
 
@@ -74,7 +82,14 @@ export function packScene(roots: Node[]): { packed: PackedScene; transfer: Trans
   const texture = (t: TextureSource): number => {
     let i = textureIndex.get(t);
     if (i === undefined) {
-      i = packed.textures.push({ name: t.name, image: t.image, colorSpace: t.colorSpace, wrapS: t.wrapS, wrapT: t.wrapT }) - 1;
+      i =
+        packed.textures.push({
+          name: t.name,
+          image: t.image,
+          colorSpace: t.colorSpace,
+          wrapS: t.wrapS,
+          wrapT: t.wrapT,
+        }) - 1;
       textureIndex.set(t, i);
       const img = t.image as ImageSource & { data?: Uint8Array | Uint8ClampedArray };
       if (typeof ImageBitmap !== 'undefined' && t.image instanceof ImageBitmap) transfer.add(t.image);
@@ -86,11 +101,20 @@ export function packScene(roots: Node[]): { packed: PackedScene; transfer: Trans
     let i = materialIndex.get(m);
     if (i === undefined) {
       const maps: PackedMaterial['maps'] = {};
-      for (const [slot, t] of Object.entries(m.maps) as [keyof MaterialMaps, TextureSource | undefined][]) if (t) maps[slot] = texture(t);
-      i = packed.materials.push({
-        name: m.name, ambient: m.ambient, diffuse: m.diffuse, specular: m.specular, emissive: m.emissive,
-        shininess: m.shininess, opacity: m.opacity, doubleSided: m.doubleSided, maps,
-      }) - 1;
+      for (const [slot, t] of Object.entries(m.maps) as [keyof MaterialMaps, TextureSource | undefined][])
+        if (t) maps[slot] = texture(t);
+      i =
+        packed.materials.push({
+          name: m.name,
+          ambient: m.ambient,
+          diffuse: m.diffuse,
+          specular: m.specular,
+          emissive: m.emissive,
+          shininess: m.shininess,
+          opacity: m.opacity,
+          doubleSided: m.doubleSided,
+          maps,
+        }) - 1;
       materialIndex.set(m, i);
     }
     return i;
@@ -99,16 +123,38 @@ export function packScene(roots: Node[]): { packed: PackedScene; transfer: Trans
     const index = packed.nodes.length;
     nodeIndex.set(n, index);
     const p: PackedNode = {
-      name: n.name, parent, matrix: n.matrix ? Array.from(n.matrix) : null,
-      position: Array.from(n.position), rotation: Array.from(n.rotation), scale: Array.from(n.scale), visible: n.visible,
+      name: n.name,
+      parent,
+      matrix: n.matrix ? Array.from(n.matrix) : null,
+      position: Array.from(n.position),
+      rotation: Array.from(n.rotation),
+      scale: Array.from(n.scale),
+      visible: n.visible,
     };
     if (n.light) {
       const l = n.light as Light & Partial<SpotLight>;
-      p.light = { kind: l.kind, color: l.color, intensity: l.intensity, ...(l.direction ? { direction: l.direction } : {}), ...(l.attenuation ? { attenuation: l.attenuation } : {}), ...(l.innerAngle !== undefined ? { innerAngle: l.innerAngle, outerAngle: l.outerAngle! } : {}) };
+      p.light = {
+        kind: l.kind,
+        color: l.color,
+        intensity: l.intensity,
+        ...(l.direction ? { direction: l.direction } : {}),
+        ...(l.attenuation ? { attenuation: l.attenuation } : {}),
+        ...(l.innerAngle !== undefined ? { innerAngle: l.innerAngle, outerAngle: l.outerAngle! } : {}),
+      };
     }
     if (n.camera) {
       const c = n.camera;
-      p.camera = { projection: c.projection, fov: c.fov, near: c.near, far: c.far, aspect: c.aspect, orthoHeight: c.orthoHeight, position: [...c.position] as [number, number, number], target: [...c.target] as [number, number, number], up: [...c.up] as [number, number, number] };
+      p.camera = {
+        projection: c.projection,
+        fov: c.fov,
+        near: c.near,
+        far: c.far,
+        aspect: c.aspect,
+        orthoHeight: c.orthoHeight,
+        position: [...c.position] as [number, number, number],
+        target: [...c.target] as [number, number, number],
+        up: [...c.up] as [number, number, number],
+      };
     }
     packed.nodes.push(p);
     for (const c of n.children) visit(c, index);
@@ -132,13 +178,26 @@ export function packScene(roots: Node[]): { packed: PackedScene; transfer: Trans
         transfer.add(vertices);
         transfer.add(g.indices.buffer as ArrayBuffer);
       }
-      mi = packed.meshes.push({
-        name: m.name, vertices, layout: g.layout, indices: g.indices,
-        bounds: { min: Array.from(g.bounds.min), max: Array.from(g.bounds.max) },
-        submeshes: m.submeshes, materials: m.materials.map(material),
-        ...(m.skin ? { skin: { bones: m.skin.bones.map((b) => nodeIndex.get(b) ?? i), inverseBindMatrices: m.skin.inverseBindMatrices, bindMatrix: m.skin.bindMatrix } } : {}),
-        ...(m.morphTargets ? { morphTargets: m.morphTargets } : {}),
-      }) - 1;
+      mi =
+        packed.meshes.push({
+          name: m.name,
+          vertices,
+          layout: g.layout,
+          indices: g.indices,
+          bounds: { min: Array.from(g.bounds.min), max: Array.from(g.bounds.max) },
+          submeshes: m.submeshes,
+          materials: m.materials.map(material),
+          ...(m.skin
+            ? {
+                skin: {
+                  bones: m.skin.bones.map((b) => nodeIndex.get(b) ?? i),
+                  inverseBindMatrices: m.skin.inverseBindMatrices,
+                  bindMatrix: m.skin.bindMatrix,
+                },
+              }
+            : {}),
+          ...(m.morphTargets ? { morphTargets: m.morphTargets } : {}),
+        }) - 1;
       meshIndex.set(m, mi);
     }
     packed.nodes[i]!.mesh = mi;
@@ -147,7 +206,9 @@ export function packScene(roots: Node[]): { packed: PackedScene; transfer: Trans
 }
 
 export function unpackScene(p: PackedScene): Node[] {
-  const textures = p.textures.map((t) => new TextureSource(t.image, { name: t.name, colorSpace: t.colorSpace, wrapS: t.wrapS, wrapT: t.wrapT }));
+  const textures = p.textures.map(
+    (t) => new TextureSource(t.image, { name: t.name, colorSpace: t.colorSpace, wrapS: t.wrapS, wrapT: t.wrapT }),
+  );
   const materials = p.materials.map((m) => {
     const maps: MaterialMaps = {};
     for (const [slot, i] of Object.entries(m.maps) as [keyof MaterialMaps, number][]) maps[slot] = textures[i]!;
@@ -155,7 +216,12 @@ export function unpackScene(p: PackedScene): Node[] {
   });
   const geometries = new Map<ArrayBuffer, Geometry>();
   const nodes = p.nodes.map((n) => {
-    const node = new Node({ name: n.name, position: n.position as [number, number, number], rotation: n.rotation as [number, number, number, number], scale: n.scale as [number, number, number] });
+    const node = new Node({
+      name: n.name,
+      position: n.position as [number, number, number],
+      rotation: n.rotation as [number, number, number, number],
+      scale: n.scale as [number, number, number],
+    });
     node.matrix = n.matrix ? (Float32Array.from(n.matrix) as unknown as Node['matrix']) : null;
     node.visible = n.visible;
     if (n.light) node.light = makeLight(n.light);
@@ -165,12 +231,25 @@ export function unpackScene(p: PackedScene): Node[] {
   const meshes = p.meshes.map((m) => {
     let g = geometries.get(m.vertices);
     if (!g) {
-      const bounds: Bounds = { min: Float32Array.from(m.bounds.min) as Bounds['min'], max: Float32Array.from(m.bounds.max) as Bounds['max'] };
+      const bounds: Bounds = {
+        min: Float32Array.from(m.bounds.min) as Bounds['min'],
+        max: Float32Array.from(m.bounds.max) as Bounds['max'],
+      };
       g = new Geometry({ vertices: m.vertices, layout: m.layout, indices: m.indices, bounds });
       geometries.set(m.vertices, g);
     }
-    const mesh = new Mesh(g, m.materials.map((i) => materials[i]!), m.submeshes, m.name);
-    if (m.skin) mesh.skin = { bones: m.skin.bones.map((i) => nodes[i]!), inverseBindMatrices: m.skin.inverseBindMatrices, bindMatrix: m.skin.bindMatrix };
+    const mesh = new Mesh(
+      g,
+      m.materials.map((i) => materials[i]!),
+      m.submeshes,
+      m.name,
+    );
+    if (m.skin)
+      mesh.skin = {
+        bones: m.skin.bones.map((i) => nodes[i]!),
+        inverseBindMatrices: m.skin.inverseBindMatrices,
+        bindMatrix: m.skin.bindMatrix,
+      };
     if (m.morphTargets) mesh.morphTargets = m.morphTargets;
     return mesh;
   });
@@ -186,9 +265,13 @@ export function unpackScene(p: PackedScene): Node[] {
 
 function makeLight(l: NonNullable<PackedNode['light']>): Light {
   switch (l.kind) {
-    case 'ambient': return new AmbientLight(l);
-    case 'directional': return new DirectionalLight(l);
-    case 'point': return new PointLight(l);
-    default: return new SpotLight(l);
+    case 'ambient':
+      return new AmbientLight(l);
+    case 'directional':
+      return new DirectionalLight(l);
+    case 'point':
+      return new PointLight(l);
+    default:
+      return new SpotLight(l);
   }
 }

@@ -28,7 +28,11 @@ const key = (v: unknown) => String(Number(v));
 
 function matrixOf(n: FBXNode | undefined): mat4 | null {
   const a = n?.props[0] ?? child(n, 'a')?.props[0];
-  const values = ArrayBuffer.isView(a) ? Array.from(a as unknown as ArrayLike<number>, Number) : Array.isArray(a) ? a.map(Number) : [];
+  const values = ArrayBuffer.isView(a)
+    ? Array.from(a as unknown as ArrayLike<number>, Number)
+    : Array.isArray(a)
+      ? a.map(Number)
+      : [];
   return values.length === 16 && values.every(Number.isFinite) ? (mat4.clone(values as unknown as mat4) as mat4) : null;
 }
 
@@ -71,7 +75,12 @@ export function skinDeformers(doc: FBXDocument): Map<string, SkinDeformer> {
  * The geometry in its stored pose, in the space of the node that draws it (world matrix
  * `meshWorld`), or null when it has no skin attributes or nothing moves.
  */
-export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWorlds: (mat4 | undefined)[], meshWorld: mat4): Geometry | null {
+export function poseSkinnedGeometry(
+  g: Geometry,
+  deformer: SkinDeformer,
+  boneWorlds: (mat4 | undefined)[],
+  meshWorld: mat4,
+): Geometry | null {
   const find = (name: string) => g.layout.attributes.find((a) => a.name === name);
   const [pos, nrm, idx, wgt] = [find('aPosition'), find('aNormal'), find('aSkinIndex'), find('aSkinWeight')];
   const toLocal = mat4.invert(mat4.create(), meshWorld);
@@ -85,7 +94,9 @@ export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWor
   const vertices = g.vertices.slice(0);
   const view = new DataView(vertices);
   const stride = g.layout.stride;
-  const m = mat4.create(), n = mat3.create(), v = vec3.create();
+  const m = mat4.create(),
+    n = mat3.create(),
+    v = vec3.create();
   const identity = mat4.create();
   let moved = false;
   // Neighbouring vertices mostly have the same bones and weights (85% of Samba Dancing's
@@ -96,11 +107,21 @@ export function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWor
   let lastNormal = false;
   /** The vertex at byte `o` through m, and its normal through n. */
   const posVertex = (o: number, withNormal: boolean) => {
-    vec3.set(v, view.getFloat32(o + pos.offset, true), view.getFloat32(o + pos.offset + 4, true), view.getFloat32(o + pos.offset + 8, true));
+    vec3.set(
+      v,
+      view.getFloat32(o + pos.offset, true),
+      view.getFloat32(o + pos.offset + 4, true),
+      view.getFloat32(o + pos.offset + 8, true),
+    );
     vec3.transformMat4(v, v, m);
     for (let c = 0; c < 3; c++) view.setFloat32(o + pos.offset + c * 4, v[c]!, true);
     if (withNormal && nrm) {
-      vec3.set(v, view.getFloat32(o + nrm.offset, true), view.getFloat32(o + nrm.offset + 4, true), view.getFloat32(o + nrm.offset + 8, true));
+      vec3.set(
+        v,
+        view.getFloat32(o + nrm.offset, true),
+        view.getFloat32(o + nrm.offset + 4, true),
+        view.getFloat32(o + nrm.offset + 8, true),
+      );
       vec3.normalize(v, vec3.transformMat3(v, v, n));
       for (let c = 0; c < 3; c++) view.setFloat32(o + nrm.offset + c * 4, v[c]!, true);
     }
@@ -157,7 +178,11 @@ function dualQuaternion(m: mat4): number[] {
   const t = mat4.getTranslation(vec3.create(), m);
   const d = quat.multiply(quat.create(), quat.fromValues(t[0]!, t[1]!, t[2]!, 0), r);
   // What the rotation leaves of the linear part: scale (and any shear), in geometry space.
-  const rest = mat3.multiply(mat3.create(), mat3.fromQuat(mat3.create(), quat.invert(quat.create(), r)), mat3.fromMat4(mat3.create(), m));
+  const rest = mat3.multiply(
+    mat3.create(),
+    mat3.fromQuat(mat3.create(), quat.invert(quat.create(), r)),
+    mat3.fromMat4(mat3.create(), m),
+  );
   return [r[0]!, r[1]!, r[2]!, r[3]!, d[0]! / 2, d[1]! / 2, d[2]! / 2, d[3]! / 2, ...rest];
 }
 
@@ -167,6 +192,27 @@ function fromDualQuaternion(b: number[], total: number): mat4 {
   const r = quat.fromValues(b[0]! / len, b[1]! / len, b[2]! / len, b[3]! / len);
   const d = quat.fromValues(b[4]! / len, b[5]! / len, b[6]! / len, b[7]! / len);
   const t = quat.multiply(quat.create(), d, quat.conjugate(quat.create(), r));
-  const rs = mat3.multiply(mat3.create(), mat3.fromQuat(mat3.create(), r), b.slice(8, 17).map((x) => x / total) as unknown as mat3);
-  return mat4.fromValues(rs[0]!, rs[1]!, rs[2]!, 0, rs[3]!, rs[4]!, rs[5]!, 0, rs[6]!, rs[7]!, rs[8]!, 0, 2 * t[0]!, 2 * t[1]!, 2 * t[2]!, 1);
+  const rs = mat3.multiply(
+    mat3.create(),
+    mat3.fromQuat(mat3.create(), r),
+    b.slice(8, 17).map((x) => x / total) as unknown as mat3,
+  );
+  return mat4.fromValues(
+    rs[0]!,
+    rs[1]!,
+    rs[2]!,
+    0,
+    rs[3]!,
+    rs[4]!,
+    rs[5]!,
+    0,
+    rs[6]!,
+    rs[7]!,
+    rs[8]!,
+    0,
+    2 * t[0]!,
+    2 * t[1]!,
+    2 * t[2]!,
+    1,
+  );
 }

@@ -52,7 +52,8 @@ export function subdivisionSettings(geometry: FBXNode): SubdivisionSettings | nu
   return { levels: Math.min(levels, 4), sharpCorners: rule !== 2 };
 }
 
-const numbers = (v: unknown): number[] => (ArrayBuffer.isView(v) ? Array.from(v as unknown as ArrayLike<number>, Number) : Array.isArray(v) ? v.map(Number) : []);
+const numbers = (v: unknown): number[] =>
+  ArrayBuffer.isView(v) ? Array.from(v as unknown as ArrayLike<number>, Number) : Array.isArray(v) ? v.map(Number) : [];
 
 /** The control cage of a Geometry node: vertices, polygons, per-corner UVs and per-face materials. */
 export function readPolygonMesh(geometry: FBXNode): PolygonMesh | null {
@@ -90,15 +91,17 @@ export function readPolygonMesh(geometry: FBXNode): PolygonMesh | null {
       }
     } else if (/ByVertice|ByControlPoint/i.test(mapping)) {
       uvs = [];
-      for (const f of faces) for (const v of f) {
-        const k = /IndexToDirect/i.test(reference) ? (uvIndex[v] ?? 0) : v;
-        uvs.push([data[k * 2] ?? 0, data[k * 2 + 1] ?? 0]);
-      }
+      for (const f of faces)
+        for (const v of f) {
+          const k = /IndexToDirect/i.test(reference) ? (uvIndex[v] ?? 0) : v;
+          uvs.push([data[k * 2] ?? 0, data[k * 2 + 1] ?? 0]);
+        }
     }
   }
   const materialLayer = geometry.children.find((c) => c.name === 'LayerElementMaterial');
   const materialData = numbers(materialLayer && get('Materials', materialLayer)?.props[0]);
-  const byPolygon = materialLayer && /ByPolygon$/i.test(String(get('MappingInformationType', materialLayer)?.props[0] ?? ''));
+  const byPolygon =
+    materialLayer && /ByPolygon$/i.test(String(get('MappingInformationType', materialLayer)?.props[0] ?? ''));
   const materials = faces.map((_, f) => (byPolygon ? (materialData[f] ?? 0) : (materialData[0] ?? 0)));
   // Creases: FBX stores Maya's sharpness divided by 10, per edge of the Edges list (each a
   // polygon-vertex index where the edge starts) and per control vertex.
@@ -116,7 +119,9 @@ export function readPolygonMesh(geometry: FBXNode): PolygonMesh | null {
     });
   }
   const vertexLayer = geometry.children.find((c) => c.name === 'LayerElementVertexCrease');
-  const vertexSharpness = vertexLayer ? numbers(get('VertexCrease', vertexLayer)?.props[0]).map((v) => v * 10) : undefined;
+  const vertexSharpness = vertexLayer
+    ? numbers(get('VertexCrease', vertexLayer)?.props[0]).map((v) => v * 10)
+    : undefined;
   return {
     positions,
     faces,
@@ -143,7 +148,8 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
   const edges = new Map<string, { a: number; b: number; faces: number[] }>();
   m.faces.forEach((f, fi) => {
     for (let k = 0; k < f.length; k++) {
-      const a = f[k]!, b = f[(k + 1) % f.length]!;
+      const a = f[k]!,
+        b = f[(k + 1) % f.length]!;
       const key = edgeKey(a, b);
       const e = edges.get(key) ?? edges.set(key, { a: Math.min(a, b), b: Math.max(a, b), faces: [] }).get(key)!;
       e.faces.push(fi);
@@ -192,7 +198,8 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
       continue;
     }
     const sharpKeys = keys.filter((k) => sharpness(k) > 0);
-    const rule = (count: number, corner: boolean) => (corner || count > 2 ? 'corner' : count === 2 ? 'crease' : 'smooth');
+    const rule = (count: number, corner: boolean) =>
+      corner || count > 2 ? 'corner' : count === 2 ? 'crease' : 'smooth';
     const point = (r: string) => (r === 'corner' ? V : r === 'crease' ? creasePoint(sharpKeys) : smoothPoint());
     const parent = rule(sharpKeys.length, vsharp(v) > 0);
     const child = rule(keys.filter((k) => sharpness(k) > 1).length, vsharp(v) > 1);
@@ -202,7 +209,14 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
     }
     // The rule changes at this level: blend by the fractional sharpness that is running out.
     const finite = sharpKeys.map(sharpness).filter((x) => Number.isFinite(x));
-    const w = Math.min(1, vsharp(v) > 0 && vsharp(v) <= 1 ? vsharp(v) : finite.length ? finite.reduce((a, b) => a + b, 0) / finite.length : 1);
+    const w = Math.min(
+      1,
+      vsharp(v) > 0 && vsharp(v) <= 1
+        ? vsharp(v)
+        : finite.length
+          ? finite.reduce((a, b) => a + b, 0) / finite.length
+          : 1,
+    );
     add(lerp(point(child === 'crease' && sharpKeys.length !== 2 ? 'smooth' : child), point(parent), w));
   }
   const edgeIndex = new Map<string, number>();
@@ -223,12 +237,25 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
     const fuv = m.uvs?.slice(corner, corner + f.length);
     const center = fuv ? mean(fuv.map((u) => [u[0]!, u[1]!, 0])) : null;
     for (let k = 0; k < f.length; k++) {
-      const prev = (k + f.length - 1) % f.length, next = (k + 1) % f.length;
-      faces.push([edgeIndex.get(edgeKey(f[prev]!, f[k]!))!, f[k]!, edgeIndex.get(edgeKey(f[k]!, f[next]!))!, faceIndex[fi]!]);
+      const prev = (k + f.length - 1) % f.length,
+        next = (k + 1) % f.length;
+      faces.push([
+        edgeIndex.get(edgeKey(f[prev]!, f[k]!))!,
+        f[k]!,
+        edgeIndex.get(edgeKey(f[k]!, f[next]!))!,
+        faceIndex[fi]!,
+      ]);
       materials.push(m.materials[fi] ?? 0);
       if (fuv && center) {
-        const u = fuv[k]!, un = fuv[next]!, up = fuv[prev]!;
-        uvs.push([(u[0]! + up[0]!) / 2, (u[1]! + up[1]!) / 2], u, [(u[0]! + un[0]!) / 2, (u[1]! + un[1]!) / 2], [center[0]!, center[1]!]);
+        const u = fuv[k]!,
+          un = fuv[next]!,
+          up = fuv[prev]!;
+        uvs.push(
+          [(u[0]! + up[0]!) / 2, (u[1]! + up[1]!) / 2],
+          u,
+          [(u[0]! + un[0]!) / 2, (u[1]! + un[1]!) / 2],
+          [center[0]!, center[1]!],
+        );
       }
     }
     corner += f.length;
@@ -242,7 +269,9 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
     childEdges.set(edgeKey(e.a, mid), s);
     childEdges.set(edgeKey(mid, e.b), s);
   }
-  const childVertices = m.vertexSharpness ? Array.from({ length: out.length / 3 }, (_, i) => Math.max(0, (m.vertexSharpness![i] ?? 0) - 1)) : undefined;
+  const childVertices = m.vertexSharpness
+    ? Array.from({ length: out.length / 3 }, (_, i) => Math.max(0, (m.vertexSharpness![i] ?? 0) - 1))
+    : undefined;
   return {
     positions: out,
     faces,
@@ -266,15 +295,21 @@ export function subdivide(m: PolygonMesh, s: SubdivisionSettings): PolygonMesh {
  * subdivided quad [edge, vertex, edge, face] then splits along its vertex–face diagonal,
  * as Blender draws it, where Maya splits it edge to edge.
  */
-export function triangulate(m: PolygonMesh, quadFrom: 0 | 1 = 0): { position: Float32Array; normal: Float32Array; uv?: Float32Array; materials: number[] } {
+export function triangulate(
+  m: PolygonMesh,
+  quadFrom: 0 | 1 = 0,
+): { position: Float32Array; normal: Float32Array; uv?: Float32Array; materials: number[] } {
   const vcount = m.positions.length / 3;
   const normals = new Float64Array(vcount * 3);
   const P = m.positions;
   for (const f of m.faces) {
     // Newell's normal, area-weighted, for any polygon.
-    let nx = 0, ny = 0, nz = 0;
+    let nx = 0,
+      ny = 0,
+      nz = 0;
     for (let k = 0; k < f.length; k++) {
-      const a = f[k]! * 3, b = f[(k + 1) % f.length]! * 3;
+      const a = f[k]! * 3,
+        b = f[(k + 1) % f.length]! * 3;
       nx += (P[a + 1]! - P[b + 1]!) * (P[a + 2]! + P[b + 2]!);
       ny += (P[a + 2]! - P[b + 2]!) * (P[a]! + P[b]!);
       nz += (P[a]! - P[b]!) * (P[a + 1]! + P[b + 1]!);
@@ -285,7 +320,10 @@ export function triangulate(m: PolygonMesh, quadFrom: 0 | 1 = 0): { position: Fl
       normals[v * 3 + 2]! += nz;
     }
   }
-  const pos: number[] = [], nrm: number[] = [], uv: number[] = [], materials: number[] = [];
+  const pos: number[] = [],
+    nrm: number[] = [],
+    uv: number[] = [],
+    materials: number[] = [];
   let corner = 0;
   m.faces.forEach((f, fi) => {
     const first = f.length === 4 ? quadFrom : 0;
@@ -302,5 +340,10 @@ export function triangulate(m: PolygonMesh, quadFrom: 0 | 1 = 0): { position: Fl
     }
     corner += f.length;
   });
-  return { position: Float32Array.from(pos), normal: Float32Array.from(nrm), ...(m.uvs ? { uv: Float32Array.from(uv) } : {}), materials };
+  return {
+    position: Float32Array.from(pos),
+    normal: Float32Array.from(nrm),
+    ...(m.uvs ? { uv: Float32Array.from(uv) } : {}),
+    materials,
+  };
 }

@@ -36,7 +36,8 @@ export function missingTexture(): RawImage {
   const size = 64;
   const data = new Uint8Array(size * size * 4);
   for (let y = 0; y < size; y++)
-    for (let x = 0; x < size; x++) data.set(((x >> 3) + (y >> 3)) % 2 ? [255, 0, 220, 255] : [40, 40, 40, 255], (y * size + x) * 4);
+    for (let x = 0; x < size; x++)
+      data.set(((x >> 3) + (y >> 3)) % 2 ? [255, 0, 220, 255] : [40, 40, 40, 255], (y * size + x) * 4);
   return { width: size, height: size, data };
 }
 
@@ -46,7 +47,9 @@ function dataUrlBytes(url: string): Uint8Array | null {
   const m = /^data:[^,]*?(;base64)?,(.*)$/s.exec(url);
   if (!m) return null;
   try {
-    return m[1] ? Uint8Array.from(atob(m[2]!), (c) => c.charCodeAt(0)) : new TextEncoder().encode(decodeURIComponent(m[2]!));
+    return m[1]
+      ? Uint8Array.from(atob(m[2]!), (c) => c.charCodeAt(0))
+      : new TextEncoder().encode(decodeURIComponent(m[2]!));
   } catch {
     return null;
   }
@@ -58,7 +61,12 @@ function dataUrlBytes(url: string): Uint8Array | null {
  * finds `textures/wood.png`); then relative URLs on the page's own origin (never another
  * origin, never file:). What is not found becomes a checker, and the report lists the paths tried.
  */
-export async function resolveTextures(requests: TextureRequest[], r: TextureResolver, file: string, d: Diagnostics): Promise<TextureReport[]> {
+export async function resolveTextures(
+  requests: TextureRequest[],
+  r: TextureResolver,
+  file: string,
+  d: Diagnostics,
+): Promise<TextureReport[]> {
   const cache = new Map<string, { source: TextureSource | null; report: TextureReport }>();
   const reports: TextureReport[] = [];
   for (const req of requests) {
@@ -95,7 +103,11 @@ async function resolveOne(
   if (embeddedUrl) {
     tried.push('embedded');
     const blob = r.blobs.get(req.url);
-    bytes = blob ? new Uint8Array(await blob.arrayBuffer()) : req.url.startsWith('data:') ? dataUrlBytes(req.url) : null;
+    bytes = blob
+      ? new Uint8Array(await blob.arrayBuffer())
+      : req.url.startsWith('data:')
+        ? dataUrlBytes(req.url)
+        : null;
     if (bytes) status = 'embedded';
   } else {
     const base = baseName(req.url).toLowerCase();
@@ -160,10 +172,24 @@ async function resolveOne(
     }
   }
   if (status === 'missing') {
-    if (!bytes) d.warn('FBX_TEXTURE_MISSING', file, `texture not found; tried ${tried.join(', ')}. Drop the image files together with the model, or zip them together.`, name);
-    return { source: new TextureSource(missingTexture(), { name, colorSpace: 'srgb', wrapS: 'repeat', wrapT: 'repeat' }), report: { name, status, tried } };
+    if (!bytes)
+      d.warn(
+        'FBX_TEXTURE_MISSING',
+        file,
+        `texture not found; tried ${tried.join(', ')}. Drop the image files together with the model, or zip them together.`,
+        name,
+      );
+    return {
+      source: new TextureSource(missingTexture(), { name, colorSpace: 'srgb', wrapS: 'repeat', wrapT: 'repeat' }),
+      report: { name, status, tried },
+    };
   }
-  d.info(status === 'embedded' ? 'FBX_TEXTURE_EMBEDDED' : 'FBX_TEXTURE_RESOLVED', file, status === 'embedded' ? 'embedded in the file.' : `found at ${from}.`, name);
+  d.info(
+    status === 'embedded' ? 'FBX_TEXTURE_EMBEDDED' : 'FBX_TEXTURE_RESOLVED',
+    file,
+    status === 'embedded' ? 'embedded in the file.' : `found at ${from}.`,
+    name,
+  );
   // Without a decoder (Node), the map is known but carries a placeholder image.
   const source = new TextureSource(image ?? missingTexture(), { name, colorSpace, wrapS: req.wrapS, wrapT: req.wrapT });
   return { source, report: { name, status, ...(from ? { from } : {}), tried } };

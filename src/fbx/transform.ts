@@ -54,7 +54,8 @@ export function eulerMatrix(deg: readonly number[], order = 'ZYX'): mat4 {
   return m;
 }
 
-const translation = (v?: readonly number[]) => mat4.fromTranslation(mat4.create(), (v ?? [0, 0, 0]) as [number, number, number]);
+const translation = (v?: readonly number[]) =>
+  mat4.fromTranslation(mat4.create(), (v ?? [0, 0, 0]) as [number, number, number]);
 
 /** The rotation part of a matrix: its columns normalised (no scale, no shear sign handling). */
 function rotationOf(m: mat4): mat4 {
@@ -70,7 +71,11 @@ function rotationOf(m: mat4): mat4 {
  * The model's local matrix, given its parent's Lcl Scaling and world matrix (none and
  * identity for a root), such that parentWorld · local is the model's world matrix.
  */
-export function fbxLocalMatrix(t: FBXTransformData, parentScaling: readonly number[] = [1, 1, 1], parentWorld: mat4 = mat4.create()): mat4 {
+export function fbxLocalMatrix(
+  t: FBXTransformData,
+  parentScaling: readonly number[] = [1, 1, 1],
+  parentWorld: mat4 = mat4.create(),
+): mat4 {
   const pre = eulerMatrix(t.preRotation ?? [0, 0, 0], 'ZYX');
   const rot = eulerMatrix(t.rotation ?? [0, 0, 0], t.eulerOrder ?? 'ZYX');
   const post = mat4.invert(mat4.create(), eulerMatrix(t.postRotation ?? [0, 0, 0], 'ZYX'))!;
@@ -89,7 +94,11 @@ export function fbxLocalMatrix(t: FBXTransformData, parentScaling: readonly numb
   const inherit = t.inheritType ?? 0;
   if (inherit === 1) globalRS = m(parentRotation, parentScale, localRotation, scale);
   else if (inherit === 2) {
-    const noLocal = m(parentScale, mat4.invert(mat4.create(), mat4.fromScaling(mat4.create(), parentScaling as [number, number, number])) ?? mat4.create());
+    const noLocal = m(
+      parentScale,
+      mat4.invert(mat4.create(), mat4.fromScaling(mat4.create(), parentScaling as [number, number, number])) ??
+        mat4.create(),
+    );
     globalRS = m(parentRotation, localRotation, noLocal, scale);
   } else globalRS = m(parentRotation, localRotation, parentScale, scale);
 
@@ -159,7 +168,13 @@ export function modelTransformInfo(doc: FBXDocument): Map<string, ModelTransform
     out.set(key(o.props[0]), {
       flags: { active: flag('RotationActive'), limitOnly: flag('RotationSpaceForLimitOnly') },
       loaderOrder: LOADER_ORDERS[Number(p.get('RotationOrder')?.[0] ?? 0)] ?? 'ZYX',
-      geometric: has ? { translation: vec('GeometricTranslation', 0), rotation: vec('GeometricRotation', 0), scale: vec('GeometricScaling', 1) } : null,
+      geometric: has
+        ? {
+            translation: vec('GeometricTranslation', 0),
+            rotation: vec('GeometricRotation', 0),
+            scale: vec('GeometricScaling', 1),
+          }
+        : null,
     });
   }
   // Geometry to model connections, in file order: FBXLoader bakes the first model's offset.
@@ -212,6 +227,7 @@ export function blendShapeWeights(doc: FBXDocument): Map<string, number> {
 /** The file's Geometry nodes by id (as FBXLoader numbers them). */
 export function geometryLookup(doc: FBXDocument): (id: string) => FBXNode | undefined {
   const map = new Map<string, FBXNode>();
-  for (const o of doc.nodes.find((n) => n.name === 'Objects')?.children ?? []) if (o.name === 'Geometry') map.set(key(o.props[0]), o);
+  for (const o of doc.nodes.find((n) => n.name === 'Objects')?.children ?? [])
+    if (o.name === 'Geometry') map.set(key(o.props[0]), o);
   return (id) => map.get(id);
 }

@@ -35,7 +35,9 @@ export function weld(count: number, attributes: readonly WeldAttribute[]): WeldR
   const words = attributes.map((a) => {
     const bytesPerVertex = a.size * ATTRIBUTE_TYPE_BYTES[a.type];
     const aligned = bytesPerVertex % 4 === 0 && a.data.byteOffset % 4 === 0 && a.data.byteLength % 4 === 0;
-    const view = aligned ? new Uint32Array(a.data.buffer, a.data.byteOffset, a.data.byteLength / 4) : new Uint8Array(a.data.buffer, a.data.byteOffset, a.data.byteLength);
+    const view = aligned
+      ? new Uint32Array(a.data.buffer, a.data.byteOffset, a.data.byteLength / 4)
+      : new Uint8Array(a.data.buffer, a.data.byteOffset, a.data.byteLength);
     return { per: aligned ? bytesPerVertex / 4 : bytesPerVertex, view };
   });
   let capacity = 16;
@@ -85,7 +87,14 @@ export function weld(count: number, attributes: readonly WeldAttribute[]): WeldR
   const layoutAttributes: VertexAttribute[] = [];
   let offset = 0;
   for (const a of written) {
-    layoutAttributes.push({ name: a.name, size: a.size, type: a.type, offset, ...(a.normalized ? { normalized: true } : {}), ...(a.integer ? { integer: true } : {}) });
+    layoutAttributes.push({
+      name: a.name,
+      size: a.size,
+      type: a.type,
+      offset,
+      ...(a.normalized ? { normalized: true } : {}),
+      ...(a.integer ? { integer: true } : {}),
+    });
     offset += Math.ceil((a.size * ATTRIBUTE_TYPE_BYTES[a.type]) / 4) * 4;
   }
   const stride = offset;
@@ -97,16 +106,20 @@ export function weld(count: number, attributes: readonly WeldAttribute[]): WeldR
     if (bytes % 4 === 0 && a.data.byteOffset % 4 === 0 && a.data.byteLength % 4 === 0) {
       // Word by word: no subarray per vertex.
       const src = new Uint32Array(a.data.buffer, a.data.byteOffset, a.data.byteLength / 4);
-      const n = bytes / 4, strideWords = stride / 4, atWord = at / 4;
+      const n = bytes / 4,
+        strideWords = stride / 4,
+        atWord = at / 4;
       for (let v = 0; v < unique; v++) {
-        const s = source[v]! * n, d = v * strideWords + atWord;
+        const s = source[v]! * n,
+          d = v * strideWords + atWord;
         for (let i = 0; i < n; i++) outWords[d + i] = src[s + i]!;
       }
       return;
     }
     const src = new Uint8Array(a.data.buffer, a.data.byteOffset, a.data.byteLength);
     for (let v = 0; v < unique; v++) {
-      const s = source[v]! * bytes, d = v * stride + at;
+      const s = source[v]! * bytes,
+        d = v * stride + at;
       for (let i = 0; i < bytes; i++) out[d + i] = src[s + i]!;
     }
   });

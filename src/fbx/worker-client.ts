@@ -1,7 +1,15 @@
 import { ValoError } from '../errors.js';
 import FBXWorker from './worker.ts?worker&inline';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
-import { abortError, compose, readInputs, type LoadedFile, type LoadInput, type LoadOptions, type LoadResult } from './inputs.js';
+import {
+  abortError,
+  compose,
+  readInputs,
+  type LoadedFile,
+  type LoadInput,
+  type LoadOptions,
+  type LoadResult,
+} from './inputs.js';
 import { unpackScene } from './scene-transfer.js';
 import type { WorkerRequest, WorkerResponse } from './worker-protocol.js';
 
@@ -69,7 +77,11 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
       finish(m.type === 'done');
       if (m.type === 'error') {
         const err = m.error;
-        reject(err.file !== undefined ? new FBXLoadError(err.code, err.file, err.message.replace(`${err.file}: `, ''), err.diagnostics ?? []) : new ValoError(err.code, err.message));
+        reject(
+          err.file !== undefined
+            ? new FBXLoadError(err.code, err.file, err.message.replace(`${err.file}: `, ''), err.diagnostics ?? [])
+            : new ValoError(err.code, err.message),
+        );
         return;
       }
       const roots = unpackScene(m.packed);
@@ -95,6 +107,9 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
         baseUrl: options.baseUrl ?? location.href,
       },
     };
-    worker.postMessage(request, request.inputs.map((i) => i.bytes));
+    worker.postMessage(
+      request,
+      request.inputs.map((i) => i.bytes),
+    );
   });
 }

@@ -5,7 +5,10 @@ import type { PackedScene } from './scene-transfer.js';
 import type { TextureReport } from './textures.js';
 
 /** The options that can cross into a worker (no callbacks, no signals). */
-export type WorkerOptions = Pick<LoadOptions, 'maxBytes' | 'timeoutMs' | 'upAxis' | 'unitScale' | 'arrange' | 'baseUrl' | 'decodeImages' | 'animation'>;
+export type WorkerOptions = Pick<
+  LoadOptions,
+  'maxBytes' | 'timeoutMs' | 'upAxis' | 'unitScale' | 'arrange' | 'baseUrl' | 'decodeImages' | 'animation'
+>;
 
 export interface WorkerRequest {
   type: 'load';
@@ -26,5 +29,14 @@ export interface WorkerFile {
 
 export type WorkerResponse =
   | { type: 'progress'; progress: LoadProgress }
-  | { type: 'done'; packed: PackedScene; files: WorkerFile[]; diagnostics: Diagnostic[]; arrange: LoadOptions['arrange'] }
-  | { type: 'error'; error: { name: string; code: string; message: string; file?: string; diagnostics?: Diagnostic[] } };
+  | {
+      type: 'done';
+      packed: PackedScene;
+      files: WorkerFile[];
+      diagnostics: Diagnostic[];
+      arrange: LoadOptions['arrange'];
+    }
+  | {
+      type: 'error';
+      error: { name: string; code: string; message: string; file?: string; diagnostics?: Diagnostic[] };
+    };

@@ -23,7 +23,16 @@ scope.onmessage = async (e: MessageEvent<WorkerRequest>) => {
       {
         type: 'done',
         packed,
-        files: result.files.map((f, i) => ({ file: f.file, info: f.info, root: rootIndices[i]!, meshes: f.meshes, triangles: f.triangles, vertices: f.vertices, textures: f.textures, repaired: f.repaired })),
+        files: result.files.map((f, i) => ({
+          file: f.file,
+          info: f.info,
+          root: rootIndices[i]!,
+          meshes: f.meshes,
+          triangles: f.triangles,
+          vertices: f.vertices,
+          textures: f.textures,
+          repaired: f.repaired,
+        })),
         diagnostics: result.diagnostics.entries,
         arrange: options.arrange,
       },
@@ -35,7 +44,11 @@ scope.onmessage = async (e: MessageEvent<WorkerRequest>) => {
         ? { name: err.name, code: err.code, message: err.message, file: err.file, diagnostics: err.diagnostics }
         : err instanceof ValoError
           ? { name: err.name, code: err.code, message: err.message }
-          : { name: 'Error', code: 'FBX_INTERNAL', message: `valo could not load the file: ${(err as Error)?.message ?? String(err)}` };
+          : {
+              name: 'Error',
+              code: 'FBX_INTERNAL',
+              message: `valo could not load the file: ${(err as Error)?.message ?? String(err)}`,
+            };
     post({ type: 'error', error });
   }
 };

@@ -90,7 +90,15 @@ export type ValoLight =
   | { kind: 'ambient'; color: RGB; intensity: number }
   | { kind: 'directional'; color: RGB; intensity: number; direction: number[] }
   | { kind: 'point'; color: RGB; intensity: number; attenuation: number[] }
-  | { kind: 'spot'; color: RGB; intensity: number; attenuation: number[]; direction: number[]; innerAngle: number; outerAngle: number };
+  | {
+      kind: 'spot';
+      color: RGB;
+      intensity: number;
+      attenuation: number[];
+      direction: number[];
+      innerAngle: number;
+      outerAngle: number;
+    };
 
 export interface ValoCamera {
   projection: 'perspective' | 'orthographic';
@@ -148,8 +156,10 @@ function pixelReader(): { read: (image: ImageSource) => RawImage | null; dispose
   return {
     read(image) {
       if (isRawImage(image)) return image;
-      if (typeof ImageData !== 'undefined' && image instanceof ImageData) return { width: image.width, height: image.height, data: image.data };
-      if (gl === undefined) gl = typeof OffscreenCanvas === 'undefined' ? null : new OffscreenCanvas(1, 1).getContext('webgl2');
+      if (typeof ImageData !== 'undefined' && image instanceof ImageData)
+        return { width: image.width, height: image.height, data: image.data };
+      if (gl === undefined)
+        gl = typeof OffscreenCanvas === 'undefined' ? null : new OffscreenCanvas(1, 1).getContext('webgl2');
       if (!gl) return null;
       const { width, height } = imageSize(image);
       const tex = gl.createTexture();
@@ -193,7 +203,10 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
   const geometryBytes = (g: Geometry) => {
     let v = geometryViews.get(g);
     if (!v) {
-      v = { vertices: addBytes(new Uint8Array(g.vertices)), indices: addBytes(new Uint8Array(g.indices.buffer, g.indices.byteOffset, g.indices.byteLength)) };
+      v = {
+        vertices: addBytes(new Uint8Array(g.vertices)),
+        indices: addBytes(new Uint8Array(g.indices.buffer, g.indices.byteOffset, g.indices.byteLength)),
+      };
       geometryViews.set(g, v);
     }
     return v;
@@ -217,15 +230,22 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     let i = textureIndex.get(t);
     if (i !== undefined) return i;
     const raw = pixelsOf(t.image);
-    if (!raw) throw new ValoError('VALO_TEXTURE', `texture ${t.name}: its pixels cannot be read in this environment, so it cannot be written to .valo.`);
-    if (raw.data.byteLength !== raw.width * raw.height * 4) throw new ValoError('VALO_TEXTURE', `texture ${t.name}: expected ${raw.width}×${raw.height} RGBA8 pixels.`);
+    if (!raw)
+      throw new ValoError(
+        'VALO_TEXTURE',
+        `texture ${t.name}: its pixels cannot be read in this environment, so it cannot be written to .valo.`,
+      );
+    if (raw.data.byteLength !== raw.width * raw.height * 4)
+      throw new ValoError('VALO_TEXTURE', `texture ${t.name}: expected ${raw.width}×${raw.height} RGBA8 pixels.`);
     i = doc.textures.length;
     doc.textures.push({
       name: t.name,
       width: raw.width,
       height: raw.height,
       pixels: addBytes(new Uint8Array(raw.data.buffer, raw.data.byteOffset, raw.data.byteLength)),
-      mipmaps: (t.mipLevels ?? buildMipChain(raw, t.colorSpace)).map((l) => addBytes(new Uint8Array(l.data.buffer, l.data.byteOffset, l.data.byteLength))),
+      mipmaps: (t.mipLevels ?? buildMipChain(raw, t.colorSpace)).map((l) =>
+        addBytes(new Uint8Array(l.data.buffer, l.data.byteOffset, l.data.byteLength)),
+      ),
       colorSpace: t.colorSpace,
       wrapS: t.wrapS,
       wrapT: t.wrapT,
@@ -284,7 +304,15 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     if (l.kind === 'ambient') out = { kind: 'ambient', ...base };
     else if (l.kind === 'directional') out = { kind: 'directional', ...base, direction: [...l.direction] };
     else if (l.kind === 'point') out = { kind: 'point', ...base, attenuation: [...l.attenuation] };
-    else out = { kind: 'spot', ...base, attenuation: [...l.attenuation], direction: [...l.direction], innerAngle: l.innerAngle, outerAngle: l.outerAngle };
+    else
+      out = {
+        kind: 'spot',
+        ...base,
+        attenuation: [...l.attenuation],
+        direction: [...l.direction],
+        innerAngle: l.innerAngle,
+        outerAngle: l.outerAngle,
+      };
     doc.lights.push(out);
     return doc.lights.length - 1;
   };
@@ -341,7 +369,16 @@ export const VALO_LIMITS = {
   nodeDepth: 1024,
 } as const;
 
-const TYPE_BYTES: Record<AttributeType, number> = { float: 4, half: 2, byte: 1, ubyte: 1, short: 2, ushort: 2, int: 4, uint: 4 };
+const TYPE_BYTES: Record<AttributeType, number> = {
+  float: 4,
+  half: 2,
+  byte: 1,
+  ubyte: 1,
+  short: 2,
+  ushort: 2,
+  int: 4,
+  uint: 4,
+};
 const LONE_SURROGATE = /[\ud800-\udbff](?![\udc00-\udfff])|(?<![\ud800-\udbff])[\udc00-\udfff]/;
 type Json = Record<string, unknown>;
 
@@ -373,28 +410,48 @@ function checkValues(root: unknown): void {
  */
 export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): ReadValoResult {
   // A plain view: Node's Buffer.slice shares memory, and we need real copies below.
-  const bytes = input instanceof Uint8Array ? new Uint8Array(input.buffer, input.byteOffset, input.byteLength) : new Uint8Array(input);
+  const bytes =
+    input instanceof Uint8Array
+      ? new Uint8Array(input.buffer, input.byteOffset, input.byteLength)
+      : new Uint8Array(input);
   const fail = (code: string, why: string): never => {
     throw new ValoError(code, `${file}: ${why}`);
   };
   // 1. Header.
   if (bytes.byteLength < HEADER_BYTES || !isValoFile(bytes)) {
     if (bytes.byteLength >= 8 && bytes[0] === 0x56 && bytes[1] === 0x41 && bytes[2] === 0x4c && bytes[3] === 0x4f) {
-      fail('VALO_DAMAGED', 'the .valo signature is damaged (was the file transferred as text?). Convert the model again with `npx valo convert`.');
+      fail(
+        'VALO_DAMAGED',
+        'the .valo signature is damaged (was the file transferred as text?). Convert the model again with `npx valo convert`.',
+      );
     }
     fail('VALO_NOT_VALO', 'not a .valo file (the signature is missing).');
   }
   const header = new DataView(bytes.buffer, bytes.byteOffset, HEADER_BYTES);
   const version = header.getUint32(8, true);
-  if (version !== VALO_VERSION) fail('VALO_VERSION', `.valo version ${version}; this valo reads version ${VALO_VERSION}. Convert the model again with this version's \`npx valo convert\`.`);
+  if (version !== VALO_VERSION)
+    fail(
+      'VALO_VERSION',
+      `.valo version ${version}; this valo reads version ${VALO_VERSION}. Convert the model again with this version's \`npx valo convert\`.`,
+    );
   const jsonOffset = header.getUint32(16, true);
   const jsonLength = header.getUint32(20, true);
   const binOffset = header.getUint32(24, true);
   const binLength = header.getUint32(28, true);
-  if (jsonOffset < HEADER_BYTES || jsonOffset + jsonLength > bytes.byteLength || binOffset % ALIGN || binOffset < jsonOffset + jsonLength || binOffset + binLength > bytes.byteLength) {
-    fail('VALO_TRUNCATED', `the header's chunk sizes do not fit the file's ${bytes.byteLength} bytes; it is truncated or damaged.`);
+  if (
+    jsonOffset < HEADER_BYTES ||
+    jsonOffset + jsonLength > bytes.byteLength ||
+    binOffset % ALIGN ||
+    binOffset < jsonOffset + jsonLength ||
+    binOffset + binLength > bytes.byteLength
+  ) {
+    fail(
+      'VALO_TRUNCATED',
+      `the header's chunk sizes do not fit the file's ${bytes.byteLength} bytes; it is truncated or damaged.`,
+    );
   }
-  if (jsonLength > VALO_LIMITS.jsonBytes) fail('VALO_LIMIT', `the scene description is ${jsonLength} bytes; readers take at most ${VALO_LIMITS.jsonBytes}.`);
+  if (jsonLength > VALO_LIMITS.jsonBytes)
+    fail('VALO_LIMIT', `the scene description is ${jsonLength} bytes; readers take at most ${VALO_LIMITS.jsonBytes}.`);
 
   // 2. JSON. Non-finite numbers and lone surrogates fail here, as they do in nlohmann's parser.
   let doc: Json;
@@ -405,11 +462,13 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
   } catch (e) {
     return fail('VALO_JSON', `the scene description is not valid JSON (${(e as Error).message}).`);
   }
-  if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) fail('VALO_JSON', 'the scene description is not a JSON object.');
+  if (typeof doc !== 'object' || doc === null || Array.isArray(doc))
+    fail('VALO_JSON', 'the scene description is not a JSON object.');
 
   const bin = bytes.subarray(binOffset, binOffset + binLength);
   const isObject = (x: unknown): x is Json => typeof x === 'object' && x !== null && !Array.isArray(x);
-  const object = (x: unknown, what: string): Json => (isObject(x) ? x : fail('VALO_JSON', `${what} is missing or not an object.`));
+  const object = (x: unknown, what: string): Json =>
+    isObject(x) ? x : fail('VALO_JSON', `${what} is missing or not an object.`);
   const str = (o: Json, key: string, what: string): string => {
     const v = o[key];
     return typeof v === 'string' ? v : fail('VALO_JSON', `${what} has no string "${key}".`);
@@ -418,43 +477,78 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     const v = o[key];
     return typeof v === 'boolean' ? v : fail('VALO_JSON', `${what} has no boolean "${key}".`);
   };
-  const optBool = (o: Json, key: string, what: string): boolean | undefined => (o[key] === undefined ? undefined : bool(o, key, what));
-  const num = (x: unknown, what: string): number => (typeof x === 'number' ? x : fail('VALO_JSON', `${what} is not a number.`));
+  const optBool = (o: Json, key: string, what: string): boolean | undefined =>
+    o[key] === undefined ? undefined : bool(o, key, what);
+  const num = (x: unknown, what: string): number =>
+    typeof x === 'number' ? x : fail('VALO_JSON', `${what} is not a number.`);
   const int = (x: unknown, what: string, min: number): number => {
     const v = num(x, what);
-    return Number.isInteger(v) && v >= min ? v : fail('VALO_RANGE', `${what} is ${v}; it must be a whole number of at least ${min}.`);
+    return Number.isInteger(v) && v >= min
+      ? v
+      : fail('VALO_RANGE', `${what} is ${v}; it must be a whole number of at least ${min}.`);
   };
   const oneOf = <T extends string>(x: unknown, allowed: readonly T[], what: string): T =>
-    allowed.includes(x as T) ? (x as T) : fail('VALO_JSON', `${what} is ${JSON.stringify(x) ?? 'missing'}; it must be one of ${allowed.join(', ')}.`);
+    allowed.includes(x as T)
+      ? (x as T)
+      : fail('VALO_JSON', `${what} is ${JSON.stringify(x) ?? 'missing'}; it must be one of ${allowed.join(', ')}.`);
   const index = (x: unknown, count: number, what: string, of: string): number => {
     const v = num(x, what);
-    return Number.isInteger(v) && v >= 0 && v < count ? v : fail('VALO_RANGE', `${what} is ${v}, but ${of} has ${count}.`);
+    return Number.isInteger(v) && v >= 0 && v < count
+      ? v
+      : fail('VALO_RANGE', `${what} is ${v}, but ${of} has ${count}.`);
   };
   const numbers = (x: unknown, n: number, what: string): number[] =>
-    Array.isArray(x) && x.length === n && x.every((c) => typeof c === 'number') ? (x as number[]) : fail('VALO_JSON', `${what} is not a list of ${n} numbers.`);
+    Array.isArray(x) && x.length === n && x.every((c) => typeof c === 'number')
+      ? (x as number[])
+      : fail('VALO_JSON', `${what} is not a list of ${n} numbers.`);
   const view = (x: unknown, what: string): { v: ValoView; data: Uint8Array } => {
     const o = object(x, what);
     const offset = num(o.offset, `${what} offset`);
     const length = num(o.length, `${what} length`);
-    if (!Number.isInteger(offset) || !Number.isInteger(length) || offset < 0 || length < 0 || offset % ALIGN || offset + length > binLength) {
-      fail('VALO_RANGE', `${what} points outside the binary chunk (bytes ${offset} to ${offset + length} of ${binLength}).`);
+    if (
+      !Number.isInteger(offset) ||
+      !Number.isInteger(length) ||
+      offset < 0 ||
+      length < 0 ||
+      offset % ALIGN ||
+      offset + length > binLength
+    ) {
+      fail(
+        'VALO_RANGE',
+        `${what} points outside the binary chunk (bytes ${offset} to ${offset + length} of ${binLength}).`,
+      );
     }
     return { v: { offset, length }, data: bin.subarray(offset, offset + length) };
   };
   let budget = binLength;
   const spend = (n: number, what: string): void => {
     budget -= n;
-    if (budget < 0) fail('VALO_LIMIT', `${what} would take the bytes the file's views name past its ${binLength}-byte binary chunk (views name the same bytes more than once).`);
+    if (budget < 0)
+      fail(
+        'VALO_LIMIT',
+        `${what} would take the bytes the file's views name past its ${binLength}-byte binary chunk (views name the same bytes more than once).`,
+      );
   };
 
   // 3. The lists.
   const listOf = (key: string): Json[] => {
     const x = doc[key];
     if (!Array.isArray(x)) fail('VALO_JSON', `"${key}" is missing or not a list.`);
-    if ((x as unknown[]).length > VALO_LIMITS.listEntries) fail('VALO_LIMIT', `"${key}" has ${(x as unknown[]).length} entries; readers take at most ${VALO_LIMITS.listEntries}.`);
+    if ((x as unknown[]).length > VALO_LIMITS.listEntries)
+      fail(
+        'VALO_LIMIT',
+        `"${key}" has ${(x as unknown[]).length} entries; readers take at most ${VALO_LIMITS.listEntries}.`,
+      );
     return x as Json[];
   };
-  const lists = { textures: listOf('textures'), materials: listOf('materials'), meshes: listOf('meshes'), lights: listOf('lights'), cameras: listOf('cameras'), nodes: listOf('nodes') };
+  const lists = {
+    textures: listOf('textures'),
+    materials: listOf('materials'),
+    meshes: listOf('meshes'),
+    lights: listOf('lights'),
+    cameras: listOf('cameras'),
+    nodes: listOf('nodes'),
+  };
   if (!lists.nodes.length) fail('VALO_JSON', 'the file has no nodes.');
 
   // 4. Textures.
@@ -464,20 +558,31 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     const what = `texture ${i} (${name})`;
     const side = (key: string) => {
       const v = int(t[key], `${what} ${key}`, 1);
-      return v <= VALO_LIMITS.textureSide ? v : fail('VALO_LIMIT', `${what} ${key} is ${v}; readers take at most ${VALO_LIMITS.textureSide}.`);
+      return v <= VALO_LIMITS.textureSide
+        ? v
+        : fail('VALO_LIMIT', `${what} ${key} is ${v}; readers take at most ${VALO_LIMITS.textureSide}.`);
     };
     const w = side('width');
     const h = side('height');
     const { data } = view(t.pixels, `${what} pixels`);
-    if (data.byteLength !== w * h * 4) fail('VALO_RANGE', `${what} has ${data.byteLength} bytes of pixels; ${w}×${h} RGBA8 needs ${w * h * 4}.`);
+    if (data.byteLength !== w * h * 4)
+      fail('VALO_RANGE', `${what} has ${data.byteLength} bytes of pixels; ${w}×${h} RGBA8 needs ${w * h * 4}.`);
     const levels = t.mipmaps;
     if (!Array.isArray(levels)) fail('VALO_JSON', `${what} has no "mipmaps" list.`);
     const want = Math.floor(Math.log2(Math.max(w, h)));
-    if ((levels as unknown[]).length !== want) fail('VALO_RANGE', `${what} has ${(levels as unknown[]).length} mip levels; ${w}×${h} needs ${want}, down to 1×1.`);
+    if ((levels as unknown[]).length !== want)
+      fail(
+        'VALO_RANGE',
+        `${what} has ${(levels as unknown[]).length} mip levels; ${w}×${h} needs ${want}, down to 1×1.`,
+      );
     const mipLevels: RawImage[] = (levels as unknown[]).map((lv, k) => {
       const [lw, lh] = [Math.max(1, w >> (k + 1)), Math.max(1, h >> (k + 1))];
       const level = view(lv, `${what} mip level ${k + 1}`).data;
-      if (level.byteLength !== lw * lh * 4) fail('VALO_RANGE', `${what} mip level ${k + 1} has ${level.byteLength} bytes; ${lw}×${lh} RGBA8 needs ${lw * lh * 4}.`);
+      if (level.byteLength !== lw * lh * 4)
+        fail(
+          'VALO_RANGE',
+          `${what} mip level ${k + 1} has ${level.byteLength} bytes; ${lw}×${lh} RGBA8 needs ${lw * lh * 4}.`,
+        );
       return { width: lw, height: lh, data: level };
     });
     const colorSpace = oneOf(t.colorSpace, ['srgb', 'linear'] as const, `${what} colorSpace`);
@@ -520,21 +625,33 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
   }
   const shapes: Shape[] = [];
   const sameView = (a: ValoView, b: ValoView) => a.offset === b.offset && a.length === b.length;
-  const sameNumbers = (a: ArrayLike<number>, b: ArrayLike<number>) => a.length === b.length && Array.prototype.every.call(a, (x: number, k: number) => x === b[k]);
+  const sameNumbers = (a: ArrayLike<number>, b: ArrayLike<number>) =>
+    a.length === b.length && Array.prototype.every.call(a, (x: number, k: number) => x === b[k]);
   const sameAttribute = (a: VertexAttribute, b: VertexAttribute) =>
-    a.name === b.name && a.size === b.size && a.type === b.type && a.offset === b.offset && !!a.normalized === !!b.normalized && !!a.integer === !!b.integer;
+    a.name === b.name &&
+    a.size === b.size &&
+    a.type === b.type &&
+    a.offset === b.offset &&
+    !!a.normalized === !!b.normalized &&
+    !!a.integer === !!b.integer;
   const meshes = lists.meshes.map((entry, i) => {
     const m = object(entry, `mesh ${i}`);
     const name = str(m, 'name', `mesh ${i}`);
     const what = `mesh ${i} (${name})`;
     const vertices = view(m.vertices, `${what} vertices`);
     const stride = int(m.stride, `${what} stride`, 1);
-    if (stride > VALO_LIMITS.stride) fail('VALO_RANGE', `${what} stride is ${stride}; WebGL takes at most ${VALO_LIMITS.stride}.`);
+    if (stride > VALO_LIMITS.stride)
+      fail('VALO_RANGE', `${what} stride is ${stride}; WebGL takes at most ${VALO_LIMITS.stride}.`);
     const vertexCount = int(m.vertexCount, `${what} vertexCount`, 0);
-    if (vertexCount * stride !== vertices.v.length) fail('VALO_RANGE', `${what}: ${vertexCount} vertices of ${stride} bytes do not fill ${vertices.v.length} bytes.`);
+    if (vertexCount * stride !== vertices.v.length)
+      fail('VALO_RANGE', `${what}: ${vertexCount} vertices of ${stride} bytes do not fill ${vertices.v.length} bytes.`);
     if (!Array.isArray(m.attributes)) fail('VALO_JSON', `${what} has no "attributes" list.`);
     const rawAttributes = m.attributes as unknown[];
-    if (rawAttributes.length > VALO_LIMITS.attributes) fail('VALO_LIMIT', `${what} has ${rawAttributes.length} attributes; readers take at most ${VALO_LIMITS.attributes}.`);
+    if (rawAttributes.length > VALO_LIMITS.attributes)
+      fail(
+        'VALO_LIMIT',
+        `${what} has ${rawAttributes.length} attributes; readers take at most ${VALO_LIMITS.attributes}.`,
+      );
     const attributes = rawAttributes.map((x, k): VertexAttribute => {
       const a = object(x, `${what} attribute ${k}`);
       const aname = str(a, 'name', `${what} attribute ${k}`);
@@ -545,27 +662,62 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
       const normalized = optBool(a, 'normalized', at);
       const integer = optBool(a, 'integer', at);
       const bytes = TYPE_BYTES[type];
-      if (!Number.isInteger(size) || size < 1 || size > 4) fail('VALO_RANGE', `${at} has size ${size}; sizes are 1 to 4.`);
-      if (!Number.isInteger(offset) || offset < 0 || offset % bytes || stride % bytes || offset + size * bytes > stride) {
-        fail('VALO_RANGE', `${at} (offset ${offset}, ${size} × ${type}) does not lie aligned inside the ${stride}-byte vertex.`);
+      if (!Number.isInteger(size) || size < 1 || size > 4)
+        fail('VALO_RANGE', `${at} has size ${size}; sizes are 1 to 4.`);
+      if (
+        !Number.isInteger(offset) ||
+        offset < 0 ||
+        offset % bytes ||
+        stride % bytes ||
+        offset + size * bytes > stride
+      ) {
+        fail(
+          'VALO_RANGE',
+          `${at} (offset ${offset}, ${size} × ${type}) does not lie aligned inside the ${stride}-byte vertex.`,
+        );
       }
-      if (integer && (type === 'float' || type === 'half')) fail('VALO_RANGE', `${at} is marked integer but has type ${type}.`);
-      return { name: aname, size: size as VertexAttribute['size'], type, offset, ...(normalized !== undefined ? { normalized } : {}), ...(integer !== undefined ? { integer } : {}) };
+      if (integer && (type === 'float' || type === 'half'))
+        fail('VALO_RANGE', `${at} is marked integer but has type ${type}.`);
+      return {
+        name: aname,
+        size: size as VertexAttribute['size'],
+        type,
+        offset,
+        ...(normalized !== undefined ? { normalized } : {}),
+        ...(integer !== undefined ? { integer } : {}),
+      };
     });
     const wide = oneOf(m.indexType, ['uint16', 'uint32'] as const, `${what} indexType`) === 'uint32';
     const indexCount = int(m.indexCount, `${what} indexCount`, 0);
     const indices = view(m.indices, `${what} indices`);
-    if (indices.v.length !== indexCount * (wide ? 4 : 2)) fail('VALO_RANGE', `${what}: ${indexCount} indices do not fill ${indices.v.length} bytes.`);
+    if (indices.v.length !== indexCount * (wide ? 4 : 2))
+      fail('VALO_RANGE', `${what}: ${indexCount} indices do not fill ${indices.v.length} bytes.`);
     const b = object(m.bounds, `${what} bounds`);
-    const bounds: Bounds = { min: [...numbers(b.min, 3, `${what} bounds min`)] as Bounds['min'], max: [...numbers(b.max, 3, `${what} bounds max`)] as Bounds['max'] };
+    const bounds: Bounds = {
+      min: [...numbers(b.min, 3, `${what} bounds min`)] as Bounds['min'],
+      max: [...numbers(b.max, 3, `${what} bounds max`)] as Bounds['max'],
+    };
     if (!Array.isArray(m.materials)) fail('VALO_JSON', `${what} has no "materials" list.`);
-    const mats = (m.materials as unknown[]).map((x, k) => materials[index(x, materials.length, `${what} material ${k}`, 'the file')]!);
+    const mats = (m.materials as unknown[]).map(
+      (x, k) => materials[index(x, materials.length, `${what} material ${k}`, 'the file')]!,
+    );
     if (!Array.isArray(m.submeshes)) fail('VALO_JSON', `${what} has no "submeshes" list.`);
     const submeshes = (m.submeshes as unknown[]).map((x, k) => {
       const s = object(x, `${what} submesh ${k}`);
       const at = `${what} submesh ${k}`;
-      const [start, count, material] = [num(s.start, `${at} start`), num(s.count, `${at} count`), num(s.material, `${at} material`)];
-      if (!Number.isInteger(start) || !Number.isInteger(count) || start < 0 || count < 0 || count % 3 || start + count > indexCount) {
+      const [start, count, material] = [
+        num(s.start, `${at} start`),
+        num(s.count, `${at} count`),
+        num(s.material, `${at} material`),
+      ];
+      if (
+        !Number.isInteger(start) ||
+        !Number.isInteger(count) ||
+        start < 0 ||
+        count < 0 ||
+        count % 3 ||
+        start + count > indexCount
+      ) {
         fail('VALO_RANGE', `${at} [${start}, +${count}) is not a whole range of triangles in ${indexCount} indices.`);
       }
       return { start, count, materialIndex: index(material, mats.length, `${at} material`, 'the mesh') };
@@ -573,18 +725,39 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     let shape = shapes.find((s) => sameView(s.vertices, vertices.v) && sameView(s.indices, indices.v));
     if (shape) {
       const same =
-        shape.stride === stride && shape.vertexCount === vertexCount && shape.wide === wide && shape.indexCount === indexCount &&
-        shape.attributes.length === attributes.length && shape.attributes.every((a, k) => sameAttribute(a, attributes[k]!)) &&
-        sameNumbers(shape.bounds.min, bounds.min) && sameNumbers(shape.bounds.max, bounds.max);
+        shape.stride === stride &&
+        shape.vertexCount === vertexCount &&
+        shape.wide === wide &&
+        shape.indexCount === indexCount &&
+        shape.attributes.length === attributes.length &&
+        shape.attributes.every((a, k) => sameAttribute(a, attributes[k]!)) &&
+        sameNumbers(shape.bounds.min, bounds.min) &&
+        sameNumbers(shape.bounds.max, bounds.max);
       if (!same) fail('VALO_RANGE', `${what} names the bytes of an earlier mesh with another layout, count or bounds.`);
     } else {
       spend(vertices.v.length + indices.v.length, what);
       // Copies keep each buffer aligned and independent of the file's bytes.
       const ib = indices.data.slice().buffer;
       const ids = wide ? new Uint32Array(ib) : new Uint16Array(ib);
-      for (const v of ids) if (v >= vertexCount) fail('VALO_RANGE', `${what}: index ${v} points past the ${vertexCount} vertices.`);
-      const geometry = new Geometry({ vertices: vertices.data.slice().buffer, layout: { stride, attributes }, indices: ids, bounds });
-      shape = { vertices: vertices.v, indices: indices.v, stride, vertexCount, attributes, wide, indexCount, bounds, geometry };
+      for (const v of ids)
+        if (v >= vertexCount) fail('VALO_RANGE', `${what}: index ${v} points past the ${vertexCount} vertices.`);
+      const geometry = new Geometry({
+        vertices: vertices.data.slice().buffer,
+        layout: { stride, attributes },
+        indices: ids,
+        bounds,
+      });
+      shape = {
+        vertices: vertices.v,
+        indices: indices.v,
+        stride,
+        vertexCount,
+        attributes,
+        wide,
+        indexCount,
+        bounds,
+        geometry,
+      };
       shapes.push(shape);
     }
     return new Mesh(shape.geometry, mats, submeshes, name);
@@ -603,7 +776,14 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     if (kind === 'point') return new PointLight({ color, intensity, attenuation: v3('attenuation') });
     const direction = v3('direction');
     const attenuation = v3('attenuation');
-    return new SpotLight({ color, intensity, direction, attenuation, innerAngle: num(l.innerAngle, `${what} innerAngle`), outerAngle: num(l.outerAngle, `${what} outerAngle`) });
+    return new SpotLight({
+      color,
+      intensity,
+      direction,
+      attenuation,
+      innerAngle: num(l.innerAngle, `${what} innerAngle`),
+      outerAngle: num(l.outerAngle, `${what} outerAngle`),
+    });
   });
 
   // 8. Cameras.
@@ -611,7 +791,13 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     const c = object(entry, `camera ${i}`);
     const what = `camera ${i}`;
     const projection = oneOf(c.projection, ['perspective', 'orthographic'] as const, `${what} projection`);
-    return { projection, fov: num(c.fov, `${what} fov`), near: num(c.near, `${what} near`), far: num(c.far, `${what} far`), orthoHeight: num(c.orthoHeight, `${what} orthoHeight`) };
+    return {
+      projection,
+      fov: num(c.fov, `${what} fov`),
+      near: num(c.near, `${what} near`),
+      far: num(c.far, `${what} far`),
+      orthoHeight: num(c.orthoHeight, `${what} orthoHeight`),
+    };
   });
 
   // 9. Nodes.
@@ -624,7 +810,8 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     const what = `node ${i} (${name})`;
     const parent = num(n.parent, `${what} parent`);
     if (i === 0 && parent !== -1) fail('VALO_JSON', 'the first node must be the root (parent -1).');
-    if (i > 0 && (!Number.isInteger(parent) || parent < 0 || parent >= i)) fail('VALO_RANGE', `${what} has parent ${parent}; parents must come first.`);
+    if (i > 0 && (!Number.isInteger(parent) || parent < 0 || parent >= i))
+      fail('VALO_RANGE', `${what} has parent ${parent}; parents must come first.`);
     const matrix = numbers(n.matrix, 16, `${what} matrix`);
     const node = i === 0 ? scene : new Node();
     node.name = name;
@@ -634,10 +821,17 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     if (n.light !== undefined) node.light = lights[index(n.light, lights.length, `${what} light`, 'the file')]!;
     if (n.camera !== undefined) {
       const c = cameras[index(n.camera, cameras.length, `${what} camera`, 'the file')]!;
-      node.camera = new Camera({ projection: c.projection, fov: c.fov, near: c.near, far: c.far, orthoHeight: c.orthoHeight });
+      node.camera = new Camera({
+        projection: c.projection,
+        fov: c.fov,
+        near: c.near,
+        far: c.far,
+        orthoHeight: c.orthoHeight,
+      });
     }
     const depth = i === 0 ? 0 : depths[parent]! + 1;
-    if (depth > VALO_LIMITS.nodeDepth) fail('VALO_LIMIT', `${what} lies ${depth} levels deep; readers take at most ${VALO_LIMITS.nodeDepth}.`);
+    if (depth > VALO_LIMITS.nodeDepth)
+      fail('VALO_LIMIT', `${what} lies ${depth} levels deep; readers take at most ${VALO_LIMITS.nodeDepth}.`);
     if (i > 0) nodes[parent]!.add(node);
     nodes.push(node);
     depths.push(depth);

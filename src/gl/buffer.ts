@@ -70,7 +70,10 @@ export class Buffer implements GLResource {
   update(data: ArrayBufferView, byteOffset = 0): void {
     const src = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
     if (byteOffset + src.byteLength > this.bytes.byteLength) {
-      throw new ValoError('BUFFER_OVERFLOW', `Buffer update of ${src.byteLength} bytes at ${byteOffset} exceeds its ${this.bytes.byteLength} bytes.`);
+      throw new ValoError(
+        'BUFFER_OVERFLOW',
+        `Buffer update of ${src.byteLength} bytes at ${byteOffset} exceeds its ${this.bytes.byteLength} bytes.`,
+      );
     }
     const aliased = src.buffer === this.bytes.buffer && src.byteOffset === this.bytes.byteOffset + byteOffset;
     if (!aliased) this.bytes.set(src, byteOffset);

@@ -23,7 +23,10 @@ export class DataTexture implements GLResource {
   ) {
     this.rows = Math.max(1, Math.ceil(texels / DATA_TEXTURE_WIDTH));
     if (this.rows > ctx.caps.maxTextureSize) {
-      throw new ValoError('DATA_TEXTURE_TOO_LARGE', `${texels} texels of data need ${this.rows} rows; this device's textures have at most ${ctx.caps.maxTextureSize}.`);
+      throw new ValoError(
+        'DATA_TEXTURE_TOO_LARGE',
+        `${texels} texels of data need ${this.rows} rows; this device's textures have at most ${ctx.caps.maxTextureSize}.`,
+      );
     }
     this.data = new Float32Array(this.rows * DATA_TEXTURE_WIDTH * 4);
     if (data) this.data.set(data.subarray(0, this.data.length));
@@ -38,7 +41,10 @@ export class DataTexture implements GLResource {
   /** Replaces floats from texel `at`, uploading only the rows they touch. */
   update(data: Float32Array, at = 0): void {
     if (at * 4 + data.length > this.data.length) {
-      throw new ValoError('BUFFER_OVERFLOW', `Data texture update of ${data.length / 4} texels at ${at} exceeds its ${this.data.length / 4}.`);
+      throw new ValoError(
+        'BUFFER_OVERFLOW',
+        `Data texture update of ${data.length / 4} texels at ${at} exceeds its ${this.data.length / 4}.`,
+      );
     }
     this.data.set(data, at * 4);
     const first = Math.floor(at / DATA_TEXTURE_WIDTH);

@@ -67,7 +67,10 @@ export class Framebuffer implements GLResource {
     }
     const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
     if (status !== gl.FRAMEBUFFER_COMPLETE && !gl.isContextLost()) {
-      throw new ValoError('FRAMEBUFFER_INCOMPLETE', `Offscreen framebuffer ${this.width}x${this.height} is incomplete (status 0x${status.toString(16)}).`);
+      throw new ValoError(
+        'FRAMEBUFFER_INCOMPLETE',
+        `Offscreen framebuffer ${this.width}x${this.height} is incomplete (status 0x${status.toString(16)}).`,
+      );
     }
   }
 
@@ -101,7 +104,14 @@ export class Framebuffer implements GLResource {
 }
 
 /** Reads RGBA8 pixels from the bound read framebuffer. */
-export function readPixels(ctx: GLContext, x: number, y: number, width: number, height: number, topDown = true): Uint8Array {
+export function readPixels(
+  ctx: GLContext,
+  x: number,
+  y: number,
+  width: number,
+  height: number,
+  topDown = true,
+): Uint8Array {
   const gl = ctx.gl;
   const out = new Uint8Array(width * height * 4);
   ctx.state.pixelStore(gl.PACK_ALIGNMENT, 1);

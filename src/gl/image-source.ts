@@ -19,7 +19,8 @@ export function isRawImage(s: ImageSource): s is RawImage {
 }
 
 export function imageSize(s: ImageSource): { width: number; height: number } {
-  if (typeof HTMLImageElement !== 'undefined' && s instanceof HTMLImageElement) return { width: s.naturalWidth, height: s.naturalHeight };
+  if (typeof HTMLImageElement !== 'undefined' && s instanceof HTMLImageElement)
+    return { width: s.naturalWidth, height: s.naturalHeight };
   return { width: s.width, height: s.height };
 }
 
@@ -49,7 +50,8 @@ export function downscaleRaw(img: RawImage, max: number): RawImage {
 /** Reads any image source back as RGBA8 pixels (through a 2D canvas for browser images). */
 export function toRawImage(s: ImageSource): RawImage {
   if (isRawImage(s)) return s;
-  if (typeof ImageData !== 'undefined' && s instanceof ImageData) return { width: s.width, height: s.height, data: s.data };
+  if (typeof ImageData !== 'undefined' && s instanceof ImageData)
+    return { width: s.width, height: s.height, data: s.data };
   const { width, height } = imageSize(s);
   const canvas = new OffscreenCanvas(width, height);
   const c2d = canvas.getContext('2d', { colorSpace: 'srgb' })!;

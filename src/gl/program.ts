@@ -120,13 +120,21 @@ export function checkStageFiles(label: string, stages: readonly ShaderStage[]): 
   for (const stage of ['tess-control', 'tess-evaluation', 'geometry'] as const) {
     const count = stages.filter((s) => s === stage).length;
     if (count > 1) {
-      throw new ShaderError('STAGE_MISSING', `${label}: a program takes at most one ${stage} shader file, got ${count}.`, { stage: 'link', file: label, line: 0, log: '' });
+      throw new ShaderError(
+        'STAGE_MISSING',
+        `${label}: a program takes at most one ${stage} shader file, got ${count}.`,
+        { stage: 'link', file: label, line: 0, log: '' },
+      );
     }
   }
   for (const needed of ['vertex', 'fragment'] as const) {
     const count = stages.filter((s) => s === needed).length;
     if (count !== 1) {
-      throw new ShaderError('STAGE_MISSING', `${label}: a program needs exactly one ${needed} shader file, got ${count}.`, { stage: 'link', file: label, line: 0, log: '' });
+      throw new ShaderError(
+        'STAGE_MISSING',
+        `${label}: a program needs exactly one ${needed} shader file, got ${count}.`,
+        { stage: 'link', file: label, line: 0, log: '' },
+      );
     }
   }
 }
@@ -181,8 +189,16 @@ export class Program implements GPUProgram {
     readonly options: ProgramOptions = {},
   ) {
     const stages = fileStages(files);
-    this.info = { label: options.label ?? files.map((f) => f.name).join('+'), files: files.map((f) => f.name), stages, emulated: false };
-    checkStageFiles(this.info.label, files.map((f, i) => (f.emulated ? 'vertex' : stages[i]!)));
+    this.info = {
+      label: options.label ?? files.map((f) => f.name).join('+'),
+      files: files.map((f) => f.name),
+      stages,
+      emulated: false,
+    };
+    checkStageFiles(
+      this.info.label,
+      files.map((f, i) => (f.emulated ? 'vertex' : stages[i]!)),
+    );
     const other = files.find((f, i) => !f.emulated && stages[i] !== 'vertex' && stages[i] !== 'fragment');
     if (other) {
       throw new ShaderError(
@@ -215,7 +231,13 @@ export class Program implements GPUProgram {
   compile(): void {
     const gl = this.ctx.gl;
     const handle = gl.createProgram();
-    if (!handle) throw new ShaderError('PROGRAM_CREATE', `${this.info.label}: GL gave no program object (context lost?).`, { stage: 'link', file: this.info.label, line: 0, log: '' });
+    if (!handle)
+      throw new ShaderError('PROGRAM_CREATE', `${this.info.label}: GL gave no program object (context lost?).`, {
+        stage: 'link',
+        file: this.info.label,
+        line: 0,
+        log: '',
+      });
     this.handle = handle;
     this.stages = this.files.map((file, i) => {
       const stage = this.info.stages[i]!;
@@ -235,7 +257,8 @@ export class Program implements GPUProgram {
     for (const [name, loc] of Object.entries(this.options.attributeLocations ?? {})) {
       gl.bindAttribLocation(handle, loc, name);
     }
-    if (this.options.transformFeedbackVaryings?.length) gl.transformFeedbackVaryings(handle, [...this.options.transformFeedbackVaryings], gl.INTERLEAVED_ATTRIBS);
+    if (this.options.transformFeedbackVaryings?.length)
+      gl.transformFeedbackVaryings(handle, [...this.options.transformFeedbackVaryings], gl.INTERLEAVED_ATTRIBS);
     gl.linkProgram(handle);
     this.checked = false;
   }
@@ -290,7 +313,12 @@ export class Program implements GPUProgram {
     for (let i = 0; i < attribCount; i++) {
       const a = gl.getActiveAttrib(handle, i)!;
       if (a.name.startsWith('gl_')) continue;
-      this.attributes.set(a.name, { name: a.name, location: gl.getAttribLocation(handle, a.name), type: a.type, size: a.size });
+      this.attributes.set(a.name, {
+        name: a.name,
+        location: gl.getAttribLocation(handle, a.name),
+        type: a.type,
+        size: a.size,
+      });
     }
 
     const blockCount = gl.getProgramParameter(handle, gl.ACTIVE_UNIFORM_BLOCKS) as number;
@@ -301,7 +329,11 @@ export class Program implements GPUProgram {
       const name = gl.getActiveUniformBlockName(handle, i)!;
       const binding = fixed[name] ?? nextBinding++;
       gl.uniformBlockBinding(handle, i, binding);
-      const indices = gl.getActiveUniformBlockParameter(handle, i, gl.UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES) as Uint32Array;
+      const indices = gl.getActiveUniformBlockParameter(
+        handle,
+        i,
+        gl.UNIFORM_BLOCK_ACTIVE_UNIFORM_INDICES,
+      ) as Uint32Array;
       const size = gl.getActiveUniformBlockParameter(handle, i, gl.UNIFORM_BLOCK_DATA_SIZE) as number;
       const uniforms: string[] = [];
       for (const u of indices) {
@@ -344,10 +376,20 @@ export class Program implements GPUProgram {
     const n = scalar ? 1 : (value as ArrayLike<number>).length;
     if (cached && cached.length === n) {
       // Compare as stored: a float cache holds fround(value), an int cache truncates.
-      const probe = cached instanceof Float32Array ? Math.fround : cached instanceof Uint32Array ? (x: number) => x >>> 0 : (x: number) => x | 0;
+      const probe =
+        cached instanceof Float32Array
+          ? Math.fround
+          : cached instanceof Uint32Array
+            ? (x: number) => x >>> 0
+            : (x: number) => x | 0;
       let same = true;
       if (scalar) same = cached[0] === probe(Number(value));
-      else for (let i = 0; i < n; i++) if (cached[i] !== probe((value as ArrayLike<number>)[i]!)) { same = false; break; }
+      else
+        for (let i = 0; i < n; i++)
+          if (cached[i] !== probe((value as ArrayLike<number>)[i]!)) {
+            same = false;
+            break;
+          }
       if (same) return state.skip();
     }
     const isInt = isIntType(u.type);
@@ -409,21 +451,40 @@ function isIntType(type: number): boolean {
 function upload(gl: WebGL2RenderingContext, u: UniformInfo, v: Float32Array | Int32Array | Uint32Array): void {
   const l = u.location;
   switch (u.type) {
-    case 0x1406: return gl.uniform1fv(l, v as Float32Array);
-    case 0x8b50: return gl.uniform2fv(l, v as Float32Array);
-    case 0x8b51: return gl.uniform3fv(l, v as Float32Array);
-    case 0x8b52: return gl.uniform4fv(l, v as Float32Array);
-    case 0x8b5a: return gl.uniformMatrix2fv(l, false, v as Float32Array);
-    case 0x8b5b: return gl.uniformMatrix3fv(l, false, v as Float32Array);
-    case 0x8b5c: return gl.uniformMatrix4fv(l, false, v as Float32Array);
-    case 0x1404: case 0x8b56: return gl.uniform1iv(l, v as Int32Array);
-    case 0x8b53: case 0x8b57: return gl.uniform2iv(l, v as Int32Array);
-    case 0x8b54: case 0x8b58: return gl.uniform3iv(l, v as Int32Array);
-    case 0x8b55: case 0x8b59: return gl.uniform4iv(l, v as Int32Array);
-    case 0x1405: return gl.uniform1uiv(l, v as Uint32Array);
-    case 0x8dc6: return gl.uniform2uiv(l, v as Uint32Array);
-    case 0x8dc7: return gl.uniform3uiv(l, v as Uint32Array);
-    case 0x8dc8: return gl.uniform4uiv(l, v as Uint32Array);
+    case 0x1406:
+      return gl.uniform1fv(l, v as Float32Array);
+    case 0x8b50:
+      return gl.uniform2fv(l, v as Float32Array);
+    case 0x8b51:
+      return gl.uniform3fv(l, v as Float32Array);
+    case 0x8b52:
+      return gl.uniform4fv(l, v as Float32Array);
+    case 0x8b5a:
+      return gl.uniformMatrix2fv(l, false, v as Float32Array);
+    case 0x8b5b:
+      return gl.uniformMatrix3fv(l, false, v as Float32Array);
+    case 0x8b5c:
+      return gl.uniformMatrix4fv(l, false, v as Float32Array);
+    case 0x1404:
+    case 0x8b56:
+      return gl.uniform1iv(l, v as Int32Array);
+    case 0x8b53:
+    case 0x8b57:
+      return gl.uniform2iv(l, v as Int32Array);
+    case 0x8b54:
+    case 0x8b58:
+      return gl.uniform3iv(l, v as Int32Array);
+    case 0x8b55:
+    case 0x8b59:
+      return gl.uniform4iv(l, v as Int32Array);
+    case 0x1405:
+      return gl.uniform1uiv(l, v as Uint32Array);
+    case 0x8dc6:
+      return gl.uniform2uiv(l, v as Uint32Array);
+    case 0x8dc7:
+      return gl.uniform3uiv(l, v as Uint32Array);
+    case 0x8dc8:
+      return gl.uniform4uiv(l, v as Uint32Array);
     default:
       // Samplers are set once at link; other types are not used by valo.
       return;

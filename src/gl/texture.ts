@@ -1,5 +1,13 @@
 import type { GLContext, GLResource } from './context.js';
-import { downscaleRaw, imageSize, isRawImage, toRawImage, type ColorSpace, type ImageSource, type RawImage } from './image-source.js';
+import {
+  downscaleRaw,
+  imageSize,
+  isRawImage,
+  toRawImage,
+  type ColorSpace,
+  type ImageSource,
+  type RawImage,
+} from './image-source.js';
 
 export type { ColorSpace } from './image-source.js';
 export type Wrap = 'repeat' | 'clamp' | 'mirror';
@@ -60,7 +68,8 @@ export type EncodeOptions = { colorSpace?: ColorSpace; mipmaps?: boolean; mipLev
 export type TextureEncoder = (caps: BlockCaps, source: ImageSource, o: EncodeOptions) => TextureBlocks | null;
 
 /** S3TC in the formats a map of this colour space needs. */
-export const hasS3tc = (caps: BlockCaps, colorSpace: ColorSpace): boolean => (colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc);
+export const hasS3tc = (caps: BlockCaps, colorSpace: ColorSpace): boolean =>
+  colorSpace === 'srgb' ? caps.s3tcSrgb : caps.s3tc;
 
 /** Whether `compress` may apply: the device has some block format and the sizes suit WebGL's block rule. */
 export function canCompress(caps: BlockCaps, source: ImageSource, colorSpace: ColorSpace, mipmaps = true): boolean {
@@ -81,7 +90,8 @@ function blockAligned(width: number, height: number, mipmaps: boolean): boolean 
   const ok = (n: number): boolean => n <= 2 || n % 4 === 0;
   if (width % 4 !== 0 || height % 4 !== 0) return false;
   if (!mipmaps) return true;
-  for (let w = width, h = height; w > 1 || h > 1; w = Math.max(1, w >> 1), h = Math.max(1, h >> 1)) if (!ok(w) || !ok(h)) return false;
+  for (let w = width, h = height; w > 1 || h > 1; w = Math.max(1, w >> 1), h = Math.max(1, h >> 1))
+    if (!ok(w) || !ok(h)) return false;
   return true;
 }
 
@@ -119,7 +129,10 @@ export class Texture implements GLResource {
     // Blocks made for another size (a downscaled image) or another chain are not used.
     const size = imageSize(this.source);
     const levels = (options.mipmaps ?? true) ? 32 - Math.clz32(Math.max(size.width, size.height)) : 1;
-    const fits = blocks?.levels[0]?.width === size.width && blocks.levels[0].height === size.height && blocks.levels.length >= levels;
+    const fits =
+      blocks?.levels[0]?.width === size.width &&
+      blocks.levels[0].height === size.height &&
+      blocks.levels.length >= levels;
     this.blocks = fits ? { format: blocks!.format, levels: blocks!.levels.slice(0, levels) } : null;
     ctx.track(this);
     this.restore();
@@ -138,7 +151,9 @@ export class Texture implements GLResource {
     if (width <= max && height <= max) return source;
     const name = this.options.name ?? 'texture';
     const scaled = downscaleRaw(toRawImage(source), max);
-    this.ctx.warn(`${name}: ${width}x${height} is larger than this device's MAX_TEXTURE_SIZE of ${max}; downscaled to ${scaled.width}x${scaled.height}.`);
+    this.ctx.warn(
+      `${name}: ${width}x${height} is larger than this device's MAX_TEXTURE_SIZE of ${max}; downscaled to ${scaled.width}x${scaled.height}.`,
+    );
     return scaled;
   }
 
@@ -161,9 +176,14 @@ export class Texture implements GLResource {
     const caps = this.ctx.caps;
     // Blocks in a format this device lacks (kept from before a context loss on another device) are made anew.
     if (this.blocks && !blockFormatOk(caps, colorSpace, this.blocks.format)) this.blocks = null;
-    this.compressed = o.compress === true && canCompress(caps, this.source, colorSpace, mip) && (this.blocks ??= this.encode(mip)) !== null;
+    this.compressed =
+      o.compress === true &&
+      canCompress(caps, this.source, colorSpace, mip) &&
+      (this.blocks ??= this.encode(mip)) !== null;
     if (o.compress && !this.compressed && !o.encoder && canCompress(caps, this.source, colorSpace, mip)) {
-      this.ctx.warn(`${o.name ?? 'texture'}: compress needs its blocks (TextureOptions.blocks) or an encoder; it stays RGBA8.`);
+      this.ctx.warn(
+        `${o.name ?? 'texture'}: compress needs its blocks (TextureOptions.blocks) or an encoder; it stays RGBA8.`,
+      );
     }
     if (this.compressed) {
       const b = this.blocks!;
@@ -178,7 +198,8 @@ export class Texture implements GLResource {
       state.count();
       const levels = this.givenLevels;
       if (mip && levels) {
-        for (const [i, l] of levels.entries()) gl.texImage2D(gl.TEXTURE_2D, i + 1, internal, l.width, l.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, l.data);
+        for (const [i, l] of levels.entries())
+          gl.texImage2D(gl.TEXTURE_2D, i + 1, internal, l.width, l.height, 0, gl.RGBA, gl.UNSIGNED_BYTE, l.data);
         state.count();
       } else if (mip) {
         gl.generateMipmap(gl.TEXTURE_2D);
@@ -186,9 +207,19 @@ export class Texture implements GLResource {
       }
     }
     const min = o.minFilter ?? 'linear';
-    const minEnum = mip ? (min === 'linear' ? gl.LINEAR_MIPMAP_LINEAR : gl.NEAREST_MIPMAP_NEAREST) : min === 'linear' ? gl.LINEAR : gl.NEAREST;
+    const minEnum = mip
+      ? min === 'linear'
+        ? gl.LINEAR_MIPMAP_LINEAR
+        : gl.NEAREST_MIPMAP_NEAREST
+      : min === 'linear'
+        ? gl.LINEAR
+        : gl.NEAREST;
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, minEnum);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, (o.magFilter ?? 'linear') === 'linear' ? gl.LINEAR : gl.NEAREST);
+    gl.texParameteri(
+      gl.TEXTURE_2D,
+      gl.TEXTURE_MAG_FILTER,
+      (o.magFilter ?? 'linear') === 'linear' ? gl.LINEAR : gl.NEAREST,
+    );
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, WRAP[o.wrapS ?? 'repeat']);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, WRAP[o.wrapT ?? 'repeat']);
     const aniso = this.ctx.anisotropyEnum;
@@ -206,7 +237,11 @@ export class Texture implements GLResource {
     const o = this.options;
     if (!o.encoder) return null;
     const given = this.givenLevels;
-    return o.encoder(this.ctx.caps, this.source, { mipmaps: mip, ...(o.colorSpace ? { colorSpace: o.colorSpace } : {}), ...(given ? { mipLevels: given } : {}) });
+    return o.encoder(this.ctx.caps, this.source, {
+      mipmaps: mip,
+      ...(o.colorSpace ? { colorSpace: o.colorSpace } : {}),
+      ...(given ? { mipLevels: given } : {}),
+    });
   }
 
   dispose(): void {

@@ -36,7 +36,14 @@ const GL_TYPE: Record<AttributeType, number> = {
 };
 
 export const ATTRIBUTE_TYPE_BYTES: Record<AttributeType, number> = {
-  float: 4, byte: 1, ubyte: 1, short: 2, ushort: 2, int: 4, uint: 4, half: 2,
+  float: 4,
+  byte: 1,
+  ubyte: 1,
+  short: 2,
+  ushort: 2,
+  int: 4,
+  uint: 4,
+  half: 2,
 };
 
 export interface VertexArrayOptions {
@@ -77,7 +84,10 @@ export class VertexArray implements GLResource {
     for (const layout of [this.layout, ...(this.instances ? [this.instances.layout] : [])]) {
       for (const a of layout.attributes) {
         if (a.offset + a.size * ATTRIBUTE_TYPE_BYTES[a.type] > layout.stride) {
-          throw new ValoError('LAYOUT_INVALID', `Vertex attribute ${a.name} runs past the vertex stride of ${layout.stride} bytes.`);
+          throw new ValoError(
+            'LAYOUT_INVALID',
+            `Vertex attribute ${a.name} runs past the vertex stride of ${layout.stride} bytes.`,
+          );
         }
       }
     }

@@ -82,18 +82,35 @@ const palette = new Float64Array(12);
 
 /** Fills `idx` with each texel's nearest of the four colours c0, c1, ⅔c0+⅓c1, ⅓c0+⅔c1; returns the squared error. */
 function assign(c0: number, c1: number): number {
-  const r0 = expand5(c0 >> 11), g0 = expand6((c0 >> 5) & 63), b0 = expand5(c0 & 31);
-  const r1 = expand5(c1 >> 11), g1 = expand6((c1 >> 5) & 63), b1 = expand5(c1 & 31);
-  palette[0] = r0; palette[1] = g0; palette[2] = b0;
-  palette[3] = r1; palette[4] = g1; palette[5] = b1;
-  palette[6] = (2 * r0 + r1) / 3; palette[7] = (2 * g0 + g1) / 3; palette[8] = (2 * b0 + b1) / 3;
-  palette[9] = (r0 + 2 * r1) / 3; palette[10] = (g0 + 2 * g1) / 3; palette[11] = (b0 + 2 * b1) / 3;
+  const r0 = expand5(c0 >> 11),
+    g0 = expand6((c0 >> 5) & 63),
+    b0 = expand5(c0 & 31);
+  const r1 = expand5(c1 >> 11),
+    g1 = expand6((c1 >> 5) & 63),
+    b1 = expand5(c1 & 31);
+  palette[0] = r0;
+  palette[1] = g0;
+  palette[2] = b0;
+  palette[3] = r1;
+  palette[4] = g1;
+  palette[5] = b1;
+  palette[6] = (2 * r0 + r1) / 3;
+  palette[7] = (2 * g0 + g1) / 3;
+  palette[8] = (2 * b0 + b1) / 3;
+  palette[9] = (r0 + 2 * r1) / 3;
+  palette[10] = (g0 + 2 * g1) / 3;
+  palette[11] = (b0 + 2 * b1) / 3;
   let total = 0;
   for (let i = 0; i < 16; i++) {
-    const r = px[i * 4]!, g = px[i * 4 + 1]!, b = px[i * 4 + 2]!;
-    let best = Infinity, which = 0;
+    const r = px[i * 4]!,
+      g = px[i * 4 + 1]!,
+      b = px[i * 4 + 2]!;
+    let best = Infinity,
+      which = 0;
     for (let k = 0; k < 4; k++) {
-      const dr = r - palette[k * 3]!, dg = g - palette[k * 3 + 1]!, db = b - palette[k * 3 + 2]!;
+      const dr = r - palette[k * 3]!,
+        dg = g - palette[k * 3 + 1]!,
+        db = b - palette[k * 3 + 2]!;
       const e = dr * dr + dg * dg + db * db;
       if (e < best) {
         best = e;
@@ -114,14 +131,30 @@ const W0 = [1, 0, 2 / 3, 1 / 3];
  * c0·w + c1·(1 − w) per channel), packed 565; null when the indices do not tell them apart.
  */
 function refine(): [number, number] | null {
-  let aa = 0, ab = 0, bb = 0;
-  let ar = 0, ag = 0, abl = 0, br = 0, bg = 0, bbl = 0;
+  let aa = 0,
+    ab = 0,
+    bb = 0;
+  let ar = 0,
+    ag = 0,
+    abl = 0,
+    br = 0,
+    bg = 0,
+    bbl = 0;
   for (let i = 0; i < 16; i++) {
-    const w = W0[idx[i]!]!, v = 1 - w;
-    aa += w * w; ab += w * v; bb += v * v;
-    const r = px[i * 4]!, g = px[i * 4 + 1]!, b = px[i * 4 + 2]!;
-    ar += w * r; ag += w * g; abl += w * b;
-    br += v * r; bg += v * g; bbl += v * b;
+    const w = W0[idx[i]!]!,
+      v = 1 - w;
+    aa += w * w;
+    ab += w * v;
+    bb += v * v;
+    const r = px[i * 4]!,
+      g = px[i * 4 + 1]!,
+      b = px[i * 4 + 2]!;
+    ar += w * r;
+    ag += w * g;
+    abl += w * b;
+    br += v * r;
+    bg += v * g;
+    bbl += v * b;
   }
   const det = aa * bb - ab * ab;
   if (Math.abs(det) < 1e-9) return null;
@@ -133,34 +166,67 @@ function refine(): [number, number] | null {
 
 /** Writes the BC1 colour block for `px` at `out[o]`, always in four-colour mode (c0 > c1). */
 function colourBlock(out: Uint8Array, o: number): void {
-  let mr = 0, mg = 0, mb = 0;
-  let minR = 255, minG = 255, minB = 255, maxR = 0, maxG = 0, maxB = 0;
+  let mr = 0,
+    mg = 0,
+    mb = 0;
+  let minR = 255,
+    minG = 255,
+    minB = 255,
+    maxR = 0,
+    maxG = 0,
+    maxB = 0;
   for (let i = 0; i < 16; i++) {
-    const r = px[i * 4]!, g = px[i * 4 + 1]!, b = px[i * 4 + 2]!;
-    mr += r; mg += g; mb += b;
-    if (r < minR) minR = r; if (r > maxR) maxR = r;
-    if (g < minG) minG = g; if (g > maxG) maxG = g;
-    if (b < minB) minB = b; if (b > maxB) maxB = b;
+    const r = px[i * 4]!,
+      g = px[i * 4 + 1]!,
+      b = px[i * 4 + 2]!;
+    mr += r;
+    mg += g;
+    mb += b;
+    if (r < minR) minR = r;
+    if (r > maxR) maxR = r;
+    if (g < minG) minG = g;
+    if (g > maxG) maxG = g;
+    if (b < minB) minB = b;
+    if (b > maxB) maxB = b;
   }
   let c0: number, c1: number;
   let err: number;
   if (minR === maxR && minG === maxG && minB === maxB) {
-    const t5 = (FLAT5 ??= flatTable(5)), t6 = (FLAT6 ??= flatTable(6));
-    const r = t5[maxR]!, g = t6[maxG]!, b = t5[maxB]!;
+    const t5 = (FLAT5 ??= flatTable(5)),
+      t6 = (FLAT6 ??= flatTable(6));
+    const r = t5[maxR]!,
+      g = t6[maxG]!,
+      b = t5[maxB]!;
     c0 = ((r >> 8) << 11) | ((g >> 8) << 5) | (b >> 8);
     c1 = ((r & 255) << 11) | ((g & 255) << 5) | (b & 255);
     err = assign(c0, c1);
   } else {
-    mr /= 16; mg /= 16; mb /= 16;
-    let crr = 0, crg = 0, crb = 0, cgg = 0, cgb = 0, cbb = 0;
+    mr /= 16;
+    mg /= 16;
+    mb /= 16;
+    let crr = 0,
+      crg = 0,
+      crb = 0,
+      cgg = 0,
+      cgb = 0,
+      cbb = 0;
     for (let i = 0; i < 16; i++) {
-      const r = px[i * 4]! - mr, g = px[i * 4 + 1]! - mg, b = px[i * 4 + 2]! - mb;
-      crr += r * r; crg += r * g; crb += r * b; cgg += g * g; cgb += g * b; cbb += b * b;
+      const r = px[i * 4]! - mr,
+        g = px[i * 4 + 1]! - mg,
+        b = px[i * 4 + 2]! - mb;
+      crr += r * r;
+      crg += r * g;
+      crb += r * b;
+      cgg += g * g;
+      cgb += g * b;
+      cbb += b * b;
     }
     // The principal axis by power iteration, starting from the bounding box's diagonal, or,
     // where the covariance maps that to nothing (a red and green checker), from the channel
     // that varies most.
-    let ax = maxR - minR, ay = maxG - minG, az = maxB - minB;
+    let ax = maxR - minR,
+      ay = maxG - minG,
+      az = maxB - minB;
     for (let k = 0; k < 6; k++) {
       const x = crr * ax + crg * ay + crb * az;
       const y = crg * ax + cgg * ay + cgb * az;
@@ -173,13 +239,24 @@ function colourBlock(out: Uint8Array, o: number): void {
         az = ax === 0 && ay === 0 ? 1 : 0;
         continue;
       }
-      ax = x / m; ay = y / m; az = z / m;
+      ax = x / m;
+      ay = y / m;
+      az = z / m;
     }
-    let lo = Infinity, hi = -Infinity, iLo = 0, iHi = 0;
+    let lo = Infinity,
+      hi = -Infinity,
+      iLo = 0,
+      iHi = 0;
     for (let i = 0; i < 16; i++) {
       const d = px[i * 4]! * ax + px[i * 4 + 1]! * ay + px[i * 4 + 2]! * az;
-      if (d < lo) { lo = d; iLo = i; }
-      if (d > hi) { hi = d; iHi = i; }
+      if (d < lo) {
+        lo = d;
+        iLo = i;
+      }
+      if (d > hi) {
+        hi = d;
+        iHi = i;
+      }
     }
     c0 = pack565(px[iHi * 4]!, px[iHi * 4 + 1]!, px[iHi * 4 + 2]!);
     c1 = pack565(px[iLo * 4]!, px[iLo * 4 + 1]!, px[iLo * 4 + 2]!);
@@ -205,15 +282,20 @@ function colourBlock(out: Uint8Array, o: number): void {
   }
   let bits = 0;
   for (let i = 15; i >= 0; i--) bits = (bits << 2) | idx[i]!;
-  out[o] = c0 & 255; out[o + 1] = c0 >> 8;
-  out[o + 2] = c1 & 255; out[o + 3] = c1 >> 8;
-  out[o + 4] = bits & 255; out[o + 5] = (bits >>> 8) & 255;
-  out[o + 6] = (bits >>> 16) & 255; out[o + 7] = bits >>> 24;
+  out[o] = c0 & 255;
+  out[o + 1] = c0 >> 8;
+  out[o + 2] = c1 & 255;
+  out[o + 3] = c1 >> 8;
+  out[o + 4] = bits & 255;
+  out[o + 5] = (bits >>> 8) & 255;
+  out[o + 6] = (bits >>> 16) & 255;
+  out[o + 7] = bits >>> 24;
 }
 
 /** Writes the BC3 alpha block for `px` at `out[o]`: endpoints at the block's extremes, eight steps between. */
 function alphaBlock(out: Uint8Array, o: number): void {
-  let a0 = 0, a1 = 255;
+  let a0 = 0,
+    a1 = 255;
   for (let i = 0; i < 16; i++) {
     const a = px[i * 4 + 3]!;
     if (a > a0) a0 = a;
@@ -221,7 +303,8 @@ function alphaBlock(out: Uint8Array, o: number): void {
   }
   out[o] = a0;
   out[o + 1] = a1;
-  let lo = 0, hi = 0; // 48 bits of 3-bit indices, in two halves of 24
+  let lo = 0,
+    hi = 0; // 48 bits of 3-bit indices, in two halves of 24
   for (let i = 0; i < 16; i++) {
     let k = 0;
     if (a0 > a1) {
@@ -232,8 +315,12 @@ function alphaBlock(out: Uint8Array, o: number): void {
     if (i < 8) lo |= k << (3 * i);
     else hi |= k << (3 * (i - 8));
   }
-  out[o + 2] = lo & 255; out[o + 3] = (lo >> 8) & 255; out[o + 4] = (lo >> 16) & 255;
-  out[o + 5] = hi & 255; out[o + 6] = (hi >> 8) & 255; out[o + 7] = (hi >> 16) & 255;
+  out[o + 2] = lo & 255;
+  out[o + 3] = (lo >> 8) & 255;
+  out[o + 4] = (lo >> 16) & 255;
+  out[o + 5] = hi & 255;
+  out[o + 6] = (hi >> 8) & 255;
+  out[o + 7] = (hi >> 16) & 255;
 }
 
 /** Encodes rows of blocks [from, to) of `img` into `out`. */

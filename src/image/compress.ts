@@ -15,7 +15,11 @@ export function blockFormatOn(caps: BlockCaps, colorSpace: ColorSpace, image: Ra
 }
 
 /** The format and the levels to encode (level 0 and, with mipmaps, the given chain or one built on the CPU); null where no format fits. */
-function plan(caps: BlockCaps, source: ImageSource, o: EncodeOptions): { format: BlockFormat; levels: RawImage[] } | null {
+function plan(
+  caps: BlockCaps,
+  source: ImageSource,
+  o: EncodeOptions,
+): { format: BlockFormat; levels: RawImage[] } | null {
   const base = toRawImage(source);
   const format = blockFormatOn(caps, o.colorSpace ?? 'srgb', base);
   if (!format) return null;
@@ -28,7 +32,11 @@ function plan(caps: BlockCaps, source: ImageSource, o: EncodeOptions): { format:
  * so the page is never held (Renderer.prepare does this for `compressTextures`); hand them
  * to `TextureOptions.blocks`. Null where no format fits.
  */
-export async function encodeTexture(caps: BlockCaps, source: ImageSource, o: EncodeOptions = {}): Promise<TextureBlocks | null> {
+export async function encodeTexture(
+  caps: BlockCaps,
+  source: ImageSource,
+  o: EncodeOptions = {},
+): Promise<TextureBlocks | null> {
   const p = plan(caps, source, o);
   if (!p) return null;
   const out: TextureBlocks['levels'] = [];
@@ -43,4 +51,3 @@ export function encodeTextureSync(caps: BlockCaps, source: ImageSource, o: Encod
   const { format, levels } = p;
   return { format, levels: levels.map((l) => ({ width: l.width, height: l.height, data: encodeBlocks(l, format) })) };
 }
-

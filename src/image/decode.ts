@@ -21,7 +21,17 @@ export function sniffImageFormat(bytes: Uint8Array, name = ''): ImageFormat | nu
   if (at(0) === 0xff && at(1) === 0xd8 && at(2) === 0xff) return 'jpeg';
   if (at(0) === 0x47 && at(1) === 0x49 && at(2) === 0x46 && at(3) === 0x38) return 'gif';
   if (at(0) === 0x42 && at(1) === 0x4d) return 'bmp';
-  if (at(0) === 0x52 && at(1) === 0x49 && at(2) === 0x46 && at(3) === 0x46 && at(8) === 0x57 && at(9) === 0x45 && at(10) === 0x42 && at(11) === 0x50) return 'webp';
+  if (
+    at(0) === 0x52 &&
+    at(1) === 0x49 &&
+    at(2) === 0x46 &&
+    at(3) === 0x46 &&
+    at(8) === 0x57 &&
+    at(9) === 0x45 &&
+    at(10) === 0x42 &&
+    at(11) === 0x50
+  )
+    return 'webp';
   if (/\.tga$/i.test(name)) return 'tga';
   // A TGA header is plausible: a known image type and a sane pixel depth.
   if (bytes.length >= 18 && [1, 2, 3, 9, 10, 11].includes(at(2)) && [8, 15, 16, 24, 32].includes(at(16))) return 'tga';
@@ -47,6 +57,10 @@ export async function decodeImage(input: ArrayBuffer | Uint8Array, name = 'image
     const blob = new Blob([bytes as Uint8Array<ArrayBuffer>], { type: MIME[format] });
     return await createImageBitmap(blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
   } catch (e) {
-    throw new ValoError('IMAGE_DECODE', `${name}: the ${format.toUpperCase()} data could not be decoded; the file may be damaged.`, { cause: e });
+    throw new ValoError(
+      'IMAGE_DECODE',
+      `${name}: the ${format.toUpperCase()} data could not be decoded; the file may be damaged.`,
+      { cause: e },
+    );
   }
 }

@@ -8,7 +8,14 @@ import type { RawImage } from '../gl/image-source.js';
 
 /** ETC1's intensity tables: each row's small and large offset (index 0: +a, 1: +b, 2: −a, 3: −b). */
 const TABLES = [
-  [2, 8], [5, 17], [9, 29], [13, 42], [18, 60], [24, 80], [33, 106], [47, 183],
+  [2, 8],
+  [5, 17],
+  [9, 29],
+  [13, 42],
+  [18, 60],
+  [24, 80],
+  [33, 106],
+  [47, 183],
 ] as const;
 
 const OFFSETS = TABLES.map(([a, b]) => [a, b, -a, -b] as const);
@@ -24,7 +31,8 @@ let fittedTable = 0;
 function fitHalf(half: readonly number[], r: number, g: number, b: number, out: Uint8Array): number {
   // Where base + offset stays in 0..255 on every channel, the error is exactly
   // Σd² + 2·o·Σd + 3·o² (d = base − texel); only offsets that clamp need each channel.
-  const lo = Math.min(r, g, b), hi = Math.max(r, g, b);
+  const lo = Math.min(r, g, b),
+    hi = Math.max(r, g, b);
   let bestError = Infinity;
   let bestTable = 0;
   for (let t = 0; t < 8; t++) {
@@ -32,9 +40,13 @@ function fitHalf(half: readonly number[], r: number, g: number, b: number, out: 
     let total = 0;
     for (let i = 0; i < 8; i++) {
       const p = half[i]!;
-      const dr = r - px[p * 3]!, dg = g - px[p * 3 + 1]!, db = b - px[p * 3 + 2]!;
-      const sum = dr + dg + db, squares = dr * dr + dg * dg + db * db;
-      let e = Infinity, which = 0;
+      const dr = r - px[p * 3]!,
+        dg = g - px[p * 3 + 1]!,
+        db = b - px[p * 3 + 2]!;
+      const sum = dr + dg + db,
+        squares = dr * dr + dg * dg + db * db;
+      let e = Infinity,
+        which = 0;
       for (let m = 0; m < 4; m++) {
         const o = offsets[m]!;
         let err: number;
@@ -66,8 +78,14 @@ function fitHalf(half: readonly number[], r: number, g: number, b: number, out: 
 
 const HALVES = [
   // flip 0: left (x < 2) and right columns; flip 1: top (y < 2) and bottom rows.
-  [[0, 1, 2, 3, 4, 5, 6, 7], [8, 9, 10, 11, 12, 13, 14, 15]],
-  [[0, 1, 4, 5, 8, 9, 12, 13], [2, 3, 6, 7, 10, 11, 14, 15]],
+  [
+    [0, 1, 2, 3, 4, 5, 6, 7],
+    [8, 9, 10, 11, 12, 13, 14, 15],
+  ],
+  [
+    [0, 1, 4, 5, 8, 9, 12, 13],
+    [2, 3, 6, 7, 10, 11, 14, 15],
+  ],
 ] as const;
 
 const expand4 = (v: number): number => (v << 4) | v;
@@ -109,14 +127,16 @@ function block(out: Uint8Array, o: number): void {
       const t1 = fittedTable;
       if (e0 + e1 < bestError) {
         bestError = e0 + e1;
-        for (let c = 0; c < 3; c++) header[c] = diff ? (base[c]! << 3) | ((base[3 + c]! - base[c]!) & 7) : (base[c]! << 4) | base[3 + c]!;
+        for (let c = 0; c < 3; c++)
+          header[c] = diff ? (base[c]! << 3) | ((base[3 + c]! - base[c]!) & 7) : (base[c]! << 4) | base[3 + c]!;
         header[3] = (t0 << 5) | (t1 << 2) | (diff << 1) | flip;
         best.set(trial);
       }
     }
   }
   out.set(header, o);
-  let msb = 0, lsb = 0;
+  let msb = 0,
+    lsb = 0;
   for (let p = 0; p < 16; p++) {
     msb |= (best[p]! >> 1) << p;
     lsb |= (best[p]! & 1) << p;
@@ -135,8 +155,10 @@ export function encodeEtcRows(img: RawImage, out: Uint8Array, from: number, to: 
     for (let bx = 0; bx < bw; bx++) {
       for (let x = 0; x < 4; x++)
         for (let y = 0; y < 4; y++) {
-          const sx = Math.min(bx * 4 + x, width - 1), sy = Math.min(by * 4 + y, height - 1);
-          const s = (sy * width + sx) * 4, d = (x * 4 + y) * 3;
+          const sx = Math.min(bx * 4 + x, width - 1),
+            sy = Math.min(by * 4 + y, height - 1);
+          const s = (sy * width + sx) * 4,
+            d = (x * 4 + y) * 3;
           px[d] = data[s]!;
           px[d + 1] = data[s + 1]!;
           px[d + 2] = data[s + 2]!;

@@ -29,7 +29,8 @@ export function buildMipChain(image: RawImage, colorSpace: ColorSpace): RawImage
     const sy = src.height > 1 ? 1 : 0;
     for (let y = 0; y < h; y++)
       for (let x = 0; x < w; x++) {
-        const x0 = x * 2 * sx, y0 = y * 2 * sy;
+        const x0 = x * 2 * sx,
+          y0 = y * 2 * sy;
         const at = [
           (y0 * src.width + x0) * 4,
           (y0 * src.width + x0 + sx) * 4,

@@ -8,7 +8,10 @@ import type { RawImage } from '../gl/image-source.js';
 export function decodeTGA(input: ArrayBuffer | Uint8Array, name = 'image.tga'): RawImage {
   const b = input instanceof Uint8Array ? input : new Uint8Array(input);
   const fail = (why: string): never => {
-    throw new ValoError('IMAGE_DECODE', `${name}: not a readable TGA file (${why}). Re-save it as PNG, or as an uncompressed 24/32-bit TGA.`);
+    throw new ValoError(
+      'IMAGE_DECODE',
+      `${name}: not a readable TGA file (${why}). Re-save it as PNG, or as an uncompressed 24/32-bit TGA.`,
+    );
   };
   if (b.length < 18) fail('shorter than its 18-byte header');
   const idLength = b[0]!;
@@ -27,7 +30,12 @@ export function decodeTGA(input: ArrayBuffer | Uint8Array, name = 'image.tga'): 
   if (width === 0 || height === 0) fail('zero size');
   if (width * height > 16384 * 16384) fail(`size ${width}x${height} is too large`);
   if (kind === 1 && mapType !== 1) fail('colour-mapped image without a colour map');
-  const validDepth = kind === 3 ? depth === 8 || depth === 16 : kind === 1 ? depth === 8 || depth === 16 : [15, 16, 24, 32].includes(depth);
+  const validDepth =
+    kind === 3
+      ? depth === 8 || depth === 16
+      : kind === 1
+        ? depth === 8 || depth === 16
+        : [15, 16, 24, 32].includes(depth);
   if (!validDepth) fail(`${depth} bits per pixel`);
 
   let p = 18 + idLength;
@@ -105,7 +113,7 @@ function readColor(src: Uint8Array, at: number, depth: number, out: Uint8Array, 
     out[to + 3] = depth === 32 ? src[at + 3]! : 255;
   } else {
     const v = src[at]! | (src[at + 1]! << 8);
-    const five = (x: number): number => ((x & 31) * 255 + 15) / 31 | 0;
+    const five = (x: number): number => (((x & 31) * 255 + 15) / 31) | 0;
     out[to] = five(v >> 10);
     out[to + 1] = five(v >> 5);
     out[to + 2] = five(v);

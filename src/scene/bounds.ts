@@ -44,13 +44,16 @@ export function boundsOfPositions(data: Float32Array, stride = 3, offset = 0): B
  * without a vector per corner: the renderer does this for every mesh every frame.
  */
 export function transformBounds(b: Bounds, m: ReadonlyMat4 | mat4, out: Bounds = emptyBounds()): Bounds {
-  const lo = out.min, hi = out.max;
+  const lo = out.min,
+    hi = out.max;
   lo[0] = lo[1] = lo[2] = Infinity;
   hi[0] = hi[1] = hi[2] = -Infinity;
   if (isEmptyBounds(b)) return out;
   const f = Math.fround;
   for (let i = 0; i < 8; i++) {
-    const x = i & 1 ? b.max[0]! : b.min[0]!, y = i & 2 ? b.max[1]! : b.min[1]!, z = i & 4 ? b.max[2]! : b.min[2]!;
+    const x = i & 1 ? b.max[0]! : b.min[0]!,
+      y = i & 2 ? b.max[1]! : b.min[1]!,
+      z = i & 4 ? b.max[2]! : b.min[2]!;
     const w = m[3]! * x + m[7]! * y + m[11]! * z + m[15]! || 1.0;
     const px = f((m[0]! * x + m[4]! * y + m[8]! * z + m[12]!) / w);
     const py = f((m[1]! * x + m[5]! * y + m[9]! * z + m[13]!) / w);

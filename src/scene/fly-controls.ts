@@ -11,12 +11,18 @@ export interface FlyOptions {
 }
 
 const MOVES: Record<string, [forward: number, right: number, up: number]> = {
-  KeyW: [1, 0, 0], ArrowUp: [1, 0, 0],
-  KeyS: [-1, 0, 0], ArrowDown: [-1, 0, 0],
-  KeyA: [0, -1, 0], ArrowLeft: [0, -1, 0],
-  KeyD: [0, 1, 0], ArrowRight: [0, 1, 0],
-  KeyE: [0, 0, 1], PageUp: [0, 0, 1],
-  KeyQ: [0, 0, -1], PageDown: [0, 0, -1],
+  KeyW: [1, 0, 0],
+  ArrowUp: [1, 0, 0],
+  KeyS: [-1, 0, 0],
+  ArrowDown: [-1, 0, 0],
+  KeyA: [0, -1, 0],
+  ArrowLeft: [0, -1, 0],
+  KeyD: [0, 1, 0],
+  ArrowRight: [0, 1, 0],
+  KeyE: [0, 0, 1],
+  PageUp: [0, 0, 1],
+  KeyQ: [0, 0, -1],
+  PageDown: [0, 0, -1],
 };
 
 /**

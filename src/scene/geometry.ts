@@ -47,13 +47,20 @@ export class Geometry {
     this.indices = o.indices;
     this.vertexCount = o.vertices.byteLength / o.layout.stride;
     if (!Number.isInteger(this.vertexCount)) {
-      throw new ValoError('GEOMETRY_INVALID', `Vertex data of ${o.vertices.byteLength} bytes is not a whole number of ${o.layout.stride}-byte vertices.`);
+      throw new ValoError(
+        'GEOMETRY_INVALID',
+        `Vertex data of ${o.vertices.byteLength} bytes is not a whole number of ${o.layout.stride}-byte vertices.`,
+      );
     }
     // A plain loop for the largest index: an iterator over large index arrays costs more.
     const idx = this.indices;
     let max = -1;
     for (let k = 0; k < idx.length; k++) if (idx[k]! > max) max = idx[k]!;
-    if (max >= this.vertexCount) throw new ValoError('GEOMETRY_INVALID', `Index ${idx.find((i) => i >= this.vertexCount)} points past the ${this.vertexCount} vertices.`);
+    if (max >= this.vertexCount)
+      throw new ValoError(
+        'GEOMETRY_INVALID',
+        `Index ${idx.find((i) => i >= this.vertexCount)} points past the ${this.vertexCount} vertices.`,
+      );
     this.bounds = o.bounds ?? this.computeBounds();
   }
 
@@ -69,7 +76,10 @@ export class Geometry {
     let offset = 0;
     for (const [name, data, size] of parts) {
       if (data.length !== count * size) {
-        throw new ValoError('GEOMETRY_INVALID', `Attribute ${name} has ${data.length} values; ${count} vertices need ${count * size}.`);
+        throw new ValoError(
+          'GEOMETRY_INVALID',
+          `Attribute ${name} has ${data.length} values; ${count} vertices need ${count * size}.`,
+        );
       }
       attributes.push({ name, size, type: 'float', offset });
       offset += size * 4;
@@ -97,7 +107,8 @@ export class Geometry {
     const view = new DataView(this.vertices);
     const out = new Float32Array(this.vertexCount * a.size);
     for (let v = 0; v < this.vertexCount; v++)
-      for (let c = 0; c < a.size; c++) out[v * a.size + c] = view.getFloat32(v * this.layout.stride + a.offset + c * 4, true);
+      for (let c = 0; c < a.size; c++)
+        out[v * a.size + c] = view.getFloat32(v * this.layout.stride + a.offset + c * 4, true);
     return out;
   }
 

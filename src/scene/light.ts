@@ -55,7 +55,12 @@ export class SpotLight implements LightBase {
   innerAngle: number;
   outerAngle: number;
   constructor(
-    o: Partial<LightBase> & { attenuation?: Attenuation; direction?: [number, number, number]; innerAngle?: number; outerAngle?: number } = {},
+    o: Partial<LightBase> & {
+      attenuation?: Attenuation;
+      direction?: [number, number, number];
+      innerAngle?: number;
+      outerAngle?: number;
+    } = {},
   ) {
     this.color = o.color ?? [1, 1, 1];
     this.intensity = o.intensity ?? 1;

@@ -12,7 +12,10 @@ export class TextureSource {
   wrapT: Wrap;
   /** A ready-made mip chain (levels 1 and down), as .valo files carry; otherwise the GPU builds one. */
   mipLevels?: RawImage[];
-  constructor(image: ImageSource, o: { name?: string; colorSpace?: ColorSpace; wrapS?: Wrap; wrapT?: Wrap; mipLevels?: RawImage[] } = {}) {
+  constructor(
+    image: ImageSource,
+    o: { name?: string; colorSpace?: ColorSpace; wrapS?: Wrap; wrapT?: Wrap; mipLevels?: RawImage[] } = {},
+  ) {
     this.image = image;
     this.name = o.name ?? 'texture';
     this.colorSpace = o.colorSpace ?? 'srgb';

@@ -53,10 +53,16 @@ export class Mesh {
     this.submeshes = submeshes ?? [{ start: 0, count: geometry.indices.length, materialIndex: 0 }];
     for (const s of this.submeshes) {
       if (s.start < 0 || s.count < 0 || s.start + s.count > geometry.indices.length || s.count % 3 !== 0) {
-        throw new ValoError('MESH_INVALID', `${name}: submesh [${s.start}, +${s.count}) is not a whole range of triangles in ${geometry.indices.length} indices.`);
+        throw new ValoError(
+          'MESH_INVALID',
+          `${name}: submesh [${s.start}, +${s.count}) is not a whole range of triangles in ${geometry.indices.length} indices.`,
+        );
       }
       if (!this.materials[s.materialIndex]) {
-        throw new ValoError('MESH_INVALID', `${name}: submesh uses material ${s.materialIndex}, but the mesh has ${this.materials.length}.`);
+        throw new ValoError(
+          'MESH_INVALID',
+          `${name}: submesh uses material ${s.materialIndex}, but the mesh has ${this.materials.length}.`,
+        );
       }
     }
   }

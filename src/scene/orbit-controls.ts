@@ -96,7 +96,9 @@ export class OrbitControls {
     const c = this.camera;
     const height = this.element.clientHeight || 1;
     const worldPerPixel =
-      c.projection === 'perspective' ? (2 * c.distance() * Math.tan((c.fov * Math.PI) / 360)) / height : c.orthoHeight / height;
+      c.projection === 'perspective'
+        ? (2 * c.distance() * Math.tan((c.fov * Math.PI) / 360)) / height
+        : c.orthoHeight / height;
     const forward = c.forward();
     const right = vec3.normalize(vec3.create(), vec3.cross(vec3.create(), forward, c.up));
     const up = vec3.cross(vec3.create(), right, forward);
@@ -189,7 +191,8 @@ export class OrbitControls {
     last.y = e.clientY;
     if (this.pointers.size >= 2 && this.pinch) {
       const now = this.pinchState();
-      if (this.pinch.distance > 0 && now.distance > 0) this.zoom(Math.log(now.distance / this.pinch.distance), this.anchorAt(now.x, now.y));
+      if (this.pinch.distance > 0 && now.distance > 0)
+        this.zoom(Math.log(now.distance / this.pinch.distance), this.anchorAt(now.x, now.y));
       this.panPixels(now.x - this.pinch.x, now.y - this.pinch.y);
       this.pinch = now;
       return;
@@ -228,13 +231,28 @@ export class OrbitControls {
     const px = 20;
     let handled = true;
     switch (e.key) {
-      case 'ArrowLeft': e.shiftKey ? this.panPixels(-px, 0) : this.rotate(-step, 0); break;
-      case 'ArrowRight': e.shiftKey ? this.panPixels(px, 0) : this.rotate(step, 0); break;
-      case 'ArrowUp': e.shiftKey ? this.panPixels(0, -px) : this.rotate(0, -step); break;
-      case 'ArrowDown': e.shiftKey ? this.panPixels(0, px) : this.rotate(0, step); break;
-      case '+': case '=': this.zoom(0.2); break;
-      case '-': case '_': this.zoom(-0.2); break;
-      default: handled = false;
+      case 'ArrowLeft':
+        e.shiftKey ? this.panPixels(-px, 0) : this.rotate(-step, 0);
+        break;
+      case 'ArrowRight':
+        e.shiftKey ? this.panPixels(px, 0) : this.rotate(step, 0);
+        break;
+      case 'ArrowUp':
+        e.shiftKey ? this.panPixels(0, -px) : this.rotate(0, -step);
+        break;
+      case 'ArrowDown':
+        e.shiftKey ? this.panPixels(0, px) : this.rotate(0, step);
+        break;
+      case '+':
+      case '=':
+        this.zoom(0.2);
+        break;
+      case '-':
+      case '_':
+        this.zoom(-0.2);
+        break;
+      default:
+        handled = false;
     }
     if (handled) e.preventDefault();
   };

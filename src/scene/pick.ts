@@ -33,8 +33,17 @@ export function pick(root: Node, ray: Ray): PickHit | null {
   root.updateWorldMatrix();
   let best: PickHit | null = null;
   const inv = mat4.create();
-  const o = vec3.create(), d = vec3.create(), e1 = vec3.create(), e2 = vec3.create(), p = vec3.create(), q = vec3.create(), s = vec3.create();
-  const a = vec3.create(), b = vec3.create(), c = vec3.create(), hit = vec3.create();
+  const o = vec3.create(),
+    d = vec3.create(),
+    e1 = vec3.create(),
+    e2 = vec3.create(),
+    p = vec3.create(),
+    q = vec3.create(),
+    s = vec3.create();
+  const a = vec3.create(),
+    b = vec3.create(),
+    c = vec3.create(),
+    hit = vec3.create();
   root.traverse((n) => {
     if (!n.visible) return false;
     const mesh = n.mesh;
@@ -47,7 +56,9 @@ export function pick(root: Node, ray: Ray): PickHit | null {
     const pos = g.attribute('aPosition')!;
     const idx = g.indices;
     for (let t = 0; t + 2 < idx.length; t += 3) {
-      const i0 = idx[t]! * 3, i1 = idx[t + 1]! * 3, i2 = idx[t + 2]! * 3;
+      const i0 = idx[t]! * 3,
+        i1 = idx[t + 1]! * 3,
+        i2 = idx[t + 2]! * 3;
       vec3.set(a, pos[i0]!, pos[i0 + 1]!, pos[i0 + 2]!);
       vec3.set(b, pos[i1]!, pos[i1 + 1]!, pos[i1 + 2]!);
       vec3.set(c, pos[i2]!, pos[i2 + 1]!, pos[i2 + 2]!);

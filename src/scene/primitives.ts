@@ -42,20 +42,51 @@ export function createBox(width = 1, height = 1, depth = 1): Geometry {
   const normal: number[] = [];
   const uv: number[] = [];
   const indices: number[] = [];
-  const hx = width / 2, hy = height / 2, hz = depth / 2;
+  const hx = width / 2,
+    hy = height / 2,
+    hz = depth / 2;
   // Each face: normal, then the u and v axes; corners go (−u,−v), (+u,−v), (+u,+v), (−u,+v).
   const faces: [number[], number[], number[]][] = [
-    [[1, 0, 0], [0, 0, -1], [0, 1, 0]],
-    [[-1, 0, 0], [0, 0, 1], [0, 1, 0]],
-    [[0, 1, 0], [1, 0, 0], [0, 0, -1]],
-    [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
-    [[0, 0, 1], [1, 0, 0], [0, 1, 0]],
-    [[0, 0, -1], [-1, 0, 0], [0, 1, 0]],
+    [
+      [1, 0, 0],
+      [0, 0, -1],
+      [0, 1, 0],
+    ],
+    [
+      [-1, 0, 0],
+      [0, 0, 1],
+      [0, 1, 0],
+    ],
+    [
+      [0, 1, 0],
+      [1, 0, 0],
+      [0, 0, -1],
+    ],
+    [
+      [0, -1, 0],
+      [1, 0, 0],
+      [0, 0, 1],
+    ],
+    [
+      [0, 0, 1],
+      [1, 0, 0],
+      [0, 1, 0],
+    ],
+    [
+      [0, 0, -1],
+      [-1, 0, 0],
+      [0, 1, 0],
+    ],
   ];
   const half = [hx, hy, hz];
   for (const [n, u, v] of faces) {
     const base = position.length / 3;
-    for (const [su, sv] of [[-1, -1], [1, -1], [1, 1], [-1, 1]] as const) {
+    for (const [su, sv] of [
+      [-1, -1],
+      [1, -1],
+      [1, 1],
+      [-1, 1],
+    ] as const) {
       for (let i = 0; i < 3; i++) position.push((n[i]! + su * u[i]! + sv * v[i]!) * half[i]!);
       normal.push(...n);
       uv.push((su + 1) / 2, (sv + 1) / 2);

@@ -10,8 +10,14 @@ import type { ShaderFile } from '../gl/shader-source.js';
 import { StagePipeline } from './pipeline.js';
 
 /** Whether the context lacks a stage that the files need. */
-export function needsEmulation(caps: Pick<GLCapabilities, 'tessellation' | 'geometry'>, stages: readonly ShaderStage[]): boolean {
-  return stages.some((s) => ((s === 'tess-control' || s === 'tess-evaluation') && !caps.tessellation) || (s === 'geometry' && !caps.geometry));
+export function needsEmulation(
+  caps: Pick<GLCapabilities, 'tessellation' | 'geometry'>,
+  stages: readonly ShaderStage[],
+): boolean {
+  return stages.some(
+    (s) =>
+      ((s === 'tess-control' || s === 'tess-evaluation') && !caps.tessellation) || (s === 'geometry' && !caps.geometry),
+  );
 }
 
 /** A program for the files, not yet compiled: a Program, or a StagePipeline where stages need emulation. */
@@ -35,7 +41,11 @@ export function linkProgram(ctx: GLContext, files: readonly ShaderFile[], option
 }
 
 /** Creates a program and waits for the driver without blocking, where it allows. */
-export async function linkProgramAsync(ctx: GLContext, files: readonly ShaderFile[], options?: ProgramOptions): Promise<GPUProgram> {
+export async function linkProgramAsync(
+  ctx: GLContext,
+  files: readonly ShaderFile[],
+  options?: ProgramOptions,
+): Promise<GPUProgram> {
   const p = createProgram(ctx, files, options);
   try {
     p.compile();

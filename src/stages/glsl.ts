@@ -56,7 +56,13 @@ export function parseStage(file: ShaderFile, stage: ShaderStage, options: StageS
     const markedLines = marked.split('\n');
     const at = (e as { location?: { start?: { line?: number } } }).location?.start?.line ?? 0;
     const source = markerBefore(markedLines, Math.min(at, markedLines.length));
-    throw syntaxError(file, stage, assembled.lines, { message: (e as Error).message, location: { start: { line: source } } }, 'preprocessor');
+    throw syntaxError(
+      file,
+      stage,
+      assembled.lines,
+      { message: (e as Error).message, location: { start: { line: source } } },
+      'preprocessor',
+    );
   }
   // #error stops the compile, as a driver's preprocessor would.
   const stop = expanded.split('\n').findIndex((l) => /^\s*#\s*error\b/.test(l));
@@ -64,7 +70,13 @@ export function parseStage(file: ShaderFile, stage: ShaderStage, options: StageS
     const before = expanded.split('\n').slice(0, stop);
     const source = markerBefore(before, before.length);
     const text = expanded.split('\n')[stop]!.trim();
-    throw syntaxError(file, stage, assembled.lines, { message: text, location: { start: { line: source } } }, 'preprocessor');
+    throw syntaxError(
+      file,
+      stage,
+      assembled.lines,
+      { message: text, location: { start: { line: source } } },
+      'preprocessor',
+    );
   }
   const lines: SourceLine[] = [];
   const text: string[] = [];
@@ -104,13 +116,17 @@ function syntaxError(file: ShaderFile, stage: ShaderStage, lines: SourceLine[], 
   const src = found && found.file !== '<prologue>' ? found : undefined;
   const first = (err.message ?? String(e)).split('\n')[0]!;
   const where = src && src.line > 0 ? `${src.file}:${src.line}` : file.name;
-  return new ShaderError('SHADER_COMPILE', `${where}: ${stage} shader ${kind} error: ${first}` + (src ? `\n  ${src.line} | ${src.text}` : ''), {
-    stage,
-    file: src?.file ?? file.name,
-    line: src?.line ?? 0,
-    log: err.message ?? String(e),
-    sourceLine: src?.text,
-  });
+  return new ShaderError(
+    'SHADER_COMPILE',
+    `${where}: ${stage} shader ${kind} error: ${first}` + (src ? `\n  ${src.line} | ${src.text}` : ''),
+    {
+      stage,
+      file: src?.file ?? file.name,
+      line: src?.line ?? 0,
+      log: err.message ?? String(e),
+      sourceLine: src?.text,
+    },
+  );
 }
 
 /** The user's file and line a node came from. */

@@ -71,7 +71,13 @@ function layoutIds(parsed: ParsedStage, q: Node<'layout_qualifier'>): [string, s
     const name = id.identifier.identifier;
     if (!id.expression) return [name, true];
     const e = id.expression as AstNode;
-    if (e.type !== 'int_constant') throw unsupported(parsed, e, `layout(${name} = …) with a value other than an integer literal`, 'Write the number itself.');
+    if (e.type !== 'int_constant')
+      throw unsupported(
+        parsed,
+        e,
+        `layout(${name} = …) with a value other than an integer literal`,
+        'Write the number itself.',
+      );
     return [name, e.token];
   });
 }
@@ -80,7 +86,10 @@ function layoutIds(parsed: ParsedStage, q: Node<'layout_qualifier'>): [string, s
  * Reads and strips the stage's interface. `keepOutputs` leaves `out` declarations alone
  * (a stage whose outputs go straight to the fragment shader).
  */
-export function readInterface(parsed: ParsedStage, options: { keepOutputs?: boolean; keepInputs?: boolean } = {}): StageInterface {
+export function readInterface(
+  parsed: ParsedStage,
+  options: { keepOutputs?: boolean; keepInputs?: boolean } = {},
+): StageInterface {
   const inputs: Varying[] = [];
   const outputs: Varying[] = [];
   const layoutIn = new Map<string, string | true>();
@@ -94,7 +103,13 @@ export function readInterface(parsed: ParsedStage, options: { keepOutputs?: bool
     const decl = node.declaration;
     if (decl.type === 'interface_declarator') {
       const q = decl.qualifiers.map(keyword).find((k) => k === 'in' || k === 'out');
-      if (q) throw unsupported(parsed, node, `the interface block "${decl.interface_type.identifier}"`, 'Declare each varying on its own instead (`out vec3 vNormal;`).');
+      if (q)
+        throw unsupported(
+          parsed,
+          node,
+          `the interface block "${decl.interface_type.identifier}"`,
+          'Declare each varying on its own instead (`out vec3 vNormal;`).',
+        );
       return;
     }
     if (decl.type === 'qualifier_declarator') {
@@ -103,7 +118,8 @@ export function readInterface(parsed: ParsedStage, options: { keepOutputs?: bool
       const dir = words.includes('in') ? 'in' : words.includes('out') ? 'out' : undefined;
       if (!dir || decl.declarations.length) return;
       const target = dir === 'in' ? layoutIn : layoutOut;
-      for (const q of decl.qualifiers) if (q.type === 'layout_qualifier') for (const [k, v] of layoutIds(parsed, q)) target.set(k, v);
+      for (const q of decl.qualifiers)
+        if (q.type === 'layout_qualifier') for (const [k, v] of layoutIds(parsed, q)) target.set(k, v);
       layoutNodes[dir].push(node);
       program[index] = blankLines(newlinesIn(node)) as never;
       return;
@@ -115,17 +131,45 @@ export function readInterface(parsed: ParsedStage, options: { keepOutputs?: bool
     if (!dir) return;
     const keep = dir === 'out' ? options.keepOutputs : options.keepInputs;
     const spec = decl.specified_type.specifier;
-    const typeName = spec.specifier.type === 'keyword' ? (spec.specifier.token as string) : spec.specifier.type === 'identifier' || spec.specifier.type === 'type_name' ? spec.specifier.identifier : 'struct';
+    const typeName =
+      spec.specifier.type === 'keyword'
+        ? (spec.specifier.token as string)
+        : spec.specifier.type === 'identifier' || spec.specifier.type === 'type_name'
+          ? spec.specifier.identifier
+          : 'struct';
     if (!(typeName in VARYING_TYPES)) {
-      throw unsupported(parsed, node, `a varying of type ${typeName}`, 'Pass floats, vectors or integer vectors; split matrices into vec4 columns.');
+      throw unsupported(
+        parsed,
+        node,
+        `a varying of type ${typeName}`,
+        'Pass floats, vectors or integer vectors; split matrices into vec4 columns.',
+      );
     }
-    if (spec.quantifier?.length) throw unsupported(parsed, node, 'an array type specifier on a varying', 'Put the brackets after the name (`in vec3 vNormal[];`).');
+    if (spec.quantifier?.length)
+      throw unsupported(
+        parsed,
+        node,
+        'an array type specifier on a varying',
+        'Put the brackets after the name (`in vec3 vNormal[];`).',
+      );
     const interpolation = words.find((w) => w && INTERPOLATION.has(w)) ?? '';
     // GLSL ES 3.00 reserves the word; WebGL2 interpolates with perspective only.
-    if (interpolation === 'noperspective') throw unsupported(parsed, node, 'noperspective interpolation', 'WebGL2 has none; use smooth (the default) or flat.');
+    if (interpolation === 'noperspective')
+      throw unsupported(
+        parsed,
+        node,
+        'noperspective interpolation',
+        'WebGL2 has none; use smooth (the default) or flat.',
+      );
     for (const d of decl.declarations) {
       const dims = d.quantifier ?? [];
-      if (dims.length > 1) throw unsupported(parsed, node, `the array of arrays ${d.identifier.identifier}`, 'Use one dimension, the per-vertex one.');
+      if (dims.length > 1)
+        throw unsupported(
+          parsed,
+          node,
+          `the array of arrays ${d.identifier.identifier}`,
+          'Use one dimension, the per-vertex one.',
+        );
       (dir === 'in' ? inputs : outputs).push({
         name: d.identifier.identifier,
         type: typeName as VaryingType,
@@ -139,7 +183,10 @@ export function readInterface(parsed: ParsedStage, options: { keepOutputs?: bool
     if (keep) {
       // Integer outputs that reach the fragment shader must be flat in GLSL ES.
       if (dir === 'out' && !interpolation && VARYING_TYPES[typeName as VaryingType].kind !== 'float') {
-        decl.specified_type.qualifiers = [{ type: 'keyword', token: 'flat', whitespace: ' ' } as AstNode as never, ...qualifiers];
+        decl.specified_type.qualifiers = [
+          { type: 'keyword', token: 'flat', whitespace: ' ' } as AstNode as never,
+          ...qualifiers,
+        ];
       }
       return;
     }

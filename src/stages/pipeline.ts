@@ -59,7 +59,10 @@ export interface StageDrawStats {
   drawn: number;
 }
 
-const CAPTURE_FRAGMENT: ShaderFile = { name: 'capture.frag', source: 'out vec4 _valo_color;\nvoid main() { _valo_color = vec4(0.0); }\n' };
+const CAPTURE_FRAGMENT: ShaderFile = {
+  name: 'capture.frag',
+  source: 'out vec4 _valo_color;\nvoid main() { _valo_color = vec4(0.0); }\n',
+};
 /** Triangles of the mesh are patches of three control points, as the desktop twin draws them. */
 const PATCH_VERTICES = 3;
 
@@ -122,7 +125,11 @@ export class StagePipeline implements GPUProgram {
     // One texel a varying: as many as one transform feedback captures, and as the vertex
     // shader can output beside gl_Position.
     const tf = (gl.getParameter(gl.MAX_TRANSFORM_FEEDBACK_INTERLEAVED_COMPONENTS) as number) / 4;
-    const varyings = Math.min(gl.getParameter(gl.MAX_VARYING_VECTORS) as number, (gl.getParameter(gl.MAX_VERTEX_OUTPUT_COMPONENTS) as number) / 4) - 1;
+    const varyings =
+      Math.min(
+        gl.getParameter(gl.MAX_VARYING_VECTORS) as number,
+        (gl.getParameter(gl.MAX_VERTEX_OUTPUT_COMPONENTS) as number) / 4,
+      ) - 1;
     this.perChunk = Math.max(1, Math.floor(Math.min(tf, varyings)));
     const label = options.label ?? files.map((f) => f.name).join('+');
     const stages = fileStages(files);
@@ -130,53 +137,110 @@ export class StagePipeline implements GPUProgram {
     const byStage = new Map<ShaderStage, ShaderFile>();
     files.forEach((f, i) => byStage.set(stages[i]!, f));
     const file = (s: ShaderStage) => byStage.get(s);
-    const vert = file('vertex')!, frag = file('fragment')!;
-    const tesc = file('tess-control'), tese = file('tess-evaluation'), geom = file('geometry');
+    const vert = file('vertex')!,
+      frag = file('fragment')!;
+    const tesc = file('tess-control'),
+      tese = file('tess-evaluation'),
+      geom = file('geometry');
     this.label = label;
-    if (tesc && !tese) throw missing(label, `${tesc.name} has no tessellation evaluation shader to go with it; add a .tese file.`);
+    if (tesc && !tese)
+      throw missing(label, `${tesc.name} has no tessellation evaluation shader to go with it; add a .tese file.`);
     if (tese && !tesc) {
-      throw new ShaderError('STAGE_UNSUPPORTED', `${tese.name}: valo's WebGL2 emulation needs a tessellation control shader (.tesc) before the evaluation shader; add one that sets the levels.`, {
-        stage: 'tess-evaluation',
-        file: tese.name,
-        line: 0,
-        log: '',
-      });
+      throw new ShaderError(
+        'STAGE_UNSUPPORTED',
+        `${tese.name}: valo's WebGL2 emulation needs a tessellation control shader (.tesc) before the evaluation shader; add one that sets the levels.`,
+        {
+          stage: 'tess-evaluation',
+          file: tese.name,
+          line: 0,
+          log: '',
+        },
+      );
     }
     const src = { defines: options.defines, includes: options.includes };
     const sub = (name: string, f: ShaderFile[], extra: Partial<ProgramOptions>) =>
-      this.track(new Program(ctx, f, { blockBindings: options.blockBindings, attributeLocations: options.attributeLocations, label: `${label}: ${name}`, ...extra }));
-    const capturePrograms = (p: PassSource, extra: Partial<ProgramOptions> = {}) =>
-      p.chunks.map((c, i) =>
-        sub(`${p.stage} capture ${i + 1}/${p.chunks.length}`, [{ name: p.file, source: '', emulated: { stage: p.stage, assembled: c.source } }, CAPTURE_FRAGMENT], {
-          transformFeedbackVaryings: c.varyings,
+      this.track(
+        new Program(ctx, f, {
+          blockBindings: options.blockBindings,
+          attributeLocations: options.attributeLocations,
+          label: `${label}: ${name}`,
           ...extra,
         }),
+      );
+    const capturePrograms = (p: PassSource, extra: Partial<ProgramOptions> = {}) =>
+      p.chunks.map((c, i) =>
+        sub(
+          `${p.stage} capture ${i + 1}/${p.chunks.length}`,
+          [{ name: p.file, source: '', emulated: { stage: p.stage, assembled: c.source } }, CAPTURE_FRAGMENT],
+          {
+            transformFeedbackVaryings: c.varyings,
+            ...extra,
+          },
+        ),
       );
 
     try {
       const v = rewriteVertex(parseStage(vert, 'vertex', src), this.perChunk);
       this.vertex = { source: v, programs: capturePrograms(v) };
-      let last: { layout: RecordLayout; file: string; drawn: GeometryInput } = { layout: v.layout, file: vert.name, drawn: 'triangles' };
-      const parts: string[] = [`vertex: ${vert.name} captured by transform feedback (${v.layout.texels} texels a vertex)`];
+      let last: { layout: RecordLayout; file: string; drawn: GeometryInput } = {
+        layout: v.layout,
+        file: vert.name,
+        drawn: 'triangles',
+      };
+      const parts: string[] = [
+        `vertex: ${vert.name} captured by transform feedback (${v.layout.texels} texels a vertex)`,
+      ];
       if (tesc && tese) {
-        const c = rewriteControl(parseStage(tesc, 'tess-control', src), v.layout, vert.name, PATCH_VERTICES, this.perChunk);
+        const c = rewriteControl(
+          parseStage(tesc, 'tess-control', src),
+          v.layout,
+          vert.name,
+          PATCH_VERTICES,
+          this.perChunk,
+        );
         this.control = { source: c, programs: capturePrograms(c) };
         const e = rewriteEvaluation(parseStage(tese, 'tess-evaluation', src), c, tesc.name, this.perChunk, !!geom);
         const domainAttr = { attributeLocations: { _valo_domain: 0 } };
         this.evaluation = { source: e, programs: geom ? capturePrograms(e, domainAttr) : [] };
-        if (e.layout) last = { layout: e.layout, file: tese.name, drawn: e.pointMode ? 'points' : e.mode === 'isolines' ? 'lines' : 'triangles' };
+        if (e.layout)
+          last = {
+            layout: e.layout,
+            file: tese.name,
+            drawn: e.pointMode ? 'points' : e.mode === 'isolines' ? 'lines' : 'triangles',
+          };
         parts.push(
           `tess-control: ${tesc.name} once per patch through transform feedback (${c.vertices} invocations, ${c.chunks.length} pass${c.chunks.length > 1 ? 'es' : ''})`,
           `primitive generator: on the CPU (${e.mode}, ${e.spacing}, ${e.order}${e.pointMode ? ', point_mode' : ''})`,
           `tess-evaluation: ${tese.name} as a vertex shader over the domain points${geom ? ', captured' : ''}`,
         );
-        if (!geom) this.draw_ = sub('draw', [{ name: tese.name, source: '', emulated: { stage: 'tess-evaluation', assembled: e.chunks[0]!.source } }, frag], { ...src, ...domainAttr });
+        if (!geom)
+          this.draw_ = sub(
+            'draw',
+            [
+              { name: tese.name, source: '', emulated: { stage: 'tess-evaluation', assembled: e.chunks[0]!.source } },
+              frag,
+            ],
+            { ...src, ...domainAttr },
+          );
       }
       if (geom) {
         const g = rewriteGeometry(parseStage(geom, 'geometry', src), last.layout, last.file, last.drawn, this.perChunk);
         this.geometry = { source: g, programs: capturePrograms(g) };
-        parts.push(`geometry: ${geom.name} through transform feedback (${g.maxVertices} slots a primitive), strips assembled into an index buffer`);
-        this.draw_ = sub('draw', [{ name: geom.name, source: '', emulated: { stage: 'geometry', assembled: geometryDrawSource(g, this.perChunk) } }, frag], src);
+        parts.push(
+          `geometry: ${geom.name} through transform feedback (${g.maxVertices} slots a primitive), strips assembled into an index buffer`,
+        );
+        this.draw_ = sub(
+          'draw',
+          [
+            {
+              name: geom.name,
+              source: '',
+              emulated: { stage: 'geometry', assembled: geometryDrawSource(g, this.perChunk) },
+            },
+            frag,
+          ],
+          src,
+        );
       }
       this.draw_ ??= sub('draw', [vert, frag], src);
       this.description = parts.join('; ');
@@ -217,10 +281,17 @@ export class StagePipeline implements GPUProgram {
     // pass's names are there too (a uniform only the control shader reads, say), and
     // setUniform and bindTexture reach every pass.
     const d = this.draw_;
-    const into = <T>(to: Map<string, T>, pick: (p: Program) => ReadonlyMap<string, T>, internal: boolean, passes = true) => {
+    const into = <T>(
+      to: Map<string, T>,
+      pick: (p: Program) => ReadonlyMap<string, T>,
+      internal: boolean,
+      passes = true,
+    ) => {
       to.clear();
       for (const [k, v] of pick(d)) to.set(k, v);
-      if (passes) for (const p of this.all) for (const [k, v] of pick(p)) if (!to.has(k) && !(internal && k.startsWith('_valo_'))) to.set(k, v);
+      if (passes)
+        for (const p of this.all)
+          for (const [k, v] of pick(p)) if (!to.has(k) && !(internal && k.startsWith('_valo_'))) to.set(k, v);
     };
     into(this.attributes, (p) => p.attributes, false, false);
     into(this.uniformBlocks, (p) => p.uniformBlocks, false);
@@ -252,7 +323,10 @@ export class StagePipeline implements GPUProgram {
     const gl = ctx.gl;
     const state = ctx.state;
     if (!d.indices || d.vertexCount === undefined || d.instances !== undefined) {
-      throw new ValoError('STAGE_DRAW', `${this.label}: emulated stages draw one indexed mesh at a time, with its CPU indices and vertex count.`);
+      throw new ValoError(
+        'STAGE_DRAW',
+        `${this.label}: emulated stages draw one indexed mesh at a time, with its CPU indices and vertex count.`,
+      );
     }
     if (d.count < 3) return;
     this.emptyVao ??= gl.createVertexArray();
@@ -265,29 +339,50 @@ export class StagePipeline implements GPUProgram {
     gl.enable(GL_RASTERIZER_DISCARD);
     try {
       const vertexRecords = this.capture('v', this.vertex, d.vertexArray.handle, d.vertexCount, {});
-      let input = { records: vertexRecords, layout: this.vertex.source.layout!, indices: indexTexture, first: d.start, primitives: d.count / 3 };
+      let input = {
+        records: vertexRecords,
+        layout: this.vertex.source.layout!,
+        indices: indexTexture,
+        first: d.start,
+        primitives: d.count / 3,
+      };
       if (this.control && this.evaluation) {
         const patches = d.count / PATCH_VERTICES;
         const internal: Record<string, WebGLTexture | null> = { _valo_indices: indexTexture };
-        recordSamplers('_valo_v', this.vertex.source.layout!, this.perChunk).forEach((n, i) => (internal[n] = vertexRecords[i]!));
+        recordSamplers('_valo_v', this.vertex.source.layout!, this.perChunk).forEach(
+          (n, i) => (internal[n] = vertexRecords[i]!),
+        );
         for (const p of this.control.programs) p.setUniform('_valo_first', d.start);
         const controlRecords = this.capture('c', this.control, this.emptyVao, patches, internal);
         const domain = this.generate(patches);
         stats.domainPoints = domain.points;
         stats.generated = stats.drawn = domain.primitives;
         const controlInputs: Record<string, WebGLTexture | null> = {};
-        recordSamplers('_valo_c', this.control.source.layout, this.perChunk).forEach((n, i) => (controlInputs[n] = controlRecords[i]!));
+        recordSamplers('_valo_c', this.control.source.layout, this.perChunk).forEach(
+          (n, i) => (controlInputs[n] = controlRecords[i]!),
+        );
         const e = this.evaluation.source;
         if (!this.geometry) {
           gl.disable(GL_RASTERIZER_DISCARD);
           if (!domain.indices.length) return;
           this.usePass(this.draw_, controlInputs);
           state.bindVertexArray(this.domainVao);
-          state.drawElements(e.pointMode ? gl.POINTS : e.mode === 'isolines' ? gl.LINES : gl.TRIANGLES, domain.indices.length, gl.UNSIGNED_INT, 0);
+          state.drawElements(
+            e.pointMode ? gl.POINTS : e.mode === 'isolines' ? gl.LINES : gl.TRIANGLES,
+            domain.indices.length,
+            gl.UNSIGNED_INT,
+            0,
+          );
           return;
         }
         const evaluated = this.capture('e', this.evaluation, this.domainVao, domain.points, controlInputs);
-        input = { records: evaluated, layout: e.layout!, indices: this.domainIndexTexture!, first: 0, primitives: domain.primitives };
+        input = {
+          records: evaluated,
+          layout: e.layout!,
+          indices: this.domainIndexTexture!,
+          first: 0,
+          primitives: domain.primitives,
+        };
       }
       if (!this.geometry) return;
       const g = this.geometry.source;
@@ -297,7 +392,12 @@ export class StagePipeline implements GPUProgram {
       const slots = input.primitives * g.maxVertices;
       const records = this.capture('g', this.geometry, this.emptyVao, slots, internal);
       const indices = this.assemble(slots, g);
-      stats.drawn = g.output === 'triangle_strip' ? indices.length / 3 : g.output === 'line_strip' ? indices.length / 2 : indices.length;
+      stats.drawn =
+        g.output === 'triangle_strip'
+          ? indices.length / 3
+          : g.output === 'line_strip'
+            ? indices.length / 2
+            : indices.length;
       gl.disable(GL_RASTERIZER_DISCARD);
       if (!indices.length) return;
       const outputs: Record<string, WebGLTexture | null> = {};
@@ -312,14 +412,25 @@ export class StagePipeline implements GPUProgram {
       state.bindVertexArray(this.drawVao);
       gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, indices, gl.STREAM_DRAW);
       state.count('bufferUploads');
-      state.drawElements(g.output === 'triangle_strip' ? gl.TRIANGLES : g.output === 'line_strip' ? gl.LINES : gl.POINTS, indices.length, gl.UNSIGNED_INT, 0);
+      state.drawElements(
+        g.output === 'triangle_strip' ? gl.TRIANGLES : g.output === 'line_strip' ? gl.LINES : gl.POINTS,
+        indices.length,
+        gl.UNSIGNED_INT,
+        0,
+      );
     } finally {
       gl.disable(GL_RASTERIZER_DISCARD);
     }
   }
 
   /** Runs a capture pass over `count` invocations, one program per chunk, and returns each chunk's record texture. */
-  private capture(tag: string, pass: Pass, vao: WebGLVertexArrayObject | null, count: number, internal: Record<string, WebGLTexture | null>): WebGLTexture[] {
+  private capture(
+    tag: string,
+    pass: Pass,
+    vao: WebGLVertexArrayObject | null,
+    count: number,
+    internal: Record<string, WebGLTexture | null>,
+  ): WebGLTexture[] {
     const gl = this.ctx.gl;
     const state = this.ctx.state;
     const layout = pass.source.layout!;
@@ -438,13 +549,21 @@ export class StagePipeline implements GPUProgram {
     const levels = new Float32Array(patches * 8);
     for (let p = 0; p < patches; p++) levels.set(records.subarray(p * texels * 4, p * texels * 4 + 8), p * 8);
     const key = this.domainKey;
-    if (this.domain && key && key.length === levels.length && key.every((x, i) => Object.is(x, levels[i]))) return this.domain;
+    if (this.domain && key && key.length === levels.length && key.every((x, i) => Object.is(x, levels[i])))
+      return this.domain;
 
     const domains = [];
-    let points = 0, indexCount = 0, primitives = 0;
+    let points = 0,
+      indexCount = 0,
+      primitives = 0;
     for (let p = 0; p < patches; p++) {
       const l = levels.subarray(p * 8, p * 8 + 8);
-      const outer = e.mode === 'triangles' ? [l[0]!, l[1]!, l[2]!] : e.mode === 'quads' ? [l[0]!, l[1]!, l[2]!, l[3]!] : [l[0]!, l[1]!];
+      const outer =
+        e.mode === 'triangles'
+          ? [l[0]!, l[1]!, l[2]!]
+          : e.mode === 'quads'
+            ? [l[0]!, l[1]!, l[2]!, l[3]!]
+            : [l[0]!, l[1]!];
       const inner = e.mode === 'triangles' ? [l[4]!] : e.mode === 'quads' ? [l[4]!, l[5]!] : [];
       const d = tessellate(e.mode, e.spacing, { outer, inner }, e.pointMode, e.order);
       domains.push(d);
@@ -454,7 +573,8 @@ export class StagePipeline implements GPUProgram {
     }
     const vertices = new Float32Array(points * 4);
     const indices = new Uint32Array(indexCount);
-    let base = 0, at = 0;
+    let base = 0,
+      at = 0;
     domains.forEach((d, p) => {
       const n = d.coords.length / 3;
       for (let k = 0; k < n; k++) {
@@ -504,7 +624,9 @@ export class StagePipeline implements GPUProgram {
       if (g.output === 'points') out.push(...run);
       else if (g.output === 'line_strip') for (let k = 0; k + 1 < run.length; k++) out.push(run[k]!, run[k + 1]!);
       // GL's strip order: odd triangles swap their first two vertices, keeping one winding.
-      else for (let k = 0; k + 2 < run.length; k++) out.push(...(k & 1 ? [run[k + 1]!, run[k]!, run[k + 2]!] : [run[k]!, run[k + 1]!, run[k + 2]!]));
+      else
+        for (let k = 0; k + 2 < run.length; k++)
+          out.push(...(k & 1 ? [run[k + 1]!, run[k]!, run[k + 2]!] : [run[k]!, run[k + 1]!, run[k + 2]!]));
       run.length = 0;
     };
     for (let p = 0; p * m < slots; p++) {
@@ -538,10 +660,19 @@ export class StagePipeline implements GPUProgram {
   dispose(): void {
     const gl = this.ctx.gl;
     const state = this.ctx.state;
-    const buffers = [...[...this.scratch.values()].map((s) => s.buffer), this.domainBuffer, this.domainIndexBuffer, this.drawIndexBuffer];
-    const textures = [...[...this.scratch.values()].map((s) => s.texture), ...this.indexTextureList, this.domainIndexTexture];
-    for (const b of buffers) if (b) (gl.deleteBuffer(b), state.forgetBuffer(b));
-    for (const t of textures) if (t) (gl.deleteTexture(t), state.forgetTexture(t));
+    const buffers = [
+      ...[...this.scratch.values()].map((s) => s.buffer),
+      this.domainBuffer,
+      this.domainIndexBuffer,
+      this.drawIndexBuffer,
+    ];
+    const textures = [
+      ...[...this.scratch.values()].map((s) => s.texture),
+      ...this.indexTextureList,
+      this.domainIndexTexture,
+    ];
+    for (const b of buffers) if (b) gl.deleteBuffer(b), state.forgetBuffer(b);
+    for (const t of textures) if (t) gl.deleteTexture(t), state.forgetTexture(t);
     for (const v of [this.emptyVao, this.domainVao, this.drawVao]) {
       if (!v) continue;
       // Unbind first so the cache does not skip binding a new vertex array of the same handle.

@@ -8,8 +8,25 @@ import type { AstNode } from '@shaderfrog/glsl-parser/ast/index.js';
 import { ShaderError, type ShaderStage } from '../errors.js';
 import type { AssembledSource, SourceLine } from '../gl/shader-source.js';
 import { generate } from '@shaderfrog/glsl-parser';
-import { blankLines, emitStage, newlinesIn, parseExpression, parseStatements, unsupported, walk, type ParsedStage } from './glsl.js';
-import { pack, readInterface, sizeArray, unpack, type StageInterface, type Varying, type VaryingType } from './interface.js';
+import {
+  blankLines,
+  emitStage,
+  newlinesIn,
+  parseExpression,
+  parseStatements,
+  unsupported,
+  walk,
+  type ParsedStage,
+} from './glsl.js';
+import {
+  pack,
+  readInterface,
+  sizeArray,
+  unpack,
+  type StageInterface,
+  type Varying,
+  type VaryingType,
+} from './interface.js';
 import type { TessMode, TessOrder, TessSpacing } from './tessellator.js';
 
 type Node<T extends AstNode['type']> = Extract<AstNode, { type: T }>;
@@ -38,10 +55,22 @@ const COMMON =
   'vec4 _valo_texel(highp sampler2D t, int i) { return texelFetch(t, ivec2(i & 1023, i >> 10), 0); } ' +
   'int _valo_index(highp usampler2D t, int i) { return int(texelFetch(t, ivec2(i & 1023, i >> 10), 0).r); }';
 
-const PROLOGUE = ['#version 300 es', 'precision highp float;', 'precision highp int;', 'precision highp sampler2D;', 'precision highp usampler2D;'];
+const PROLOGUE = [
+  '#version 300 es',
+  'precision highp float;',
+  'precision highp int;',
+  'precision highp sampler2D;',
+  'precision highp usampler2D;',
+];
 
 /** Reads texel `texel` of record `record` from the textures named `prefix0…` of a layout split in chunks of `perChunk`. */
-export function fetchCode(prefix: string, layout: RecordLayout, perChunk: number, record: string, texel: number): string {
+export function fetchCode(
+  prefix: string,
+  layout: RecordLayout,
+  perChunk: number,
+  record: string,
+  texel: number,
+): string {
   const chunk = Math.floor(texel / perChunk);
   const size = Math.min(perChunk, layout.texels - chunk * perChunk);
   return `_valo_texel(${prefix}${chunk}, (${record}) * ${size} + ${texel - chunk * perChunk})`;
@@ -64,7 +93,11 @@ function layoutOf(entries: [string, VaryingType][]): RecordLayout {
 }
 
 /** Splits `texels` (vec4 expressions) into chunks and builds each chunk's outputs and stores. */
-function captureChunks(texels: string[], perChunk: number, build: (outs: string, stores: string, varyings: string[]) => AssembledSource): PassSource['chunks'] {
+function captureChunks(
+  texels: string[],
+  perChunk: number,
+  build: (outs: string, stores: string, varyings: string[]) => AssembledSource,
+): PassSource['chunks'] {
   const chunks: PassSource['chunks'] = [];
   for (let start = 0; start < Math.max(texels.length, 1); start += perChunk) {
     const range = texels.slice(start, start + perChunk);
@@ -84,7 +117,19 @@ interface Renames {
 }
 
 /** Built-ins a WebGL2 vertex shader has, which every emulated stage may use as they are. */
-const VERTEX_BUILTINS = new Set(['gl_Position', 'gl_PointSize', 'gl_VertexID', 'gl_InstanceID', 'gl_MaxVertexAttribs', 'gl_MaxVertexUniformVectors', 'gl_MaxTextureImageUnits', 'gl_MaxVertexTextureImageUnits', 'gl_MaxCombinedTextureImageUnits', 'gl_MaxDrawBuffers', 'gl_DepthRange']);
+const VERTEX_BUILTINS = new Set([
+  'gl_Position',
+  'gl_PointSize',
+  'gl_VertexID',
+  'gl_InstanceID',
+  'gl_MaxVertexAttribs',
+  'gl_MaxVertexUniformVectors',
+  'gl_MaxTextureImageUnits',
+  'gl_MaxVertexTextureImageUnits',
+  'gl_MaxCombinedTextureImageUnits',
+  'gl_MaxDrawBuffers',
+  'gl_DepthRange',
+]);
 
 /** Renames built-ins in the tree and rejects those the emulation has not got. */
 function renameBuiltins(parsed: ParsedStage, r: Renames): void {
@@ -94,7 +139,13 @@ function renameBuiltins(parsed: ParsedStage, r: Renames): void {
         const sel = path.node.selection as unknown as Node<'identifier'>;
         const to = r.fields?.[sel.identifier];
         if (to) sel.identifier = to;
-        else if (sel.identifier.startsWith('gl_')) throw unsupported(parsed, path.node, `the member ${sel.identifier}`, 'gl_in[] and gl_out[] carry gl_Position and gl_PointSize here.');
+        else if (sel.identifier.startsWith('gl_'))
+          throw unsupported(
+            parsed,
+            path.node,
+            `the member ${sel.identifier}`,
+            'gl_in[] and gl_out[] carry gl_Position and gl_PointSize here.',
+          );
         path.skip();
       },
     },
@@ -105,7 +156,13 @@ function renameBuiltins(parsed: ParsedStage, r: Renames): void {
         if (advice !== undefined) throw unsupported(parsed, path.node, id, advice);
         const to = r.identifiers[id];
         if (to) path.node.identifier = to;
-        else if (id.startsWith('gl_') && !VERTEX_BUILTINS.has(id)) throw unsupported(parsed, path.node, `the built-in ${id}`, 'See shaders/README.md for the built-ins each emulated stage has.');
+        else if (id.startsWith('gl_') && !VERTEX_BUILTINS.has(id))
+          throw unsupported(
+            parsed,
+            path.node,
+            `the built-in ${id}`,
+            'See shaders/README.md for the built-ins each emulated stage has.',
+          );
       },
     },
   });
@@ -115,23 +172,44 @@ function renameMain(i: StageInterface, to: string): void {
   i.main.prototype.header.name.identifier = to;
 }
 
-function layoutNumber(parsed: ParsedStage, map: Map<string, string | true>, key: string, nodes: AstNode[]): number | undefined {
+function layoutNumber(
+  parsed: ParsedStage,
+  map: Map<string, string | true>,
+  key: string,
+  nodes: AstNode[],
+): number | undefined {
   const v = map.get(key);
   if (v === undefined) return undefined;
   const n = v === true ? NaN : Number(v);
-  if (!Number.isInteger(n) || n < 1) throw unsupported(parsed, nodes[0], `layout(${key} = ${String(v)})`, `Give ${key} a positive integer.`);
+  if (!Number.isInteger(n) || n < 1)
+    throw unsupported(parsed, nodes[0], `layout(${key} = ${String(v)})`, `Give ${key} a positive integer.`);
   return n;
 }
 
 function linkError(file: string, message: string): ShaderError {
-  return new ShaderError('SHADER_LINK', `${file}: link error: ${message}`, { stage: 'link', file, line: 0, log: message });
+  return new ShaderError('SHADER_LINK', `${file}: link error: ${message}`, {
+    stage: 'link',
+    file,
+    line: 0,
+    log: message,
+  });
 }
 
 /** The previous stage's output a per-vertex or patch input reads, by name and type, as GL links them. */
-function match(parsed: ParsedStage, input: Varying, from: RecordLayout, key: string, fromFile: string): { texel: number; type: VaryingType } {
+function match(
+  parsed: ParsedStage,
+  input: Varying,
+  from: RecordLayout,
+  key: string,
+  fromFile: string,
+): { texel: number; type: VaryingType } {
   const slot = from.slots.get(key);
   if (!slot) throw linkError(parsed.file.name, `the input ${input.name} has no matching output in ${fromFile}.`);
-  if (slot.type !== input.type) throw linkError(parsed.file.name, `the input ${input.name} is ${input.type} but ${fromFile} writes it as ${slot.type}.`);
+  if (slot.type !== input.type)
+    throw linkError(
+      parsed.file.name,
+      `the input ${input.name} is ${input.type} but ${fromFile} writes it as ${slot.type}.`,
+    );
   return slot;
 }
 
@@ -147,11 +225,18 @@ export interface VertexCapture extends PassSource {
 /** The user's vertex shader run over the mesh's vertices, every output captured. */
 export function rewriteVertex(parsed: ParsedStage, perChunk: number): VertexCapture {
   const iface = readInterface(parsed, { keepInputs: true });
-  for (const o of iface.outputs) if (o.perVertex) throw unsupported(parsed, o.node, `the array output ${o.name}`, 'Vertex outputs are one value each.');
+  for (const o of iface.outputs)
+    if (o.perVertex)
+      throw unsupported(parsed, o.node, `the array output ${o.name}`, 'Vertex outputs are one value each.');
   renameMain(iface, '_valo_user_main');
-  const layout = layoutOf([['gl_Position', 'vec4'], ...iface.outputs.map((o): [string, VaryingType] => [o.name, o.type])]);
+  const layout = layoutOf([
+    ['gl_Position', 'vec4'],
+    ...iface.outputs.map((o): [string, VaryingType] => [o.name, o.type]),
+  ]);
   const texels = ['gl_Position', ...iface.outputs.map((o) => pack(o.name, o.type))];
-  const chunks = captureChunks(texels, perChunk, (outs, stores) => emitStage(parsed, PROLOGUE, '', `${outs}\nvoid main() { _valo_user_main(); ${stores} }`));
+  const chunks = captureChunks(texels, perChunk, (outs, stores) =>
+    emitStage(parsed, PROLOGUE, '', `${outs}\nvoid main() { _valo_user_main(); ${stores} }`),
+  );
   return { stage: 'vertex', file: parsed.file.name, chunks, layout };
 }
 
@@ -179,14 +264,23 @@ const CONTROL_RENAMES: Renames = {
     barrier: '_valo_barrier',
   },
   fields: { gl_Position: 'position', gl_PointSize: 'pointSize' },
-  unsupported: { gl_Position: 'Write gl_out[gl_InvocationID].gl_Position.', gl_ClipDistance: 'Clip distances are not emulated.' },
+  unsupported: {
+    gl_Position: 'Write gl_out[gl_InvocationID].gl_Position.',
+    gl_ClipDistance: 'Clip distances are not emulated.',
+  },
 };
 
 /** Splits main's statements at top-level barrier() calls; locals that live across one become per-invocation arrays. */
-function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: number): { phases: number; hoisted: { text: string; line: number }[] } {
+function splitPhases(
+  parsed: ParsedStage,
+  main: Node<'function'>,
+  invocations: number,
+): { phases: number; hoisted: { text: string; line: number }[] } {
   const statements = main.body.statements;
   const isBarrier = (s: AstNode) =>
-    s.type === 'expression_statement' && s.expression?.type === 'function_call' && (s.expression.identifier as Node<'identifier'>).identifier === '_valo_barrier';
+    s.type === 'expression_statement' &&
+    s.expression?.type === 'function_call' &&
+    (s.expression.identifier as Node<'identifier'>).identifier === '_valo_barrier';
   // barrier() anywhere else is not allowed by GLSL either.
   walk(main.body, {
     function_call: {
@@ -194,7 +288,13 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
         const id = path.node.identifier as Node<'identifier'>;
         if (id.identifier !== '_valo_barrier') return;
         const parent = path.parentPath?.node as AstNode | undefined;
-        if (!parent || !statements.includes(parent)) throw unsupported(parsed, path.node, 'barrier() inside control flow', 'Call barrier() only at the top level of main(), as GLSL requires.');
+        if (!parent || !statements.includes(parent))
+          throw unsupported(
+            parsed,
+            path.node,
+            'barrier() inside control flow',
+            'Call barrier() only at the top level of main(), as GLSL requires.',
+          );
       },
     },
   });
@@ -206,7 +306,12 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
     walk(st, {
       return_statement: {
         enter(path) {
-          throw unsupported(parsed, path.node, 'a return before barrier()', 'GLSL allows barrier() only before any return in main().');
+          throw unsupported(
+            parsed,
+            path.node,
+            'a return before barrier()',
+            'GLSL allows barrier() only before any return in main().',
+          );
         },
       },
     });
@@ -222,10 +327,27 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
     if (st.type !== 'declaration_statement' || st.declaration.type !== 'declarator_list') return;
     const list = st.declaration;
     const spec = list.specified_type.specifier.specifier;
-    const type = spec.type === 'keyword' ? String(spec.token) : spec.type === 'identifier' || spec.type === 'type_name' ? spec.identifier : '';
-    if (!type || list.specified_type.qualifiers?.length) throw unsupported(parsed, st, 'this local declaration in a tessellation control main() with barrier()', 'Move it to the global scope.');
+    const type =
+      spec.type === 'keyword'
+        ? String(spec.token)
+        : spec.type === 'identifier' || spec.type === 'type_name'
+          ? spec.identifier
+          : '';
+    if (!type || list.specified_type.qualifiers?.length)
+      throw unsupported(
+        parsed,
+        st,
+        'this local declaration in a tessellation control main() with barrier()',
+        'Move it to the global scope.',
+      );
     for (const d of list.declarations) {
-      if (d.quantifier?.length) throw unsupported(parsed, st, `the local array ${d.identifier.identifier} in a main() with barrier()`, 'Declare it in a function that main() calls, or as a global.');
+      if (d.quantifier?.length)
+        throw unsupported(
+          parsed,
+          st,
+          `the local array ${d.identifier.identifier} in a main() with barrier()`,
+          'Declare it in a function that main() calls, or as a global.',
+        );
       const name = d.identifier.identifier;
       hoisted.push({ text: `${type} _valo_l_${name}[${invocations}];`, line: st.location?.start.line ?? 1 });
       for (const ref of scope?.bindings[name]?.references ?? []) if (ref !== d.identifier) uses.set(ref, name);
@@ -247,7 +369,9 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
   // `T a = x, b;` becomes `_valo_l_a[_valo_invocation] = x;`, on the lines the declaration
   // had (its initialisers already renamed above).
   for (const { index, list, node } of declared.reverse()) {
-    const assigns = list.declarations.filter((d) => d.initializer).map((d) => `_valo_l_${d.identifier.identifier}[_valo_invocation] = ${generate(d.initializer!)};`);
+    const assigns = list.declarations
+      .filter((d) => d.initializer)
+      .map((d) => `_valo_l_${d.identifier.identifier}[_valo_invocation] = ${generate(d.initializer!)};`);
     const nl = newlinesIn(node);
     const replacement = assigns.length ? parseStatements(assigns.join(' ')) : [blankLines(0)];
     const last = replacement[replacement.length - 1]! as Node<'expression_statement'>;
@@ -264,31 +388,72 @@ function splitPhases(parsed: ParsedStage, main: Node<'function'>, invocations: n
     const s = statements[i]!;
     if (!isBarrier(s)) continue;
     phase++;
-    statements[i] = { type: 'literal', literal: `} void _valo_phase${phase}() {`, whitespace: '\n'.repeat(newlinesIn(s)) + ' ' } as AstNode;
+    statements[i] = {
+      type: 'literal',
+      literal: `} void _valo_phase${phase}() {`,
+      whitespace: '\n'.repeat(newlinesIn(s)) + ' ',
+    } as AstNode;
   }
   return { phases: phase + 1, hoisted };
 }
 
-export function rewriteControl(parsed: ParsedStage, from: RecordLayout, fromFile: string, patchVertices: number, perChunk: number): ControlCapture {
+export function rewriteControl(
+  parsed: ParsedStage,
+  from: RecordLayout,
+  fromFile: string,
+  patchVertices: number,
+  perChunk: number,
+): ControlCapture {
   const iface = readInterface(parsed);
   const vertices = layoutNumber(parsed, iface.layoutOut, 'vertices', iface.layoutNodes.out);
-  if (vertices === undefined) throw unsupported(parsed, iface.main, 'a tessellation control shader without layout(vertices = N) out', 'Declare the number of output vertices.');
-  if (vertices > 32) throw unsupported(parsed, iface.layoutNodes.out[0], `layout(vertices = ${vertices})`, 'Use at most 32 output vertices.');
+  if (vertices === undefined)
+    throw unsupported(
+      parsed,
+      iface.main,
+      'a tessellation control shader without layout(vertices = N) out',
+      'Declare the number of output vertices.',
+    );
+  if (vertices > 32)
+    throw unsupported(
+      parsed,
+      iface.layoutNodes.out[0],
+      `layout(vertices = ${vertices})`,
+      'Use at most 32 output vertices.',
+    );
   renameBuiltins(parsed, CONTROL_RENAMES);
   for (const v of iface.inputs) {
-    if (!v.perVertex) throw unsupported(parsed, v.node, `the input ${v.name} without []`, 'Control-shader inputs are per-vertex arrays.');
+    if (!v.perVertex)
+      throw unsupported(
+        parsed,
+        v.node,
+        `the input ${v.name} without []`,
+        'Control-shader inputs are per-vertex arrays.',
+      );
     sizeArray(v, patchVertices);
   }
   for (const v of iface.outputs) {
-    if (v.patch && v.perVertex) throw unsupported(parsed, v.node, `the patch array ${v.name}`, 'Use separate patch outputs.');
-    if (!v.patch && !v.perVertex) throw unsupported(parsed, v.node, `the output ${v.name} without []`, 'Per-vertex outputs are arrays; per-patch ones are `patch out`.');
+    if (v.patch && v.perVertex)
+      throw unsupported(parsed, v.node, `the patch array ${v.name}`, 'Use separate patch outputs.');
+    if (!v.patch && !v.perVertex)
+      throw unsupported(
+        parsed,
+        v.node,
+        `the output ${v.name} without []`,
+        'Per-vertex outputs are arrays; per-patch ones are `patch out`.',
+      );
     if (v.perVertex) sizeArray(v, vertices);
   }
   const { phases, hoisted } = splitPhases(parsed, iface.main, vertices);
   renameMain(iface, '_valo_phase0');
 
-  const entries: [string, VaryingType][] = [['gl_TessLevelOuter', 'vec4'], ['gl_TessLevelInner', 'vec4']];
-  const texels = ['vec4(_valo_levelOuter[0], _valo_levelOuter[1], _valo_levelOuter[2], _valo_levelOuter[3])', 'vec4(_valo_levelInner[0], _valo_levelInner[1], 0.0, 0.0)'];
+  const entries: [string, VaryingType][] = [
+    ['gl_TessLevelOuter', 'vec4'],
+    ['gl_TessLevelInner', 'vec4'],
+  ];
+  const texels = [
+    'vec4(_valo_levelOuter[0], _valo_levelOuter[1], _valo_levelOuter[2], _valo_levelOuter[3])',
+    'vec4(_valo_levelInner[0], _valo_levelInner[1], 0.0, 0.0)',
+  ];
   for (let i = 0; i < vertices; i++) {
     entries.push([`gl_Position#${i}`, 'vec4']);
     texels.push(`_valo_out[${i}].position`);
@@ -309,7 +474,8 @@ export function rewriteControl(parsed: ParsedStage, from: RecordLayout, fromFile
     loads += `${v.name}[_valo_c] = ${unpack(fetchCode('_valo_v', from, perChunk, '_valo_v', slot.texel), v.type)}; `;
   }
   let calls = '';
-  for (let p = 0; p < phases; p++) calls += `for (int _valo_i = 0; _valo_i < ${vertices}; _valo_i++) { _valo_invocation = _valo_i; _valo_phase${p}(); } `;
+  for (let p = 0; p < phases; p++)
+    calls += `for (int _valo_i = 0; _valo_i < ${vertices}; _valo_i++) { _valo_invocation = _valo_i; _valo_phase${p}(); } `;
   const prelude =
     `${COMMON} ${PER_VERTEX_STRUCT} _valo_PerVertex _valo_in[${patchVertices}]; _valo_PerVertex _valo_out[${vertices}]; ` +
     `int _valo_invocation; int _valo_primitive; const int _valo_patchVerticesIn = ${patchVertices}; const int _valo_maxPatchVertices = 32; ` +
@@ -361,7 +527,13 @@ const EVALUATION_RENAMES: Renames = {
 const MODES = new Set<string>(['triangles', 'quads', 'isolines']);
 const SPACINGS = new Set<string>(['equal_spacing', 'fractional_even_spacing', 'fractional_odd_spacing']);
 
-export function rewriteEvaluation(parsed: ParsedStage, control: ControlCapture, controlFile: string, perChunk: number, capture: boolean): EvaluationPass {
+export function rewriteEvaluation(
+  parsed: ParsedStage,
+  control: ControlCapture,
+  controlFile: string,
+  perChunk: number,
+  capture: boolean,
+): EvaluationPass {
   const iface = readInterface(parsed, { keepOutputs: !capture });
   let mode: TessMode | undefined;
   let spacing: TessSpacing = 'equal_spacing';
@@ -372,26 +544,48 @@ export function rewriteEvaluation(parsed: ParsedStage, control: ControlCapture, 
     else if (SPACINGS.has(k)) spacing = k as TessSpacing;
     else if (k === 'cw' || k === 'ccw') order = k;
     else if (k === 'point_mode') pointMode = true;
-    else throw unsupported(parsed, iface.layoutNodes.in[0], `layout(${k}) in`, 'The evaluation layout takes a mode, a spacing, cw/ccw and point_mode.');
+    else
+      throw unsupported(
+        parsed,
+        iface.layoutNodes.in[0],
+        `layout(${k}) in`,
+        'The evaluation layout takes a mode, a spacing, cw/ccw and point_mode.',
+      );
   }
-  if (!mode) throw unsupported(parsed, iface.main, 'an evaluation shader without layout(triangles | quads | isolines) in', 'Declare the primitive mode.');
+  if (!mode)
+    throw unsupported(
+      parsed,
+      iface.main,
+      'an evaluation shader without layout(triangles | quads | isolines) in',
+      'Declare the primitive mode.',
+    );
   renameBuiltins(parsed, EVALUATION_RENAMES);
   const n = control.vertices;
   for (const v of iface.inputs) {
     if (v.patch) continue;
-    if (!v.perVertex) throw unsupported(parsed, v.node, `the input ${v.name} without []`, 'Per-vertex inputs are arrays; per-patch ones are `patch in`.');
+    if (!v.perVertex)
+      throw unsupported(
+        parsed,
+        v.node,
+        `the input ${v.name} without []`,
+        'Per-vertex inputs are arrays; per-patch ones are `patch in`.',
+      );
     sizeArray(v, n);
   }
-  for (const o of iface.outputs) if (o.perVertex || o.patch) throw unsupported(parsed, o.node, `the output ${o.name}`, 'Evaluation outputs are one value each.');
+  for (const o of iface.outputs)
+    if (o.perVertex || o.patch)
+      throw unsupported(parsed, o.node, `the output ${o.name}`, 'Evaluation outputs are one value each.');
   renameMain(iface, '_valo_user_main');
   const c = control.layout;
   const fetch = (texel: number) => fetchCode('_valo_c', c, perChunk, '_valo_primitive', texel);
   let loads = '';
   for (let i = 0; i < n; i++) {
     loads += `_valo_in[${i}].position = ${fetch(c.slots.get(`gl_Position#${i}`)!.texel)}; _valo_in[${i}].pointSize = 1.0; `;
-    for (const v of iface.inputs.filter((x) => !x.patch)) loads += `${v.name}[${i}] = ${unpack(fetch(match(parsed, v, c, `${v.name}#${i}`, controlFile).texel), v.type)}; `;
+    for (const v of iface.inputs.filter((x) => !x.patch))
+      loads += `${v.name}[${i}] = ${unpack(fetch(match(parsed, v, c, `${v.name}#${i}`, controlFile).texel), v.type)}; `;
   }
-  for (const v of iface.inputs.filter((x) => x.patch)) loads += `${v.name} = ${unpack(fetch(match(parsed, v, c, v.name, controlFile).texel), v.type)}; `;
+  for (const v of iface.inputs.filter((x) => x.patch))
+    loads += `${v.name} = ${unpack(fetch(match(parsed, v, c, v.name, controlFile).texel), v.type)}; `;
   loads +=
     `{ vec4 _valo_o = ${fetch(0)}; vec4 _valo_n = ${fetch(1)}; _valo_levelOuter[0] = _valo_o.x; _valo_levelOuter[1] = _valo_o.y; _valo_levelOuter[2] = _valo_o.z; _valo_levelOuter[3] = _valo_o.w; ` +
     `_valo_levelInner[0] = _valo_n.x; _valo_levelInner[1] = _valo_n.y; } `;
@@ -400,11 +594,25 @@ export function rewriteEvaluation(parsed: ParsedStage, control: ControlCapture, 
     `const int _valo_patchVerticesIn = ${n}; const int _valo_maxPatchVertices = 32; float _valo_levelOuter[4]; float _valo_levelInner[2]; ` +
     `${samplerDecls('_valo_c', c, perChunk)}in vec4 _valo_domain;`;
   const start = `void main() { _valo_tessCoord = _valo_domain.xyz; _valo_primitive = int(_valo_domain.w); ${loads}_valo_user_main(); `;
-  const base = { stage: 'tess-evaluation' as const, file: parsed.file.name, mode, spacing, order, pointMode, outputs: iface.outputs };
-  if (!capture) return { ...base, chunks: [{ source: emitStage(parsed, PROLOGUE, prelude, `${start}}`), varyings: [] }] };
-  const layout = layoutOf([['gl_Position', 'vec4'], ...iface.outputs.map((o): [string, VaryingType] => [o.name, o.type])]);
+  const base = {
+    stage: 'tess-evaluation' as const,
+    file: parsed.file.name,
+    mode,
+    spacing,
+    order,
+    pointMode,
+    outputs: iface.outputs,
+  };
+  if (!capture)
+    return { ...base, chunks: [{ source: emitStage(parsed, PROLOGUE, prelude, `${start}}`), varyings: [] }] };
+  const layout = layoutOf([
+    ['gl_Position', 'vec4'],
+    ...iface.outputs.map((o): [string, VaryingType] => [o.name, o.type]),
+  ]);
   const texels = ['gl_Position', ...iface.outputs.map((o) => pack(o.name, o.type))];
-  const chunks = captureChunks(texels, perChunk, (outs, stores) => emitStage(parsed, PROLOGUE, prelude, `${outs}\n${start}${stores} }`));
+  const chunks = captureChunks(texels, perChunk, (outs, stores) =>
+    emitStage(parsed, PROLOGUE, prelude, `${outs}\n${start}${stores} }`),
+  );
   return { ...base, chunks, layout };
 }
 
@@ -450,40 +658,97 @@ const GEOMETRY_RENAMES: Renames = {
  * `from` is the previous stage's record layout (vertex or evaluation outputs), `input`
  * the primitive the draw gives (triangles from a mesh, or what the tessellator makes).
  */
-export function rewriteGeometry(parsed: ParsedStage, from: RecordLayout, fromFile: string, drawn: GeometryInput, perChunk: number): GeometryCapture {
+export function rewriteGeometry(
+  parsed: ParsedStage,
+  from: RecordLayout,
+  fromFile: string,
+  drawn: GeometryInput,
+  perChunk: number,
+): GeometryCapture {
   const iface = readInterface(parsed);
   let input: GeometryInput | undefined;
   for (const [k] of iface.layoutIn) {
     if (k === 'points' || k === 'lines' || k === 'triangles') input = k;
-    else if (k === 'lines_adjacency' || k === 'triangles_adjacency') throw unsupported(parsed, iface.layoutNodes.in[0], `layout(${k}) in`, 'Adjacency input is not emulated; use points, lines or triangles.');
-    else if (k === 'invocations') throw unsupported(parsed, iface.layoutNodes.in[0], 'layout(invocations = N)', 'Geometry shader instancing is not emulated.');
-    else throw unsupported(parsed, iface.layoutNodes.in[0], `layout(${k}) in`, 'The geometry input layout takes points, lines or triangles.');
+    else if (k === 'lines_adjacency' || k === 'triangles_adjacency')
+      throw unsupported(
+        parsed,
+        iface.layoutNodes.in[0],
+        `layout(${k}) in`,
+        'Adjacency input is not emulated; use points, lines or triangles.',
+      );
+    else if (k === 'invocations')
+      throw unsupported(
+        parsed,
+        iface.layoutNodes.in[0],
+        'layout(invocations = N)',
+        'Geometry shader instancing is not emulated.',
+      );
+    else
+      throw unsupported(
+        parsed,
+        iface.layoutNodes.in[0],
+        `layout(${k}) in`,
+        'The geometry input layout takes points, lines or triangles.',
+      );
   }
   let output: GeometryOutput | undefined;
   for (const [k] of iface.layoutOut) {
     if (k === 'points' || k === 'line_strip' || k === 'triangle_strip') output = k;
-    else if (k === 'stream') throw unsupported(parsed, iface.layoutNodes.out[0], 'layout(stream = N)', 'Vertex streams are not emulated.');
-    else if (k !== 'max_vertices') throw unsupported(parsed, iface.layoutNodes.out[0], `layout(${k}) out`, 'The geometry output layout takes points, line_strip or triangle_strip and max_vertices.');
+    else if (k === 'stream')
+      throw unsupported(parsed, iface.layoutNodes.out[0], 'layout(stream = N)', 'Vertex streams are not emulated.');
+    else if (k !== 'max_vertices')
+      throw unsupported(
+        parsed,
+        iface.layoutNodes.out[0],
+        `layout(${k}) out`,
+        'The geometry output layout takes points, line_strip or triangle_strip and max_vertices.',
+      );
   }
   const maxVertices = layoutNumber(parsed, iface.layoutOut, 'max_vertices', iface.layoutNodes.out);
-  if (!input) throw unsupported(parsed, iface.main, 'a geometry shader without an input layout', 'Declare layout(points | lines | triangles) in.');
-  if (!output || maxVertices === undefined) throw unsupported(parsed, iface.main, 'a geometry shader without an output layout', 'Declare layout(points | line_strip | triangle_strip, max_vertices = N) out.');
-  if (maxVertices > 256) throw unsupported(parsed, iface.layoutNodes.out[0], `max_vertices = ${maxVertices}`, 'Use at most 256.');
+  if (!input)
+    throw unsupported(
+      parsed,
+      iface.main,
+      'a geometry shader without an input layout',
+      'Declare layout(points | lines | triangles) in.',
+    );
+  if (!output || maxVertices === undefined)
+    throw unsupported(
+      parsed,
+      iface.main,
+      'a geometry shader without an output layout',
+      'Declare layout(points | line_strip | triangle_strip, max_vertices = N) out.',
+    );
+  if (maxVertices > 256)
+    throw unsupported(parsed, iface.layoutNodes.out[0], `max_vertices = ${maxVertices}`, 'Use at most 256.');
   // What the emulation cannot compile is reported before what GL would refuse to link.
   renameBuiltins(parsed, GEOMETRY_RENAMES);
-  if (input !== drawn) throw linkError(parsed.file.name, `the geometry shader takes ${input} but the draw gives ${drawn}.`);
+  if (input !== drawn)
+    throw linkError(parsed.file.name, `the geometry shader takes ${input} but the draw gives ${drawn}.`);
   const n = GEOMETRY_INPUT_VERTICES[input];
   for (const v of iface.inputs) {
-    if (!v.perVertex) throw unsupported(parsed, v.node, `the input ${v.name} without []`, 'Geometry inputs are per-vertex arrays.');
+    if (!v.perVertex)
+      throw unsupported(parsed, v.node, `the input ${v.name} without []`, 'Geometry inputs are per-vertex arrays.');
     sizeArray(v, n);
   }
-  for (const o of iface.outputs) if (o.perVertex || o.patch) throw unsupported(parsed, o.node, `the output ${o.name}`, 'Geometry outputs are one value each.');
+  for (const o of iface.outputs)
+    if (o.perVertex || o.patch)
+      throw unsupported(parsed, o.node, `the output ${o.name}`, 'Geometry outputs are one value each.');
   renameMain(iface, '_valo_user_main');
 
-  const layout = layoutOf([['_valo_flags', 'vec4'], ['gl_Position', 'vec4'], ...iface.outputs.map((o): [string, VaryingType] => [o.name, o.type])]);
-  const texels = ['vec4(1.0, float(_valo_strip), _valo_pointSize, 0.0)', '_valo_position', ...iface.outputs.map((o) => pack(o.name, o.type))];
+  const layout = layoutOf([
+    ['_valo_flags', 'vec4'],
+    ['gl_Position', 'vec4'],
+    ...iface.outputs.map((o): [string, VaryingType] => [o.name, o.type]),
+  ]);
+  const texels = [
+    'vec4(1.0, float(_valo_strip), _valo_pointSize, 0.0)',
+    '_valo_position',
+    ...iface.outputs.map((o) => pack(o.name, o.type)),
+  ];
   let loads = `_valo_in[_valo_k].position = ${fetchCode('_valo_v', from, perChunk, '_valo_v', from.slots.get('gl_Position')!.texel)}; _valo_in[_valo_k].pointSize = 1.0; `;
-  for (const v of iface.inputs) loads += `${v.name}[_valo_k] = ${unpack(fetchCode('_valo_v', from, perChunk, '_valo_v', match(parsed, v, from, v.name, fromFile).texel), v.type)}; `;
+  for (const v of iface.inputs)
+    loads += `${v.name}[_valo_k] = ${unpack(fetchCode('_valo_v', from, perChunk, '_valo_v', match(parsed, v, from, v.name, fromFile).texel), v.type)}; `;
   const prelude =
     `${COMMON} ${PER_VERTEX_STRUCT} _valo_PerVertex _valo_in[${n}]; vec4 _valo_position; float _valo_pointSize = 1.0; int _valo_primitive; int _valo_primitiveOut; ` +
     `${samplerDecls('_valo_v', from, perChunk)}uniform highp usampler2D _valo_indices; uniform int _valo_first; void _valo_emit(); void _valo_end();`;
@@ -501,14 +766,30 @@ export function rewriteGeometry(parsed: ParsedStage, from: RecordLayout, fromFil
         `_valo_user_main(); }`,
     ),
   );
-  return { stage: 'geometry', file: parsed.file.name, chunks, layout, input, output, maxVertices, outputs: iface.outputs };
+  return {
+    stage: 'geometry',
+    file: parsed.file.name,
+    chunks,
+    layout,
+    input,
+    output,
+    maxVertices,
+    outputs: iface.outputs,
+  };
 }
 
 /** The vertex shader that hands the geometry stage's assembled vertices to the fragment shader. */
 export function geometryDrawSource(g: GeometryCapture, perChunk: number): AssembledSource {
-  const outs = g.outputs.map((o) => `${o.interpolation ? `${o.interpolation} ` : o.type.startsWith('i') || o.type.startsWith('u') ? 'flat ' : ''}out ${o.type} ${o.name};`).join('\n');
+  const outs = g.outputs
+    .map(
+      (o) =>
+        `${o.interpolation ? `${o.interpolation} ` : o.type.startsWith('i') || o.type.startsWith('u') ? 'flat ' : ''}out ${o.type} ${o.name};`,
+    )
+    .join('\n');
   const fetch = (texel: number) => fetchCode('_valo_g', g.layout, perChunk, 'gl_VertexID', texel);
-  const stores = g.outputs.map((o) => `  ${o.name} = ${unpack(fetch(g.layout.slots.get(o.name)!.texel), o.type)};`).join('\n');
+  const stores = g.outputs
+    .map((o) => `  ${o.name} = ${unpack(fetch(g.layout.slots.get(o.name)!.texel), o.type)};`)
+    .join('\n');
   const text = [
     ...PROLOGUE,
     `// Generated by valo for ${g.file}: draws its emitted vertices.`,

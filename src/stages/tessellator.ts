@@ -80,11 +80,20 @@ function factorContext(fxp: number, parity: Parity): FactorContext {
     floorSegments -= 1;
     ceilSegments -= 1;
   }
-  return { parity, halfFraction: half - floor, halfPoints, splitPoint, invFloorSegments: RECIPROCAL[floorSegments]!, invCeilSegments: RECIPROCAL[ceilSegments]! };
+  return {
+    parity,
+    halfFraction: half - floor,
+    halfPoints,
+    splitPoint,
+    invFloorSegments: RECIPROCAL[floorSegments]!,
+    invCeilSegments: RECIPROCAL[ceilSegments]!,
+  };
 }
 
 function pointsFor(fxp: number, parity: Parity): number {
-  return parity === 'odd' ? (ceilFixed(HALF + Math.floor((fxp + 1) / 2)) * 2) >> 16 : ((ceilFixed(Math.floor((fxp + 1) / 2)) * 2) >> 16) + 1;
+  return parity === 'odd'
+    ? (ceilFixed(HALF + Math.floor((fxp + 1) / 2)) * 2) >> 16
+    : ((ceilFixed(Math.floor((fxp + 1) / 2)) * 2) >> 16) + 1;
 }
 
 /** The 16.16 position of point `point` along an edge tessellated by `c`. */
@@ -165,7 +174,8 @@ class DomainBuilder {
     return this.values.length / 3;
   }
   private index(i: number): void {
-    const wp = this.wrap, ip = this.invert;
+    const wp = this.wrap,
+      ip = this.invert;
     if (wp) {
       if (i >= wp.outsideBase) i = i === wp.outsideBad ? wp.outsideReplacement : i + wp.outsideDelta;
       else i = i === wp.insideBad ? wp.insideReplacement : i + wp.insideDelta;
@@ -231,7 +241,14 @@ class DomainBuilder {
    * Stitches an outer row to an inner row of another tess level. Points are advanced in
    * the order a ruler function splits an edge, so both halves of the edge mirror each other.
    */
-  stitchTransition(inside: number, insideHalf: number, insideParity: Parity, outside: number, outsideHalf: number, outsideParity: Parity): void {
+  stitchTransition(
+    inside: number,
+    insideHalf: number,
+    insideParity: Parity,
+    outside: number,
+    outsideHalf: number,
+    outsideParity: Parity,
+  ): void {
     if (insideParity === 'odd') insideHalf -= 1;
     if (outsideParity === 'odd') outsideHalf -= 1;
     const start = Math.min(LOOP_START[insideHalf]!, LOOP_START[outsideHalf]!);
@@ -272,14 +289,21 @@ class DomainBuilder {
 
 // Where point i of a half edge lands at the largest tess level, in ruler-function split
 // order (odd levels up to 65, even up to 64), and the loop bounds over it per half level.
-const FINAL_POSITION = [0, 32, 16, 8, 17, 4, 18, 9, 19, 2, 20, 10, 21, 5, 22, 11, 23, 1, 24, 12, 25, 6, 26, 13, 27, 3, 28, 14, 29, 7, 30, 15, 31];
+const FINAL_POSITION = [
+  0, 32, 16, 8, 17, 4, 18, 9, 19, 2, 20, 10, 21, 5, 22, 11, 23, 1, 24, 12, 25, 6, 26, 13, 27, 3, 28, 14, 29, 7, 30, 15,
+  31,
+];
 const LOOP_START = [1, 1, 17, 9, 9, 5, 5, 5, 5, 3, 3, 3, 3, 3, 3, 3, 3, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2];
-const LOOP_END = [0, 0, 17, 17, 25, 25, 25, 25, 29, 29, 29, 29, 29, 29, 29, 29, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 32];
+const LOOP_END = [
+  0, 0, 17, 17, 25, 25, 25, 25, 29, 29, 29, 29, 29, 29, 29, 29, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31, 31,
+  31, 31, 32,
+];
 
 const culled = (levels: readonly number[]) => levels.some((l) => !(l > 0));
 
 function isolines(levels: TessLevels, p: Partitioning, out: DomainBuilder, pointMode: boolean): TessDomain {
-  const density = levels.outer[0] ?? 1, detail = levels.outer[1] ?? 1;
+  const density = levels.outer[0] ?? 1,
+    detail = levels.outer[1] ?? 1;
   if (culled([density, detail])) return out.done(1);
   const d = level(detail, p);
   const detailCtx = factorContext(d.fxp, d.parity);
@@ -297,7 +321,8 @@ function isolines(levels: TessLevels, p: Partitioning, out: DomainBuilder, point
     out.allPoints();
     return out.done(1);
   }
-  for (let line = 0; line < count; line++) for (let k = 1; k < perLine; k++) out.line(line * perLine + k - 1, line * perLine + k);
+  for (let line = 0; line < count; line++)
+    for (let k = 1; k < perLine; k++) out.line(line * perLine + k - 1, line * perLine + k);
   return out.done(2);
 }
 
@@ -334,7 +359,8 @@ function triangles(levels: TessLevels, p: Partitioning, out: DomainBuilder, poin
   });
   const rings = insidePoints >> 1;
   for (let ring = 1; ring < rings; ring++) {
-    const start = ring, end = insidePoints - 1 - ring;
+    const start = ring,
+      end = insidePoints - 1 - ring;
     let perp = placePoint(insideCtx, start) * TWO_THIRDS;
     perp = Math.floor((perp + HALF) / ONE);
     const shift = Math.floor((perp + 1) / 2);
@@ -363,9 +389,11 @@ function triangles(levels: TessLevels, p: Partitioning, out: DomainBuilder, poin
   let outsideBase = 0;
   for (let ring = 1; ring < ringCount; ring++) {
     const insideCount = insidePoints - 2 * ring;
-    const edge0Inside = insideBase, edge0Outside = outsideBase;
+    const edge0Inside = insideBase,
+      edge0Outside = outsideBase;
     for (let edge = 0; edge < 3; edge++) {
-      let ib = insideBase, ob = outsideBase;
+      let ib = insideBase,
+        ob = outsideBase;
       if (edge === 2) {
         // The last side wraps to the ring's first point.
         out.wrap = {
@@ -380,7 +408,8 @@ function triangles(levels: TessLevels, p: Partitioning, out: DomainBuilder, poin
         ib = 0;
         ob = insideCount;
       }
-      if (ring === 1) out.stitchTransition(ib, insideCtx.halfPoints, inside.parity, ob, outsideHalf[edge]!, outsideParity[edge]!);
+      if (ring === 1)
+        out.stitchTransition(ib, insideCtx.halfPoints, inside.parity, ob, outsideHalf[edge]!, outsideParity[edge]!);
       else out.stitchRegular(true, 'mirrored', insideCount, ib, ob);
       out.wrap = null;
       outsideBase += outsideCount[edge]! - 1;
@@ -402,7 +431,9 @@ function quads(levels: TessLevels, p: Partitioning, out: DomainBuilder, pointMod
   const per = pointMode ? 1 : 3;
   if (culled(outerF)) return out.done(per);
   const outer = outerF.map((f) => level(f, p));
-  const frame = (p.integer || p.parity === 'odd') && [...outerF, ...innerF].some((f) => clamp(f, p.lower, p.upper) > 1 + EPSILON / 2);
+  const frame =
+    (p.integer || p.parity === 'odd') &&
+    [...outerF, ...innerF].some((f) => clamp(f, p.lower, p.upper) > 1 + EPSILON / 2);
   const inside = innerF.map((f) => level(f, p, frame ? 1 + EPSILON : p.lower));
   if ((p.integer || p.parity === 'odd') && inside.every((i) => i.fxp === ONE) && outer.every((o) => o.fxp === ONE)) {
     out.add(0, 0);
@@ -433,7 +464,8 @@ function quads(levels: TessLevels, p: Partitioning, out: DomainBuilder, pointMod
     const start = ring;
     const end = [nu - 1 - ring, nv - 1 - ring];
     for (let edge = 0; edge < 4; edge++) {
-      const across = edge & 1, along = (edge + 1) & 1;
+      const across = edge & 1,
+        along = (edge + 1) & 1;
       const perp = placePoint(insideCtx[across]!, edge < 2 ? start : end[across]!);
       for (let k = start; k < end[along]!; k++) {
         const t = placePoint(insideCtx[along]!, edge === 1 || edge === 2 ? k : end[along]! - (k - start));
@@ -457,7 +489,10 @@ function quads(levels: TessLevels, p: Partitioning, out: DomainBuilder, pointMod
   const rowsToCentre = [(nu + 1) >> 1, (nv + 1) >> 1] as const;
   const ringCount = Math.min(rowsToCentre[0], rowsToCentre[1]);
   // Even partitioning leaves a degenerate ring (a row of points) that breaks the usual order.
-  const degenerateRing = [inside[1]!.parity === 'even' ? rowsToCentre[1] - 1 : -1, inside[0]!.parity === 'even' ? rowsToCentre[0] - 1 : -1];
+  const degenerateRing = [
+    inside[1]!.parity === 'even' ? rowsToCentre[1] - 1 : -1,
+    inside[0]!.parity === 'even' ? rowsToCentre[0] - 1 : -1,
+  ];
   const outsideHalf = outerCtx.map((c) => c.halfPoints);
   const outsideParity = outer.map((o) => o.parity);
   const outsideCount = outerPoints.slice();
@@ -465,14 +500,21 @@ function quads(levels: TessLevels, p: Partitioning, out: DomainBuilder, pointMod
   let outsideBase = 0;
   for (let ring = 1; ring < ringCount; ring++) {
     const insideCount = [nu - 2 * ring, nv - 2 * ring];
-    const edge0Inside = insideBase, edge0Outside = outsideBase;
+    const edge0Inside = insideBase,
+      edge0Outside = outsideBase;
     for (let edge = 0; edge < 4; edge++) {
       const axis = (edge + 1) & 1;
-      let ib = insideBase, ob = outsideBase;
+      let ib = insideBase,
+        ob = outsideBase;
       if (edge === 3) {
         if (ring === degenerateRing[axis]) {
           const base = insideBase + 1;
-          out.invert = { base, bad: outsideBase + outsideCount[edge]! - 1, replacement: edge0Outside, end: (base << 1) - 1 };
+          out.invert = {
+            base,
+            bad: outsideBase + outsideCount[edge]! - 1,
+            replacement: edge0Outside,
+            end: (base << 1) - 1,
+          };
           ib = base;
         } else {
           out.wrap = {
@@ -490,7 +532,15 @@ function quads(levels: TessLevels, p: Partitioning, out: DomainBuilder, pointMod
       } else if (edge === 2 && ring === degenerateRing[axis]) {
         out.invert = { base: insideBase, bad: -1, replacement: -1, end: insideBase << 1 };
       }
-      if (ring === 1) out.stitchTransition(ib, insideCtx[axis]!.halfPoints, inside[axis]!.parity, ob, outsideHalf[edge]!, outsideParity[edge]!);
+      if (ring === 1)
+        out.stitchTransition(
+          ib,
+          insideCtx[axis]!.halfPoints,
+          inside[axis]!.parity,
+          ob,
+          outsideHalf[edge]!,
+          outsideParity[edge]!,
+        );
       else out.stitchRegular(true, 'mirrored', insideCount[axis]!, ib, ob);
       out.wrap = null;
       out.invert = null;
@@ -517,7 +567,13 @@ function quads(levels: TessLevels, p: Partitioning, out: DomainBuilder, pointMod
     const quadsInStrip = (((nv >> 1) - (nu >> 1)) << 1) + (inside[1]!.parity === 'even' ? 2 : 1);
     const base = outsideBase + quadsInStrip + 1;
     out.invert = { base, bad: -1, replacement: -1, end: base + base + quadsInStrip };
-    out.stitchRegular(false, inside[1]!.parity === 'even' ? 'inside-to-outside' : 'inside-to-outside-except-middle', quadsInStrip + 1, base, outsideBase);
+    out.stitchRegular(
+      false,
+      inside[1]!.parity === 'even' ? 'inside-to-outside' : 'inside-to-outside-except-middle',
+      quadsInStrip + 1,
+      base,
+      outsideBase,
+    );
     out.invert = null;
   }
   return out.done(3);
@@ -534,17 +590,33 @@ const CLOCKWISE_ORDER: TessOrder = 'ccw';
 export type TessOrder = 'cw' | 'ccw';
 
 /** The domain points and primitives of a patch, generated afresh (tessellate() caches them). */
-export function generateDomain(mode: TessMode, spacing: TessSpacing, levels: TessLevels, pointMode = false, order: TessOrder = 'ccw'): TessDomain {
+export function generateDomain(
+  mode: TessMode,
+  spacing: TessSpacing,
+  levels: TessLevels,
+  pointMode = false,
+  order: TessOrder = 'ccw',
+): TessDomain {
   const p = partitioning(spacing);
   const out = new DomainBuilder(order === CLOCKWISE_ORDER);
-  return mode === 'isolines' ? isolines(levels, p, out, pointMode) : mode === 'triangles' ? triangles(levels, p, out, pointMode) : quads(levels, p, out, pointMode);
+  return mode === 'isolines'
+    ? isolines(levels, p, out, pointMode)
+    : mode === 'triangles'
+      ? triangles(levels, p, out, pointMode)
+      : quads(levels, p, out, pointMode);
 }
 
 /**
  * The domain points and primitives of a patch, cached per mode, spacing, levels, winding
  * and point mode. `pointMode` gives every point once instead of triangles or lines.
  */
-export function tessellate(mode: TessMode, spacing: TessSpacing, levels: TessLevels, pointMode = false, order: TessOrder = 'ccw'): TessDomain {
+export function tessellate(
+  mode: TessMode,
+  spacing: TessSpacing,
+  levels: TessLevels,
+  pointMode = false,
+  order: TessOrder = 'ccw',
+): TessDomain {
   const key = `${mode}/${spacing}/${levels.outer.join(',')}/${levels.inner.join(',')}/${pointMode ? 'p' : ''}${order}`;
   let d = cache.get(key);
   if (!d) {

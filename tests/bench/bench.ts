@@ -4,7 +4,24 @@ import { vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
 import { TGALoader } from 'three/examples/jsm/loaders/TGALoader.js';
-import { Buffer, Camera, DirectionalLight, GLContext, Node, PointLight, Program, Renderer, Scene, StagePipeline, VertexArray, boundsCenter, boundsRadius, generateDomain, linkProgram, loadFBX } from 'valo';
+import {
+  Buffer,
+  Camera,
+  DirectionalLight,
+  GLContext,
+  Node,
+  PointLight,
+  Program,
+  Renderer,
+  Scene,
+  StagePipeline,
+  VertexArray,
+  boundsCenter,
+  boundsRadius,
+  generateDomain,
+  linkProgram,
+  loadFBX,
+} from 'valo';
 
 export interface Figures {
   frameMs: number;
@@ -34,11 +51,50 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
 
 /** GL calls that change state, counted the same way for both renderers during one frame. */
 const STATE_CALLS = [
-  'useProgram', 'bindVertexArray', 'bindBuffer', 'bindBufferBase', 'bindBufferRange', 'bindTexture', 'activeTexture', 'bindFramebuffer', 'bindRenderbuffer',
-  'enable', 'disable', 'blendFunc', 'blendFuncSeparate', 'blendEquation', 'blendEquationSeparate', 'depthFunc', 'depthMask', 'colorMask', 'cullFace',
-  'frontFace', 'viewport', 'scissor', 'stencilFunc', 'stencilOp', 'stencilMask', 'polygonOffset', 'pixelStorei',
-  'uniform1f', 'uniform2f', 'uniform3f', 'uniform4f', 'uniform1i', 'uniform1fv', 'uniform2fv', 'uniform3fv', 'uniform4fv', 'uniform1iv', 'uniform1ui',
-  'uniformMatrix3fv', 'uniformMatrix4fv', 'vertexAttribPointer', 'enableVertexAttribArray', 'disableVertexAttribArray', 'bufferSubData',
+  'useProgram',
+  'bindVertexArray',
+  'bindBuffer',
+  'bindBufferBase',
+  'bindBufferRange',
+  'bindTexture',
+  'activeTexture',
+  'bindFramebuffer',
+  'bindRenderbuffer',
+  'enable',
+  'disable',
+  'blendFunc',
+  'blendFuncSeparate',
+  'blendEquation',
+  'blendEquationSeparate',
+  'depthFunc',
+  'depthMask',
+  'colorMask',
+  'cullFace',
+  'frontFace',
+  'viewport',
+  'scissor',
+  'stencilFunc',
+  'stencilOp',
+  'stencilMask',
+  'polygonOffset',
+  'pixelStorei',
+  'uniform1f',
+  'uniform2f',
+  'uniform3f',
+  'uniform4f',
+  'uniform1i',
+  'uniform1fv',
+  'uniform2fv',
+  'uniform3fv',
+  'uniform4fv',
+  'uniform1iv',
+  'uniform1ui',
+  'uniformMatrix3fv',
+  'uniformMatrix4fv',
+  'vertexAttribPointer',
+  'enableVertexAttribArray',
+  'disableVertexAttribArray',
+  'bufferSubData',
 ];
 
 function countCalls(gl: WebGL2RenderingContext, run: () => void): { draws: number; state: number } {
@@ -99,7 +155,8 @@ function canvas(c: BenchConfig): HTMLCanvasElement {
 function view(center: number[], radius: number, aspect: number) {
   const dir = [0.6, 0.45, 1];
   const len = Math.hypot(...dir);
-  const dist = (radius * 1.05) / Math.sin(Math.min((45 * Math.PI) / 360, Math.atan(Math.tan((45 * Math.PI) / 360) * aspect)));
+  const dist =
+    (radius * 1.05) / Math.sin(Math.min((45 * Math.PI) / 360, Math.atan(Math.tan((45 * Math.PI) / 360) * aspect)));
   const eye = center.map((c, i) => c + (dir[i]! / len) * dist);
   return { eye, target: center, near: Math.max(dist - radius * 2, radius * 0.01), far: dist + radius * 4 };
 }
@@ -116,13 +173,17 @@ function sync(gl: WebGL2RenderingContext): void {
 async function firstFrame(gl: WebGL2RenderingContext): Promise<void> {
   const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
   gl.flush();
-  while (fence && gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED && !gl.isContextLost()) await new Promise((r) => setTimeout(r, 1));
+  while (fence && gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED && !gl.isContextLost())
+    await new Promise((r) => setTimeout(r, 1));
   if (fence) gl.deleteSync(fence);
   sync(gl);
 }
 
 /** Frames of several draws in turn, one of each per round, each synchronised on its own context: each gets its own times. */
-async function alternating(c: BenchConfig, draws: [WebGL2RenderingContext, (frame: number) => void][]): Promise<number[][]> {
+async function alternating(
+  c: BenchConfig,
+  draws: [WebGL2RenderingContext, (frame: number) => void][],
+): Promise<number[][]> {
   for (let i = 0; i < c.warmup; i++) {
     for (const [gl, draw] of draws) {
       draw(i);
@@ -157,7 +218,8 @@ function permutations(xs: number[]): number[][] {
 /** The eye turned about the vertical through the target by 2° a frame. */
 function orbitEye(eye: number[], target: number[], frame: number): [number, number, number] {
   const a = (frame * 2 * Math.PI) / 180;
-  const dx = eye[0]! - target[0]!, dz = eye[2]! - target[2]!;
+  const dx = eye[0]! - target[0]!,
+    dz = eye[2]! - target[2]!;
   return [target[0]! + dx * Math.cos(a) - dz * Math.sin(a), eye[1]!, target[2]! + dx * Math.sin(a) + dz * Math.cos(a)];
 }
 
@@ -194,7 +256,13 @@ async function openValo(bytes: ArrayBuffer, name: string, base: string, c: Bench
   const v = view(Array.from(boundsCenter(b)), boundsRadius(b), c.width / c.height);
   scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-45, 35, 0));
   scene.add(new Node({ light: new PointLight({ intensity: 0.6 }), position: v.eye as [number, number, number] }));
-  const camera = new Camera({ fov: 45, position: v.eye as [number, number, number], target: v.target as [number, number, number], near: v.near, far: v.far });
+  const camera = new Camera({
+    fov: 45,
+    position: v.eye as [number, number, number],
+    target: v.target as [number, number, number],
+    near: v.near,
+    far: v.far,
+  });
   const gl = renderer.ctx.gl;
   // Each library's own way of compiling a scene's programs without holding the page.
   await renderer.prepare(scene, camera);
@@ -373,7 +441,16 @@ async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Prom
  * three.js, and again), both contexts live, so a busier moment of the machine lands on
  * both alike; then the orbit, alternating the same way.
  */
-async function round(bytes: ArrayBuffer, file: string, base: string, c: BenchConfig, lastRound = true): Promise<{ valo: Figures & { frames: number[]; orbitFrames: number[] }; three: Figures & { frames: number[]; orbitFrames: number[] } }> {
+async function round(
+  bytes: ArrayBuffer,
+  file: string,
+  base: string,
+  c: BenchConfig,
+  lastRound = true,
+): Promise<{
+  valo: Figures & { frames: number[]; orbitFrames: number[] };
+  three: Figures & { frames: number[]; orbitFrames: number[] };
+}> {
   const valo = await openValo(bytes, file, base, c);
   const three = await openThree(bytes, base, c);
   try {
@@ -388,7 +465,19 @@ async function round(bytes: ArrayBuffer, file: string, base: string, c: BenchCon
     ]);
     const figures = (o: Opened, times: number[], orbit: number[]) => {
       const counted = o.counted();
-      return { frameMs: median(times), frameMin: Math.min(...times), frameMax: Math.max(...times), frames: times, orbitMs: median(orbit), orbitFrames: orbit, loadMs: o.loadMs, gpuBytes: o.gpuBytes(), drawCalls: counted.draws, stateChanges: counted.state, longestTaskMs: o.longestTaskMs };
+      return {
+        frameMs: median(times),
+        frameMin: Math.min(...times),
+        frameMax: Math.max(...times),
+        frames: times,
+        orbitMs: median(orbit),
+        orbitFrames: orbit,
+        loadMs: o.loadMs,
+        gpuBytes: o.gpuBytes(),
+        drawCalls: counted.draws,
+        stateChanges: counted.state,
+        longestTaskMs: o.longestTaskMs,
+      };
     };
     // The compressed figure is the same every round: the last one (what merge() reports) measures it.
     const compressed = lastRound ? { gpuBytesCompressed: valo.gpuBytesCompressed!() } : {};
@@ -441,8 +530,14 @@ async function run(specs: SceneSpec[], c: BenchConfig) {
       const all = runs.flatMap((x) => x.frames);
       const last = runs.at(-1)!;
       return {
-        frameMs: median(all), frameMin: Math.min(...all), frameMax: Math.max(...all), orbitMs: median(runs.flatMap((x) => x.orbitFrames)),
-        loadMs: median(runs.map((x) => x.loadMs)), gpuBytes: last.gpuBytes, drawCalls: last.drawCalls, stateChanges: last.stateChanges,
+        frameMs: median(all),
+        frameMin: Math.min(...all),
+        frameMax: Math.max(...all),
+        orbitMs: median(runs.flatMap((x) => x.orbitFrames)),
+        loadMs: median(runs.map((x) => x.loadMs)),
+        gpuBytes: last.gpuBytes,
+        drawCalls: last.drawCalls,
+        stateChanges: last.stateChanges,
         longestTaskMs: Math.max(...runs.map((x) => x.longestTaskMs)),
         ...(last.floorMs !== undefined ? { floorMs: median(runs.map((x) => x.floorMs!)) } : {}),
         ...(last.gpuBytesCompressed !== undefined ? { gpuBytesCompressed: last.gpuBytesCompressed } : {}),
@@ -477,14 +572,19 @@ const TESS_FILES = (level: number) => [
   },
   {
     name: 'bench.tese',
-    source: 'layout(triangles, equal_spacing, ccw) in;\nvoid main() {\n  vec4 p = gl_in[0].gl_Position * gl_TessCoord.x + gl_in[1].gl_Position * gl_TessCoord.y + gl_in[2].gl_Position * gl_TessCoord.z;\n  gl_Position = vec4(p.xy + 4.0, 0.0, 1.0);\n}\n',
+    source:
+      'layout(triangles, equal_spacing, ccw) in;\nvoid main() {\n  vec4 p = gl_in[0].gl_Position * gl_TessCoord.x + gl_in[1].gl_Position * gl_TessCoord.y + gl_in[2].gl_Position * gl_TessCoord.z;\n  gl_Position = vec4(p.xy + 4.0, 0.0, 1.0);\n}\n',
   },
   { name: 'bench.frag', source: 'out vec4 o;\nvoid main() { o = vec4(1.0); }\n' },
 ];
 
 function figure(triangles: number, ms: number[]): TessFigure {
   const m = median(ms);
-  return { trianglesPerFrame: triangles, ms: { median: m, min: Math.min(...ms), max: Math.max(...ms) }, trianglesPerSecond: triangles / (m / 1000) };
+  return {
+    trianglesPerFrame: triangles,
+    ms: { median: m, min: Math.min(...ms), max: Math.max(...ms) },
+    trianglesPerSecond: triangles / (m / 1000),
+  };
 }
 
 /**
@@ -492,14 +592,17 @@ function figure(triangles: number, ms: number[]): TessFigure {
  * afresh, as for levels never seen before), and the whole transform-feedback path (control
  * pass, level read-back, domains, evaluation as a vertex shader), one frame at a time.
  */
-async function tessellation(c: TessBenchConfig): Promise<{ cpu: TessFigure; transformFeedback: TessFigure; device: string }> {
+async function tessellation(
+  c: TessBenchConfig,
+): Promise<{ cpu: TessFigure; transformFeedback: TessFigure; device: string }> {
   const L = c.level;
   const cpuMs: number[] = [];
   let cpuTriangles = 0;
   for (let f = 0; f < c.warmup + c.frames; f++) {
     const t0 = performance.now();
     let n = 0;
-    for (let p = 0; p < c.patches; p++) n += generateDomain('triangles', 'equal_spacing', { outer: [L, L, L], inner: [L] }).primitives;
+    for (let p = 0; p < c.patches; p++)
+      n += generateDomain('triangles', 'equal_spacing', { outer: [L, L, L], inner: [L] }).primitives;
     if (f >= c.warmup) cpuMs.push(performance.now() - t0);
     cpuTriangles = n;
     await new Promise((r) => setTimeout(r, 0));
@@ -515,12 +618,18 @@ async function tessellation(c: TessBenchConfig): Promise<{ cpu: TessFigure; tran
   const side = Math.ceil(Math.sqrt(c.patches));
   const positions = new Float32Array(c.patches * 9);
   for (let p = 0; p < c.patches; p++) {
-    const x = (p % side) / side, y = Math.floor(p / side) / side, s = 1 / side;
+    const x = (p % side) / side,
+      y = Math.floor(p / side) / side,
+      s = 1 / side;
     positions.set([x, y, 0, x + s, y, 0, x, y + s, 0], p * 9);
   }
   const indices = Uint32Array.from({ length: c.patches * 3 }, (_, i) => i);
   const vertices = new Buffer(ctx, { kind: 'vertex', data: positions });
-  const vao = new VertexArray(ctx, { layout: { stride: 12, attributes: [{ name: 'aPosition', size: 3, type: 'float', offset: 0 }] }, vertices, locations: program.programs[0]! });
+  const vao = new VertexArray(ctx, {
+    layout: { stride: 12, attributes: [{ name: 'aPosition', size: 3, type: 'float', offset: 0 }] },
+    vertices,
+    locations: program.programs[0]!,
+  });
   const pixel = new Uint8Array(4);
   const tfMs: number[] = [];
   for (let f = 0; f < c.warmup + c.frames; f++) {

@@ -10,7 +10,8 @@ export const BENCH_END = '<!-- bench:end -->';
 export function regionProblem(text: string): string | undefined {
   const starts = text.split(BENCH_START).length - 1;
   const ends = text.split(BENCH_END).length - 1;
-  if (starts !== 1 || ends !== 1) return `it needs exactly one ${BENCH_START} and one ${BENCH_END} (found ${starts} and ${ends})`;
+  if (starts !== 1 || ends !== 1)
+    return `it needs exactly one ${BENCH_START} and one ${BENCH_END} (found ${starts} and ${ends})`;
   if (text.indexOf(BENCH_END) < text.indexOf(BENCH_START)) return `${BENCH_END} comes before ${BENCH_START}`;
   return undefined;
 }

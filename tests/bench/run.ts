@@ -72,7 +72,8 @@ if (!smoke) {
     ['Head_69 (44 materials)', 'threejs-via-cx20/Head_69.fbx'],
     ['TranslucentTest shape (124k triangles)', 'misc-lukediamond-TranslucentTest/shape.fbx'],
   ] as const) {
-    if (existsSync(join(CORPUS, path))) specs.push({ name, url: `/__corpus/${path.split('/').map(encodeURIComponent).join('/')}` });
+    if (existsSync(join(CORPUS, path)))
+      specs.push({ name, url: `/__corpus/${path.split('/').map(encodeURIComponent).join('/')}` });
     else console.log(`bench: ${path} is not in ../shared/corpus; skipped.`);
   }
   specs.push({ name: 'stress (default scene x500)', base64: Buffer.from(stressScene(500)).toString('base64') });
@@ -91,8 +92,13 @@ const shared = {
   resolve: { alias: { valo: join(ROOT, 'src/index.ts') } },
 };
 await build({ ...shared, build: { outDir, emptyOutDir: true } });
-const files = (s: { middlewares: { use: (p: string, f: (req: IncomingMessage, res: ServerResponse, next: () => void) => void) => void } }) => {
-  for (const [prefix, dir] of [['/__corpus/', CORPUS], ['/__public/', join(ROOT, 'public')]] as const) {
+const files = (s: {
+  middlewares: { use: (p: string, f: (req: IncomingMessage, res: ServerResponse, next: () => void) => void) => void };
+}) => {
+  for (const [prefix, dir] of [
+    ['/__corpus/', CORPUS],
+    ['/__public/', join(ROOT, 'public')],
+  ] as const) {
     s.middlewares.use(prefix, (req, res, next) => {
       const path = join(dir, decodeURIComponent((req.url ?? '').split('?')[0]!));
       if (!path.startsWith(dir) || !existsSync(path)) return next();
@@ -101,37 +107,87 @@ const files = (s: { middlewares: { use: (p: string, f: (req: IncomingMessage, re
     });
   }
 };
-const server = await preview({ ...shared, build: { outDir }, preview: { host: '127.0.0.1', port: 0 }, plugins: [{ name: 'bench-files', configurePreviewServer: files }] });
+const server = await preview({
+  ...shared,
+  build: { outDir },
+  preview: { host: '127.0.0.1', port: 0 },
+  plugins: [{ name: 'bench-files', configurePreviewServer: files }],
+});
 const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
 try {
-  const page = await browser.newPage({ viewport: { width: config.width, height: config.height }, deviceScaleFactor: 1 });
+  const page = await browser.newPage({
+    viewport: { width: config.width, height: config.height },
+    deviceScaleFactor: 1,
+  });
   page.on('pageerror', (e) => console.error('bench page error:', e.message));
   await page.goto(server.resolvedUrls!.local[0]!);
   await page.waitForFunction(() => document.title === 'valo bench ready', undefined, { timeout: 60_000 });
-  const report = (await page.evaluate(({ specs, config }) => (window as unknown as { bench: { run: (s: unknown, c: unknown) => Promise<unknown> } }).bench.run(specs, config), { specs, config })) as {
+  const report = (await page.evaluate(
+    ({ specs, config }) =>
+      (window as unknown as { bench: { run: (s: unknown, c: unknown) => Promise<unknown> } }).bench.run(specs, config),
+    { specs, config },
+  )) as {
     scenes: { name: string; figures: Figures; three: Figures }[];
   };
 
   const rows: string[] = ['| scene | figure | valo | three.js | ratio |', '|---|---|---|---|---|'];
-  const fmt = (k: keyof Figures, v: number | undefined) => (v === undefined ? '' : k.startsWith('gpuBytes') ? (v < 1048576 ? `${(v / 1024).toFixed(1)} KiB` : `${(v / 1048576).toFixed(2)} MiB`) : k.endsWith('Ms') ? `${v.toFixed(1)} ms` : String(Math.round(v)));
+  const fmt = (k: keyof Figures, v: number | undefined) =>
+    v === undefined
+      ? ''
+      : k.startsWith('gpuBytes')
+        ? v < 1048576
+          ? `${(v / 1024).toFixed(1)} KiB`
+          : `${(v / 1048576).toFixed(2)} MiB`
+        : k.endsWith('Ms')
+          ? `${v.toFixed(1)} ms`
+          : String(Math.round(v));
   for (const s of report.scenes) {
     const f = s.figures;
     const t = s.three;
-    for (const k of ['frameMs', 'orbitMs', 'loadMs', 'gpuBytes', 'drawCalls', 'stateChanges', 'longestTaskMs'] as const) {
-      const extra = k === 'frameMs' ? ` (${f.frameMin.toFixed(1)}–${f.frameMax.toFixed(1)} \\| ${t.frameMin.toFixed(1)}–${t.frameMax.toFixed(1)})` : ''; // valo's min–max, then three's; \| keeps it one Markdown cell
-      rows.push(`| ${s.name} | ${k}${extra} | ${fmt(k, f[k])} | ${fmt(k, t[k])} | ${t[k] ? (f[k] / t[k]).toFixed(2) : '–'} |`);
+    for (const k of [
+      'frameMs',
+      'orbitMs',
+      'loadMs',
+      'gpuBytes',
+      'drawCalls',
+      'stateChanges',
+      'longestTaskMs',
+    ] as const) {
+      const extra =
+        k === 'frameMs'
+          ? ` (${f.frameMin.toFixed(1)}–${f.frameMax.toFixed(1)} \\| ${t.frameMin.toFixed(1)}–${t.frameMax.toFixed(1)})`
+          : ''; // valo's min–max, then three's; \| keeps it one Markdown cell
+      rows.push(
+        `| ${s.name} | ${k}${extra} | ${fmt(k, f[k])} | ${fmt(k, t[k])} | ${t[k] ? (f[k] / t[k]).toFixed(2) : '–'} |`,
+      );
       if (k === 'gpuBytes' && f.gpuBytesCompressed !== undefined) {
-        rows.push(`| ${s.name} | gpuBytes with compressTextures (colour maps S3TC, lossy) | ${fmt(k, f.gpuBytesCompressed)} | ${fmt(k, t.gpuBytes)} | ${t.gpuBytes ? (f.gpuBytesCompressed / t.gpuBytes).toFixed(2) : '–'} |`);
+        rows.push(
+          `| ${s.name} | gpuBytes with compressTextures (colour maps S3TC, lossy) | ${fmt(k, f.gpuBytesCompressed)} | ${fmt(k, t.gpuBytes)} | ${t.gpuBytes ? (f.gpuBytesCompressed / t.gpuBytes).toFixed(2) : '–'} |`,
+        );
       }
     }
-    rows.push(`| ${s.name} | floorMs (bare loop; ratio is valo / floor) | ${fmt('frameMs', f.frameMs)} | ${fmt('floorMs', f.floorMs)} | ${f.floorMs ? (f.frameMs / f.floorMs).toFixed(2) : '–'} |`);
+    rows.push(
+      `| ${s.name} | floorMs (bare loop; ratio is valo / floor) | ${fmt('frameMs', f.frameMs)} | ${fmt('floorMs', f.floorMs)} | ${f.floorMs ? (f.frameMs / f.floorMs).toFixed(2) : '–'} |`,
+    );
   }
-  say(`valo vs three.js, ${config.width}x${config.height}, ${config.frames} frames x ${config.rounds} rounds after ${config.warmup} warm-up, Chromium on SwiftShader\n`);
+  say(
+    `valo vs three.js, ${config.width}x${config.height}, ${config.frames} frames x ${config.rounds} rounds after ${config.warmup} warm-up, Chromium on SwiftShader\n`,
+  );
   say(rows.join('\n'));
 
   const tess = only ? undefined : await tessellationSection(page);
   if (jsonOut) {
-    writeFileSync(jsonOut, JSON.stringify({ scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })), tessellation: tess }, null, 2));
+    writeFileSync(
+      jsonOut,
+      JSON.stringify(
+        {
+          scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })),
+          tessellation: tess,
+        },
+        null,
+        2,
+      ),
+    );
     console.log(`\nwrote ${jsonOut}`);
   }
   if (markdownOut) {
@@ -149,8 +205,13 @@ try {
  * path (valo-tess-bench on llvmpipe) on the same machine, with the same patches and level.
  */
 async function tessellationSection(page: import('playwright').Page) {
-  const tc: TessBenchConfig = smoke ? { patches: 16, level: 2, frames: 1, warmup: 0 } : { patches: 1024, level: 16, frames: 10, warmup: 2 };
-  const web = (await page.evaluate((c) => (window as unknown as { bench: { tessellation: (c: unknown) => Promise<unknown> } }).bench.tessellation(c), tc)) as {
+  const tc: TessBenchConfig = smoke
+    ? { patches: 16, level: 2, frames: 1, warmup: 0 }
+    : { patches: 1024, level: 16, frames: 10, warmup: 2 };
+  const web = (await page.evaluate(
+    (c) => (window as unknown as { bench: { tessellation: (c: unknown) => Promise<unknown> } }).bench.tessellation(c),
+    tc,
+  )) as {
     cpu: TessFigure;
     transformFeedback: TessFigure;
     device: string;
@@ -158,7 +219,11 @@ async function tessellationSection(page: import('playwright').Page) {
   let hardware: (TessFigure & { device: string }) | { error: string };
   try {
     buildNative();
-    const r = runCommand(join(NATIVE_BUILD, 'valo-tess-bench'), ['--patches', String(tc.patches), '--level', String(tc.level), '--frames', String(tc.frames)], 600_000);
+    const r = runCommand(
+      join(NATIVE_BUILD, 'valo-tess-bench'),
+      ['--patches', String(tc.patches), '--level', String(tc.level), '--frames', String(tc.frames)],
+      600_000,
+    );
     if (r.status !== 0) throw new Error(r.stderr.trim() || `exit ${r.status}`);
     hardware = JSON.parse(r.stdout.trim().split('\n').pop()!) as TessFigure & { device: string };
   } catch (e) {
@@ -169,15 +234,37 @@ async function tessellationSection(page: import('playwright').Page) {
     f
       ? `| ${path} | ${f.trianglesPerFrame} | ${f.ms.median.toFixed(1)} ms (${f.ms.min.toFixed(1)}–${f.ms.max.toFixed(1)}) | ${Math.round(f.trianglesPerSecond).toLocaleString('en')} | ${hw ? (f.trianglesPerSecond / hw.trianglesPerSecond).toFixed(2) : '–'} | ${where} |`
       : `| ${path} | – | – | – | – | ${where} |`;
-  say(`\ntessellation throughput: ${tc.patches} triangle patches at level ${tc.level}, equal spacing, ${tc.frames} frames after ${tc.warmup} warm-up; ratio against the hardware path\n`);
-  say(['| path | triangles a frame | time a frame | triangles / s | ratio | where |', '|---|---|---|---|---|---|',
-    row('CPU generator (uncached)', web.cpu, 'Chromium main thread'),
-    row('transform feedback (emulated stages)', web.transformFeedback, `Chromium, ${web.device}`),
-    row('hardware (desktop twin)', hw, hw ? `valo-tess-bench, ${hw.device}` : `not available: ${'error' in hardware ? hardware.error : ''}`),
-  ].join('\n'));
+  say(
+    `\ntessellation throughput: ${tc.patches} triangle patches at level ${tc.level}, equal spacing, ${tc.frames} frames after ${tc.warmup} warm-up; ratio against the hardware path\n`,
+  );
+  say(
+    [
+      '| path | triangles a frame | time a frame | triangles / s | ratio | where |',
+      '|---|---|---|---|---|---|',
+      row('CPU generator (uncached)', web.cpu, 'Chromium main thread'),
+      row('transform feedback (emulated stages)', web.transformFeedback, `Chromium, ${web.device}`),
+      row(
+        'hardware (desktop twin)',
+        hw,
+        hw ? `valo-tess-bench, ${hw.device}` : `not available: ${'error' in hardware ? hardware.error : ''}`,
+      ),
+    ].join('\n'),
+  );
   return { patches: tc.patches, level: tc.level, cpu: web.cpu, transformFeedback: web.transformFeedback, hardware };
 }
 
 function pick(f: Figures) {
-  return { frameMs: f.frameMs, frameMin: f.frameMin, frameMax: f.frameMax, orbitMs: f.orbitMs, loadMs: f.loadMs, gpuBytes: f.gpuBytes, drawCalls: f.drawCalls, stateChanges: f.stateChanges, longestTaskMs: f.longestTaskMs, ...(f.floorMs !== undefined ? { floorMs: f.floorMs } : {}), ...(f.gpuBytesCompressed !== undefined ? { gpuBytesCompressed: f.gpuBytesCompressed } : {}) };
+  return {
+    frameMs: f.frameMs,
+    frameMin: f.frameMin,
+    frameMax: f.frameMax,
+    orbitMs: f.orbitMs,
+    loadMs: f.loadMs,
+    gpuBytes: f.gpuBytes,
+    drawCalls: f.drawCalls,
+    stateChanges: f.stateChanges,
+    longestTaskMs: f.longestTaskMs,
+    ...(f.floorMs !== undefined ? { floorMs: f.floorMs } : {}),
+    ...(f.gpuBytesCompressed !== undefined ? { gpuBytesCompressed: f.gpuBytesCompressed } : {}),
+  };
 }

@@ -11,7 +11,11 @@ export function stressScene(copies = 500): Uint8Array {
   for (let i = 0; i < copies; i++) {
     const x = (i % side) * 9 - side * 4.5;
     const y = Math.floor(i / side) * 9 - side * 4.5;
-    nodes.push({ name: `Block ${i}`, translation: [x, y, 0], children: objects.map((o) => ({ ...o, name: `${o.name} ${i}` })) });
+    nodes.push({
+      name: `Block ${i}`,
+      translation: [x, y, 0],
+      children: objects.map((o) => ({ ...o, name: `${o.name} ${i}` })),
+    });
   }
   const lights = (scenario.children ?? []).filter((n) => n.light);
   return buildFBX({ ...base, nodes: [{ name: 'Stress', children: [...nodes, ...lights] }] });

@@ -1,5 +1,23 @@
 import { expect, test } from 'vitest';
-import { AmbientLight, Camera, DirectionalLight, Framebuffer, Material, Mesh, Node, PointLight, Renderer, SpotLight, STAGE_EXAMPLES, Scene, TextureSource, createSphere, createBox, encodeTexture, shaderFile } from 'valo';
+import {
+  AmbientLight,
+  Camera,
+  DirectionalLight,
+  Framebuffer,
+  Material,
+  Mesh,
+  Node,
+  PointLight,
+  Renderer,
+  SpotLight,
+  STAGE_EXAMPLES,
+  Scene,
+  TextureSource,
+  createSphere,
+  createBox,
+  encodeTexture,
+  shaderFile,
+} from 'valo';
 import { hash, makeCanvas } from './helpers';
 
 /** Resolves in a task after the event, once its dispatch is over: Chrome ignores restoreContext() during it. */
@@ -23,12 +41,26 @@ test('after losing and restoring the context the next frame is byte-identical', 
   const renderer = new Renderer(canvas, { mode: 'phong' });
   const data = new Uint8Array(4 * 4 * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 37) % 256));
   const scene = new Scene();
-  scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ maps: { diffuse: new TextureSource({ width: 4, height: 4, data }) } })]) }));
-  scene.add(new Node({ mesh: new Mesh(createBox(), [new Material({ diffuse: [0.2, 0.6, 0.3] })]), position: [1.6, 0, 0] }));
+  scene.add(
+    new Node({
+      mesh: new Mesh(createSphere(1, 24, 12), [
+        new Material({ maps: { diffuse: new TextureSource({ width: 4, height: 4, data }) } }),
+      ]),
+    }),
+  );
+  scene.add(
+    new Node({ mesh: new Mesh(createBox(), [new Material({ diffuse: [0.2, 0.6, 0.3] })]), position: [1.6, 0, 0] }),
+  );
   // Copies merged into one draw, and a mesh culled on the CPU: their buffers and float textures come back too.
   const small = new Mesh(createBox(0.2, 0.2, 0.2), [new Material({ diffuse: [0.8, 0.7, 0.1] })]);
-  for (let i = 0; i < 10; i++) scene.add(new Node({ mesh: small, position: [-1.8 + i * 0.4, -1, 0.5] }).setEuler(i * 9, i * 17, 0));
-  scene.add(new Node({ mesh: new Mesh(createSphere(0.5, 96, 48), [new Material({ diffuse: [0.3, 0.3, 0.9] })]), position: [-1.5, 0.8, 0] }));
+  for (let i = 0; i < 10; i++)
+    scene.add(new Node({ mesh: small, position: [-1.8 + i * 0.4, -1, 0.5] }).setEuler(i * 9, i * 17, 0));
+  scene.add(
+    new Node({
+      mesh: new Mesh(createSphere(0.5, 96, 48), [new Material({ diffuse: [0.3, 0.3, 0.9] })]),
+      position: [-1.5, 0.8, 0],
+    }),
+  );
   scene.add(new Node({ light: new PointLight(), position: [2, 2, 3] }));
   scene.add(new Node({ light: new AmbientLight() }));
   const camera = new Camera({ position: [0, 0.5, 4.5], target: [0.5, 0, 0] });
@@ -71,7 +103,9 @@ test('emulated tessellation and geometry stages come back after a context loss, 
   const camera = new Camera({ position: [0, 0.5, 4.5], target: [0, 0, 0] });
   const shots: string[] = [];
   for (const example of STAGE_EXAMPLES.filter((e) => e.id === 'quad-patch' || e.id === 'explode')) {
-    renderer.setStages(example.files.map((f) => ({ name: f.slice(f.lastIndexOf('/') + 1), source: shaderFile(f).source })));
+    renderer.setStages(
+      example.files.map((f) => ({ name: f.slice(f.lastIndexOf('/') + 1), source: shaderFile(f).source })),
+    );
     renderer.render(scene, camera);
     const before = hash(renderer.readPixels());
     await loseAndRestore(canvas, renderer.ctx.gl);
@@ -87,7 +121,13 @@ test('a context that comes back with fewer varyings gets programs made for it, a
   const canvas = makeCanvas(80, 60);
   const renderer = new Renderer(canvas, { mode: 'phong' });
   const scene = new Scene();
-  scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ diffuse: [0.7, 0.3, 0.2], specular: [0.5, 0.5, 0.5], shininess: 30 })]) }));
+  scene.add(
+    new Node({
+      mesh: new Mesh(createSphere(1, 24, 12), [
+        new Material({ diffuse: [0.7, 0.3, 0.2], specular: [0.5, 0.5, 0.5], shininess: 30 }),
+      ]),
+    }),
+  );
   // Two directional and two point lights: flat to the fragments in 18 rows of varyings.
   scene.add(new Node({ light: new DirectionalLight({ intensity: 0.6 }) }).setEuler(-40, 30, 0));
   scene.add(new Node({ light: new DirectionalLight({ intensity: 0.3, color: [0.6, 0.7, 1] }) }).setEuler(-10, -120, 0));
@@ -151,7 +191,8 @@ test('prepare() encodes the colour maps a slice at a time; the first render then
   // Read before any await: the canvas is cleared once the page composites it.
   const directFrame = hash(direct.readPixels());
   const prepared = new Renderer(makeCanvas(80, 60), { mode: 'phong', compressTextures: true });
-  const encoded = (prepared as unknown as { resources: { encoded: WeakMap<TextureSource, unknown> } }).resources.encoded;
+  const encoded = (prepared as unknown as { resources: { encoded: WeakMap<TextureSource, unknown> } }).resources
+    .encoded;
   await prepared.prepare(scene, camera);
   expect(encoded.has(map)).toBe(true);
   prepared.render(scene, camera);
@@ -163,7 +204,10 @@ test('prepare() encodes the colour maps a slice at a time; the first render then
   await marked.prepare(scene, camera);
   const grey = new TextureSource({ width: n, height: n, data: new Uint8Array(n * n * 4).fill(128) });
   const markerBlocks = (await encodeTexture(marked.ctx.caps, grey.image, { colorSpace: 'srgb' }))!;
-  (marked as unknown as { resources: { encoded: WeakMap<TextureSource, unknown> } }).resources.encoded.set(map, markerBlocks);
+  (marked as unknown as { resources: { encoded: WeakMap<TextureSource, unknown> } }).resources.encoded.set(
+    map,
+    markerBlocks,
+  );
   marked.render(scene, camera);
   expect(hash(marked.readPixels())).not.toBe(directFrame);
 });
@@ -172,8 +216,20 @@ test('a context lost in the middle of prepare() ends, once it is back, in the sc
   const build = () => {
     const scene = new Scene();
     const data = new Uint8Array(8 * 8 * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 53) % 256));
-    scene.add(new Node({ mesh: new Mesh(createSphere(1, 48, 24), [new Material({ maps: { diffuse: new TextureSource({ width: 8, height: 8, data }) } })]) }));
-    for (let i = 0; i < 9; i++) scene.add(new Node({ mesh: new Mesh(createBox(0.3, 0.3, 0.3), [new Material({ diffuse: [0.3, 0.5, 0.8] })]), position: [-1.6 + i * 0.4, -1.1, 0.4] }));
+    scene.add(
+      new Node({
+        mesh: new Mesh(createSphere(1, 48, 24), [
+          new Material({ maps: { diffuse: new TextureSource({ width: 8, height: 8, data }) } }),
+        ]),
+      }),
+    );
+    for (let i = 0; i < 9; i++)
+      scene.add(
+        new Node({
+          mesh: new Mesh(createBox(0.3, 0.3, 0.3), [new Material({ diffuse: [0.3, 0.5, 0.8] })]),
+          position: [-1.6 + i * 0.4, -1.1, 0.4],
+        }),
+      );
     scene.add(new Node({ light: new PointLight({ intensity: 1.1 }), position: [2, 3, 4] }));
     scene.add(new Node({ light: new SpotLight({ intensity: 0.8 }), position: [-2, 2, 3] }).setEuler(-20, -30, 0));
     return { scene, camera: new Camera({ position: [0, 0.5, 4], target: [0, 0, 0] }) };

@@ -11,7 +11,18 @@ function element(): HTMLDivElement {
 }
 
 const pointer = (el: Element, type: string, x: number, y: number, o: PointerEventInit = {}) =>
-  el.dispatchEvent(new PointerEvent(type, { clientX: x, clientY: y, pointerId: 1, bubbles: true, button: 0, buttons: 1, pointerType: 'mouse', ...o }));
+  el.dispatchEvent(
+    new PointerEvent(type, {
+      clientX: x,
+      clientY: y,
+      pointerId: 1,
+      bubbles: true,
+      button: 0,
+      buttons: 1,
+      pointerType: 'mouse',
+      ...o,
+    }),
+  );
 
 const settle = (c: { update(): boolean }) => {
   for (let i = 0; i < 200 && c.update(); i++);
@@ -82,7 +93,9 @@ describe('orbit controls', () => {
     const camera = new Camera({ position: [0, 0, 5], target: [0, 0, 0], aspect: 400 / 300 });
     const c = new OrbitControls(camera, el, { damping: 0 });
     // Centre: straight in.
-    el.dispatchEvent(new WheelEvent('wheel', { deltaY: -200, clientX: 200, clientY: 150, bubbles: true, cancelable: true }));
+    el.dispatchEvent(
+      new WheelEvent('wheel', { deltaY: -200, clientX: 200, clientY: 150, bubbles: true, cancelable: true }),
+    );
     c.update();
     expect(camera.distance()).toBeCloseTo(5 * Math.exp(-0.2), 4);
     expect(camera.target[0]).toBeCloseTo(0, 6);
@@ -90,7 +103,9 @@ describe('orbit controls', () => {
     const ray = camera.screenRay(350, 60, 400, 300);
     const t = -ray.origin[2]! / ray.direction[2]!;
     const p = vec3.scaleAndAdd(vec3.create(), ray.origin, ray.direction, t);
-    el.dispatchEvent(new WheelEvent('wheel', { deltaY: -300, clientX: 350, clientY: 60, bubbles: true, cancelable: true }));
+    el.dispatchEvent(
+      new WheelEvent('wheel', { deltaY: -300, clientX: 350, clientY: 60, bubbles: true, cancelable: true }),
+    );
     c.update();
     const ndc = camera.project(p);
     expect(((ndc[0]! + 1) / 2) * 400).toBeCloseTo(350, 3);
@@ -119,7 +134,9 @@ describe('orbit controls', () => {
     const camera = new Camera({ position: [0, 0, 5], target: [0, 0, 0] });
     const c = new OrbitControls(camera, el, { damping: 0 });
     const touch = (type: string, id: number, x: number) =>
-      el.dispatchEvent(new PointerEvent(type, { clientX: x, clientY: 150, pointerId: id, pointerType: 'touch', bubbles: true }));
+      el.dispatchEvent(
+        new PointerEvent(type, { clientX: x, clientY: 150, pointerId: id, pointerType: 'touch', bubbles: true }),
+      );
     touch('pointerdown', 11, 150);
     touch('pointerdown', 12, 250);
     touch('pointermove', 12, 350); // fingers spread from 100 to 200 px apart

@@ -48,7 +48,10 @@ describe('indexed draws', () => {
     data.set(quad(-1, -1, 1, 1, 0, [0, 1, 0, 1]), (count - 4) * 7);
     const vertices = new Buffer(ctx, { kind: 'vertex', data });
     const base = count - 4;
-    const indices = new Buffer(ctx, { kind: 'index', data: new Uint32Array([base, base + 1, base + 2, base, base + 2, base + 3]) });
+    const indices = new Buffer(ctx, {
+      kind: 'index',
+      data: new Uint32Array([base, base + 1, base + 2, base, base + 2, base + 3]),
+    });
     const vao = new VertexArray(ctx, { layout: FLAT_LAYOUT, vertices, indices, locations: program });
     vao.bind();
     ctx.state.drawElements(gl.TRIANGLES, 6, gl.UNSIGNED_INT, 0);
@@ -59,7 +62,10 @@ describe('indexed draws', () => {
     const { ctx, gl, program, fb, clear } = setup();
     const vertices = new Buffer(ctx, { kind: 'vertex', data: quad(-1, -1, 1, 1, 0, [1, 0, 0, 1]), usage: 'dynamic' });
     const indices = new Buffer(ctx, { kind: 'index', data: new Uint16Array([0, 1, 2, 0, 2, 3]) });
-    const layout = { ...FLAT_LAYOUT, attributes: [...FLAT_LAYOUT.attributes, { name: 'aUnused', size: 2 as const, type: 'float' as const, offset: 0 }] };
+    const layout = {
+      ...FLAT_LAYOUT,
+      attributes: [...FLAT_LAYOUT.attributes, { name: 'aUnused', size: 2 as const, type: 'float' as const, offset: 0 }],
+    };
     const vao = new VertexArray(ctx, { layout, vertices, indices, locations: program });
     expect(vao.bound.map((b) => b.name).sort()).toEqual(['aColor', 'aPosition']);
     clear();

@@ -1,6 +1,17 @@
 import { describe, expect, test } from 'vitest';
 import { vec3 } from 'gl-matrix';
-import { Camera, DirectionalLight, Framebuffer, Material, Mesh, Node, PointLight, Renderer, Scene, createSphere } from 'valo';
+import {
+  Camera,
+  DirectionalLight,
+  Framebuffer,
+  Material,
+  Mesh,
+  Node,
+  PointLight,
+  Renderer,
+  Scene,
+  createSphere,
+} from 'valo';
 import { hash, makeCanvas } from './helpers';
 
 /**
@@ -16,16 +27,26 @@ function denseScene() {
   const glass = new Material({ name: 'glass', diffuse: [0.2, 0.9, 0.4], opacity: 0.5 });
   // Two materials on one mesh: the culled ranges follow each submesh.
   const half = ball.indices.length / 2;
-  const twoTone = new Mesh(ball, [red, blue], [
-    { start: 0, count: half, materialIndex: 0 },
-    { start: half, count: half, materialIndex: 1 },
-  ]);
+  const twoTone = new Mesh(
+    ball,
+    [red, blue],
+    [
+      { start: 0, count: half, materialIndex: 0 },
+      { start: half, count: half, materialIndex: 1 },
+    ],
+  );
   scene.add(new Node({ name: 'plain', mesh: twoTone, position: [-1.4, 0, 0] }).setEuler(10, 20, 0));
-  scene.add(new Node({ name: 'mirrored', mesh: new Mesh(ball, [blue]), position: [1.2, 0.3, -0.5], scale: [-0.8, 0.8, 0.8] }));
-  scene.add(new Node({ name: 'glass', mesh: new Mesh(ball, [glass]), position: [0, -0.2, 1.2], scale: [0.6, 0.6, 0.6] }));
+  scene.add(
+    new Node({ name: 'mirrored', mesh: new Mesh(ball, [blue]), position: [1.2, 0.3, -0.5], scale: [-0.8, 0.8, 0.8] }),
+  );
+  scene.add(
+    new Node({ name: 'glass', mesh: new Mesh(ball, [glass]), position: [0, -0.2, 1.2], scale: [0.6, 0.6, 0.6] }),
+  );
   scene.add(new Node({ name: 'far', mesh: new Mesh(ball, [red]), position: [0.4, 1.5, -30], scale: [0.5, 0.5, 0.5] }));
   scene.add(new Node({ name: 'edge', mesh: new Mesh(ball, [blue]), position: [4.1, -1.2, 0] }));
-  scene.add(new Node({ name: 'around the eye', mesh: new Mesh(ball, [red]), position: [0, 1.2, 6.8], scale: [2, 2, 2] }));
+  scene.add(
+    new Node({ name: 'around the eye', mesh: new Mesh(ball, [red]), position: [0, 1.2, 6.8], scale: [2, 2, 2] }),
+  );
   scene.add(new Node({ light: new DirectionalLight({ intensity: 0.7 }) }).setEuler(-40, 30, 0));
   scene.add(new Node({ light: new PointLight({ intensity: 0.6 }), position: [2, 3, 4] }));
   return scene;
@@ -39,7 +60,10 @@ const views: [number, number, number][] = [
 ];
 
 function frames(options: { cpuCulling: boolean; antialias?: boolean; target?: boolean }) {
-  const renderer = new Renderer(makeCanvas(160, 96), { cpuCulling: options.cpuCulling, antialias: options.antialias ?? false });
+  const renderer = new Renderer(makeCanvas(160, 96), {
+    cpuCulling: options.cpuCulling,
+    antialias: options.antialias ?? false,
+  });
   const scene = denseScene();
   const fb = options.target ? new Framebuffer(renderer.ctx, { width: 160, height: 96 }) : undefined;
   return views.map((position) => {
@@ -80,15 +104,34 @@ describe('culling on the CPU', () => {
       const renderer = new Renderer(makeCanvas(160, 96), { cpuCulling });
       const scene = new Scene();
       const far = new Node({ position: [2000, -300, 1500] });
-      far.add(new Node({ mesh: new Mesh(createSphere(1, 96, 48), [new Material({ diffuse: [0.6, 0.6, 0.2] })]) }).setEuler(10, 20, 0));
-      far.add(new Node({ mesh: new Mesh(createSphere(1, 96, 48), [new Material({ diffuse: [0.2, 0.5, 0.8] })]), position: [1.5, 0.4, -1], scale: [0.7, 1.3, 0.7] }));
+      far.add(
+        new Node({ mesh: new Mesh(createSphere(1, 96, 48), [new Material({ diffuse: [0.6, 0.6, 0.2] })]) }).setEuler(
+          10,
+          20,
+          0,
+        ),
+      );
+      far.add(
+        new Node({
+          mesh: new Mesh(createSphere(1, 96, 48), [new Material({ diffuse: [0.2, 0.5, 0.8] })]),
+          position: [1.5, 0.4, -1],
+          scale: [0.7, 1.3, 0.7],
+        }),
+      );
       scene.add(far);
       scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-40, 30, 0));
       const eye: [number, number, number] = [2000 + position[0], -300 + position[1], 1500 + position[2]];
-      renderer.render(scene, new Camera({ fov: 50, position: eye, target: [2000.5, -300, 1499.6], near: 0.05, far: 100 }));
+      renderer.render(
+        scene,
+        new Camera({ fov: 50, position: eye, target: [2000.5, -300, 1499.6], near: 0.05, far: 100 }),
+      );
       return { image: hash(renderer.readPixels()), culled: renderer.stats.cpuCulled };
     };
-    for (const position of [[0, 1, 4], [3, 1, 2], [-2, 2, -3]] as [number, number, number][]) {
+    for (const position of [
+      [0, 1, 4],
+      [3, 1, 2],
+      [-2, 2, -3],
+    ] as [number, number, number][]) {
       const whole = shade(false, position);
       const culled = shade(true, position);
       expect(culled.image).toBe(whole.image);
@@ -127,7 +170,13 @@ describe('culling on the CPU', () => {
       const scene = new Scene();
       const ball = createSphere(0.4, 24, 12);
       const material = new Material({ diffuse: [0.7, 0.5, 0.2] });
-      for (let i = 0; i < 24; i++) scene.add(new Node({ mesh: new Mesh(ball, [material]), position: [(i % 6) - 2.5, Math.floor(i / 6) - 1.5, -(i % 5) * 2] }).setEuler(i * 15, i * 7, 0));
+      for (let i = 0; i < 24; i++)
+        scene.add(
+          new Node({
+            mesh: new Mesh(ball, [material]),
+            position: [(i % 6) - 2.5, Math.floor(i / 6) - 1.5, -(i % 5) * 2],
+          }).setEuler(i * 15, i * 7, 0),
+        );
       scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-40, 30, 0));
       renderer.render(scene, new Camera({ fov: 50, position, target: [0, 0, -2], near: 0.1, far: 100 }));
       return { image: hash(renderer.readPixels()), culled: renderer.stats.cpuCulled, draws: renderer.stats.drawCalls };

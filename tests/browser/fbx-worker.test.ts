@@ -27,13 +27,17 @@ test('loads in a worker, cancels a second load midway, and never blocks the page
   }, 5);
   const longTasks: number[] = [];
   // Only this frame's own tasks: the test runner's frames report theirs too.
-  const observer = new PerformanceObserver((list) => list.getEntries().forEach((e) => e.name === 'self' && longTasks.push(e.duration)));
+  const observer = new PerformanceObserver((list) =>
+    list.getEntries().forEach((e) => e.name === 'self' && longTasks.push(e.duration)),
+  );
   observer.observe({ type: 'longtask', buffered: false });
 
   const stages: string[] = [];
   const first = loadFBX([{ name: 'noise.fbx', data: bytes }], { onProgress: (p) => stages.push(p.stage) });
   const controller = new AbortController();
-  const second = loadFBX([{ name: 'noise-again.fbx', data: bytes }], { signal: controller.signal }).catch((e: unknown) => e);
+  const second = loadFBX([{ name: 'noise-again.fbx', data: bytes }], { signal: controller.signal }).catch(
+    (e: unknown) => e,
+  );
   setTimeout(() => controller.abort(), 30);
 
   const result = await first;
@@ -64,7 +68,13 @@ test('textures given as files are decoded in the worker and arrive as images', a
   const png = new Uint8Array(await (await canvas.convertToBlob({ type: 'image/png' })).arrayBuffer());
   const fbx = buildFBX({
     materials: [{ name: 'wood', diffuse: [1, 1, 1], diffuseMap: { path: 'D:\\assets\\WOOD.png' } }],
-    nodes: [{ name: 'Box', mesh: { positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], polygons: [[0, 1, 2]], uvs: [0, 0, 1, 0, 0, 1] }, materials: ['wood'] }],
+    nodes: [
+      {
+        name: 'Box',
+        mesh: { positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], polygons: [[0, 1, 2]], uvs: [0, 0, 1, 0, 0, 1] },
+        materials: ['wood'],
+      },
+    ],
   });
   const r = await loadFBX([new File([fbx], 'box.fbx'), new File([png], 'wood.png')]);
   expect(r.files[0]!.textures[0]!.status).toBe('resolved');
@@ -83,13 +93,17 @@ test('a worker that loaded a file well takes the next load; one that failed is n
     }
   };
   try {
-    const good = buildFBX({ nodes: [{ name: 'Tri', mesh: { positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], polygons: [[0, 1, 2]] } }] });
+    const good = buildFBX({
+      nodes: [{ name: 'Tri', mesh: { positions: [0, 0, 0, 1, 0, 0, 0, 1, 0], polygons: [[0, 1, 2]] } }],
+    });
     const before = made.length;
     await loadFBX([{ name: 'a.fbx', data: good.slice(0) }]);
     await loadFBX([{ name: 'b.fbx', data: good.slice(0) }]);
     // At most one worker for both (none when an earlier test left one waiting).
     expect(made.length - before).toBeLessThanOrEqual(1);
-    await expect(loadFBX([{ name: 'bad.fbx', data: new TextEncoder().encode('not a model').buffer }])).rejects.toBeInstanceOf(FBXLoadError);
+    await expect(
+      loadFBX([{ name: 'bad.fbx', data: new TextEncoder().encode('not a model').buffer }]),
+    ).rejects.toBeInstanceOf(FBXLoadError);
     const afterFailure = made.length;
     await loadFBX([{ name: 'c.fbx', data: good.slice(0) }]);
     // The failed load took its worker with it; the next one starts afresh.

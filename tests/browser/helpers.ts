@@ -32,7 +32,12 @@ export function quad(x0: number, y0: number, x1: number, y1: number, z: number, 
   return new Float32Array([...v(x0, y0), ...v(x1, y0), ...v(x1, y1), ...v(x0, y1)]);
 }
 
-export function flatQuad(ctx: GLContext, program: Program, corners: Float32Array, indices: Uint16Array | Uint32Array = new Uint16Array([0, 1, 2, 0, 2, 3])) {
+export function flatQuad(
+  ctx: GLContext,
+  program: Program,
+  corners: Float32Array,
+  indices: Uint16Array | Uint32Array = new Uint16Array([0, 1, 2, 0, 2, 3]),
+) {
   const vertices = new Buffer(ctx, { kind: 'vertex', data: corners });
   const index = new Buffer(ctx, { kind: 'index', data: indices });
   const vao = new VertexArray(ctx, { layout: FLAT_LAYOUT, vertices, indices: index, locations: program });

@@ -1,6 +1,18 @@
 import { describe, expect, test } from 'vitest';
 import { vec3 } from 'gl-matrix';
-import { AmbientLight, Camera, Framebuffer, Material, Mesh, Node, PointLight, Renderer, Scene, createSphere, type LightingMode } from 'valo';
+import {
+  AmbientLight,
+  Camera,
+  Framebuffer,
+  Material,
+  Mesh,
+  Node,
+  PointLight,
+  Renderer,
+  Scene,
+  createSphere,
+  type LightingMode,
+} from 'valo';
 import { makeCanvas, pixel } from './helpers';
 import { combine, interpolate, lightSums, raycast, srgb8, type RefScene } from './reference-lighting';
 
@@ -16,7 +28,9 @@ function render(mode: LightingMode) {
   const renderer = new Renderer(makeCanvas(SIZE, SIZE), { mode, background: [0, 0, 0, 1] });
   const geometry = createSphere(1, 24, 12);
   const scene = new Scene();
-  scene.add(new Node({ name: 'sphere', mesh: new Mesh(geometry, [new Material({ diffuse: kd, specular: ks, shininess })]) }));
+  scene.add(
+    new Node({ name: 'sphere', mesh: new Mesh(geometry, [new Material({ diffuse: kd, specular: ks, shininess })]) }),
+  );
   scene.add(new Node({ position: lightPos, light: new PointLight({ color: [1, 1, 1], intensity: 1 }) }));
   scene.add(new Node({ light: new AmbientLight({ intensity: ambient }) }));
   const camera = new Camera({ fov: 40, position: eye, target: [0, 0, 0], near: 0.5, far: 20 });
@@ -33,7 +47,13 @@ const ref: RefScene = {
 };
 
 /** Expected sRGB pixel at (x, y), top-down, per fragment or per vertex; null off the sphere. */
-function expected(mode: 'phong' | 'gouraud', camera: Camera, geometry: ReturnType<typeof createSphere>, x: number, y: number): number[] | null {
+function expected(
+  mode: 'phong' | 'gouraud',
+  camera: Camera,
+  geometry: ReturnType<typeof createSphere>,
+  x: number,
+  y: number,
+): number[] | null {
   const ray = camera.screenRay(x + 0.5, y + 0.5, SIZE, SIZE);
   const hit = raycast(geometry, ray.origin, ray.direction);
   if (!hit) return null;
@@ -81,7 +101,14 @@ function analyticHighlight(camera: Camera): [number, number] {
 
 /** Centroid and extent of the pixels brighter than `threshold` in the green channel (only specular is green-bright). */
 function highlightBlob(img: Uint8Array, threshold: number) {
-  let n = 0, sx = 0, sy = 0, x0 = SIZE, x1 = 0, y0 = SIZE, y1 = 0, peak = 0;
+  let n = 0,
+    sx = 0,
+    sy = 0,
+    x0 = SIZE,
+    x1 = 0,
+    y0 = SIZE,
+    y1 = 0,
+    peak = 0;
   for (let y = 0; y < SIZE; y++)
     for (let x = 0; x < SIZE; x++) {
       const g = pixel(img, SIZE, x, y)[1]!;
@@ -90,7 +117,10 @@ function highlightBlob(img: Uint8Array, threshold: number) {
       n++;
       sx += x + 0.5;
       sy += y + 0.5;
-      x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+      x0 = Math.min(x0, x);
+      x1 = Math.max(x1, x);
+      y0 = Math.min(y0, y);
+      y1 = Math.max(y1, y);
     }
   return { n, cx: sx / n, cy: sy / n, w: x1 - x0 + 1, h: y1 - y0 + 1, peak };
 }
@@ -137,7 +167,12 @@ describe('Phong and Gouraud on a sphere lit by one point light', () => {
         for (let x = 4; x < SIZE; x += 6) {
           const e = expected(mode, camera, geometry, x, y);
           // Skip the silhouette, where coverage rather than shading decides the pixel.
-          const around = [[-1, 0], [1, 0], [0, -1], [0, 1]].every(([dx, dy]) => expected(mode, camera, geometry, x + dx!, y + dy!));
+          const around = [
+            [-1, 0],
+            [1, 0],
+            [0, -1],
+            [0, 1],
+          ].every(([dx, dy]) => expected(mode, camera, geometry, x + dx!, y + dy!));
           if (!e || !around) continue;
           const got = pixel(img, SIZE, x, y);
           for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(got[c]! - e[c]!));
@@ -160,10 +195,22 @@ describe('lights carried flat from vertex to fragment (LIGHT_VARYINGS)', () => {
   const draw = (lights: number, mode: LightingMode) => {
     const renderer = new Renderer(makeCanvas(SIZE, SIZE), { mode, background: [0, 0, 0, 1] });
     const scene = new Scene();
-    scene.add(new Node({ mesh: new Mesh(createSphere(1, 24, 12), [new Material({ diffuse: kd, specular: ks, shininess, emissive: [0.05, 0, 0] })]) }));
-    scene.add(new Node({ position: lightPos, light: new PointLight({ color: [1, 0.9, 0.8], intensity: 1, attenuation: [1, 0.1, 0.02] }) }));
+    scene.add(
+      new Node({
+        mesh: new Mesh(createSphere(1, 24, 12), [
+          new Material({ diffuse: kd, specular: ks, shininess, emissive: [0.05, 0, 0] }),
+        ]),
+      }),
+    );
+    scene.add(
+      new Node({
+        position: lightPos,
+        light: new PointLight({ color: [1, 0.9, 0.8], intensity: 1, attenuation: [1, 0.1, 0.02] }),
+      }),
+    );
     scene.add(new Node({ position: [-2, 1, 2], light: new PointLight({ color: [0.3, 0.4, 1], intensity: 0.7 }) }));
-    for (let i = 2; i < lights; i++) scene.add(new Node({ position: [0, -3, 1], light: new PointLight({ intensity: 0 }) }));
+    for (let i = 2; i < lights; i++)
+      scene.add(new Node({ position: [0, -3, 1], light: new PointLight({ intensity: 0 }) }));
     scene.add(new Node({ light: new AmbientLight({ intensity: ambient }) }));
     const camera = new Camera({ fov: 40, position: eye, target: [0, 0, 0], near: 0.5, far: 20 });
     const fb = new Framebuffer(renderer.ctx, { width: SIZE, height: SIZE });

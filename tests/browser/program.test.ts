@@ -12,10 +12,18 @@ describe('program linker', () => {
   test('captures the listed outputs with transform feedback, interleaved in order', () => {
     const c = ctx();
     const gl = c.gl;
-    const p = Program.createSync(c, [
-      { name: 'capture.vert', source: 'out vec2 vIndex;\nout float vSquare;\nvoid main() {\n  float i = float(gl_VertexID);\n  vIndex = vec2(i, -i);\n  vSquare = i * i;\n  gl_Position = vec4(0.0);\n}\n' },
-      { name: 'capture.frag', source: 'out vec4 o;\nvoid main() { o = vec4(1.0); }\n' },
-    ], { transformFeedbackVaryings: ['vSquare', 'vIndex'] });
+    const p = Program.createSync(
+      c,
+      [
+        {
+          name: 'capture.vert',
+          source:
+            'out vec2 vIndex;\nout float vSquare;\nvoid main() {\n  float i = float(gl_VertexID);\n  vIndex = vec2(i, -i);\n  vSquare = i * i;\n  gl_Position = vec4(0.0);\n}\n',
+        },
+        { name: 'capture.frag', source: 'out vec4 o;\nvoid main() { o = vec4(1.0); }\n' },
+      ],
+      { transformFeedbackVaryings: ['vSquare', 'vIndex'] },
+    );
     const buffer = gl.createBuffer();
     gl.bindBuffer(gl.TRANSFORM_FEEDBACK_BUFFER, buffer);
     gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, 4 * 3 * 3, gl.STATIC_READ);
@@ -116,10 +124,18 @@ describe('program linker', () => {
     expect([...flat.uniforms.keys()].sort()).toEqual(['uOffset', 'uTint']);
     expect(flat.uniforms.get('uTint')!.type).toBe(gl.FLOAT_VEC4);
 
-    const block = Program.createSync(c, [
-      { name: 'b.vert', source: 'layout(std140) uniform Camera { mat4 uViewProj; vec4 uEye; };\nin vec3 aPosition;\nvoid main() { gl_Position = uViewProj * vec4(aPosition, 1.0) + uEye; }' },
-      { name: 'b.frag', source: 'out vec4 o;\nvoid main() { o = vec4(1.0); }' },
-    ], { blockBindings: { Camera: 3 } });
+    const block = Program.createSync(
+      c,
+      [
+        {
+          name: 'b.vert',
+          source:
+            'layout(std140) uniform Camera { mat4 uViewProj; vec4 uEye; };\nin vec3 aPosition;\nvoid main() { gl_Position = uViewProj * vec4(aPosition, 1.0) + uEye; }',
+        },
+        { name: 'b.frag', source: 'out vec4 o;\nvoid main() { o = vec4(1.0); }' },
+      ],
+      { blockBindings: { Camera: 3 } },
+    );
     const info = block.uniformBlocks.get('Camera')!;
     expect(info.size).toBe(80);
     expect(info.binding).toBe(3);
@@ -137,14 +153,21 @@ describe('program linker', () => {
     expect(c.stats.uniformUploads - before).toBe(1);
     p.setUniform('uTint', [1, 0.5, 0.25, 0.5]);
     expect(c.stats.uniformUploads - before).toBe(2);
-    expect(Array.from(c.gl.getUniform(p.handle!, p.uniforms.get('uTint')!.location) as Float32Array)).toEqual([1, 0.5, 0.25, 0.5]);
+    expect(Array.from(c.gl.getUniform(p.handle!, p.uniforms.get('uTint')!.location) as Float32Array)).toEqual([
+      1, 0.5, 0.25, 0.5,
+    ]);
   });
 
   test('async creation waits for the driver, with or without KHR_parallel_shader_compile', async () => {
     const c = ctx();
-    const [a, b] = await Promise.all([Program.create(c, FLAT_FILES), Program.create(c, FLAT_FILES, { defines: { UNUSED: 1 } })]);
+    const [a, b] = await Promise.all([
+      Program.create(c, FLAT_FILES),
+      Program.create(c, FLAT_FILES, { defines: { UNUSED: 1 } }),
+    ]);
     expect(a.attributes.size).toBe(2);
     expect(b.attributes.size).toBe(2);
-    await expect(Program.create(c, [FLAT_FILES[0]!, { name: 'broken.frag', source: brokenFrag }])).rejects.toThrowError(ShaderError);
+    await expect(Program.create(c, [FLAT_FILES[0]!, { name: 'broken.frag', source: brokenFrag }])).rejects.toThrowError(
+      ShaderError,
+    );
   });
 });

@@ -49,7 +49,9 @@ export function lightSums(s: RefScene, P: ReadonlyVec3, N: ReadonlyVec3): { diff
 
 export function combine(s: RefScene, diffuse: ReadonlyVec3, specular: ReadonlyVec3): number[] {
   const m = s.material;
-  return [0, 1, 2].map((i) => Math.min(1, Math.max(0, m.ka[i]! * s.ambient[i]! + m.kd[i]! * diffuse[i]! + m.ks[i]! * specular[i]!)));
+  return [0, 1, 2].map((i) =>
+    Math.min(1, Math.max(0, m.ka[i]! * s.ambient[i]! + m.kd[i]! * diffuse[i]! + m.ks[i]! * specular[i]!)),
+  );
 }
 
 export function srgb8(linear: number[]): number[] {
@@ -70,8 +72,14 @@ export function raycast(g: Geometry, origin: ReadonlyVec3, dir: ReadonlyVec3): H
   const idx = g.indices;
   let best: Hit | null = null;
   let bestT = Infinity;
-  const e1 = vec3.create(), e2 = vec3.create(), p = vec3.create(), q = vec3.create(), t0 = vec3.create();
-  const a = vec3.create(), b = vec3.create(), c = vec3.create();
+  const e1 = vec3.create(),
+    e2 = vec3.create(),
+    p = vec3.create(),
+    q = vec3.create(),
+    t0 = vec3.create();
+  const a = vec3.create(),
+    b = vec3.create(),
+    c = vec3.create();
   for (let t = 0; t < idx.length; t += 3) {
     const [i0, i1, i2] = [idx[t]!, idx[t + 1]!, idx[t + 2]!];
     vec3.set(a, pos[i0 * 3]!, pos[i0 * 3 + 1]!, pos[i0 * 3 + 2]!);

@@ -1,5 +1,16 @@
 import { describe, expect, test } from 'vitest';
-import { Camera, DirectionalLight, Material, Mesh, Node, Renderer, Scene, TextureSource, createBox, createSphere } from 'valo';
+import {
+  Camera,
+  DirectionalLight,
+  Material,
+  Mesh,
+  Node,
+  Renderer,
+  Scene,
+  TextureSource,
+  createBox,
+  createSphere,
+} from 'valo';
 import { countGLObjects, type GLObjectCounts } from '../gl-objects';
 import { hash, makeCanvas } from './helpers';
 
@@ -14,8 +25,20 @@ function busyScene(): Scene {
   const scene = new Scene();
   const box = createBox(0.5, 0.5, 0.5);
   const mapped = new Material({ name: 'mapped', maps: { diffuse: checker('crate') } });
-  for (let i = 0; i < 12; i++) scene.add(new Node({ mesh: new Mesh(box, [mapped]), position: [(i % 4) - 1.5, Math.floor(i / 4) - 1, 0] }).setEuler(i * 10, i * 20, 0));
-  scene.add(new Node({ mesh: new Mesh(createSphere(0.8, 64, 32), [new Material({ diffuse: [0.7, 0.3, 0.2] })]), position: [0, 0, -1.5] }));
+  for (let i = 0; i < 12; i++)
+    scene.add(
+      new Node({ mesh: new Mesh(box, [mapped]), position: [(i % 4) - 1.5, Math.floor(i / 4) - 1, 0] }).setEuler(
+        i * 10,
+        i * 20,
+        0,
+      ),
+    );
+  scene.add(
+    new Node({
+      mesh: new Mesh(createSphere(0.8, 64, 32), [new Material({ diffuse: [0.7, 0.3, 0.2] })]),
+      position: [0, 0, -1.5],
+    }),
+  );
   scene.add(new Node({ light: new DirectionalLight() }).setEuler(-30, 20, 0));
   return scene;
 }

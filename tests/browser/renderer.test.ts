@@ -34,14 +34,24 @@ function testScene() {
   const textured = new Material({ name: 'tex', maps: { diffuse: checker() } });
   const box = createBox(1, 1, 1);
   // Two submeshes on one box: faces 0-2 red, 3-5 blue.
-  const twoTone = new Mesh(box, [red, blue], [
-    { start: 0, count: 18, materialIndex: 0 },
-    { start: 18, count: 18, materialIndex: 1 },
-  ]);
+  const twoTone = new Mesh(
+    box,
+    [red, blue],
+    [
+      { start: 0, count: 18, materialIndex: 0 },
+      { start: 18, count: 18, materialIndex: 1 },
+    ],
+  );
   scene.add(new Node({ name: 'box', mesh: twoTone, position: [-1.5, 0, 0] }).setEuler(20, 30, 0));
   scene.add(new Node({ name: 'ball', mesh: new Mesh(createSphere(0.7), [textured]), position: [0.5, 0, 0] }));
   scene.add(new Node({ name: 'ball2', mesh: new Mesh(createSphere(0.5), [red]), position: [1.8, 0.2, 0] }));
-  scene.add(new Node({ name: 'floor', mesh: new Mesh(createPlane(6, 6), [new Material({ diffuse: [0.5, 0.5, 0.5] })]), position: [0, -1, 0] }).setEuler(-90, 0, 0));
+  scene.add(
+    new Node({
+      name: 'floor',
+      mesh: new Mesh(createPlane(6, 6), [new Material({ diffuse: [0.5, 0.5, 0.5] })]),
+      position: [0, -1, 0],
+    }).setEuler(-90, 0, 0),
+  );
   scene.add(new Node({ light: new AmbientLight({ intensity: 0.15 }) }));
   scene.add(new Node({ light: new DirectionalLight({ intensity: 0.6 }) }).setEuler(-45, 30, 0));
   scene.add(new Node({ light: new PointLight({ intensity: 0.8, attenuation: [1, 0.05, 0.01] }), position: [2, 3, 3] }));
@@ -50,7 +60,13 @@ function testScene() {
   return { scene, camera };
 }
 
-const REAL_BINDS: (keyof RenderStats)[] = ['programBinds', 'vertexArrayBinds', 'bufferBinds', 'textureBinds', 'framebufferBinds'];
+const REAL_BINDS: (keyof RenderStats)[] = [
+  'programBinds',
+  'vertexArrayBinds',
+  'bufferBinds',
+  'textureBinds',
+  'framebufferBinds',
+];
 
 describe('renderer', () => {
   test('renders every lighting mode and the wireframe overlay without GL errors', () => {
@@ -75,10 +91,14 @@ describe('renderer', () => {
     const renderer = new Renderer(makeCanvas(64, 64), { mode: 'unlit', srgbOutput: false, background: [0, 0, 0, 1] });
     const scene = new Scene();
     const plane = createPlane(2, 2, 2); // 8 triangles, 24 indices
-    const mesh = new Mesh(plane, [new Material({ diffuse: [1, 0, 0] }), new Material({ diffuse: [0, 1, 0] })], [
-      { start: 0, count: 12, materialIndex: 0 }, // bottom row of quads
-      { start: 12, count: 12, materialIndex: 1 }, // top row
-    ]);
+    const mesh = new Mesh(
+      plane,
+      [new Material({ diffuse: [1, 0, 0] }), new Material({ diffuse: [0, 1, 0] })],
+      [
+        { start: 0, count: 12, materialIndex: 0 }, // bottom row of quads
+        { start: 12, count: 12, materialIndex: 1 }, // top row
+      ],
+    );
     scene.add(new Node({ mesh }));
     const camera = new Camera({ projection: 'orthographic', orthoHeight: 2, position: [0, 0, 5], target: [0, 0, 0] });
     renderer.render(scene, camera);
@@ -190,7 +210,10 @@ describe('instancing', () => {
         // Distinct materials with the same values keep each copy a draw of its own.
         const m = shared ? material : new Material({ diffuse: [0.2, 0.6, 0.3] });
         const t = shared ? mapped : new Material({ maps: { diffuse: mapped.maps.diffuse! } });
-        const node = new Node({ mesh: new Mesh(box, [m]), position: [(i % 4) - 1.5, Math.floor(i / 4) - 1, 0] }).setEuler(i * 10, i * 20, 0);
+        const node = new Node({
+          mesh: new Mesh(box, [m]),
+          position: [(i % 4) - 1.5, Math.floor(i / 4) - 1, 0],
+        }).setEuler(i * 10, i * 20, 0);
         nodes.push(node);
         scene.add(node);
         // Textured copies: their UVs come through the merged path too.
@@ -233,7 +256,9 @@ describe('material maps', () => {
     const shade = (bump: boolean) => {
       const renderer = new Renderer(makeCanvas(32, 32), { background: [0, 0, 0, 1] });
       const scene = new Scene();
-      const maps = bump ? { bump: new TextureSource({ width: 16, height: 16, data: ramp }, { colorSpace: 'linear' }) } : {};
+      const maps = bump
+        ? { bump: new TextureSource({ width: 16, height: 16, data: ramp }, { colorSpace: 'linear' }) }
+        : {};
       scene.add(new Node({ mesh: new Mesh(createPlane(2, 2), [new Material({ maps, specular: [0, 0, 0] })]) }));
       scene.add(new Node({ light: new DirectionalLight(), position: [0, 0, 1] }).setEuler(0, 30, 0));
       renderer.render(scene, new Camera({ position: [0, 0, 3], target: [0, 0, 0] }));
@@ -253,14 +278,20 @@ describe('material maps', () => {
     // one axis only, which is where anisotropic filtering keeps detail that one level cannot.
     const n = 256;
     const data = new Uint8Array(n * n * 4);
-    for (let i = 0; i < n * n; i++) data.set(((i % n) + Math.floor(i / n)) % 2 ? [255, 255, 255, 255] : [0, 0, 0, 255], i * 4);
+    for (let i = 0; i < n * n; i++)
+      data.set(((i % n) + Math.floor(i / n)) % 2 ? [255, 255, 255, 255] : [0, 0, 0, 255], i * 4);
     const shade = (anisotropy: number) => {
       const renderer = new Renderer(makeCanvas(64, 64), { background: [0, 0, 0, 1], mode: 'unlit', anisotropy });
       const scene = new Scene();
-      const floor = new Material({ maps: { diffuse: new TextureSource({ width: n, height: n, data }, { name: 'checker' }) } });
+      const floor = new Material({
+        maps: { diffuse: new TextureSource({ width: n, height: n, data }, { name: 'checker' }) },
+      });
       scene.add(new Node({ mesh: new Mesh(createPlane(4, 4), [floor]) }).setEuler(-90, 0, 0));
       renderer.render(scene, new Camera({ position: [0, 0.25, 2.2], target: [0, 0, 0] }));
-      return { img: renderer.readPixels(), hardwareLod: renderer.program('unlit', false, [0, 0, 0], 1).options.defines?.HARDWARE_LOD };
+      return {
+        img: renderer.readPixels(),
+        hardwareLod: renderer.program('unlit', false, [0, 0, 0], 1).options.defines?.HARDWARE_LOD,
+      };
     };
     const plain = shade(1);
     const aniso = shade(16);

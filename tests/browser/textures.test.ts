@@ -1,5 +1,21 @@
 import { describe, expect, test } from 'vitest';
-import { Buffer, Framebuffer, GLContext, Program, Texture, VertexArray, blockByteLength, blockFormatFor, decodeImage, encodeBlocks, encodeTexture, encodeTextureSync, type ImageSource, type RawImage, type TextureOptions } from 'valo';
+import {
+  Buffer,
+  Framebuffer,
+  GLContext,
+  Program,
+  Texture,
+  VertexArray,
+  blockByteLength,
+  blockFormatFor,
+  decodeImage,
+  encodeBlocks,
+  encodeTexture,
+  encodeTextureSync,
+  type ImageSource,
+  type RawImage,
+  type TextureOptions,
+} from 'valo';
 import { decodeBlocks } from '../bc-decode';
 import { makeCanvas, pixel } from './helpers';
 import texturedVert from './fixtures/textured.vert?raw';
@@ -19,18 +35,34 @@ async function checkerBytes(type: 'image/png' | 'image/jpeg' | 'image/webp'): Pr
 }
 
 /** Draws `source` (or an existing texture) over a `size`×`size` target and returns the pixels. */
-function drawTexture(source: ImageSource, size: number, options: Partial<TextureOptions> = {}, ctx = new GLContext(makeCanvas()), existing?: Texture) {
+function drawTexture(
+  source: ImageSource,
+  size: number,
+  options: Partial<TextureOptions> = {},
+  ctx = new GLContext(makeCanvas()),
+  existing?: Texture,
+) {
   const program = Program.createSync(ctx, [
     { name: 'textured.vert', source: texturedVert },
     { name: 'textured.frag', source: texturedFrag },
   ]);
   // valo's CPU encoder makes the blocks `compress` asks for, unless the test hands its own.
-  const texture = existing ?? new Texture(ctx, { source, colorSpace: 'linear', encoder: encodeTextureSync, ...options });
+  const texture =
+    existing ?? new Texture(ctx, { source, colorSpace: 'linear', encoder: encodeTextureSync, ...options });
   const fb = new Framebuffer(ctx, { width: size, height: size });
-  const vertices = new Buffer(ctx, { kind: 'vertex', data: new Float32Array([-1, -1, 0, 0, 0, 1, -1, 0, 1, 0, 1, 1, 0, 1, 1, -1, 1, 0, 0, 1]) });
+  const vertices = new Buffer(ctx, {
+    kind: 'vertex',
+    data: new Float32Array([-1, -1, 0, 0, 0, 1, -1, 0, 1, 0, 1, 1, 0, 1, 1, -1, 1, 0, 0, 1]),
+  });
   const indices = new Buffer(ctx, { kind: 'index', data: new Uint16Array([0, 1, 2, 0, 2, 3]) });
   const vao = new VertexArray(ctx, {
-    layout: { stride: 20, attributes: [{ name: 'aPosition', size: 3, type: 'float', offset: 0 }, { name: 'aUv', size: 2, type: 'float', offset: 12 }] },
+    layout: {
+      stride: 20,
+      attributes: [
+        { name: 'aPosition', size: 3, type: 'float', offset: 0 },
+        { name: 'aUv', size: 2, type: 'float', offset: 12 },
+      ],
+    },
     vertices,
     indices,
     locations: program,
@@ -47,7 +79,10 @@ function drawTexture(source: ImageSource, size: number, options: Partial<Texture
 const near = (a: number[], b: number[], tol: number) => a.every((v, i) => Math.abs(v - b[i]!) <= tol);
 
 describe('textures', () => {
-  for (const [type, tol] of [['image/png', 2], ['image/jpeg', 24]] as const) {
+  for (const [type, tol] of [
+    ['image/png', 2],
+    ['image/jpeg', 24],
+  ] as const) {
     test(`${type} decodes, uploads and mipmaps`, async () => {
       const bytes = await checkerBytes(type);
       const image = await decodeImage(bytes, `checker.${type.slice(6)}`);
@@ -71,7 +106,13 @@ describe('textures', () => {
 
   test('WebP, BMP and GIF decode through the browser', async () => {
     const webp = await decodeImage(await checkerBytes('image/webp'), 'a.webp');
-    expect(near(pixel(drawTexture(webp, 64, { mipmaps: false, minFilter: 'nearest', magFilter: 'nearest' }).img, 64, 1, 62), [255, 0, 0, 255], 24)).toBe(true);
+    expect(
+      near(
+        pixel(drawTexture(webp, 64, { mipmaps: false, minFilter: 'nearest', magFilter: 'nearest' }).img, 64, 1, 62),
+        [255, 0, 0, 255],
+        24,
+      ),
+    ).toBe(true);
 
     // 2×1 BMP, 24-bit, bottom-up rows padded to 4 bytes: a green then a white pixel.
     const bmp = new Uint8Array(62);
@@ -111,7 +152,10 @@ describe('textures', () => {
     const img = drawTexture(image, 2, { mipmaps: false, minFilter: 'nearest', magFilter: 'nearest' }).img;
     // Uploaded top row first, so row 0 of the target (v = 0, drawn at the bottom) holds the image's top row.
     const bottomRow = [pixel(img, 2, 0, 1), pixel(img, 2, 1, 1)];
-    expect(bottomRow).toEqual([[0, 0, 255, 255], [255, 255, 255, 128]]);
+    expect(bottomRow).toEqual([
+      [0, 0, 255, 255],
+      [255, 255, 255, 128],
+    ]);
   });
 
   test('sRGB textures are decoded to linear by the sampler', () => {
@@ -151,7 +195,10 @@ function colourful(alpha = false): RawImage {
   const data = new Uint8Array(n * n * 4);
   for (let y = 0; y < n; y++)
     for (let x = 0; x < n; x++)
-      data.set([128 + 120 * Math.sin(x / 5), 128 + 120 * Math.cos(y / 7), (x * y) % 256, alpha ? 255 - x * 3 : 255], (y * n + x) * 4);
+      data.set(
+        [128 + 120 * Math.sin(x / 5), 128 + 120 * Math.cos(y / 7), (x * y) % 256, alpha ? 255 - x * 3 : 255],
+        (y * n + x) * 4,
+      );
   return { width: n, height: n, data };
 }
 
@@ -171,7 +218,7 @@ const largest = (a: ArrayLike<number>, b: ArrayLike<number>) => {
 describe('compressed textures (S3TC)', () => {
   const texels = { minFilter: 'nearest', magFilter: 'nearest', mipmaps: false } as const;
 
-  test('the GPU decodes valo\'s BC1 and BC3 blocks as the specification does', () => {
+  test("the GPU decodes valo's BC1 and BC3 blocks as the specification does", () => {
     for (const alpha of [false, true]) {
       const img = colourful(alpha);
       const format = alpha ? 'bc3' : 'bc1';
@@ -199,7 +246,11 @@ describe('compressed textures (S3TC)', () => {
   });
 
   test('non-square chains: each level its own blocks, down to 1×1', () => {
-    const img: RawImage = { width: 64, height: 16, data: new Uint8Array(64 * 16 * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 7) % 256)) };
+    const img: RawImage = {
+      width: 64,
+      height: 16,
+      data: new Uint8Array(64 * 16 * 4).map((_, i) => (i % 4 === 3 ? 255 : (i * 7) % 256)),
+    };
     const t = drawTexture(img, 3, { compress: true });
     expect(t.texture.compressed).toBe(true);
     // 64×16, 32×8, 16×4, 8×2, 4×1, 2×1, 1×1.
@@ -239,7 +290,11 @@ describe('compressed textures (S3TC)', () => {
     expect(full.levels.map((l) => l.width)).toEqual([64, 32, 16, 8, 4, 2, 1]);
     const own = drawTexture(img, 3, { compress: true });
     // Another image's blocks show that image: the texture uploads what it is given.
-    const grey: RawImage = { width: 64, height: 64, data: new Uint8Array(64 * 64 * 4).fill(128).map((v, i) => (i % 4 === 3 ? 255 : v)) };
+    const grey: RawImage = {
+      width: 64,
+      height: 64,
+      data: new Uint8Array(64 * 64 * 4).fill(128).map((v, i) => (i % 4 === 3 ? 255 : v)),
+    };
     const marker = (await encodeTexture(caps, grey, { colorSpace: 'linear' }))!;
     expect(pixel(drawTexture(img, 3, { compress: true, blocks: marker }).img, 3, 1, 1)).toEqual([128, 128, 128, 255]);
     const given = drawTexture(img, 3, { compress: true, blocks: full });
@@ -253,9 +308,16 @@ describe('compressed textures (S3TC)', () => {
     expect(drawTexture(img, 3, { compress: true, mipmaps: false, blocks: full }).texture.byteLength).toBe(2048);
     // With neither blocks nor an encoder there is nothing to upload compressed: RGBA8, and a warning says why.
     const warnings: string[] = [];
-    const bare = drawTexture(img, 3, { compress: true, encoder: undefined, name: 'bare.png' }, new GLContext(makeCanvas(), { onWarning: (m) => warnings.push(m) }));
+    const bare = drawTexture(
+      img,
+      3,
+      { compress: true, encoder: undefined, name: 'bare.png' },
+      new GLContext(makeCanvas(), { onWarning: (m) => warnings.push(m) }),
+    );
     expect(bare.texture.compressed).toBe(false);
-    expect(warnings).toEqual(['bare.png: compress needs its blocks (TextureOptions.blocks) or an encoder; it stays RGBA8.']);
+    expect(warnings).toEqual([
+      'bare.png: compress needs its blocks (TextureOptions.blocks) or an encoder; it stays RGBA8.',
+    ]);
   });
 
   test('without S3TC, opaque maps take ETC2, decoded by the GPU as the specification does; maps with alpha stay RGBA8', () => {
@@ -270,7 +332,9 @@ describe('compressed textures (S3TC)', () => {
       const reference = decodeBlocks(encodeBlocks(img, 'etc2'), 64, 64, 'etc2');
       if (colorSpace === 'linear') expect(largest(asTexture(drawn, 64), reference.data)).toBe(0);
       else expect(largest(drawn, drawTexture(reference, 64, { ...texels, colorSpace }, ctx).img)).toBe(0);
-      expect(drawTexture(colourful(true), 64, { ...texels, colorSpace, compress: true }, ctx).texture.compressed).toBe(false);
+      expect(drawTexture(colourful(true), 64, { ...texels, colorSpace, compress: true }, ctx).texture.compressed).toBe(
+        false,
+      );
       expect(ctx.gl.getError()).toBe(ctx.gl.NO_ERROR);
     }
   });
@@ -282,6 +346,9 @@ describe('compressed textures (S3TC)', () => {
     expect(texture.byteLength).toBe(6 * 6 * 4);
     expect(pixel(img, 2, 0, 0)).toEqual([90, 90, 90, 90]);
     // 12 halves to 6, which WebGL's S3TC rule refuses for a mip level.
-    expect(drawTexture({ width: 12, height: 12, data: new Uint8Array(12 * 12 * 4) }, 2, { compress: true }).texture.compressed).toBe(false);
+    expect(
+      drawTexture({ width: 12, height: 12, data: new Uint8Array(12 * 12 * 4) }, 2, { compress: true }).texture
+        .compressed,
+    ).toBe(false);
   });
 });

@@ -27,7 +27,12 @@ export interface CorpusOutcome {
 async function run(job: CorpusJob): Promise<CorpusOutcome> {
   try {
     const bytes = await readFile(job.abs);
-    const result = await loadInProcess([{ name: job.path, data: bytes }], { decodeImages: false, resolveFile: diskResolver(job.abs), timeoutMs: 60_000, ...(job.animation ? { animation: job.animation } : {}) });
+    const result = await loadInProcess([{ name: job.path, data: bytes }], {
+      decodeImages: false,
+      resolveFile: diskResolver(job.abs),
+      timeoutMs: 60_000,
+      ...(job.animation ? { animation: job.animation } : {}),
+    });
     const f = result.files[0]!;
     const out: CorpusOutcome = { path: job.path, status: 'ok', triangles: f.triangles };
     if (job.reference) {
@@ -39,15 +44,19 @@ async function run(job: CorpusJob): Promise<CorpusOutcome> {
       const cm = f.info.unitScale;
       const metres = mat4.scale(mat4.create(), world, [cm / 100, cm / 100, cm / 100]);
       f.root.matrix =
-        frame === 'y-up-metres' ? metres
-        : frame === 'z-up-metres' ? mat4.multiply(metres, mat4.fromXRotation(mat4.create(), Math.PI / 2), metres)
-        : frame === 'y-up-centimetres' ? mat4.scale(mat4.create(), world, [cm, cm, cm])
-        : mat4.create();
+        frame === 'y-up-metres'
+          ? metres
+          : frame === 'z-up-metres'
+            ? mat4.multiply(metres, mat4.fromXRotation(mat4.create(), Math.PI / 2), metres)
+            : frame === 'y-up-centimetres'
+              ? mat4.scale(mat4.create(), world, [cm, cm, cm])
+              : mat4.create();
       f.root.updateWorldMatrix();
       // As ufbx's own comparison does: only the meshes the reference names, when it names
       // objects and each name finds one (Blender appends _Material to them); else all.
       // A mesh valo moved to a child node (a geometric transform) answers to its model's name.
-      const named = (n: { name: string; parent: { name: string } | null }) => (n.name.endsWith(' (geometric transform)') ? [n.parent?.name ?? ''] : [n.name]);
+      const named = (n: { name: string; parent: { name: string } | null }) =>
+        n.name.endsWith(' (geometric transform)') ? [n.parent?.name ?? ''] : [n.name];
       const wanted = new Set<string>();
       const meshNames = new Set<string>();
       f.root.traverse((n) => {
@@ -69,14 +78,19 @@ async function run(job: CorpusJob): Promise<CorpusOutcome> {
           vec3.transformMat4(p, [local[i]!, local[i + 1]!, local[i + 2]!], n.worldMatrix);
           pos.push(p[0]!, p[1]!, p[2]!);
         }
-        for (const s of m.submeshes) for (let i = s.start; i < s.start + s.count; i++) tri.push(base + m.geometry.indices[i]!);
+        for (const s of m.submeshes)
+          for (let i = s.start; i < s.start + s.count; i++) tri.push(base + m.geometry.indices[i]!);
       });
       out.reference = { path: job.reference, ...compare(Float64Array.from(pos), Uint32Array.from(tri), ref) };
     }
     return out;
   } catch (e) {
     if (e instanceof ValoError) return { path: job.path, status: 'error', error: e.message, code: e.code };
-    return { path: job.path, status: 'crash', error: e instanceof Error ? `${e.name}: ${e.message}\n${e.stack?.split('\n').slice(1, 4).join('\n')}` : String(e) };
+    return {
+      path: job.path,
+      status: 'crash',
+      error: e instanceof Error ? `${e.name}: ${e.message}\n${e.stack?.split('\n').slice(1, 4).join('\n')}` : String(e),
+    };
   }
 }
 

@@ -14,18 +14,53 @@ function digest(group: Object3D): string {
   const h = createHash('sha1');
   group.traverse((o) => {
     h.update(`${o.type}|${o.name}|${o.matrix.elements.join(',')}`);
-    const g = (o as { geometry?: { attributes: Record<string, { array: ArrayBufferView }>; morphAttributes: Record<string, { name: string; array: ArrayBufferView }[]>; groups: unknown } }).geometry;
+    const g = (
+      o as {
+        geometry?: {
+          attributes: Record<string, { array: ArrayBufferView }>;
+          morphAttributes: Record<string, { name: string; array: ArrayBufferView }[]>;
+          groups: unknown;
+        };
+      }
+    ).geometry;
     if (g) {
-      for (const [k, a] of Object.entries(g.attributes)) h.update(k).update(new Uint8Array(a.array.buffer, a.array.byteOffset, a.array.byteLength));
-      for (const [k, list] of Object.entries(g.morphAttributes)) for (const a of list) h.update(`${k}:${a.name}`).update(new Uint8Array(a.array.buffer, a.array.byteOffset, a.array.byteLength));
+      for (const [k, a] of Object.entries(g.attributes))
+        h.update(k).update(new Uint8Array(a.array.buffer, a.array.byteOffset, a.array.byteLength));
+      for (const [k, list] of Object.entries(g.morphAttributes))
+        for (const a of list)
+          h.update(`${k}:${a.name}`).update(new Uint8Array(a.array.buffer, a.array.byteOffset, a.array.byteLength));
       h.update(JSON.stringify(g.groups));
     }
     const m = (o as { material?: unknown }).material;
     if (m) {
       // Embedded images become blob: URLs, new on every parse.
       type Colour = { getHex(): number } | undefined;
-      const list = ([] as { type: string; name: string; color?: Colour; specular?: Colour; emissive?: Colour; shininess?: number; opacity?: number; map?: { userData: { valoUrl?: string } } }[]).concat(m as never);
-      h.update(JSON.stringify(list.map((x) => [x.type, x.name, x.color?.getHex(), x.specular?.getHex(), x.emissive?.getHex(), x.shininess, x.opacity, String(x.map?.userData.valoUrl).replace(/^blob:.*/, 'blob')])));
+      const list = (
+        [] as {
+          type: string;
+          name: string;
+          color?: Colour;
+          specular?: Colour;
+          emissive?: Colour;
+          shininess?: number;
+          opacity?: number;
+          map?: { userData: { valoUrl?: string } };
+        }[]
+      ).concat(m as never);
+      h.update(
+        JSON.stringify(
+          list.map((x) => [
+            x.type,
+            x.name,
+            x.color?.getHex(),
+            x.specular?.getHex(),
+            x.emissive?.getHex(),
+            x.shininess,
+            x.opacity,
+            String(x.map?.userData.valoUrl).replace(/^blob:.*/, 'blob'),
+          ]),
+        ),
+      );
     }
   });
   return h.digest('hex');
@@ -43,27 +78,37 @@ function parse(bytes: ArrayBuffer): string {
 // prepared file (arrays inflated, unread records left out) as of the file itself. A file it
 // could not read may read now, or fail elsewhere: its damage can have been in a record it
 // no longer parses. Either way valo goes on to its own rewrite (src/fbx/load.ts).
-test.skipIf(!existsSync(corpus))('FBXLoader reads every corpus file the same from the bytes valo prepares for it', async () => {
-  const files = readFileSync(`${corpus}/MANIFEST.tsv`, 'utf8').split('\n').slice(1).map((l) => l.split('\t')[0]!).filter(Boolean);
-  let rewritten = 0;
-  let mended = 0;
-  const differ: string[] = [];
-  for (const file of files) {
-    let pre;
-    try {
-      pre = preflight(readFileSync(`${corpus}/${file}`), file);
-    } catch {
-      continue; // refused with a message of its own: never reaches FBXLoader
+test.skipIf(!existsSync(corpus))(
+  'FBXLoader reads every corpus file the same from the bytes valo prepares for it',
+  async () => {
+    const files = readFileSync(`${corpus}/MANIFEST.tsv`, 'utf8')
+      .split('\n')
+      .slice(1)
+      .map((l) => l.split('\t')[0]!)
+      .filter(Boolean);
+    let rewritten = 0;
+    let mended = 0;
+    const differ: string[] = [];
+    for (const file of files) {
+      let pre;
+      try {
+        pre = preflight(readFileSync(`${corpus}/${file}`), file);
+      } catch {
+        continue; // refused with a message of its own: never reaches FBXLoader
+      }
+      const prepared = await loaderBytes(pre.bytes);
+      if (!prepared) continue;
+      rewritten++;
+      const before = parse(pre.bytes);
+      const after = parse(prepared.bytes);
+      if (before.startsWith('error')) mended += after.startsWith('error') ? 0 : 1;
+      else if (after !== before) differ.push(file);
     }
-    const prepared = await loaderBytes(pre.bytes);
-    if (!prepared) continue;
-    rewritten++;
-    const before = parse(pre.bytes);
-    const after = parse(prepared.bytes);
-    if (before.startsWith('error')) mended += after.startsWith('error') ? 0 : 1;
-    else if (after !== before) differ.push(file);
-  }
-  console.log(`loader bytes: ${rewritten} corpus files rewritten, ${differ.length} read differently, ${mended} read where FBXLoader failed before`);
-  expect(differ).toEqual([]);
-  expect(rewritten).toBeGreaterThan(400);
-}, 10 * 60_000);
+    console.log(
+      `loader bytes: ${rewritten} corpus files rewritten, ${differ.length} read differently, ${mended} read where FBXLoader failed before`,
+    );
+    expect(differ).toEqual([]);
+    expect(rewritten).toBeGreaterThan(400);
+  },
+  10 * 60_000,
+);

@@ -63,10 +63,13 @@ export function parseObj(text: string): ObjReference {
       pos.push(Number(x), Number(y), Number(z));
     } else if (line.startsWith('f ')) {
       const count = pos.length / 3;
-      const idx = line.split(/\s+/).slice(1).map((t) => {
-        const i = parseInt(t.split('/')[0]!, 10);
-        return i < 0 ? count + i : i - 1;
-      });
+      const idx = line
+        .split(/\s+/)
+        .slice(1)
+        .map((t) => {
+          const i = parseInt(t.split('/')[0]!, 10);
+          return i < 0 ? count + i : i - 1;
+        });
       for (let k = 1; k + 1 < idx.length; k++) tri.push(idx[0]!, idx[k]!, idx[k + 1]!);
       // Quads and triangles: the sum of their triangles (non-planar quads have no other
       // area). N-gons: Newell's area, right for the concave ones a fan would overlap.
@@ -74,9 +77,12 @@ export function parseObj(text: string): ObjReference {
         for (let k = 1; k + 1 < idx.length; k++) polygonArea += triangleArea(pos, idx[0]!, idx[k]!, idx[k + 1]!);
         continue;
       }
-      let nx = 0, ny = 0, nz = 0;
+      let nx = 0,
+        ny = 0,
+        nz = 0;
       for (let k = 0; k < idx.length; k++) {
-        const a = idx[k]! * 3, b = idx[(k + 1) % idx.length]! * 3;
+        const a = idx[k]! * 3,
+          b = idx[(k + 1) % idx.length]! * 3;
         nx += (pos[a + 1]! - pos[b + 1]!) * (pos[a + 2]! + pos[b + 2]!);
         ny += (pos[a + 2]! - pos[b + 2]!) * (pos[a]! + pos[b]!);
         nz += (pos[a]! - pos[b]!) * (pos[a + 1]! + pos[b + 1]!);
@@ -84,13 +90,24 @@ export function parseObj(text: string): ObjReference {
       polygonArea += Math.hypot(nx, ny, nz) / 2;
     }
   }
-  return { positions: Float64Array.from(pos), triangles: Uint32Array.from(tri), area: polygonArea, flags, tolerance, groups: [...groups] };
+  return {
+    positions: Float64Array.from(pos),
+    triangles: Uint32Array.from(tri),
+    area: polygonArea,
+    flags,
+    tolerance,
+    groups: [...groups],
+  };
 }
 
 function triangleArea(p: number[], i0: number, i1: number, i2: number): number {
   const [a, b, c] = [i0 * 3, i1 * 3, i2 * 3];
-  const ux = p[b]! - p[a]!, uy = p[b + 1]! - p[a + 1]!, uz = p[b + 2]! - p[a + 2]!;
-  const vx = p[c]! - p[a]!, vy = p[c + 1]! - p[a + 1]!, vz = p[c + 2]! - p[a + 2]!;
+  const ux = p[b]! - p[a]!,
+    uy = p[b + 1]! - p[a + 1]!,
+    uz = p[b + 2]! - p[a + 2]!;
+  const vx = p[c]! - p[a]!,
+    vy = p[c + 1]! - p[a + 1]!,
+    vz = p[c + 2]! - p[a + 2]!;
   return Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx) / 2;
 }
 
@@ -122,8 +139,12 @@ function area(p: ArrayLike<number>, t: ArrayLike<number>): number {
   let a = 0;
   for (let i = 0; i + 2 < t.length; i += 3) {
     const [i0, i1, i2] = [t[i]! * 3, t[i + 1]! * 3, t[i + 2]! * 3];
-    const ux = p[i1]! - p[i0]!, uy = p[i1 + 1]! - p[i0 + 1]!, uz = p[i1 + 2]! - p[i0 + 2]!;
-    const vx = p[i2]! - p[i0]!, vy = p[i2 + 1]! - p[i0 + 1]!, vz = p[i2 + 2]! - p[i0 + 2]!;
+    const ux = p[i1]! - p[i0]!,
+      uy = p[i1 + 1]! - p[i0 + 1]!,
+      uz = p[i1 + 2]! - p[i0 + 2]!;
+    const vx = p[i2]! - p[i0]!,
+      vy = p[i2 + 1]! - p[i0 + 1]!,
+      vz = p[i2 + 2]! - p[i0 + 2]!;
     a += Math.hypot(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx) / 2;
   }
   return a;
@@ -149,25 +170,35 @@ function pointTriangle2(p: V, a: V, b: V, c: V): number {
 function closest2(p: V, a: V, b: V, c: V): number {
   const sub = (x: V, y: V): V => [x[0] - y[0], x[1] - y[1], x[2] - y[2]];
   const dot = (x: V, y: V) => x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
-  const ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
-  const d1 = dot(ab, ap), d2 = dot(ac, ap);
+  const ab = sub(b, a),
+    ac = sub(c, a),
+    ap = sub(p, a);
+  const d1 = dot(ab, ap),
+    d2 = dot(ac, ap);
   const at = (q: V) => dot(sub(p, q), sub(p, q));
-  const lerp = (x: V, y: V, t: number): V => [x[0] + (y[0] - x[0]) * t, x[1] + (y[1] - x[1]) * t, x[2] + (y[2] - x[2]) * t];
+  const lerp = (x: V, y: V, t: number): V => [
+    x[0] + (y[0] - x[0]) * t,
+    x[1] + (y[1] - x[1]) * t,
+    x[2] + (y[2] - x[2]) * t,
+  ];
   if (d1 <= 0 && d2 <= 0) return at(a);
   const bp = sub(p, b);
-  const d3 = dot(ab, bp), d4 = dot(ac, bp);
+  const d3 = dot(ab, bp),
+    d4 = dot(ac, bp);
   if (d3 >= 0 && d4 <= d3) return at(b);
   const vc = d1 * d4 - d3 * d2;
   if (vc <= 0 && d1 >= 0 && d3 <= 0) return at(lerp(a, b, d1 / (d1 - d3)));
   const cp = sub(p, c);
-  const d5 = dot(ab, cp), d6 = dot(ac, cp);
+  const d5 = dot(ab, cp),
+    d6 = dot(ac, cp);
   if (d6 >= 0 && d5 <= d6) return at(c);
   const vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return at(lerp(a, c, d2 / (d2 - d6)));
   const va = d3 * d6 - d5 * d4;
   if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return at(lerp(b, c, (d4 - d3) / (d4 - d3 + (d5 - d6))));
   const denom = 1 / (va + vb + vc);
-  const v = vb * denom, w = vc * denom;
+  const v = vb * denom,
+    w = vc * denom;
   return at([a[0] + ab[0] * v + ac[0] * w, a[1] + ab[1] * v + ac[1] * w, a[2] + ab[2] * v + ac[2] * w]);
 }
 
@@ -180,7 +211,8 @@ function maxDistance(points: ArrayLike<number>, ref: ObjReference, diag: number)
     let worst = 0;
     for (let v = 0; v + 2 < points.length; v += 3) {
       let best = Infinity;
-      for (let r = 0; r + 2 < p.length; r += 3) best = Math.min(best, Math.hypot(points[v]! - p[r]!, points[v + 1]! - p[r + 1]!, points[v + 2]! - p[r + 2]!));
+      for (let r = 0; r + 2 < p.length; r += 3)
+        best = Math.min(best, Math.hypot(points[v]! - p[r]!, points[v + 1]! - p[r + 1]!, points[v + 2]! - p[r + 2]!));
       worst = Math.max(worst, best);
     }
     return worst;
@@ -235,7 +267,8 @@ export function compare(positions: Float64Array, triangles: Uint32Array, ref: Ob
   const ob = bounds(positions, triangles);
   const diag = Math.hypot(rb.max[0] - rb.min[0], rb.max[1] - rb.min[1], rb.max[2] - rb.min[2]) || 1;
   let aabb = 0;
-  for (let c = 0; c < 3; c++) aabb = Math.max(aabb, Math.abs(ob.min[c]! - rb.min[c]!), Math.abs(ob.max[c]! - rb.max[c]!));
+  for (let c = 0; c < 3; c++)
+    aabb = Math.max(aabb, Math.abs(ob.min[c]! - rb.min[c]!), Math.abs(ob.max[c]! - rb.max[c]!));
   const aabbRelErr = aabb / diag;
   // A reference without faces has no area to compare.
   const areaRelErr = ref.triangles.length ? Math.abs(area(positions, triangles) - ref.area) / (diag * diag) : 0;

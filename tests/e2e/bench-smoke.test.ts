@@ -9,14 +9,19 @@ import { ROOT } from './screenshot-harness.ts';
 // of each side so that it cannot rot.
 test('the benchmark runs a one-frame smoke pass and reports every figure', () => {
   const out = join(mkdtempSync(join(tmpdir(), 'valo-bench-')), 'bench.json');
-  const r = spawnSync(process.execPath, ['--import', 'tsx', 'tests/bench/run.ts', '--smoke', '--json', out], { cwd: ROOT, encoding: 'utf8', timeout: 180_000 });
+  const r = spawnSync(process.execPath, ['--import', 'tsx', 'tests/bench/run.ts', '--smoke', '--json', out], {
+    cwd: ROOT,
+    encoding: 'utf8',
+    timeout: 180_000,
+  });
   expect(r.status, r.stderr).toBe(0);
   expect(r.stdout).toMatch(/\| default scene \| frameMs/);
   const report = JSON.parse(readFileSync(out, 'utf8'));
   expect(report.scenes.map((s: { name: string }) => s.name)).toEqual(['default scene', 'stress (default scene x4)']);
   for (const s of report.scenes) {
     for (const side of [s.figures, s.three]) {
-      for (const k of ['frameMs', 'orbitMs', 'loadMs', 'gpuBytes', 'drawCalls', 'longestTaskMs']) expect(side[k], k).toBeGreaterThanOrEqual(0);
+      for (const k of ['frameMs', 'orbitMs', 'loadMs', 'gpuBytes', 'drawCalls', 'longestTaskMs'])
+        expect(side[k], k).toBeGreaterThanOrEqual(0);
     }
     expect(s.figures.floorMs).toBeGreaterThan(0);
     // The crate's 64×64 map as BC1: 21,845 bytes as RGBA8 with mips, 2,744 compressed.

@@ -6,7 +6,12 @@ import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { CORPUS, ROOT } from './screenshot-harness.ts';
 
-const valo = (...args: string[]) => spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], { cwd: ROOT, encoding: 'utf8', timeout: 180_000 });
+const valo = (...args: string[]) =>
+  spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], {
+    cwd: ROOT,
+    encoding: 'utf8',
+    timeout: 180_000,
+  });
 const tmp = mkdtempSync(join(tmpdir(), 'valo-cli-'));
 const DEFAULT = 'public/default/valo-default.fbx';
 
@@ -19,7 +24,15 @@ describe('valo command line', () => {
   });
 
   test('wrong arguments get a one-line message and exit code 2', () => {
-    for (const args of [['render', DEFAULT], ['render', DEFAULT, '-o', 'x.png', '--size', 'big'], ['render', DEFAULT, '-o', 'x.png', '--mode', 'toon'], ['inspect'], ['frobnicate'], ['render', 'missing.fbx', '-o', 'x.png'], ['render', DEFAULT, '-o', 'x.png', '--camera', '1,2,3']]) {
+    for (const args of [
+      ['render', DEFAULT],
+      ['render', DEFAULT, '-o', 'x.png', '--size', 'big'],
+      ['render', DEFAULT, '-o', 'x.png', '--mode', 'toon'],
+      ['inspect'],
+      ['frobnicate'],
+      ['render', 'missing.fbx', '-o', 'x.png'],
+      ['render', DEFAULT, '-o', 'x.png', '--camera', '1,2,3'],
+    ]) {
       const r = valo(...args);
       expect(r.status, args.join(' ')).toBe(2);
       expect(r.stderr.trim().split('\n')).toHaveLength(1);
@@ -31,14 +44,39 @@ describe('valo command line', () => {
     const r = valo('inspect', DEFAULT, '--json');
     expect(r.status).toBe(0);
     const s = JSON.parse(r.stdout);
-    expect(Object.keys(s)).toEqual(['file', 'format', 'version', 'exporter', 'upAxis', 'unitScale', 'nodes', 'meshes', 'triangles', 'vertices', 'materials', 'textures', 'bounds', 'diagnostics']);
-    expect(s).toMatchObject({ format: 'binary', version: 7400, exporter: 'valo default scene', upAxis: '+Z', unitScale: 1 });
+    expect(Object.keys(s)).toEqual([
+      'file',
+      'format',
+      'version',
+      'exporter',
+      'upAxis',
+      'unitScale',
+      'nodes',
+      'meshes',
+      'triangles',
+      'vertices',
+      'materials',
+      'textures',
+      'bounds',
+      'diagnostics',
+    ]);
+    expect(s).toMatchObject({
+      format: 'binary',
+      version: 7400,
+      exporter: 'valo default scene',
+      upAxis: '+Z',
+      unitScale: 1,
+    });
     // Walls and roof are one mesh with two materials: one range per material.
     expect(s.meshes.find((m: { name: string }) => m.name === 'House')).toMatchObject({ submeshes: 2 });
     expect(s.textures).toEqual([{ name: 'crate.tga', status: 'resolved' }]);
     // Bounds are Y-up: the Z-up file's height is now Y.
     expect(s.bounds.max[1]).toBeGreaterThan(2);
-    expect(s.diagnostics[0]).toEqual({ level: 'info', code: 'FBX_FILE', message: expect.stringContaining('binary FBX 7400') });
+    expect(s.diagnostics[0]).toEqual({
+      level: 'info',
+      code: 'FBX_FILE',
+      message: expect.stringContaining('binary FBX 7400'),
+    });
   });
 
   test('render writes a PNG of the requested size; a broken file exits 1 with its message', () => {
@@ -62,7 +100,8 @@ describe('valo command line', () => {
     const r = valo('render', DEFAULT, '-o', out, '--size', '320x240', '--compress-textures');
     expect(r.status, r.stderr).toBe(0);
     const [a, b] = [PNG.sync.read(readFileSync(plain)), PNG.sync.read(readFileSync(out))];
-    let differ = 0, largest = 0;
+    let differ = 0,
+      largest = 0;
     for (let i = 0; i < a.data.length; i++) {
       const d = Math.abs(a.data[i]! - b.data[i]!);
       if (d) differ++;
@@ -78,36 +117,67 @@ describe('valo command line', () => {
     const plain = join(tmp, 'plain.png');
     const out = join(tmp, 'explode.png');
     expect(valo('render', DEFAULT, '-o', plain, '--size', '320x240').status).toBe(0);
-    const r = valo('render', DEFAULT, '-o', out, '--size', '320x240', '--shaders', `${S}/to-geometry.vert,${S}/explode.geom,shaders/mesh.frag`);
+    const r = valo(
+      'render',
+      DEFAULT,
+      '-o',
+      out,
+      '--size',
+      '320x240',
+      '--shaders',
+      `${S}/to-geometry.vert,${S}/explode.geom,shaders/mesh.frag`,
+    );
     expect(r.status, r.stderr).toBe(0);
     const [a, b] = [PNG.sync.read(readFileSync(plain)), PNG.sync.read(readFileSync(out))];
     let differ = 0;
-    for (let i = 0; i < a.data.length; i += 4) if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) differ++;
+    for (let i = 0; i < a.data.length; i += 4)
+      if (a.data[i] !== b.data[i] || a.data[i + 1] !== b.data[i + 1] || a.data[i + 2] !== b.data[i + 2]) differ++;
     expect(differ).toBeGreaterThan(500); // the triangles moved out
     const bad = join(tmp, 'bad.geom');
-    writeFileSync(bad, 'layout(triangles) in;\nlayout(points, max_vertices = 1) out;\nvoid main() {\n  EmitStreamVertex(0);\n}\n');
-    const e = valo('render', DEFAULT, '-o', join(tmp, 'bad.png'), '--shaders', `${S}/to-geometry.vert,${bad},shaders/mesh.frag`);
+    writeFileSync(
+      bad,
+      'layout(triangles) in;\nlayout(points, max_vertices = 1) out;\nvoid main() {\n  EmitStreamVertex(0);\n}\n',
+    );
+    const e = valo(
+      'render',
+      DEFAULT,
+      '-o',
+      join(tmp, 'bad.png'),
+      '--shaders',
+      `${S}/to-geometry.vert,${bad},shaders/mesh.frag`,
+    );
     expect(e.status).toBe(1);
-    expect(e.stderr).toMatch(/^valo: bad\.geom:4: EmitStreamVertex is outside what valo's WebGL2 geometry stage emulation supports/);
-    for (const args of [['--shaders', 'nope.vert,shaders/mesh.frag'], ['--shaders', 'shaders/mesh.frag,,shaders/mesh.vert'], ['--shaders', 'README.md'], ['--shaders', 'shaders/mesh.vert,shaders/mesh.frag', '--core', 'wasm']]) {
+    expect(e.stderr).toMatch(
+      /^valo: bad\.geom:4: EmitStreamVertex is outside what valo's WebGL2 geometry stage emulation supports/,
+    );
+    for (const args of [
+      ['--shaders', 'nope.vert,shaders/mesh.frag'],
+      ['--shaders', 'shaders/mesh.frag,,shaders/mesh.vert'],
+      ['--shaders', 'README.md'],
+      ['--shaders', 'shaders/mesh.vert,shaders/mesh.frag', '--core', 'wasm'],
+    ]) {
       const u = valo('render', DEFAULT, '-o', join(tmp, 'u.png'), ...args);
       expect(u.status, args.join(' ')).toBe(2);
       expect(u.stderr.trim().split('\n')).toHaveLength(1);
     }
   }, 180_000);
 
-  test.skipIf(!existsSync(CORPUS))('renders and inspects Head_69 with its 44 materials', () => {
-    const file = join(CORPUS, 'threejs-via-cx20/Head_69.fbx');
-    const out = join(tmp, 'head.png');
-    const r = valo('render', file, '-o', out, '--size', '640x480');
-    expect(r.status, r.stderr).toBe(0);
-    const png = PNG.sync.read(readFileSync(out));
-    expect([png.width, png.height]).toEqual([640, 480]);
-    let lit = 0;
-    for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! > 120) lit++;
-    expect(lit).toBeGreaterThan(10_000);
-    const s = JSON.parse(valo('inspect', file, '--json').stdout);
-    expect(s.materials).toBe(44);
-    expect(s.triangles).toBe(71977);
-  }, 180_000);
+  test.skipIf(!existsSync(CORPUS))(
+    'renders and inspects Head_69 with its 44 materials',
+    () => {
+      const file = join(CORPUS, 'threejs-via-cx20/Head_69.fbx');
+      const out = join(tmp, 'head.png');
+      const r = valo('render', file, '-o', out, '--size', '640x480');
+      expect(r.status, r.stderr).toBe(0);
+      const png = PNG.sync.read(readFileSync(out));
+      expect([png.width, png.height]).toEqual([640, 480]);
+      let lit = 0;
+      for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! > 120) lit++;
+      expect(lit).toBeGreaterThan(10_000);
+      const s = JSON.parse(valo('inspect', file, '--json').stdout);
+      expect(s.materials).toBe(44);
+      expect(s.triangles).toBe(71977);
+    },
+    180_000,
+  );
 });

@@ -10,7 +10,12 @@ import { PNG } from 'pngjs';
 import { NATIVE_RENDER, ROOT, buildNative, run } from '../native-build';
 import { NATIVE_WITHIN1, compareImages } from '../parity/compare';
 
-const valo = (...args: string[]) => spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], { cwd: ROOT, encoding: 'utf8', timeout: 180_000 });
+const valo = (...args: string[]) =>
+  spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], {
+    cwd: ROOT,
+    encoding: 'utf8',
+    timeout: 180_000,
+  });
 const tmp = mkdtempSync(join(tmpdir(), 'valo-native-'));
 
 beforeAll(() => buildNative(), 600_000);
@@ -24,10 +29,17 @@ describe('valo-native-render', () => {
     expect(r.status, r.stderr).toBe(0);
     const v = valo('render', 'public/default/valo-default.fbx', '-o', t);
     expect(v.status, v.stderr).toBe(0);
-    const p = compareImages(PNG.sync.read(readFileSync(t)), PNG.sync.read(readFileSync(n)), PNG.sync.read(readFileSync(ids)));
+    const p = compareImages(
+      PNG.sync.read(readFileSync(t)),
+      PNG.sync.read(readFileSync(n)),
+      PNG.sync.read(readFileSync(ids)),
+    );
     expect([p.pixels]).toEqual([800 * 600]);
     expect(p.within1 / p.pixels).toBeGreaterThanOrEqual(NATIVE_WITHIN1);
-    expect(p.offEdge, `pixels off by more than 1 away from triangle edges, first at ${JSON.stringify(p.offEdgeAt)}`).toBe(0);
+    expect(
+      p.offEdge,
+      `pixels off by more than 1 away from triangle edges, first at ${JSON.stringify(p.offEdgeAt)}`,
+    ).toBe(0);
   }, 180_000);
 
   test('a fixed camera, a mode and a background, from a file that `valo convert` wrote', () => {
@@ -36,7 +48,19 @@ describe('valo-native-render', () => {
     expect(c.status, c.stderr).toBe(0);
     expect(c.stdout).toMatch(/d\.valo: \d+\.\d\d MiB/);
     const out = join(tmp, 'g.png');
-    const r = run(NATIVE_RENDER, [file, '-o', out, '--size', '320x240', '--camera', '7.4,5.6,8.8,0,0.4,0,40', '--mode', 'gouraud', '--background', '#203040']);
+    const r = run(NATIVE_RENDER, [
+      file,
+      '-o',
+      out,
+      '--size',
+      '320x240',
+      '--camera',
+      '7.4,5.6,8.8,0,0.4,0,40',
+      '--mode',
+      'gouraud',
+      '--background',
+      '#203040',
+    ]);
     expect(r.status, r.stderr).toBe(0);
     const png = PNG.sync.read(readFileSync(out));
     expect([png.width, png.height]).toEqual([320, 240]);
@@ -47,7 +71,13 @@ describe('valo-native-render', () => {
   }, 180_000);
 
   test('bad flags exit 2 with the usage; a damaged file exits 1 with a message that names it', () => {
-    for (const args of [[], ['public/default/valo-default.valo'], ['x.valo', '-o', 'x.png', '--size', 'big'], ['x.valo', '-o', 'x.png', '--mode', 'toon'], ['x.valo', '-o', 'x.png', '--camera', '1,2']]) {
+    for (const args of [
+      [],
+      ['public/default/valo-default.valo'],
+      ['x.valo', '-o', 'x.png', '--size', 'big'],
+      ['x.valo', '-o', 'x.png', '--mode', 'toon'],
+      ['x.valo', '-o', 'x.png', '--camera', '1,2'],
+    ]) {
       const r = run(NATIVE_RENDER, args);
       expect(r.status, args.join(' ')).toBe(2);
       expect(r.stderr).toMatch(/^valo-native-render: .*\nusage: /);
@@ -57,7 +87,9 @@ describe('valo-native-render', () => {
     writeFileSync(bad, good.subarray(0, good.byteLength - 64));
     const r = run(NATIVE_RENDER, [bad, '-o', join(tmp, 'bad.png')]);
     expect(r.status).toBe(1);
-    expect(r.stderr).toMatch(/^valo-native-render: bad\.valo: the header's chunk sizes do not fit .* truncated or damaged/);
+    expect(r.stderr).toMatch(
+      /^valo-native-render: bad\.valo: the header's chunk sizes do not fit .* truncated or damaged/,
+    );
     const text = join(tmp, 'text.valo');
     writeFileSync(text, 'not a scene at all, just some text');
     expect(run(NATIVE_RENDER, [text, '-o', join(tmp, 't.png')]).stderr).toMatch(/text\.valo: not a \.valo file/);
@@ -66,14 +98,34 @@ describe('valo-native-render', () => {
   test('--shaders links stage files on the real stages; a missing file or a compile error exits 1 naming it', () => {
     const S = 'shaders/stages';
     const scene = 'public/default/valo-default.valo';
-    const ok = run(NATIVE_RENDER, [scene, '-o', join(tmp, 'quad.png'), '--size', '160x120', '--shaders', `${S}/world.vert,${S}/quad-patch.tesc,${S}/quad-patch.tese,${S}/quad-patch.frag`]);
+    const ok = run(NATIVE_RENDER, [
+      scene,
+      '-o',
+      join(tmp, 'quad.png'),
+      '--size',
+      '160x120',
+      '--shaders',
+      `${S}/world.vert,${S}/quad-patch.tesc,${S}/quad-patch.tese,${S}/quad-patch.frag`,
+    ]);
     expect(ok.status, ok.stderr).toBe(0);
-    const missing = run(NATIVE_RENDER, [scene, '-o', join(tmp, 'm.png'), '--shaders', `${S}/world.vert,${join(tmp, 'gone.frag')}`]);
+    const missing = run(NATIVE_RENDER, [
+      scene,
+      '-o',
+      join(tmp, 'm.png'),
+      '--shaders',
+      `${S}/world.vert,${join(tmp, 'gone.frag')}`,
+    ]);
     expect(missing.status).toBe(1);
     expect(missing.stderr).toMatch(/gone\.frag: cannot be read/);
     const typo = join(tmp, 'typo.geom');
     writeFileSync(typo, 'layout(triangles) in;\nlayout(points, max_vertices = 1) out;\nvoid main() {\n  vec5 p;\n}\n');
-    const bad = run(NATIVE_RENDER, [scene, '-o', join(tmp, 'b.png'), '--shaders', `${S}/to-geometry.vert,${typo},shaders/mesh.frag`]);
+    const bad = run(NATIVE_RENDER, [
+      scene,
+      '-o',
+      join(tmp, 'b.png'),
+      '--shaders',
+      `${S}/to-geometry.vert,${typo},shaders/mesh.frag`,
+    ]);
     expect(bad.status).toBe(1);
     expect(bad.stderr).toMatch(/typo\.geom:4: geometry shader error/);
   });
@@ -83,18 +135,28 @@ describe('valo-native', () => {
   test('opens an OpenGL 4.5 window through SDL2 and draws what valo-native-render draws', () => {
     const shot = join(tmp, 'window.png');
     const env = { ...process.env, SDL_VIDEODRIVER: 'offscreen' };
-    const r = spawnSync(join(ROOT, 'build/native/valo-native'), ['public/default/valo-default.valo', '--size', '320x240', '--frames', '3', '--screenshot', shot], {
-      cwd: ROOT,
-      encoding: 'utf8',
-      timeout: 60_000,
-      env,
-    });
+    const r = spawnSync(
+      join(ROOT, 'build/native/valo-native'),
+      ['public/default/valo-default.valo', '--size', '320x240', '--frames', '3', '--screenshot', shot],
+      {
+        cwd: ROOT,
+        encoding: 'utf8',
+        timeout: 60_000,
+        env,
+      },
+    );
     expect(r.status, r.stderr).toBe(0);
     const headless = join(tmp, 'headless.png');
-    expect(run(NATIVE_RENDER, ['public/default/valo-default.valo', '-o', headless, '--size', '320x240']).status).toBe(0);
+    expect(run(NATIVE_RENDER, ['public/default/valo-default.valo', '-o', headless, '--size', '320x240']).status).toBe(
+      0,
+    );
     const p = compareImages(PNG.sync.read(readFileSync(headless)), PNG.sync.read(readFileSync(shot)));
     expect(p.identical / p.pixels).toBeGreaterThan(0.999);
-    const fbx = spawnSync(join(ROOT, 'build/native/valo-native'), ['public/default/valo-default.fbx', '--frames', '2'], { cwd: ROOT, encoding: 'utf8', timeout: 60_000, env });
+    const fbx = spawnSync(
+      join(ROOT, 'build/native/valo-native'),
+      ['public/default/valo-default.fbx', '--frames', '2'],
+      { cwd: ROOT, encoding: 'utf8', timeout: 60_000, env },
+    );
     expect(fbx.status, `through Assimp: ${fbx.stderr}`).toBe(0);
     const bad = spawnSync(join(ROOT, 'build/native/valo-native'), ['--frames'], { cwd: ROOT, encoding: 'utf8', env });
     expect(bad.status).toBe(2);

@@ -9,7 +9,11 @@ let url: string;
 
 beforeAll(async () => {
   // The same server `npm start` runs, on a free port.
-  server = await createServer({ configFile: 'vite.config.ts', server: { port: 0, strictPort: false }, logLevel: 'silent' });
+  server = await createServer({
+    configFile: 'vite.config.ts',
+    server: { port: 0, strictPort: false },
+    logLevel: 'silent',
+  });
   await server.listen();
   url = server.resolvedUrls!.local[0]!;
   browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });

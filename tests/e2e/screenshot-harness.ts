@@ -65,7 +65,14 @@ export class Harness {
   /** The canvas' drawing buffer as PNG bytes, two frames after the page said ready. */
   static async capture(page: Page): Promise<Buffer> {
     const url = await page.evaluate(
-      () => new Promise<string>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r((document.getElementById('view') as HTMLCanvasElement).toDataURL('image/png'))))),
+      () =>
+        new Promise<string>((r) =>
+          requestAnimationFrame(() =>
+            requestAnimationFrame(() =>
+              r((document.getElementById('view') as HTMLCanvasElement).toDataURL('image/png')),
+            ),
+          ),
+        ),
     );
     return Buffer.from(url.split(',')[1]!, 'base64');
   }
@@ -75,12 +82,15 @@ export const b64 = (b: Uint8Array) => Buffer.from(b).toString('base64');
 
 /** Drops files on the page the way a person does: a drop event carrying a DataTransfer. */
 export async function drop(page: Page, files: { name: string; data: Uint8Array }[]): Promise<void> {
-  await page.evaluate((list) => {
-    const dt = new DataTransfer();
-    for (const f of list) dt.items.add(new File([Uint8Array.from(atob(f.data), (c) => c.charCodeAt(0))], f.name));
-    window.dispatchEvent(new DragEvent('dragenter', { dataTransfer: dt, bubbles: true, cancelable: true }));
-    window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, files.map((f) => ({ name: f.name, data: b64(f.data) })));
+  await page.evaluate(
+    (list) => {
+      const dt = new DataTransfer();
+      for (const f of list) dt.items.add(new File([Uint8Array.from(atob(f.data), (c) => c.charCodeAt(0))], f.name));
+      window.dispatchEvent(new DragEvent('dragenter', { dataTransfer: dt, bubbles: true, cancelable: true }));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    },
+    files.map((f) => ({ name: f.name, data: b64(f.data) })),
+  );
 }
 
 /** Waits until the page has finished loading; its state then: ready or error. */
@@ -118,7 +128,9 @@ export function compareGolden(actualPng: Buffer, golden: string): Comparison {
     mkdirSync(dirname(base), { recursive: true });
     writeFileSync(`${base}.actual.png`, actualPng);
     writeFileSync(`${base}.diff.png`, PNG.sync.write(diff));
-    console.log(`screenshot mismatch: ${(fraction * 100).toFixed(3)}% of pixels; actual and diff written to ${dirname(base)}`);
+    console.log(
+      `screenshot mismatch: ${(fraction * 100).toFixed(3)}% of pixels; actual and diff written to ${dirname(base)}`,
+    );
   }
   return { differing, total, fraction, ok };
 }

@@ -64,7 +64,10 @@ describe('screenshots of the default scene', () => {
     await page.route(/lighting\.glsl/, async (route) => {
       const res = await route.fetch();
       const text = await res.text();
-      const body = text.replace('diffuse += max(dot(N, L), 0.0) * color;', 'diffuse += max(dot(N, L), 0.0) * color * 1.03;');
+      const body = text.replace(
+        'diffuse += max(dot(N, L), 0.0) * color;',
+        'diffuse += max(dot(N, L), 0.0) * color * 1.03;',
+      );
       nudged = body !== text;
       await route.fulfill({ response: res, body });
     });
@@ -84,7 +87,10 @@ describe.skipIf(!existsSync(CORPUS))('screenshots of corpus files', () => {
   for (const file of CORPUS_SCREENSHOTS) {
     test(file, async () => {
       const page = await h.open(`model=${encodeURIComponent(`/__corpus/${file}`)}&size=320x240&grid=0&ui=0`, 320, 240);
-      expect(await page.evaluate(() => document.body.dataset.state), await page.textContent('#error-message') ?? '').toBe('ready');
+      expect(
+        await page.evaluate(() => document.body.dataset.state),
+        (await page.textContent('#error-message')) ?? '',
+      ).toBe('ready');
       const name = file.replace(/[^A-Za-z0-9._-]+/g, '_').replace(/\.fbx$/i, '.png');
       const r = compareGolden(await Harness.capture(page), join(ROOT, `tests/goldens/corpus/${name}`));
       await page.close();

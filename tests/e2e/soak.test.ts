@@ -17,7 +17,12 @@ import { CORPUS, ROOT, drop, settled } from './screenshot-harness.ts';
 
 const ROUNDS = Number(process.env.VALO_SOAK_ROUNDS ?? 40);
 const OUT = join(ROOT, 'build/soak-web');
-const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm' };
+const TYPES: Record<string, string> = {
+  '.html': 'text/html',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.wasm': 'application/wasm',
+};
 
 interface Sample {
   objects: GLObjectCounts;
@@ -59,9 +64,16 @@ let browser: Browser;
 let url: string;
 
 beforeAll(async () => {
-  await build({ configFile: join(ROOT, 'vite.config.ts'), logLevel: 'warn', build: { outDir: OUT, emptyOutDir: true } });
+  await build({
+    configFile: join(ROOT, 'vite.config.ts'),
+    logLevel: 'warn',
+    build: { outDir: OUT, emptyOutDir: true },
+  });
   server = createServer((req, res) => {
-    const path = join(OUT, req.url === '/' || req.url?.startsWith('/?') ? 'index.html' : decodeURIComponent(req.url!.split('?')[0]!));
+    const path = join(
+      OUT,
+      req.url === '/' || req.url?.startsWith('/?') ? 'index.html' : decodeURIComponent(req.url!.split('?')[0]!),
+    );
     if (!path.startsWith(OUT) || !existsSync(path) || !statSync(path).isFile()) {
       res.writeHead(404);
       return res.end();
@@ -105,12 +117,16 @@ async function heapObjects(page: Page, snapshot: boolean): Promise<{ objects: nu
   cdp.on('HeapProfiler.addHeapSnapshotChunk', (e: { chunk: string }) => void chunks.push(e.chunk));
   await cdp.send('HeapProfiler.takeHeapSnapshot', { reportProgress: false });
   await cdp.detach();
-  const snap = JSON.parse(chunks.join('')) as { snapshot: { meta: { node_fields: string[]; node_types: [string[]] } }; nodes: number[] };
+  const snap = JSON.parse(chunks.join('')) as {
+    snapshot: { meta: { node_fields: string[]; node_types: [string[]] } };
+    nodes: number[];
+  };
   const fields = snap.snapshot.meta.node_fields;
   const [typeAt, sizeAt, stride] = [fields.indexOf('type'), fields.indexOf('self_size'), fields.length];
   const code = snap.snapshot.meta.node_types[0].indexOf('code');
   let objects = 0;
-  for (let i = 0; i < snap.nodes.length; i += stride) if (snap.nodes[i + typeAt] !== code) objects += snap.nodes[i + sizeAt]!;
+  for (let i = 0; i < snap.nodes.length; i += stride)
+    if (snap.nodes[i + typeAt] !== code) objects += snap.nodes[i + sizeAt]!;
   return { objects, used: usedSize };
 }
 
@@ -119,13 +135,28 @@ async function sample(page: Page, snapshot = false): Promise<Sample> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   const heap = await heapObjects(page, snapshot);
   return page.evaluate((heap) => {
-    const w = window as unknown as { __valoGLObjects: () => GLObjectCounts; valo: { viewer: { renderer: { gpuBytes(): number } } } };
-    return { objects: w.__valoGLObjects(), gpuBytes: w.valo.viewer.renderer.gpuBytes(), footer: document.getElementById('stats')!.textContent ?? '', heap: heap.objects, heapUsed: heap.used };
+    const w = window as unknown as {
+      __valoGLObjects: () => GLObjectCounts;
+      valo: { viewer: { renderer: { gpuBytes(): number } } };
+    };
+    return {
+      objects: w.__valoGLObjects(),
+      gpuBytes: w.valo.viewer.renderer.gpuBytes(),
+      footer: document.getElementById('stats')!.textContent ?? '',
+      heap: heap.objects,
+      heapUsed: heap.used,
+    };
   }, heap);
 }
 
 /** What holds scene memory; programs and shaders are the renderer's program cache, kept by design. */
-const sceneObjects = (o: GLObjectCounts) => ({ buffers: o.buffers, textures: o.textures, vertexArrays: o.vertexArrays, framebuffers: o.framebuffers, renderbuffers: o.renderbuffers });
+const sceneObjects = (o: GLObjectCounts) => ({
+  buffers: o.buffers,
+  textures: o.textures,
+  vertexArrays: o.vertexArrays,
+  framebuffers: o.framebuffers,
+  renderbuffers: o.renderbuffers,
+});
 
 const line = (round: number | string, s: Sample) =>
   `soak ${String(round).padStart(5)}: ${s.objects.buffers} buffers, ${s.objects.textures} textures, ${s.objects.vertexArrays} vertex arrays, ` +
@@ -174,7 +205,9 @@ describe('a long viewer session', () => {
       expect(s.objects.programs).toBe(first.objects.programs);
     }
     const growth = last!.heap / first!.heap - 1;
-    console.log(`soak: heap objects ${(first!.heap / 1048576).toFixed(2)} MiB after round 1, ${(last!.heap / 1048576).toFixed(2)} MiB after round ${ROUNDS} (${(growth * 100).toFixed(1)}%)`);
+    console.log(
+      `soak: heap objects ${(first!.heap / 1048576).toFixed(2)} MiB after round 1, ${(last!.heap / 1048576).toFixed(2)} MiB after round ${ROUNDS} (${(growth * 100).toFixed(1)}%)`,
+    );
     expect(Math.abs(growth)).toBeLessThan(0.1);
     await page.close();
   }, 1_200_000);

@@ -17,7 +17,9 @@ async function canvasHash(page: Page): Promise<string> {
   return page.evaluate(
     () =>
       new Promise<string>((r) =>
-        requestAnimationFrame(() => requestAnimationFrame(() => r((document.getElementById('view') as HTMLCanvasElement).toDataURL('image/png')))),
+        requestAnimationFrame(() =>
+          requestAnimationFrame(() => r((document.getElementById('view') as HTMLCanvasElement).toDataURL('image/png'))),
+        ),
       ),
   );
 }
@@ -61,7 +63,9 @@ describe('the viewer page', () => {
     expect(await settled(page)).toBe('ready');
     expect(await treeText(page)).toContain('Dropped_crate');
     await page.click('#filters input[value="info"]');
-    expect(await page.evaluate(() => document.getElementById('diagnostics')!.textContent)).toContain('FBX_TEXTURE_RESOLVED');
+    expect(await page.evaluate(() => document.getElementById('diagnostics')!.textContent)).toContain(
+      'FBX_TEXTURE_RESOLVED',
+    );
     await page.close();
   }, 120_000);
 
@@ -71,14 +75,23 @@ describe('the viewer page', () => {
     await page.evaluate(
       ([model, tex]) => {
         const file = (name: string, data: string) => ({
-          isFile: true, isDirectory: false, name,
+          isFile: true,
+          isDirectory: false,
+          name,
           file: (ok: (f: File) => void) => ok(new File([Uint8Array.from(atob(data), (c) => c.charCodeAt(0))], name)),
         });
         const dir = (name: string, children: object[]) => ({
-          isFile: false, isDirectory: true, name,
+          isFile: false,
+          isDirectory: true,
+          name,
           createReader: () => {
             let done = false;
-            return { readEntries: (ok: (e: object[]) => void) => { ok(done ? [] : children); done = true; } };
+            return {
+              readEntries: (ok: (e: object[]) => void) => {
+                ok(done ? [] : children);
+                done = true;
+              },
+            };
           },
         });
         const root = dir('assets', [file('crate.fbx', model!), dir('textures', [file('CRATE.tga', tex!)])]);
@@ -98,7 +111,12 @@ describe('the viewer page', () => {
   test('a broken file shows the error panel and the previous scene stays on screen', async () => {
     const page = await h.open('camera=7.4,5.6,8.8,0,0.4,0,40&size=320x240');
     const before = await canvasHash(page);
-    await drop(page, [{ name: 'broken.fbx', data: Uint8Array.from(Buffer.from('Kaydara FBX Binary  \0\x1a\0\xe8\x1c\0\0garbage', 'latin1')) }]);
+    await drop(page, [
+      {
+        name: 'broken.fbx',
+        data: Uint8Array.from(Buffer.from('Kaydara FBX Binary  \0\x1a\0\xe8\x1c\0\0garbage', 'latin1')),
+      },
+    ]);
     expect(await settled(page)).toBe('error');
     expect(await page.isVisible('#error')).toBe(true);
     expect(await page.textContent('#error-message')).toMatch(/^broken\.fbx: the binary FBX 7400 file is damaged/);
@@ -115,7 +133,15 @@ describe('the viewer page', () => {
       void d.dismiss();
     });
     const evil = '<img src=x onerror=alert(1)>';
-    await drop(page, [{ name: 'evil.fbx', data: buildFBX({ materials: [{ name: evil, diffuse: [1, 0, 0] }], nodes: [{ name: evil, mesh: boxMesh(), materials: [evil] }] }) }]);
+    await drop(page, [
+      {
+        name: 'evil.fbx',
+        data: buildFBX({
+          materials: [{ name: evil, diffuse: [1, 0, 0] }],
+          nodes: [{ name: evil, mesh: boxMesh(), materials: [evil] }],
+        }),
+      },
+    ]);
     expect(await settled(page)).toBe('ready');
     const tree = await treeText(page);
     expect(tree).toContain('<img');
@@ -129,7 +155,12 @@ describe('the viewer page', () => {
     const q = 'camera=7.4,5.6,8.8,0,0.4,0,40&mode=normals&size=200x150&grid=0&ui=0';
     const a = await h.open(q, 400, 300);
     const b = await h.open(q, 400, 300);
-    expect(await a.evaluate(() => [document.getElementById('view')!.clientWidth, (document.getElementById('view') as HTMLCanvasElement).width])).toEqual([200, 200]);
+    expect(
+      await a.evaluate(() => [
+        document.getElementById('view')!.clientWidth,
+        (document.getElementById('view') as HTMLCanvasElement).width,
+      ]),
+    ).toEqual([200, 200]);
     expect(await canvasHash(a)).toBe(await canvasHash(b));
     await a.close();
     await b.close();
@@ -159,11 +190,18 @@ function pixelsOf(png: Buffer, rgb?: [number, number, number]): number {
   return n;
 }
 
-const labStatus = (page: Page, status: 'ok' | 'error') => page.waitForSelector(`#lab[data-status="${status}"]`, { timeout: 30_000 });
+const labStatus = (page: Page, status: 'ok' | 'error') =>
+  page.waitForSelector(`#lab[data-status="${status}"]`, { timeout: 30_000 });
 const tabFiles = (page: Page) => page.$$eval('#lab-tabs .tab', (ts) => ts.map((t) => (t as HTMLElement).dataset.file));
-const shownTab = (page: Page) => page.$eval('#lab-tabs .tab[aria-selected="true"]', (t) => (t as HTMLElement).dataset.file);
+const shownTab = (page: Page) =>
+  page.$eval('#lab-tabs .tab[aria-selected="true"]', (t) => (t as HTMLElement).dataset.file);
 const stageNames = (page: Page) =>
-  page.evaluate(() => (window as unknown as { valo: { viewer: { renderer: { stages: { name: string }[] | null } } } }).valo.viewer.renderer.stages?.map((f) => f.name) ?? null);
+  page.evaluate(
+    () =>
+      (
+        window as unknown as { valo: { viewer: { renderer: { stages: { name: string }[] | null } } } }
+      ).valo.viewer.renderer.stages?.map((f) => f.name) ?? null,
+  );
 const editor = (page: Page) => page.locator('#lab-editors .editor:not([hidden]) textarea');
 
 /** Puts the caret at the end of a 1-based line of the shown editor. */
@@ -194,9 +232,9 @@ describe('stage sets and the shader lab', () => {
   test('each Stages entry of the mode menu draws its example set; ?stages= does the same; a mode or its key goes back', async () => {
     const { page, seen } = await openWatched(STAGE_VIEW);
     const phong = await Harness.capture(page);
-    expect(await page.$$eval('#stage-options option:not([hidden])', (os) => os.map((o) => (o as HTMLOptionElement).value))).toEqual(
-      STAGE_EXAMPLES.map((e) => `stages:${e.id}`),
-    );
+    expect(
+      await page.$$eval('#stage-options option:not([hidden])', (os) => os.map((o) => (o as HTMLOptionElement).value)),
+    ).toEqual(STAGE_EXAMPLES.map((e) => `stages:${e.id}`));
     const frames: Record<string, Buffer> = {};
     for (const ex of STAGE_EXAMPLES) {
       await page.selectOption('#mode', `stages:${ex.id}`);
@@ -209,7 +247,11 @@ describe('stage sets and the shader lab', () => {
       expect(pixelsOf(frames[ex.id]!), ex.id).toBeGreaterThan(2000);
     }
     // The lighting mode stays: the sets are lit as the phong frame is.
-    expect(await page.evaluate(() => (window as unknown as { valo: { viewer: { getMode(): string } } }).valo.viewer.getMode())).toBe('phong');
+    expect(
+      await page.evaluate(() =>
+        (window as unknown as { valo: { viewer: { getMode(): string } } }).valo.viewer.getMode(),
+      ),
+    ).toBe('phong');
     expect(differing(phong, frames['explode']!)).toBeGreaterThan(1000);
     expect(differing(phong, frames['quad-patch']!)).toBeGreaterThan(1000);
     expect(differing(phong, frames['points']!)).toBeGreaterThan(1000);
@@ -257,9 +299,13 @@ describe('stage sets and the shader lab', () => {
     await labStatus(page, 'error');
     const bad = mainLine + 1;
     expect(await page.textContent('#lab-error')).toMatch(new RegExp(`^quad-patch\\.tese:${bad}: `));
-    expect(await page.$eval('#lab-error', (e) => [(e as HTMLElement).dataset.file, (e as HTMLElement).dataset.line])).toEqual(['quad-patch.tese', String(bad)]);
+    expect(
+      await page.$eval('#lab-error', (e) => [(e as HTMLElement).dataset.file, (e as HTMLElement).dataset.line]),
+    ).toEqual(['quad-patch.tese', String(bad)]);
     expect(await shownTab(page)).toBe('quad-patch.tese');
-    expect(await page.$$eval('#lab-editors .editor:not([hidden]) .gutter .error-line', (ls) => ls.map((l) => l.textContent))).toEqual([String(bad)]);
+    expect(
+      await page.$$eval('#lab-editors .editor:not([hidden]) .gutter .error-line', (ls) => ls.map((l) => l.textContent)),
+    ).toEqual([String(bad)]);
     expect(await page.isVisible('#lab-editors .editor:not([hidden]) .band')).toBe(true);
     // The previous stages stay in use and on screen.
     expect(await stageNames(page)).toEqual(['world.vert', 'quad-patch.tesc', 'quad-patch.tese', 'quad-patch.frag']);
@@ -281,7 +327,7 @@ describe('stage sets and the shader lab', () => {
     await page.close();
   }, 180_000);
 
-  test('the lab: editing the mode shaders makes a custom set, Reset goes back; Load files… links the user\'s files', async () => {
+  test("the lab: editing the mode shaders makes a custom set, Reset goes back; Load files… links the user's files", async () => {
     const { page, seen } = await openWatched(STAGE_VIEW);
     const phong = await Harness.capture(page);
     await page.click('#lab-fold');
@@ -299,7 +345,11 @@ describe('stage sets and the shader lab', () => {
     expect(await stageNames(page)).toBeNull();
     expect(await editor(page).inputValue()).not.toContain('// mine');
 
-    const vert = { name: 'world.vert', mimeType: 'text/plain', buffer: readFileSync(join(SHADERS, 'stages/world.vert')) };
+    const vert = {
+      name: 'world.vert',
+      mimeType: 'text/plain',
+      buffer: readFileSync(join(SHADERS, 'stages/world.vert')),
+    };
     const frag = (body: string) => ({
       name: 'solid.frag',
       mimeType: 'text/plain',
@@ -311,7 +361,9 @@ describe('stage sets and the shader lab', () => {
     expect(await tabFiles(page)).toEqual(['world.vert', 'solid.frag']);
     expect(await page.textContent('#lab-error')).toMatch(/^solid\.frag:3: /);
     expect(await shownTab(page)).toBe('solid.frag');
-    expect(await page.$$eval('#lab-editors .editor:not([hidden]) .gutter .error-line', (ls) => ls.map((l) => l.textContent))).toEqual(['3']);
+    expect(
+      await page.$$eval('#lab-editors .editor:not([hidden]) .gutter .error-line', (ls) => ls.map((l) => l.textContent)),
+    ).toEqual(['3']);
     expect(await stageNames(page)).toBeNull();
     expect(await page.inputValue('#mode')).toBe('phong');
     expect(differing(phong, await Harness.capture(page))).toBe(0);
@@ -332,7 +384,9 @@ describe('stage sets and the shader lab', () => {
 describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
   test('dropping Samba Dancing shows the character; dropping a fuzz file shows the error panel', async () => {
     const page = await h.open('', 1280, 720);
-    await drop(page, [{ name: 'Samba Dancing.fbx', data: readFileSync(join(CORPUS, 'threejs-via-cx20/Samba Dancing.fbx')) }]);
+    await drop(page, [
+      { name: 'Samba Dancing.fbx', data: readFileSync(join(CORPUS, 'threejs-via-cx20/Samba Dancing.fbx')) },
+    ]);
     expect(await settled(page)).toBe('ready');
     const stats = await page.textContent('#stats');
     expect(Number((/([\d,]+) triangles/.exec(stats ?? '')?.[1] ?? '0').replace(/,/g, ''))).toBeGreaterThan(50_000);
@@ -360,7 +414,8 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
     await page.evaluate(async () => {
       const canvas = document.getElementById('view') as HTMLCanvasElement;
       const ext = (canvas.getContext('webgl2') as WebGL2RenderingContext).getExtension('WEBGL_lose_context')!;
-      const event = (type: string) => new Promise<void>((r) => canvas.addEventListener(type, () => setTimeout(r, 0), { once: true }));
+      const event = (type: string) =>
+        new Promise<void>((r) => canvas.addEventListener(type, () => setTimeout(r, 0), { once: true }));
       const lost = event('webglcontextlost');
       ext.loseContext();
       await lost;

@@ -28,7 +28,8 @@ export async function runJob(job: FuzzJob): Promise<FuzzOutcome> {
     return { verdict: 'ok', detail: '' };
   } catch (e) {
     if (e instanceof ValoError) return { verdict: `error:${e.code}`, detail: oneLine(e.message) };
-    const err = e instanceof Error ? `${e.name}: ${e.message} ${e.stack?.split('\n').slice(1, 3).join(' ') ?? ''}` : String(e);
+    const err =
+      e instanceof Error ? `${e.name}: ${e.message} ${e.stack?.split('\n').slice(1, 3).join(' ') ?? ''}` : String(e);
     return { verdict: 'exception', detail: oneLine(err) };
   }
 }

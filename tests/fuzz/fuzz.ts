@@ -86,7 +86,9 @@ class WorkerLane {
   private worker = this.spawn();
   constructor(private timeoutMs: number) {}
   private spawn(): Worker {
-    return new Worker(new URL('./fuzz-worker.mjs', import.meta.url), { resourceLimits: { maxOldGenerationSizeMb: 2048 } });
+    return new Worker(new URL('./fuzz-worker.mjs', import.meta.url), {
+      resourceLimits: { maxOldGenerationSizeMb: 2048 },
+    });
   }
   async run(job: FuzzJob): Promise<FuzzOutcome> {
     const outcome = await new Promise<FuzzOutcome | 'hang' | Error>((res) => {
@@ -104,7 +106,9 @@ class WorkerLane {
     if (outcome === 'hang' || outcome instanceof Error) {
       await this.worker.terminate();
       this.worker = this.spawn();
-      return outcome === 'hang' ? { verdict: 'hang', detail: `no answer in ${this.timeoutMs} ms` } : { verdict: 'crash', detail: `${outcome.name}: ${outcome.message}` };
+      return outcome === 'hang'
+        ? { verdict: 'hang', detail: `no answer in ${this.timeoutMs} ms` }
+        : { verdict: 'crash', detail: `${outcome.name}: ${outcome.message}` };
     }
     return outcome;
   }
@@ -121,7 +125,9 @@ class NativeLane {
   private n = 0;
   constructor(binary: string, target: 'fbx' | 'valo', timeoutMs: number) {
     mkdirSync(this.dir, { recursive: true });
-    this.child = spawn(binary, ['--target', target, '--timeout-ms', String(timeoutMs)], { stdio: ['pipe', 'pipe', 'pipe'] });
+    this.child = spawn(binary, ['--target', target, '--timeout-ms', String(timeoutMs)], {
+      stdio: ['pipe', 'pipe', 'pipe'],
+    });
     this.child.stderr.resume();
     this.lines = createInterface({ input: this.child.stdout })[Symbol.asyncIterator]();
   }
@@ -143,12 +149,22 @@ class NativeLane {
 export async function fuzz(o: FuzzOptions): Promise<FuzzReport> {
   const started = Date.now();
   const timeoutMs = o.timeoutMs ?? 10_000;
-  const report: FuzzReport = { target: o.target, inputs: 0, counts: Object.fromEntries(CLASSES.map((c) => [c, 0])), codes: {}, failures: [], seconds: 0 };
+  const report: FuzzReport = {
+    target: o.target,
+    inputs: 0,
+    counts: Object.fromEntries(CLASSES.map((c) => [c, 0])),
+    codes: {},
+    failures: [],
+    seconds: 0,
+  };
   if (!o.sources.length) throw new Error(`fuzz ${o.target}: no source files`);
   const native = o.target.startsWith('native-');
   const kind = o.target === 'fbx' || o.target === 'native-fbx' ? 'fbx' : 'valo';
-  if (native && !(o.nativeBuild && existsSync(join(o.nativeBuild, 'valo-fuzz-target')))) throw new Error(`fuzz ${o.target}: no valo-fuzz-target in ${o.nativeBuild}`);
-  const lane = native ? new NativeLane(join(o.nativeBuild!, 'valo-fuzz-target'), kind, timeoutMs) : new WorkerLane(timeoutMs);
+  if (native && !(o.nativeBuild && existsSync(join(o.nativeBuild, 'valo-fuzz-target'))))
+    throw new Error(`fuzz ${o.target}: no valo-fuzz-target in ${o.nativeBuild}`);
+  const lane = native
+    ? new NativeLane(join(o.nativeBuild!, 'valo-fuzz-target'), kind, timeoutMs)
+    : new WorkerLane(timeoutMs);
   const byName = new Map(o.sources.map((s) => [s.name, s.bytes]));
   const recipes = function* (): Generator<Recipe> {
     if (o.only) return yield* o.only;
@@ -162,17 +178,36 @@ export async function fuzz(o: FuzzOptions): Promise<FuzzReport> {
       if (!source) throw new Error(`fuzz: no source named ${recipe.source}`);
       const m = mutantOf(o.target, source, recipe);
       const name = `${recipe.source}#${recipe.seed}:${recipe.index}`;
-      let out = lane instanceof NativeLane ? await lane.run(m.bytes, kind) : await lane.run({ target: kind, name, bytes: m.bytes });
-      if (o.target === 'native-valo' && classOf(out.verdict) !== 'crash' && classOf(out.verdict) !== 'sanitizer' && classOf(out.verdict) !== 'hang') {
+      let out =
+        lane instanceof NativeLane
+          ? await lane.run(m.bytes, kind)
+          : await lane.run({ target: kind, name, bytes: m.bytes });
+      if (
+        o.target === 'native-valo' &&
+        classOf(out.verdict) !== 'crash' &&
+        classOf(out.verdict) !== 'sanitizer' &&
+        classOf(out.verdict) !== 'hang'
+      ) {
         // One contract for both readers: the same code for the same file.
         const ts = tsValoVerdict(m.bytes, name);
-        if (ts.verdict !== out.verdict) out = { verdict: 'disagree', detail: `native ${out.verdict} (${out.detail.slice(0, 120)}); TS ${ts.verdict} (${ts.detail.slice(0, 120)})` };
+        if (ts.verdict !== out.verdict)
+          out = {
+            verdict: 'disagree',
+            detail: `native ${out.verdict} (${out.detail.slice(0, 120)}); TS ${ts.verdict} (${ts.detail.slice(0, 120)})`,
+          };
       }
       report.inputs++;
       const c = classOf(out.verdict);
       report.counts[c]!++;
       if (c === 'typed error') report.codes[out.verdict.slice(6)] = (report.codes[out.verdict.slice(6)] ?? 0) + 1;
-      else if (c !== 'ok') report.failures.push({ target: o.target, recipe, mutation: m.mutation, verdict: out.verdict, detail: out.detail });
+      else if (c !== 'ok')
+        report.failures.push({
+          target: o.target,
+          recipe,
+          mutation: m.mutation,
+          verdict: out.verdict,
+          detail: out.detail,
+        });
       if (report.inputs % 200 === 0) {
         report.seconds = (Date.now() - started) / 1000;
         o.onProgress?.(report);
@@ -204,14 +239,28 @@ function manifest(corpus: string): ManifestRow[] {
   const at = (name: string) => cols.indexOf(name);
   return rows.map((line) => {
     const c = line.split('\t');
-    return { path: c[at('path')]!, bytes: Number(c[at('bytes')]), sha256: c[at('sha256')]!, format: c[at('format')]!, category: c[at('category')]!, gate: c[at('fbxloader_gate')]! };
+    return {
+      path: c[at('path')]!,
+      bytes: Number(c[at('bytes')]),
+      sha256: c[at('sha256')]!,
+      format: c[at('format')]!,
+      category: c[at('category')]!,
+      gate: c[at('fbxloader_gate')]!,
+    };
   });
 }
 
 /** Valid little-endian binary and ASCII corpus files under `maxBytes`, a fixed spread of them by hash. */
 export function corpusFBX(corpus: string, limit: number, maxBytes = 200_000): FuzzSource[] {
   return manifest(corpus)
-    .filter((r) => r.category === 'valid' && r.gate === 'accept' && (r.format === 'binary' || r.format === 'ascii') && r.bytes < maxBytes && existsSync(join(corpus, r.path)))
+    .filter(
+      (r) =>
+        r.category === 'valid' &&
+        r.gate === 'accept' &&
+        (r.format === 'binary' || r.format === 'ascii') &&
+        r.bytes < maxBytes &&
+        existsSync(join(corpus, r.path)),
+    )
     .sort((a, b) => a.sha256.localeCompare(b.sha256))
     .slice(0, limit)
     .map((r) => ({ name: `corpus/${r.path}`, bytes: new Uint8Array(readFileSync(join(corpus, r.path))) }));
@@ -229,7 +278,12 @@ export async function ownSources(): Promise<{ fbx: FuzzSource[]; valo: FuzzSourc
       { name: 'valo-default.fbx', bytes: binary },
       { name: 'valo-default-ascii.fbx', bytes: new TextEncoder().encode(writeFBXAscii(doc.nodes, doc.version)) },
     ],
-    valo: [{ name: 'valo-default.valo', bytes: new Uint8Array(readFileSync(join(ROOT, 'public/default/valo-default.valo'))) }],
+    valo: [
+      {
+        name: 'valo-default.valo',
+        bytes: new Uint8Array(readFileSync(join(ROOT, 'public/default/valo-default.valo'))),
+      },
+    ],
   };
 }
 
@@ -244,8 +298,15 @@ export async function corpusValo(corpus: string, limit: number): Promise<FuzzSou
     if (out.length >= limit) break;
     try {
       const abs = join(corpus, f.name.slice('corpus/'.length));
-      const r = await loadInProcess([{ name: f.name, data: f.bytes }], { imageDecoder: decodeImageNode, resolveFile: diskResolver(abs), timeoutMs: 20_000 });
-      out.push({ name: f.name.replace(/\.fbx$/i, '.valo'), bytes: new Uint8Array(writeValo(r.scene, { source: f.name })) });
+      const r = await loadInProcess([{ name: f.name, data: f.bytes }], {
+        imageDecoder: decodeImageNode,
+        resolveFile: diskResolver(abs),
+        timeoutMs: 20_000,
+      });
+      out.push({
+        name: f.name.replace(/\.fbx$/i, '.valo'),
+        bytes: new Uint8Array(writeValo(r.scene, { source: f.name })),
+      });
     } catch {
       // A file the bridge refuses is no source for .valo mutants.
     }

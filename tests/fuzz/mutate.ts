@@ -37,7 +37,28 @@ const pick = <T>(rand: Rand, xs: readonly T[]): T => xs[Math.floor(rand() * xs.l
 const int = (rand: Rand, n: number) => Math.floor(rand() * n);
 
 /** Values that break readers: zero, negatives, just past 16 and 32 bits, fractions, huge. */
-const HOSTILE_NUMBERS = [0, -1, 1, 2.5, 3, 15, 16, 255, 256, 16385, 65535, 65536, 2 ** 31 - 1, 2 ** 31, 2 ** 32, 2 ** 32 + 16, 2 ** 53, 1e308, -1e308, 1e-300] as const;
+const HOSTILE_NUMBERS = [
+  0,
+  -1,
+  1,
+  2.5,
+  3,
+  15,
+  16,
+  255,
+  256,
+  16385,
+  65535,
+  65536,
+  2 ** 31 - 1,
+  2 ** 31,
+  2 ** 32,
+  2 ** 32 + 16,
+  2 ** 53,
+  1e308,
+  -1e308,
+  1e-300,
+] as const;
 const HOSTILE_U32 = [0, 1, 2, 15, 16, 31, 32, 33, 0x7fffffff, 0x80000000, 0xfffffff0, 0xffffffff] as const;
 
 function flipBytes(rand: Rand, bytes: Uint8Array, from: number, to: number, count: number): string {
@@ -70,7 +91,11 @@ function valoParts(bytes: Uint8Array): ValoParts {
   const jl = dv.getUint32(20, true);
   const bo = dv.getUint32(24, true);
   const bl = dv.getUint32(28, true);
-  return { header: bytes.slice(0, 32), json: JSON.parse(new TextDecoder().decode(bytes.subarray(jo, jo + jl))), bin: bytes.slice(bo, bo + bl) };
+  return {
+    header: bytes.slice(0, 32),
+    json: JSON.parse(new TextDecoder().decode(bytes.subarray(jo, jo + jl))),
+    bin: bytes.slice(bo, bo + bl),
+  };
 }
 
 function valoBytes(p: ValoParts, jsonText = JSON.stringify(p.json)): Uint8Array {
@@ -90,7 +115,11 @@ function valoBytes(p: ValoParts, jsonText = JSON.stringify(p.json)): Uint8Array 
 }
 
 type Path = (string | number)[];
-function paths(x: unknown, prefix: Path = [], out: { path: Path; value: unknown }[] = []): { path: Path; value: unknown }[] {
+function paths(
+  x: unknown,
+  prefix: Path = [],
+  out: { path: Path; value: unknown }[] = [],
+): { path: Path; value: unknown }[] {
   out.push({ path: prefix, value: x });
   if (Array.isArray(x)) x.forEach((v, i) => paths(v, [...prefix, i], out));
   else if (x && typeof x === 'object') for (const [k, v] of Object.entries(x)) paths(v, [...prefix, k], out);
@@ -102,7 +131,23 @@ function parentOf(root: unknown, path: Path): Record<string | number, unknown> {
   return x;
 }
 
-const VALO_MUTATIONS = ['json-number', 'json-number', 'json-number', 'json-drop', 'json-drop', 'json-type', 'json-list', 'header', 'bin-bytes', 'raw-bytes', 'truncate', 'alias', 'deep', 'json-text', 'json-nest'] as const;
+const VALO_MUTATIONS = [
+  'json-number',
+  'json-number',
+  'json-number',
+  'json-drop',
+  'json-drop',
+  'json-type',
+  'json-list',
+  'header',
+  'bin-bytes',
+  'raw-bytes',
+  'truncate',
+  'alias',
+  'deep',
+  'json-text',
+  'json-nest',
+] as const;
 
 /** A mutant of a .valo file: its JSON, header or binary chunk changed in one way. */
 export function mutateValo(source: Uint8Array, r: Recipe): Mutant {
@@ -159,7 +204,10 @@ export function mutateValo(source: Uint8Array, r: Recipe): Mutant {
     case 'raw-bytes': {
       const out = source.slice();
       const n = 1 + int(rand, 4);
-      return { bytes: out, mutation: `raw-bytes ${flipBytes(rand, out, 0, Math.min(out.byteLength, 32 + new DataView(out.buffer).getUint32(20, true)), n)}` };
+      return {
+        bytes: out,
+        mutation: `raw-bytes ${flipBytes(rand, out, 0, Math.min(out.byteLength, 32 + new DataView(out.buffer).getUint32(20, true)), n)}`,
+      };
     }
     case 'truncate':
       return truncate(rand, source);
@@ -173,7 +221,12 @@ export function mutateValo(source: Uint8Array, r: Recipe): Mutant {
       const how = pick(rand, ['same-vertices', 'swap-views', 'many-copies'] as const);
       if (how === 'same-vertices') a.vertices = structuredClone(b.vertices);
       else if (how === 'swap-views') [a.vertices, a.indices] = [a.indices, a.vertices];
-      else for (let k = 0; k < 200; k++) meshes.push({ ...structuredClone(a), bounds: { min: [k, 0, 0], max: [k + 1, 1, 1] } } as (typeof meshes)[number]);
+      else
+        for (let k = 0; k < 200; k++)
+          meshes.push({
+            ...structuredClone(a),
+            bounds: { min: [k, 0, 0], max: [k + 1, 1, 1] },
+          } as (typeof meshes)[number]);
       return { bytes: valoBytes(p), mutation: `alias ${how}` };
     }
     case 'deep': {
@@ -181,7 +234,13 @@ export function mutateValo(source: Uint8Array, r: Recipe): Mutant {
       const nodes = doc.nodes ?? [];
       const count = pick(rand, [1000, 1030, 5000]);
       const start = nodes.length;
-      for (let k = 0; k < count; k++) nodes.push({ name: `n${k}`, parent: start + k - 1 < 0 ? 0 : start + k - 1, matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], visible: true });
+      for (let k = 0; k < count; k++)
+        nodes.push({
+          name: `n${k}`,
+          parent: start + k - 1 < 0 ? 0 : start + k - 1,
+          matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+          visible: true,
+        });
       return { bytes: valoBytes(p), mutation: `deep chain of ${count} nodes` };
     }
     case 'json-nest': {
@@ -191,7 +250,8 @@ export function mutateValo(source: Uint8Array, r: Recipe): Mutant {
       const deep = open.repeat(depth) + (open === '[' ? '' : '0') + close.repeat(depth);
       const text = JSON.stringify(p.json);
       const at = rand() < 0.5 ? '"extra":' : '"name":';
-      const mutated = at === '"extra":' ? `{"extra":${deep},${text.slice(1)}` : text.replace('"name":', `"name":${deep},"was":`);
+      const mutated =
+        at === '"extra":' ? `{"extra":${deep},${text.slice(1)}` : text.replace('"name":', `"name":${deep},"was":`);
       return { bytes: valoBytes(p, mutated), mutation: `json-nest ${depth} ${open} at ${at}` };
     }
     case 'json-text': {
@@ -199,7 +259,10 @@ export function mutateValo(source: Uint8Array, r: Recipe): Mutant {
       const text = JSON.stringify(p.json);
       const at = int(rand, text.length);
       const insert = pick(rand, ['\\ud800', '1e400', '\u0000', ',', '}', '"', '\ufeff', '-0', '[]'] as const);
-      const mutated = insert === '\\ud800' ? text.replace(/"name":"/, '"name":"\\ud800') : text.slice(0, at) + insert + text.slice(at);
+      const mutated =
+        insert === '\\ud800'
+          ? text.replace(/"name":"/, '"name":"\\ud800')
+          : text.slice(0, at) + insert + text.slice(at);
       return { bytes: valoBytes(p, mutated), mutation: `json-text insert ${JSON.stringify(insert)} at ${at}` };
     }
   }
@@ -248,7 +311,20 @@ function fbxRecords(b: Uint8Array): RecordInfo[] {
   return out;
 }
 
-const FBX_BINARY_MUTATIONS = ['record-length', 'record-length', 'prop-type', 'array-length', 'array-encoding', 'array-compressed', 'zlib', 'zlib', 'name-length', 'string-length', 'raw-bytes', 'truncate'] as const;
+const FBX_BINARY_MUTATIONS = [
+  'record-length',
+  'record-length',
+  'prop-type',
+  'array-length',
+  'array-encoding',
+  'array-compressed',
+  'zlib',
+  'zlib',
+  'name-length',
+  'string-length',
+  'raw-bytes',
+  'truncate',
+] as const;
 
 function setU32(b: Uint8Array, at: number, v: number): void {
   new DataView(b.buffer, b.byteOffset).setUint32(at, v >>> 0, true);
@@ -277,7 +353,10 @@ export function mutateFBXBinary(source: Uint8Array, r: Recipe): Mutant {
       const v = hostile(old);
       setU32(out, at, v);
       if (rec.wide) setU32(out, at + 4, rand() < 0.1 ? 0xffffffff : 0);
-      return { bytes: out, mutation: `record-length @${rec.at} field ${['end', 'props', 'propLen'][field]} ${old} -> ${v >>> 0}` };
+      return {
+        bytes: out,
+        mutation: `record-length @${rec.at} field ${['end', 'props', 'propLen'][field]} ${old} -> ${v >>> 0}`,
+      };
     }
     case 'prop-type': {
       if (!props.length) return truncate(rand, out);
@@ -357,7 +436,19 @@ export function mutateFBXAscii(source: Uint8Array, r: Recipe): Mutant {
     }
     case 'number': {
       const t = choose(numbers);
-      const v = pick(rand, ['-1', '0', '1e308', '-1e308', '4294967296', '2147483648', '1e999', 'nan', '-', '.', '99999999999999999999']);
+      const v = pick(rand, [
+        '-1',
+        '0',
+        '1e308',
+        '-1e308',
+        '4294967296',
+        '2147483648',
+        '1e999',
+        'nan',
+        '-',
+        '.',
+        '99999999999999999999',
+      ]);
       mutated = splice(t, v);
       what = `number ${t[0]} -> ${v} at ${t.index}`;
       break;

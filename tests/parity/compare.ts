@@ -46,7 +46,8 @@ export function edgeMask(ids: Image): Uint8Array {
       let edge = false;
       for (let dy = -1; dy <= 1 && !edge; dy++)
         for (let dx = -1; dx <= 1 && !edge; dx++) {
-          const nx = x + dx, ny = y + dy;
+          const nx = x + dx,
+            ny = y + dy;
           if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
           if (id(nx, ny) !== here) edge = true;
         }
@@ -57,7 +58,9 @@ export function edgeMask(ids: Image): Uint8Array {
 
 export function compareImages(reference: Image, candidate: Image, ids?: Image | Uint8Array): Parity {
   if (reference.width !== candidate.width || reference.height !== candidate.height) {
-    throw new Error(`the images differ in size: ${reference.width}x${reference.height} and ${candidate.width}x${candidate.height}`);
+    throw new Error(
+      `the images differ in size: ${reference.width}x${reference.height} and ${candidate.width}x${candidate.height}`,
+    );
   }
   const mask = ids instanceof Uint8Array ? ids : ids ? edgeMask(ids) : null;
   const n = reference.width * reference.height;
@@ -93,10 +96,15 @@ export function contrastEdgeMask(a: Image, b: Image, contrast: number): Uint8Arr
         const i = (y * w + x) * 4;
         for (let dy = -1; dy <= 1 && !mask[y * w + x]; dy++)
           for (let dx = -1; dx <= 1; dx++) {
-            const nx = x + dx, ny = y + dy;
+            const nx = x + dx,
+              ny = y + dy;
             if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
             const j = (ny * w + nx) * 4;
-            if (Math.abs(d[i]! - d[j]!) > contrast || Math.abs(d[i + 1]! - d[j + 1]!) > contrast || Math.abs(d[i + 2]! - d[j + 2]!) > contrast) {
+            if (
+              Math.abs(d[i]! - d[j]!) > contrast ||
+              Math.abs(d[i + 1]! - d[j + 1]!) > contrast ||
+              Math.abs(d[i + 2]! - d[j + 2]!) > contrast
+            ) {
               mask[y * w + x] = 1;
               break;
             }
@@ -109,7 +117,10 @@ export function contrastEdgeMask(a: Image, b: Image, contrast: number): Uint8Arr
 /** A fixed camera for a .valo scene: its bounding sphere in view from one direction, as the viewer frames it. */
 export function fixedCamera(valo: string, width: number, height: number, fov: number): string {
   const { scene } = readValo(readFileSync(valo), basename(valo));
-  const camera = new Camera({ fov, aspect: width / height }).fitToBounds(scene.bounds(), { padding: 1.05, direction: [0.6, 0.45, 1] });
+  const camera = new Camera({ fov, aspect: width / height }).fitToBounds(scene.bounds(), {
+    padding: 1.05,
+    direction: [0.6, 0.45, 1],
+  });
   return [...camera.position, ...camera.target, fov].map((x) => Number(x.toPrecision(7))).join(',');
 }
 

@@ -19,7 +19,6 @@ const HEIGHT = 240;
 const FOV = 40;
 const MODES = ['phong', 'gouraud'] as const;
 
-
 /** Textures, many materials, vertex colours, mirroring, transparency, Z-up, big meshes. */
 export const PARITY_CORPUS = [
   'threejs-via-cx20/Head_69.fbx',
@@ -54,7 +53,10 @@ beforeAll(async () => {
   buildNative();
   const wasm = run('bash', ['scripts/build-wasm.sh']);
   if (wasm.status !== 0) throw new Error(`npm run build:wasm failed:\n${wasm.stderr}${wasm.stdout}`);
-  const sources = [join(ROOT, 'public/default/valo-default.fbx'), ...(existsSync(CORPUS) ? PARITY_CORPUS.map((f) => join(CORPUS, f)) : [])];
+  const sources = [
+    join(ROOT, 'public/default/valo-default.fbx'),
+    ...(existsSync(CORPUS) ? PARITY_CORPUS.map((f) => join(CORPUS, f)) : []),
+  ];
   for (const src of sources) {
     const name = src.startsWith(CORPUS) ? src.slice(CORPUS.length + 1) : 'default scene';
     const valo = join(work, `${cases.length}.valo`);
@@ -87,7 +89,11 @@ async function renderInPage(c: SceneCase, mode: string, core: 'ts' | 'wasm', ext
   const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}${extra}`;
   const page = await h.open(q, WIDTH, HEIGHT);
   try {
-    const state = await page.evaluate(() => [document.body.dataset.state, document.body.dataset.core, document.getElementById('error-message')?.textContent]);
+    const state = await page.evaluate(() => [
+      document.body.dataset.state,
+      document.body.dataset.core,
+      document.getElementById('error-message')?.textContent,
+    ]);
     expect(state.slice(0, 2), `${c.name} (${core}): ${state[2]}`).toEqual(['ready', core]);
     return await Harness.capture(page);
   } finally {
@@ -111,9 +117,29 @@ describe('parity of the C++ twin with the TS core', () => {
         references.set(`${i}/${mode}`, reference);
         const out = join(work, `${i}-${mode}-native.png`);
         const ids = join(work, `${i}-${mode}-ids.png`);
-        const r = run(NATIVE_RENDER, [c.valo, '-o', out, '--size', `${WIDTH}x${HEIGHT}`, '--camera', c.camera, '--mode', mode, '--triangle-ids', ids], 120_000);
+        const r = run(
+          NATIVE_RENDER,
+          [
+            c.valo,
+            '-o',
+            out,
+            '--size',
+            `${WIDTH}x${HEIGHT}`,
+            '--camera',
+            c.camera,
+            '--mode',
+            mode,
+            '--triangle-ids',
+            ids,
+          ],
+          120_000,
+        );
         expect(r.status, `${c.name}: valo-native-render failed: ${r.stderr}`).toBe(0);
-        const p = compareImages(PNG.sync.read(reference), PNG.sync.read(readFileSync(out)), PNG.sync.read(readFileSync(ids)));
+        const p = compareImages(
+          PNG.sync.read(reference),
+          PNG.sync.read(readFileSync(out)),
+          PNG.sync.read(readFileSync(ids)),
+        );
         rows.push({ scene: c.name, mode, core: 'native', p });
         const ok = p.within1 / p.pixels >= NATIVE_WITHIN1 && p.offEdge === 0;
         if (!ok) {
@@ -122,9 +148,12 @@ describe('parity of the C++ twin with the TS core', () => {
           writeFileSync(`${base}.reference.png`, reference);
           writeFileSync(`${base}.native.png`, readFileSync(out));
         }
-        if (p.within1 / p.pixels < NATIVE_WITHIN1) problems.push(`${c.name}: ${((p.within1 / p.pixels) * 100).toFixed(3)}% of pixels within 1`);
+        if (p.within1 / p.pixels < NATIVE_WITHIN1)
+          problems.push(`${c.name}: ${((p.within1 / p.pixels) * 100).toFixed(3)}% of pixels within 1`);
         if (p.offEdge) {
-          problems.push(`${c.name}: ${p.offEdge} pixel(s) away from triangle edges are off by up to ${p.offEdgeMax}, first at ${JSON.stringify(p.offEdgeAt)}`);
+          problems.push(
+            `${c.name}: ${p.offEdge} pixel(s) away from triangle edges are off by up to ${p.offEdgeMax}, first at ${JSON.stringify(p.offEdgeAt)}`,
+          );
         }
       }
       expect(problems, `images in ${failures}`).toEqual([]);
@@ -140,7 +169,9 @@ describe('parity of the C++ twin with the TS core', () => {
         const p = compareImages(PNG.sync.read(reference), PNG.sync.read(wasm));
         rows.push({ scene: c.name, mode, core: 'wasm', p });
         if (p.identical / p.pixels < WASM_IDENTICAL || p.maxDiff > 1) {
-          problems.push(`${c.name}: ${((p.identical / p.pixels) * 100).toFixed(3)}% identical, largest difference ${p.maxDiff}`);
+          problems.push(
+            `${c.name}: ${((p.identical / p.pixels) * 100).toFixed(3)}% identical, largest difference ${p.maxDiff}`,
+          );
           mkdirSync(failures, { recursive: true });
           const base = join(failures, `${c.name.replace(/[^\w.-]+/g, '_')}-${mode}`);
           writeFileSync(`${base}.reference.png`, reference);
@@ -161,13 +192,37 @@ describe('parity of the C++ twin with the TS core', () => {
     expect(change.identical / change.pixels).toBeGreaterThan(0.9);
     const out = join(work, 'compressed-native.png');
     const ids = join(work, 'compressed-ids.png');
-    const r = run(NATIVE_RENDER, [c.valo, '-o', out, '--size', `${WIDTH}x${HEIGHT}`, '--camera', c.camera, '--mode', 'phong', '--compress-textures', '--triangle-ids', ids], 120_000);
+    const r = run(
+      NATIVE_RENDER,
+      [
+        c.valo,
+        '-o',
+        out,
+        '--size',
+        `${WIDTH}x${HEIGHT}`,
+        '--camera',
+        c.camera,
+        '--mode',
+        'phong',
+        '--compress-textures',
+        '--triangle-ids',
+        ids,
+      ],
+      120_000,
+    );
     expect(r.status, r.stderr).toBe(0);
-    const native = compareImages(PNG.sync.read(reference), PNG.sync.read(readFileSync(out)), PNG.sync.read(readFileSync(ids)));
+    const native = compareImages(
+      PNG.sync.read(reference),
+      PNG.sync.read(readFileSync(out)),
+      PNG.sync.read(readFileSync(ids)),
+    );
     rows.push({ scene: 'default scene, compressTextures', mode: 'phong', core: 'native', p: native });
     expect(native.within1 / native.pixels).toBeGreaterThanOrEqual(NATIVE_WITHIN1);
     expect(native.offEdge).toBe(0);
-    const wasm = compareImages(PNG.sync.read(reference), PNG.sync.read(await renderInPage(c, 'phong', 'wasm', '&compressTextures=1')));
+    const wasm = compareImages(
+      PNG.sync.read(reference),
+      PNG.sync.read(await renderInPage(c, 'phong', 'wasm', '&compressTextures=1')),
+    );
     rows.push({ scene: 'default scene, compressTextures', mode: 'phong', core: 'wasm', p: wasm });
     expect(wasm.identical / wasm.pixels).toBeGreaterThanOrEqual(WASM_IDENTICAL);
     expect(wasm.maxDiff).toBeLessThanOrEqual(1);
@@ -198,17 +253,24 @@ describe('parity of the C++ twin with the TS core', () => {
     expect(compareImages(ts, before).identical / p.pixels).toBeLessThan(0.9);
   }, 120_000);
 
-  test.skipIf(!existsSync(CORPUS))('the wasm core draws an FBX the page loaded itself, its browser-decoded texture read back into the .valo bytes', async () => {
-    const shot = async (core: 'ts' | 'wasm') => {
-      const q = `model=${encodeURIComponent('/__corpus/assimp/models-nonbsd/FBX/2013_BINARY/duck.fbx')}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
-      const page = await h.open(q, WIDTH, HEIGHT);
-      expect(await page.evaluate(() => [document.body.dataset.state, document.body.dataset.core])).toEqual(['ready', core]);
-      const png = PNG.sync.read(await Harness.capture(page));
-      await page.close();
-      return png;
-    };
-    const p = compareImages(await shot('ts'), await shot('wasm'));
-    expect(p.identical / p.pixels).toBeGreaterThanOrEqual(WASM_IDENTICAL);
-    expect(p.maxDiff).toBeLessThanOrEqual(1);
-  }, 120_000);
+  test.skipIf(!existsSync(CORPUS))(
+    'the wasm core draws an FBX the page loaded itself, its browser-decoded texture read back into the .valo bytes',
+    async () => {
+      const shot = async (core: 'ts' | 'wasm') => {
+        const q = `model=${encodeURIComponent('/__corpus/assimp/models-nonbsd/FBX/2013_BINARY/duck.fbx')}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
+        const page = await h.open(q, WIDTH, HEIGHT);
+        expect(await page.evaluate(() => [document.body.dataset.state, document.body.dataset.core])).toEqual([
+          'ready',
+          core,
+        ]);
+        const png = PNG.sync.read(await Harness.capture(page));
+        await page.close();
+        return png;
+      };
+      const p = compareImages(await shot('ts'), await shot('wasm'));
+      expect(p.identical / p.pixels).toBeGreaterThanOrEqual(WASM_IDENTICAL);
+      expect(p.maxDiff).toBeLessThanOrEqual(1);
+    },
+    120_000,
+  );
 });

@@ -3,27 +3,50 @@ import { animationPose, evaluateCurve, withAnimatedChannels } from '../../src/fb
 import type { FBXDocument, FBXNode } from '../../src/fbx/fbx-tree';
 
 const TICKS = 46186158000;
-const n = (name: string, props: FBXNode['props'] = [], children: FBXNode[] = []): FBXNode => ({ name, props, children });
+const n = (name: string, props: FBXNode['props'] = [], children: FBXNode[] = []): FBXNode => ({
+  name,
+  props,
+  children,
+});
 const prop = (name: string, ...values: (number | string)[]) => n('P', [name, 'Number', '', 'A', ...values]);
 
 /** Keys at the given seconds; flags 4 is linear, 2 constant. */
 function curve(id: number, keys: [number, number][], flags = 4): FBXNode {
-  return n('AnimationCurve', [id, 'AnimCurve::', ''], [
-    n('KeyTime', [BigInt64Array.from(keys.map(([t]) => BigInt(Math.round(t * TICKS))))]),
-    n('KeyValueFloat', [Float32Array.from(keys.map(([, v]) => v))]),
-    n('KeyAttrFlags', [Int32Array.from([flags])]),
-    n('KeyAttrRefCount', [Int32Array.from([keys.length])]),
-  ]);
+  return n(
+    'AnimationCurve',
+    [id, 'AnimCurve::', ''],
+    [
+      n('KeyTime', [BigInt64Array.from(keys.map(([t]) => BigInt(Math.round(t * TICKS))))]),
+      n('KeyValueFloat', [Float32Array.from(keys.map(([, v]) => v))]),
+      n('KeyAttrFlags', [Int32Array.from([flags])]),
+      n('KeyAttrRefCount', [Int32Array.from([keys.length])]),
+    ],
+  );
 }
 
 describe('animation poses', () => {
   test('a curve holds its ends, steps or interpolates between keys, and is exact at each key', () => {
-    const linear = curve(1, [[0, 2], [1, 4]]);
+    const linear = curve(1, [
+      [0, 2],
+      [1, 4],
+    ]);
     expect(evaluateCurve(linear, -TICKS)).toBe(2);
     expect(evaluateCurve(linear, TICKS / 4)).toBeCloseTo(2.5, 6);
     expect(evaluateCurve(linear, TICKS)).toBe(4);
     expect(evaluateCurve(linear, 5 * TICKS)).toBe(4);
-    expect(evaluateCurve(curve(2, [[0, 2], [1, 4]], 2), TICKS / 2)).toBe(2);
+    expect(
+      evaluateCurve(
+        curve(
+          2,
+          [
+            [0, 2],
+            [1, 4],
+          ],
+          2,
+        ),
+        TICKS / 2,
+      ),
+    ).toBe(2);
   });
 
   test('the named stack (or one whose name contains it, as Blender writes Armature|Action) poses its models', () => {
@@ -32,26 +55,56 @@ describe('animation poses', () => {
       format: 'binary',
       version: 7400,
       nodes: [
-        n('Objects', [], [
-          n('AnimationStack', [10, 'Armature|Idle\u0000\u0001AnimStack', ''], [n('Properties70', [], [prop('LocalStart', 0)])]),
-          n('AnimationStack', [20, 'Armature|Walk\u0000\u0001AnimStack', ''], [n('Properties70', [], [prop('LocalStart', 0)])]),
-          n('AnimationLayer', [11, 'Layer', '']),
-          n('AnimationLayer', [21, 'Layer', '']),
-          n('AnimationCurveNode', [12, 'T', ''], [n('Properties70', [], [prop('d|X', 0), prop('d|Y', 7), prop('d|Z', 0)])]),
-          n('AnimationCurveNode', [22, 'T', ''], [n('Properties70', [], [prop('d|X', 0), prop('d|Y', 0), prop('d|Z', 0)])]),
-          curve(13, [[0, 1], [2, 3]]),
-          curve(23, [[0, -5], [2, -5]]),
-        ]),
-        n('Connections', [], [
-          n('C', ['OO', 11, 10]),
-          n('C', ['OO', 21, 20]),
-          n('C', ['OO', 12, 11]),
-          n('C', ['OO', 22, 21]),
-          n('C', ['OP', 12, model, 'Lcl Translation']),
-          n('C', ['OP', 22, model, 'Lcl Translation']),
-          n('C', ['OP', 13, 12, 'd|X']),
-          n('C', ['OP', 23, 22, 'd|X']),
-        ]),
+        n(
+          'Objects',
+          [],
+          [
+            n(
+              'AnimationStack',
+              [10, 'Armature|Idle\u0000\u0001AnimStack', ''],
+              [n('Properties70', [], [prop('LocalStart', 0)])],
+            ),
+            n(
+              'AnimationStack',
+              [20, 'Armature|Walk\u0000\u0001AnimStack', ''],
+              [n('Properties70', [], [prop('LocalStart', 0)])],
+            ),
+            n('AnimationLayer', [11, 'Layer', '']),
+            n('AnimationLayer', [21, 'Layer', '']),
+            n(
+              'AnimationCurveNode',
+              [12, 'T', ''],
+              [n('Properties70', [], [prop('d|X', 0), prop('d|Y', 7), prop('d|Z', 0)])],
+            ),
+            n(
+              'AnimationCurveNode',
+              [22, 'T', ''],
+              [n('Properties70', [], [prop('d|X', 0), prop('d|Y', 0), prop('d|Z', 0)])],
+            ),
+            curve(13, [
+              [0, 1],
+              [2, 3],
+            ]),
+            curve(23, [
+              [0, -5],
+              [2, -5],
+            ]),
+          ],
+        ),
+        n(
+          'Connections',
+          [],
+          [
+            n('C', ['OO', 11, 10]),
+            n('C', ['OO', 21, 20]),
+            n('C', ['OO', 12, 11]),
+            n('C', ['OO', 22, 21]),
+            n('C', ['OP', 12, model, 'Lcl Translation']),
+            n('C', ['OP', 22, model, 'Lcl Translation']),
+            n('C', ['OP', 13, 12, 'd|X']),
+            n('C', ['OP', 23, 22, 'd|X']),
+          ],
+        ),
       ],
     } as unknown as FBXDocument;
     const idle = animationPose(doc, { time: 1 })!;
@@ -64,7 +117,10 @@ describe('animation poses', () => {
   });
 
   test('animated channels replace the stored ones; the rest stay', () => {
-    const t = withAnimatedChannels({ translation: [1, 2, 3], rotation: [0, 90, 0] }, { translation: [5, undefined, 6] });
+    const t = withAnimatedChannels(
+      { translation: [1, 2, 3], rotation: [0, 90, 0] },
+      { translation: [5, undefined, 6] },
+    );
     expect(t).toEqual({ translation: [5, 2, 6], rotation: [0, 90, 0] });
   });
 });

@@ -14,7 +14,9 @@ import { crateTGA } from '../../scripts/default-scene.ts';
 
 /** Peak signal-to-noise ratio over RGB (and alpha where asked), with the largest channel error. */
 function error(a: RawImage, b: RawImage, alpha = false): { psnr: number; max: number } {
-  let sum = 0, n = 0, max = 0;
+  let sum = 0,
+    n = 0,
+    max = 0;
   for (let i = 0; i < a.data.length; i++) {
     if (!alpha && (i & 3) === 3) continue;
     const d = a.data[i]! - b.data[i]!;
@@ -28,10 +30,15 @@ function error(a: RawImage, b: RawImage, alpha = false): { psnr: number; max: nu
 
 /** 37×21 RGBA from integer arithmetic alone, made alike in native/tests/bc_test.cpp. */
 function twinPattern(): RawImage {
-  const w = 37, h = 21;
+  const w = 37,
+    h = 21;
   const data = new Uint8Array(w * h * 4);
   for (let y = 0; y < h; y++)
-    for (let x = 0; x < w; x++) data.set([(x * 7 + y * 3) % 256, (x * x + y * 11) % 256, (x * y * 5) % 256, (255 - x * 6 + y) % 256], (y * w + x) * 4);
+    for (let x = 0; x < w; x++)
+      data.set(
+        [(x * 7 + y * 3) % 256, (x * x + y * 11) % 256, (x * y * 5) % 256, (255 - x * 6 + y) % 256],
+        (y * w + x) * 4,
+      );
   return { width: w, height: h, data };
 }
 const CRATE_DIGESTS = 'fed6b3ce 9ef709d2 fd0cbc57 457909fa 1d171b70 c81ba2d7 55d05c79';
@@ -41,7 +48,8 @@ const CRATE_ETC_DIGESTS = 'ae30d21f ff18cdfc 49a6528 247c6453 be234e6c 992b5ad2 
 const PATTERN_ETC_DIGEST = '514e253';
 const CRATE_ETC_DECODED = 'c64dafcb';
 
-const roundTrip = (img: RawImage, format = blockFormatFor(img)) => decodeBlocks(encodeBlocks(img, format), img.width, img.height, format);
+const roundTrip = (img: RawImage, format = blockFormatFor(img)) =>
+  decodeBlocks(encodeBlocks(img, format), img.width, img.height, format);
 
 describe('BC1 and BC3 encoding', () => {
   test('sizes: 8 or 16 bytes a 4×4 block, partial blocks whole', () => {
@@ -63,15 +71,25 @@ describe('BC1 and BC3 encoding', () => {
   });
 
   test('two-colour blocks are exact where the colours are 565 colours', () => {
-    const a = rgb565(0xf800 | (20 << 5) | 3), b = rgb565((3 << 11) | (50 << 5) | 28);
+    const a = rgb565(0xf800 | (20 << 5) | 3),
+      b = rgb565((3 << 11) | (50 << 5) | 28);
     const data = new Uint8Array(64);
     for (let i = 0; i < 16; i++) data.set([...(i % 3 === 0 ? a : b), 255], i * 4);
     const img = { width: 4, height: 4, data };
     expect(error(img, roundTrip(img)).max).toBe(0);
   });
 
-  test('blocks whose colours the bounding box\'s diagonal does not separate: a red and green checker', () => {
-    for (const [a, b] of [[[255, 0, 0], [0, 255, 0]], [[200, 100, 0], [100, 200, 0]]] as const) {
+  test("blocks whose colours the bounding box's diagonal does not separate: a red and green checker", () => {
+    for (const [a, b] of [
+      [
+        [255, 0, 0],
+        [0, 255, 0],
+      ],
+      [
+        [200, 100, 0],
+        [100, 200, 0],
+      ],
+    ] as const) {
       const data = new Uint8Array(64);
       for (let i = 0; i < 16; i++) data.set([...((i + (i >> 2)) % 2 ? a : b), 255], i * 4);
       const img = { width: 4, height: 4, data };
@@ -81,7 +99,8 @@ describe('BC1 and BC3 encoding', () => {
   });
 
   test('gradients, edge blocks and alpha', () => {
-    const w = 13, h = 7;
+    const w = 13,
+      h = 7;
     const data = new Uint8Array(w * h * 4);
     // Colours on a line through RGB, as BC1 stores each block; alpha runs another way.
     for (let y = 0; y < h; y++)
@@ -98,7 +117,8 @@ describe('BC1 and BC3 encoding', () => {
     // Opaque images take BC1; alpha that varies takes BC3, whose alpha is within half a step of 1/7.
     expect(blockFormatFor({ width: 1, height: 1, data: Uint8Array.of(1, 2, 3, 255) })).toBe('bc1');
     const back = roundTrip(img);
-    for (let i = 3; i < data.length; i += 4) expect(Math.abs(back.data[i]! - data[i]!)).toBeLessThanOrEqual(Math.ceil(255 / 14));
+    for (let i = 3; i < data.length; i += 4)
+      expect(Math.abs(back.data[i]! - data[i]!)).toBeLessThanOrEqual(Math.ceil(255 / 14));
   });
 
   test('encoding a slice at a time gives the same blocks, with turns between the slices', async () => {
@@ -111,7 +131,7 @@ describe('BC1 and BC3 encoding', () => {
     expect(turns).toBeGreaterThan(0);
   });
 
-  test('the default scene\'s crate: error stated in the README', () => {
+  test("the default scene's crate: error stated in the README", () => {
     const crate = decodeTGA(crateTGA());
     for (const format of ['bc1', 'etc2'] as const) {
       const e = error(crate, roundTrip(crate, format));
@@ -130,10 +150,13 @@ describe('BC1 and BC3 encoding', () => {
     // A 5-bit base (steps of about 8) and one offset for all three channels: off by up to
     // half a step where the channels round different ways, and the offset's 2 more.
     expect(worst).toBeLessThanOrEqual(6);
-    const w = 13, h = 7;
+    const w = 13,
+      h = 7;
     const data = new Uint8Array(w * h * 4);
     // Brightness running across the image, as ETC's offsets (one for all three channels) follow it.
-    for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) data.set([20 + x * 9 + y * 4, 50 + x * 9 + y * 4, 10 + x * 9 + y * 4, 255], (y * w + x) * 4);
+    for (let y = 0; y < h; y++)
+      for (let x = 0; x < w; x++)
+        data.set([20 + x * 9 + y * 4, 50 + x * 9 + y * 4, 10 + x * 9 + y * 4, 255], (y * w + x) * 4);
     const img = { width: w, height: h, data };
     expect(encodeBlocks(img, 'etc2').length).toBe(blockByteLength(w, h, 'etc2'));
     // The decoder throws on T, H and planar blocks: every one of these is ETC1's.
@@ -154,7 +177,9 @@ describe('BC1 and BC3 encoding', () => {
     const checker = new Uint8Array(64);
     for (let i = 0; i < 16; i++) checker.set(i % 2 ? [255, 0, 0, 255] : [0, 255, 0, 255], i * 4);
     expect(fnv(encodeBlocks({ width: 4, height: 4, data: checker }, 'bc1'))).toBe(CHECKER_DIGEST);
-    expect([crate, ...buildMipChain(crate, 'srgb')].map((l) => fnv(encodeBlocks(l, 'etc2'))).join(' ')).toBe(CRATE_ETC_DIGESTS);
+    expect([crate, ...buildMipChain(crate, 'srgb')].map((l) => fnv(encodeBlocks(l, 'etc2'))).join(' ')).toBe(
+      CRATE_ETC_DIGESTS,
+    );
     expect(fnv(encodeBlocks(twinPattern(), 'etc2'))).toBe(PATTERN_ETC_DIGEST);
     // What llvmpipe must read back from the crate's ETC2 blocks (ETC decodes exactly).
     expect(fnv(decodeBlocks(encodeBlocks(crate, 'etc2'), 64, 64, 'etc2').data as Uint8Array)).toBe(CRATE_ETC_DECODED);
@@ -178,7 +203,9 @@ describe('BC1 and BC3 encoding', () => {
         const blocks = encodeBlocks(img, format);
         const ms = performance.now() - t0;
         const e = error(img, decodeBlocks(blocks, img.width, img.height, format), format === 'bc3');
-        console.log(`${format}: ${f} ${img.width}x${img.height}, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}, ${((ms / (img.width * img.height)) * 1e6).toFixed(0)} ms a megapixel`);
+        console.log(
+          `${format}: ${f} ${img.width}x${img.height}, PSNR ${e.psnr.toFixed(1)} dB, largest channel error ${e.max}, ${((ms / (img.width * img.height)) * 1e6).toFixed(0)} ms a megapixel`,
+        );
         // The maze (one-texel black lines over three colours) is the worst: about 27 dB.
         expect(e.psnr).toBeGreaterThan(26);
       }

@@ -2,7 +2,10 @@ import { describe, expect, test } from 'vitest';
 import { mat4, vec3 } from 'gl-matrix';
 import { Camera, boundsInFrustum, frustumFromMatrix, pointOnTargetPlane, transformBounds, type Bounds } from 'valo';
 
-const box = (min: number[], max: number[]): Bounds => ({ min: vec3.fromValues(min[0]!, min[1]!, min[2]!), max: vec3.fromValues(max[0]!, max[1]!, max[2]!) });
+const box = (min: number[], max: number[]): Bounds => ({
+  min: vec3.fromValues(min[0]!, min[1]!, min[2]!),
+  max: vec3.fromValues(max[0]!, max[1]!, max[2]!),
+});
 
 describe('camera', () => {
   test('lookAt puts the target at the centre of the view, in front of the camera', () => {
@@ -28,7 +31,13 @@ describe('camera', () => {
   });
 
   test('orthographic projection keeps sizes with distance', () => {
-    const c = new Camera({ projection: 'orthographic', orthoHeight: 4, aspect: 1, position: [0, 0, 10], target: [0, 0, 0] });
+    const c = new Camera({
+      projection: 'orthographic',
+      orthoHeight: 4,
+      aspect: 1,
+      position: [0, 0, 10],
+      target: [0, 0, 0],
+    });
     expect(c.project([0, 2, 0])[1]).toBeCloseTo(1, 6);
     expect(c.project([0, 2, -5])[1]).toBeCloseTo(1, 6);
   });
@@ -69,7 +78,12 @@ describe('camera', () => {
 
 describe('bounds and frustum', () => {
   test('transformBounds encloses the moved corners', () => {
-    const m = mat4.fromRotationTranslationScale(mat4.create(), [0, Math.SQRT1_2, 0, Math.SQRT1_2], [10, 0, 0], [2, 2, 2]);
+    const m = mat4.fromRotationTranslationScale(
+      mat4.create(),
+      [0, Math.SQRT1_2, 0, Math.SQRT1_2],
+      [10, 0, 0],
+      [2, 2, 2],
+    );
     const b = transformBounds(box([-1, -1, -1], [1, 1, 1]), m);
     expect(b.min[0]).toBeCloseTo(8, 5);
     expect(b.max[0]).toBeCloseTo(12, 5);

@@ -24,7 +24,14 @@ test('the default scene exercises the bridge: Z-up, nested transforms, several m
   );
   const f = r.files[0]!;
   expect(f.info.axes.up).toBe('z');
-  expect(f.textures).toEqual([{ name: 'crate.tga', status: 'resolved', from: 'crate.tga', tried: ['embedded:crate.tga', 'given files:crate.tga'] }]);
+  expect(f.textures).toEqual([
+    {
+      name: 'crate.tga',
+      status: 'resolved',
+      from: 'crate.tga',
+      tried: ['embedded:crate.tga', 'given files:crate.tga'],
+    },
+  ]);
   const house = r.scene.find('House')!.mesh!;
   expect(house.materials.map((m) => m.name)).toEqual(['plaster', 'roof tiles']);
   expect(r.scene.find('Crate_on_top')!.parent!.name).toBe('Crate_stack');

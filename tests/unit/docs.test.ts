@@ -8,7 +8,12 @@ import { fileURLToPath } from 'node:url';
 // The documentation: README.md is the front door, docs/ has the rest, and the API reference
 // is TypeDoc's (typedoc.json, `npm run docs`).
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
-const PAGES = ['README.md', ...readdirSync(join(ROOT, 'docs')).filter((f) => f.endsWith('.md')).map((f) => `docs/${f}`)];
+const PAGES = [
+  'README.md',
+  ...readdirSync(join(ROOT, 'docs'))
+    .filter((f) => f.endsWith('.md'))
+    .map((f) => `docs/${f}`),
+];
 
 /** Markdown with its fenced code blocks and inline code spans blanked out, so their text is not read as links. */
 function prose(md: string): string {
@@ -74,7 +79,12 @@ describe('the README and docs/', () => {
         broken.push(`${target} (no ${rel})`);
         continue;
       }
-      if (fragment && statSync(file).isFile() && file.endsWith('.md') && !anchors(readFileSync(file, 'utf8')).has(decodeURIComponent(fragment))) {
+      if (
+        fragment &&
+        statSync(file).isFile() &&
+        file.endsWith('.md') &&
+        !anchors(readFileSync(file, 'utf8')).has(decodeURIComponent(fragment))
+      ) {
         broken.push(`${target} (no heading #${fragment} in ${rel})`);
       }
     }
@@ -82,7 +92,8 @@ describe('the README and docs/', () => {
   });
 
   test('the link reader finds links, images and anchors, and skips code', () => {
-    const md = '# A `b` (c/)\n[x](a.md#d) ![y](p.png "t") `[no](z.md)`\n```\n[no](q.md)\n# no\n```\n[r]: ../s.md\n<img src="i.png">\n## A `b` (c/)\n';
+    const md =
+      '# A `b` (c/)\n[x](a.md#d) ![y](p.png "t") `[no](z.md)`\n```\n[no](q.md)\n# no\n```\n[r]: ../s.md\n<img src="i.png">\n## A `b` (c/)\n';
     expect(linkTargets(md)).toEqual(['a.md#d', 'p.png', '../s.md', 'i.png']);
     expect([...anchors(md)]).toEqual(['a-b-c', 'a-b-c-1']);
   });
@@ -93,7 +104,11 @@ describe('the API reference', () => {
     // The same run as `npm run docs`, into a folder of its own so build/api is left alone.
     const out = mkdtempSync(join(tmpdir(), 'valo-typedoc-'));
     try {
-      const r = spawnSync(process.execPath, [join(ROOT, 'node_modules/typedoc/bin/typedoc'), '--out', out], { cwd: ROOT, encoding: 'utf8', timeout: 170_000 });
+      const r = spawnSync(process.execPath, [join(ROOT, 'node_modules/typedoc/bin/typedoc'), '--out', out], {
+        cwd: ROOT,
+        encoding: 'utf8',
+        timeout: 170_000,
+      });
       const log = `${r.stdout}\n${r.stderr}`;
       expect(log, log).not.toMatch(/\[(warning|error)\]/);
       expect(r.status, log).toBe(0);

@@ -14,12 +14,18 @@ function scene(over: Partial<BuildScene> = {}): BuildScene {
       { name: 'red', diffuse: [0.8, 0.1, 0.1] },
       { name: 'blue', diffuse: [0.1, 0.1, 0.8], diffuseMap: { path: 'C:\\Users\\artist\\maps\\Wood.PNG' } },
     ],
-    nodes: [{ name: 'Box', mesh: { ...boxMesh(2, 2, 2), materialIndices: [0, 0, 0, 1, 1, 1] }, materials: ['red', 'blue'] }],
+    nodes: [
+      { name: 'Box', mesh: { ...boxMesh(2, 2, 2), materialIndices: [0, 0, 0, 1, 1, 1] }, materials: ['red', 'blue'] },
+    ],
     ...over,
   };
 }
 
-async function load(s: BuildScene, extra: { name: string; data: Uint8Array }[] = [], options = {}): Promise<LoadResult> {
+async function load(
+  s: BuildScene,
+  extra: { name: string; data: Uint8Array }[] = [],
+  options = {},
+): Promise<LoadResult> {
   return loadFBX([{ name: 'test.fbx', data: buildFBX(s) }, ...extra], { decodeImages: false, ...options });
 }
 
@@ -48,9 +54,12 @@ describe('FBX bridge', () => {
     expect(g.indices).toBeInstanceOf(Uint16Array);
     const normals = g.attribute('aNormal')!;
     const distinct = new Set<string>();
-    for (let i = 0; i < normals.length; i += 3) distinct.add(Array.from(normals.subarray(i, i + 3), (x) => x.toFixed(3)).join());
+    for (let i = 0; i < normals.length; i += 3)
+      distinct.add(Array.from(normals.subarray(i, i + 3), (x) => x.toFixed(3)).join());
     expect(distinct.size).toBe(6);
-    expect(r.diagnostics.entries.find((d) => d.code === 'FBX_MESH')!.message).toMatch(/36 corners welded to 24 vertices, 12 triangles, 2 submesh/);
+    expect(r.diagnostics.entries.find((d) => d.code === 'FBX_MESH')!.message).toMatch(
+      /36 corners welded to 24 vertices, 12 triangles, 2 submesh/,
+    );
   });
 
   test('copies of one object with their own geometries share one welded geometry; a different one does not', async () => {
@@ -64,7 +73,9 @@ describe('FBX bridge', () => {
     const [a, b, c] = meshNodes(r).sort((x, y) => (x.name < y.name ? -1 : 1));
     expect(a!.mesh!.geometry).toBe(b!.mesh!.geometry);
     expect(c!.mesh!.geometry).not.toBe(a!.mesh!.geometry);
-    expect(r.diagnostics.entries.some((d) => d.code === 'FBX_SHARED_GEOMETRY' && d.message.startsWith('1 mesh'))).toBe(true);
+    expect(r.diagnostics.entries.some((d) => d.code === 'FBX_SHARED_GEOMETRY' && d.message.startsWith('1 mesh'))).toBe(
+      true,
+    );
   });
 
   test('a mesh with two materials gets one submesh per material group', async () => {
@@ -82,7 +93,9 @@ describe('FBX bridge', () => {
   test('textures resolve by base name, whatever the path in the file', async () => {
     const r = await load(scene(), [{ name: 'textures/wood.png', data: PNG_MAGIC }]);
     const t = r.files[0]!.textures;
-    expect(t).toEqual([{ name: 'Wood.PNG', status: 'resolved', from: 'wood.png', tried: ['embedded:wood.png', 'given files:wood.png'] }]);
+    expect(t).toEqual([
+      { name: 'Wood.PNG', status: 'resolved', from: 'wood.png', tried: ['embedded:wood.png', 'given files:wood.png'] },
+    ]);
     expect(meshNodes(r)[0]!.mesh!.materials[1]!.maps.diffuse?.name).toBe('Wood.PNG');
   });
 
@@ -110,11 +123,19 @@ describe('FBX bridge', () => {
   test('a texture URL a server answers with its web page is missing, with the URL tried, not an unknown image format', async () => {
     const { createServer } = await import('node:http');
     // As a dev server or single-page host does: every path gets the page.
-    const server = createServer((_, res) => res.writeHead(200, { 'content-type': 'text/html' }).end('<!doctype html><html><body>viewer</body></html>'));
+    const server = createServer((_, res) =>
+      res.writeHead(200, { 'content-type': 'text/html' }).end('<!doctype html><html><body>viewer</body></html>'),
+    );
     await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
     const base = `http://127.0.0.1:${(server.address() as { port: number }).port}/models/`;
     try {
-      const r = await load(scene(), [], { baseUrl: base, decodeImages: true, imageDecoder: async () => { throw new Error('never decoded'); } });
+      const r = await load(scene(), [], {
+        baseUrl: base,
+        decodeImages: true,
+        imageDecoder: async () => {
+          throw new Error('never decoded');
+        },
+      });
       expect(r.files[0]!.textures[0]!.status).toBe('missing');
       expect(r.diagnostics.entries.some((e) => e.code === 'FBX_TEXTURE_DECODE')).toBe(false);
       const d = r.diagnostics.entries.find((e) => e.code === 'FBX_TEXTURE_MISSING')!;
@@ -160,7 +181,9 @@ describe('FBX bridge', () => {
   test('unit scale is reported and can be applied', async () => {
     const r = await load({ unitScale: 2.54, nodes: [{ name: 'A', mesh: boxMesh() }] }, [], { unitScale: 0.01 });
     expect(r.files[0]!.info.unitScale).toBeCloseTo(2.54);
-    expect(r.diagnostics.entries.find((d) => d.code === 'FBX_UNITS')!.message).toMatch(/1 file unit = 2.54 cm; scaled by 0.01/);
+    expect(r.diagnostics.entries.find((d) => d.code === 'FBX_UNITS')!.message).toMatch(
+      /1 file unit = 2.54 cm; scaled by 0.01/,
+    );
     const b = r.scene.bounds();
     expect(b.max[0]! - b.min[0]!).toBeCloseTo(0.01, 6);
   });
@@ -169,7 +192,9 @@ describe('FBX bridge', () => {
     const r = await load({
       nodes: [
         {
-          name: 'Parent', translation: [10, 0, 0], rotation: [0, 90, 0],
+          name: 'Parent',
+          translation: [10, 0, 0],
+          rotation: [0, 90, 0],
           children: [{ name: 'Child', translation: [0, 0, 2], mesh: boxMesh() }],
         },
         { name: 'Lamp', translation: [0, 5, 0], light: { type: 'point', color: [1, 1, 1], intensity: 0.5 } },
@@ -194,25 +219,48 @@ describe('FBX bridge', () => {
   test('several files overlay or sit side by side', async () => {
     const a = buildFBX({ nodes: [{ name: 'A', mesh: boxMesh() }] });
     const b = buildFBX({ nodes: [{ name: 'B', mesh: boxMesh() }] });
-    const overlay = await loadFBX([{ name: 'a.fbx', data: a }, { name: 'b.fbx', data: b }], { decodeImages: false });
+    const overlay = await loadFBX(
+      [
+        { name: 'a.fbx', data: a },
+        { name: 'b.fbx', data: b },
+      ],
+      { decodeImages: false },
+    );
     expect(overlay.files.length).toBe(2);
     expect(overlay.scene.bounds().max[0]).toBeCloseTo(0.5);
-    const side = await loadFBX([{ name: 'a.fbx', data: a }, { name: 'b.fbx', data: b }], { decodeImages: false, arrange: 'side-by-side' });
+    const side = await loadFBX(
+      [
+        { name: 'a.fbx', data: a },
+        { name: 'b.fbx', data: b },
+      ],
+      { decodeImages: false, arrange: 'side-by-side' },
+    );
     expect(side.scene.bounds().max[0]! - side.scene.bounds().min[0]!).toBeGreaterThan(2);
   });
 
   test('bad input gets a typed error naming the file and the cause', async () => {
-    await expect(loadFBX([{ name: 'notes.fbx', data: new TextEncoder().encode('hello') }])).rejects.toThrowError(FBXLoadError);
-    await expect(loadFBX([{ name: 'notes.fbx', data: new TextEncoder().encode('hello') }])).rejects.toThrow(/^notes\.fbx: this is not an FBX file/);
+    await expect(loadFBX([{ name: 'notes.fbx', data: new TextEncoder().encode('hello') }])).rejects.toThrowError(
+      FBXLoadError,
+    );
+    await expect(loadFBX([{ name: 'notes.fbx', data: new TextEncoder().encode('hello') }])).rejects.toThrow(
+      /^notes\.fbx: this is not an FBX file/,
+    );
     const truncated = buildFBX(scene()).slice(0, 300);
-    await expect(loadFBX([{ name: 'cut.fbx', data: truncated }])).rejects.toMatchObject({ code: 'FBX_DAMAGED', file: 'cut.fbx' });
+    await expect(loadFBX([{ name: 'cut.fbx', data: truncated }])).rejects.toMatchObject({
+      code: 'FBX_DAMAGED',
+      file: 'cut.fbx',
+    });
     const old = new TextEncoder().encode('; FBX 6.1.0 project file\nFBXHeaderExtension:  {\n\tFBXVersion: 6100\n}\n');
     await expect(loadFBX([{ name: 'old.fbx', data: old }])).rejects.toMatchObject({ code: 'FBX_VERSION' });
-    await expect(loadFBX([{ name: 'old.fbx', data: old }])).rejects.toThrow(/re-export it as FBX 2011 or later, binary/);
+    await expect(loadFBX([{ name: 'old.fbx', data: old }])).rejects.toThrow(
+      /re-export it as FBX 2011 or later, binary/,
+    );
   });
 
   test('a non-finite transform property takes its default, with a warning naming the model', async () => {
-    const r = await load(scene({ nodes: [{ ...scene().nodes[0]!, rotation: [Infinity, 0, 0], translation: [1, 2, 3] }] }));
+    const r = await load(
+      scene({ nodes: [{ ...scene().nodes[0]!, rotation: [Infinity, 0, 0], translation: [1, 2, 3] }] }),
+    );
     const d = r.diagnostics.entries.find((e) => e.code === 'FBX_NONFINITE')!;
     expect(d).toMatchObject({ level: 'warning', subject: 'Box' });
     expect(d.message).toMatch(/non-finite rotation/);
@@ -224,20 +272,28 @@ describe('FBX bridge', () => {
   test('cancelling stops the load with a typed error', async () => {
     const c = new AbortController();
     c.abort();
-    await expect(loadFBX([{ name: 'a.fbx', data: buildFBX(scene()) }], { signal: c.signal })).rejects.toMatchObject({ code: 'ABORTED' });
+    await expect(loadFBX([{ name: 'a.fbx', data: buildFBX(scene()) }], { signal: c.signal })).rejects.toMatchObject({
+      code: 'ABORTED',
+    });
   });
 });
 
 describe('zip input', () => {
   test('a zip with the model and its textures loads as if the files were dropped together', async () => {
     const { zipSync } = await import('fflate');
-    const zip = zipSync({ 'model/test.fbx': buildFBX(scene()), 'model/textures/WOOD.png': PNG_MAGIC, '__MACOSX/junk': new Uint8Array(3) });
+    const zip = zipSync({
+      'model/test.fbx': buildFBX(scene()),
+      'model/textures/WOOD.png': PNG_MAGIC,
+      '__MACOSX/junk': new Uint8Array(3),
+    });
     const r = await loadFBX([{ name: 'bundle.zip', data: zip }], { decodeImages: false });
     expect(r.files.map((f) => f.file)).toEqual(['model/test.fbx']);
     expect(r.files[0]!.textures[0]!.status).toBe('resolved');
   });
 
   test('a damaged zip is a typed error', async () => {
-    await expect(loadFBX([{ name: 'bundle.zip', data: Uint8Array.from([0x50, 0x4b, 0x03, 0x04, 1, 2, 3]) }])).rejects.toMatchObject({ code: 'ZIP_DAMAGED' });
+    await expect(
+      loadFBX([{ name: 'bundle.zip', data: Uint8Array.from([0x50, 0x4b, 0x03, 0x04, 1, 2, 3]) }]),
+    ).rejects.toMatchObject({ code: 'ZIP_DAMAGED' });
   });
 });

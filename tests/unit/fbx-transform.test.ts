@@ -23,7 +23,7 @@ describe('FBX node transforms', () => {
     expect(vec3.length(column(w, 1))).toBeCloseTo(2, 6); // the parent's Y scale, along the child's own Y
   });
 
-  test('InheritType 2 (Rrs) leaves out the parent\'s own Lcl Scaling', () => {
+  test("InheritType 2 (Rrs) leaves out the parent's own Lcl Scaling", () => {
     const w = world(parent, fbxLocalMatrix({ inheritType: 2 }, [1, 2, 1], parent));
     expect(Array.from(w).map((x) => +x.toFixed(6))).toEqual(Array.from(mat4.create()));
   });
@@ -38,8 +38,16 @@ describe('FBX node transforms', () => {
   test('without RotationActive, or with RotationSpaceForLimitOnly, the order and pre/post-rotations do not apply', () => {
     const t = { rotation: [10, 20, 30], preRotation: [5, 0, 0], postRotation: [0, 5, 0], eulerOrder: 'YZX' };
     expect(effectiveTransform(t, { active: true, limitOnly: false })).toBe(t);
-    for (const flags of [{ active: false, limitOnly: false }, { active: true, limitOnly: true }]) {
-      expect(effectiveTransform(t, flags)).toEqual({ rotation: [10, 20, 30], preRotation: [0, 0, 0], postRotation: [0, 0, 0], eulerOrder: 'ZYX' });
+    for (const flags of [
+      { active: false, limitOnly: false },
+      { active: true, limitOnly: true },
+    ]) {
+      expect(effectiveTransform(t, flags)).toEqual({
+        rotation: [10, 20, 30],
+        preRotation: [0, 0, 0],
+        postRotation: [0, 0, 0],
+        eulerOrder: 'ZYX',
+      });
     }
   });
 

@@ -17,7 +17,10 @@ async function allSources() {
   if (sources) return sources;
   const own = await ownSources();
   const corpus = existsSync(join(CORPUS, 'MANIFEST.tsv'));
-  sources = { fbx: [...own.fbx, ...(corpus ? corpusFBX(CORPUS, 12) : [])], valo: [...own.valo, ...(corpus ? await corpusValo(CORPUS, 4) : [])] };
+  sources = {
+    fbx: [...own.fbx, ...(corpus ? corpusFBX(CORPUS, 12) : [])],
+    valo: [...own.valo, ...(corpus ? await corpusValo(CORPUS, 4) : [])],
+  };
   return sources;
 }
 
@@ -40,9 +43,20 @@ test('the ASCII source is the default scene: the bridge reads the same meshes an
 for (const target of FUZZ_TARGETS) {
   test(`fuzz ${target}: ${COUNT} mutants, each ok or a typed error`, async () => {
     const s = await allSources();
-    const report = await fuzz({ target, sources: target.endsWith('fbx') ? s.fbx : s.valo, seed: 1, count: COUNT, ...(target.startsWith('native') ? { nativeBuild: buildNativeSanitized() } : {}) });
+    const report = await fuzz({
+      target,
+      sources: target.endsWith('fbx') ? s.fbx : s.valo,
+      seed: 1,
+      count: COUNT,
+      ...(target.startsWith('native') ? { nativeBuild: buildNativeSanitized() } : {}),
+    });
     console.log(formatReport(report));
-    expect(report.failures.map((f) => `${f.verdict}: ${f.recipe.source} seed ${f.recipe.seed} index ${f.recipe.index} (${f.mutation}): ${f.detail}`)).toEqual([]);
+    expect(
+      report.failures.map(
+        (f) =>
+          `${f.verdict}: ${f.recipe.source} seed ${f.recipe.seed} index ${f.recipe.index} (${f.mutation}): ${f.detail}`,
+      ),
+    ).toEqual([]);
     expect(report.inputs).toBe(COUNT);
   }, 600_000);
 }

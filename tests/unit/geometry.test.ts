@@ -11,7 +11,12 @@ describe('geometry and scene', () => {
       color: new Float32Array([1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 1]),
     });
     expect(g.layout.stride).toBe((3 + 3 + 2 + 4) * 4);
-    expect(g.layout.attributes.map((a) => [a.name, a.offset])).toEqual([['aPosition', 0], ['aNormal', 12], ['aUv', 24], ['aColor', 32]]);
+    expect(g.layout.attributes.map((a) => [a.name, a.offset])).toEqual([
+      ['aPosition', 0],
+      ['aNormal', 12],
+      ['aUv', 24],
+      ['aColor', 32],
+    ]);
     expect(Array.from(g.attribute('aUv')!)).toEqual([0, 0, 1, 0, 0, 1]);
     expect(Array.from(g.attribute('aColor')!.subarray(4, 8))).toEqual([0, 1, 0, 1]);
     expect(g.indices).toBeInstanceOf(Uint16Array);
@@ -31,7 +36,11 @@ describe('geometry and scene', () => {
       const at = (i: number) => vec3.fromValues(p[i * 3]!, p[i * 3 + 1]!, p[i * 3 + 2]!);
       for (let t = 0; t < g.indices.length; t += 3) {
         const [a, b, c] = [g.indices[t]!, g.indices[t + 1]!, g.indices[t + 2]!];
-        const face = vec3.cross(vec3.create(), vec3.subtract(vec3.create(), at(b), at(a)), vec3.subtract(vec3.create(), at(c), at(a)));
+        const face = vec3.cross(
+          vec3.create(),
+          vec3.subtract(vec3.create(), at(b), at(a)),
+          vec3.subtract(vec3.create(), at(c), at(a)),
+        );
         if (vec3.length(face) < 1e-9) continue;
         expect(vec3.dot(face, [n[a * 3]!, n[a * 3 + 1]!, n[a * 3 + 2]!])).toBeGreaterThan(0);
       }

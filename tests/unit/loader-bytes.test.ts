@@ -10,7 +10,10 @@ import { unzlibSync, zlibSync } from 'fflate';
 
 function scene(): BuildScene {
   return {
-    materials: [{ name: 'red', diffuse: [0.8, 0.1, 0.1] }, { name: 'blue', diffuse: [0.1, 0.1, 0.8] }],
+    materials: [
+      { name: 'red', diffuse: [0.8, 0.1, 0.1] },
+      { name: 'blue', diffuse: [0.1, 0.1, 0.8] },
+    ],
     nodes: [
       { name: 'Box', mesh: { ...boxMesh(2, 2, 2), materialIndices: [0, 0, 0, 1, 1, 1] }, materials: ['red', 'blue'] },
       { name: 'Other', translation: [3, 0, 0], mesh: boxMesh(1, 2, 3), materials: ['blue'] },
@@ -20,7 +23,11 @@ function scene(): BuildScene {
 
 /** Every node's name, props (arrays as plain lists) and children: what a reader makes of a file. */
 function values(nodes: readonly FBXNode[]): unknown {
-  return nodes.map((n) => ({ name: n.name, props: n.props.map((p) => (ArrayBuffer.isView(p) ? Array.from(p as ArrayLike<number | bigint>, String) : p)), children: values(n.children) }));
+  return nodes.map((n) => ({
+    name: n.name,
+    props: n.props.map((p) => (ArrayBuffer.isView(p) ? Array.from(p as ArrayLike<number | bigint>, String) : p)),
+    children: values(n.children),
+  }));
 }
 
 /** Whether every array in the file is stored plain: our reader defers only compressed ones, behind a getter. */
@@ -38,8 +45,14 @@ function allPlain(bytes: ArrayBuffer): boolean {
 function loaderView(bytes: ArrayBuffer): unknown {
   const out: unknown[] = [];
   runFBXLoader(bytes).group.traverse((o) => {
-    const g = (o as { geometry?: { attributes: Record<string, { array: ArrayLike<number> }>; groups: unknown } }).geometry;
-    out.push([o.name, o.matrix.elements, g ? Object.entries(g.attributes).map(([k, a]) => [k, Array.from(a.array)]) : null, g?.groups ?? null]);
+    const g = (o as { geometry?: { attributes: Record<string, { array: ArrayLike<number> }>; groups: unknown } })
+      .geometry;
+    out.push([
+      o.name,
+      o.matrix.elements,
+      g ? Object.entries(g.attributes).map(([k, a]) => [k, Array.from(a.array)]) : null,
+      g?.groups ?? null,
+    ]);
   });
   return out;
 }
@@ -79,7 +92,10 @@ describe('the file FBXLoader reads', () => {
     }
     // The tree takes them in place of inflating its own: a marked copy shows which it read.
     const doc = readFBXTree(input);
-    const vertices = doc.nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!.children.find((x) => x.name === 'Vertices')!;
+    const vertices = doc.nodes
+      .find((x) => x.name === 'Objects')!
+      .children.find((x) => x.name === 'Geometry')!
+      .children.find((x) => x.name === 'Vertices')!;
     const at = [...out.arrays.keys()].find((k) => out.arrays.get(k)!.length === 24 * 8)!;
     const marked = new Float64Array(24).fill(42);
     doc.inflated.set(at, new Uint8Array(marked.buffer));
@@ -96,7 +112,11 @@ describe('the file FBXLoader reads', () => {
     for (let i = at + 2; i < at + 12; i++) damaged[i] = 0xff;
     expect(await loaderBytes(damaged.buffer)).toBeNull();
     const misSized = input.slice();
-    new DataView(misSized.buffer).setUint32(at - 12, new DataView(input.buffer, input.byteOffset).getUint32(at - 12, true) + 1, true);
+    new DataView(misSized.buffer).setUint32(
+      at - 12,
+      new DataView(input.buffer, input.byteOffset).getUint32(at - 12, true) + 1,
+      true,
+    );
     expect(await loaderBytes(misSized.buffer)).toBeNull();
     expect(doc.nodes.length).toBeGreaterThan(0);
   });
@@ -111,10 +131,15 @@ describe('the file FBXLoader reads', () => {
   });
 
   test('files it does not apply to are left alone: ASCII, truncated, no compressed arrays', async () => {
-    expect(await loaderBytes(new TextEncoder().encode('; FBX 7.4.0 project file\nFBXHeaderExtension: {\n}\n').buffer)).toBeNull();
+    expect(
+      await loaderBytes(new TextEncoder().encode('; FBX 7.4.0 project file\nFBXHeaderExtension: {\n}\n').buffer),
+    ).toBeNull();
     const bytes = buildFBX(scene());
     expect(await loaderBytes(bytes.slice(0, bytes.length >> 1).buffer)).toBeNull();
-    const tiny = writeFBXBinary([{ name: 'GlobalSettings', props: [], children: [{ name: 'Version', props: [1000], children: [] }] }], 7400);
+    const tiny = writeFBXBinary(
+      [{ name: 'GlobalSettings', props: [], children: [{ name: 'Version', props: [1000], children: [] }] }],
+      7400,
+    );
     expect(await loaderBytes(tiny.slice().buffer)).toBeNull();
   });
 
@@ -140,32 +165,59 @@ describe('the file FBXLoader reads', () => {
 
   test('animation curves are left out for FBXLoader, and valo still poses from them', async () => {
     const TICKS = 46186158000;
-    const n = (name: string, props: FBXNode['props'] = [], children: FBXNode[] = []): FBXNode => ({ name, props, children });
+    const n = (name: string, props: FBXNode['props'] = [], children: FBXNode[] = []): FBXNode => ({
+      name,
+      props,
+      children,
+    });
     const p = (name: string, ...values: (number | string)[]) => n('P', [name, 'Number', '', 'A', ...values]);
     const doc = readFBXTree(buildFBX(scene()));
     const objects = doc.nodes.find((x) => x.name === 'Objects')!;
     const box = objects.children.find((x) => x.name === 'Model' && String(x.props[1]).startsWith('Box'))!;
     objects.children.push(
-      n('AnimationStack', [10n, 'Take\u0000\u0001AnimStack', ''], [n('Properties70', [], [p('LocalStart', 0), p('LocalStop', 0)])]),
+      n(
+        'AnimationStack',
+        [10n, 'Take\u0000\u0001AnimStack', ''],
+        [n('Properties70', [], [p('LocalStart', 0), p('LocalStop', 0)])],
+      ),
       n('AnimationLayer', [11n, 'Layer\u0000\u0001AnimLayer', '']),
-      n('AnimationCurveNode', [12n, 'T\u0000\u0001AnimCurveNode', ''], [n('Properties70', [], [p('d|X', 0), p('d|Y', 0), p('d|Z', 0)])]),
-      n('AnimationCurve', [13n, '\u0000\u0001AnimCurve', ''], [
-        n('Default', [0]),
-        n('KeyVer', [4008]),
-        n('KeyTime', [BigInt64Array.from([0n, BigInt(2 * TICKS)])]),
-        n('KeyValueFloat', [Float32Array.from([0, 8])]),
-        n('KeyAttrFlags', [Int32Array.from([0x104])]),
-        n('KeyAttrDataFloat', [Float32Array.from([0, 0, 0, 0])]),
-        n('KeyAttrRefCount', [Int32Array.from([2])]),
-      ]),
+      n(
+        'AnimationCurveNode',
+        [12n, 'T\u0000\u0001AnimCurveNode', ''],
+        [n('Properties70', [], [p('d|X', 0), p('d|Y', 0), p('d|Z', 0)])],
+      ),
+      n(
+        'AnimationCurve',
+        [13n, '\u0000\u0001AnimCurve', ''],
+        [
+          n('Default', [0]),
+          n('KeyVer', [4008]),
+          n('KeyTime', [BigInt64Array.from([0n, BigInt(2 * TICKS)])]),
+          n('KeyValueFloat', [Float32Array.from([0, 8])]),
+          n('KeyAttrFlags', [Int32Array.from([0x104])]),
+          n('KeyAttrDataFloat', [Float32Array.from([0, 0, 0, 0])]),
+          n('KeyAttrRefCount', [Int32Array.from([2])]),
+        ],
+      ),
     );
     const connections = doc.nodes.find((x) => x.name === 'Connections')!;
-    connections.children.push(n('C', ['OO', 11n, 10n]), n('C', ['OO', 12n, 11n]), n('C', ['OP', 12n, box.props[0]!, 'Lcl Translation']), n('C', ['OP', 13n, 12n, 'd|X']));
+    connections.children.push(
+      n('C', ['OO', 11n, 10n]),
+      n('C', ['OO', 12n, 11n]),
+      n('C', ['OP', 12n, box.props[0]!, 'Lcl Translation']),
+      n('C', ['OP', 13n, 12n, 'd|X']),
+    );
     const input = writeFBXBinary(doc.nodes, 7400);
     const out = (await loaderBytes(input.slice().buffer))!;
-    const kept = readFBXTree(out.bytes).nodes.find((x) => x.name === 'Objects')!.children.map((x) => x.name);
+    const kept = readFBXTree(out.bytes)
+      .nodes.find((x) => x.name === 'Objects')!
+      .children.map((x) => x.name);
     expect(kept).not.toContain('AnimationCurve');
-    expect(kept.filter((x) => x.startsWith('Animation'))).toEqual(['AnimationStack', 'AnimationLayer', 'AnimationCurveNode']);
+    expect(kept.filter((x) => x.startsWith('Animation'))).toEqual([
+      'AnimationStack',
+      'AnimationLayer',
+      'AnimationCurveNode',
+    ]);
     expect((runFBXLoader(input.slice().buffer).group as { animations: unknown[] }).animations.length).toBe(1);
     expect((runFBXLoader(out.bytes).group as { animations: unknown[] }).animations.length).toBe(0);
     expect(loaderView(out.bytes)).toEqual(loaderView(input.slice().buffer));
@@ -182,15 +234,29 @@ describe('the file FBXLoader reads', () => {
       const normals = geometry.children.find((x) => x.name === 'LayerElementNormal')!;
       normals.children.splice(1, 0, { name: 'NormalsW', props: [new Float64Array(36).fill(1)], children: [] });
       // Between kept records, so what follows each one moves.
-      geometry.children.splice(1, 0, { name: 'Edges', props: [Int32Array.from({ length: 18 }, (_, i) => i)], children: [] });
-      geometry.children.push({ name: 'LayerElementTangent', props: [0], children: [{ name: 'Tangents', props: [new Float64Array(108)], children: [] }] });
+      geometry.children.splice(1, 0, {
+        name: 'Edges',
+        props: [Int32Array.from({ length: 18 }, (_, i) => i)],
+        children: [],
+      });
+      geometry.children.push({
+        name: 'LayerElementTangent',
+        props: [0],
+        children: [{ name: 'Tangents', props: [new Float64Array(108)], children: [] }],
+      });
       const input = writeFBXBinary(doc.nodes, version).slice().buffer;
       const out = (await loaderBytes(input))!;
-      const after = readFBXTree(out.bytes).nodes.find((x) => x.name === 'Objects')!.children.find((x) => x.name === 'Geometry')!;
+      const after = readFBXTree(out.bytes)
+        .nodes.find((x) => x.name === 'Objects')!
+        .children.find((x) => x.name === 'Geometry')!;
       const kept = geometry.children.filter((x) => x.name !== 'Edges' && x.name !== 'LayerElementTangent');
       expect(after.children.map((x) => x.name)).toEqual(kept.map((x) => x.name));
-      expect(after.children.find((x) => x.name === 'LayerElementNormal')!.children.map((x) => x.name)).not.toContain('NormalsW');
-      expect(values(after.children.filter((x) => x.name !== 'LayerElementNormal'))).toEqual(values(kept.filter((x) => x.name !== 'LayerElementNormal')));
+      expect(after.children.find((x) => x.name === 'LayerElementNormal')!.children.map((x) => x.name)).not.toContain(
+        'NormalsW',
+      );
+      expect(values(after.children.filter((x) => x.name !== 'LayerElementNormal'))).toEqual(
+        values(kept.filter((x) => x.name !== 'LayerElementNormal')),
+      );
       expect(loaderView(out.bytes)).toEqual(loaderView(input));
     });
   }
@@ -198,7 +264,7 @@ describe('the file FBXLoader reads', () => {
   test('damaged files never make it throw or hang: it prepares them or leaves them be', async () => {
     const good = buildFBX(scene());
     let seed = 7;
-    const rnd = (n: number) => ((seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) % n);
+    const rnd = (n: number) => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) % n;
     let prepared = 0;
     for (let k = 0; k < 400; k++) {
       const bad = good.slice();
@@ -218,7 +284,9 @@ describe('the file FBXLoader reads', () => {
     const bytes = buildFBX(scene());
     const r = await loadFBX([{ name: 'boxes.fbx', data: bytes }], { decodeImages: false });
     const meshes: string[] = [];
-    r.scene.traverse((n) => void (n.mesh && meshes.push(`${n.name} ${n.mesh.geometry.vertexCount} ${n.mesh.geometry.triangleCount}`)));
+    r.scene.traverse(
+      (n) => void (n.mesh && meshes.push(`${n.name} ${n.mesh.geometry.vertexCount} ${n.mesh.geometry.triangleCount}`)),
+    );
     expect(meshes).toEqual(['Box 24 12', 'Other 24 12']);
   });
 });

@@ -36,7 +36,10 @@ const turnZ = (deg: number) => mat4.fromZRotation(mat4.create(), (deg * Math.PI)
 describe('skinned meshes in their stored pose', () => {
   // Two bones at the origin and at x = 2, bound with the mesh at the identity.
   const bindLink = [mat4.create(), mat4.fromTranslation(mat4.create(), [2, 0, 0])];
-  const linear: SkinDeformer = { method: 'linear', clusters: bindLink.map((l) => ({ transformLink: l, transform: mat4.invert(mat4.create(), l)! })) };
+  const linear: SkinDeformer = {
+    method: 'linear',
+    clusters: bindLink.map((l) => ({ transformLink: l, transform: mat4.invert(mat4.create(), l)! })),
+  };
   const g = skinned([
     { p: [1, 0, 0], n: [0, 1, 0], bones: [0], weights: [1] },
     { p: [3, 0, 0], n: [0, 1, 0], bones: [1], weights: [1] },
@@ -57,8 +60,12 @@ describe('skinned meshes in their stored pose', () => {
     expect([+n[3]!.toFixed(5), +n[4]!.toFixed(5)]).toEqual([-1, 0]);
   });
 
-  test('weights are normalised, unweighted vertices stay with the mesh, and the result is in the mesh node\'s own space', () => {
-    const half = skinned([{ p: [1, 0, 0], n: [0, 0, 1], bones: [1], weights: [0.5] }, { p: [0, 0, 0], n: [0, 0, 1], bones: [], weights: [] }, { p: [0, 1, 0], n: [0, 0, 1], bones: [], weights: [] }]);
+  test("weights are normalised, unweighted vertices stay with the mesh, and the result is in the mesh node's own space", () => {
+    const half = skinned([
+      { p: [1, 0, 0], n: [0, 0, 1], bones: [1], weights: [0.5] },
+      { p: [0, 0, 0], n: [0, 0, 1], bones: [], weights: [] },
+      { p: [0, 1, 0], n: [0, 0, 1], bones: [], weights: [] },
+    ]);
     const meshWorld = mat4.fromTranslation(mat4.create(), [0, 0, 5]);
     const bones = [mat4.create(), mat4.fromTranslation(mat4.create(), [2, 4, 0])];
     const posed = poseSkinnedGeometry(half, linear, bones, meshWorld)!;
@@ -70,9 +77,16 @@ describe('skinned meshes in their stored pose', () => {
 
   test('dual-quaternion blending keeps a half-twisted vertex at its distance from the axis', () => {
     const dq: SkinDeformer = { ...linear, method: 'dual-quaternion' };
-    const mid = skinned([{ p: [2, 1, 0], n: [0, 1, 0], bones: [0, 1], weights: [0.5, 0.5] }, { p: [0, 0, 0], n: [0, 1, 0], bones: [0], weights: [1] }, { p: [1, 0, 0], n: [0, 1, 0], bones: [0], weights: [1] }]);
+    const mid = skinned([
+      { p: [2, 1, 0], n: [0, 1, 0], bones: [0, 1], weights: [0.5, 0.5] },
+      { p: [0, 0, 0], n: [0, 1, 0], bones: [0], weights: [1] },
+      { p: [1, 0, 0], n: [0, 1, 0], bones: [0], weights: [1] },
+    ]);
     // The second bone rolled 180° about the X axis through the joint: linear blending collapses the vertex onto the axis.
-    const bones = [mat4.create(), mat4.multiply(mat4.create(), bindLink[1]!, mat4.fromXRotation(mat4.create(), Math.PI * 0.999))];
+    const bones = [
+      mat4.create(),
+      mat4.multiply(mat4.create(), bindLink[1]!, mat4.fromXRotation(mat4.create(), Math.PI * 0.999)),
+    ];
     const lin = poseSkinnedGeometry(mid, linear, bones, mat4.create())!.attribute('aPosition')!;
     const dual = poseSkinnedGeometry(mid, dq, bones, mat4.create())!.attribute('aPosition')!;
     expect(Math.hypot(lin[1]!, lin[2]!)).toBeLessThan(0.01);
@@ -84,14 +98,29 @@ describe('skinned meshes in their stored pose', () => {
     const cluster = (id: number, link: mat4): FBXNode => ({
       name: 'Deformer',
       props: [id, 'SubDeformer::', 'Cluster'],
-      children: [{ ...matrix(mat4.invert(mat4.create(), link)!), name: 'Transform' }, { ...matrix(link), name: 'TransformLink' }],
+      children: [
+        { ...matrix(mat4.invert(mat4.create(), link)!), name: 'Transform' },
+        { ...matrix(link), name: 'TransformLink' },
+      ],
     });
     const doc: FBXDocument = {
       format: 'binary',
       version: 7400,
       inflated: new Map(),
       nodes: [
-        { name: 'Objects', props: [], children: [{ name: 'Deformer', props: [10, 'Deformer::', 'Skin'], children: [{ name: 'SkinningType', props: ['DualQuaternion'], children: [] }] }, cluster(12, bindLink[1]!), cluster(11, bindLink[0]!)] },
+        {
+          name: 'Objects',
+          props: [],
+          children: [
+            {
+              name: 'Deformer',
+              props: [10, 'Deformer::', 'Skin'],
+              children: [{ name: 'SkinningType', props: ['DualQuaternion'], children: [] }],
+            },
+            cluster(12, bindLink[1]!),
+            cluster(11, bindLink[0]!),
+          ],
+        },
         {
           name: 'Connections',
           props: [],

@@ -1,5 +1,12 @@
 import { describe, expect, test } from 'vitest';
-import { edgeKey, readPolygonMesh, subdivide, subdivideOnce, triangulate, type PolygonMesh } from '../../src/fbx/subdivide';
+import {
+  edgeKey,
+  readPolygonMesh,
+  subdivide,
+  subdivideOnce,
+  triangulate,
+  type PolygonMesh,
+} from '../../src/fbx/subdivide';
 import type { FBXNode } from '../../src/fbx/fbx-tree';
 
 const cube: PolygonMesh = {
@@ -27,22 +34,38 @@ describe('Catmull-Clark subdivision', () => {
   });
 
   test('an open plane keeps its corners with sharp corners, and rounds them without', () => {
-    const plane: PolygonMesh = { positions: [0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2, 0], faces: [[0, 1, 2, 3]], materials: [0] };
+    const plane: PolygonMesh = {
+      positions: [0, 0, 0, 2, 0, 0, 2, 2, 0, 0, 2, 0],
+      faces: [[0, 1, 2, 3]],
+      materials: [0],
+    };
     expect(subdivideOnce(plane, true).positions.slice(0, 3)).toEqual([0, 0, 0]);
     // Boundary rule: 3/4 of the vertex and 1/8 of each boundary neighbour.
     expect(subdivideOnce(plane, false).positions.slice(0, 3)).toEqual([0.25, 0.25, 0]);
   });
 
   test('levels compound, UVs follow each face linearly, and triangles carry smooth normals', () => {
-    const withUv = { ...cube, uvs: cube.faces.flatMap(() => [[0, 0], [1, 0], [1, 1], [0, 1]]) };
+    const withUv = {
+      ...cube,
+      uvs: cube.faces.flatMap(() => [
+        [0, 0],
+        [1, 0],
+        [1, 1],
+        [0, 1],
+      ]),
+    };
     const s = subdivide(withUv, { levels: 2, sharpCorners: true });
     expect(s.faces).toHaveLength(96);
     const t = triangulate(s);
     expect(t.position.length / 9).toBe(192);
     expect(t.uv!.length / 2).toBe(192 * 3);
-    for (let i = 0; i < t.normal.length; i += 3) expect(Math.hypot(t.normal[i]!, t.normal[i + 1]!, t.normal[i + 2]!)).toBeCloseTo(1, 5);
+    for (let i = 0; i < t.normal.length; i += 3)
+      expect(Math.hypot(t.normal[i]!, t.normal[i + 1]!, t.normal[i + 2]!)).toBeCloseTo(1, 5);
     // Normals point outwards: the same way as the position from the centre.
-    for (let i = 0; i < t.position.length; i += 3) expect(t.position[i]! * t.normal[i]! + t.position[i + 1]! * t.normal[i + 1]! + t.position[i + 2]! * t.normal[i + 2]!).toBeGreaterThan(0);
+    for (let i = 0; i < t.position.length; i += 3)
+      expect(
+        t.position[i]! * t.normal[i]! + t.position[i + 1]! * t.normal[i + 1]! + t.position[i + 2]! * t.normal[i + 2]!,
+      ).toBeGreaterThan(0);
   });
 
   test('a sharp edge stays on its line, a half-sharp one halfway, and a creased corner stays put', () => {
@@ -54,7 +77,12 @@ describe('Catmull-Clark subdivision', () => {
     const edgeIndex = (m: PolygonMesh) => {
       const pos = at(m, 0);
       expect(pos.length).toBe(3);
-      return 8 + [...new Set(cube.faces.flatMap((f) => f.map((v, k) => edgeKey(v, f[(k + 1) % f.length]!))))].indexOf(edgeKey(0, 1));
+      return (
+        8 +
+        [...new Set(cube.faces.flatMap((f) => f.map((v, k) => edgeKey(v, f[(k + 1) % f.length]!))))].indexOf(
+          edgeKey(0, 1),
+        )
+      );
     };
     const e = edgeIndex(cube);
     expect(at(sharp, e)).toEqual([0, -1, -1]);

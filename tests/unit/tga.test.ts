@@ -1,7 +1,14 @@
 import { describe, expect, test } from 'vitest';
 import { ValoError, decodeTGA, sniffImageFormat } from 'valo';
 
-const header = (type: number, w: number, h: number, depth: number, descriptor: number, extra: Partial<Record<number, number>> = {}) => {
+const header = (
+  type: number,
+  w: number,
+  h: number,
+  depth: number,
+  descriptor: number,
+  extra: Partial<Record<number, number>> = {},
+) => {
   const b = [0, 0, type, 0, 0, 0, 0, 0, 0, 0, 0, 0, w & 255, w >> 8, h & 255, h >> 8, depth, descriptor];
   for (const [k, v] of Object.entries(extra)) b[Number(k)] = v!;
   return b;
@@ -27,7 +34,9 @@ describe('TGA decoder', () => {
   test('greyscale, 16-bit and colour-mapped images', () => {
     expect(Array.from(decodeTGA(Uint8Array.from([...header(3, 1, 1, 8, 0x20), 77])).data)).toEqual([77, 77, 77, 255]);
     // 16-bit 5:5:5: pure red is 0x7C00.
-    expect(Array.from(decodeTGA(Uint8Array.from([...header(2, 1, 1, 16, 0x20), 0x00, 0x7c])).data)).toEqual([255, 0, 0, 255]);
+    expect(Array.from(decodeTGA(Uint8Array.from([...header(2, 1, 1, 16, 0x20), 0x00, 0x7c])).data)).toEqual([
+      255, 0, 0, 255,
+    ]);
     // Colour map of two 24-bit entries; the pixel picks entry 1 (green).
     const mapped = [...header(1, 1, 1, 8, 0x20, { 1: 1, 5: 2, 7: 24 }), 0, 0, 255, 0, 255, 0, 1];
     expect(Array.from(decodeTGA(Uint8Array.from(mapped)).data)).toEqual([0, 255, 0, 255]);

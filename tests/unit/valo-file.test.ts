@@ -57,7 +57,14 @@ describe('.valo scene files', () => {
       for (const [k, m] of x.mesh.materials.entries()) {
         const n = y.mesh!.materials[k]!;
         expect([n.name, n.ambient, n.diffuse, n.specular, n.emissive, n.shininess, n.opacity, n.doubleSided]).toEqual([
-          m.name, m.ambient, m.diffuse, m.specular, m.emissive, m.shininess, m.opacity, m.doubleSided,
+          m.name,
+          m.ambient,
+          m.diffuse,
+          m.specular,
+          m.emissive,
+          m.shininess,
+          m.opacity,
+          m.doubleSided,
         ]);
         expect(Object.keys(n.maps)).toEqual(Object.keys(m.maps));
         if (m.maps.diffuse) {
@@ -76,12 +83,21 @@ describe('.valo scene files', () => {
     const box = createBox(1, 1, 1);
     const make = (geometry: () => ReturnType<typeof createBox>) => {
       const s = new Scene();
-      for (let i = 0; i < 10; i++) s.add(new Node({ name: `b${i}`, mesh: new Mesh(geometry(), [new Material({ diffuse: [i / 10, 0, 0] })]), position: [i, 0, 0] }));
+      for (let i = 0; i < 10; i++)
+        s.add(
+          new Node({
+            name: `b${i}`,
+            mesh: new Mesh(geometry(), [new Material({ diffuse: [i / 10, 0, 0] })]),
+            position: [i, 0, 0],
+          }),
+        );
       return new Uint8Array(writeValo(s));
     };
     const ten = make(() => box);
     // Ten geometries of their own cost nine more copies of the vertex and index bytes.
-    expect(make(() => createBox(1, 1, 1)).byteLength - ten.byteLength).toBeGreaterThanOrEqual(9 * (box.vertices.byteLength + box.indices.byteLength));
+    expect(make(() => createBox(1, 1, 1)).byteLength - ten.byteLength).toBeGreaterThanOrEqual(
+      9 * (box.vertices.byteLength + box.indices.byteLength),
+    );
     const nodes = flatten(readValo(ten, 'ten.valo').scene).filter((n) => n.mesh);
     expect(nodes).toHaveLength(10);
     expect(new Set(nodes.map((n) => n.mesh!.geometry)).size).toBe(1);
@@ -121,7 +137,9 @@ describe('.valo scene files', () => {
     badJson[33] = 0x7b; // {{ ...
     expectCode(badJson, 'VALO_JSON', /not valid JSON/);
     // A view that leaves the binary chunk.
-    const json = JSON.parse(new TextDecoder().decode(good.subarray(32, 32 + new DataView(good.buffer).getUint32(20, true))));
+    const json = JSON.parse(
+      new TextDecoder().decode(good.subarray(32, 32 + new DataView(good.buffer).getUint32(20, true))),
+    );
     json.meshes[0].vertices.offset = 1 << 30;
     const text = new TextEncoder().encode(JSON.stringify(json));
     const shifted = new Uint8Array(good.byteLength + 64);
@@ -135,6 +153,10 @@ describe('.valo scene files', () => {
     const hv = new DataView(shifted.buffer);
     hv.setUint32(20, jsonLength, true);
     hv.setUint32(24, 32 + jsonLength, true);
-    expectCode(shifted.subarray(0, 32 + jsonLength + binLength), 'VALO_RANGE', /mesh 0 \(Ground\) vertices points outside/);
+    expectCode(
+      shifted.subarray(0, 32 + jsonLength + binLength),
+      'VALO_RANGE',
+      /mesh 0 \(Ground\) vertices points outside/,
+    );
   });
 });

@@ -54,7 +54,10 @@ describe('welding', () => {
   });
 
   test('index width is uint16 up to 65536 vertices and uint32 beyond', () => {
-    for (const [n, type] of [[65536, Uint16Array], [65537, Uint32Array]] as const) {
+    for (const [n, type] of [
+      [65536, Uint16Array],
+      [65537, Uint32Array],
+    ] as const) {
       const position = new Float32Array(n * 3);
       for (let i = 0; i < n; i++) position[i * 3] = i;
       const r = weld(n, [{ name: 'aPosition', size: 3, data: position, type: 'float' }]);
