@@ -41,10 +41,11 @@ add_library(valo_core
   src/gl/framebuffer.cpp
   src/gl/state.cpp
   src/gl/texture.cpp
-  src/gl/bc.cpp
-  src/gl/etc.cpp
-  src/gl/mipmaps.cpp
-  src/gl/image.cpp
+  src/image/bc.cpp
+  src/image/etc.cpp
+  src/image/mipmaps.cpp
+  src/image/decode.cpp
+  src/image/compress.cpp
   src/scene/math.cpp
   src/scene/bounds.cpp
   src/scene/node.cpp
@@ -52,6 +53,13 @@ add_library(valo_core
   src/scene/orbit_controls.cpp
   src/render/frame_uniforms.cpp
   src/render/renderer.cpp
+  src/render/modes.cpp
+  src/render/frustum.cpp
+  src/render/wireframe.cpp
+  src/render/programs.cpp
+  src/render/resources.cpp
+  src/render/draw_list.cpp
+  src/render/draw_paths.cpp
   src/render/height_map.cpp
   src/format/valo_file.cpp
   src/fbx/fbx_check.cpp

@@ -16,8 +16,11 @@ for lib in glm nlohmann stb; do ln -sfn "/usr/include/$lib" "$inc/$lib"; done
 src=native/src
 sources=(
   gl/shader_source.cpp gl/program.cpp gl/buffer.cpp gl/vertex_array.cpp gl/framebuffer.cpp gl/state.cpp
-  gl/texture.cpp gl/bc.cpp gl/etc.cpp gl/mipmaps.cpp gl/image.cpp scene/math.cpp scene/bounds.cpp scene/node.cpp scene/camera.cpp
-  render/frame_uniforms.cpp render/renderer.cpp render/height_map.cpp format/valo_file.cpp app/viewer.cpp app/options.cpp app/web_main.cpp
+  gl/texture.cpp image/bc.cpp image/etc.cpp image/mipmaps.cpp image/decode.cpp image/compress.cpp
+  scene/math.cpp scene/bounds.cpp scene/node.cpp scene/camera.cpp
+  render/frame_uniforms.cpp render/renderer.cpp render/modes.cpp render/frustum.cpp render/wireframe.cpp render/programs.cpp
+  render/resources.cpp render/draw_list.cpp render/draw_paths.cpp render/height_map.cpp
+  format/valo_file.cpp app/viewer.cpp app/options.cpp app/web_main.cpp
 )
 # Rebuild only when a source, header or shader is newer than the module.
 if [ -f "$out/valo-native.js" ] && [ -z "$(find native/src shaders scripts/build-wasm.sh -newer "$out/valo-native.js" -type f | head -1)" ]; then

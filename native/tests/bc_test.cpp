@@ -1,5 +1,5 @@
-// The twin's S3TC encoder and CPU mip chain (gl/bc.cpp, gl/mipmaps.cpp) against the TS
-// core's: the digests are the ones tests/unit/bc.test.ts asserts for src/gl/bc.ts.
+// The twin's S3TC encoder and CPU mip chain (image/bc.cpp, image/mipmaps.cpp) against the TS
+// core's: the digests are the ones tests/unit/bc.test.ts asserts for src/image/bc.ts.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,9 +8,10 @@
 #include <memory>
 
 #include "format/valo_file.h"
-#include "gl/bc.h"
+#include "image/bc.h"
+#include "image/compress.h"
 #include "gl/egl_context.h"
-#include "gl/mipmaps.h"
+#include "image/mipmaps.h"
 #include "gl/texture.h"
 
 using namespace valo;
@@ -72,7 +73,7 @@ TEST(BlockCompression, WritesTheSameBlocksAsTheTsCore) {
 
 TEST(BlockCompression, TheCpuMipChainIsTheTsCoresChain) {
   std::unique_ptr<Scene> scene;
-  const auto& map = crateMap(scene);  // its levels were built by src/gl/mipmaps.ts
+  const auto& map = crateMap(scene);  // its levels were built by src/image/mipmaps.ts
   EXPECT_EQ(buildMipChain(map.pixels.data(), map.width, map.height, ColorSpace::Srgb), map.mipLevels);
 }
 
@@ -82,6 +83,7 @@ TEST(BlockCompression, CompressedTexturesUploadOnLlvmpipe) {
   const auto& map = crateMap(scene);
   TextureOptions o;
   o.compress = true;
+  o.encoder = encodeTextureSync;
   // Without levels the chain is built on the CPU; with the file's, those are encoded.
   for (const auto* levels : {static_cast<const std::vector<std::vector<std::uint8_t>>*>(nullptr), &map.mipLevels}) {
     const auto made = levels ? std::make_unique<Texture>(map.pixels.data(), 64, 64, *levels, o) : std::make_unique<Texture>(map.pixels.data(), 64, 64, o);

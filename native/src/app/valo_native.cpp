@@ -14,7 +14,7 @@
 #include "app/options.h"
 #include "errors.h"
 #include "gl/framebuffer.h"
-#include "gl/image.h"
+#include "image/decode.h"
 #include "scene/orbit_controls.h"
 
 namespace {

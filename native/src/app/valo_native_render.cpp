@@ -9,7 +9,7 @@
 #include "errors.h"
 #include "gl/egl_context.h"
 #include "gl/framebuffer.h"
-#include "gl/image.h"
+#include "image/decode.h"
 
 static const char* kUsage =
     "usage: valo-native-render <file.valo|file.fbx>... -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]\n"

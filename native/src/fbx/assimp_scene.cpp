@@ -15,7 +15,7 @@
 
 #include "errors.h"
 #include "fbx/fbx_check.h"
-#include "gl/image.h"
+#include "image/decode.h"
 
 namespace valo {
 

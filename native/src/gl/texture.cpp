@@ -1,10 +1,9 @@
 #include "gl/texture.h"
 
 #include <algorithm>
+#include <iostream>
 
 #include "errors.h"
-#include "gl/bc.h"
-#include "gl/mipmaps.h"
 
 #ifdef __EMSCRIPTEN__
 #include <emscripten/html5.h>
@@ -30,23 +29,19 @@ constexpr GLenum kBc1[2] = {0x83F0, 0x8C4C};
 constexpr GLenum kBc3[2] = {0x83F3, 0x8C4F};
 constexpr GLenum kEtc2[2] = {0x9274, 0x9275};  // COMPRESSED_(S)RGB8_ETC2
 
-struct BlockCaps {
-  bool linear = false;
-  bool srgb = false;
-  bool etc = false;
-};
+}  // namespace
 
 const BlockCaps& blockCaps() {
   static const BlockCaps value = [] {
     BlockCaps v;
 #ifdef __EMSCRIPTEN__
     const auto ctx = emscripten_webgl_get_current_context();
-    v.linear = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc");
-    v.srgb = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc_srgb");
+    v.s3tc = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc");
+    v.s3tcSrgb = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_s3tc_srgb");
     v.etc = ctx && emscripten_webgl_enable_extension(ctx, "WEBGL_compressed_texture_etc");
 #else
-    v.linear = epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
-    v.srgb = v.linear && (epoxy_has_gl_extension("GL_EXT_texture_sRGB") || epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc_srgb"));
+    v.s3tc = epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc");
+    v.s3tcSrgb = v.s3tc && (epoxy_has_gl_extension("GL_EXT_texture_sRGB") || epoxy_has_gl_extension("GL_EXT_texture_compression_s3tc_srgb"));
     // ETC2 is core in OpenGL 4.3 and OpenGL ES 3.0.
     v.etc = epoxy_is_desktop_gl() ? epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_ES3_compatibility") : epoxy_gl_version() >= 30;
 #endif
@@ -55,17 +50,7 @@ const BlockCaps& blockCaps() {
   return value;
 }
 
-/** The format for an image, as blockFormatOn in src/gl/texture.ts: S3TC where the device has it, else ETC2 for opaque images. */
-bool blockFormatOn(const BlockCaps& caps, bool srgb, const std::uint8_t* pixels, int width, int height, BlockFormat& format) {
-  const BlockFormat s3tcFormat = blockFormatFor(pixels, width, height);
-  if (srgb ? caps.srgb : caps.linear) {
-    format = s3tcFormat;
-    return true;
-  }
-  format = BlockFormat::Etc2;
-  return caps.etc && s3tcFormat == BlockFormat::Bc1;
-}
-
+namespace {
 /** WebGL's S3TC rule, kept on desktop too so both cores compress the same textures: with a
  * mip chain, powers of two of at least 4; without, multiples of 4. */
 bool blockAligned(int width, int height, bool mipmaps) {
@@ -112,23 +97,26 @@ Texture::Texture(const std::uint8_t* pixels, int width, int height, const std::v
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const GLint internal = o.colorSpace == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
   const bool srgb = o.colorSpace == ColorSpace::Srgb;
-  BlockFormat format = BlockFormat::Bc1;
-  compressed_ = o.compress && blockAligned(width, height, o.mipmaps) && blockFormatOn(blockCaps(), srgb, pixels, width, height, format);
+  std::optional<TextureBlocks> blocks;
+  if (o.compress && blockAligned(width, height, o.mipmaps)) {
+    if (o.encoder) {
+      EncodeOptions e;
+      e.colorSpace = o.colorSpace;
+      e.mipmaps = o.mipmaps;
+      e.mipLevels = levels.empty() ? nullptr : &levels;
+      e.name = o.name;
+      blocks = o.encoder(blockCaps(), pixels, width, height, e);
+    } else {
+      std::cerr << "valo: " << o.name << ": compress needs an encoder; it stays RGBA8.\n";
+    }
+  }
+  compressed_ = blocks.has_value();
   if (compressed_) {
-    const GLenum glFormat = (format == BlockFormat::Bc1 ? kBc1 : format == BlockFormat::Bc3 ? kBc3 : kEtc2)[srgb ? 1 : 0];
-    std::vector<std::vector<std::uint8_t>> built;
-    if (o.mipmaps && levels.empty()) built = buildMipChain(pixels, width, height, o.colorSpace);
-    const auto& chain = levels.empty() ? built : levels;
-    int w = width, h = height;
-    for (std::size_t i = 0; i <= (o.mipmaps ? chain.size() : 0); ++i) {
-      if (i > 0) {
-        w = std::max(1, w / 2);
-        h = std::max(1, h / 2);
-        if (chain[i - 1].size() != static_cast<size_t>(w) * h * 4) throw ValoError("TEXTURE_MIPS", o.name + ": mip level " + std::to_string(i) + " is not " + std::to_string(w) + "x" + std::to_string(h) + " RGBA8.");
-      }
-      const auto blocks = encodeBlocks(i == 0 ? pixels : chain[i - 1].data(), w, h, format);
-      glCompressedTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(i), glFormat, w, h, 0, static_cast<GLsizei>(blocks.size()), blocks.data());
-      bytes_ += blocks.size();
+    const GLenum glFormat = (blocks->format == BlockFormat::Bc1 ? kBc1 : blocks->format == BlockFormat::Bc3 ? kBc3 : kEtc2)[srgb ? 1 : 0];
+    for (std::size_t i = 0; i < blocks->levels.size(); ++i) {
+      const auto& l = blocks->levels[i];
+      glCompressedTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(i), glFormat, l.width, l.height, 0, static_cast<GLsizei>(l.data.size()), l.data.data());
+      bytes_ += l.data.size();
     }
   } else {
     glTexImage2D(GL_TEXTURE_2D, 0, internal, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);

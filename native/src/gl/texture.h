@@ -2,15 +2,49 @@
 // linear, with mipmaps and anisotropic filtering, as the TS core sets it up.
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gl/gl.h"
+#include "gl/image_source.h"
 
 namespace valo {
 
-enum class ColorSpace { Srgb, Linear };
 enum class Wrap { Repeat, Clamp, Mirror };
+/** S3TC's BC1 and BC3, and ETC2 RGB (opaque images only). */
+enum class BlockFormat { Bc1, Bc3, Etc2 };
+
+/** The block formats the current context takes: what `compress` can use. */
+struct BlockCaps {
+  bool s3tc = false;
+  bool s3tcSrgb = false;
+  bool etc = false;
+};
+const BlockCaps& blockCaps();
+
+/** A compressed texture's levels, level 0 first. */
+struct TextureBlocks {
+  struct Level {
+    int width, height;
+    std::vector<std::uint8_t> data;
+  };
+  BlockFormat format;
+  std::vector<Level> levels;
+};
+
+/** What an encoder is asked for: the colour space, and whether (and which) mip chain goes with level 0. */
+struct EncodeOptions {
+  ColorSpace colorSpace = ColorSpace::Srgb;
+  bool mipmaps = true;
+  /** Levels 1 and down given with the image; empty: the encoder builds them. */
+  const std::vector<std::vector<std::uint8_t>>* mipLevels = nullptr;
+  std::string name = "texture";
+};
+
+/** Makes a texture's blocks in a format the device takes, or nothing where none fits (encodeTextureSync in image/compress.h). */
+using TextureEncoder = std::function<std::optional<TextureBlocks>(const BlockCaps&, const std::uint8_t* pixels, int width, int height, const EncodeOptions&)>;
 
 struct TextureOptions {
   ColorSpace colorSpace = ColorSpace::Srgb;
@@ -20,11 +54,13 @@ struct TextureOptions {
   /** Up to the device's maximum; 1 (off) by default, as in the TS core: the extension leaves
    * its sample pattern to each implementation, so frames would differ between devices. */
   float anisotropy = 1;
-  /** Block-compressed (gl/bc.h): S3TC where the device has it (sRGB formats for sRGB maps), BC1
-   * or BC3 where alpha varies; else ETC2 for opaque images. Lossy, so off by default. As in
-   * the TS core, sides must be powers of two of at least 4 (multiples of 4 without mipmaps);
-   * otherwise, or with no format that fits, RGBA8. */
+  /** Block-compressed: S3TC where the device has it (sRGB formats for sRGB maps), BC1 or BC3
+   * where alpha varies; else ETC2 for opaque images. Lossy, so off by default. As in the TS
+   * core, sides must be powers of two of at least 4 (multiples of 4 without mipmaps);
+   * otherwise, or with no format that fits, RGBA8. The blocks come from `encoder`. */
   bool compress = false;
+  /** Makes the blocks `compress` uploads; without one the texture stays RGBA8, with a warning. */
+  TextureEncoder encoder;
   std::string name = "texture";
 };
 

@@ -73,4 +73,30 @@ int packFrame(std::array<float, FRAME_FLOATS>& out, const Camera& camera, const 
   return dropped;
 }
 
+void beginFrame(StateCache& state, const Buffer& block, GLuint binding, Framebuffer* target, int width, int height, const std::array<float, 4>& background) {
+  state.bindBufferBase(GL_UNIFORM_BUFFER, binding, block.handle());
+  state.bindFramebuffer(GL_FRAMEBUFFER, target ? target->handle() : 0);
+  state.viewport(0, 0, width, height);
+  state.enable(Capability::ScissorTest, false);
+  state.enable(Capability::StencilTest, false);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  state.depthMask(true);
+  glStencilMask(0xff);
+  state.clearColor(background[0], background[1], background[2], background[3]);
+  glClearDepthf(1);
+  glClearStencil(0);
+  state.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  state.enable(Capability::DepthTest, true);
+  state.depthFunc(GL_LEQUAL);
+}
+
+void transparentDraws(StateCache& state, const std::function<void()>& draw) {
+  state.enable(Capability::Blend, true);
+  state.blendEquation(GL_FUNC_ADD);
+  state.blendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state.depthMask(false);
+  draw();
+  state.depthMask(true);
+}
+
 }  // namespace valo

@@ -1,7 +1,14 @@
-// Mirrors src/render/frame-uniforms.ts: packs the std140 Frame block of shaders/frame.glsl.
+// Mirrors src/render/frame-uniforms.ts: the frame, its std140 Frame block of
+// shaders/frame.glsl packed, its target bound and cleared, and the state transparent draws
+// blend with.
 #pragma once
 #include <array>
+#include <functional>
 #include <vector>
+
+#include "gl/buffer.h"
+#include "gl/framebuffer.h"
+#include "gl/state.h"
 
 #include "scene/camera.h"
 #include "scene/node.h"
@@ -34,5 +41,10 @@ struct SceneLight {
 
 /** Packs the block; lights past MAX_LIGHTS of a kind are dropped and counted in the result. */
 int packFrame(std::array<float, FRAME_FLOATS>& out, const Camera& camera, const std::vector<SceneLight>& lights, const FrameSettings& s);
+
+/** Binds the frame's block and target (the default framebuffer without one), clears it, and sets the opaque draws' state. */
+void beginFrame(StateCache& state, const Buffer& block, GLuint binding, Framebuffer* target, int width, int height, const std::array<float, 4>& background);
+/** Transparent draws blend over the opaque ones and leave the depth buffer as it is. */
+void transparentDraws(StateCache& state, const std::function<void()>& draw);
 
 }  // namespace valo

@@ -1,10 +1,10 @@
 // Mirrors src/render/renderer.ts: draws a Scene with a Camera into a Framebuffer (or the
-// window's default framebuffer). The draw list is sorted to change program, then
-// material, then vertex array as rarely as possible; transparent submeshes follow, back
-// to front. Everything goes through the state cache, which counts real GL calls.
+// window's default framebuffer). An orchestrator, as in the TS core: the draw list
+// (draw_list.h) picks and orders the draws, the program variants (programs.h) link what
+// they need, the GPU resources (resources.h) hold their buffers and textures, and the
+// draw paths (draw_paths.h) issue them, all through the state cache.
 #pragma once
 #include <array>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,27 +13,20 @@
 #include "gl/framebuffer.h"
 #include "gl/program.h"
 #include "gl/state.h"
-#include "gl/texture.h"
-#include "gl/vertex_array.h"
+#include "render/draw_list.h"
 #include "render/frame_uniforms.h"
+#include "render/modes.h"
+#include "render/programs.h"
+#include "render/resources.h"
 #include "scene/camera.h"
 #include "scene/node.h"
 
 namespace valo {
 
-/** How surfaces are shaded, as src/render/modes.ts; the value is MODE in shaders/modes.glsl. */
-enum class LightingMode { Phong = 0, Gouraud = 1, Blinn = 2, Unlit = 3, Normals = 4, Uv = 5 };
-
-/** `phong`, `gouraud`, …, as the TS core names them; throws ValoError for other names. */
-LightingMode lightingModeFromName(const std::string& name);
-
 struct RenderStats : GLStats {
   int objects = 0;
   int culled = 0;
 };
-
-/** Directional, point and spot lights in a frame. */
-using LightCounts = std::array<int, 3>;
 
 class Renderer {
  public:
@@ -74,7 +67,7 @@ class Renderer {
    */
   void setStages(std::vector<ShaderFile> files);
   /** The stage files set, or none for the built-in mesh.vert + mesh.frag. */
-  const std::vector<ShaderFile>& stages() const { return stages_; }
+  const std::vector<ShaderFile>& stages() const { return programs_.stages(); }
   /** Links (or returns) the program for a mode, overlay, light counts and material maps (the stage files' program when set). */
   Program& program(LightingMode mode, bool wire, const LightCounts& lights, int maps);
 #ifndef VALO_GLES
@@ -99,57 +92,18 @@ class Renderer {
   void release(const TextureSource& texture);
 
  private:
-  struct GpuGeometry;
-  struct DrawItem;
-  /** What picks a mesh program, each field a #define (as ProgramVariant in src/render/renderer.ts). */
-  struct ProgramVariant {
-    LightingMode mode;
-    bool wire;
-    LightCounts lights;
-    int maps;
-    bool colors = true;
-    bool doubleSided = false;
-    bool orthographic = false;
-    bool flatLights = false;  // LIGHT_VARYINGS; see lightVaryings in renderer.cpp
-  };
-  GpuGeometry& gpuGeometry(const std::shared_ptr<Geometry>& geometry);
-  Texture& texture(const std::shared_ptr<TextureSource>& source);
-  /** After GL objects are deleted: GL unbinds them and may hand their names out again, so the cache must forget what it knew. */
-  void forgetBindings();
-  void draw(const DrawItem& item);
-  /** The overlay is drawn: wireframe is on and no stage files replace the mesh program. */
-  bool overlay() const { return wireframe && stages_.empty(); }
-  Texture& heightMap();
-  /** The program for a key and its creation order (the draw list sorts by it), linked on first use. */
-  std::pair<std::unique_ptr<Program>, int>& programEntry(const ProgramVariant& v);
-  /** Whether a draw of `triangles` with this variant carries the lights flat (lightVaryings in renderer.cpp). */
-  bool lightsFlat(const ProgramVariant& v, int triangles) const;
-  /** Culls, sorts and binds the frame; returns the opaque and the transparent draws. */
-  std::pair<std::vector<DrawItem>, std::vector<DrawItem>> prepare(Scene& scene, Camera& camera, Framebuffer* target, int width, int height);
-  std::unique_ptr<Program> idProgram_;
+  ProgramSettings programSettings() const { return {anisotropy, srgbOutput}; }
+  TextureSettings textureSettings() const { return {anisotropy, compressTextures}; }
+  /** Collects and sorts the frame's draw list, uploads the Frame block, and binds and clears the target. */
+  DrawList startFrame(Scene& scene, Camera& camera, Framebuffer* target, int width, int height);
 
-  std::string shaderDir_;
-  std::map<std::string, std::string> includes_;
-  std::vector<ShaderFile> files_;
-  std::vector<ShaderFile> stages_;
-  /** Bumped by setStages: part of the stage programs' cache keys. */
-  int stageSet_ = 0;
-  int nextProgramId_ = 1;
-  GLint maxVaryingVectors_ = 15;
-  /** Material and lights go flat to the fragments on software rasterisers (flatVaryings in the TS core). */
-  bool flatVaryings_ = false;
-  std::unique_ptr<Texture> heightMap_;
-  std::map<std::string, std::pair<std::unique_ptr<Program>, int>> programs_;
-  // By the object's address; each entry also holds a weak_ptr to it, so an entry left by a
-  // freed object is not taken for a new one that got its address.
-  std::map<const Geometry*, std::unique_ptr<GpuGeometry>> geometries_;
-  struct GpuTexture;
-  std::map<const TextureSource*, std::unique_ptr<GpuTexture>> textures_;
+  ProgramVariants programs_;
+  GpuResources resources_;
+  std::unique_ptr<Program> idProgram_;
   std::unique_ptr<Buffer> frameBuffer_;
   std::array<float, FRAME_FLOATS> frameData_{};
   std::array<float, FRAME_FLOATS> frameUploaded_{};
   bool frameValid_ = false;
-  int nextGeometryId_ = 1;
   bool warnedLights_ = false;
 };
 

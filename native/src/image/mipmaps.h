@@ -1,11 +1,11 @@
-// Mirrors src/gl/mipmaps.ts: a mip chain built on the CPU with a 2x2 box filter, in linear
+// Mirrors src/image/mipmaps.ts: a mip chain built on the CPU with a 2x2 box filter, in linear
 // light for sRGB images. .valo files carry theirs; this one is for textures made without
-// one that are compressed (gl/bc.h), which cannot have the GPU build their levels.
+// one that are compressed (image/bc.h), which cannot have the GPU build their levels.
 #pragma once
 #include <cstdint>
 #include <vector>
 
-#include "gl/texture.h"
+#include "gl/image_source.h"
 
 namespace valo {
 

@@ -1,17 +1,14 @@
-// Mirrors src/gl/image.ts: images as RGBA8, top row first. PNG files are written with libpng;
-// decoding (PNG, JPEG, BMP, GIF, TGA, for models loaded through Assimp) uses stb_image.
+// Mirrors src/image/decode.ts: image bytes to RGBA8, top row first, with stb_image (PNG,
+// JPEG, BMP, GIF, TGA, for models loaded through Assimp); and PNG files written with libpng,
+// which the TS core leaves to its command line (src/cli/node-images.ts).
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace valo {
+#include "gl/image_source.h"
 
-struct RawImage {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> data;
-};
+namespace valo {
 
 /** Writes RGBA8 pixels, top row first, as a PNG file; throws ValoError on failure. */
 void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height);

@@ -1,4 +1,4 @@
-// Mirrors src/gl/etc.ts: ETC2 RGB blocks in ETC1's individual and differential modes, for
+// Mirrors src/image/etc.ts: ETC2 RGB blocks in ETC1's individual and differential modes, for
 // devices without S3TC, byte for byte the TS core's (native/tests/bc_test.cpp).
 #pragma once
 #include <cstdint>

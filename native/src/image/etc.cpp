@@ -1,4 +1,4 @@
-#include "gl/etc.h"
+#include "image/etc.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "gl/image.h"
+#include "image/decode.h"
 
 #include <cstdio>
 #include <limits>

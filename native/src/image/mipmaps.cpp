@@ -1,4 +1,4 @@
-#include "gl/mipmaps.h"
+#include "image/mipmaps.h"
 
 #include <algorithm>
 #include <array>

@@ -1,6 +1,6 @@
-#include "gl/bc.h"
+#include "image/bc.h"
 
-#include "gl/etc.h"
+#include "image/etc.h"
 
 #include <algorithm>
 #include <array>

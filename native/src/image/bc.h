@@ -1,15 +1,15 @@
-// Mirrors src/gl/bc.ts: S3TC block compression, BC1 for opaque images and BC3 where alpha
+// Mirrors src/image/bc.ts: S3TC block compression, BC1 for opaque images and BC3 where alpha
 // varies, byte for byte the same blocks as the TS core (tests/unit/bc.test.ts and
-// native/tests/bc_test.cpp hold both to one digest); ETC2 RGB (gl/etc.h) for devices
+// native/tests/bc_test.cpp hold both to one digest); ETC2 RGB (image/etc.h) for devices
 // without S3TC.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
-namespace valo {
+#include "gl/texture.h"
 
-enum class BlockFormat { Bc1, Bc3, Etc2 };
+namespace valo {
 
 /** Bytes of one mip level: 8 (BC1, ETC2) or 16 (BC3) per 4x4 block, partial blocks whole. */
 std::size_t blockByteLength(int width, int height, BlockFormat format);

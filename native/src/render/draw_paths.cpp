@@ -1,0 +1,93 @@
+#include "render/draw_paths.h"
+
+#include <algorithm>
+#include <array>
+
+#include "scene/math.h"
+
+namespace valo {
+
+DrawPath drawPathOf(bool stages, bool overlay) {
+  if (stages) return DrawPath::Stages;
+  return overlay ? DrawPath::Wireframe : DrawPath::Single;
+}
+
+void setMaterial(DrawContext& c, const DrawItem& item) {
+  Program& p = *item.program;
+  const Material& m = *item.material;
+  auto& state = c.state;
+  state.useProgram(p.handle());
+  state.enable(Capability::CullFace, !m.doubleSided);
+  if (!m.doubleSided) state.cullFace(GL_BACK);
+  // A mirroring transform flips the winding of every triangle.
+  state.frontFace(math::determinant(item.node->normalMatrix) < 0 ? GL_CW : GL_CCW);
+  int uploads = 0;
+  uploads += p.setUniform("uAmbientColor", &m.ambient[0], 3);
+  uploads += p.setUniform("uDiffuseColor", &m.diffuse[0], 3);
+  uploads += p.setUniform("uSpecularColor", &m.specular[0], 3);
+  uploads += p.setUniform("uEmissiveColor", &m.emissive[0], 3);
+  uploads += p.setUniform("uShininess", std::max(m.shininess, 1e-3f));
+  uploads += p.setUniform("uOpacity", m.opacity);
+  uploads += p.setUniform("uDoubleSided", m.doubleSided ? 1 : 0);
+  state.stats.uniformUploads += uploads;
+  state.stats.glCalls += uploads;
+  for (const auto& s : MAP_SLOTS) {
+    const auto it = m.maps.find(s.slot);
+    const int unit = p.samplerUnit(s.sampler);
+    // Samplers the program compiled out are not bound at all.
+    if (it == m.maps.end() || unit < 0) continue;
+    state.bindTexture(static_cast<GLuint>(unit), GL_TEXTURE_2D, c.resources.texture(it->second, c.textures).handle());
+  }
+}
+
+namespace {
+
+void drawElements(StateCache& state, const DrawItem& item, GLenum primitive) {
+  state.bindVertexArray(item.gpu->vao->handle());
+  const int bytes = item.gpu->indices->indexType() == GL_UNSIGNED_INT ? 4 : 2;
+  state.drawElements(primitive, static_cast<GLsizei>(item.submesh->count), item.gpu->indices->indexType(), static_cast<std::size_t>(item.submesh->start) * bytes);
+}
+
+using PathFn = void (*)(DrawContext&, const DrawItem&);
+
+// One entry per DrawPath, in its order.
+const std::array<PathFn, 3> DRAW_PATHS = {
+    // The user's stages: the height texture they may sample, and patches of three where they tessellate.
+    [](DrawContext& c, const DrawItem& item) {
+      Program& p = *item.program;
+      const int unit = p.samplerUnit("uHeightMap");
+      if (unit >= 0) c.state.bindTexture(static_cast<GLuint>(unit), GL_TEXTURE_2D, c.resources.heightMap().handle());
+      GLenum primitive = GL_TRIANGLES;
+#ifndef VALO_GLES
+      // A geometry shader's gl_PointSize counts, as it always does in WebGL2.
+      c.state.enable(Capability::ProgramPointSize, true);
+      const auto& st = p.stages();
+      if (std::find(st.begin(), st.end(), ShaderStage::TessControl) != st.end() || std::find(st.begin(), st.end(), ShaderStage::TessEvaluation) != st.end()) {
+        c.state.patchVertices(3);
+        primitive = GL_PATCHES;
+      }
+#endif
+      drawElements(c.state, item, primitive);
+    },
+    // Expanded, unindexed copies with barycentrics (render/wireframe.h).
+    [](DrawContext& c, const DrawItem& item) {
+      c.state.bindVertexArray(item.gpu->wireVao->handle());
+      c.state.drawArrays(GL_TRIANGLES, static_cast<GLint>(item.submesh->start), static_cast<GLsizei>(item.submesh->count));
+    },
+    [](DrawContext& c, const DrawItem& item) { drawElements(c.state, item, GL_TRIANGLES); },
+};
+
+}  // namespace
+
+void drawItem(DrawContext& c, const DrawItem& item, DrawPath path) {
+  setMaterial(c, item);
+  Program& p = *item.program;
+  int uploads = 0;
+  uploads += p.setUniform("uModel", &item.node->worldMatrix[0][0], 16);
+  uploads += p.setUniform("uNormalMatrix", &item.node->normalMatrix[0][0], 9);
+  c.state.stats.uniformUploads += uploads;
+  c.state.stats.glCalls += uploads;
+  DRAW_PATHS[static_cast<std::size_t>(path)](c, item);
+}
+
+}  // namespace valo
