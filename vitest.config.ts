@@ -10,8 +10,9 @@ export default defineConfig({
       {
         extends: true,
         test: {
-          // Node: pure maths and decoders, plus the served page driven through Playwright.
-          name: 'unit',
+          // Runs in Node: pure maths and decoders, the command line, the native twin, and the
+          // served page driven through Playwright.
+          name: 'node',
           include: [
             'tests/unit/**/*.test.ts',
             'tests/e2e/**/*.test.ts',

@@ -10,7 +10,7 @@ const HELP = `valo: a real-time renderer for FBX scenes
 Usage:
   valo render <file.fbx…> -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]
               [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid] [--core ts|wasm]
-              [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy; see the README)
+              [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy; see docs/api.md)
               [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   your own stage files in place of the mode's
       Renders the files (textures beside them are found) through the viewer in headless
       Chromium. Without --camera the scene is framed as the viewer frames it.

@@ -250,8 +250,8 @@ class BinaryReader {
             throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} claims an impossible size`);
           // Inflated when first read, small ones too: FBXLoader inflates every array again for
           // itself, and valo reads few of them (skins, curves, blend shapes). Deferring the
-          // many small ones (an animated character's curves) costs less than inflating them:
-          // Samba Dancing loads in 396 ms instead of 451 in Node. inflateAll() checks them all.
+          // many small ones (an animated character's curves) costs less than inflating them
+          // (docs/benchmarks.md, "Against the targets"). inflateAll() checks them all.
           const b = this.b;
           const le = this.le;
           const ready = this.inflated;

@@ -1,12 +1,10 @@
 import { unzlibSync } from 'fflate';
 
 /**
- * zlib streams inflated by the fastest means at hand. Measured per array in Chromium
- * (Samba Dancing's and the stress scene's arrays): fflate given the output size takes
- * 13 µs under 128 bytes and about 85 µs at 2.6 KB; DecompressionStream 55-100 µs for any
- * small one, and it wins from about 4 KiB (1.8 ms against 4.6 ms at 144 KB). fflate not
- * given the size, as FBXLoader calls it, grows its buffer as it goes: about 150 µs for an
- * array of any size. In Node, its own zlib is the fastest at every size.
+ * zlib streams inflated by the fastest means at hand: in Chromium, fflate given the output
+ * size for small arrays and DecompressionStream from a few KiB up (fflate not given the
+ * size, as FBXLoader calls it, grows its buffer as it goes); in Node, its own zlib at every
+ * size. The crossover is measured in docs/benchmarks.md, "Against the targets".
  */
 
 /**

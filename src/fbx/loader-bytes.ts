@@ -4,8 +4,8 @@ import { platformInflater, type Inflater } from './inflate.js';
  * The binary file FBXLoader is handed: the file itself with two kinds of work done
  * beforehand, each of which FBXLoader would do slowly or for nothing.
  * - Compressed arrays are inflated (src/fbx/inflate.ts) and stored plain (encoding 0).
- *   FBXLoader inflates with fflate without giving it the size: 190-250 ms of Samba
- *   Dancing's parse in Chromium, and 150 µs for each of the stress scene's 10,000 arrays.
+ *   FBXLoader inflates with fflate without giving it the size, which is slow for large
+ *   arrays and for many small ones alike (docs/benchmarks.md, "Against the targets").
  * - What FBXLoader parses and never uses is left out: AnimationCurve objects (valo poses
  *   from its own read of the file, src/fbx/animation.ts, and never uses FBXLoader's clips;
  *   with no curves FBXLoader parses no animation at all), and the geometry records it

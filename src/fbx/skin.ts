@@ -99,7 +99,7 @@ export function poseSkinnedGeometry(
     v = vec3.create();
   const identity = mat4.create();
   let moved = false;
-  // Neighbouring vertices mostly have the same bones and weights (85% of Samba Dancing's
+  // Neighbouring vertices mostly have the same bones and weights (most of a character's
   // body, nearly all of its joints): their matrices are those of the vertex before, reused.
   const lastBones = new Int32Array(4).fill(-1);
   const lastWeights = new Float32Array(4);

@@ -18,7 +18,7 @@ const DEFAULT_TIMEOUT = 120_000;
 /**
  * A worker that finished a load well waits for the next one: its compiled code (FBXLoader's
  * parser above all) stays warm, where a fresh worker runs the first parse of every load in
- * the interpreter (Samba Dancing: 880 ms in a new worker, about half that in a warm one).
+ * the interpreter, about twice as slowly (docs/benchmarks.md, "Against the targets").
  * A load that fails, is cancelled or times out takes its worker with it, so a hostile file
  * cannot affect the next load; loads at the same time get workers of their own.
  */

@@ -44,8 +44,8 @@ export interface ContextOptions {
   antialias?: boolean;
   alpha?: boolean;
   /**
-   * Give the canvas a stencil buffer. valo draws without one, so the default is false: on a
-   * software rasteriser clearing it costs 0.3 ms at 1280×720. Offscreen targets have their own.
+   * Give the canvas a stencil buffer. valo draws without one, so the default is false: a
+   * software rasteriser pays for clearing it every frame. Offscreen targets have their own.
    */
   stencil?: boolean;
   /** Keep the canvas contents after compositing, so snapshots can be read at any time. */

@@ -348,7 +348,7 @@ export function encodeBlocks(img: RawImage, format: BlockFormat): Uint8Array {
 
 /**
  * The same blocks, encoded in slices of about `sliceMs` with the page given a turn between
- * them, so a large texture (about 0.1 s a megapixel) never holds it in one task.
+ * them, so a large texture (docs/api.md gives the encode times) never holds it in one task.
  */
 export async function encodeBlocksAsync(img: RawImage, format: BlockFormat, sliceMs = 8): Promise<Uint8Array> {
   const out = new Uint8Array(blockByteLength(img.width, img.height, format));

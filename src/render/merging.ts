@@ -1,7 +1,7 @@
 // Repeated meshes merged into one draw, for rasterisers on the CPU ("merge-instancing",
 // Persson, GDC 2012). SwiftShader runs an instanced draw as one draw per instance, each with
-// its own setup: 3,500 small instances cost the stress scene 95 ms a frame, where the same
-// triangles in one index buffer cost about half. Here one index buffer holds every copy's
+// its own setup, so many small instances cost far more than the same triangles in one index
+// buffer (docs/benchmarks.md, "Against the targets"). Here one index buffer holds every copy's
 // indices offset by copy × vertex count, and mesh.vert (INSTANCED 2) splits gl_VertexID
 // back into the copy and the vertex, fetching both from float textures. Vertices are not
 // duplicated, so memory stays near that of instancing: the mesh's vertices once more, eight
