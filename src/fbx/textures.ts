@@ -2,7 +2,7 @@ import type { ImageSource, RawImage } from '../gl/image-source.js';
 import { decodeImage } from '../image/decode.js';
 import { TextureSource } from '../scene/material.js';
 import type { Diagnostics } from './diagnostics.js';
-import type { TextureRequest } from './convert.js';
+import type { TextureRequest } from './convert-context.js';
 import { baseName } from './preflight.js';
 
 export type TextureStatus = 'embedded' | 'resolved' | 'missing';
