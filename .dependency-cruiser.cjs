@@ -1,9 +1,11 @@
 // The layer rule and the no-cycle rule (npm run lint). Layers, lowest first: a module in
 // src/ imports only from its own layer and those below. Where the issue pairs two layers
-// (render and stages, fbx and format), the code orders them: the renderer makes its
-// programs with the stage factory, and the loader reads .valo files dropped with FBX ones.
-// docs/architecture.md draws the same order.
-const LAYERS = ['errors', 'gl', 'image', 'scene', 'stages', 'render', 'format', 'fbx', 'cli'];
+// (render and stages, fbx and format), the code orders them: the stage emulation builds on the
+// renderer's shader library and is handed to a Renderer (RendererOptions.createProgram), so the
+// core carries no GLSL parser; and the loader reads .valo files dropped with FBX ones.
+// valo/testing sits above fbx: it writes .valo files for scenes built in code, and the command
+// line renders through it. docs/architecture.md draws the same order.
+const LAYERS = ['errors', 'gl', 'image', 'scene', 'render', 'stages', 'format', 'fbx', 'testing', 'cli'];
 const layer = (names) => `^src/(${names.join('|')})(/|\\.ts$)`;
 
 module.exports = {
@@ -28,8 +30,8 @@ module.exports = {
         'no runtime import cycles; a type-only back-reference may stay where the data points back (say why beside it)',
       severity: 'error',
       from: { path: '^src/' },
-      // The worker's module is imported as `./worker.ts?worker&inline`: Vite bundles it on its
-      // own, to run in another thread, so the edge into it starts a new graph.
+      // The parser's module (worker.ts) is started as a worker or imported when first needed
+      // (parser.ts): the package ships it as a file of its own, so the edge into it starts a new graph.
       to: { circular: true, viaOnly: { pathNot: ['^src/fbx/worker\\.ts$'], dependencyTypesNot: ['type-only'] } },
     },
   ],

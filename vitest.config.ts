@@ -1,10 +1,10 @@
 import { defineConfig } from 'vitest/config';
 import { playwright } from '@vitest/browser-playwright';
-import { fileURLToPath } from 'node:url';
+import { VALO_ALIASES } from './aliases.ts';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from './tests/chromium.ts';
 
 export default defineConfig({
-  resolve: { alias: { valo: fileURLToPath(new URL('./src/index.ts', import.meta.url)) } },
+  resolve: { alias: VALO_ALIASES },
   test: {
     projects: [
       {
@@ -18,6 +18,7 @@ export default defineConfig({
             'tests/e2e/**/*.test.ts',
             'tests/corpus/**/*.test.ts',
             'tests/parity/**/*.test.ts',
+            'tests/package/**/*.test.ts',
           ],
           environment: 'node',
           // One file at a time: the page tests each run a vite server and Chromium, and on two

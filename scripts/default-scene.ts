@@ -7,7 +7,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { buildFBX, boxMesh, type BuildMesh, type BuildScene } from '../src/fbx/fbx-build.ts';
-import { loadInProcess } from '../src/fbx/load.ts';
+import { loadInProcess } from '../src/fbx/parse.ts';
 import { writeValo } from '../src/format/valo-file.ts';
 import { decodeImageNode } from '../src/cli/node-images.ts';
 

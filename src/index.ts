@@ -1,4 +1,7 @@
-// valo's public API: the WebGL2 core (gl/), the scene (scene/) and the renderer (render/).
+// valo's core: the WebGL2 layer (gl/), images (image/), the scene (scene/) and the renderer
+// (render/). FBX loading (valo/fbx), stage emulation (valo/stages), the .valo format
+// (valo/format) and screenshot tests (valo/testing) are entry points of their own, so an app
+// pays only for what it imports.
 export { ValoError, ShaderError, type ShaderStage, type ShaderErrorDetails } from './errors.js';
 
 export { GLContext, type GLCapabilities, type GLResource, type ContextOptions, type CanvasLike } from './gl/context.js';
@@ -11,6 +14,8 @@ export {
   checkStageFiles,
   type GPUProgram,
   type ProgramDraw,
+  type ProgramFactory,
+  plainProgram,
   type ProgramOptions,
   type ProgramInfo,
   type AttributeInfo,
@@ -93,30 +98,7 @@ export type { Releasable } from './render/resources.js';
 export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
 export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';
-export * from './fbx/index.js';
 export { pick, type PickHit } from './scene/pick.js';
-export {
-  writeValo,
-  readValo,
-  isValoFile,
-  imagePixels,
-  VALO_VERSION,
-  type ValoDocument,
-  type WriteValoOptions,
-  type ReadValoResult,
-} from './format/valo-file.js';
 export { buildMipChain } from './image/mipmaps.js';
 export { blockByteLength, blockFormatFor, encodeBlocks, encodeBlocksAsync } from './image/bc.js';
-export {
-  generateDomain,
-  tessellate,
-  type TessDomain,
-  type TessLevels,
-  type TessMode,
-  type TessOrder,
-  type TessSpacing,
-} from './stages/tessellator.js';
-export { StagePipeline, type StageDrawStats } from './stages/pipeline.js';
-export { createProgram, linkProgram, linkProgramAsync, needsEmulation } from './stages/create-program.js';
-export { STAGE_EXAMPLES, type StageExample } from './stages/examples.js';
-export { STAGE_FILES, shaderFile } from './render/shader-library.js';
+export { SHADER_FILES, shaderFile } from './render/shader-library.js';

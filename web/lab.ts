@@ -1,4 +1,5 @@
-import { ShaderError, ValoError, shaderFile, stageFromFileName, type ShaderFile, type StageExample } from 'valo';
+import { ShaderError, ValoError, shaderFile, stageFromFileName, type ShaderFile } from 'valo';
+import { stageFile, type StageExample } from 'valo/stages';
 import type { Viewer } from './viewer';
 
 /** How long the lab waits after the last keystroke before it links the edited files. */
@@ -9,7 +10,7 @@ const PAD_PX = 6;
 
 /** An example's files as setStages wants them: named by their base name, as includes and errors name them. */
 export function exampleFiles(example: StageExample): ShaderFile[] {
-  return example.files.map((path) => ({ name: baseName(path), source: shaderFile(path).source }));
+  return example.files.map((path) => ({ name: baseName(path), source: stageFile(path).source }));
 }
 
 /** The render modes' own shaders, which the lab shows while a normal mode draws. */

@@ -1,14 +1,15 @@
+import { ValoError, type Node } from 'valo';
 import {
-  STAGE_EXAMPLES,
-  ValoError,
+  FBXLoadError,
   loadFBX,
   type Diagnostic,
   type DiagnosticLevel,
   type LoadInput,
+  type LoadOptions,
   type LoadResult,
-  type Node,
-} from 'valo';
-import { FBXLoadError } from 'valo';
+} from 'valo/fbx';
+import { STAGE_EXAMPLES } from 'valo/stages';
+import type { RenderJob, RenderOutcome } from 'valo/testing';
 import { droppedFiles, sameOrigin } from './input';
 import { ShaderLab } from './lab';
 import { renderDiagnostics, renderTree, wireFolds } from './panels';
@@ -19,7 +20,7 @@ const canvas = $<HTMLCanvasElement>('view');
 const params = new URLSearchParams(location.search);
 const DEFAULT_SCENE = '/default/valo-default.fbx';
 
-function setState(state: 'loading' | 'ready' | 'error'): void {
+function setState(state: 'idle' | 'loading' | 'ready' | 'error'): void {
   document.body.dataset.state = state;
 }
 
@@ -32,12 +33,15 @@ function parseCamera(v: string | null): FixedView | null {
 }
 
 /** `?size=WxH`: a fixed drawing size, for repeatable screenshots. */
-const size = /^(\d+)x(\d+)$/.exec(params.get('size') ?? '');
-if (size) {
+let size: [number, number] | null = null;
+function setFixedSize(w: number, h: number): void {
+  size = [w, h];
   document.body.classList.add('fixed-size');
-  canvas.style.width = `${size[1]}px`;
-  canvas.style.height = `${size[2]}px`;
+  canvas.style.width = `${w}px`;
+  canvas.style.height = `${h}px`;
 }
+const sizeParam = /^(\d+)x(\d+)$/.exec(params.get('size') ?? '');
+if (sizeParam) setFixedSize(Number(sizeParam[1]), Number(sizeParam[2]));
 
 let viewer: Viewer;
 try {
@@ -60,6 +64,7 @@ try {
   throw e;
 }
 viewer.fixed = parseCamera(params.get('camera'));
+const initialBackground = [...viewer.renderer.background] as [number, number, number, number];
 const requestedMode = params.get('mode') as ViewMode | null;
 if (requestedMode && VIEW_MODES.includes(requestedMode)) viewer.setMode(requestedMode);
 const bg = params.get('background');
@@ -98,7 +103,9 @@ function showScene(result: LoadResult): void {
   cams.hidden = cams.options.length === 1;
 }
 
+let lastErrorDiagnostics: Diagnostic[] = [];
 function showError(message: string, diagnostics: readonly Diagnostic[]): void {
+  lastErrorDiagnostics = [...diagnostics];
   $('error-message').textContent = message;
   renderDiagnostics($('error-diagnostics'), diagnostics, new Set(['error', 'warning', 'info']));
   $('error').hidden = false;
@@ -109,7 +116,12 @@ $('error-close').addEventListener('click', () => ($('error').hidden = true));
 let current: AbortController | null = null;
 let readyPending = false;
 
-async function load(input: LoadInput, what: string, baseUrl?: string): Promise<void> {
+async function load(
+  input: LoadInput,
+  what: string,
+  baseUrl?: string,
+  extra: Pick<LoadOptions, 'animation'> = {},
+): Promise<void> {
   current?.abort();
   const controller = new AbortController();
   current = controller;
@@ -120,6 +132,7 @@ async function load(input: LoadInput, what: string, baseUrl?: string): Promise<v
   $('progress-fill').style.width = '0%';
   try {
     const result = await loadFBX(input, {
+      ...extra,
       signal: controller.signal,
       ...(baseUrl ? { baseUrl } : {}),
       onProgress: (p) => ($('progress-fill').style.width = `${Math.round(p.fraction * 100)}%`),
@@ -150,7 +163,7 @@ async function load(input: LoadInput, what: string, baseUrl?: string): Promise<v
 $('cancel').addEventListener('click', () => current?.abort());
 
 /** `?model=URL` (repeatable): models on this page's own origin only. */
-async function loadUrls(urls: string[]): Promise<void> {
+async function loadUrls(urls: string[], extra: Pick<LoadOptions, 'animation'> = {}): Promise<void> {
   const parsed = urls.map((u) => [u, sameOrigin(u)] as const);
   const bad = parsed.find(([, u]) => !u);
   if (bad) {
@@ -168,7 +181,7 @@ async function loadUrls(urls: string[]): Promise<void> {
         return { name: decodeURIComponent(u!.pathname.split('/').pop() || 'model.fbx'), data: await res.arrayBuffer() };
       }),
     );
-    await load(files, files.map((f) => f.name).join(', '), new URL('.', parsed[0]![1]!).href);
+    await load(files, files.map((f) => f.name).join(', '), new URL('.', parsed[0]![1]!).href, extra);
   } catch (e) {
     setState('error');
     showError(e instanceof ValoError ? e.message : String(e), []);
@@ -377,8 +390,8 @@ window.addEventListener('keydown', (e) => {
 // ---- the frame loop -----------------------------------------------------------------
 function resize(): void {
   const dpr = size ? 1 : Math.min(window.devicePixelRatio || 1, 2);
-  const w = size ? Number(size[1]) : canvas.clientWidth * dpr;
-  const h = size ? Number(size[2]) : canvas.clientHeight * dpr;
+  const w = size ? size[0] : canvas.clientWidth * dpr;
+  const h = size ? size[1] : canvas.clientHeight * dpr;
   if (canvas.width !== w || canvas.height !== h) {
     canvas.width = w;
     canvas.height = h;
@@ -451,9 +464,65 @@ async function loadStages(urls: string[]): Promise<boolean> {
   }
 }
 const models = params.getAll('model');
-void loadStages(params.getAll('shader')).then(async (ok) => {
-  if (ok) await loadUrls(models.length ? models : [DEFAULT_SCENE]);
-});
+// `?jobs=1`: nothing loads; the command line and valo/testing send renders to valo.render.
+if (params.get('jobs') === '1') setState('idle');
+else
+  void loadStages(params.getAll('shader')).then(async (ok) => {
+    if (ok) await loadUrls(models.length ? models : [DEFAULT_SCENE]);
+  });
 
-/** For tests and the command line: the page's viewer. */
-(window as unknown as { valo: { viewer: Viewer; load: typeof load } }).valo = { viewer, load };
+let jobs = Promise.resolve();
+
+/** Renders one job in this page, one at a time, and reads the frame back as the viewer draws it. */
+function renderJob(job: RenderJob): Promise<RenderOutcome> {
+  const run = jobs.then(async (): Promise<RenderOutcome> => {
+    setFixedSize(job.width, job.height);
+    resize();
+    viewer.fixed = parseCamera(job.camera ?? null);
+    viewer.setMode(job.mode && VIEW_MODES.includes(job.mode as ViewMode) ? (job.mode as ViewMode) : 'phong');
+    if (job.background && /^#[0-9a-f]{6}$/i.test(job.background)) setBackground(job.background);
+    else viewer.renderer.background = [...initialBackground];
+    grid.checked = job.grid ?? false;
+    viewer.setHelpersVisible(grid.checked);
+    const errorOutcome = (): RenderOutcome => ({
+      error: $('error-message').textContent ?? 'the model could not be loaded',
+      diagnostics: lastErrorDiagnostics,
+    });
+    if (job.shaders?.length) {
+      if (!(await loadStages(job.shaders))) return errorOutcome();
+    } else if (viewer.renderer.stages) {
+      viewer.setStages(null);
+      lab.useMode();
+    }
+    const extra = job.time !== undefined ? { animation: { time: job.time } } : {};
+    if (job.files?.length) {
+      const files = job.files.map((f) => ({
+        name: f.name,
+        data: Uint8Array.from(atob(f.base64), (c) => c.charCodeAt(0)),
+      }));
+      await load(files, files.map((f) => f.name).join(', '), undefined, extra);
+    } else {
+      await loadUrls(job.models?.length ? job.models : [DEFAULT_SCENE], extra);
+    }
+    if (document.body.dataset.state === 'error') return errorOutcome();
+    // Drawn once ('ready'), then once more, and read from the drawing buffer itself.
+    await new Promise<void>((r) => {
+      const wait = () => (document.body.dataset.state === 'ready' ? r() : requestAnimationFrame(wait));
+      wait();
+    });
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    return { png: canvas.toDataURL('image/png') };
+  });
+  jobs = run.then(
+    () => undefined,
+    () => undefined,
+  );
+  return run;
+}
+
+/** For tests and the command line: the page's viewer, its loader and one render at a time. */
+(window as unknown as { valo: { viewer: Viewer; load: typeof load; render: typeof renderJob } }).valo = {
+  viewer,
+  load,
+  render: renderJob,
+};

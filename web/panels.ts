@@ -1,4 +1,5 @@
-import type { Diagnostic, DiagnosticLevel, Node } from 'valo';
+import type { Node } from 'valo';
+import type { Diagnostic, DiagnosticLevel } from 'valo/fbx';
 
 /** Every name from a file goes into the page as text, never as HTML. */
 function el<K extends keyof HTMLElementTagNameMap>(

@@ -14,9 +14,10 @@ import {
   pick,
   type LightingMode,
   type Light,
-  type LoadResult,
   type ShaderFile,
 } from 'valo';
+import { type LoadResult } from 'valo/fbx';
+import { createProgram } from 'valo/stages';
 import { createHelpers } from './helpers';
 import type { WasmCore } from './wasm-core';
 
@@ -65,6 +66,8 @@ export class Viewer {
       preserveDrawingBuffer: true,
       antialias: false,
       compressTextures: o.compressTextures ?? false,
+      // The shader lab runs tessellation and geometry stages by emulation.
+      createProgram,
     });
     this.orbit = new OrbitControls(this.camera, canvas, { keyTarget: window });
     this.fly = new FlyControls(this.camera, canvas, { keyTarget: window });

@@ -2,7 +2,8 @@
 // canvas instead of the TS core. The page keeps its controls and its TS bridge: each loaded
 // scene reaches the twin as the .valo bytes the bridge writes in memory, and each frame
 // the twin gets the camera the controls left.
-import { ValoError, writeValo, type Camera, type Scene } from 'valo';
+import { ValoError, type Camera, type Scene } from 'valo';
+import { writeValo } from 'valo/format';
 
 interface ValoNativeModule {
   HEAPU8: Uint8Array;

@@ -2,9 +2,9 @@
 // both cores read without parsing (native/FORMAT.md).
 import { readFile, writeFile } from 'node:fs/promises';
 import { basename } from 'node:path';
-import { loadInProcess } from '../fbx/load.js';
-import type { LoadResult } from '../fbx/inputs.js';
-import { writeValo } from '../format/valo-file.js';
+import { loadInProcess } from '../fbx/index.js';
+import type { LoadResult } from '../fbx/index.js';
+import { writeValo } from '../format/index.js';
 import { diskResolver } from './inspect.js';
 import { decodeImageNode } from './node-images.js';
 

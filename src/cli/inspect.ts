@@ -1,8 +1,8 @@
 import { readFile, readdir } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
 import { basename, dirname, join } from 'node:path';
-import { loadInProcess } from '../fbx/load.js';
-import type { LoadResult } from '../fbx/inputs.js';
+import { loadInProcess } from '../fbx/index.js';
+import type { LoadResult } from '../fbx/index.js';
 
 export interface InspectSummary {
   file: string;

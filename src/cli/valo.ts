@@ -1,19 +1,30 @@
 // The `valo` command: `valo inspect` runs in Node; `valo render` drives the viewer page in
 // headless Chromium. Exit codes: 0 ok, 1 the model could not be loaded, 2 bad usage.
-import { existsSync } from 'node:fs';
+import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
 import { ValoError } from '../errors.js';
 import { UsageError, parseArgs } from './args.js';
 import { formatSummary, inspectFile } from './inspect.js';
+import { outNames, renderAll, type RenderTask } from './render.js';
 
 const HELP = `valo: a real-time renderer for FBX scenes
 
 Usage:
-  valo render <file.fbx…> -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]
-              [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid] [--core ts|wasm]
-              [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy; see docs/api.md)
-              [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   your own stage files in place of the mode's
-      Renders the files (textures beside them are found) through the viewer in headless
-      Chromium. Without --camera the scene is framed as the viewer frames it.
+  valo render <file.fbx…> -o out.png        the files as one scene, one PNG
+  valo render <file.fbx…> --out-dir shots/  one PNG per file, and shots/summary.json
+  valo render --jobs jobs.json [--out-dir shots/]
+              a JSON list of renders: [{ "file": "a.fbx", "out": "a.png", "size": "640x480",
+              "camera": "…", "mode": "…", "time": 1.5, "background": "#…", "grid": true }, …]
+    [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov] [--time seconds]
+    [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid]
+    [--core ts|wasm] [--gpu]   the machine's GPU instead of SwiftShader (frames then vary by device)
+    [--compress-textures]      colour maps block-compressed, S3TC or ETC2 (lossy; see docs/api.md)
+    [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   your own stage files in place of the mode's
+    [--summary file.json]
+      Renders through the viewer page in one headless Chromium session (textures beside the
+      files are found). Chromium is VALO_CHROMIUM, else a Chrome or Chromium on this machine,
+      else one from npx @puppeteer/browsers install chrome-headless-shell@stable. Without
+      --camera the scene is framed as the viewer frames it.
   valo convert <file.fbx> -o out.valo
       Converts the file (textures beside it included) to a .valo scene, which valo's
       TypeScript and C++ cores load without parsing (native/FORMAT.md).
@@ -21,7 +32,7 @@ Usage:
       Prints the file's diagnostics and a summary of its scene, without a browser.
   valo --help
 
-Exit codes: 0 ok, 1 the model could not be loaded, 2 bad usage.`;
+Exit codes: 0 ok, 1 a model could not be loaded or rendered, 2 bad usage.`;
 
 const MODES = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'];
 
@@ -46,11 +57,16 @@ async function main(argv: string[]): Promise<number> {
       rest,
       {
         '-o': 'value',
+        '--out-dir': 'value',
+        '--jobs': 'value',
+        '--summary': 'value',
         '--size': 'value',
         '--camera': 'value',
         '--mode': 'value',
         '--background': 'value',
+        '--time': 'value',
         '--grid': 'flag',
+        '--gpu': 'flag',
         '--compress-textures': 'flag',
         '--core': 'value',
         '--shaders': 'value',
@@ -59,70 +75,56 @@ async function main(argv: string[]): Promise<number> {
       { '--out': '-o', '--output': '-o' },
     );
     if (flags.has('--help')) return (console.log(HELP), 0);
-    if (!positional.length) throw new UsageError('render needs at least one .fbx file');
+    const str = (name: string) => {
+      const v = flags.get(name);
+      return typeof v === 'string' ? v : undefined;
+    };
+    const jobsFile = str('--jobs');
+    if (!positional.length && !jobsFile)
+      throw new UsageError('render needs at least one .fbx file, or --jobs jobs.json');
     for (const f of positional) if (!existsSync(f)) throw new UsageError(`${f}: no such file`);
-    const out = flags.get('-o');
-    if (typeof out !== 'string') throw new UsageError('render needs -o out.png');
-    const size = /^(\d{1,5})x(\d{1,5})$/.exec(String(flags.get('--size') ?? '800x600'));
-    if (!size || +size[1]! < 1 || +size[2]! < 1 || +size[1]! > 8192 || +size[2]! > 8192)
-      throw new UsageError('--size is WIDTHxHEIGHT, for example 800x600');
-    const camera = flags.get('--camera');
-    if (
-      camera !== undefined &&
-      (typeof camera !== 'string' ||
-        camera.split(',').length !== 7 ||
-        !camera.split(',').every((v) => Number.isFinite(Number(v))))
-    ) {
-      throw new UsageError('--camera is px,py,pz,tx,ty,tz,fov (seven numbers)');
-    }
-    const mode = flags.get('--mode');
-    if (mode !== undefined && !MODES.includes(String(mode)))
-      throw new UsageError(`--mode is one of ${MODES.join(', ')}`);
-    const background = flags.get('--background');
-    if (background !== undefined && !/^#?[0-9a-f]{6}$/i.test(String(background)))
-      throw new UsageError('--background is a colour like #202428');
-    const core = flags.get('--core') ?? 'ts';
+    const out = str('-o');
+    const outDir = str('--out-dir');
+    if (out && (outDir || jobsFile))
+      throw new UsageError('-o names one PNG; --out-dir and --jobs write one per render');
+    if (!out && !outDir && !jobsFile) throw new UsageError('render needs -o out.png, or --out-dir shots/');
+    const defaults = jobSettings(
+      {
+        size: str('--size'),
+        camera: str('--camera'),
+        mode: str('--mode'),
+        background: str('--background'),
+        time: str('--time'),
+        grid: flags.has('--grid') || undefined,
+      },
+      '',
+    );
+    const core = str('--core') ?? 'ts';
     if (core !== 'ts' && core !== 'wasm') throw new UsageError('--core is ts or wasm');
-    const shaders = flags.get('--shaders');
-    const shaderFiles = typeof shaders === 'string' ? shaders.split(',') : [];
-    if (shaderFiles.some((f) => !f))
-      throw new UsageError(
-        '--shaders is a comma-separated list of stage files, for example a.vert,a.tesc,a.tese,a.frag',
-      );
-    for (const f of shaderFiles) {
-      if (!existsSync(f)) throw new UsageError(`${f}: no such file`);
-      if (!/\.(vert|vs|frag|fs|tesc|tcs|tese|tes|geom|gs)$/i.test(f))
-        throw new UsageError(`${f}: the extension must name the stage (.vert, .tesc, .tese, .geom or .frag)`);
+    const shaderFiles = stageFiles(str('--shaders'), core);
+    const tasks: RenderTask[] = [];
+    const base = { ...defaults, ...(shaderFiles.length ? { shaders: shaderFiles } : {}) };
+    if (out) tasks.push({ ...base, paths: positional, out });
+    else if (outDir) {
+      const names = outNames(positional, outDir);
+      positional.forEach((f, i) => tasks.push({ ...base, paths: [f], out: names[i]! }));
     }
-    if (shaderFiles.length && core === 'wasm')
-      throw new UsageError(
-        '--shaders runs on the TS core; the wasm build links only .vert and .frag (use valo-native-render --shaders for the C++ twin)',
-      );
-    const { render, RenderLoadError } = await import('./render.js');
-    try {
-      await render({
-        files: positional,
-        out,
-        width: +size[1]!,
-        height: +size[2]!,
-        ...(typeof camera === 'string' ? { camera } : {}),
-        ...(typeof mode === 'string' ? { mode } : {}),
-        ...(shaderFiles.length ? { shaders: shaderFiles } : {}),
-        ...(typeof background === 'string'
-          ? { background: background.startsWith('#') ? background : `#${background}` }
-          : {}),
-        grid: flags.has('--grid'),
-        compressTextures: flags.has('--compress-textures'),
-        core,
-      });
-    } catch (e) {
-      if (e instanceof RenderLoadError) {
-        console.error(`valo: ${e.message}`);
-        return 1;
-      }
-      throw e;
+    if (jobsFile) tasks.push(...readJobs(jobsFile, base, outDir ?? dirname(jobsFile)));
+    const summary = await renderAll(
+      tasks,
+      { core, compressTextures: flags.has('--compress-textures'), gpu: flags.has('--gpu') },
+      (r) => (r.ok ? console.log(`${r.out}: ${r.ms} ms`) : console.error(`valo: ${r.error}`)),
+    );
+    const summaryFile = str('--summary') ?? (out ? undefined : join(outDir ?? dirname(jobsFile!), 'summary.json'));
+    if (summaryFile) {
+      mkdirSync(dirname(resolve(summaryFile)), { recursive: true });
+      writeFileSync(summaryFile, `${JSON.stringify(summary, null, 2)}\n`);
     }
-    return 0;
+    if (tasks.length > 1)
+      console.log(
+        `${summary.ok} of ${tasks.length} rendered in ${(summary.totalMs / 1000).toFixed(1)} s${summaryFile ? `; ${summaryFile}` : ''}`,
+      );
+    return summary.failed ? 1 : 0;
   }
   if (command === 'convert') {
     const { positional, flags } = parseArgs(
@@ -142,6 +144,123 @@ async function main(argv: string[]): Promise<number> {
     return 0;
   }
   throw new UsageError(`unknown command ${command}; try valo --help`);
+}
+
+interface Settings {
+  size?: string | undefined;
+  camera?: string | undefined;
+  mode?: string | undefined;
+  background?: string | undefined;
+  time?: string | number | undefined;
+  grid?: boolean | undefined;
+}
+
+/** Checks a render's settings (flags, or a job of --jobs, named by `where`), as the page wants them. */
+function jobSettings(s: Settings, where: string): Omit<RenderTask, 'out'> {
+  const at = where ? `${where}: ` : '';
+  const size = /^(\d{1,5})x(\d{1,5})$/.exec(s.size ?? '800x600');
+  if (!size || +size[1]! < 1 || +size[2]! < 1 || +size[1]! > 8192 || +size[2]! > 8192)
+    throw new UsageError(`${at}size is WIDTHxHEIGHT, for example 800x600`);
+  if (
+    s.camera !== undefined &&
+    (s.camera.split(',').length !== 7 ||
+      !s.camera.split(',').every((v) => v.trim() !== '' && Number.isFinite(Number(v))))
+  )
+    throw new UsageError(`${at}camera is px,py,pz,tx,ty,tz,fov (seven numbers)`);
+  if (s.mode !== undefined && !MODES.includes(s.mode)) throw new UsageError(`${at}mode is one of ${MODES.join(', ')}`);
+  if (s.background !== undefined && !/^#?[0-9a-f]{6}$/i.test(s.background))
+    throw new UsageError(`${at}background is a colour like #202428`);
+  const time = s.time === undefined ? undefined : Number(s.time);
+  if (time !== undefined && (!Number.isFinite(time) || time < 0))
+    throw new UsageError(`${at}time is seconds into the animation, 0 or more`);
+  return {
+    width: +size[1]!,
+    height: +size[2]!,
+    ...(s.camera !== undefined ? { camera: s.camera } : {}),
+    ...(s.mode !== undefined ? { mode: s.mode } : {}),
+    ...(s.background !== undefined
+      ? { background: s.background.startsWith('#') ? s.background : `#${s.background}` }
+      : {}),
+    ...(time !== undefined ? { time } : {}),
+    ...(s.grid ? { grid: true } : {}),
+  };
+}
+
+/** --shaders: existing files whose extensions name their stages. */
+function stageFiles(list: string | undefined, core: string): string[] {
+  const files = list !== undefined ? list.split(',') : [];
+  if (files.some((f) => !f))
+    throw new UsageError('--shaders is a comma-separated list of stage files, for example a.vert,a.tesc,a.tese,a.frag');
+  for (const f of files) {
+    if (!existsSync(f)) throw new UsageError(`${f}: no such file`);
+    if (!/\.(vert|vs|frag|fs|tesc|tcs|tese|tes|geom|gs)$/i.test(f))
+      throw new UsageError(`${f}: the extension must name the stage (.vert, .tesc, .tese, .geom or .frag)`);
+  }
+  if (files.length && core === 'wasm')
+    throw new UsageError(
+      '--shaders runs on the TS core; the wasm build links only .vert and .frag (use valo-native-render --shaders for the C++ twin)',
+    );
+  return files;
+}
+
+/**
+ * --jobs: a JSON list of renders, each `{ "files": [...] | "file": "a.fbx", "out"?, "size"?,
+ * "camera"?, "mode"?, "time"?, "background"?, "grid"? }`. Paths are relative to the list's
+ * folder; flags give the defaults.
+ */
+function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, outDir: string): RenderTask[] {
+  if (!existsSync(file)) throw new UsageError(`${file}: no such file`);
+  let list: unknown;
+  try {
+    list = JSON.parse(readFileSync(file, 'utf8'));
+  } catch (e) {
+    throw new UsageError(`${file}: not JSON (${(e as Error).message})`);
+  }
+  if (!Array.isArray(list)) throw new UsageError(`${file}: a list of jobs, [{ "file": "a.fbx" }, …], was expected`);
+  const here = dirname(resolve(file));
+  const tasks: RenderTask[] = [];
+  const paths: string[] = [];
+  list.forEach((job: unknown, i) => {
+    const where = `${file} job ${i + 1}`;
+    if (typeof job !== 'object' || job === null || Array.isArray(job)) throw new UsageError(`${where}: not an object`);
+    const j = job as Record<string, unknown>;
+    const known = ['file', 'files', 'out', 'size', 'camera', 'mode', 'time', 'background', 'grid'];
+    const unknown = Object.keys(j).find((k) => !known.includes(k));
+    if (unknown) throw new UsageError(`${where}: unknown field "${unknown}"; the fields are ${known.join(', ')}`);
+    const files = j.files ?? (j.file !== undefined ? [j.file] : undefined);
+    if (!Array.isArray(files) || !files.length || !files.every((f): f is string => typeof f === 'string' && f !== ''))
+      throw new UsageError(`${where}: "file" (a path) or "files" (a list of paths) is needed`);
+    const absolute = files.map((f) => resolve(here, f));
+    for (const [k, f] of absolute.entries())
+      if (!existsSync(f)) throw new UsageError(`${where}: ${files[k]}: no such file`);
+    for (const k of ['out', 'size', 'camera', 'mode', 'background'])
+      if (j[k] !== undefined && typeof j[k] !== 'string') throw new UsageError(`${where}: "${k}" is a string`);
+    if (j.time !== undefined && typeof j.time !== 'number')
+      throw new UsageError(`${where}: "time" is a number of seconds`);
+    if (j.grid !== undefined && typeof j.grid !== 'boolean') throw new UsageError(`${where}: "grid" is true or false`);
+    const settings = jobSettings(
+      {
+        size: (j.size as string | undefined) ?? `${defaults.width}x${defaults.height}`,
+        camera: (j.camera as string | undefined) ?? defaults.camera,
+        mode: (j.mode as string | undefined) ?? defaults.mode,
+        background: (j.background as string | undefined) ?? defaults.background,
+        time: (j.time as number | undefined) ?? defaults.time,
+        grid: (j.grid as boolean | undefined) ?? defaults.grid,
+      },
+      where,
+    );
+    if (typeof j.out !== 'string') paths.push(absolute[0]!);
+    tasks.push({
+      ...defaults,
+      ...settings,
+      paths: absolute,
+      out: typeof j.out === 'string' ? resolve(outDir, j.out) : '',
+    });
+  });
+  // Jobs without an "out" are named after their first file.
+  const names = outNames(paths, outDir);
+  let k = 0;
+  return tasks.map((t) => (t.out ? t : { ...t, out: names[k++]! }));
 }
 
 main(process.argv.slice(2)).then(

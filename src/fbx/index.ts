@@ -1,5 +1,6 @@
 // The FBX bridge: FBX bytes → preflight → three's FBXLoader → a valo Scene with diagnostics.
-export { loadFBX, loadInProcess } from './load.js';
+export { loadFBX } from './load.js';
+export { loadInProcess } from './parse.js';
 export type { LoadInput, LoadOptions, LoadProgress, LoadResult, LoadedFile, NamedFile } from './inputs.js';
 export { Diagnostics, FBXLoadError, type Diagnostic, type DiagnosticLevel } from './diagnostics.js';
 export { preflight, type FileInfo, type AxisSystem, type PreflightResult } from './preflight.js';

@@ -1,274 +1,59 @@
-// Loading: each FBX file through preflight, FBXLoader and conversion, or a .valo file read
-// as it is, in this thread (Node, the worker) or in a Web Worker (worker-client.ts).
+// loadFBX: where a load runs. A .valo file is read here (no parser); FBX files go to the parser
+// (worker.ts), in a Web Worker on a page, else in this thread, imported only when first needed.
 import { ValoError } from '../errors.js';
-import { Node } from '../scene/node.js';
-import type { Scene } from '../scene/scene.js';
-import { axisConversion, describeAxes, effectiveAxes, Y_UP } from './axes.js';
-import { convertObject3D } from './convert.js';
-import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
-import { writeFBXBinary } from './fbx-writer.js';
-import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
-import { loaderBytes } from './loader-bytes.js';
-import { baseName, checkArrays, preflight, type FileInfo, type PreflightResult } from './preflight.js';
-import { animationPose } from './animation.js';
-import {
-  abortError,
-  compose,
-  readInputs,
-  type LoadedFile,
-  type LoadInput,
-  type LoadOptions,
-  type LoadProgress,
-  type LoadResult,
-  type NamedFile,
-} from './inputs.js';
-import { skinDeformers } from './skin.js';
-import { resolveTextures } from './textures.js';
-import { blendShapeWeights, geometryLookup, modelTransformInfo } from './transform.js';
-import { isValoFile, readValo } from '../format/valo-file.js';
-
-const DEFAULT_TIMEOUT = 120_000;
-
-export interface ParseContext {
-  /** Images given with the model, by lower-case base name. */
-  files: Map<string, Uint8Array>;
-  options: LoadOptions;
-  diagnostics: Diagnostics;
-  /** Throws if the load was cancelled or ran out of time. */
-  check: () => void;
-}
-
-/** One FBX file: preflight, FBXLoader, conversion and textures. Runs in the worker or in Node. */
-export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseContext): Promise<LoadedFile> {
-  const d = new Diagnostics();
-  const pre = preflight(bytes, file);
-  d.merge(pre.diagnostics);
-  ctx.check();
-  const info = pre.info;
-  let run: FBXLoaderRun;
-  try {
-    run = runFBXLoader(await forLoader(pre));
-  } catch (first) {
-    checkArrays(pre, file);
-    if (pre.repaired || pre.info.format === 'ascii') throw loaderError(file, first, d.entries);
-    // FBXLoader misreads some valid binary layouts that our reader handles; hand it our rewrite.
-    try {
-      const rewritten = writeFBXBinary(pre.tree.nodes, 7400, { compress: false });
-      run = runFBXLoader(rewritten.buffer as ArrayBuffer);
-      d.info(
-        'FBX_REWRITTEN',
-        file,
-        `FBXLoader could not read the file as stored (${(first as Error).message}); it read valo's rewrite of it.`,
-      );
-    } catch (second) {
-      throw loaderError(file, second, d.entries);
-    }
-  }
-  ctx.check();
-  try {
-    reportLoaderWarnings(run.warnings, file, d);
-    const pose = ctx.options.animation ? animationPose(pre.tree, ctx.options.animation) : null;
-    if (ctx.options.animation) {
-      if (pose)
-        d.info(
-          'FBX_ANIMATION_POSE',
-          file,
-          `posed at ${pose.time.toFixed(4)} s of animation stack "${pose.stack}" (${pose.models.size} animated model(s)).`,
-        );
-      else
-        d.warn(
-          'FBX_ANIMATION_POSE',
-          file,
-          `no animation stack${ctx.options.animation.stack !== undefined ? ` named "${ctx.options.animation.stack}"` : ''}; the stored pose is shown.`,
-        );
-    }
-    const { root, textures, stats } = convertObject3D(run.group, {
-      file,
-      diagnostics: d,
-      geometries: pre.geometries,
-      models: modelTransformInfo(pre.tree),
-      skins: skinDeformers(pre.tree),
-      morphWeights: blendShapeWeights(pre.tree),
-      geometryNode: geometryLookup(pre.tree),
-      exporter: info.exporter,
-      ...(pose ? { animated: pose.models } : {}),
-    });
-    // The arrays valo reads for itself are read: the rest of the prepared file can go.
-    pre.tree.inflated.clear();
-    ctx.check();
-    const axes = effectiveAxes(info.axes, ctx.options.upAxis ?? 'auto');
-    root.name = file;
-    root.matrix = axisConversion(axes, ctx.options.unitScale ?? 1);
-    d.info(
-      'FBX_AXES',
-      file,
-      `axes ${describeAxes(info.axes)}${info.axes.defaulted ? ' (not stated; FBX default)' : ''}${ctx.options.upAxis && ctx.options.upAxis !== 'auto' ? `; treated as ${ctx.options.upAxis.toUpperCase()}-up by option` : ''}; shown Y-up.`,
-    );
-    d.info(
-      'FBX_UNITS',
-      file,
-      `1 file unit = ${info.unitScale} cm${ctx.options.unitScale && ctx.options.unitScale !== 1 ? `; scaled by ${ctx.options.unitScale}` : ''}.`,
-    );
-    const reports = await resolveTextures(
-      textures,
-      {
-        files: ctx.files,
-        embedded: pre.embedded,
-        blobs: run.blobs,
-        ...(ctx.options.baseUrl ? { baseUrl: ctx.options.baseUrl } : {}),
-        ...(ctx.options.resolveFile ? { resolveFile: ctx.options.resolveFile } : {}),
-        decode: ctx.options.decodeImages ?? (typeof createImageBitmap === 'function' || !!ctx.options.imageDecoder),
-        ...(ctx.options.imageDecoder ? { decoder: ctx.options.imageDecoder } : {}),
-      },
-      file,
-      d,
-    );
-    ctx.diagnostics.merge(d);
-    return { file, info, root, ...stats, textures: reports, repaired: pre.repaired };
-  } catch (e) {
-    // A damaged array valo read for itself (skins, curves) is reported as the damage it is.
-    if (!(e instanceof FBXLoadError)) checkArrays(pre, file);
-    throw e;
-  } finally {
-    run.release();
-  }
-}
-
-/** The bytes FBXLoader parses (src/fbx/loader-bytes.ts); the arrays inflated for it go to the preflight tree too, where its offsets are theirs. */
-async function forLoader(pre: PreflightResult): Promise<ArrayBuffer> {
-  const prepared = await loaderBytes(pre.bytes);
-  if (!prepared) return pre.bytes;
-  if (pre.layoutAsRead) for (const [at, raw] of prepared.arrays) pre.tree.inflated.set(at, raw);
-  return prepared.bytes;
-}
-
-function loaderError(file: string, e: unknown, diagnostics: Diagnostic[]): FBXLoadError {
-  const message = e instanceof Error ? e.message : String(e);
-  return new FBXLoadError(
-    'FBX_PARSE',
-    file,
-    `FBXLoader could not read this file (${message.replace(/^THREE\.FBXLoader: /, '')}). It may be damaged or use a feature FBXLoader lacks; re-export it as binary FBX 7.x.`,
-    diagnostics,
-    { cause: e },
-  );
-}
-
-function reportLoaderWarnings(warnings: string[], file: string, d: Diagnostics): void {
-  const seen = new Map<string, number>();
-  for (const w of warnings) seen.set(w, (seen.get(w) ?? 0) + 1);
-  for (const [w, n] of seen) {
-    const times = n > 1 ? ` (${n} times)` : '';
-    if (/more than 4 skinning weights/.test(w))
-      d.warn(
-        'FBX_SKIN_INFLUENCES',
-        file,
-        `some vertices have more than 4 bone influences; the smallest were dropped${times}.`,
-      );
-    else if (/Z-UP/.test(w)) continue;
-    else
-      d.info('FBX_LOADER_WARNING', file, `${w.replace(/^THREE\.FBXLoader: /, '').replace(/^FBXLoader: /, '')}${times}`);
-  }
-}
-
-/** A .valo file: already converted, so no preflight, parser or texture search. */
-function loadValoFile(bytes: Uint8Array, file: string, d: Diagnostics): LoadedFile {
-  let scene: Scene;
-  try {
-    scene = readValo(bytes, file).scene;
-  } catch (e) {
-    throw new FBXLoadError(
-      (e as ValoError).code ?? 'VALO_DAMAGED',
-      file,
-      (e as Error).message.replace(`${file}: `, ''),
-      d.entries,
-      { cause: e },
-    );
-  }
-  const root = new Node({ name: file });
-  root.matrix = scene.matrix;
-  for (const c of [...scene.children]) root.add(c);
-  if (scene.mesh) root.mesh = scene.mesh;
-  let meshes = 0,
-    triangles = 0,
-    vertices = 0;
-  root.traverse((n) => {
-    if (!n.mesh) return;
-    meshes++;
-    triangles += n.mesh.geometry.triangleCount;
-    vertices += n.mesh.geometry.vertexCount;
-  });
-  d.info('VALO_FILE', file, `.valo scene: ${meshes} meshes, ${triangles} triangles.`);
-  const info: FileInfo = { file, format: 'valo', version: 1, exporter: 'valo', axes: Y_UP, unitScale: 1 };
-  return { file, info, root, meshes, triangles, vertices, textures: [], repaired: false };
-}
-
-/** Loads in this thread: Node, or a browser caller that asked for no worker. */
-export async function loadInProcess(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
-  const started = Date.now();
-  const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT;
-  const diagnostics = new Diagnostics();
-  const check = () => {
-    if (options.signal?.aborted) throw abortError();
-    if (Date.now() - started > timeout)
-      throw new ValoError('FBX_TIMEOUT', `Loading took longer than ${Math.round(timeout / 1000)} s and was stopped.`);
-  };
-  const progress = (p: LoadProgress) => options.onProgress?.(p);
-  check();
-  progress({ stage: 'read', fraction: 0 });
-  const inputs = await readInputs(input, options.maxBytes);
-  const valo = inputs.filter((f) => isValoFile(f.bytes));
-  if (valo.length) {
-    const loaded = valo.map((f) => loadValoFile(f.bytes, f.name, diagnostics));
-    progress({ stage: 'done', fraction: 1 });
-    return { scene: compose(loaded, options.arrange), diagnostics, files: loaded };
-  }
-  const models = inputs.filter((f) => /\.fbx$/i.test(f.name));
-  if (!models.length && inputs.length === 1) models.push(inputs[0]!); // a lone buffer or odd name: try it
-  if (!models.length)
-    throw new FBXLoadError(
-      'FBX_NONE',
-      inputs.map((f) => f.name).join(', ') || 'input',
-      'no .fbx file among the given files.',
-    );
-  const files = new Map<string, Uint8Array>();
-  for (const f of inputs) if (!models.includes(f)) files.set(baseName(f.name).toLowerCase(), f.bytes);
-  const loaded: LoadedFile[] = [];
-  for (const [i, m] of models.entries()) {
-    progress({ stage: 'parse', fraction: (i + 0.1) / models.length, file: m.name });
-    loaded.push(await parseFBXFile(m.bytes, m.name, { files, options, diagnostics, check }));
-    check();
-  }
-  progress({ stage: 'done', fraction: 1 });
-  return { scene: compose(loaded, options.arrange), diagnostics, files: loaded };
-}
+import { Diagnostics } from './diagnostics.js';
+import { abortError, compose, readInputs, type LoadInput, type LoadOptions, type LoadResult } from './inputs.js';
+import { loadParser } from './parser.js';
+import { isValoInput, loadValoFile } from './valo-input.js';
+import { fromError, fromPacked, loadInWorker } from './worker-client.js';
+import { isValoFile } from '../format/valo-file.js';
 
 /**
  * Loads FBX files into a valo Scene, with a Diagnostics report. In a browser the parse runs
  * in a Web Worker (the page never freezes; cancelling or a time-out stops it at once); in
- * Node it runs in-process. Accepts an ArrayBuffer, a File, several files (textures beside
- * the model), or a .zip. Throws FBXLoadError (or ValoError `ABORTED`, `FBX_TIMEOUT`).
+ * Node, or with `worker: false`, it runs in this thread. Accepts an ArrayBuffer, a File,
+ * several files (textures beside the model), or a .zip. Throws FBXLoadError (or ValoError
+ * `ABORTED`, `FBX_TIMEOUT`).
  */
 export async function loadFBX(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
   const browser = typeof window !== 'undefined' && typeof Worker !== 'undefined';
   // .valo needs no parsing beyond its JSON: read it here and skip the worker round trip.
-  if (browser && options.worker !== false && !(await isValoInput(input))) {
-    const { loadInWorker } = await import('./worker-client.js');
-    return loadInWorker(input, options);
+  if (await isValoInput(input)) return loadValoInputs(input, options);
+  if (browser && options.worker !== false) return loadInWorker(input, options);
+  if (options.signal?.aborted) throw abortError();
+  const inputs = await readInputs(input, options.maxBytes);
+  const parser = await loadParser();
+  let done: Awaited<ReturnType<typeof parser.loadPacked>>['message'];
+  try {
+    done = (
+      await parser.loadPacked(
+        inputs.map((i) => ({ name: i.name, bytes: whole(i.bytes) })),
+        options,
+      )
+    ).message;
+  } catch (e) {
+    // The parser may be another copy of valo (the package's self-contained fbx-parser.js):
+    // its errors come back as this copy's classes.
+    throw fromError(parser.errorInfo(e));
   }
-  return loadInProcess(input, options);
+  return fromPacked(done, options);
 }
 
-async function isValoInput(input: LoadInput): Promise<boolean> {
-  const list = Array.isArray(input) ? input : [input];
-  for (const item of list as (Blob | NamedFile | ArrayBuffer | Uint8Array)[]) {
-    const data = item instanceof ArrayBuffer || item instanceof Uint8Array || item instanceof Blob ? item : item.data;
-    const head =
-      data instanceof Blob
-        ? new Uint8Array(await data.slice(0, 8).arrayBuffer())
-        : data instanceof Uint8Array
-          ? data
-          : new Uint8Array(data, 0, Math.min(8, data.byteLength));
-    if (isValoFile(head)) return true;
-  }
-  return false;
+function loadValoInputs(input: LoadInput, options: LoadOptions): Promise<LoadResult> {
+  return (async () => {
+    if (options.signal?.aborted) throw abortError();
+    const inputs = await readInputs(input, options.maxBytes);
+    const diagnostics = new Diagnostics();
+    const loaded = inputs.filter((f) => isValoFile(f.bytes)).map((f) => loadValoFile(f.bytes, f.name, diagnostics));
+    if (!loaded.length) throw new ValoError('VALO_DAMAGED', 'no .valo file among the inputs.');
+    options.onProgress?.({ stage: 'done', fraction: 1 });
+    return { scene: compose(loaded, options.arrange), diagnostics, files: loaded };
+  })();
+}
+
+/** The bytes as an ArrayBuffer of their own, copied only where they are a view of a larger one. */
+function whole(bytes: Uint8Array): ArrayBuffer {
+  return bytes.byteOffset === 0 && bytes.byteLength === bytes.buffer.byteLength
+    ? (bytes.buffer as ArrayBuffer)
+    : (bytes.slice().buffer as ArrayBuffer);
 }

@@ -1,5 +1,4 @@
 import { ValoError } from '../errors.js';
-import FBXWorker from './worker.ts?worker&inline';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
 import {
   abortError,
@@ -11,7 +10,8 @@ import {
   type LoadResult,
 } from './inputs.js';
 import { unpackScene } from './scene-transfer.js';
-import type { WorkerRequest, WorkerResponse } from './worker-protocol.js';
+import { startWorker } from './parser.js';
+import type { WorkerDone, WorkerError, WorkerRequest, WorkerResponse } from './worker-protocol.js';
 
 const DEFAULT_TIMEOUT = 120_000;
 
@@ -29,7 +29,7 @@ const IDLE_MS = 60_000;
 
 function takeWorker(): Worker {
   clearTimeout(idleTimer);
-  const w = idle ?? new FBXWorker();
+  const w = idle ?? startWorker();
   idle = null;
   return w;
 }
@@ -76,19 +76,10 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
       if (m.type === 'progress') return options.onProgress?.(m.progress);
       finish(m.type === 'done');
       if (m.type === 'error') {
-        const err = m.error;
-        reject(
-          err.file !== undefined
-            ? new FBXLoadError(err.code, err.file, err.message.replace(`${err.file}: `, ''), err.diagnostics ?? [])
-            : new ValoError(err.code, err.message),
-        );
+        reject(fromError(m.error));
         return;
       }
-      const roots = unpackScene(m.packed);
-      const files: LoadedFile[] = m.files.map((f) => ({ ...f, root: roots[m.files.indexOf(f)]! }));
-      const diagnostics = new Diagnostics();
-      diagnostics.entries.push(...m.diagnostics);
-      const result = { scene: compose(files, options.arrange), diagnostics, files };
+      const result = fromPacked(m, options);
       // Resolve in a task of its own: receiving and rebuilding a big scene is one task, and
       // whatever the caller does next (uploading, drawing) is another, not added to it.
       setTimeout(() => resolve(result), 0);
@@ -112,4 +103,20 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
       request.inputs.map((i) => i.bytes),
     );
   });
+}
+
+/** The worker's error, thrown again as this copy of valo's class. */
+export function fromError(err: WorkerError['error']): Error {
+  return err.file !== undefined
+    ? new FBXLoadError(err.code, err.file, err.message.replace(`${err.file}: `, ''), err.diagnostics ?? [])
+    : new ValoError(err.code, err.message);
+}
+
+/** The scene the parser packed, rebuilt with this copy of valo's classes. */
+export function fromPacked(m: WorkerDone, options: LoadOptions): LoadResult {
+  const roots = unpackScene(m.packed);
+  const files: LoadedFile[] = m.files.map((f, i) => ({ ...f, root: roots[i]! }));
+  const diagnostics = new Diagnostics();
+  diagnostics.entries.push(...m.diagnostics);
+  return { scene: compose(files, options.arrange), diagnostics, files };
 }

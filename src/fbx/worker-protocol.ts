@@ -27,16 +27,17 @@ export interface WorkerFile {
   repaired: boolean;
 }
 
-export type WorkerResponse =
-  | { type: 'progress'; progress: LoadProgress }
-  | {
-      type: 'done';
-      packed: PackedScene;
-      files: WorkerFile[];
-      diagnostics: Diagnostic[];
-      arrange: LoadOptions['arrange'];
-    }
-  | {
-      type: 'error';
-      error: { name: string; code: string; message: string; file?: string; diagnostics?: Diagnostic[] };
-    };
+export interface WorkerDone {
+  type: 'done';
+  packed: PackedScene;
+  files: WorkerFile[];
+  diagnostics: Diagnostic[];
+  arrange: LoadOptions['arrange'];
+}
+
+export interface WorkerError {
+  type: 'error';
+  error: { name: string; code: string; message: string; file?: string; diagnostics?: Diagnostic[] };
+}
+
+export type WorkerResponse = { type: 'progress'; progress: LoadProgress } | WorkerDone | WorkerError;

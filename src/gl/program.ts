@@ -90,6 +90,16 @@ export interface ProgramDraw {
  * geometry stages run by emulation (`StagePipeline`). `createProgram` in src/stages/ picks
  * one for the files and the context, as three.js's WebGLPrograms does above its programs.
  */
+/**
+ * Makes a program, not yet compiled, for a set of stage files. The renderer takes one
+ * (RendererOptions.createProgram): plain Programs by default, or valo/stages' createProgram,
+ * which emulates tessellation and geometry stages where the context lacks them.
+ */
+export type ProgramFactory = (ctx: GLContext, files: readonly ShaderFile[], options?: ProgramOptions) => GPUProgram;
+
+/** The default factory: a Program, which links vertex and fragment shaders only. */
+export const plainProgram: ProgramFactory = (ctx, files, options) => new Program(ctx, files, options);
+
 export interface GPUProgram extends GLResource {
   readonly info: ProgramInfo;
   readonly options: ProgramOptions;
@@ -203,7 +213,7 @@ export class Program implements GPUProgram {
     if (other) {
       throw new ShaderError(
         'STAGE_UNSUPPORTED',
-        `${other.name}: a Program links vertex and fragment shaders only; make programs with other stages with createProgram (valo/stages), which runs them by emulation where the context lacks them.`,
+        `${other.name}: a Program links vertex and fragment shaders only; make programs with other stages with createProgram from valo/stages (for a Renderer: new Renderer(canvas, { createProgram })), which runs them by emulation where the context lacks them.`,
         { stage: stageFromFileName(other.name), file: other.name, line: 0, log: '' },
       );
     }

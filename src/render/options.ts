@@ -1,5 +1,6 @@
 // What a Renderer is made with, and the counters of its last frame.
 import type { ContextOptions } from '../gl/context.js';
+import type { ProgramFactory } from '../gl/program.js';
 import type { GLStats } from '../gl/stats.js';
 import type { LightingMode } from './modes.js';
 
@@ -40,6 +41,12 @@ export interface RendererOptions extends ContextOptions {
    * the first draw. Default false.
    */
   compressTextures?: boolean;
+  /**
+   * Makes the renderer's programs. The default links vertex and fragment shaders only, so
+   * setStages() with .tesc, .tese or .geom files throws STAGE_UNSUPPORTED; pass
+   * `createProgram` from valo/stages to run those stages (by emulation on WebGL2).
+   */
+  createProgram?: ProgramFactory;
 }
 
 /** The last frame's real GL calls, plus what the draw list did. */

@@ -3,13 +3,12 @@
 // mode's shaders here, and what comes back after a context loss is checked here.
 import { ValoError } from '../errors.js';
 import type { GLContext } from '../gl/context.js';
-import type { GPUProgram, ProgramOptions } from '../gl/program.js';
+import type { GPUProgram, ProgramFactory, ProgramOptions } from '../gl/program.js';
 import type { ShaderFile } from '../gl/shader-source.js';
 import { ATTRIBUTE_LOCATIONS, type Geometry } from '../scene/geometry.js';
 import type { Material } from '../scene/material.js';
 import { DATA_TEXTURE_WIDTH } from '../gl/data-texture.js';
 import { mergeable } from './merging.js';
-import { createProgram } from '../stages/create-program.js';
 import { FRAME_BYTES } from './frame-uniforms.js';
 import { INSTANCE_LOCATIONS } from './instancing.js';
 import { LIGHTING_MODES, MODE_DEFINE, type LightingMode } from './modes.js';
@@ -167,6 +166,7 @@ export class ProgramVariants {
   constructor(
     private readonly ctx: GLContext,
     private readonly settings: () => ProgramSettings,
+    private readonly createProgram: ProgramFactory,
   ) {
     this.varyingsAtLink = ctx.caps.maxVaryingVectors;
     this.flatVaryings = ctx.caps.softwareRasterizer;
@@ -189,7 +189,7 @@ export class ProgramVariants {
     let linked: GPUProgram | null = null;
     try {
       if (next) {
-        linked = createProgram(this.ctx, next, this.options(this.key(v)));
+        linked = this.createProgram(this.ctx, next, this.options(this.key(v)));
         linked.compile();
         linked.check();
         checkFrameBlock(linked);
@@ -284,7 +284,7 @@ export class ProgramVariants {
     const index = keyIndex(key);
     let entry = this.entries.get(index);
     if (!entry) {
-      const p = createProgram(
+      const p = this.createProgram(
         this.ctx,
         this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')],
         this.options(key),

@@ -1,7 +1,7 @@
 import { Buffer } from '../gl/buffer.js';
 import { GLContext, type CanvasLike } from '../gl/context.js';
 import { readPixels, type Framebuffer } from '../gl/framebuffer.js';
-import type { GPUProgram } from '../gl/program.js';
+import { plainProgram, type GPUProgram } from '../gl/program.js';
 import type { ShaderFile } from '../gl/shader-source.js';
 import { createStats, resetStats } from '../gl/stats.js';
 import type { Camera } from '../scene/camera.js';
@@ -75,7 +75,11 @@ export class Renderer {
       (o ?? 'auto') === 'auto' ? ctx.caps.softwareRasterizer : o === true;
     this.cpuCulling = auto(options.cpuCulling);
     this.mergeInstances = auto(options.mergeInstances);
-    this.programs = new ProgramVariants(ctx, () => ({ anisotropy: this.anisotropy, srgbOutput: this.srgbOutput }));
+    this.programs = new ProgramVariants(
+      ctx,
+      () => ({ anisotropy: this.anisotropy, srgbOutput: this.srgbOutput }),
+      options.createProgram ?? plainProgram,
+    );
     const compressTextures = options.compressTextures ?? false;
     this.resources = new GpuResources(ctx, { anisotropy: this.anisotropy, compressTextures });
     this.draws = createDrawContext(ctx, this.resources);

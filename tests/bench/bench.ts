@@ -14,14 +14,12 @@ import {
   Program,
   Renderer,
   Scene,
-  StagePipeline,
   VertexArray,
   boundsCenter,
   boundsRadius,
-  generateDomain,
-  linkProgram,
-  loadFBX,
 } from 'valo';
+import { loadFBX } from 'valo/fbx';
+import { StagePipeline, generateDomain, linkProgram } from 'valo/stages';
 
 export interface Figures {
   frameMs: number;

@@ -10,14 +10,13 @@ import {
   PointLight,
   Renderer,
   SpotLight,
-  STAGE_EXAMPLES,
   Scene,
   TextureSource,
   createSphere,
   createBox,
   encodeTexture,
-  shaderFile,
 } from 'valo';
+import { STAGE_EXAMPLES, createProgram, stageFile } from 'valo/stages';
 import { hash, makeCanvas } from './helpers';
 
 /** Resolves in a task after the event, once its dispatch is over: Chrome ignores restoreContext() during it. */
@@ -96,7 +95,7 @@ test('after losing and restoring the context the next frame is byte-identical', 
 
 test('emulated tessellation and geometry stages come back after a context loss, frame for frame', async () => {
   const canvas = makeCanvas(80, 60);
-  const renderer = new Renderer(canvas, { mode: 'phong' });
+  const renderer = new Renderer(canvas, { mode: 'phong', createProgram });
   const scene = new Scene();
   scene.add(new Node({ mesh: new Mesh(createSphere(1, 12, 6), [new Material({ diffuse: [0.7, 0.3, 0.2] })]) }));
   scene.add(new Node({ light: new PointLight(), position: [2, 2, 3] }));
@@ -104,7 +103,7 @@ test('emulated tessellation and geometry stages come back after a context loss, 
   const shots: string[] = [];
   for (const example of STAGE_EXAMPLES.filter((e) => e.id === 'quad-patch' || e.id === 'explode')) {
     renderer.setStages(
-      example.files.map((f) => ({ name: f.slice(f.lastIndexOf('/') + 1), source: shaderFile(f).source })),
+      example.files.map((f) => ({ name: f.slice(f.lastIndexOf('/') + 1), source: stageFile(f).source })),
     );
     renderer.render(scene, camera);
     const before = hash(renderer.readPixels());

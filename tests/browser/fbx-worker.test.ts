@@ -1,5 +1,5 @@
 import { expect, test } from 'vitest';
-import { FBXLoadError, buildFBX, loadFBX, type BuildMesh } from 'valo';
+import { FBXLoadError, buildFBX, loadFBX, type BuildMesh } from 'valo/fbx';
 
 /** A mesh of random triangles: incompressible, so the file is as big as its vertex count says. */
 function bigMesh(points: number): BuildMesh {

@@ -2,17 +2,8 @@
 // the same .tesc/.tese/.geom files as the desktop core, say how they run, draw, and report
 // what the emulation cannot do as a ShaderError at the user's line.
 import { describe, expect, test } from 'vitest';
-import {
-  GLContext,
-  Program,
-  ShaderError,
-  StagePipeline,
-  createProgram,
-  linkProgram,
-  tessellate,
-  type GPUProgram,
-  type ShaderFile,
-} from 'valo';
+import { GLContext, Program, ShaderError, type GPUProgram, type ShaderFile } from 'valo';
+import { StagePipeline, createProgram, linkProgram, tessellate } from 'valo/stages';
 import { FLAT_FILES, flatQuad, makeCanvas, pixel, quad } from './helpers';
 
 const ctx = () => new GLContext(makeCanvas(64, 64));

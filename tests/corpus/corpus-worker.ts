@@ -3,7 +3,7 @@ import { parentPort } from 'node:worker_threads';
 import { readFile } from 'node:fs/promises';
 import { mat4, vec3 } from 'gl-matrix';
 import { ValoError } from '../../src/errors.ts';
-import { loadInProcess } from '../../src/fbx/load.ts';
+import { loadInProcess } from '../../src/fbx/parse.ts';
 import { diskResolver } from '../../src/cli/inspect.ts';
 import { REFERENCE_FRAMES, compare, parseObj } from './reference.ts';
 

@@ -6,8 +6,9 @@ import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { CORPUS, ROOT } from './screenshot-harness.ts';
 
+// The compiled command, as the package runs it (npm test builds dist/ first).
 const valo = (...args: string[]) =>
-  spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], {
+  spawnSync(process.execPath, [join(ROOT, 'dist/cli.js'), ...args], {
     cwd: ROOT,
     encoding: 'utf8',
     timeout: 180_000,
@@ -91,6 +92,47 @@ describe('valo command line', () => {
     const b = valo('render', broken, '-o', join(tmp, 'b.png'));
     expect(b.status).toBe(1);
     expect(b.stderr).toMatch(/^valo: broken\.fbx: this is not an FBX file/);
+  }, 180_000);
+
+  test('render --out-dir renders many files in one browser and writes a summary; a broken one fails alone', () => {
+    const dir = join(tmp, 'shots');
+    const broken = join(tmp, 'broken2.fbx');
+    writeFileSync(broken, 'this is not a model');
+    const r = valo('render', DEFAULT, broken, DEFAULT, '--out-dir', dir, '--size', '160x120', '--mode', 'unlit');
+    expect(r.status).toBe(1);
+    expect(r.stderr).toMatch(/^valo: broken2\.fbx: this is not an FBX file/);
+    const summary = JSON.parse(readFileSync(join(dir, 'summary.json'), 'utf8'));
+    expect(summary.renders.map((x: { ok: boolean }) => x.ok)).toEqual([true, false, true]);
+    expect(summary).toMatchObject({ ok: 2, failed: 1 });
+    const [a, b] = ['valo-default.png', 'valo-default-2.png'].map((f) => readFileSync(join(dir, f)));
+    expect(PNG.sync.read(a!).width).toBe(160);
+    expect(a!.equals(b!)).toBe(true); // the same render twice in one page gives the same pixels
+    expect(existsSync(join(dir, 'broken2.png'))).toBe(false);
+  }, 180_000);
+
+  test('render --jobs takes a JSON list with its own size and mode per render; a bad list is a usage error', () => {
+    const dir = join(tmp, 'jobs');
+    const list = join(tmp, 'jobs.json');
+    writeFileSync(
+      list,
+      JSON.stringify([
+        { file: join(ROOT, DEFAULT), out: 'wide.png', size: '200x100', mode: 'normals' },
+        { files: [join(ROOT, DEFAULT)], camera: '7.4,5.6,8.8,0,0.4,0,40', background: '#102030' },
+      ]),
+    );
+    const r = valo('render', '--jobs', list, '--out-dir', dir, '--size', '120x90');
+    expect(r.status, r.stderr).toBe(0);
+    const wide = PNG.sync.read(readFileSync(join(dir, 'wide.png')));
+    expect([wide.width, wide.height]).toEqual([200, 100]);
+    const second = PNG.sync.read(readFileSync(join(dir, 'valo-default.png')));
+    expect([second.width, second.height]).toEqual([120, 90]);
+    expect(Array.from(second.data.subarray(0, 3))).toEqual([0x10, 0x20, 0x30]);
+    for (const bad of ['{', '{}', '[{"file": 3}]', '[{"file": "nope.fbx"}]', '[{"file": "x", "zoom": 2}]']) {
+      writeFileSync(list, bad);
+      const u = valo('render', '--jobs', list, '--out-dir', dir);
+      expect(u.status, bad).toBe(2);
+      expect(u.stderr.trim().split('\n')).toHaveLength(1);
+    }
   }, 180_000);
 
   test('render --compress-textures draws the colour maps from S3TC blocks: only the crates change, a little', () => {

@@ -11,7 +11,7 @@ import { NATIVE_RENDER, ROOT, buildNative, run } from '../native-build';
 import { NATIVE_WITHIN1, compareImages } from '../parity/compare';
 
 const valo = (...args: string[]) =>
-  spawnSync(process.execPath, [join(ROOT, 'src/cli/bin.mjs'), ...args], {
+  spawnSync(process.execPath, [join(ROOT, 'dist/cli.js'), ...args], {
     cwd: ROOT,
     encoding: 'utf8',
     timeout: 180_000,

@@ -1,21 +1,15 @@
-// Screenshot tests: the viewer page in Debian's Chromium at a fixed size, device pixel
-// ratio 1 and fixed camera, compared with PNG goldens by pixelmatch.
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { dirname, join } from 'node:path';
+// The viewer page's own tests: its dev server (web/ from the sources) in Debian's Chromium,
+// driven as a person drives it (drops, clicks). Screenshots against goldens go through
+// valo/testing instead (screenshots.test.ts), as users' do.
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { createServer, type Plugin, type ViteDevServer } from 'vite';
 import { chromium, type Browser, type Page } from 'playwright';
-import pixelmatch from 'pixelmatch';
-import { PNG } from 'pngjs';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
 
 export const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 export const CORPUS = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
-export const FAILURES = join(ROOT, 'tests/__failures__');
-export const UPDATE = process.env.UPDATE_GOLDENS === '1';
-/** pixelmatch's per-pixel colour threshold, and the share of pixels allowed to differ. */
-export const THRESHOLD = 0.01;
-export const MAX_DIFF_FRACTION = 0.0001;
 
 /** Serves a folder under a path prefix, so the page loads its files from its own origin. */
 function dirRoute(prefix: string, dir: string): Plugin {
@@ -97,40 +91,4 @@ export async function drop(page: Page, files: { name: string; data: Uint8Array }
 export async function settled(page: Page): Promise<string> {
   await page.waitForFunction(() => document.body.dataset.state !== 'loading', undefined, { timeout: 90_000 });
   return (await page.evaluate(() => document.body.dataset.state))!;
-}
-
-export interface Comparison {
-  differing: number;
-  total: number;
-  fraction: number;
-  ok: boolean;
-  written?: string;
-}
-
-/** Compares with a golden; writes actual and diff images on failure, or the golden when updating. */
-export function compareGolden(actualPng: Buffer, golden: string): Comparison {
-  if (UPDATE || !existsSync(golden)) {
-    if (!UPDATE) throw new Error(`missing golden ${golden}; run npm run test:update-goldens`);
-    mkdirSync(dirname(golden), { recursive: true });
-    writeFileSync(golden, actualPng);
-    return { differing: 0, total: 0, fraction: 0, ok: true, written: golden };
-  }
-  const a = PNG.sync.read(actualPng);
-  const g = PNG.sync.read(readFileSync(golden));
-  const total = a.width * a.height;
-  if (a.width !== g.width || a.height !== g.height) return { differing: total, total, fraction: 1, ok: false };
-  const diff = new PNG({ width: a.width, height: a.height });
-  const differing = pixelmatch(a.data, g.data, diff.data, a.width, a.height, { threshold: THRESHOLD });
-  const fraction = differing / total;
-  const ok = fraction <= MAX_DIFF_FRACTION;
-  if (!ok) {
-    const base = join(FAILURES, golden.slice(join(ROOT, 'tests/goldens/').length).replace(/\.png$/, ''));
-    mkdirSync(dirname(base), { recursive: true });
-    writeFileSync(`${base}.actual.png`, actualPng);
-    writeFileSync(`${base}.diff.png`, PNG.sync.write(diff));
-    console.log(
-      `screenshot mismatch: ${(fraction * 100).toFixed(3)}% of pixels; actual and diff written to ${dirname(base)}`,
-    );
-  }
-  return { differing, total, fraction, ok };
 }

@@ -1,9 +1,14 @@
+// valo's own screenshot suite, written with valo/testing as a user's would be: one browser
+// for the file, each render compared with its PNG golden. VALO_UPDATE_GOLDENS=1 rewrites them.
 import { afterAll, beforeAll, describe, expect, test } from 'vitest';
-import { existsSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { CORPUS, Harness, ROOT, compareGolden } from './screenshot-harness.ts';
+import { PNG } from 'pngjs';
+import { GoldenMismatchError, createScreenshotter, expectToMatchGolden, type Screenshotter } from 'valo/testing';
+import { CORPUS, ROOT } from './screenshot-harness.ts';
 
-const MODES = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'];
+const MODES = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'] as const;
 // A fixed camera, so goldens do not move if framing rules change.
 const CAMERA = '7.4,5.6,8.8,0,0.4,0,40';
 
@@ -42,59 +47,52 @@ export const CORPUS_SCREENSHOTS = [
   'misc-lukediamond-TranslucentTest/shape.fbx',
 ];
 
-const h = new Harness();
-beforeAll(() => h.start(), 60_000);
-afterAll(() => h.stop());
+/** pixelmatch's per-pixel colour threshold, and the share of pixels allowed to differ beyond it. */
+const THRESHOLD = 0.01;
+const maxDiff = (w: number, h: number) => ({ threshold: THRESHOLD, maxDiffPixels: Math.floor(w * h * 0.0001) });
+const DEFAULT = join(ROOT, 'public/default/valo-default.fbx');
+
+let shots: Screenshotter;
+beforeAll(async () => {
+  shots = await createScreenshotter({ size: [480, 360] });
+}, 60_000);
+afterAll(() => shots?.close());
 
 describe('screenshots of the default scene', () => {
   for (const mode of MODES) {
     test(mode, async () => {
-      const page = await h.open(`mode=${mode}&camera=${CAMERA}&size=480x360&grid=0&ui=0`);
-      expect(await page.evaluate(() => document.body.dataset.state)).toBe('ready');
-      const r = compareGolden(await Harness.capture(page), join(ROOT, `tests/goldens/default/${mode}.png`));
-      await page.close();
-      expect(r.ok, `${(r.fraction * 100).toFixed(3)}% of pixels differ`).toBe(true);
+      const png = await shots.render(DEFAULT, { mode, camera: CAMERA });
+      await expectToMatchGolden(png, join(ROOT, `tests/goldens/default/${mode}.png`), maxDiff(480, 360));
     }, 120_000);
   }
 
-  test('the harness fails when a shader constant is nudged', async () => {
-    const page = await h.browser.newPage({ viewport: { width: 480, height: 360 }, deviceScaleFactor: 1 });
-    // Serve lighting.glsl with the diffuse term nudged up by 3%.
-    let nudged = false;
-    await page.route(/lighting\.glsl/, async (route) => {
-      const res = await route.fetch();
-      const text = await res.text();
-      const body = text.replace(
-        'diffuse += max(dot(N, L), 0.0) * color;',
-        'diffuse += max(dot(N, L), 0.0) * color * 1.03;',
-      );
-      nudged = body !== text;
-      await route.fulfill({ response: res, body });
-    });
-    await page.goto(`${h.url}?mode=phong&camera=${CAMERA}&size=480x360&grid=0&ui=0`);
-    await page.waitForFunction(() => document.body.dataset.state !== 'loading', undefined, { timeout: 90_000 });
-    const golden = join(ROOT, 'tests/goldens/default/phong.png');
-    if (process.env.UPDATE_GOLDENS === '1') return void (await page.close());
-    const r = compareGolden(await Harness.capture(page), golden);
-    await page.close();
-    expect(nudged).toBe(true);
-    expect(r.ok).toBe(false);
-    expect(r.differing).toBeGreaterThan(20);
+  test('the comparison fails when the picture is 3% brighter, and writes the actual and the diff', async () => {
+    if (process.env.VALO_UPDATE_GOLDENS === '1') return;
+    const png = await shots.render(DEFAULT, { mode: 'phong', camera: CAMERA });
+    // The golden with the lit surfaces 3% brighter, as a 3% nudge of the diffuse term draws them.
+    const golden = PNG.sync.read(readFileSync(join(ROOT, 'tests/goldens/default/phong.png')));
+    const bg = Array.from(golden.data.subarray(0, 3));
+    for (let i = 0; i < golden.data.length; i += 4) {
+      if (golden.data[i] === bg[0] && golden.data[i + 1] === bg[1] && golden.data[i + 2] === bg[2]) continue;
+      for (let c = 0; c < 3; c++) golden.data[i + c] = Math.min(255, Math.round(golden.data[i + c]! * 1.03));
+    }
+    const nudged = join(mkdtempSync(join(tmpdir(), 'valo-nudge-')), 'phong.png');
+    writeFileSync(nudged, PNG.sync.write(golden));
+    const e = await expectToMatchGolden(png, nudged, maxDiff(480, 360)).catch((x: unknown) => x);
+    expect(e).toBeInstanceOf(GoldenMismatchError);
+    const m = e as GoldenMismatchError;
+    expect(m.comparison.differing).toBeGreaterThan(20);
+    expect(m.message).toContain(m.actual);
+    expect(existsSync(m.actual) && existsSync(m.diff!)).toBe(true);
   }, 120_000);
 });
 
 describe.skipIf(!existsSync(CORPUS))('screenshots of corpus files', () => {
   for (const file of CORPUS_SCREENSHOTS) {
     test(file, async () => {
-      const page = await h.open(`model=${encodeURIComponent(`/__corpus/${file}`)}&size=320x240&grid=0&ui=0`, 320, 240);
-      expect(
-        await page.evaluate(() => document.body.dataset.state),
-        (await page.textContent('#error-message')) ?? '',
-      ).toBe('ready');
+      const png = await shots.render(join(CORPUS, file), { size: [320, 240] });
       const name = file.replace(/[^A-Za-z0-9._-]+/g, '_').replace(/\.fbx$/i, '.png');
-      const r = compareGolden(await Harness.capture(page), join(ROOT, `tests/goldens/corpus/${name}`));
-      await page.close();
-      expect(r.ok, `${(r.fraction * 100).toFixed(3)}% of pixels differ`).toBe(true);
+      await expectToMatchGolden(png, join(ROOT, `tests/goldens/corpus/${name}`), maxDiff(320, 240));
     }, 120_000);
   }
 });

@@ -2,7 +2,7 @@
 // the TS bridge (preflight, FBXLoader, conversion) or the .valo reader.
 import { parentPort } from 'node:worker_threads';
 import { ValoError } from '../../src/errors.ts';
-import { loadInProcess } from '../../src/fbx/load.ts';
+import { loadInProcess } from '../../src/fbx/parse.ts';
 import { readValo } from '../../src/format/valo-file.ts';
 
 export interface FuzzJob {

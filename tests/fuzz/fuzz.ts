@@ -289,7 +289,7 @@ export async function ownSources(): Promise<{ fbx: FuzzSource[]; valo: FuzzSourc
 
 /** Corpus files converted to .valo by the TS bridge, in memory: they never enter the repository. */
 export async function corpusValo(corpus: string, limit: number): Promise<FuzzSource[]> {
-  const { loadInProcess } = await import('../../src/fbx/load.ts');
+  const { loadInProcess } = await import('../../src/fbx/parse.ts');
   const { writeValo } = await import('../../src/format/valo-file.ts');
   const { decodeImageNode } = await import('../../src/cli/node-images.ts');
   const { diskResolver } = await import('../../src/cli/inspect.ts');

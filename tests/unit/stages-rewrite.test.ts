@@ -2,7 +2,8 @@
 // their numbers in the generated text, and where the subset's edges are reported.
 import { describe, expect, test } from 'vitest';
 import { ShaderError } from '../../src/errors';
-import { SHADER_FILES, shaderFile } from '../../src/render/shader-library';
+import { SHADER_FILES } from '../../src/render/shader-library';
+import { stageFile } from '../../src/stages/stage-files';
 import { parseStage } from '../../src/stages/glsl';
 import { rewriteControl, rewriteEvaluation, rewriteGeometry, rewriteVertex } from '../../src/stages/rewrite';
 
@@ -17,7 +18,7 @@ const at = (f: () => unknown): string => {
   }
   return 'ok';
 };
-const file = (path: string) => ({ ...shaderFile(path), name: path.slice(path.lastIndexOf('/') + 1) });
+const file = (path: string) => ({ ...stageFile(path), name: path.slice(path.lastIndexOf('/') + 1) });
 
 describe('stage rewriting', () => {
   test('every user line keeps its file and number in the generated vertex shader', () => {

@@ -1,6 +1,6 @@
 import { describe, expect, test } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { loadInProcess } from '../../src/fbx/load';
+import { loadInProcess } from '../../src/fbx/parse';
 import { isValoFile, readValo, writeValo, VALO_MAGIC } from '../../src/format/valo-file';
 import { decodeImageNode } from '../../src/cli/node-images';
 import { Node } from '../../src/scene/node';

@@ -1,0 +1,9 @@
+import { fileURLToPath } from 'node:url';
+
+// Inside this repository `valo` and its subpaths resolve to the sources, as the package's
+// exports resolve them to dist/ for its users.
+const src = fileURLToPath(new URL('./src/', import.meta.url));
+export const VALO_ALIASES = [
+  { find: /^valo$/, replacement: `${src}index.ts` },
+  { find: /^valo\/(fbx|stages|format|testing)$/, replacement: `${src}$1/index.ts` },
+];

@@ -1,0 +1,25 @@
+// What crosses between Node and the viewer page (web/main.ts, window.valo.render): one render
+// at a time, as plain data.
+
+/** One render in the page. */
+export interface RenderJob {
+  /** Model URLs on the page's own origin; or `files`, the bytes themselves. */
+  models?: string[];
+  files?: { name: string; base64: string }[];
+  width: number;
+  height: number;
+  mode?: string;
+  /** `px,py,pz,tx,ty,tz,fov`; without it the scene is framed as the viewer frames it. */
+  camera?: string;
+  /** `#rrggbb`; the viewer's own background without it. */
+  background?: string;
+  grid?: boolean;
+  /** Seconds into the file's animation stack: the scene posed at that time. */
+  time?: number;
+  /** Stage-file URLs linked in place of the mode's shaders. */
+  shaders?: string[];
+}
+
+/** The frame as a PNG data URL, or why the model could not be shown. */
+export type RenderOutcome =
+  { png: string } | { error: string; diagnostics: { level: string; code: string; file?: string; message: string }[] };

@@ -1,0 +1,268 @@
+// What a user installs is what this tests: a fresh `npm pack`, installed into an empty project
+// with its dependencies from the registry, then used there as docs/install.md says.
+import { beforeAll, describe, expect, test } from 'vitest';
+import { spawnSync, type SpawnSyncReturns } from 'node:child_process';
+import { createServer, type Server } from 'node:http';
+import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { extname, join } from 'node:path';
+import type { AddressInfo } from 'node:net';
+import { PNG } from 'pngjs';
+import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
+
+const ROOT = join(import.meta.dirname, '../..');
+const DIR = mkdtempSync(join(tmpdir(), 'valo-package-'));
+const APP = join(DIR, 'app');
+const DEFAULT = join(ROOT, 'public/default');
+
+function sh(cmd: string, args: string[], cwd: string, env: Record<string, string> = {}): SpawnSyncReturns<string> {
+  return spawnSync(cmd, args, { cwd, encoding: 'utf8', timeout: 600_000, env: { ...process.env, ...env } });
+}
+function ok(r: SpawnSyncReturns<string>, what: string): string {
+  if (r.status !== 0) throw new Error(`${what} exited ${r.status}:\n${r.stdout}\n${r.stderr}`);
+  return r.stdout;
+}
+const npx = (args: string[], env: Record<string, string> = {}) => sh('npx', ['--no-install', ...args], APP, env);
+
+let tarball = '';
+
+beforeAll(() => {
+  // prepack builds dist/ first, as it does for a publish.
+  const out = ok(sh('npm', ['pack', '--pack-destination', DIR, '--json'], ROOT), 'npm pack');
+  const info = JSON.parse(out.slice(out.indexOf('[')))[0];
+  tarball = join(DIR, info.filename);
+  console.log(`valo tarball: ${info.filename}, ${(info.size / 1024).toFixed(0)} KiB packed, ${info.entryCount} files`);
+  mkdirSync(join(APP, 'public'), { recursive: true });
+  writeFileSync(join(APP, 'package.json'), JSON.stringify({ name: 'valo-user', private: true, type: 'module' }));
+  const lock = JSON.parse(readFileSync(join(ROOT, 'package.json'), 'utf8')).devDependencies;
+  // The user's own tools, at the versions this repository tests with.
+  ok(
+    sh(
+      'npm',
+      [
+        'install',
+        '--no-audit',
+        '--no-fund',
+        '--prefer-offline',
+        tarball,
+        `vite@${lock.vite}`,
+        `typescript@${lock.typescript}`,
+        `vitest@${lock.vitest}`,
+      ],
+      APP,
+    ),
+    'npm install',
+  );
+  for (const f of readdirSync(DEFAULT)) copyFileSync(join(DEFAULT, f), join(APP, 'public', f));
+}, 900_000);
+
+describe('the packed package, installed into an empty project', () => {
+  test('holds the library, its types, the compiled command line and the built viewer, and no sources or tests', () => {
+    const files = ok(sh('tar', ['-tzf', tarball], DIR), 'tar')
+      .split('\n')
+      .filter(Boolean);
+    for (const f of [
+      'dist/valo.js',
+      'dist/fbx.js',
+      'dist/fbx-parser.js',
+      'dist/stages.js',
+      'dist/format.js',
+      'dist/testing.js',
+      'dist/cli.js',
+      'dist/web/index.html',
+      'dist/types/index.d.ts',
+      'dist/types/testing/index.d.ts',
+    ])
+      expect(files).toContain(`package/${f}`);
+    expect(files.filter((f) => /^package\/(src|tests|web|native|scripts)\//.test(f))).toEqual([]);
+    expect(files.filter((f) => f.endsWith('.map'))).toEqual([]);
+    // Nothing the package does not run: no test runner, no bundler, no TypeScript runner.
+    const deps = Object.keys(
+      JSON.parse(readFileSync(join(APP, 'node_modules/valo/package.json'), 'utf8')).dependencies,
+    );
+    for (const dev of ['vite', 'vitest', 'playwright', 'tsx', 'typescript']) expect(deps).not.toContain(dev);
+    expect(existsSync(join(APP, 'node_modules/playwright'))).toBe(false);
+  });
+
+  test('a vite app importing valo and valo/fbx builds, ships FBXLoader once, and draws the default scene in Chromium', async () => {
+    writeFileSync(
+      join(APP, 'index.html'),
+      '<!doctype html><canvas id="c" width="320" height="240"></canvas><script type="module" src="./main.ts"></script>',
+    );
+    writeFileSync(
+      join(APP, 'main.ts'),
+      `import { AmbientLight, Camera, DirectionalLight, Node, Renderer, Scene } from 'valo';
+import { loadFBX } from 'valo/fbx';
+
+const canvas = document.getElementById('c') as HTMLCanvasElement;
+const renderer = new Renderer(canvas, { background: [0, 0, 0, 1] });
+try {
+  const { scene: model } = await loadFBX(await (await fetch('./valo-default.fbx')).arrayBuffer(), { baseUrl: location.href });
+  const scene = new Scene();
+  scene.add(model);
+  scene.add(new Node({ light: new AmbientLight({ intensity: 0.2 }) }));
+  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.9 }) }));
+  const camera = new Camera({ fov: 45 });
+  camera.aspect = canvas.width / canvas.height;
+  camera.fitToBounds(scene.bounds());
+  renderer.render(scene, camera);
+  const px = renderer.readPixels();
+  let lit = 0;
+  for (let i = 0; i < px.length; i += 4) if (px[i]! + px[i + 1]! + px[i + 2]! > 30) lit++;
+  document.body.dataset.lit = String(lit);
+} catch (e) {
+  document.body.dataset.error = String(e);
+}
+`,
+    );
+    ok(npx(['vite', 'build', '--logLevel', 'warn']), 'vite build');
+    const assets = join(APP, 'dist/assets');
+    const shipped = readdirSync(assets).filter((f) =>
+      readFileSync(join(assets, f), 'utf8').includes('Kaydara FBX Binary'),
+    );
+    expect(shipped, 'files holding FBXLoader').toHaveLength(1);
+
+    const server = await serve(join(APP, 'dist'));
+    const { default: puppeteer } = await import(
+      join(APP, 'node_modules/puppeteer-core/lib/esm/puppeteer/puppeteer-core.js')
+    );
+    const browser = await puppeteer.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS, headless: true });
+    try {
+      const page = await browser.newPage();
+      await page.goto(`http://127.0.0.1:${(server.address() as AddressInfo).port}/`);
+      await page.waitForFunction(() => document.body.dataset.lit || document.body.dataset.error, { timeout: 120_000 });
+      const { lit, error } = await page.evaluate(() => ({ ...document.body.dataset }));
+      expect(error).toBeUndefined();
+      expect(Number(lit)).toBeGreaterThan(320 * 240 * 0.02); // the scene, not a blank canvas
+    } finally {
+      await browser.close();
+      server.close();
+    }
+  }, 300_000);
+
+  test('a TypeScript file using the public API type-checks under bundler and node16 resolution', () => {
+    writeFileSync(
+      join(APP, 'check.ts'),
+      `import { Camera, Material, Mesh, Node, Renderer, Scene, createBox, type RendererOptions } from 'valo';
+import { loadFBX, type LoadResult } from 'valo/fbx';
+import { createProgram } from 'valo/stages';
+import { readValo, writeValo } from 'valo/format';
+import { createScreenshotter, expectToMatchGolden, type GoldenOptions } from 'valo/testing';
+
+const options: RendererOptions = { mode: 'phong', createProgram };
+export function build(canvas: HTMLCanvasElement): Renderer {
+  const scene = new Scene();
+  scene.add(new Node({ mesh: new Mesh(createBox(1, 1, 1), [new Material({ diffuse: [1, 0, 0] })]) }));
+  const again = readValo(writeValo(scene)).scene;
+  const r = new Renderer(canvas, options);
+  r.render(again, new Camera());
+  return r;
+}
+export const load = (b: ArrayBuffer): Promise<LoadResult> => loadFBX(b);
+export async function shoot(): Promise<void> {
+  const shots = await createScreenshotter({ size: [64, 64] });
+  const png: Buffer = await shots.render(new Scene());
+  const o: GoldenOptions = { maxDiffPixels: 3 };
+  await expectToMatchGolden(png, 'g.png', o);
+  await shots.close();
+}
+`,
+    );
+    for (const resolution of [
+      ['--module', 'esnext', '--moduleResolution', 'bundler'],
+      ['--module', 'node16', '--moduleResolution', 'node16'],
+    ]) {
+      const r = npx([
+        'tsc',
+        '--noEmit',
+        '--strict',
+        '--target',
+        'es2022',
+        '--lib',
+        'es2023,dom',
+        '--types',
+        'node',
+        ...resolution,
+        'check.ts',
+      ]);
+      expect(r.status, `${resolution.join(' ')}\n${r.stdout}${r.stderr}`).toBe(0);
+    }
+  }, 120_000);
+
+  test('npx valo inspect, render and convert work', () => {
+    const fbx = join(APP, 'public/valo-default.fbx');
+    const summary = JSON.parse(ok(npx(['valo', 'inspect', fbx, '--json']), 'valo inspect'));
+    expect(summary).toMatchObject({ format: 'binary', version: 7400 });
+    ok(npx(['valo', 'render', fbx, '-o', join(APP, 'shot.png'), '--size', '200x150']), 'valo render');
+    const png = PNG.sync.read(readFileSync(join(APP, 'shot.png')));
+    expect([png.width, png.height]).toEqual([200, 150]);
+    ok(npx(['valo', 'convert', fbx, '-o', join(APP, 'scene.valo')]), 'valo convert');
+    expect(readFileSync(join(APP, 'scene.valo')).subarray(0, 4).toString()).toBe('VALO');
+    // The .valo file renders too.
+    ok(
+      npx(['valo', 'render', join(APP, 'scene.valo'), '-o', join(APP, 'valo.png'), '--size', '200x150']),
+      'render .valo',
+    );
+  }, 300_000);
+
+  test('a vitest test written with valo/testing passes, then fails with the diff written once its golden is nudged', () => {
+    writeFileSync(
+      join(APP, 'shots.test.ts'),
+      `import { afterAll, beforeAll, expect, test } from 'vitest';
+import { createBox, Material, Mesh, Node, PointLight, Scene } from 'valo';
+import { createScreenshotter, toMatchGolden, type GoldenMatchers, type Screenshotter } from 'valo/testing';
+
+declare module 'vitest' {
+  interface Assertion<T> extends GoldenMatchers<T> {}
+}
+expect.extend({ toMatchGolden });
+let shots: Screenshotter;
+beforeAll(async () => { shots = await createScreenshotter({ size: [160, 120] }); }, 60_000);
+afterAll(() => shots.close());
+
+test('the default scene', async () => {
+  const png = await shots.render('public/valo-default.fbx', { mode: 'phong' });
+  await expect(png).toMatchGolden('goldens/default.png', { threshold: 0.01, maxDiffPixels: 2 });
+}, 60_000);
+
+test('a scene built in code', async () => {
+  const scene = new Scene();
+  scene.add(new Node({ mesh: new Mesh(createBox(1, 1, 1), [new Material({ diffuse: [0.2, 0.5, 0.9] })]) }));
+  scene.add(new Node({ light: new PointLight(), position: [2, 3, 4] }));
+  const png = await shots.render(scene, { camera: '2,2,3,0,0,0,45' });
+  await expect(png).toMatchGolden('goldens/box.png');
+}, 60_000);
+`,
+    );
+    const run = (env: Record<string, string> = {}) => npx(['vitest', 'run', 'shots.test.ts'], env);
+    const made = run({ VALO_UPDATE_GOLDENS: '1' });
+    expect(made.status, made.stdout + made.stderr).toBe(0);
+    const again = run();
+    expect(again.status, again.stdout + again.stderr).toBe(0);
+    // Nudge the golden: one block of pixels 40 levels brighter.
+    const golden = join(APP, 'goldens/default.png');
+    const g = PNG.sync.read(readFileSync(golden));
+    for (let y = 50; y < 70; y++)
+      for (let x = 70; x < 90; x++)
+        for (let c = 0; c < 3; c++) g.data[(y * 160 + x) * 4 + c] = Math.min(255, g.data[(y * 160 + x) * 4 + c]! + 40);
+    writeFileSync(golden, PNG.sync.write(g));
+    const failed = run();
+    expect(failed.status).not.toBe(0);
+    expect(failed.stdout + failed.stderr).toMatch(/goldens\/default\.png: \d+ of 19200 pixels differ/);
+    expect(existsSync(join(APP, 'goldens/default.actual.png'))).toBe(true);
+    expect(existsSync(join(APP, 'goldens/default.diff.png'))).toBe(true);
+    expect(failed.stdout + failed.stderr).toContain('default.diff.png');
+  }, 300_000);
+});
+
+/** The app's built files on a loopback address. */
+function serve(dir: string): Promise<Server> {
+  const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript' };
+  const server = createServer((req, res) => {
+    const path = join(dir, (req.url ?? '/').split('?')[0] === '/' ? 'index.html' : req.url!.split('?')[0]!);
+    if (!path.startsWith(dir) || !existsSync(path)) return void res.writeHead(404).end();
+    res.writeHead(200, { 'content-type': types[extname(path)] ?? 'application/octet-stream' });
+    res.end(readFileSync(path));
+  });
+  return new Promise((r) => server.listen(0, '127.0.0.1', () => r(server)));
+}

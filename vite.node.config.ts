@@ -1,0 +1,66 @@
+import { defineConfig, type Plugin } from 'vite';
+import { readFileSync } from 'node:fs';
+import { dirname, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+// The package's Node modules: dist/cli.js (the `valo` command) and dist/testing.js
+// (valo/testing). They reach the library through its own entry points (`valo`, `valo/fbx`,
+// …), so a Scene a user builds with 'valo' is the class valo/testing writes, and the
+// library's code is in the package once.
+const src = (p: string) => fileURLToPath(new URL(`./src/${p}`, import.meta.url));
+const ENTRIES: Record<string, string> = {
+  valo: src('index.ts'),
+  'valo/fbx': src('fbx/index.ts'),
+  'valo/stages': src('stages/index.ts'),
+  'valo/format': src('format/index.ts'),
+};
+
+/** Each library module an entry re-exports, mapped to that entry's name. */
+function entryOf(): Map<string, string> {
+  const map = new Map<string, string>();
+  for (const [name, file] of Object.entries(ENTRIES)) {
+    map.set(file, name);
+    for (const m of readFileSync(file, 'utf8').matchAll(/from '(\.[^']+)\.js'/g))
+      if (!map.has(resolve(dirname(file), `${m[1]}.ts`))) map.set(resolve(dirname(file), `${m[1]}.ts`), name);
+  }
+  return map;
+}
+
+function throughEntries(): Plugin {
+  const map = entryOf();
+  const own = [src('cli/'), src('testing/')];
+  return {
+    name: 'valo-through-entries',
+    enforce: 'pre',
+    resolveId(source, importer) {
+      if (!importer || !source.startsWith('.')) return null;
+      const file = resolve(dirname(importer), source.replace(/\.js$/, '.ts'));
+      if (own.some((d) => file.startsWith(d))) return null;
+      const entry = map.get(file);
+      if (!entry) throw new Error(`${importer}: ${source} is not re-exported by a package entry point`);
+      return { id: entry, external: true };
+    },
+  };
+}
+
+export default defineConfig({
+  publicDir: false,
+  plugins: [throughEntries()],
+  build: {
+    outDir: fileURLToPath(new URL('./dist', import.meta.url)),
+    emptyOutDir: false,
+    ssr: true,
+    target: 'node20',
+    sourcemap: true,
+    minify: false,
+    rollupOptions: {
+      input: { cli: src('cli/valo.ts'), testing: src('testing/index.ts') },
+      output: {
+        format: 'es',
+        entryFileNames: '[name].js',
+        chunkFileNames: 'node-[name]-[hash].js',
+        banner: (chunk) => (chunk.name === 'cli' ? '#!/usr/bin/env node' : ''),
+      },
+    },
+  },
+});
