@@ -36,7 +36,7 @@ export default defineConfig({
   build: {
     outDir: fileURLToPath(new URL('./dist', import.meta.url)),
     emptyOutDir: false,
-    sourcemap: true,
+    sourcemap: 'hidden', // kept out of the package; no sourceMappingURL to a missing file
     minify: false,
     lib: {
       entry: {

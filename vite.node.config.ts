@@ -51,7 +51,7 @@ export default defineConfig({
     emptyOutDir: false,
     ssr: true,
     target: 'node20',
-    sourcemap: true,
+    sourcemap: 'hidden', // kept out of the package; no sourceMappingURL to a missing file
     minify: false,
     rollupOptions: {
       input: { cli: src('cli/valo.ts'), testing: src('testing/index.ts') },

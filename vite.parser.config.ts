@@ -9,7 +9,7 @@ export default defineConfig({
   build: {
     outDir: fileURLToPath(new URL('./dist', import.meta.url)),
     emptyOutDir: false,
-    sourcemap: true,
+    sourcemap: 'hidden', // kept out of the package; no sourceMappingURL to a missing file
     // Copied into apps as it is, so minified here.
     minify: true,
     lib: {

@@ -17,6 +17,9 @@ import { stressScene } from './stress-scene.ts';
 import type { BenchConfig, Figures, SceneSpec, TessBenchConfig, TessFigure } from './bench.ts';
 import { NATIVE_BUILD, buildNative, run as runCommand } from '../native-build.ts';
 import { checkBenchFile, writeBenchRegion } from './markdown.ts';
+import { bundleTable, measureBundles } from './bundles.ts';
+import { cliTable, measureCli } from './cli.ts';
+import { VALO_ALIASES } from '../../aliases.ts';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const CORPUS = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
@@ -89,7 +92,7 @@ const shared = {
   root: join(ROOT, 'tests/bench'),
   configFile: false as const,
   logLevel: 'silent' as const,
-  resolve: { alias: { valo: join(ROOT, 'src/index.ts') } },
+  resolve: { alias: VALO_ALIASES },
 };
 await build({ ...shared, build: { outDir, emptyOutDir: true } });
 const files = (s: {
@@ -176,6 +179,16 @@ try {
   say(rows.join('\n'));
 
   const tess = only ? undefined : await tessellationSection(page);
+  const bundles = only ? undefined : await measureBundles(ROOT);
+  if (bundles) {
+    say('\nbundles: small apps built by vite 8 for production against the package (dist/), all JavaScript shipped\n');
+    say(bundleTable(bundles));
+  }
+  const cli = only ? undefined : measureCli(ROOT, smoke ? 2 : 8);
+  if (cli) {
+    say(`\ncommand line: ${cli.renders} renders of the default scene at 640x480, Chromium on SwiftShader\n`);
+    say(cliTable(cli));
+  }
   if (jsonOut) {
     writeFileSync(
       jsonOut,
@@ -183,6 +196,8 @@ try {
         {
           scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })),
           tessellation: tess,
+          bundles,
+          cli,
         },
         null,
         2,

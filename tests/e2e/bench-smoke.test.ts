@@ -12,7 +12,7 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
   const r = spawnSync(process.execPath, ['--import', 'tsx', 'tests/bench/run.ts', '--smoke', '--json', out], {
     cwd: ROOT,
     encoding: 'utf8',
-    timeout: 180_000,
+    timeout: 280_000,
   });
   expect(r.status, r.stderr).toBe(0);
   expect(r.stdout).toMatch(/\| default scene \| frameMs/);
@@ -36,4 +36,15 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
     expect(path.trianglesPerFrame).toBe(16 * 6);
     expect(path.trianglesPerSecond).toBeGreaterThan(0);
   }
-}, 200_000);
+  // Bundle sizes are not timings: the budgets hold on every machine (docs/benchmarks.md).
+  const size = Object.fromEntries(report.bundles.map((b: { app: string }) => [b.app, b]));
+  expect(Object.keys(size)).toEqual(['valo-box', 'three-box', 'valo-fbx', 'three-fbx']);
+  expect(size['valo-box'].gzip).toBeLessThanOrEqual(40 * 1024);
+  expect(size['valo-box'].fbxLoaderCopies).toBe(0);
+  expect(size['valo-fbx'].gzip).toBeLessThanOrEqual(200 * 1024);
+  expect(size['valo-fbx'].fbxLoaderCopies).toBe(1);
+  // The command line's renders, one process each and one session for all.
+  expect(r.stdout).toMatch(/command line: 2 renders of the default scene/);
+  expect(report.cli.renders).toBe(2);
+  expect(report.cli.afterFirstMedianMs).toBeGreaterThan(0);
+}, 300_000);

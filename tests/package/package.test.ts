@@ -1,8 +1,9 @@
 // What a user installs is what this tests: a fresh `npm pack`, installed into an empty project
 // with its dependencies from the registry, then used there as docs/install.md says.
 import { beforeAll, describe, expect, test } from 'vitest';
-import { spawnSync, type SpawnSyncReturns } from 'node:child_process';
+import { spawn, spawnSync, type SpawnSyncReturns } from 'node:child_process';
 import { createServer, type Server } from 'node:http';
+import { createServer as createNetServer } from 'node:net';
 import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { extname, join } from 'node:path';
@@ -123,20 +124,39 @@ try {
     expect(shipped, 'files holding FBXLoader').toHaveLength(1);
 
     const server = await serve(join(APP, 'dist'));
+    // And the same app on vite's dev server, as `npx vite` serves it while the user works.
+    const dev = spawn('npx', ['--no-install', 'vite', '--host', '127.0.0.1', '--port', String(await freePort())], {
+      cwd: APP,
+    });
+    const devUrl = await new Promise<string>((resolve, reject) => {
+      let text = '';
+      dev.stdout.on('data', (d: Buffer) => {
+        text += d.toString();
+        const m = /Local:\s+(http:\/\/\S+)/.exec(text.replace(/\x1b\[[0-9;]*m/g, ''));
+        if (m) resolve(m[1]!);
+      });
+      dev.on('exit', (code) => reject(new Error(`vite dev exited ${code}: ${text}`)));
+    });
     const { default: puppeteer } = await import(
       join(APP, 'node_modules/puppeteer-core/lib/esm/puppeteer/puppeteer-core.js')
     );
     const browser = await puppeteer.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS, headless: true });
     try {
-      const page = await browser.newPage();
-      await page.goto(`http://127.0.0.1:${(server.address() as AddressInfo).port}/`);
-      await page.waitForFunction(() => document.body.dataset.lit || document.body.dataset.error, { timeout: 120_000 });
-      const { lit, error } = await page.evaluate(() => ({ ...document.body.dataset }));
-      expect(error).toBeUndefined();
-      expect(Number(lit)).toBeGreaterThan(320 * 240 * 0.02); // the scene, not a blank canvas
+      for (const url of [`http://127.0.0.1:${(server.address() as AddressInfo).port}/`, devUrl]) {
+        const page = await browser.newPage();
+        await page.goto(url);
+        await page.waitForFunction(() => document.body.dataset.lit || document.body.dataset.error, {
+          timeout: 120_000,
+        });
+        const { lit, error } = await page.evaluate(() => ({ ...document.body.dataset }));
+        expect(error, url).toBeUndefined();
+        expect(Number(lit), url).toBeGreaterThan(320 * 240 * 0.02); // the scene, not a blank canvas
+        await page.close();
+      }
     } finally {
       await browser.close();
       server.close();
+      dev.kill();
     }
   }, 300_000);
 
@@ -265,4 +285,14 @@ function serve(dir: string): Promise<Server> {
     res.end(readFileSync(path));
   });
   return new Promise((r) => server.listen(0, '127.0.0.1', () => r(server)));
+}
+
+/** A port nothing listens on now. */
+function freePort(): Promise<number> {
+  return new Promise((r) => {
+    const s = createNetServer().listen(0, '127.0.0.1', () => {
+      const { port } = s.address() as AddressInfo;
+      s.close(() => r(port));
+    });
+  });
 }
