@@ -1,7 +1,8 @@
-// valo's core: the WebGL2 layer (gl/), images (image/), the scene (scene/) and the renderer
-// (render/). FBX loading (valo/fbx), stage emulation (valo/stages), the .valo format
-// (valo/format) and screenshot tests (valo/testing) are entry points of their own, so an app
-// pays only for what it imports.
+/**
+ * valo's core: the WebGL2 layer (gl/), images (image/), the scene (scene/) and the renderer (render/). FBX loading (valo/fbx), stage emulation (valo/stages), the .valo format (valo/format) and screenshot tests (valo/testing) are entry points of their own, so an app pays only for what it imports.
+ *
+ * @module valo
+ */
 export { ValoError, ShaderError, type ShaderStage, type ShaderErrorDetails } from './errors.js';
 
 export { GLContext, type GLCapabilities, type GLResource, type ContextOptions, type CanvasLike } from './gl/context.js';

@@ -1,4 +1,8 @@
-// The FBX bridge: FBX bytes → preflight → three's FBXLoader → a valo Scene with diagnostics.
+/**
+ * The FBX bridge: FBX bytes → preflight → three's FBXLoader → a valo Scene with diagnostics.
+ *
+ * @module valo/fbx
+ */
 export { loadFBX } from './load.js';
 export { loadInProcess } from './parse.js';
 export type { LoadInput, LoadOptions, LoadProgress, LoadResult, LoadedFile, NamedFile } from './inputs.js';

@@ -1,4 +1,8 @@
-// valo/format: .valo scenes written and read, without parsing FBX (native/FORMAT.md).
+/**
+ * valo/format: .valo scenes written and read, without parsing FBX (native/FORMAT.md).
+ *
+ * @module valo/format
+ */
 export {
   writeValo,
   readValo,

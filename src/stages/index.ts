@@ -1,5 +1,8 @@
-// valo/stages: tessellation and geometry stages on WebGL2 by emulation, the GLSL parser that
-// rewrites them, and the example stage sets. Pass createProgram to a Renderer to use them.
+/**
+ * valo/stages: tessellation and geometry stages on WebGL2 by emulation, the GLSL parser that rewrites them, and the example stage sets. Pass createProgram to a Renderer to use them.
+ *
+ * @module valo/stages
+ */
 export { StagePipeline, type StageDrawStats } from './pipeline.js';
 export { createProgram, linkProgram, linkProgramAsync, needsEmulation } from './create-program.js';
 export {

@@ -1,5 +1,8 @@
-// valo/testing (Node only): screenshots of FBX, .valo and built scenes in headless Chromium,
-// and PNG goldens for vitest or jest.
+/**
+ * valo/testing (Node only): screenshots of FBX, .valo and built scenes in headless Chromium, and PNG goldens for vitest or jest.
+ *
+ * @module valo/testing
+ */
 export {
   createScreenshotter,
   type Screenshotter,

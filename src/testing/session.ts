@@ -43,7 +43,8 @@ export class RenderSession {
   private constructor(
     private readonly server: PageServer,
     private readonly browser: Browser,
-    private readonly page: Page,
+    private page: Page,
+    private readonly url: string,
     private readonly timeoutMs: number,
   ) {}
 
@@ -59,27 +60,12 @@ export class RenderSession {
         headless: true,
         defaultViewport: { width: 800, height: 600, deviceScaleFactor: 1 },
       });
-      const page = await browser.newPage();
       const q = new URLSearchParams({ jobs: '1', ui: '0', grid: '0' });
       if (o.core === 'wasm') q.set('core', 'wasm');
       if (o.compressTextures) q.set('compressTextures', '1');
-      const errors: string[] = [];
-      page.on('pageerror', (e) => errors.push(e instanceof Error ? e.message : String(e)));
-      await page.goto(`${server.url}?${q}`);
-      await page
-        .waitForFunction(() => document.body.dataset.state === 'idle' || document.body.dataset.state === 'error', {
-          timeout: 60_000,
-        })
-        .catch(() => undefined);
-      const state = await page.evaluate(() => document.body.dataset.state);
-      if (state !== 'idle') {
-        const message = await page.evaluate(() => document.getElementById('error-message')?.textContent ?? '');
-        throw new ValoError(
-          'RENDER_PAGE',
-          `the viewer page did not start in ${executablePath}: ${message || errors.join('; ') || 'no WebGL2?'}`,
-        );
-      }
-      return new RenderSession(server, browser, page, o.timeoutMs ?? 120_000);
+      const url = `${server.url}?${q}`;
+      const page = await openPage(browser, url, executablePath);
+      return new RenderSession(server, browser, page, url, o.timeoutMs ?? 120_000);
     } catch (e) {
       await browser?.close().catch(() => undefined);
       await server.close();
@@ -105,18 +91,28 @@ export class RenderSession {
         deviceScaleFactor: 1,
       });
     let timer: ReturnType<typeof setTimeout> | undefined;
+    let timedOut = false;
     const outcome = await Promise.race([
       this.page.evaluate(
         (j) => (window as unknown as { valo: { render: (j: RenderJob) => Promise<RenderOutcome> } }).valo.render(j),
         wire,
       ),
       new Promise<never>((_, reject) => {
-        timer = setTimeout(
-          () => reject(new ValoError('RENDER_TIMEOUT', `the render took longer than ${this.timeoutMs / 1000} s`)),
-          this.timeoutMs,
-        );
+        timer = setTimeout(() => {
+          timedOut = true;
+          reject(new RenderError(`the render took longer than ${this.timeoutMs / 1000} s and was stopped`));
+        }, this.timeoutMs);
       }),
-    ]).finally(() => clearTimeout(timer));
+    ])
+      .catch(async (e: unknown) => {
+        // The page may still be busy with it: the next render gets a fresh one.
+        if (timedOut) {
+          await this.page.close().catch(() => undefined);
+          this.page = await openPage(this.browser, this.url, 'Chromium');
+        }
+        throw e;
+      })
+      .finally(() => clearTimeout(timer));
     if ('error' in outcome) throw new RenderError(outcome.error, outcome.diagnostics);
     return Buffer.from(outcome.png.slice(outcome.png.indexOf(',') + 1), 'base64');
   }
@@ -125,4 +121,26 @@ export class RenderSession {
     await this.browser.close().catch(() => undefined);
     await this.server.close();
   }
+}
+
+/** The viewer page in jobs mode, once it says it is idle. */
+async function openPage(browser: Browser, url: string, executablePath: string): Promise<Page> {
+  const page = await browser.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e instanceof Error ? e.message : String(e)));
+  await page.goto(url);
+  await page
+    .waitForFunction(() => document.body.dataset.state === 'idle' || document.body.dataset.state === 'error', {
+      timeout: 60_000,
+    })
+    .catch(() => undefined);
+  const state = await page.evaluate(() => document.body.dataset.state);
+  if (state !== 'idle') {
+    const message = await page.evaluate(() => document.getElementById('error-message')?.textContent ?? '');
+    throw new ValoError(
+      'RENDER_PAGE',
+      `the viewer page did not start in ${executablePath}: ${message || errors.join('; ') || 'no WebGL2?'}`,
+    );
+  }
+  return page;
 }

@@ -113,7 +113,10 @@ describe('the API reference', () => {
       expect(log, log).not.toMatch(/\[(warning|error)\]/);
       expect(r.status, log).toBe(0);
       expect(existsSync(join(out, 'index.html'))).toBe(true);
-      expect(existsSync(join(out, 'classes/Renderer.html'))).toBe(true);
+      // One module a package entry point, each with its own pages.
+      const classes = readdirSync(join(out, 'classes'));
+      for (const page of ['valo.Renderer.html', 'valo_fbx.FBXLoadError.html', 'valo_testing.RenderSession.html'])
+        expect(classes, page).toContain(page);
     } finally {
       rmSync(out, { recursive: true, force: true });
     }
