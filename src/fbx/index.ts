@@ -3,8 +3,7 @@
  *
  * @module valo/fbx
  */
-export { loadFBX } from './load.js';
-export { loadInProcess } from './parse.js';
+export { loadFBX, loadInProcess } from './load.js';
 export type { LoadInput, LoadOptions, LoadProgress, LoadResult, LoadedFile, NamedFile } from './inputs.js';
 export { Diagnostics, FBXLoadError, type Diagnostic, type DiagnosticLevel } from './diagnostics.js';
 export { preflight, type FileInfo, type AxisSystem, type PreflightResult } from './preflight.js';

@@ -18,8 +18,17 @@ import { isValoFile } from '../format/valo-file.js';
 export async function loadFBX(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
   const browser = typeof window !== 'undefined' && typeof Worker !== 'undefined';
   // .valo needs no parsing beyond its JSON: read it here and skip the worker round trip.
+  if (browser && options.worker !== false && !(await isValoInput(input))) return loadInWorker(input, options);
+  return loadInProcess(input, options);
+}
+
+/**
+ * Loads in this thread, with the parser imported when first needed: what loadFBX does in
+ * Node or with `worker: false`. The parser is the package's one self-contained file, so
+ * three.js need not be installed beside valo.
+ */
+export async function loadInProcess(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
   if (await isValoInput(input)) return loadValoInputs(input, options);
-  if (browser && options.worker !== false) return loadInWorker(input, options);
   if (options.signal?.aborted) throw abortError();
   const inputs = await readInputs(input, options.maxBytes);
   const parser = await loadParser();

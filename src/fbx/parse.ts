@@ -170,8 +170,8 @@ function reportLoaderWarnings(warnings: string[], file: string, d: Diagnostics):
 }
 
 /**
- * Loads in this thread, with FBXLoader in the caller's own bundle: for Node and tests.
- * loadFBX loads the parser only when it needs it, and in a browser runs it in a worker.
+ * The parse itself, in this thread, with FBXLoader imported statically: what the parser
+ * (worker.ts) runs. The public loadInProcess (load.ts) reaches it through the parser file.
  */
 export async function loadInProcess(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
   const started = Date.now();

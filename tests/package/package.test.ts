@@ -83,6 +83,9 @@ describe('the packed package, installed into an empty project', () => {
     );
     for (const dev of ['vite', 'vitest', 'playwright', 'tsx', 'typescript']) expect(deps).not.toContain(dev);
     expect(existsSync(join(APP, 'node_modules/playwright'))).toBe(false);
+    // FBXLoader travels inside dist/fbx-parser.js: three.js is not installed at all.
+    expect(deps).not.toContain('three');
+    expect(existsSync(join(APP, 'node_modules/three'))).toBe(false);
   });
 
   test('a vite app importing valo and valo/fbx builds, ships FBXLoader once, and draws the default scene in Chromium', async () => {
