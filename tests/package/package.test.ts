@@ -30,7 +30,8 @@ let tarball = '';
 beforeAll(() => {
   // prepack builds dist/ first, as it does for a publish.
   const out = ok(sh('npm', ['pack', '--pack-destination', DIR, '--json'], ROOT), 'npm pack');
-  const info = JSON.parse(out.slice(out.indexOf('[')))[0];
+  // The prepack build prints to stdout too; npm's JSON is the array at the end.
+  const info = JSON.parse(out.slice(out.search(/^\[\s*\{/m)))[0];
   tarball = join(DIR, info.filename);
   console.log(`valo tarball: ${info.filename}, ${(info.size / 1024).toFixed(0)} KiB packed, ${info.entryCount} files`);
   mkdirSync(join(APP, 'public'), { recursive: true });
@@ -71,6 +72,7 @@ describe('the packed package, installed into an empty project', () => {
       'dist/testing.js',
       'dist/cli.js',
       'dist/web/index.html',
+      'dist/web/wasm/valo-native.wasm',
       'dist/types/index.d.ts',
       'dist/types/testing/index.d.ts',
     ])
@@ -221,6 +223,12 @@ export async function shoot(): Promise<void> {
     expect([png.width, png.height]).toEqual([200, 150]);
     ok(npx(['valo', 'convert', fbx, '-o', join(APP, 'scene.valo')]), 'valo convert');
     expect(readFileSync(join(APP, 'scene.valo')).subarray(0, 4).toString()).toBe('VALO');
+    // The C++ twin's web build draws it too.
+    ok(
+      npx(['valo', 'render', fbx, '-o', join(APP, 'wasm.png'), '--size', '200x150', '--core', 'wasm']),
+      'render --core wasm',
+    );
+    expect(PNG.sync.read(readFileSync(join(APP, 'wasm.png'))).width).toBe(200);
     // The .valo file renders too.
     ok(
       npx(['valo', 'render', join(APP, 'scene.valo'), '-o', join(APP, 'valo.png'), '--size', '200x150']),
