@@ -1,6 +1,6 @@
 import { readFile, readdir } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
-import { basename, dirname, join } from 'node:path';
+import { basename, dirname, join, resolve, sep } from 'node:path';
 import { loadInProcess } from '../fbx/index.js';
 import type { LoadResult } from '../fbx/index.js';
 
@@ -23,10 +23,11 @@ export interface InspectSummary {
 
 /** Textures next to the model, looked up by path and then by name case-insensitively. */
 export function diskResolver(modelPath: string) {
-  const dir = dirname(modelPath);
+  // Absolute, so a model named without a folder (`hero.fbx`) finds what lies beside it.
+  const dir = resolve(dirname(modelPath));
   return async (p: string): Promise<Uint8Array | null> => {
     const direct = join(dir, p);
-    if (!direct.startsWith(dir)) return null;
+    if (!direct.startsWith(dir + sep)) return null;
     if (existsSync(direct)) return new Uint8Array(await readFile(direct));
     const want = basename(p).toLowerCase();
     const hit = (await readdir(dir)).find((f) => f.toLowerCase() === want);

@@ -80,6 +80,15 @@ describe('valo command line', () => {
     });
   });
 
+  test('inspect finds the textures beside a model named without a folder', () => {
+    const r = spawnSync(process.execPath, [join(ROOT, 'dist/cli.js'), 'inspect', 'valo-default.fbx', '--json'], {
+      cwd: join(ROOT, 'public/default'),
+      encoding: 'utf8',
+    });
+    expect(r.status, r.stderr).toBe(0);
+    expect(JSON.parse(r.stdout).textures).toEqual([{ name: 'crate.tga', status: 'resolved' }]);
+  });
+
   test('render writes a PNG of the requested size; a broken file exits 1 with its message', () => {
     const out = join(tmp, 'default.png');
     const r = valo('render', DEFAULT, '-o', out, '--size', '320x240', '--mode', 'gouraud', '--background', '#203040');
