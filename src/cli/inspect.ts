@@ -17,6 +17,8 @@ export interface InspectSummary {
   vertices: number;
   materials: number;
   textures: { name: string; status: string }[];
+  /** The file's animation stacks: name, duration in seconds, frames per second, animated properties. */
+  clips: { name: string; duration: number; frameRate: number; channels: number }[];
   bounds: { min: number[]; max: number[] };
   diagnostics: { level: string; code: string; message: string }[];
 }
@@ -72,6 +74,12 @@ export async function inspectFile(path: string): Promise<{ summary: InspectSumma
     vertices: meshes.reduce((n, m) => n + m.vertices, 0),
     materials: materials.size,
     textures: f.textures.map((t) => ({ name: t.name, status: t.status })),
+    clips: f.info.clips.map((c) => ({
+      name: c.name,
+      duration: +c.duration.toPrecision(7),
+      frameRate: +c.frameRate.toPrecision(7),
+      channels: c.channels,
+    })),
     bounds: { min: finite(b.min as Float32Array), max: finite(b.max as Float32Array) },
     diagnostics: result.diagnostics.entries.map((d) => ({
       level: d.level,
@@ -99,6 +107,11 @@ export function formatSummary(s: InspectSummary): string {
   if (s.textures.length) {
     lines.push('  textures:');
     for (const t of s.textures) lines.push(`    ${t.name}: ${t.status}`);
+  }
+  if (s.clips.length) {
+    lines.push('  clips:');
+    for (const c of s.clips)
+      lines.push(`    ${c.name}: ${c.duration} s at ${c.frameRate} fps, ${c.channels} animated properties`);
   }
   const notable = s.diagnostics.filter((d) => d.level !== 'info');
   lines.push(`  diagnostics: ${s.diagnostics.length} (${notable.length} warnings or errors)`);

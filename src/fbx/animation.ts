@@ -66,6 +66,97 @@ export function evaluateCurve(curve: FBXNode, ticks: number): number | undefined
   return values[i]! + (values[i + 1]! - values[i]!) * s;
 }
 
+/** One animation stack of a file: a clip, as the viewer, `valo inspect` and playback name it. */
+export interface ClipInfo {
+  name: string;
+  /** Seconds on the file's time line where the clip starts. */
+  start: number;
+  /** Seconds: the stack's local time span, else its reference span, else its keys' extent. */
+  duration: number;
+  /** Frames per second of the file's time mode (GlobalSettings TimeMode, CustomFrameRate). */
+  frameRate: number;
+  /** Animated properties: the stack's curve nodes bound to a property of some object. */
+  channels: number;
+}
+
+/** Frames per second of FBX's time modes (FbxTime::EMode), by index; 0 is the SDK's default, 30. */
+const TIME_MODE_FPS = [
+  30,
+  120,
+  100,
+  60,
+  50,
+  48,
+  30,
+  30,
+  30000 / 1001,
+  30000 / 1001,
+  25,
+  24,
+  1000,
+  24000 / 1001,
+  0,
+  96,
+  72,
+  60000 / 1001,
+  120000 / 1001,
+];
+
+/** The file's frame rate, from GlobalSettings; 30 where it says nothing usable. */
+export function frameRate(doc: FBXDocument): number {
+  const gp = properties(doc.nodes.find((n) => n.name === 'GlobalSettings'));
+  const mode = Number(gp.get('TimeMode')?.[0] ?? 0);
+  const custom = Number(gp.get('CustomFrameRate')?.[0]);
+  const fps = mode === 14 ? custom : (TIME_MODE_FPS[mode] ?? 30);
+  return Number.isFinite(fps) && fps > 0 && fps <= 1e6 ? fps : 30;
+}
+
+/** Every animation stack of the document as a clip, in file order. */
+export function listClips(doc: FBXDocument): ClipInfo[] {
+  const objects = doc.nodes.find((n) => n.name === 'Objects')?.children ?? [];
+  const stacks = objects.filter((n) => n.name === 'AnimationStack');
+  if (!stacks.length) return [];
+  const kinds = new Map<string, FBXNode>();
+  for (const n of objects)
+    if (n.name === 'AnimationLayer' || n.name === 'AnimationCurveNode' || n.name === 'AnimationCurve')
+      kinds.set(key(n.props[0]), n);
+  // Children by parent (an object connected to another), and the curve nodes bound to a property.
+  const children = new Map<string, string[]>();
+  const bound = new Set<string>();
+  for (const c of doc.nodes.find((n) => n.name === 'Connections')?.children ?? []) {
+    if (c.name !== 'C' && c.name !== 'Connect') continue;
+    const [from, to] = [key(c.props[1]), key(c.props[2])];
+    (children.get(to) ?? children.set(to, []).get(to)!).push(from);
+    if (kinds.get(from)?.name === 'AnimationCurveNode' && c.props[3] !== undefined) bound.add(from);
+  }
+  const of = (id: string, kind: string) => (children.get(id) ?? []).filter((c) => kinds.get(c)?.name === kind);
+  const fps = frameRate(doc);
+  return stacks.map((stack) => {
+    const curveNodes = of(key(stack.props[0]), 'AnimationLayer').flatMap((l) => of(l, 'AnimationCurveNode'));
+    const p = properties(stack);
+    const span = (a: string, b: string): [number, number] | null => {
+      const [s, e] = [Number(p.get(a)?.[0]), Number(p.get(b)?.[0])];
+      return Number.isFinite(s) && Number.isFinite(e) && e > s ? [s, e] : null;
+    };
+    let range = span('LocalStart', 'LocalStop') ?? span('ReferenceStart', 'ReferenceStop');
+    if (!range) {
+      let [lo, hi] = [Infinity, -Infinity];
+      for (const cn of curveNodes)
+        for (const c of of(cn, 'AnimationCurve'))
+          for (const t of numbers(child(kinds.get(c), 'KeyTime')?.props[0]))
+            [lo, hi] = [Math.min(lo, t), Math.max(hi, t)];
+      range = Number.isFinite(lo) ? [lo, hi] : [0, 0];
+    }
+    return {
+      name: objectName(stack),
+      start: range[0] / TICKS,
+      duration: (range[1] - range[0]) / TICKS,
+      frameRate: fps,
+      channels: curveNodes.filter((cn) => bound.has(cn)).length,
+    };
+  });
+}
+
 /**
  * Each animated model's Lcl channels at the given time of the chosen stack, by model id.
  * Null when the file has no such stack.

@@ -1,3 +1,4 @@
+import { listClips, type ClipInfo } from './animation.js';
 import {
   FBXFormatError,
   child,
@@ -40,6 +41,8 @@ export interface FileInfo {
   axes: AxisSystem;
   /** Centimetres per file unit (FBX's UnitScaleFactor); 1 when absent. */
   unitScale: number;
+  /** The file's animation stacks. */
+  clips: ClipInfo[];
 }
 
 export interface GeometryInfo {
@@ -302,6 +305,7 @@ function readInfo(doc: FBXDocument, file: string): FileInfo {
       defaulted: !gp.has('UpAxis'),
     },
     unitScale: num(gp.get('UnitScaleFactor')?.[0], 1) || 1,
+    clips: listClips(doc),
   };
 }
 

@@ -58,6 +58,7 @@ describe('valo command line', () => {
       'vertices',
       'materials',
       'textures',
+      'clips',
       'bounds',
       'diagnostics',
     ]);
@@ -71,6 +72,7 @@ describe('valo command line', () => {
     // Walls and roof are one mesh with two materials: one range per material.
     expect(s.meshes.find((m: { name: string }) => m.name === 'House')).toMatchObject({ submeshes: 2 });
     expect(s.textures).toEqual([{ name: 'crate.tga', status: 'resolved' }]);
+    expect(s.clips).toEqual([]); // the default scene does not move
     // Bounds are Y-up: the Z-up file's height is now Y.
     expect(s.bounds.max[1]).toBeGreaterThan(2);
     expect(s.diagnostics[0]).toEqual({
@@ -214,6 +216,19 @@ describe('valo command line', () => {
   }, 180_000);
 
   test.skipIf(!existsSync(CORPUS))(
+    'inspect lists the clips of a Mixamo character',
+    () => {
+      const s = JSON.parse(valo('inspect', join(CORPUS, 'threejs-via-cx20/Samba Dancing.fbx'), '--json').stdout);
+      // Mixamo's empty "Take 001" beside the dance: 52 bones' rotations and the hips' translation.
+      expect(s.clips).toEqual([
+        { name: 'Take 001', duration: 0.9583333, frameRate: 30, channels: 0 },
+        { name: 'mixamo.com', duration: 18.2, frameRate: 30, channels: 53 },
+      ]);
+    },
+    120_000,
+  );
+
+  test.skipIf(!existsSync(CORPUS))(
     'renders and inspects Head_69 with its 44 materials',
     () => {
       const file = join(CORPUS, 'threejs-via-cx20/Head_69.fbx');
@@ -226,6 +241,10 @@ describe('valo command line', () => {
       for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! > 120) lit++;
       expect(lit).toBeGreaterThan(10_000);
       const s = JSON.parse(valo('inspect', file, '--json').stdout);
+      // Four short stacks, each 32 frames at 30 fps.
+      expect(s.clips.map((c: { name: string; duration: number }) => [c.name, c.duration])).toEqual(
+        ['_An', '_As', '_Wn', '_Ws'].map((n) => [n, 1.066667]),
+      );
       expect(s.materials).toBe(44);
       expect(s.triangles).toBe(71977);
     },

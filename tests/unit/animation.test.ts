@@ -1,5 +1,5 @@
 import { describe, expect, test } from 'vitest';
-import { animationPose, evaluateCurve, withAnimatedChannels } from '../../src/fbx/animation';
+import { animationPose, evaluateCurve, frameRate, listClips, withAnimatedChannels } from '../../src/fbx/animation';
 import type { FBXDocument, FBXNode } from '../../src/fbx/fbx-tree';
 
 const TICKS = 46186158000;
@@ -114,6 +114,65 @@ describe('animation poses', () => {
     const walk = animationPose(doc, { stack: 'Walk' })!;
     expect([walk.stack, walk.time, walk.models.get('100')!.translation![0]]).toEqual(['Armature|Walk', 0, -5]);
     expect(animationPose(doc, { stack: 'Run' })).toBeNull();
+  });
+
+  test('each stack is a clip: its time span, else its keys; the file frame rate; its bound curve nodes', () => {
+    const doc = {
+      format: 'binary',
+      version: 7400,
+      nodes: [
+        n('GlobalSettings', [], [n('Properties70', [], [prop('TimeMode', 11)])]),
+        n(
+          'Objects',
+          [],
+          [
+            n(
+              'AnimationStack',
+              [10, 'Idle\u0000\u0001AnimStack', ''],
+              [n('Properties70', [], [prop('LocalStart', TICKS / 2), prop('LocalStop', 3 * TICKS)])],
+            ),
+            n('AnimationStack', [20, 'AnimStack::Walk', ''], [n('Properties70', [], [])]),
+            n('AnimationStack', [30, 'Empty\u0000\u0001AnimStack', '']),
+            n('AnimationLayer', [11, 'Layer', '']),
+            n('AnimationLayer', [21, 'Layer', '']),
+            n('AnimationCurveNode', [12, 'T', '']),
+            n('AnimationCurveNode', [13, 'R', '']),
+            n('AnimationCurveNode', [22, 'T', '']),
+            curve(23, [
+              [0.25, 1],
+              [1.75, 3],
+            ]),
+          ],
+        ),
+        n(
+          'Connections',
+          [],
+          [
+            n('C', ['OO', 11, 10]),
+            n('C', ['OO', 21, 20]),
+            n('C', ['OO', 12, 11]),
+            n('C', ['OO', 13, 11]),
+            n('C', ['OO', 22, 21]),
+            n('C', ['OP', 12, 100, 'Lcl Translation']),
+            n('C', ['OP', 13, 100, 'Lcl Rotation']),
+            n('C', ['OP', 22, 100, 'Lcl Translation']),
+            n('C', ['OP', 23, 22, 'd|X']),
+          ],
+        ),
+      ],
+    } as unknown as FBXDocument;
+    expect(frameRate(doc)).toBe(24);
+    expect(listClips(doc)).toEqual([
+      { name: 'Idle', start: 0.5, duration: 2.5, frameRate: 24, channels: 2 },
+      { name: 'Walk', start: 0.25, duration: 1.5, frameRate: 24, channels: 1 },
+      { name: 'Empty', start: 0, duration: 0, frameRate: 24, channels: 0 },
+    ]);
+    const custom = {
+      ...doc,
+      nodes: [n('GlobalSettings', [], [n('Properties70', [], [prop('TimeMode', 14), prop('CustomFrameRate', 12.5)])])],
+    };
+    expect(frameRate(custom as FBXDocument)).toBe(12.5);
+    expect(frameRate({ ...doc, nodes: [] } as FBXDocument)).toBe(30);
   });
 
   test('animated channels replace the stored ones; the rest stay', () => {
