@@ -7,6 +7,7 @@ export { loadFBX, loadInProcess } from './load.js';
 export type { LoadInput, LoadOptions, LoadProgress, LoadResult, LoadedFile, NamedFile } from './inputs.js';
 export { Diagnostics, FBXLoadError, type Diagnostic, type DiagnosticLevel } from './diagnostics.js';
 export { preflight, type FileInfo, type AxisSystem, type PreflightResult } from './preflight.js';
+export type { ClipInfo } from './animation.js';
 export { axisConversion, type UpAxisOption } from './axes.js';
 export type { TextureReport, TextureStatus } from './textures.js';
 export { buildFBX, boxMesh, type BuildScene, type BuildNode, type BuildMesh, type BuildMaterial } from './fbx-build.js';
