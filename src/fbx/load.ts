@@ -1,6 +1,5 @@
 // loadFBX: where a load runs. A .valo file is read here (no parser); FBX files go to the parser
 // (worker.ts), in a Web Worker on a page, else in this thread, imported only when first needed.
-import { ValoError } from '../errors.js';
 import { Diagnostics } from './diagnostics.js';
 import { abortError, compose, readInputs, type LoadInput, type LoadOptions, type LoadResult } from './inputs.js';
 import { loadParser } from './parser.js';
@@ -28,9 +27,9 @@ export async function loadFBX(input: LoadInput, options: LoadOptions = {}): Prom
  * three.js need not be installed beside valo.
  */
 export async function loadInProcess(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
-  if (await isValoInput(input)) return loadValoInputs(input, options);
   if (options.signal?.aborted) throw abortError();
   const inputs = await readInputs(input, options.maxBytes);
+  if (inputs.some((f) => isValoFile(f.bytes))) return valoResult(inputs, options);
   const parser = await loadParser();
   let done: Awaited<ReturnType<typeof parser.loadPacked>>['message'];
   try {
@@ -48,16 +47,12 @@ export async function loadInProcess(input: LoadInput, options: LoadOptions = {})
   return fromPacked(done, options);
 }
 
-function loadValoInputs(input: LoadInput, options: LoadOptions): Promise<LoadResult> {
-  return (async () => {
-    if (options.signal?.aborted) throw abortError();
-    const inputs = await readInputs(input, options.maxBytes);
-    const diagnostics = new Diagnostics();
-    const loaded = inputs.filter((f) => isValoFile(f.bytes)).map((f) => loadValoFile(f.bytes, f.name, diagnostics));
-    if (!loaded.length) throw new ValoError('VALO_DAMAGED', 'no .valo file among the inputs.');
-    options.onProgress?.({ stage: 'done', fraction: 1 });
-    return { scene: compose(loaded, options.arrange), diagnostics, files: loaded };
-  })();
+/** .valo inputs, read here: they need no parser. */
+function valoResult(inputs: { name: string; bytes: Uint8Array }[], options: LoadOptions): LoadResult {
+  const diagnostics = new Diagnostics();
+  const loaded = inputs.filter((f) => isValoFile(f.bytes)).map((f) => loadValoFile(f.bytes, f.name, diagnostics));
+  options.onProgress?.({ stage: 'done', fraction: 1 });
+  return { scene: compose(loaded, options.arrange), diagnostics, files: loaded };
 }
 
 /** The bytes as an ArrayBuffer of their own, copied only where they are a view of a larger one. */
