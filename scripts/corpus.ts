@@ -46,6 +46,9 @@ function walk(d: string): string[] {
 // which is compared with the scene posed as its animation stack has it then.
 const references = new Map<string, string>();
 const animations = new Map<string, { stack?: string; time: number }>();
+/** Every frame reference of a file (ufbx/_frame_refs.tsv), checked through the playback path. */
+const frameJobs = new Map<string, { reference: string; stack?: string; time: number }[]>();
+const frameRows: { obj: string; stack?: string; time: number }[] = [];
 const manifest = join(dir, 'MANIFEST.tsv');
 if (existsSync(manifest)) {
   const frames = new Map<string, number>();
@@ -53,7 +56,11 @@ if (existsSync(manifest)) {
   const framesFile = join(dir, 'ufbx/_frame_refs.tsv');
   if (existsSync(framesFile)) {
     for (const line of readFileSync(framesFile, 'utf8').trim().split('\n').slice(1)) {
-      const [obj, stack, , seconds] = line.split('\t');
+      const [obj, stack, , seconds, , flags] = line.split('\t');
+      const named = stack && stack !== '(default stack)' ? stack : undefined;
+      // Rows with load flags (unit scaling, axis changes) test ufbx's options, not the frame.
+      if (flags === '0' && !frameRows.some((r) => r.obj === obj && r.stack === named))
+        frameRows.push({ obj: obj!, ...(named ? { stack: named } : {}), time: Number(seconds) });
       // The first row of an .obj wins (later rows repeat it with other load flags).
       if (frames.has(obj!)) continue;
       frames.set(obj!, Number(seconds));
@@ -82,6 +89,40 @@ if (existsSync(manifest)) {
   }
 }
 
+// Frame references by file, as ufbx's tests pair them: `<base>_<version>_<format>.fbx` has
+// `<base>_<N>.obj` of its default stack and `<base>_<stack>_<N>.obj` of a named one;
+// a variant `…_<format>_<name>.fbx` has `<base>_<name>_<N>.obj` of its default stack, and
+// `…_combined.fbx` the named stacks' frames.
+const manifestPaths = existsSync(manifest)
+  ? readFileSync(manifest, 'utf8')
+      .trim()
+      .split('\n')
+      .slice(1)
+      .map((l) => l.split('\t')[0]!)
+  : [];
+// Where a `_combined` variant holds the named stacks, the plain file has none of them.
+const combined = new Set(manifestPaths.flatMap((p) => /^(.*)_combined\.fbx$/i.exec(p)?.[1] ?? []));
+for (const path of manifestPaths) {
+  const m = /^(.*)_\d+_(?:ascii|binary)(?:_(\w+))?\.fbx$/i.exec(path);
+  if (!m) continue;
+  const [base, variant] = [m[1]!.slice(m[1]!.lastIndexOf('/') + 1), m[2]];
+  const folder = path.slice(0, path.lastIndexOf('/') + 1);
+  const list = frameRows.flatMap((f) => {
+    const own =
+      variant === undefined
+        ? f.stack === undefined
+          ? new RegExp(`^${base}_\\d+\\.obj$`).test(f.obj)
+          : !combined.has(path.replace(/\.fbx$/i, '')) &&
+            f.obj.toLowerCase().startsWith(`${base}_${f.stack.toLowerCase()}_`)
+        : variant === 'combined'
+          ? f.stack !== undefined && f.obj.toLowerCase().startsWith(`${base}_${f.stack.toLowerCase()}_`)
+          : f.stack === undefined && new RegExp(`^${base}_${variant}_\\d+\\.obj$`).test(f.obj);
+    const reference = join(dir, folder, f.obj);
+    return own && existsSync(reference) ? [{ reference, ...(f.stack ? { stack: f.stack } : {}), time: f.time }] : [];
+  });
+  if (list.length) frameJobs.set(path, list);
+}
+
 const files = walk(dir).sort();
 const rows: Row[] = [];
 const started = Date.now();
@@ -96,7 +137,14 @@ async function pool(): Promise<void> {
       const path = relative(dir, abs);
       const ref = references.get(path);
       const anim = animations.get(path);
-      const job: CorpusJob = { path, abs, ...(ref ? { reference: ref } : {}), ...(anim ? { animation: anim } : {}) };
+      const frames = frameJobs.get(path);
+      const job: CorpusJob = {
+        path,
+        abs,
+        ...(ref ? { reference: ref } : {}),
+        ...(anim ? { animation: anim } : {}),
+        ...(frames ? { frames } : {}),
+      };
       const t0 = Date.now();
       const outcome = await new Promise<CorpusOutcome | 'timeout' | Error>((res) => {
         const timer = setTimeout(() => res('timeout'), timeoutMs);
@@ -149,6 +197,26 @@ const lines = [
   '',
   `Reference geometry: ${refOk.length} of ${withRef.length} ok files with a reference .obj match within tolerance (${withRef.length ? ((100 * refOk.length) / withRef.length).toFixed(1) : '0'}%).`,
 ];
+// Frame references through the playback path (AnimationPlayer), file by file.
+const frameChecks = rows.flatMap((r) => (r.frames ?? []).map((f) => ({ file: r.path, ...f })));
+const framesMissed = [...frameJobs].filter(([p]) => !rows.find((r) => r.path === p)?.frames);
+if (frameChecks.length || framesMissed.length) {
+  const okFrames = frameChecks.filter((f) => f.ok).length;
+  lines.push(
+    '',
+    '## Animation frames (playback path)',
+    '',
+    `${okFrames} of ${frameChecks.length + framesMissed.length} frame references match through the AnimationPlayer.`,
+    '',
+    '| file | clip | time (s) | reference | ok | aabb | max dist |',
+    '|---|---|---|---|---|---|---|',
+    ...frameChecks.map(
+      (f) =>
+        `| ${f.file} | ${f.clip ?? f.error ?? ''} | ${f.time} | ${f.path.split('/').pop()} | ${f.ok ? 'yes' : 'no'} | ${f.aabbRelErr?.toExponential(2) ?? ''} | ${f.maxDistRel?.toExponential(2) ?? ''} |`,
+    ),
+    ...framesMissed.map(([p]) => `| ${p} | (did not load) | | | no | | |`),
+  );
+}
 const crashes = rows.filter((r) => r.status === 'crash' || r.status === 'timeout');
 if (crashes.length)
   lines.push(

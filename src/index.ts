@@ -61,6 +61,38 @@ export { blockFormatOn, encodeTexture, encodeTextureSync } from './image/compres
 export { Framebuffer, readPixels, type FramebufferOptions } from './gl/framebuffer.js';
 
 export { Node, type NodeOptions } from './scene/node.js';
+export {
+  composeRig,
+  plainState,
+  rootState,
+  eulerMatrix,
+  type RigState,
+  type TransformRig,
+} from './scene/transform-rig.js';
+export {
+  AnimationCurve,
+  curveFromKeys,
+  INTERPOLATIONS,
+  type CurveKeys,
+  type Extrapolation,
+  type ExtrapolationMode,
+  type Interpolation,
+} from './scene/curve.js';
+export {
+  Clip,
+  sampleClip,
+  poseScene,
+  applyPoseValues,
+  type ClipPose,
+  type CurveTriple,
+  type TransformTrack,
+  type WeightTrack,
+  type LightTrack,
+  type CameraTrack,
+  type RotationInterpolation,
+} from './scene/clip.js';
+export { AnimationPlayer, type AnimationPlayerOptions, type LoopMode } from './scene/animation-player.js';
+export { deformMesh, deformAll, makeDeformable, isDeformable, boneMatrices } from './scene/deform.js';
 export { Scene } from './scene/scene.js';
 export {
   Geometry,
@@ -70,7 +102,7 @@ export {
   type GeometryOptions,
   type AttributeName,
 } from './scene/geometry.js';
-export { Mesh, type Submesh } from './scene/mesh.js';
+export { Mesh, type Submesh, type Skin, type SkinningMethod, type MorphTarget } from './scene/mesh.js';
 export { Material, TextureSource, type MaterialOptions, type MaterialMaps, type RGB } from './scene/material.js';
 export { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light, type Attenuation } from './scene/light.js';
 export { Camera, type CameraOptions, type Projection, type Ray } from './scene/camera.js';

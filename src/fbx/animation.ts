@@ -1,9 +1,15 @@
 // A scene's pose at one time of one of its animation stacks, from valo's own read of the
 // file's curves: each animated model's Lcl Translation, Rotation and Scaling at that time.
 // Nodes without curves keep their stored values. Only the stack's first layer is read,
-// and cubic segments are interpolated linearly between their keys (exact at every key).
+// and curves are evaluated as the FBX SDK does (src/scene/curve.ts).
 import { child, properties, type FBXDocument, type FBXNode } from './fbx-tree.js';
-import type { FBXTransformData } from './transform.js';
+import {
+  AnimationCurve,
+  INTERPOLATIONS,
+  type CurveKeys,
+  type Extrapolation,
+  type Interpolation,
+} from '../scene/curve.js';
 
 /** FBX time: ticks per second. */
 const TICKS = 46186158000;
@@ -13,12 +19,6 @@ export interface AnimationPoseOptions {
   stack?: string;
   /** Seconds on the file's own time line; default the stack's start. */
   time?: number;
-}
-
-export interface AnimatedChannels {
-  translation?: (number | undefined)[];
-  rotation?: (number | undefined)[];
-  scale?: (number | undefined)[];
 }
 
 const key = (v: unknown) => String(Number(v));
@@ -35,35 +35,228 @@ function objectName(n: FBXNode): string {
   return full.includes('\u0000') ? full.split('\u0000')[0]! : full.replace(/^\w+::/, '');
 }
 
-/** The curve's value at `ticks`: constant outside its keys, stepped or linear between them. */
-export function evaluateCurve(curve: FBXNode, ticks: number): number | undefined {
+/** FBX time units a second: FBX 8000 files count them differently. */
+export function ticksPerSecond(doc: FBXDocument): number {
+  return doc.version >= 8000 ? 141120000 : TICKS;
+}
+
+// KeyAttrFlags bits (FbxAnimCurveDef), as ufbx reads them.
+const KEY = {
+  constant: 0x2,
+  cubic: 0x8,
+  tcb: 0x200,
+  user: 0x400,
+  broken: 0x800,
+  constantNext: 0x100,
+  clamp: 0x1000,
+  timeIndependent: 0x2000,
+  clampProgressive: 0x4000,
+  weightedRight: 0x1000000,
+  weightedNextLeft: 0x2000000,
+} as const;
+
+/** An auto tangent's slope from the neighbouring keys (ufbx's reconstruction of the FBX SDK's). */
+function autoSlope(
+  t0: number,
+  t1: number,
+  t2: number,
+  v0: number,
+  v1: number,
+  v2: number,
+  wl: number,
+  wr: number,
+  bias: number,
+  flags: number,
+): number {
+  if (flags & KEY.clamp && Math.min(Math.abs(v0 - v1), Math.abs(v2 - v1)) <= 0) return 0;
+  let slope = (v2 - v0) / (t2 - t0);
+  if (!(flags & KEY.timeIndependent)) {
+    const left = (v1 - v0) / (t1 - t0);
+    const right = (v2 - v1) / (t2 - t1);
+    const delta = (t1 - t0) / (t2 - t0);
+    slope = slope * 0.5 + (left * (1 - delta) + right * delta) * 0.5;
+    const bw = Math.abs(bias) / 100;
+    if (bw > 0.0001) {
+      const target = bias > 0 ? right : left;
+      const diff = target - slope;
+      slope = slope * (1 - bw) + target * bw;
+      const abs = bw - 5;
+      if (abs > 0) slope += abs * abs * ((Math.abs(diff) > 0.00001 ? diff : bias) > 0 ? 1 : -1) * 40;
+    }
+  }
+  if (flags & KEY.clampProgressive) {
+    const sign = slope >= 0 ? 1 : -1;
+    let mag = sign * slope;
+    const rl = wl * (t1 - t0),
+      rr = wr * (t2 - t1);
+    let maxL = rl > 0 ? (sign * (v1 - v0)) / rl : 0;
+    let maxR = rr > 0 ? (sign * (v2 - v1)) / rr : 0;
+    if (!(maxL > 0)) maxL = 0;
+    if (!(maxR > 0)) maxR = 0;
+    mag = Math.min(mag, maxL, maxR);
+    slope = sign * mag;
+  }
+  return Math.fround(slope);
+}
+
+/** A one-sided auto tangent, at the first or last key. */
+function edgeSlope(dt: number, dv: number, bias: number, flags: number): number {
+  if (flags & KEY.clampProgressive) return 0;
+  if (flags & KEY.clamp && Math.abs(dv) <= 0) return 0;
+  let slope = dv / dt;
+  if (!(flags & KEY.timeIndependent)) {
+    const abs = Math.abs(bias) / 100 - 5;
+    if (abs > 0) slope += abs * abs * (bias > 0 ? 1 : -1) * 40;
+  }
+  return Math.fround(slope);
+}
+
+/** Pre-/Post-Extrapolation children (older files): C constant, R repeat, A repeat relative, M mirror, K slope. */
+function extrapolation(n: FBXNode | undefined): Extrapolation {
+  const type = Number(child(n, 'Type')?.props[0]);
+  const mode =
+    ({ 65: 'repeat-relative', 75: 'slope', 77: 'mirror', 82: 'repeat' } as Record<number, Extrapolation['mode']>)[
+      type
+    ] ?? 'constant';
+  const r = Math.trunc(Number(child(n, 'Repetition')?.props[0] ?? -1));
+  return { mode, repeat: Number.isFinite(r) && r >= 0 ? r : -1 };
+}
+
+/**
+ * KeyAttrDataFloat as the floats it holds. Binary files store float32s, two of which pack
+ * integers (tangent weights, velocities); ASCII files write each float's bits as a decimal
+ * int32 (-0 as -2147483648), as the reference frames of ASCII and binary twins confirm.
+ */
+function attributeData(data: unknown): Float32Array {
+  if (data instanceof Float32Array) return data;
+  const values = numbers(data);
+  if (values.every((v) => Number.isInteger(v) && v >= -2147483648 && v <= 2147483647))
+    return new Float32Array(Int32Array.from(values).buffer);
+  return Float32Array.from(values);
+}
+
+/**
+ * An AnimationCurve node as valo's curve, keys and tangents decoded as ufbx decodes them
+ * (whose test suite checks them against Maya's and MotionBuilder's own evaluation): stored
+ * slopes for user tangents, slopes rebuilt from the neighbours for auto ones, TCB splines,
+ * tangent weights from their packed fixed-point pair. Null when the arrays do not agree.
+ */
+export function readCurve(curve: FBXNode, ticks = TICKS): AnimationCurve | null {
   const times = numbers(child(curve, 'KeyTime')?.props[0]);
   const values = numbers((child(curve, 'KeyValueFloat') ?? child(curve, 'KeyValueDouble'))?.props[0]);
+  const flagsList = numbers(child(curve, 'KeyAttrFlags')?.props[0]);
+  const data = child(curve, 'KeyAttrDataFloat')?.props[0];
+  const attrs = attributeData(data);
+  const refs = numbers(child(curve, 'KeyAttrRefCount')?.props[0]);
   const n = Math.min(times.length, values.length);
-  if (!n) {
+  const def = Number(child(curve, 'Default')?.props[0]);
+  const defaultValue = Number.isFinite(def) ? def : 0;
+  const pre = extrapolation(child(curve, 'Pre-Extrapolation'));
+  const post = extrapolation(child(curve, 'Post-Extrapolation'));
+  const keys: CurveKeys = {
+    times: new Float64Array(n),
+    values: new Float32Array(n),
+    interpolation: new Uint8Array(n),
+    leftDx: new Float32Array(n),
+    leftDy: new Float32Array(n),
+    rightDx: new Float32Array(n),
+    rightDy: new Float32Array(n),
+  };
+  for (let i = 0; i < n; i++) {
+    keys.times[i] = times[i]! / ticks;
+    keys.values[i] = values[i]!;
+    if (!Number.isFinite(keys.times[i]!) || (i > 0 && keys.times[i]! < keys.times[i - 1]!)) return null;
+  }
+  const packed = new Uint32Array(attrs.buffer, attrs.byteOffset, attrs.length);
+  let group = 0,
+    left = refs.length ? refs[0]! : n;
+  let slopeLeft = 0,
+    weightLeft = 0.333333;
+  let prevTime = 0;
+  const T = keys.times,
+    V = keys.values;
+  for (let i = 0; i < n; i++) {
+    const time = T[i]!;
+    const nextTime = i + 1 < n ? T[i + 1]! : time;
+    const flags = flagsList[group] ?? 4;
+    const a = group * 4;
+    let slopeRight = attrs[a] ?? 0;
+    let nextSlopeLeft = attrs[a + 1] ?? 0;
+    let weightRight = 0.333333,
+      nextWeightLeft = 0.333333;
+    if (flags & (KEY.weightedRight | KEY.weightedNextLeft) && a + 2 < attrs.length) {
+      const w = packed[a + 2]!;
+      if (flags & KEY.weightedRight) weightRight = (w & 0xffff) * 0.0001;
+      if (flags & KEY.weightedNextLeft) nextWeightLeft = (w >>> 16) * 0.0001;
+    }
+    let interp: Interpolation;
+    if (flags & KEY.constant) {
+      interp = flags & KEY.constantNext ? 'constant-next' : 'constant';
+      weightRight = nextWeightLeft = 0.333333;
+      slopeRight = nextSlopeLeft = 0;
+    } else if (flags & KEY.cubic) {
+      interp = 'cubic';
+      if (flags & KEY.tcb) {
+        let l = 0,
+          r = 0,
+          edge = false;
+        if (i > 0 && time > prevTime) l = (V[i]! - V[i - 1]!) / (time - prevTime);
+        else edge = true;
+        if (i + 1 < n && nextTime > time) r = (V[i + 1]! - V[i]!) / (nextTime - time);
+        else edge = true;
+        const [tension, continuity, bias] = [attrs[a] ?? 0, attrs[a + 1] ?? 0, attrs[a + 2] ?? 0];
+        const f = (edge ? 1 : 0.5) * (1 - tension);
+        slopeLeft = Math.fround(f * (1 + bias) * (1 - continuity) * l + f * (1 - bias) * (1 + continuity) * r);
+        slopeRight = Math.fround(f * (1 + bias) * (1 + continuity) * l + f * (1 - bias) * (1 - continuity) * r);
+        nextSlopeLeft = 0;
+        nextWeightLeft = 0.333333;
+      } else if (!(flags & KEY.user)) {
+        // Auto tangents: the stored slopes only bias the ones rebuilt from the neighbours.
+        if (i > 0 && i + 1 < n && time > prevTime && nextTime > time) {
+          const args = [prevTime, time, nextTime, V[i - 1]!, V[i]!, V[i + 1]!, weightLeft, weightRight] as const;
+          if (Math.abs(slopeLeft + slopeRight) <= 0.0001)
+            slopeLeft = slopeRight = autoSlope(...args, slopeRight, flags);
+          else {
+            slopeLeft = autoSlope(...args, -slopeLeft, flags);
+            slopeRight = autoSlope(...args, slopeRight, flags);
+          }
+        } else if (i > 0 && time > prevTime)
+          slopeLeft = slopeRight = edgeSlope(time - prevTime, V[i]! - V[i - 1]!, -slopeLeft, flags);
+        else if (i + 1 < n && nextTime > time)
+          slopeLeft = slopeRight = edgeSlope(nextTime - time, V[i + 1]! - V[i]!, slopeRight, flags);
+        else slopeLeft = slopeRight = 0;
+      }
+    } else {
+      interp = 'linear';
+      weightRight = nextWeightLeft = 0.333333;
+      slopeRight = nextSlopeLeft = nextTime > time ? Math.fround((V[i + 1]! - V[i]!) / (nextTime - time)) : 0;
+    }
+    keys.interpolation[i] = INTERPOLATIONS.indexOf(interp);
+    if (time > prevTime && i > 0) {
+      keys.leftDx[i] = weightLeft * (time - prevTime);
+      keys.leftDy[i] = keys.leftDx[i]! * slopeLeft;
+    }
+    if (nextTime > time) {
+      keys.rightDx[i] = weightRight * (nextTime - time);
+      keys.rightDy[i] = keys.rightDx[i]! * slopeRight;
+    }
+    slopeLeft = nextSlopeLeft;
+    weightLeft = nextWeightLeft;
+    prevTime = time;
+    if (--left <= 0 && group + 1 < refs.length) left = refs[++group]!;
+  }
+  return new AnimationCurve(keys, { pre, post, defaultValue });
+}
+
+/** The curve's value at `ticks` (FBX time), as readCurve decodes it; the Default where it has no keys. */
+export function evaluateCurve(curve: FBXNode, ticks: number): number | undefined {
+  const c = readCurve(curve);
+  if (!c) return undefined;
+  if (!c.length) {
     const d = Number(child(curve, 'Default')?.props[0]);
     return Number.isFinite(d) ? d : undefined;
   }
-  if (ticks <= times[0]!) return values[0];
-  if (ticks >= times[n - 1]!) return values[n - 1];
-  let i = 0;
-  while (i + 1 < n && times[i + 1]! <= ticks) i++;
-  if (times[i] === ticks) return values[i];
-  // Which interpolation key i uses: KeyAttrFlags per attribute, KeyAttrRefCount keys each.
-  const flags = numbers(child(curve, 'KeyAttrFlags')?.props[0]);
-  const counts = numbers(child(curve, 'KeyAttrRefCount')?.props[0]);
-  let attr = 0;
-  for (let k = 0, seen = 0; k < counts.length; k++) {
-    seen += counts[k]!;
-    if (i < seen) {
-      attr = k;
-      break;
-    }
-  }
-  const constant = ((flags[attr] ?? 4) & 0x2) !== 0;
-  if (constant) return values[i];
-  const s = (ticks - times[i]!) / (times[i + 1]! - times[i]!);
-  return values[i]! + (values[i + 1]! - values[i]!) * s;
+  return c.evaluate(ticks / TICKS);
 }
 
 /** One animation stack of a file: a clip, as the viewer, `valo inspect` and playback name it. */
@@ -157,84 +350,8 @@ export function listClips(doc: FBXDocument): ClipInfo[] {
   });
 }
 
-/**
- * Each animated model's Lcl channels at the given time of the chosen stack, by model id.
- * Null when the file has no such stack.
- */
-export function animationPose(
-  doc: FBXDocument,
-  o: AnimationPoseOptions = {},
-): { stack: string; time: number; models: Map<string, AnimatedChannels> } | null {
-  const objects = doc.nodes.find((n) => n.name === 'Objects')?.children ?? [];
-  const stacks = objects.filter((n) => n.name === 'AnimationStack');
-  if (!stacks.length) return null;
-  const active = String(
-    properties(doc.nodes.find((n) => n.name === 'Documents')?.children.find((c) => c.name === 'Document')).get(
-      'ActiveAnimStackName',
-    )?.[0] ?? '',
-  );
-  const named = (name: string) =>
-    stacks.find((s) => objectName(s) === name) ?? stacks.find((s) => objectName(s).includes(name));
-  const stack = o.stack !== undefined ? named(o.stack) : (active && named(active)) || stacks[0];
-  if (!stack) return null;
-  const start = Number(properties(stack).get('LocalStart')?.[0] ?? 0);
-  const ticks = o.time !== undefined ? Math.round(o.time * TICKS) : Number.isFinite(start) ? start : 0;
-
-  const byId = new Map<string, FBXNode>();
-  for (const n of objects)
-    if (n.name === 'AnimationLayer' || n.name === 'AnimationCurveNode' || n.name === 'AnimationCurve')
-      byId.set(key(n.props[0]), n);
-  const connections = (doc.nodes.find((n) => n.name === 'Connections')?.children ?? []).filter(
-    (c) => c.name === 'C' || c.name === 'Connect',
-  );
-  const stackId = key(stack.props[0]);
-  const layer = connections.find(
-    (c) => key(c.props[2]) === stackId && byId.get(key(c.props[1]))?.name === 'AnimationLayer',
-  );
-  if (!layer) return { stack: objectName(stack), time: ticks / TICKS, models: new Map() };
-  const layerId = key(layer.props[1]);
-  const curveNodes = new Set(
-    connections
-      .filter((c) => key(c.props[2]) === layerId && byId.get(key(c.props[1]))?.name === 'AnimationCurveNode')
-      .map((c) => key(c.props[1])),
-  );
-  // Curves by the curve node and channel (d|X, d|Y, d|Z) they drive.
-  const curves = new Map<string, FBXNode>();
-  const targets: { node: string; model: string; prop: string }[] = [];
-  for (const c of connections) {
-    const [from, to, prop] = [key(c.props[1]), key(c.props[2]), String(c.props[3] ?? '')];
-    if (curveNodes.has(to) && byId.get(from)?.name === 'AnimationCurve') curves.set(`${to}/${prop}`, byId.get(from)!);
-    else if (curveNodes.has(from) && /^Lcl (Translation|Rotation|Scaling)$/.test(prop))
-      targets.push({ node: from, model: to, prop });
-  }
-  const models = new Map<string, AnimatedChannels>();
-  for (const t of targets) {
-    const defaults = properties(byId.get(t.node));
-    const channels = ['d|X', 'd|Y', 'd|Z'].map((ch) => {
-      const curve = curves.get(`${t.node}/${ch}`);
-      const v = curve ? evaluateCurve(curve, ticks) : Number(defaults.get(ch)?.[0]);
-      return v !== undefined && Number.isFinite(v) ? v : undefined;
-    });
-    const entry = models.get(t.model) ?? {};
-    if (t.prop === 'Lcl Translation') entry.translation = channels;
-    else if (t.prop === 'Lcl Rotation') entry.rotation = channels;
-    else entry.scale = channels;
-    models.set(t.model, entry);
-  }
-  return { stack: objectName(stack), time: ticks / TICKS, models };
-}
-
-/** The transform data with the animated channels in place of the stored ones. */
-export function withAnimatedChannels(t: FBXTransformData, a: AnimatedChannels | undefined): FBXTransformData {
-  if (!a) return t;
-  const merge = (stored: number[] | undefined, animated: (number | undefined)[] | undefined, d: number) =>
-    animated ? [0, 1, 2].map((i) => animated[i] ?? stored?.[i] ?? d) : stored;
-  const out: FBXTransformData = { ...t };
-  const translation = merge(t.translation, a.translation, 0);
-  const rotation = merge(t.rotation, a.rotation, 0);
-  const scale = merge(t.scale, a.scale, 1);
-  if (translation) out.translation = translation;
-  if (rotation) out.rotation = rotation;
-  if (scale) out.scale = scale;
-  return out;
+/** The document's ActiveAnimStackName, or ''. */
+export function activeStack(doc: FBXDocument): string {
+  const d = doc.nodes.find((n) => n.name === 'Documents')?.children.find((c) => c.name === 'Document');
+  return String(properties(d).get('ActiveAnimStackName')?.[0] ?? child(d, 'ActiveAnimStackName')?.props[0] ?? '');
 }

@@ -1,7 +1,6 @@
 // What a conversion of FBXLoader's output works with (convert.ts and the converters of its
 // geometry, materials, lights and cameras), and the texture requests it hands the loader.
 import type { Material, MaterialMaps } from '../scene/material.js';
-import type { AnimatedChannels } from './animation.js';
 import type { Diagnostics } from './diagnostics.js';
 import type { FBXNode } from './fbx-tree.js';
 import type { GeometryInfo } from './preflight.js';
@@ -32,6 +31,6 @@ export interface ConvertContext {
   skins?: Map<string, SkinDeformer>;
   /** The tool that wrote the file, as the preflight names it. */
   exporter?: string;
-  /** Animated Lcl channels by model id, in place of the stored ones (src/fbx/animation.ts). */
-  animated?: Map<string, AnimatedChannels>;
+  /** The file animates blend shapes: meshes with them draw a copy their weights can deform. */
+  animatedMorphs?: boolean;
 }

@@ -6,16 +6,18 @@ import { mat4 } from 'gl-matrix';
 import { Material } from '../scene/material.js';
 import { Mesh, type Submesh } from '../scene/mesh.js';
 import { Node } from '../scene/node.js';
-import { withAnimatedChannels } from './animation.js';
+import { deformMesh, makeDeformable } from '../scene/deform.js';
+import { plainState, type RigState, type TransformRig } from '../scene/transform-rig.js';
+import type { ClipTargets } from './clips.js';
 import type { ConvertContext, TextureRequest } from './convert-context.js';
 import { IdenticalGeometries, SubdivisionSurfaces, convertGeometry, nurbsMesh } from './convert-geometry.js';
 import { convertCamera, convertLight } from './convert-lights.js';
 import { MaterialConverter } from './convert-materials.js';
 import type { GeometryInfo } from './preflight.js';
-import { poseSkinnedGeometry } from './skin.js';
 import {
   effectiveTransform,
-  fbxLocalMatrix,
+  composeRig,
+  rootState,
   finiteTransform,
   geometricMatrix,
   type FBXTransformData,
@@ -27,6 +29,8 @@ export interface Converted {
   root: Node;
   textures: TextureRequest[];
   stats: { meshes: number; triangles: number; vertices: number };
+  /** What animation clips can drive (src/fbx/clips.ts). */
+  targets: ClipTargets;
 }
 
 /**
@@ -52,6 +56,7 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
   const materials = new MaterialConverter(ctx, textures);
   const surfaces = new SubdivisionSurfaces(ctx);
   let shared = 0;
+  const targets: ClipTargets = { rigs: new Map(), meshes: new Map(), lights: new Map(), cameras: new Map() };
 
   const convertMesh = (o: ThreeMesh): Mesh | null => {
     const g = surfaces.geometry(o) ?? o.geometry;
@@ -103,14 +108,13 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     return mesh;
   };
 
-  const visit = (o: Object3D, parentScaling: readonly number[], parentWorld: mat4): Node => {
+  const visit = (o: Object3D, parent: RigState): Node => {
     o.updateMatrix();
     const node = new Node({ name: o.name });
     const id = (o as Object3D & { ID?: number }).ID;
     const raw = (o.userData as { transformData?: FBXTransformData }).transformData;
     const info = id === undefined ? undefined : ctx.models?.get(String(id));
-    const finite =
-      raw && finiteTransform(withAnimatedChannels(raw, id === undefined ? undefined : ctx.animated?.get(String(id))));
+    const finite = raw && finiteTransform(raw);
     if (finite?.dropped.length) {
       ctx.diagnostics.warn(
         'FBX_NONFINITE',
@@ -119,16 +123,19 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
         o.name,
       );
     }
-    const td = finite && effectiveTransform(finite.transform, info?.flags);
+    const td = finite && rigOf(effectiveTransform(finite.transform, info?.flags), info?.inheritType);
     // Cameras and lights keep FBXLoader's matrices, which turn them to look along three.js's
     // axes. Bones take their own, like any model: FBXLoader resets bones outside a cluster to
     // the bind pose, and skins are posed from the transforms the file stores.
     const special = o as Object3D & { isCamera?: boolean; isLight?: boolean };
-    node.matrix =
-      td && !special.isCamera && !special.isLight
-        ? fbxLocalMatrix(td, parentScaling, parentWorld)
-        : mat4.clone(o.matrix.elements as unknown as mat4);
-    const world = mat4.multiply(mat4.create(), parentWorld, node.matrix);
+    const rigged = td && !special.isCamera && !special.isLight ? composeRig(td, parent) : null;
+    const local = rigged?.local ?? mat4.clone(o.matrix.elements as unknown as mat4);
+    node.matrix = local;
+    const state = rigged?.state ?? plainState(local, parent);
+    if (rigged) {
+      node.rig = td!;
+      if (id !== undefined) targets.rigs.set(String(id), { node, rig: td! });
+    }
     node.visible = o.visible;
     nodes.set(o, node);
     const kind = o as Object3D & {
@@ -152,15 +159,19 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
           geometricMatrix(info.geometric),
           mat4.invert(mat4.create(), geometricMatrix(baked.geometric, baked.loaderOrder)) ?? mat4.create(),
         );
-      if (mesh && fix && !mat4.equals(fix, mat4.create())) {
+      // A mesh that bones or animated blend shapes move draws its own copy of the geometry.
+      const moving =
+        mesh && (kind.isSkinnedMesh || (ctx.animatedMorphs && mesh.morphTargets?.length)) ? makeDeformable(mesh) : mesh;
+      if (moving && id !== undefined) targets.meshes.set(String(id), moving);
+      if (moving && fix && !mat4.equals(fix, mat4.create())) {
         const offset = new Node({ name: `${o.name} (geometric transform)` });
         offset.matrix = fix;
-        offset.mesh = mesh;
+        offset.mesh = moving;
         node.add(offset);
-        if (kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, mesh, offset]);
-      } else if (mesh) {
-        node.mesh = mesh;
-        if (kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, mesh, node]);
+        if (kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, moving, offset]);
+      } else if (moving) {
+        node.mesh = moving;
+        if (kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, moving, node]);
       }
     } else if (kind.isLine || kind.isPoints) {
       ctx.diagnostics.info(
@@ -171,9 +182,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
       );
     } else if (kind.isCamera) {
       node.camera = convertCamera(o);
+      if (id !== undefined) targets.cameras.set(String(id), node.camera);
     } else if (kind.isLight) {
       const l = convertLight(o);
       if (l) node.light = l;
+      if (l && id !== undefined) targets.lights.set(String(id), l);
     } else if (info?.geometry !== undefined) {
       const nurbs = nurbsMesh(ctx, info.geometry, o.name, geometricMatrix(info.geometric));
       if (nurbs) {
@@ -183,46 +196,34 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
         stats.vertices += nurbs.geometry.vertexCount;
       }
     }
-    for (const c of o.children) node.add(visit(c, td?.scale ?? [1, 1, 1], world));
+    for (const c of o.children) node.add(visit(c, state));
     return node;
   };
 
-  const root = visit(group, [1, 1, 1], mat4.create());
+  const root = visit(group, rootState());
   if (skinned.length) root.updateWorldMatrix();
   for (const [three, mesh, holder] of skinned) {
     const bones = three.skeleton?.bones ?? [];
-    const inverse = new Float32Array(bones.length * 16);
-    three.skeleton?.boneInverses.forEach((m, i) => inverse.set(m.elements, i * 16));
+    const geometry = ctx.models?.get(String((three as SkinnedMesh & { ID?: number }).ID))?.geometry;
+    const deformer = geometry === undefined ? undefined : ctx.skins?.get(geometry);
+    if (!deformer) continue;
     // A bone FBXLoader made outside the converted tree stands in as the mesh's own node, so
     // indices keep their meaning.
     const own = nodes.get(three)!;
-    mesh.skin = {
-      bones: bones.map((b) => nodes.get(b) ?? own),
-      inverseBindMatrices: inverse,
-      bindMatrix: Float32Array.from(three.bindMatrix.elements),
-    };
-    const geometry = ctx.models?.get(String((three as SkinnedMesh & { ID?: number }).ID))?.geometry;
-    const deformer = geometry === undefined ? undefined : ctx.skins?.get(geometry);
-    const posed =
-      deformer &&
-      poseSkinnedGeometry(
-        mesh.geometry,
-        deformer,
-        bones.map((b) => nodes.get(b)?.worldMatrix),
-        holder.worldMatrix,
-      );
-    if (posed) {
-      const out = new Mesh(posed, mesh.materials, mesh.submeshes, mesh.name);
-      out.skin = mesh.skin;
-      if (mesh.morphTargets) out.morphTargets = mesh.morphTargets;
-      holder.mesh = out;
-      ctx.diagnostics.info(
-        'FBX_SKIN_POSE',
-        ctx.file,
-        `skinned mesh drawn in the pose the file stores (${deformer.clusters.length} bone(s), ${deformer.method} skinning).`,
-        mesh.name,
-      );
-    }
+    const bindTransforms = new Float32Array(bones.length * 16);
+    bones.forEach((_, i) => {
+      const t = deformer.clusters[i]?.transform;
+      if (t) bindTransforms.set(t, i * 16);
+      else mat4.identity(bindTransforms.subarray(i * 16, i * 16 + 16) as unknown as mat4);
+    });
+    mesh.skin = { bones: bones.map((b) => nodes.get(b) ?? own), bindTransforms, method: deformer.method };
+    deformMesh(mesh, holder.worldMatrix);
+    ctx.diagnostics.info(
+      'FBX_SKIN_POSE',
+      ctx.file,
+      `skinned mesh drawn in the pose the file stores (${deformer.clusters.length} bone(s), ${deformer.method} skinning).`,
+      mesh.name,
+    );
   }
   if (shared)
     ctx.diagnostics.info(
@@ -230,5 +231,27 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
       ctx.file,
       `${shared} mesh(es) have the same vertices, normals, UVs and materials as an earlier one and share its geometry.`,
     );
-  return { root, textures, stats };
+  return { root, textures, stats, targets };
 }
+
+/** The transform fields a rig keeps (FBXLoader's transformData carries three.js matrices too), with the inherit type valo read. */
+function rigOf(t: FBXTransformData, inheritType: number | undefined): TransformRig {
+  const out: TransformRig = {};
+  for (const k of RIG_VECTORS) if (t[k]) out[k] = [...t[k]!];
+  if (t.eulerOrder) out.eulerOrder = t.eulerOrder;
+  const inherit = inheritType ?? t.inheritType;
+  if (inherit !== undefined) out.inheritType = inherit;
+  return out;
+}
+
+const RIG_VECTORS = [
+  'translation',
+  'rotation',
+  'preRotation',
+  'postRotation',
+  'scale',
+  'scalingOffset',
+  'scalingPivot',
+  'rotationOffset',
+  'rotationPivot',
+] as const;

@@ -14,6 +14,7 @@ import {
 } from '../scene/bounds.js';
 import { Node } from '../scene/node.js';
 import { Scene } from '../scene/scene.js';
+import type { Clip } from '../scene/clip.js';
 import type { AnimationPoseOptions } from './animation.js';
 import type { UpAxisOption } from './axes.js';
 import { FBXLoadError, type Diagnostics } from './diagnostics.js';
@@ -71,6 +72,8 @@ export interface LoadedFile {
   info: FileInfo;
   /** The file's root under the scene; its matrix is the axis and unit conversion. */
   root: Node;
+  /** The file's animation stacks, as clips on its nodes (an AnimationPlayer plays them). */
+  clips: Clip[];
   meshes: number;
   triangles: number;
   vertices: number;
@@ -174,6 +177,7 @@ export function compose(files: LoadedFile[], arrange: LoadOptions['arrange'] = '
     }
     scene.add(f.root);
   }
+  scene.clips = files.flatMap((f) => f.clips);
   return scene;
 }
 

@@ -8,7 +8,10 @@ import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { loaderBytes } from './loader-bytes.js';
 import { baseName, checkArrays, preflight, type FileInfo, type PreflightResult } from './preflight.js';
-import { animationPose } from './animation.js';
+import { buildClips, findClip } from './clips.js';
+import { applyPoseValues, poseScene, sampleClip } from '../scene/clip.js';
+import { deformAll } from '../scene/deform.js';
+import { Node } from '../scene/node.js';
 import {
   abortError,
   compose,
@@ -66,22 +69,7 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   ctx.check();
   try {
     reportLoaderWarnings(run.warnings, file, d);
-    const pose = ctx.options.animation ? animationPose(pre.tree, ctx.options.animation) : null;
-    if (ctx.options.animation) {
-      if (pose)
-        d.info(
-          'FBX_ANIMATION_POSE',
-          file,
-          `posed at ${pose.time.toFixed(4)} s of animation stack "${pose.stack}" (${pose.models.size} animated model(s)).`,
-        );
-      else
-        d.warn(
-          'FBX_ANIMATION_POSE',
-          file,
-          `no animation stack${ctx.options.animation.stack !== undefined ? ` named "${ctx.options.animation.stack}"` : ''}; the stored pose is shown.`,
-        );
-    }
-    const { root, textures, stats } = convertObject3D(run.group, {
+    const converted = convertObject3D(run.group, {
       file,
       diagnostics: d,
       geometries: pre.geometries,
@@ -90,8 +78,36 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
       morphWeights: blendShapeWeights(pre.tree),
       geometryNode: geometryLookup(pre.tree),
       exporter: info.exporter,
-      ...(pose ? { animated: pose.models } : {}),
+      animatedMorphs: info.clips.length > 0,
     });
+    const { textures, stats, targets } = converted;
+    // FBXLoader hands back a file's only top-level model as its scene: that model keeps its
+    // own transform (which clips may animate) under a file root that takes the axis conversion.
+    let root = converted.root;
+    if ([...targets.rigs.values()].some((r) => r.node === root)) root = new Node({ children: [root] });
+    const clips = buildClips(pre.tree, targets);
+    const want = ctx.options.animation;
+    if (want) {
+      // The load-time pose is the playback path's, at one time of one clip.
+      const clip = findClip(clips, want.stack, info.activeClip);
+      if (clip) {
+        const pose = sampleClip(clip, (want.time ?? clip.start) - clip.start);
+        poseScene(root, pose);
+        applyPoseValues(pose);
+        root.updateWorldMatrix();
+        deformAll(root);
+        d.info(
+          'FBX_ANIMATION_POSE',
+          file,
+          `posed at ${(clip.start + pose.time).toFixed(4)} s of animation stack "${clip.name}" (${clip.transforms.length} animated model(s)).`,
+        );
+      } else
+        d.warn(
+          'FBX_ANIMATION_POSE',
+          file,
+          `no animation stack${want.stack !== undefined ? ` named "${want.stack}"` : ''}; the stored pose is shown.`,
+        );
+    }
     // The arrays valo reads for itself are read: the rest of the prepared file can go.
     pre.tree.inflated.clear();
     ctx.check();
@@ -123,7 +139,7 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
       d,
     );
     ctx.diagnostics.merge(d);
-    return { file, info, root, ...stats, textures: reports, repaired: pre.repaired };
+    return { file, info, root, clips, ...stats, textures: reports, repaired: pre.repaired };
   } catch (e) {
     // A damaged array valo read for itself (skins, curves) is reported as the damage it is.
     if (!(e instanceof FBXLoadError)) checkArrays(pre, file);

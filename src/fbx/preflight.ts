@@ -1,4 +1,4 @@
-import { listClips, type ClipInfo } from './animation.js';
+import { activeStack, listClips, type ClipInfo } from './animation.js';
 import {
   FBXFormatError,
   child,
@@ -43,6 +43,8 @@ export interface FileInfo {
   unitScale: number;
   /** The file's animation stacks. */
   clips: ClipInfo[];
+  /** The stack the file names active (ActiveAnimStackName), where it names one: the clip shown first. */
+  activeClip?: string;
 }
 
 export interface GeometryInfo {
@@ -214,12 +216,15 @@ function readTree(bytes: Uint8Array, doc: FBXDocument, file: string, what: strin
     upAxisEntry.props[4] = 1;
     if (upAxisEntry.types) upAxisEntry.types = upAxisEntry.types.slice(0, 4) + 'I' + upAxisEntry.types.slice(5);
   }
+  const weighted =
+    doc.format === 'binary' && /blender/i.test(info.exporter) && bakeShapeWeights(doc, file, diagnostics);
   // The graph repair read is still the file's when it changed nothing.
   const geometries = readGeometries(repaired ? graph(doc) : read);
   const embedded = readEmbedded(doc);
   // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
   // ASCII files go to it as a binary rewrite of the tree we read.
-  const rewrite = repaired || doc.format === 'ascii' || (upAxisEntry !== undefined && patchAt === undefined);
+  const rewrite =
+    repaired || weighted || doc.format === 'ascii' || (upAxisEntry !== undefined && patchAt === undefined);
   if (rewrite && doc.format === 'ascii') binaryNames(doc);
   let out = rewrite ? writeFBXBinary(doc.nodes, 7400, { compress: false }) : bytes;
   if (!rewrite && patchAt !== undefined) {
@@ -306,6 +311,7 @@ function readInfo(doc: FBXDocument, file: string): FileInfo {
     },
     unitScale: num(gp.get('UnitScaleFactor')?.[0], 1) || 1,
     clips: listClips(doc),
+    ...(activeStack(doc) ? { activeClip: activeStack(doc) } : {}),
   };
 }
 
@@ -336,6 +342,45 @@ function graph(doc: FBXDocument): Graph | null {
 }
 
 /** Removes what FBXLoader would throw on; returns whether anything changed, and the graph it read. */
+/**
+ * Blender's binary exporter writes a shape key's vertex group as FullWeights, one percent per
+ * shape vertex, where the FBX SDK keeps one weight per in-between shape; ufbx reads them as
+ * Blender means them. FBXLoader ignores FullWeights, so the weights go into the shape's own
+ * offsets (and normal offsets), and FBXLoader reads the weighted shape. True where one did.
+ */
+function bakeShapeWeights(doc: FBXDocument, file: string, d: Diagnostics): boolean {
+  const objects = doc.nodes.find((n) => n.name === 'Objects')?.children ?? [];
+  const byId = new Map(objects.map((o) => [id(o.props[0]), o]));
+  let changed = false;
+  for (const c of doc.nodes.find((n) => n.name === 'Connections')?.children ?? []) {
+    const shape = byId.get(id(c.props[1]));
+    const channel = byId.get(id(c.props[2]));
+    if (shape?.name !== 'Geometry' || str(shape.props[2]) !== 'Shape' || str(channel?.props[2]) !== 'BlendShapeChannel')
+      continue;
+    const weights = child(channel, 'FullWeights')?.props[0];
+    const indexes = child(shape, 'Indexes')?.props[0];
+    if (!ArrayBuffer.isView(weights) || !ArrayBuffer.isView(indexes)) continue;
+    const w = weights as unknown as ArrayLike<number>;
+    const count = (indexes as unknown as ArrayLike<number>).length;
+    if (w.length !== count || count < 2 || Array.prototype.every.call(w, (x: number) => x === 100)) continue;
+    for (const name of ['Vertices', 'Normals']) {
+      const node = child(shape, name);
+      const v = node?.props[0];
+      if (!node || !(v instanceof Float64Array || v instanceof Float32Array) || v.length !== count * 3) continue;
+      const out = v.slice();
+      for (let i = 0; i < count; i++) for (let k = 0; k < 3; k++) out[i * 3 + k] = out[i * 3 + k]! * (w[i]! / 100);
+      node.props[0] = out;
+    }
+    changed = true;
+    d.info(
+      'FBX_SHAPE_WEIGHTS',
+      file,
+      `shape "${objectName(shape.props[1])}" weighted per vertex, as Blender writes a shape key's vertex group.`,
+    );
+  }
+  return changed;
+}
+
 function repair(doc: FBXDocument, file: string, d: Diagnostics): { changed: boolean; graph: Graph | null } {
   const g = graph(doc);
   if (!g) return { changed: false, graph: null };

@@ -5,8 +5,12 @@ import { Camera, type CameraOptions } from '../scene/camera.js';
 import { Geometry } from '../scene/geometry.js';
 import { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light } from '../scene/light.js';
 import { Material, TextureSource, type MaterialMaps, type RGB } from '../scene/material.js';
-import { Mesh, type MorphTarget, type Submesh } from '../scene/mesh.js';
+import { Mesh, type MorphTarget, type SkinningMethod, type Submesh } from '../scene/mesh.js';
 import { Node } from '../scene/node.js';
+import { Clip, type CurveTriple } from '../scene/clip.js';
+import { AnimationCurve, type CurveKeys, type Extrapolation } from '../scene/curve.js';
+import { deformAll } from '../scene/deform.js';
+import type { TransformRig } from '../scene/transform-rig.js';
 
 /** A scene as plain data and transferable buffers: how a worker hands its result to the page. */
 export interface PackedScene {
@@ -14,6 +18,36 @@ export interface PackedScene {
   meshes: PackedMesh[];
   materials: PackedMaterial[];
   textures: PackedTexture[];
+  clips: PackedClip[];
+}
+
+export interface PackedCurve {
+  keys: CurveKeys;
+  pre: Extrapolation;
+  post: Extrapolation;
+  defaultValue: number;
+}
+
+type PackedTriple = (PackedCurve | null)[] | null;
+
+/** A clip with its targets as indices: nodes into `nodes`, meshes into `meshes`. */
+export interface PackedClip {
+  /** The root (index into the roots packed) whose file the clip belongs to. */
+  file: number;
+  name: string;
+  start: number;
+  duration: number;
+  frameRate: number;
+  transforms: {
+    node: number;
+    rig: TransformRig;
+    translation: PackedTriple;
+    rotation: PackedTriple;
+    scale: PackedTriple;
+  }[];
+  weights: { mesh: number; target: number; curve: PackedCurve }[];
+  lights: { node: number; intensity: PackedCurve | null; color: PackedTriple }[];
+  cameras: { node: number; fov: PackedCurve }[];
 }
 
 export interface PackedNode {
@@ -45,8 +79,11 @@ export interface PackedMesh {
   bounds: { min: number[]; max: number[] };
   submeshes: Submesh[];
   materials: number[];
-  skin?: { bones: number[]; inverseBindMatrices: Float32Array; bindMatrix: Float32Array };
+  skin?: { bones: number[]; bindTransforms: Float32Array; method: SkinningMethod };
   morphTargets?: MorphTarget[];
+  morphWeights?: Float32Array;
+  /** `vertices` is the undeformed base: the mesh draws a copy, deformed once unpacked. */
+  deformable?: boolean;
 }
 
 export interface PackedMaterial {
@@ -69,9 +106,12 @@ export interface PackedTexture {
   wrapT: TextureSource['wrapT'];
 }
 
-/** Flattens the trees under `roots`; returns the data, the buffers to transfer, and each root's index. */
-export function packScene(roots: Node[]): { packed: PackedScene; transfer: Transferable[]; rootIndices: number[] } {
-  const packed: PackedScene = { nodes: [], meshes: [], materials: [], textures: [] };
+/** Flattens the trees under `roots` and the clips of each; returns the data, the buffers to transfer, and each root's index. */
+export function packScene(
+  roots: Node[],
+  clips: readonly (readonly Clip[])[] = [],
+): { packed: PackedScene; transfer: Transferable[]; rootIndices: number[] } {
+  const packed: PackedScene = { nodes: [], meshes: [], materials: [], textures: [], clips: [] };
   const transfer = new Set<Transferable>();
   const nodeIndex = new Map<Node, number>();
   const meshIndex = new Map<Mesh, number>();
@@ -170,7 +210,7 @@ export function packScene(roots: Node[]): { packed: PackedScene; transfer: Trans
     if (!m) continue;
     let mi = meshIndex.get(m);
     if (mi === undefined) {
-      const g = m.geometry;
+      const g = m.base ?? m.geometry;
       let vertices = geometryBuffers.get(g);
       if (!vertices) {
         vertices = g.vertices;
@@ -191,21 +231,62 @@ export function packScene(roots: Node[]): { packed: PackedScene; transfer: Trans
             ? {
                 skin: {
                   bones: m.skin.bones.map((b) => nodeIndex.get(b) ?? i),
-                  inverseBindMatrices: m.skin.inverseBindMatrices,
-                  bindMatrix: m.skin.bindMatrix,
+                  bindTransforms: m.skin.bindTransforms,
+                  method: m.skin.method,
                 },
               }
             : {}),
           ...(m.morphTargets ? { morphTargets: m.morphTargets } : {}),
+          ...(m.morphWeights ? { morphWeights: m.morphWeights } : {}),
+          ...(m.base ? { deformable: true } : {}),
         }) - 1;
       meshIndex.set(m, mi);
     }
     packed.nodes[i]!.mesh = mi;
   }
+  const curve = (c: AnimationCurve | null): PackedCurve | null =>
+    c && { keys: c.keys, pre: c.pre, post: c.post, defaultValue: c.defaultValue };
+  const triple = (t: CurveTriple | null): PackedTriple => t && t.map(curve);
+  const nodeOf = (n: Node) => nodeIndex.get(n) ?? -1;
+  const holderOf = (has: (n: Node) => boolean) => {
+    for (const [n, i] of nodeIndex) if (has(n)) return i;
+    return undefined;
+  };
+  clips.forEach((list, file) => {
+    for (const c of list)
+      packed.clips.push({
+        file,
+        name: c.name,
+        start: c.start,
+        duration: c.duration,
+        frameRate: c.frameRate,
+        transforms: c.transforms.map((t) => ({
+          node: nodeOf(t.node),
+          rig: t.rig,
+          translation: triple(t.translation),
+          rotation: triple(t.rotation),
+          scale: triple(t.scale),
+        })),
+        weights: c.weights.map((w) => ({
+          mesh: meshIndex.get(w.mesh) ?? -1,
+          target: w.target,
+          curve: curve(w.curve)!,
+        })),
+        lights: c.lights.flatMap((l) => {
+          const node = holderOf((n) => n.light === l.light);
+          return node === undefined ? [] : [{ node, intensity: curve(l.intensity), color: triple(l.color) }];
+        }),
+        cameras: c.cameras.flatMap((k) => {
+          const node = holderOf((n) => n.camera === k.camera);
+          return node === undefined ? [] : [{ node, fov: curve(k.fov)! }];
+        }),
+      });
+  });
   return { packed, transfer: [...transfer], rootIndices };
 }
 
-export function unpackScene(p: PackedScene): Node[] {
+/** The packed trees rebuilt, each root with its clips, deformed meshes posed as they were. */
+export function unpackScene(p: PackedScene): { roots: Node[]; clips: Clip[][] } {
   const textures = p.textures.map(
     (t) => new TextureSource(t.image, { name: t.name, colorSpace: t.colorSpace, wrapS: t.wrapS, wrapT: t.wrapT }),
   );
@@ -239,18 +320,20 @@ export function unpackScene(p: PackedScene): Node[] {
       geometries.set(m.vertices, g);
     }
     const mesh = new Mesh(
-      g,
+      m.deformable ? g.copy() : g,
       m.materials.map((i) => materials[i]!),
       m.submeshes,
       m.name,
     );
+    if (m.deformable) mesh.base = g;
     if (m.skin)
       mesh.skin = {
         bones: m.skin.bones.map((i) => nodes[i]!),
-        inverseBindMatrices: m.skin.inverseBindMatrices,
-        bindMatrix: m.skin.bindMatrix,
+        bindTransforms: m.skin.bindTransforms,
+        method: m.skin.method,
       };
     if (m.morphTargets) mesh.morphTargets = m.morphTargets;
+    if (m.morphWeights) mesh.morphWeights = m.morphWeights;
     return mesh;
   });
   const roots: Node[] = [];
@@ -260,7 +343,44 @@ export function unpackScene(p: PackedScene): Node[] {
     if (n.parent >= 0) nodes[n.parent]!.add(node);
     else roots.push(node);
   });
-  return roots;
+  for (const r of roots) {
+    r.updateWorldMatrix();
+    deformAll(r);
+  }
+  const curve = (c: PackedCurve | null) => c && new AnimationCurve(c.keys, c);
+  const triple = (t: PackedTriple): CurveTriple | null => t && ([curve(t[0]!), curve(t[1]!), curve(t[2]!)] as const);
+  const clips: Clip[][] = roots.map(() => []);
+  for (const c of p.clips ?? [])
+    clips[c.file]?.push(
+      new Clip({
+        ...c,
+        transforms: c.transforms.flatMap((t) =>
+          nodes[t.node]
+            ? [
+                {
+                  ...t,
+                  node: nodes[t.node]!,
+                  translation: triple(t.translation),
+                  rotation: triple(t.rotation),
+                  scale: triple(t.scale),
+                },
+              ]
+            : [],
+        ),
+        weights: c.weights.flatMap((w) =>
+          meshes[w.mesh] ? [{ mesh: meshes[w.mesh]!, target: w.target, curve: curve(w.curve)! }] : [],
+        ),
+        lights: c.lights.flatMap((l) =>
+          nodes[l.node]?.light
+            ? [{ light: nodes[l.node]!.light!, intensity: curve(l.intensity), color: triple(l.color) }]
+            : [],
+        ),
+        cameras: c.cameras.flatMap((k) =>
+          nodes[k.node]?.camera ? [{ camera: nodes[k.node]!.camera!, fov: curve(k.fov)! }] : [],
+        ),
+      }),
+    );
+  return { roots, clips };
 }
 
 function makeLight(l: NonNullable<PackedNode['light']>): Light {

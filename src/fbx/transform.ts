@@ -1,28 +1,12 @@
-// An FBX model's local matrix from its transform properties, as the FBX SDK composes it:
-//   T · Roff · Rp · Rpre · R · Rpost⁻¹ · Rp⁻¹ · Soff · Sp · S · Sp⁻¹
-// with the parent's scale inherited as InheritType says. FBXLoader computes the same
-// matrix, then decomposes it into position, rotation and scale, which loses the shear that
-// a rotated child of a non-uniformly scaled parent has; valo keeps the whole matrix, from
-// the parent's own exact world matrix.
-import { mat4, vec3 } from 'gl-matrix';
+// What valo reads of an FBX model's transform beyond FBXLoader: the flags that say how its
+// rotation applies, geometric transforms, blend shape weights. The composition itself is
+// the scene's (src/scene/transform-rig.ts).
+import { mat4 } from 'gl-matrix';
+import { eulerMatrix, type TransformRig as FBXTransformData } from '../scene/transform-rig.js';
 import { child, properties, type FBXDocument, type FBXNode } from './fbx-tree.js';
 
-/** What FBXLoader keeps of a model's transform in `userData.transformData`. */
-export interface FBXTransformData {
-  translation?: number[];
-  rotation?: number[];
-  preRotation?: number[];
-  postRotation?: number[];
-  scale?: number[];
-  scalingOffset?: number[];
-  scalingPivot?: number[];
-  rotationOffset?: number[];
-  rotationPivot?: number[];
-  /** three.js's intrinsic order for the FBX extrinsic RotationOrder (`ZYX` for FBX's XYZ). */
-  eulerOrder?: string;
-  /** 0 RrSs (parent scale after child rotation), 1 RSrs (plain composition), 2 Rrs (parent scale ignored). */
-  inheritType?: number;
-}
+export type { TransformRig as FBXTransformData } from '../scene/transform-rig.js';
+export { composeRig, eulerMatrix, rootState } from '../scene/transform-rig.js';
 
 /**
  * The transform without the properties that hold a non-finite number (a damaged file, or
@@ -37,89 +21,6 @@ export function finiteTransform(t: FBXTransformData): { transform: FBXTransformD
     if (!ok) dropped.push(key), delete transform[key];
   }
   return { transform, dropped };
-}
-
-const DEG = Math.PI / 180;
-
-/** Rotation from Euler angles in degrees, applied as three.js's intrinsic `order` (M = R1 · R2 · R3). */
-export function eulerMatrix(deg: readonly number[], order = 'ZYX'): mat4 {
-  const m = mat4.create();
-  for (const axis of order) {
-    const i = axis === 'X' ? 0 : axis === 'Y' ? 1 : 2;
-    const a = (deg[i] ?? 0) * DEG;
-    if (axis === 'X') mat4.rotateX(m, m, a);
-    else if (axis === 'Y') mat4.rotateY(m, m, a);
-    else mat4.rotateZ(m, m, a);
-  }
-  return m;
-}
-
-const translation = (v?: readonly number[]) =>
-  mat4.fromTranslation(mat4.create(), (v ?? [0, 0, 0]) as [number, number, number]);
-
-/** The rotation part of a matrix: its columns normalised (no scale, no shear sign handling). */
-function rotationOf(m: mat4): mat4 {
-  const r = mat4.create();
-  for (let c = 0; c < 3; c++) {
-    const len = Math.hypot(m[c * 4]!, m[c * 4 + 1]!, m[c * 4 + 2]!) || 1;
-    for (let k = 0; k < 3; k++) r[c * 4 + k] = m[c * 4 + k]! / len;
-  }
-  return r;
-}
-
-/**
- * The model's local matrix, given its parent's Lcl Scaling and world matrix (none and
- * identity for a root), such that parentWorld · local is the model's world matrix.
- */
-export function fbxLocalMatrix(
-  t: FBXTransformData,
-  parentScaling: readonly number[] = [1, 1, 1],
-  parentWorld: mat4 = mat4.create(),
-): mat4 {
-  const pre = eulerMatrix(t.preRotation ?? [0, 0, 0], 'ZYX');
-  const rot = eulerMatrix(t.rotation ?? [0, 0, 0], t.eulerOrder ?? 'ZYX');
-  const post = mat4.invert(mat4.create(), eulerMatrix(t.postRotation ?? [0, 0, 0], 'ZYX'))!;
-  const scale = mat4.fromScaling(mat4.create(), (t.scale ?? [1, 1, 1]) as [number, number, number]);
-  const rp = translation(t.rotationPivot);
-  const sp = translation(t.scalingPivot);
-  const m = (...ms: mat4[]) => ms.reduce((a, b) => mat4.multiply(mat4.create(), a, b));
-
-  const localRotation = m(pre, rot, post);
-  // The parent's world rotation, and its scale (with any shear) in the parent's own frame.
-  const parentRotation = rotationOf(parentWorld);
-  const parentRS = mat4.clone(parentWorld);
-  parentRS[12] = parentRS[13] = parentRS[14] = 0;
-  const parentScale = m(mat4.invert(mat4.create(), parentRotation) ?? mat4.create(), parentRS);
-  let globalRS: mat4;
-  const inherit = t.inheritType ?? 0;
-  if (inherit === 1) globalRS = m(parentRotation, parentScale, localRotation, scale);
-  else if (inherit === 2) {
-    const noLocal = m(
-      parentScale,
-      mat4.invert(mat4.create(), mat4.fromScaling(mat4.create(), parentScaling as [number, number, number])) ??
-        mat4.create(),
-    );
-    globalRS = m(parentRotation, localRotation, noLocal, scale);
-  } else globalRS = m(parentRotation, localRotation, parentScale, scale);
-
-  const full = m(
-    translation(t.translation),
-    translation(t.rotationOffset),
-    rp,
-    localRotation,
-    mat4.invert(mat4.create(), rp)!,
-    translation(t.scalingOffset),
-    sp,
-    scale,
-    mat4.invert(mat4.create(), sp)!,
-  );
-  const worldTranslation = vec3.transformMat4(vec3.create(), [full[12]!, full[13]!, full[14]!], parentWorld);
-  const world = mat4.clone(globalRS);
-  world[12] = worldTranslation[0]!;
-  world[13] = worldTranslation[1]!;
-  world[14] = worldTranslation[2]!;
-  const inv = mat4.invert(mat4.create(), parentWorld);
-  return inv ? mat4.multiply(mat4.create(), inv, world) : world;
 }
 
 /** How a model's rotation properties apply, from flags FBXLoader does not read. */
@@ -139,6 +40,8 @@ export interface GeometricTransform {
 
 export interface ModelTransformInfo {
   flags: RotationFlags;
+  /** InheritType from the model, else from the file's Model template; undefined where neither says. */
+  inheritType?: number;
   /** three.js order for the model's RotationOrder, as FBXLoader maps it. */
   loaderOrder: string;
   geometric: GeometricTransform | null;
@@ -150,11 +53,19 @@ export interface ModelTransformInfo {
 const LOADER_ORDERS = ['ZYX', 'YZX', 'XZY', 'ZXY', 'YXZ', 'XYZ'];
 const key = (v: unknown) => String(Number(v));
 
+/** The defaults the file's Definitions give every Model (its FbxNode PropertyTemplate). */
+function modelTemplate(doc: FBXDocument): Map<string, unknown[]> {
+  const defs = doc.nodes.find((n) => n.name === 'Definitions');
+  const type = defs?.children.find((c) => c.name === 'ObjectType' && c.props[0] === 'Model');
+  return properties(type?.children.find((c) => c.name === 'PropertyTemplate'));
+}
+
 /** What FBXLoader leaves out of each model's transform, by its model id, from valo's own read of the file. */
 export function modelTransformInfo(doc: FBXDocument): Map<string, ModelTransformInfo> {
   const out = new Map<string, ModelTransformInfo>();
   const objects = doc.nodes.find((n) => n.name === 'Objects')?.children ?? [];
   const geometries = new Set<string>();
+  const template = modelTemplate(doc);
   for (const o of objects) {
     if (o.name === 'Geometry') geometries.add(key(o.props[0]));
     if (o.name !== 'Model') continue;
@@ -165,8 +76,10 @@ export function modelTransformInfo(doc: FBXDocument): Map<string, ModelTransform
       return v && v.length >= 3 ? v.slice(0, 3).map((x) => Number(x)) : [d, d, d];
     };
     const has = ['GeometricTranslation', 'GeometricRotation', 'GeometricScaling'].some((n) => p.has(n));
+    const inherit = Number(p.get('InheritType')?.[0] ?? template.get('InheritType')?.[0]);
     out.set(key(o.props[0]), {
       flags: { active: flag('RotationActive'), limitOnly: flag('RotationSpaceForLimitOnly') },
+      ...(Number.isInteger(inherit) ? { inheritType: inherit } : {}),
       loaderOrder: LOADER_ORDERS[Number(p.get('RotationOrder')?.[0] ?? 0)] ?? 'ZYX',
       geometric: has
         ? {

@@ -37,7 +37,7 @@ export function loadValoFile(bytes: Uint8Array, file: string, d: Diagnostics): L
   });
   d.info('VALO_FILE', file, `.valo scene: ${meshes} meshes, ${triangles} triangles.`);
   const info: FileInfo = { file, format: 'valo', version: 1, exporter: 'valo', axes: Y_UP, unitScale: 1, clips: [] };
-  return { file, info, root, meshes, triangles, vertices, textures: [], repaired: false };
+  return { file, info, root, clips: [], meshes, triangles, vertices, textures: [], repaired: false };
 }
 
 /** Whether any of the inputs is a .valo file, from its first bytes. */

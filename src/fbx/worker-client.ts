@@ -114,8 +114,8 @@ export function fromError(err: WorkerError['error']): Error {
 
 /** The scene the parser packed, rebuilt with this copy of valo's classes. */
 export function fromPacked(m: WorkerDone, options: LoadOptions): LoadResult {
-  const roots = unpackScene(m.packed);
-  const files: LoadedFile[] = m.files.map((f, i) => ({ ...f, root: roots[i]! }));
+  const { roots, clips } = unpackScene(m.packed);
+  const files: LoadedFile[] = m.files.map((f, i) => ({ ...f, root: roots[i]!, clips: clips[i] ?? [] }));
   const diagnostics = new Diagnostics();
   diagnostics.entries.push(...m.diagnostics);
   return { scene: compose(files, options.arrange), diagnostics, files };

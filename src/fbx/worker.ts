@@ -22,7 +22,10 @@ export async function loadPacked(
     inputs.map((i) => ({ name: i.name, data: i.bytes })),
     { ...options, arrange: 'overlay' },
   );
-  const { packed, transfer, rootIndices } = packScene(result.files.map((f) => f.root));
+  const { packed, transfer, rootIndices } = packScene(
+    result.files.map((f) => f.root),
+    result.files.map((f) => f.clips),
+  );
   const message: WorkerDone = {
     type: 'done',
     packed,

@@ -176,7 +176,9 @@ export function cullOnCPU(
   const { viewProjection } = v.camera;
   for (const item of items) {
     const g = item.mesh.geometry;
-    if (item.instances || item.material.doubleSided || g.indices.length < FACING_MIN_TRIANGLES * 3) continue;
+    // A deformed mesh's triangles face another way every frame: culling them would cost a rebuild each frame.
+    if (item.instances || item.material.doubleSided || item.mesh.base || g.indices.length < FACING_MIN_TRIANGLES * 3)
+      continue;
     const range = facing.range(
       item.node,
       g,

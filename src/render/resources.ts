@@ -17,6 +17,8 @@ import { expandForWireframe } from './wireframe.js';
 
 export interface GpuGeometry {
   id: number;
+  /** The geometry's version its vertex buffer holds. */
+  version: number;
   vertices: Buffer;
   indices: Buffer;
   vao: VertexArray;
@@ -100,9 +102,18 @@ export class GpuResources {
       const vertices = this.track(new Buffer(this.ctx, { kind: 'vertex', data: g.vertices }));
       const indices = this.track(new Buffer(this.ctx, { kind: 'index', data: g.indices }));
       const vao = new VertexArray(this.ctx, { layout: g.layout, vertices, indices, locations: ATTRIBUTE_LOCATIONS });
-      gpu = { id: this.nextGeometryId++, vertices, indices, vao };
+      gpu = { id: this.nextGeometryId++, version: g.version, vertices, indices, vao };
       this.geometries.set(g, gpu);
       this.registry.register(g, gpu, gpu);
+    } else if (gpu.version !== g.version) {
+      // A deformed mesh's pose: the same buffer, its data replaced; the wireframe copy is made again.
+      gpu.vertices.update(new Uint8Array(g.vertices));
+      gpu.version = g.version;
+      if (gpu.wire) {
+        this.forget(gpu.wire.vertices);
+        gpu.wire.vao.dispose();
+        delete gpu.wire;
+      }
     }
     return gpu;
   }

@@ -39,7 +39,10 @@ export class Geometry {
   readonly layout: VertexLayout;
   readonly indices: Uint16Array | Uint32Array;
   readonly vertexCount: number;
-  readonly bounds: Bounds;
+  /** Box around the positions; a deformed geometry's is that of its current pose. */
+  bounds: Bounds;
+  /** Counts rewrites of the vertex data in place (changed()), so its GPU copy follows. */
+  version = 0;
 
   constructor(o: GeometryOptions) {
     this.vertices = o.vertices;
@@ -94,6 +97,22 @@ export class Geometry {
     }
     const idx = indices ?? Array.from({ length: count }, (_, i) => i);
     return new Geometry({ vertices: out.buffer, layout: { stride, attributes }, indices: makeIndices(idx, count) });
+  }
+
+  /** Says the vertex data was rewritten in place (a deformed mesh's pose), with its new bounds. */
+  changed(bounds?: Bounds): void {
+    this.version++;
+    this.bounds = bounds ?? this.computeBounds();
+  }
+
+  /** A geometry with its own copy of these vertices and the same indices: what a deformed mesh draws. */
+  copy(): Geometry {
+    return new Geometry({
+      vertices: this.vertices.slice(0),
+      layout: this.layout,
+      indices: this.indices,
+      bounds: this.bounds,
+    });
   }
 
   hasAttribute(name: AttributeName): boolean {

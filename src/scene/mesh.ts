@@ -13,14 +13,18 @@ export interface Submesh {
   materialIndex: number;
 }
 
-/** Bones and their inverse bind matrices; the vertex buffer holds aSkinIndex and aSkinWeight. */
+export type SkinningMethod = 'linear' | 'dual-quaternion';
+
+/** Bones and what binds the geometry to them; the vertex buffer holds aSkinIndex and aSkinWeight. */
 export interface Skin {
   /** In the order aSkinIndex counts them. */
   bones: Node[];
-  /** 16 floats per bone, column-major. */
-  inverseBindMatrices: Float32Array;
-  /** The mesh's world matrix when it was bound. */
-  bindMatrix: Float32Array;
+  /**
+   * 16 floats per bone, column-major: the geometry's space to the bone's at bind time (FBX's
+   * cluster Transform). A vertex goes to world space by its bone's world matrix times this.
+   */
+  bindTransforms: Float32Array;
+  method: SkinningMethod;
 }
 
 /** A blend shape: per-vertex position offsets (or absolute positions) for the mesh's vertices. */
@@ -39,12 +43,16 @@ export class Mesh {
   readonly geometry: Geometry;
   materials: Material[];
   readonly submeshes: Submesh[];
-  /**
-   * Bones and weights, kept for animation. The FBX bridge poses the geometry itself as the
-   * file stores it (src/fbx/skin.ts), so these matrices refer to a bind pose it no longer holds.
-   */
+  /** Bones and weights: the geometry follows the bones (scene/deform.ts). */
   skin?: Skin;
   morphTargets?: MorphTarget[];
+  /** Each blend shape's weight now, 0..1; the base holds them at their stored weights. */
+  morphWeights?: Float32Array;
+  /**
+   * The undeformed geometry of a skinned or blend-shaped mesh; `geometry` is its own copy,
+   * rewritten for the pose of the bones and weights now (scene/deform.ts).
+   */
+  base?: Geometry;
 
   constructor(geometry: Geometry, materials: Material[] = [new Material()], submeshes?: Submesh[], name = 'mesh') {
     this.name = name;

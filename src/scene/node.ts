@@ -3,6 +3,7 @@ import { emptyBounds, transformBounds, unionBounds, type Bounds } from './bounds
 import type { Camera } from './camera.js';
 import type { Light } from './light.js';
 import type { Mesh } from './mesh.js';
+import type { TransformRig } from './transform-rig.js';
 
 export interface NodeOptions {
   name?: string;
@@ -23,6 +24,12 @@ export class Node {
   readonly scale: vec3;
   /** When set, used as the local matrix instead of position/rotation/scale (keeps shear). */
   matrix: mat4 | null = null;
+  /**
+   * The FBX transform `matrix` was composed from (scene/transform-rig.ts), where the node came
+   * from one: animation composes it again with the clip's channels, and recomposes the
+   * children whose inherited scale depends on it.
+   */
+  rig?: TransformRig;
   visible = true;
   mesh?: Mesh;
   light?: Light;

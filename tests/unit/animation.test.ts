@@ -1,5 +1,8 @@
 import { describe, expect, test } from 'vitest';
-import { animationPose, evaluateCurve, frameRate, listClips, withAnimatedChannels } from '../../src/fbx/animation';
+import { evaluateCurve, frameRate, listClips } from '../../src/fbx/animation';
+import { activeStack, buildClips, findClip } from '../../src/fbx/clips';
+import { sampleClip } from '../../src/scene/clip';
+import { Node } from '../../src/scene/node';
 import type { FBXDocument, FBXNode } from '../../src/fbx/fbx-tree';
 
 const TICKS = 46186158000;
@@ -107,13 +110,21 @@ describe('animation poses', () => {
         ),
       ],
     } as unknown as FBXDocument;
-    const idle = animationPose(doc, { time: 1 })!;
-    expect(idle.stack).toBe('Armature|Idle');
+    const node = new Node({ name: 'model' });
+    const clips = buildClips(doc, {
+      rigs: new Map([['100', { node, rig: { translation: [9, 9, 9] }, parentScale: [1, 1, 1] }]]),
+      meshes: new Map(),
+      lights: new Map(),
+      cameras: new Map(),
+    });
+    const idle = findClip(clips, undefined, activeStack(doc))!;
+    expect(idle.name).toBe('Armature|Idle');
+    expect(idle.animates(node)).toBe(true);
     // d|X from its curve at 1 s; d|Y and d|Z from the curve node's own values.
-    expect(idle.models.get('100')!.translation).toEqual([2, 7, 0]);
-    const walk = animationPose(doc, { stack: 'Walk' })!;
-    expect([walk.stack, walk.time, walk.models.get('100')!.translation![0]]).toEqual(['Armature|Walk', 0, -5]);
-    expect(animationPose(doc, { stack: 'Run' })).toBeNull();
+    expect(Array.from(sampleClip(idle, 1).trs.subarray(0, 3))).toEqual([2, 7, 0]);
+    const walk = findClip(clips, 'Walk')!;
+    expect([walk.name, sampleClip(walk, 0).trs[0]]).toEqual(['Armature|Walk', -5]);
+    expect(findClip(clips, 'Run')).toBeUndefined();
   });
 
   test('each stack is a clip: its time span, else its keys; the file frame rate; its bound curve nodes', () => {
@@ -173,13 +184,5 @@ describe('animation poses', () => {
     };
     expect(frameRate(custom as FBXDocument)).toBe(12.5);
     expect(frameRate({ ...doc, nodes: [] } as FBXDocument)).toBe(30);
-  });
-
-  test('animated channels replace the stored ones; the rest stay', () => {
-    const t = withAnimatedChannels(
-      { translation: [1, 2, 3], rotation: [0, 90, 0] },
-      { translation: [5, undefined, 6] },
-    );
-    expect(t).toEqual({ translation: [5, 2, 6], rotation: [0, 90, 0] });
   });
 });

@@ -1,8 +1,27 @@
 import { describe, expect, test } from 'vitest';
 import { mat4, vec3 } from 'gl-matrix';
 import type { FBXDocument, FBXNode } from '../../src/fbx/fbx-tree';
-import { poseSkinnedGeometry, skinDeformers, type SkinDeformer } from '../../src/fbx/skin';
+import { skinDeformers, type SkinDeformer } from '../../src/fbx/skin';
+import { deformMesh, makeDeformable } from '../../src/scene/deform';
 import { Geometry } from '../../src/scene/geometry';
+import { Mesh } from '../../src/scene/mesh';
+import { Node } from '../../src/scene/node';
+
+/** The geometry as scene/deform.ts poses it: bones at the given world matrices, the mesh's node at `meshWorld`. */
+function poseSkinnedGeometry(g: Geometry, deformer: SkinDeformer, boneWorlds: mat4[], meshWorld: mat4): Geometry {
+  const bones = boneWorlds.map((w) => {
+    const b = new Node();
+    b.matrix = w;
+    b.updateWorldMatrix();
+    return b;
+  });
+  const bindTransforms = new Float32Array(bones.length * 16);
+  deformer.clusters.forEach((c, i) => bindTransforms.set(c.transform, i * 16));
+  const mesh = makeDeformable(new Mesh(g));
+  mesh.skin = { bones, bindTransforms, method: deformer.method };
+  expect(deformMesh(mesh, meshWorld)).toBe(true);
+  return mesh.geometry;
+}
 
 /** Vertices with position, normal, 4 bone indices and 4 weights, as the bridge lays them out. */
 function skinned(vertices: { p: number[]; n: number[]; bones: number[]; weights: number[] }[]): Geometry {
@@ -46,14 +65,17 @@ describe('skinned meshes in their stored pose', () => {
     { p: [2, 1, 0], n: [0, 1, 0], bones: [0, 1], weights: [0.5, 0.5] },
   ]);
 
-  test('in the bind pose nothing moves', () => {
-    expect(poseSkinnedGeometry(g, linear, bindLink, mat4.create())).toBeNull();
+  test('in the bind pose nothing moves, and the base geometry is never written', () => {
+    const before = positions(g);
+    expect(positions(poseSkinnedGeometry(g, linear, bindLink, mat4.create()))).toEqual(before);
+    poseSkinnedGeometry(g, linear, [mat4.create(), mat4.create()], mat4.create());
+    expect(positions(g)).toEqual(before);
   });
 
   test('each vertex follows its bones by weight, and normals turn with them', () => {
     // The second bone turned 90° about its own origin.
     const bones = [mat4.create(), mat4.multiply(mat4.create(), bindLink[1]!, turnZ(90))];
-    const posed = poseSkinnedGeometry(g, linear, bones, mat4.create())!;
+    const posed = poseSkinnedGeometry(g, linear, bones, mat4.create());
     expect(positions(posed)).toEqual([1, 0, 0, 2, 1, 0, 1.5, 0.5, 0]);
     const n = posed.attribute('aNormal')!;
     expect(vec3.length([n[3]!, n[4]!, n[5]!])).toBeCloseTo(1, 6);
@@ -68,7 +90,7 @@ describe('skinned meshes in their stored pose', () => {
     ]);
     const meshWorld = mat4.fromTranslation(mat4.create(), [0, 0, 5]);
     const bones = [mat4.create(), mat4.fromTranslation(mat4.create(), [2, 4, 0])];
-    const posed = poseSkinnedGeometry(half, linear, bones, meshWorld)!;
+    const posed = poseSkinnedGeometry(half, linear, bones, meshWorld);
     // A lone weight of 0.5 counts as 1: the whole 4-unit lift. The mesh's own offset is taken
     // out again, so the node can keep it.
     expect(positions(posed).slice(0, 3)).toEqual([1, 4, -5]);
@@ -87,8 +109,8 @@ describe('skinned meshes in their stored pose', () => {
       mat4.create(),
       mat4.multiply(mat4.create(), bindLink[1]!, mat4.fromXRotation(mat4.create(), Math.PI * 0.999)),
     ];
-    const lin = poseSkinnedGeometry(mid, linear, bones, mat4.create())!.attribute('aPosition')!;
-    const dual = poseSkinnedGeometry(mid, dq, bones, mat4.create())!.attribute('aPosition')!;
+    const lin = poseSkinnedGeometry(mid, linear, bones, mat4.create()).attribute('aPosition')!;
+    const dual = poseSkinnedGeometry(mid, dq, bones, mat4.create()).attribute('aPosition')!;
     expect(Math.hypot(lin[1]!, lin[2]!)).toBeLessThan(0.01);
     expect(Math.hypot(dual[1]!, dual[2]!)).toBeCloseTo(1, 4);
   });
