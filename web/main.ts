@@ -1,4 +1,4 @@
-import { ValoError, type Node } from 'valo';
+import { ValoError, type LoopMode, type Node } from 'valo';
 import {
   FBXLoadError,
   loadFBX,
@@ -92,10 +92,13 @@ function showScene(result: LoadResult): void {
   viewer.setContent(result);
   // One file: its root is the top of the tree (the scene node above it adds nothing).
   const top = result.scene.children.length === 1 ? result.scene.children[0]! : result.scene;
+  const animated = new Set<Node>(result.scene.clips.flatMap((c) => c.transforms.map((t) => t.node)));
   renderTree($('tree'), top, {
     select: (n: Node) => viewer.frameNode(n),
     toggle: (n: Node, visible: boolean) => (n.visible = visible),
+    animated,
   });
+  showTimeline();
   showDiagnostics();
   const cams = $<HTMLSelectElement>('cameras');
   cams.replaceChildren(new Option('Orbit camera', ''));
@@ -360,8 +363,9 @@ $('help').addEventListener('click', () => help.showModal());
 
 window.addEventListener('keydown', (e) => {
   const t = e.target;
+  // The scrub bar keeps the page's keys (its arrows still move it); text and menus take their own.
   if (
-    t instanceof HTMLInputElement ||
+    (t instanceof HTMLInputElement && t.type !== 'range') ||
     t instanceof HTMLSelectElement ||
     t instanceof HTMLTextAreaElement ||
     e.ctrlKey ||
@@ -382,10 +386,126 @@ window.addEventListener('keydown', (e) => {
     if (viewer.fly.enabled) return;
     overlay.checked = !overlay.checked;
     viewer.setOverlay(overlay.checked);
+  } else if (k === ' ' && viewer.player) {
+    // Space on a focused button would press it too.
+    e.preventDefault();
+    togglePlay();
+  } else if (k === ',') stepFrame(-1);
+  else if (k === '.') stepFrame(1);
+  else if (k === 'b' || k === 'B') {
+    bonesBox.checked = !bonesBox.checked;
+    viewer.setBonesVisible(bonesBox.checked);
   } else if (k === 'p' || k === 'P') screenshot();
   else if (k === 'o' || k === 'O') picker.click();
   else if (k >= '1' && k <= '7') chooseMode(VIEW_MODES[Number(k) - 1]!);
 });
+
+// ---- the timeline -------------------------------------------------------------------
+const timeline = $('timeline');
+const clipSelect = $<HTMLSelectElement>('clip');
+const scrub = $<HTMLInputElement>('scrub');
+const playButton = $<HTMLButtonElement>('play');
+const speedSelect = $<HTMLSelectElement>('speed');
+const loopSelect = $<HTMLSelectElement>('loop');
+const bonesBox = $<HTMLInputElement>('bones');
+/** Interactive pages play a scene's clip as it arrives; fixed renders (?time=, ?ui=0, jobs) hold a pose. */
+const autoplay = params.get('ui') !== '0' && params.get('jobs') !== '1' && params.get('autoplay') !== '0';
+let urlPose: { clip?: string; time?: number } | null =
+  params.has('clip') || params.has('time')
+    ? {
+        ...(params.get('clip') ? { clip: params.get('clip')! } : {}),
+        ...(Number.isFinite(Number(params.get('time'))) && params.has('time')
+          ? { time: Number(params.get('time')) }
+          : {}),
+      }
+    : null;
+
+/** The clip menu and the bar, for the scene just shown: hidden where it has no clips. */
+function showTimeline(): void {
+  const p = viewer.player;
+  timeline.hidden = !p;
+  if (!p) return;
+  clipSelect.replaceChildren(...p.clips.map((c, i) => new Option(c.name || `clip ${i + 1}`, String(i))));
+  p.loop = loopSelect.value as LoopMode;
+  p.speed = Number(speedSelect.value);
+  if (urlPose) {
+    posePlayer(urlPose.clip, urlPose.time ?? 0);
+    urlPose = null;
+  } else if (autoplay) p.play();
+  else p.stop();
+  syncTimeline();
+}
+
+/** Holds `clip` (a name, or the current one) at `time` seconds from its start. */
+function posePlayer(clip: string | undefined, time: number): boolean {
+  const p = viewer.player;
+  if (!p) return false;
+  const c = clip === undefined ? p.clip : p.find(clip);
+  if (!c) return false;
+  p.play(c).pause();
+  p.time = time;
+  p.apply();
+  syncTimeline();
+  return true;
+}
+
+function syncTimeline(): void {
+  const p = viewer.player;
+  if (!p || !p.clip) return;
+  clipSelect.value = String(p.clips.indexOf(p.clip));
+  scrub.max = String(p.clip.duration);
+  scrub.value = String(p.time);
+  playButton.textContent = p.playing ? '❚❚' : '▶';
+  playButton.setAttribute('aria-label', p.playing ? 'Pause' : 'Play');
+  $('clock').textContent =
+    `${p.time.toFixed(3)} s · frame ${p.frame} / ${Math.round(p.clip.duration * p.clip.frameRate)}`;
+}
+
+function togglePlay(): void {
+  const p = viewer.player;
+  if (!p) return;
+  if (p.playing) p.pause();
+  else p.play();
+  syncTimeline();
+}
+
+/** One frame at the clip's frame rate, paused. */
+function stepFrame(by: number): void {
+  const p = viewer.player;
+  if (!p?.clip) return;
+  p.pause();
+  p.time = Math.min(Math.max((p.frame + by) / p.clip.frameRate, 0), p.clip.duration);
+  p.apply();
+  syncTimeline();
+}
+
+clipSelect.addEventListener('change', () => {
+  const p = viewer.player;
+  if (!p) return;
+  const playing = p.playing;
+  p.play(Number(clipSelect.value));
+  if (!playing) p.pause();
+  p.apply();
+  syncTimeline();
+});
+playButton.addEventListener('click', togglePlay);
+$('step-back').addEventListener('click', () => stepFrame(-1));
+$('step-forward').addEventListener('click', () => stepFrame(1));
+scrub.addEventListener('input', () => {
+  const p = viewer.player;
+  if (!p) return;
+  p.pause();
+  p.time = Number(scrub.value);
+  p.apply();
+  syncTimeline();
+});
+speedSelect.addEventListener('change', () => viewer.player && (viewer.player.speed = Number(speedSelect.value)));
+loopSelect.addEventListener('change', () => viewer.player && (viewer.player.loop = loopSelect.value as LoopMode));
+bonesBox.addEventListener('change', () => viewer.setBonesVisible(bonesBox.checked));
+if (params.get('bones') === '1') {
+  bonesBox.checked = true;
+  viewer.setBonesVisible(true);
+}
 
 // ---- the frame loop -----------------------------------------------------------------
 function resize(): void {
@@ -425,6 +545,7 @@ function frame(now: number): void {
   const s = viewer.frameStats();
   $('stats').textContent =
     `${avg.toFixed(1)} ms · ${s.drawCalls} draws · ${s.triangles.toLocaleString()} triangles · ${formatBytes(s.gpuBytes)} GPU`;
+  if (viewer.player?.playing) syncTimeline();
   if (readyPending) {
     readyPending = false;
     setState('ready');
@@ -472,6 +593,7 @@ else
   });
 
 let jobs = Promise.resolve();
+let lastJobScene = '';
 
 /** Renders one job in this page, one at a time, and reads the frame back as the viewer draws it. */
 function renderJob(job: RenderJob): Promise<RenderOutcome> {
@@ -494,17 +616,34 @@ function renderJob(job: RenderJob): Promise<RenderOutcome> {
       viewer.setStages(null);
       lab.useMode();
     }
-    const extra = job.time !== undefined ? { animation: { time: job.time } } : {};
-    if (job.files?.length) {
+    // A sequence of frames of one scene loads it once.
+    const key = JSON.stringify([job.models ?? null, job.files?.map((f) => [f.name, f.base64]) ?? null]);
+    if (key === lastJobScene && viewer.result && document.body.dataset.state === 'ready') {
+      // Already on screen.
+    } else if (job.files?.length) {
       const files = job.files.map((f) => ({
         name: f.name,
         data: Uint8Array.from(atob(f.base64), (c) => c.charCodeAt(0)),
       }));
-      await load(files, files.map((f) => f.name).join(', '), undefined, extra);
+      await load(files, files.map((f) => f.name).join(', '));
     } else {
-      await loadUrls(job.models?.length ? job.models : [DEFAULT_SCENE], extra);
+      await loadUrls(job.models?.length ? job.models : [DEFAULT_SCENE]);
     }
-    if (document.body.dataset.state === 'error') return errorOutcome();
+    if (document.body.dataset.state === 'error') {
+      lastJobScene = '';
+      return errorOutcome();
+    }
+    lastJobScene = key;
+    // A clip and a time pose the scene through the player; without them it shows the pose the file stores.
+    if (job.clip !== undefined || job.time !== undefined) {
+      if (!viewer.player) return { error: 'the scene has no animation clips to pose', diagnostics: [] };
+      if (!posePlayer(job.clip, job.time ?? 0))
+        return {
+          error: `no clip named "${job.clip}"; the scene has ${viewer.player.clips.map((c) => `"${c.name}"`).join(', ')}`,
+          diagnostics: [],
+        };
+      readyPending = true;
+    } else viewer.player?.stop();
     // Drawn once ('ready'), then once more, and read from the drawing buffer itself.
     await new Promise<void>((r) => {
       const wait = () => (document.body.dataset.state === 'ready' ? r() : requestAnimationFrame(wait));

@@ -18,6 +18,8 @@ const MAX_TREE_NODES = 3000;
 export interface TreeHandlers {
   select(node: Node): void;
   toggle(node: Node, visible: boolean): void;
+  /** Nodes a clip animates, marked in the tree. */
+  animated?: ReadonlySet<Node>;
 }
 
 /** The scene tree: nodes with their meshes, lights, cameras and materials. */
@@ -45,6 +47,10 @@ export function renderTree(list: HTMLElement, root: Node, h: TreeHandlers): void
       row.classList.add('selected');
       h.select(node);
     });
+    if (h.animated?.has(node)) {
+      row.classList.add('animated');
+      row.title = 'animated by a clip';
+    }
     rows.set(node, row);
     li.append(row);
     if (node.mesh) {

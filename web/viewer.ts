@@ -1,5 +1,6 @@
 import { vec3 } from 'gl-matrix';
 import {
+  AnimationPlayer,
   AmbientLight,
   Camera,
   DirectionalLight,
@@ -18,7 +19,7 @@ import {
 } from 'valo';
 import { type LoadResult } from 'valo/fbx';
 import { createProgram } from 'valo/stages';
-import { createHelpers } from './helpers';
+import { createBoneLines, createHelpers, type BoneLines } from './helpers';
 import type { WasmCore } from './wasm-core';
 
 export type ViewMode = LightingMode | 'wireframe';
@@ -42,6 +43,8 @@ export class Viewer {
   readonly fly: FlyControls;
   readonly world = new Scene('viewer');
   result: LoadResult | null = null;
+  /** Plays the scene's clips, where it has any; the page's timeline drives it. */
+  player: AnimationPlayer | null = null;
   private content: Scene | null = null;
   private helpers: Node | null = null;
   private readonly ambient = new Node({ name: 'viewer ambient', light: new AmbientLight({ intensity: 0.15 }) });
@@ -91,6 +94,10 @@ export class Viewer {
     }
     this.result = result;
     this.content = result.scene;
+    // The clip the file names active (else the first), ready at its start and not yet playing.
+    this.player = result.scene.clips.length ? new AnimationPlayer(result.scene, result.scene.clips) : null;
+    const active = result.files.map((f) => f.info.activeClip).find(Boolean);
+    if (this.player && active) this.player.clip = this.player.find(active) ?? this.player.clip;
     this.world.add(result.scene);
     if (this.wasm) {
       this.wasm.load(
@@ -110,10 +117,33 @@ export class Viewer {
     this.helpers = createHelpers(result.scene.bounds());
     this.helpers.visible = helpersOn;
     this.world.add(this.helpers);
+    // The bones of the scene this one replaced go with it; the new scene's show if wanted.
+    this.setBonesVisible(this.bonesWanted);
     this.home();
   }
 
   private helpersWanted = true;
+  private bones: BoneLines | null = null;
+  private bonesWanted = false;
+
+  /** Bones as lines (and the skinned meshes faded to show them), or not. */
+  setBonesVisible(on: boolean): void {
+    this.bonesWanted = on;
+    if (this.bones) {
+      this.world.remove(this.bones.node);
+      this.renderer.release(this.bones.node);
+      this.bones.dispose();
+      this.bones = null;
+    }
+    if (on && this.content) {
+      this.bones = createBoneLines(this.content);
+      this.world.add(this.bones.node);
+    }
+  }
+
+  get bonesVisible(): boolean {
+    return this.bonesWanted;
+  }
 
   setHelpersVisible(on: boolean): void {
     this.helpersWanted = on;
@@ -242,11 +272,13 @@ export class Viewer {
     return true;
   }
 
-  /** Advances controls and draws; returns CPU milliseconds spent on the frame. */
+  /** Advances controls and the playing clip, and draws; returns CPU milliseconds spent on the frame. */
   frame(dt: number): number {
     if (this.fly.enabled) this.fly.update(dt);
     else this.orbit.update();
     const t0 = performance.now();
+    if (this.player?.playing) this.player.update(dt);
+    this.bones?.update();
     if (this.wasm) {
       // The twin makes its own matrices from these, with the same maths as the TS core.
       this.camera.aspect = this.canvas.width / Math.max(this.canvas.height, 1);

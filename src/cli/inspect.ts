@@ -1,6 +1,8 @@
 import { readFile, readdir } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
 import { basename, dirname, join, resolve, sep } from 'node:path';
+import { ValoError } from '../errors.js';
+import { AnimationPlayer } from '../scene/animation-player.js';
 import { loadInProcess } from '../fbx/index.js';
 import type { LoadResult } from '../fbx/index.js';
 
@@ -19,7 +21,10 @@ export interface InspectSummary {
   textures: { name: string; status: string }[];
   /** The file's animation stacks: name, duration in seconds, frames per second, animated properties. */
   clips: { name: string; duration: number; frameRate: number; channels: number }[];
+  /** World bounds in valo's Y-up frame, of the pose the file stores or, with `pose`, of that pose. */
   bounds: { min: number[]; max: number[] };
+  /** The clip and time (seconds from its start) the scene was posed at, where one was asked for. */
+  pose?: { clip: string; time: number; frame: number };
   diagnostics: { level: string; code: string; message: string }[];
 }
 
@@ -37,13 +42,41 @@ export function diskResolver(modelPath: string) {
   };
 }
 
-export async function inspectFile(path: string): Promise<{ summary: InspectSummary; result: LoadResult }> {
+/** Which clip (a name or part of one; the file's active clip without one) at which time to pose before measuring. */
+export interface InspectPose {
+  clip?: string;
+  time?: number;
+}
+
+export async function inspectFile(
+  path: string,
+  pose?: InspectPose,
+): Promise<{ summary: InspectSummary; result: LoadResult }> {
   const bytes = await readFile(path);
   const result = await loadInProcess([{ name: basename(path), data: bytes }], {
     decodeImages: false,
     resolveFile: diskResolver(path),
   });
   const f = result.files[0]!;
+  let posed: InspectSummary['pose'];
+  if (pose) {
+    const clips = result.scene.clips;
+    if (!clips.length)
+      throw new ValoError('ANIMATION_CLIP', `${basename(path)}: the file has no animation clips to pose.`);
+    const player = new AnimationPlayer(result.scene, clips);
+    const clip =
+      pose.clip !== undefined ? player.find(pose.clip) : (player.find(f.info.activeClip ?? '') ?? player.clip);
+    if (!clip)
+      throw new ValoError(
+        'ANIMATION_CLIP',
+        `${basename(path)}: no clip named "${pose.clip}"; its clips are ${clips.map((c) => `"${c.name}"`).join(', ')}.`,
+      );
+    player.play(clip).pause();
+    player.loop = 'once';
+    player.time = pose.time ?? 0;
+    player.apply();
+    posed = { clip: clip.name, time: player.time, frame: player.frame };
+  }
   const meshes: InspectSummary['meshes'] = [];
   const materials = new Set<unknown>();
   let nodes = 0;
@@ -81,6 +114,7 @@ export async function inspectFile(path: string): Promise<{ summary: InspectSumma
       channels: c.channels,
     })),
     bounds: { min: finite(b.min as Float32Array), max: finite(b.max as Float32Array) },
+    ...(posed ? { pose: posed } : {}),
     diagnostics: result.diagnostics.entries.map((d) => ({
       level: d.level,
       code: d.code,
@@ -96,7 +130,7 @@ export function formatSummary(s: InspectSummary): string {
     `  ${s.format === 'valo' ? '.valo' : `${s.format} FBX`} ${s.version}, exported by ${s.exporter || 'an unknown tool'}`,
     `  up axis ${s.upAxis}, 1 unit = ${s.unitScale} cm`,
     `  ${s.nodes} nodes, ${s.meshes.length} meshes, ${s.materials} materials, ${s.triangles} triangles, ${s.vertices} vertices`,
-    `  bounds (Y-up) [${s.bounds.min.join(', ')}] to [${s.bounds.max.join(', ')}]`,
+    `  bounds (Y-up${s.pose ? `, posed at ${s.pose.time} s of "${s.pose.clip}", frame ${s.pose.frame}` : ''}) [${s.bounds.min.join(', ')}] to [${s.bounds.max.join(', ')}]`,
   ];
   if (s.meshes.length) {
     lines.push('  meshes:');

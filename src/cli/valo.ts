@@ -5,6 +5,7 @@ import { dirname, join, resolve } from 'node:path';
 import { ValoError } from '../errors.js';
 import { UsageError, parseArgs } from './args.js';
 import { formatSummary, inspectFile } from './inspect.js';
+import { preflight } from '../fbx/preflight.js';
 import { outNames, renderAll, type RenderTask } from './render.js';
 
 const HELP = `valo: a real-time renderer for FBX scenes
@@ -14,8 +15,12 @@ Usage:
   valo render <file.fbx…> --out-dir shots/  one PNG per file, and shots/summary.json
   valo render --jobs jobs.json [--out-dir shots/]
               a JSON list of renders: [{ "file": "a.fbx", "out": "a.png", "size": "640x480",
-              "camera": "…", "mode": "…", "time": 1.5, "background": "#…", "grid": true }, …]
-    [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov] [--time seconds]
+              "camera": "…", "mode": "…", "clip": "Walk", "time": 1.5, "background": "#…", "grid": true }, …]
+  valo render <file.fbx> --frames 0:48:2 -o out-%04d.png
+              frames 0 to 48, every second one, of the clip at the file's frame rate
+    [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]
+    [--clip name] [--time seconds]   the scene posed by the animation player: that clip (the
+                               file's active one by default) that many seconds from its start
     [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid]
     [--core ts|wasm] [--gpu]   the machine's GPU instead of SwiftShader (frames then vary by device)
     [--compress-textures]      colour maps block-compressed, S3TC or ETC2 (lossy; see docs/api.md)
@@ -28,8 +33,9 @@ Usage:
   valo convert <file.fbx> -o out.valo
       Converts the file (textures beside it included) to a .valo scene, which valo's
       TypeScript and C++ cores load without parsing (native/FORMAT.md).
-  valo inspect <file.fbx> [--json]
-      Prints the file's diagnostics and a summary of its scene, without a browser.
+  valo inspect <file.fbx> [--json] [--clip name] [--time seconds]
+      Prints the file's diagnostics and a summary of its scene, without a browser; with
+      --clip or --time, its bounds are those of that pose.
   valo --help
 
 Exit codes: 0 ok, 1 a model could not be loaded or rendered, 2 bad usage.`;
@@ -43,12 +49,26 @@ async function main(argv: string[]): Promise<number> {
     return command ? 0 : 2;
   }
   if (command === 'inspect') {
-    const { positional, flags } = parseArgs(rest, { '--json': 'flag', '--help': 'flag' });
+    const { positional, flags } = parseArgs(rest, {
+      '--json': 'flag',
+      '--clip': 'value',
+      '--time': 'value',
+      '--help': 'flag',
+    });
     if (flags.has('--help')) return (console.log(HELP), 0);
     if (positional.length !== 1) throw new UsageError('inspect takes one file: valo inspect <file.fbx> [--json]');
     const file = positional[0]!;
     if (!existsSync(file)) throw new UsageError(`${file}: no such file`);
-    const { summary } = await inspectFile(file);
+    const clip = flags.get('--clip');
+    const time = flags.get('--time');
+    const seconds = typeof time === 'string' ? Number(time) : undefined;
+    if (seconds !== undefined && (!Number.isFinite(seconds) || seconds < 0))
+      throw new UsageError("--time is seconds from the clip's start, 0 or more");
+    const pose =
+      typeof clip === 'string' || seconds !== undefined
+        ? { ...(typeof clip === 'string' ? { clip } : {}), ...(seconds !== undefined ? { time: seconds } : {}) }
+        : undefined;
+    const { summary } = await inspectFile(file, pose);
     console.log(flags.has('--json') ? JSON.stringify(summary, null, 2) : formatSummary(summary));
     return 0;
   }
@@ -65,6 +85,8 @@ async function main(argv: string[]): Promise<number> {
         '--mode': 'value',
         '--background': 'value',
         '--time': 'value',
+        '--clip': 'value',
+        '--frames': 'value',
         '--grid': 'flag',
         '--gpu': 'flag',
         '--compress-textures': 'flag',
@@ -95,16 +117,22 @@ async function main(argv: string[]): Promise<number> {
         mode: str('--mode'),
         background: str('--background'),
         time: str('--time'),
+        clip: str('--clip'),
         grid: flags.has('--grid') || undefined,
       },
       '',
     );
+    const frames = str('--frames');
     const core = str('--core') ?? 'ts';
     if (core !== 'ts' && core !== 'wasm') throw new UsageError('--core is ts or wasm');
     const shaderFiles = stageFiles(str('--shaders'), core);
     const tasks: RenderTask[] = [];
     const base = { ...defaults, ...(shaderFiles.length ? { shaders: shaderFiles } : {}) };
-    if (out) tasks.push({ ...base, paths: positional, out });
+    if (frames !== undefined) {
+      if (!out || !/%0?\d*d/.test(out))
+        throw new UsageError('--frames writes a sequence: give -o a pattern such as out-%04d.png');
+      tasks.push(...frameTasks(frames, positional, out, base));
+    } else if (out) tasks.push({ ...base, paths: positional, out });
     else if (outDir) {
       const names = outNames(positional, outDir);
       positional.forEach((f, i) => tasks.push({ ...base, paths: [f], out: names[i]! }));
@@ -152,6 +180,7 @@ interface Settings {
   mode?: string | undefined;
   background?: string | undefined;
   time?: string | number | undefined;
+  clip?: string | undefined;
   grid?: boolean | undefined;
 }
 
@@ -172,7 +201,9 @@ function jobSettings(s: Settings, where: string): Omit<RenderTask, 'out'> {
     throw new UsageError(`${at}background is a colour like #202428`);
   const time = s.time === undefined ? undefined : Number(s.time);
   if (time !== undefined && (!Number.isFinite(time) || time < 0))
-    throw new UsageError(`${at}time is seconds into the animation, 0 or more`);
+    throw new UsageError(`${at}time is seconds from the clip's start, 0 or more`);
+  if (s.clip !== undefined && (typeof s.clip !== 'string' || !s.clip))
+    throw new UsageError(`${at}clip is the name of an animation clip`);
   return {
     width: +size[1]!,
     height: +size[2]!,
@@ -182,8 +213,50 @@ function jobSettings(s: Settings, where: string): Omit<RenderTask, 'out'> {
       ? { background: s.background.startsWith('#') ? s.background : `#${s.background}` }
       : {}),
     ...(time !== undefined ? { time } : {}),
+    ...(s.clip !== undefined ? { clip: s.clip } : {}),
     ...(s.grid ? { grid: true } : {}),
   };
+}
+
+/**
+ * --frames START:END:STEP: frames of the clip at the first file's frame rate (its time mode),
+ * each to the -o pattern with its frame number (out-%04d.png), all in one browser session.
+ */
+function frameTasks(
+  spec: string,
+  paths: string[],
+  pattern: string,
+  base: Omit<RenderTask, 'out' | 'paths'>,
+): RenderTask[] {
+  const m = /^(\d+):(\d+)(?::(\d+))?$/.exec(spec);
+  if (!m) throw new UsageError('--frames is START:END or START:END:STEP, in frames (0:48:2)');
+  const [start, end, step] = [Number(m[1]), Number(m[2]), Number(m[3] ?? 1)];
+  if (end < start || step < 1) throw new UsageError('--frames runs from START up to END by a STEP of 1 or more');
+  if ((end - start) / step + 1 > 100_000) throw new UsageError('--frames asks for more than 100000 frames');
+  const info = fileClips(paths[0]!);
+  const clip =
+    base.clip !== undefined
+      ? (info.clips.find((c) => c.name === base.clip) ?? info.clips.find((c) => c.name.includes(base.clip!)))
+      : (info.clips.find((c) => c.name === info.activeClip) ?? info.clips[0]);
+  if (!clip)
+    throw new ValoError(
+      'ANIMATION_CLIP',
+      info.clips.length
+        ? `${paths[0]}: no clip named "${base.clip}"; its clips are ${info.clips.map((c) => `"${c.name}"`).join(', ')}`
+        : `${paths[0]}: the file has no animation clips to render frames of`,
+    );
+  const tasks: RenderTask[] = [];
+  for (let f = start; f <= end; f += step)
+    tasks.push({
+      ...base,
+      clip: clip.name,
+      time: f / clip.frameRate,
+      paths,
+      out: pattern.replace(/%(0?)(\d*)d/, (_, zero: string, width: string) =>
+        String(f).padStart(Number(width || 0), zero ? '0' : ' '),
+      ),
+    });
+  return tasks;
 }
 
 /** --shaders: existing files whose extensions name their stages. */
@@ -224,7 +297,7 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
     const where = `${file} job ${i + 1}`;
     if (typeof job !== 'object' || job === null || Array.isArray(job)) throw new UsageError(`${where}: not an object`);
     const j = job as Record<string, unknown>;
-    const known = ['file', 'files', 'out', 'size', 'camera', 'mode', 'time', 'background', 'grid'];
+    const known = ['file', 'files', 'out', 'size', 'camera', 'mode', 'clip', 'time', 'background', 'grid'];
     const unknown = Object.keys(j).find((k) => !known.includes(k));
     if (unknown) throw new UsageError(`${where}: unknown field "${unknown}"; the fields are ${known.join(', ')}`);
     const files = j.files ?? (j.file !== undefined ? [j.file] : undefined);
@@ -233,7 +306,7 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
     const absolute = files.map((f) => resolve(here, f));
     for (const [k, f] of absolute.entries())
       if (!existsSync(f)) throw new UsageError(`${where}: ${files[k]}: no such file`);
-    for (const k of ['out', 'size', 'camera', 'mode', 'background'])
+    for (const k of ['out', 'size', 'camera', 'mode', 'clip', 'background'])
       if (j[k] !== undefined && typeof j[k] !== 'string') throw new UsageError(`${where}: "${k}" is a string`);
     if (j.time !== undefined && typeof j.time !== 'number')
       throw new UsageError(`${where}: "time" is a number of seconds`);
@@ -245,6 +318,7 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
         mode: (j.mode as string | undefined) ?? defaults.mode,
         background: (j.background as string | undefined) ?? defaults.background,
         time: (j.time as number | undefined) ?? defaults.time,
+        clip: (j.clip as string | undefined) ?? defaults.clip,
         grid: (j.grid as boolean | undefined) ?? defaults.grid,
       },
       where,
@@ -261,6 +335,13 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
   const names = outNames(paths, outDir);
   let k = 0;
   return tasks.map((t) => (t.out ? t : { ...t, out: names[k++]! }));
+}
+
+/** A file's clips and its active one, from the preflight alone (no FBXLoader). */
+function fileClips(path: string): { clips: { name: string; frameRate: number }[]; activeClip?: string } {
+  if (!/\.fbx$/i.test(path)) return { clips: [] };
+  const info = preflight(new Uint8Array(readFileSync(path)), path).info;
+  return { clips: info.clips, ...(info.activeClip ? { activeClip: info.activeClip } : {}) };
 }
 
 main(process.argv.slice(2)).then(

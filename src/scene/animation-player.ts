@@ -48,7 +48,8 @@ export class AnimationPlayer {
     this.root = root;
     this.clips = clips;
     this.rotation = o.rotation ?? 'euler';
-    this.clip = clips[0] ?? null;
+    // The first clip that moves anything (Mixamo files lead with an empty "Take 001").
+    this.clip = clips.find((c) => c.channels > 0) ?? clips[0] ?? null;
     for (const c of clips)
       for (const w of c.weights)
         if (!this.restWeights.has(w.mesh)) this.restWeights.set(w.mesh, w.mesh.morphWeights?.slice());

@@ -14,7 +14,9 @@ export interface RenderJob {
   /** `#rrggbb`; the viewer's own background without it. */
   background?: string;
   grid?: boolean;
-  /** Seconds into the file's animation stack: the scene posed at that time. */
+  /** The animation clip to pose (its name, or a part of it); the file's active clip where only `time` is given. */
+  clip?: string;
+  /** Seconds from the clip's start: the scene posed by the player at that time. Without `clip` and `time`, the pose the file stores. */
   time?: number;
   /** Stage-file URLs linked in place of the mode's shaders. */
   shaders?: string[];

@@ -15,7 +15,9 @@ export interface ShotOptions {
   /** `px,py,pz,tx,ty,tz,fov`, or the same as an object; framed as the viewer frames it without one. */
   camera?: string | { position: [number, number, number]; target: [number, number, number]; fov?: number };
   mode?: 'phong' | 'gouraud' | 'blinn' | 'unlit' | 'normals' | 'uv' | 'wireframe';
-  /** Seconds into the file's animation stack. */
+  /** The animation clip to pose, by name or part of one; the file's active clip where only `time` is given. */
+  clip?: string;
+  /** Seconds from the clip's start: the pose the animation player gives then. Without `clip` or `time`, the pose the file stores. */
   time?: number;
   size?: [number, number] | string;
   background?: string;
@@ -62,6 +64,7 @@ export async function createScreenshotter(options: ScreenshotterOptions = {}): P
         ...(camera ? { camera } : {}),
         ...(background ? { background } : {}),
         ...(o.grid ? { grid: true } : {}),
+        ...(o.clip !== undefined ? { clip: o.clip } : {}),
         ...(o.time !== undefined ? { time: o.time } : {}),
         ...(o.shaders?.length ? { shaders: o.shaders } : {}),
       };

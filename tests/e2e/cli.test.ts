@@ -250,4 +250,64 @@ describe('valo command line', () => {
     },
     180_000,
   );
+  test.skipIf(!existsSync(CORPUS))(
+    'inspect --clip --time reports the posed bounds; render --clip --time and --frames render poses in one session',
+    () => {
+      const file = join(CORPUS, 'threejs-via-cx20/Samba Dancing.fbx');
+      const stored = JSON.parse(valo('inspect', file, '--json').stdout);
+      const posed = JSON.parse(valo('inspect', file, '--json', '--clip', 'mixamo.com', '--time', '1.5').stdout);
+      expect(posed.pose).toEqual({ clip: 'mixamo.com', time: 1.5, frame: 45 });
+      expect(posed.triangles).toBe(stored.triangles);
+      // The stored pose is a T-pose, arms out: nearly two metres wide; dancing, far narrower.
+      const width = (s: { bounds: { min: number[]; max: number[] } }) => s.bounds.max[0]! - s.bounds.min[0]!;
+      expect(width(stored)).toBeGreaterThan(190);
+      expect(width(posed)).toBeLessThan(110);
+      const missing = valo('inspect', file, '--clip', 'Walk');
+      expect(missing.status).toBe(1);
+      expect(missing.stderr).toContain('no clip named "Walk"');
+
+      const camera = '0,110,420,0,95,0,40';
+      const one = join(tmp, 'samba-1.5.png');
+      const r = valo(
+        'render',
+        file,
+        '-o',
+        one,
+        '--size',
+        '160x120',
+        '--camera',
+        camera,
+        '--clip',
+        'mixamo.com',
+        '--time',
+        '1.5',
+      );
+      expect(r.status, r.stderr).toBe(0);
+      const seq = valo(
+        'render',
+        file,
+        '--frames',
+        '0:90:45',
+        '-o',
+        join(tmp, 'samba-%04d.png'),
+        '--size',
+        '160x120',
+        '--camera',
+        camera,
+      );
+      expect(seq.status, seq.stderr).toBe(0);
+      expect(seq.stdout).toContain('3 of 3 rendered');
+      const frames = ['0000', '0045', '0090'].map((n) => readFileSync(join(tmp, `samba-${n}.png`)));
+      // Frame 45 at 30 fps is 1.5 s: the same picture as --time 1.5; the other frames differ.
+      expect(Buffer.compare(frames[1]!, readFileSync(one))).toBe(0);
+      expect(Buffer.compare(frames[0]!, frames[1]!)).not.toBe(0);
+      expect(Buffer.compare(frames[1]!, frames[2]!)).not.toBe(0);
+      const bad = valo('render', file, '--frames', '0:10', '-o', join(tmp, 'x.png'));
+      expect([bad.status, bad.stderr.trim()]).toEqual([
+        2,
+        'valo: --frames writes a sequence: give -o a pattern such as out-%04d.png',
+      ]);
+    },
+    240_000,
+  );
 });

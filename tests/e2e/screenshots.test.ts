@@ -96,3 +96,30 @@ describe.skipIf(!existsSync(CORPUS))('screenshots of corpus files', () => {
     }, 120_000);
   }
 });
+
+describe.skipIf(!existsSync(CORPUS))('screenshots of animation', () => {
+  const SAMBA = join(CORPUS, 'threejs-via-cx20/Samba Dancing.fbx');
+  const camera = '0,110,420,0,95,0,40';
+  const at = (time: number) => shots.render(SAMBA, { size: [320, 240], camera, clip: 'mixamo.com', time });
+  const pixels = (png: Buffer) => PNG.sync.read(png).data;
+
+  test('Samba Dancing posed by the player at two times: each its golden, the two poses apart, the first again exactly', async () => {
+    const first = await at(1);
+    const second = await at(2.5);
+    await expectToMatchGolden(first, join(ROOT, 'tests/goldens/animation/samba-1.0s.png'), maxDiff(320, 240));
+    await expectToMatchGolden(second, join(ROOT, 'tests/goldens/animation/samba-2.5s.png'), maxDiff(320, 240));
+    const [a, b] = [pixels(first), pixels(second)];
+    let differing = 0;
+    for (let i = 0; i < a.length; i += 4)
+      if (Math.abs(a[i]! - b[i]!) + Math.abs(a[i + 1]! - b[i + 1]!) + Math.abs(a[i + 2]! - b[i + 2]!) > 24) differing++;
+    // The dancer moves: well over a few hundred pixels change between the two poses.
+    expect(differing).toBeGreaterThan(1500);
+    // Reached from another pose, 1 s gives the same frame to the byte.
+    expect(Buffer.compare(await at(1), first)).toBe(0);
+  }, 180_000);
+
+  test('a clip the file lacks is refused with the clips it has', async () => {
+    const e = await shots.render(SAMBA, { size: [160, 120], clip: 'Walk', time: 0 }).catch((x: unknown) => x as Error);
+    expect(String((e as Error).message)).toMatch(/no clip named "Walk".*"mixamo\.com"/);
+  }, 120_000);
+});

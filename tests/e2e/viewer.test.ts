@@ -397,6 +397,81 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
     await page.close();
   }, 180_000);
 
+  test('an animated file plays; the timeline works with the mouse and the keyboard; ?clip= and ?time= hold a pose', async () => {
+    const page = await h.open('', 1280, 720);
+    await drop(page, [
+      { name: 'Samba Dancing.fbx', data: readFileSync(join(CORPUS, 'threejs-via-cx20/Samba Dancing.fbx')) },
+    ]);
+    expect(await settled(page)).toBe('ready');
+    const state = () =>
+      page.evaluate(() => {
+        const p = (
+          window as unknown as {
+            valo: { viewer: { player: { time: number; frame: number; playing: boolean; clip: { name: string } } } };
+          }
+        ).valo.viewer.player;
+        return {
+          time: p.time,
+          frame: p.frame,
+          playing: p.playing,
+          clip: p.clip.name,
+          clock: document.getElementById('clock')!.textContent,
+        };
+      });
+    expect(await page.isVisible('#timeline')).toBe(true);
+    expect(await page.$$eval('#clip option', (o) => o.map((x) => x.textContent))).toEqual(['Take 001', 'mixamo.com']);
+    // It plays the file's active clip on its own.
+    const a = await state();
+    await page.waitForTimeout(600);
+    const b = await state();
+    expect([a.clip, b.playing]).toEqual(['mixamo.com', true]);
+    expect(b.time).toBeGreaterThan(a.time);
+    const moving = await canvasHash(page);
+    // Space pauses, and the picture holds.
+    await page.locator('#view').focus();
+    await page.keyboard.press('Space');
+    const paused = await state();
+    expect(paused.playing).toBe(false);
+    await page.waitForTimeout(300);
+    expect((await state()).time).toBe(paused.time);
+    expect(await canvasHash(page)).toBe(await canvasHash(page));
+    // . and , step one frame (30 fps) forward and back.
+    await page.keyboard.press('.');
+    expect((await state()).frame).toBe(paused.frame + 1);
+    await page.keyboard.press(',');
+    await page.keyboard.press(',');
+    expect((await state()).frame).toBe(paused.frame - 1);
+    // A click halfway along the scrub bar goes to the middle of the 18.2 s clip.
+    const bar = (await page.locator('#scrub').boundingBox())!;
+    await page.mouse.click(bar.x + bar.width / 2, bar.y + bar.height / 2);
+    const middle = await state();
+    expect(Math.abs(middle.time - 9.1)).toBeLessThan(0.6);
+    expect(middle.clock).toMatch(/^\d+\.\d{3} s · frame \d+ \/ 546$/);
+    expect(await canvasHash(page)).not.toBe(moving);
+    // The play button plays again; the animated nodes are marked in the tree.
+    await page.click('#play');
+    expect((await state()).playing).toBe(true);
+    expect(await page.$$eval('#tree .row.animated', (r) => r.length)).toBeGreaterThan(50);
+    await page.close();
+
+    // ?clip= and ?time= in the address: paused at that pose, the same picture twice.
+    const q = `model=/__corpus/threejs-via-cx20/Samba%20Dancing.fbx&clip=mixamo.com&time=2.5&size=320x240&camera=0,110,420,0,95,0,40`;
+    const shots: string[] = [];
+    for (let i = 0; i < 2; i++) {
+      const p2 = await h.open(q, 800, 600);
+      expect(await settled(p2)).toBe('ready');
+      const s2 = await p2.evaluate(() => {
+        const p = (window as unknown as { valo: { viewer: { player: { time: number; playing: boolean } } } }).valo
+          .viewer.player;
+        return [p.time, p.playing];
+      });
+      expect(s2).toEqual([2.5, false]);
+      shots.push(await canvasHash(p2));
+      await p2.close();
+    }
+    expect(shots[0]).toBe(shots[1]);
+  }, 240_000);
+
   test('a context lost in the middle of a load ends, once it is back, in the loaded scene', async () => {
     const files = [
       { name: 'crate.fbx', data: crateModel() },
