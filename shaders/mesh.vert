@@ -44,6 +44,23 @@ in vec4 aColor;
 in vec3 aBarycentric;
 #endif
 
+#ifndef SKINNED
+#define SKINNED 0
+#endif
+#if SKINNED
+// Linear blend skinning: each vertex moves by its (up to) four bones' matrices, weighted and
+// normalised, as src/scene/deform.ts does on the CPU. Each bone's matrix (geometry space to
+// the mesh node's, for this frame) is four texels of a float texture, in rows of 1024.
+in uvec4 aSkinIndex;
+in vec4 aSkinWeight;
+uniform highp sampler2D uBones;
+mat4 boneMatrix(uint bone) {
+  int t = int(bone) * 4;
+  return mat4(texelFetch(uBones, ivec2(t & 1023, t >> 10), 0), texelFetch(uBones, ivec2((t + 1) & 1023, (t + 1) >> 10), 0),
+    texelFetch(uBones, ivec2((t + 2) & 1023, (t + 2) >> 10), 0), texelFetch(uBones, ivec2((t + 3) & 1023, (t + 3) >> 10), 0));
+}
+#endif
+
 #if INSTANCED == 1
 // Repeated meshes are drawn in one call, each instance with its own matrices.
 in mat4 aInstanceModel;
@@ -134,9 +151,23 @@ void main() {
 #if INSTANCED == 2
   fetchMerged();
 #endif
-  vec4 world = MODEL_MATRIX * vec4(aPosition, 1.0);
+  vec3 position = aPosition;
+  vec3 normal = aNormal;
+#if SKINNED
+  float total = aSkinWeight.x + aSkinWeight.y + aSkinWeight.z + aSkinWeight.w;
+  if (total > 0.0) {
+    mat4 skin = (aSkinWeight.x * boneMatrix(aSkinIndex.x) + aSkinWeight.y * boneMatrix(aSkinIndex.y) +
+      aSkinWeight.z * boneMatrix(aSkinIndex.z) + aSkinWeight.w * boneMatrix(aSkinIndex.w)) / total;
+    position = (skin * vec4(aPosition, 1.0)).xyz;
+    // Normals by the inverse transpose, as the cofactors give it up to the determinant's sign.
+    mat3 m = mat3(skin);
+    mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
+    normal = cofactor * aNormal * sign(dot(m[0], cofactor[0]));
+  }
+#endif
+  vec4 world = MODEL_MATRIX * vec4(position, 1.0);
   vWorldPosition = world.xyz;
-  vNormal = normalize(NORMAL_MATRIX * aNormal);
+  vNormal = normalize(NORMAL_MATRIX * normal);
 #if MESH_UVS
   vUv = aUv;
 #endif

@@ -127,6 +127,7 @@ export {
   type DrawRecord,
   type LightCounts,
 } from './render/renderer.js';
+export { gpuSkinnable, type SkinningPath } from './render/skinning.js';
 export type { Releasable } from './render/resources.js';
 export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';

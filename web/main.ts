@@ -67,6 +67,10 @@ viewer.fixed = parseCamera(params.get('camera'));
 const initialBackground = [...viewer.renderer.background] as [number, number, number, number];
 const requestedMode = params.get('mode') as ViewMode | null;
 if (requestedMode && VIEW_MODES.includes(requestedMode)) viewer.setMode(requestedMode);
+// ?skinning=cpu|gpu: where skinned meshes deform, in place of the renderer's choice for the device.
+const skinningParam = params.get('skinning');
+if (skinningParam === 'cpu' || skinningParam === 'gpu') viewer.renderer.skinning = skinningParam;
+const defaultSkinning = viewer.renderer.skinning;
 const bg = params.get('background');
 if (bg && /^#?[0-9a-f]{6}$/i.test(bg)) setBackground(bg.startsWith('#') ? bg : `#${bg}`);
 
@@ -604,6 +608,7 @@ function renderJob(job: RenderJob): Promise<RenderOutcome> {
     viewer.setMode(job.mode && VIEW_MODES.includes(job.mode as ViewMode) ? (job.mode as ViewMode) : 'phong');
     if (job.background && /^#[0-9a-f]{6}$/i.test(job.background)) setBackground(job.background);
     else viewer.renderer.background = [...initialBackground];
+    viewer.renderer.skinning = job.skinning ?? defaultSkinning;
     grid.checked = job.grid ?? false;
     viewer.setHelpersVisible(grid.checked);
     const errorOutcome = (): RenderOutcome => ({

@@ -297,8 +297,8 @@ TEST(ValoFile, Rule6Meshes) {
   {
     auto bytes = edited([](json& d) {
       for (int i = 0; i < 50; ++i) d["meshes"].push_back(d["meshes"][0]);
-      d["nodes"][2]["mesh"] = 50;  // Ground
-      d["nodes"][3]["mesh"] = 0;   // House
+      d["nodes"][3]["mesh"] = 50;  // Ground
+      d["nodes"][4]["mesh"] = 0;   // House
     });
     auto scene = readValo(bytes, "shared.valo");
     Node* ground = scene->find("Ground");
@@ -353,20 +353,21 @@ TEST(ValoFile, Rule7And8LightsAndCameras) {
   expectError(edited([](json& d) { d["cameras"][0].erase("orthoHeight"); }), "VALO_JSON", "camera 0 has no \"orthoHeight\"");
 }
 
+// The default scene's nodes: 0 the scene, 1 the file's root, 2 its top-level model Scenario, 3 Ground.
 TEST(ValoFile, Rule9Nodes) {
   auto node = [](int i, const std::function<void(json&)>& edit) { return edited([&](json& d) { edit(d["nodes"][static_cast<size_t>(i)]); }); };
   expectError(node(0, [](json& n) { n["parent"] = 0; }), "VALO_JSON", "node 0 (valo-default.fbx) has parent 0");
   expectError(node(0, [](json& n) { n["parent"] = "-1"; }), "VALO_JSON", "parent is a string");
-  expectError(node(2, [](json& n) { n["parent"] = 2; }), "VALO_RANGE", "node 2 (Ground) has parent 2");
-  expectError(node(2, [](json& n) { n["parent"] = 0.5; }), "VALO_RANGE", "has parent 0.5");
-  expectError(node(2, [](json& n) { n["matrix"].erase(15); }), "VALO_JSON", "matrix has 15 entries");
-  expectError(node(2, [](json& n) { n["matrix"][3] = nullptr; }), "VALO_JSON", "matrix[3] is null");
-  expectError(node(2, [](json& n) { n.erase("visible"); }), "VALO_JSON", "visible");
-  expectError(node(2, [](json& n) { n["mesh"] = 7; }), "VALO_RANGE", "node 2 (Ground) mesh is 7, but the file has 7 meshes.");
-  expectError(node(2, [](json& n) { n["mesh"] = nullptr; }), "VALO_JSON", "mesh is null");
-  expectError(node(2, [](json& n) { n["camera"] = 1; }), "VALO_RANGE", "camera is 1");
-  expectError(node(2, [](json& n) { n["light"] = "0"; }), "VALO_JSON", "light is a string");
-  expectReads(node(2, [](json& n) { n["matrix"][0] = 1e308; }));  // a float's infinity, as Math.fround
+  expectError(node(3, [](json& n) { n["parent"] = 3; }), "VALO_RANGE", "node 3 (Ground) has parent 3");
+  expectError(node(3, [](json& n) { n["parent"] = 0.5; }), "VALO_RANGE", "has parent 0.5");
+  expectError(node(3, [](json& n) { n["matrix"].erase(15); }), "VALO_JSON", "matrix has 15 entries");
+  expectError(node(3, [](json& n) { n["matrix"][3] = nullptr; }), "VALO_JSON", "matrix[3] is null");
+  expectError(node(3, [](json& n) { n.erase("visible"); }), "VALO_JSON", "visible");
+  expectError(node(3, [](json& n) { n["mesh"] = 7; }), "VALO_RANGE", "node 3 (Ground) mesh is 7, but the file has 7 meshes.");
+  expectError(node(3, [](json& n) { n["mesh"] = nullptr; }), "VALO_JSON", "mesh is null");
+  expectError(node(3, [](json& n) { n["camera"] = 1; }), "VALO_RANGE", "camera is 1");
+  expectError(node(3, [](json& n) { n["light"] = "0"; }), "VALO_JSON", "light is a string");
+  expectReads(node(3, [](json& n) { n["matrix"][0] = 1e308; }));  // a float's infinity, as Math.fround
 
   // Depth: the root is 0; 1024 below it reads, 1025 does not.
   auto chain = [](int length) {

@@ -63,7 +63,7 @@ export async function inspectFile(
     const clips = result.scene.clips;
     if (!clips.length)
       throw new ValoError('ANIMATION_CLIP', `${basename(path)}: the file has no animation clips to pose.`);
-    const player = new AnimationPlayer(result.scene, clips);
+    const player = new AnimationPlayer(result.scene, clips, { deform: true });
     const clip =
       pose.clip !== undefined ? player.find(pose.clip) : (player.find(f.info.activeClip ?? '') ?? player.clip);
     if (!clip)

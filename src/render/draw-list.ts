@@ -3,10 +3,12 @@
 // (sort), and large meshes' hidden triangles left out on the CPU (cull).
 import { mat3, vec3 } from 'gl-matrix';
 import type { GPUProgram } from '../gl/program.js';
+import type { DataTexture } from '../gl/data-texture.js';
 import type { Framebuffer } from '../gl/framebuffer.js';
 import type { VertexArray } from '../gl/vertex-array.js';
 import { emptyBounds, transformBounds } from '../scene/bounds.js';
 import type { Camera } from '../scene/camera.js';
+import type { Geometry } from '../scene/geometry.js';
 import type { Material } from '../scene/material.js';
 import type { Mesh, Submesh } from '../scene/mesh.js';
 import type { Node } from '../scene/node.js';
@@ -19,10 +21,15 @@ import type { MergedBatches, MergedDraw, MergeView } from './merging.js';
 import type { LightingMode } from './modes.js';
 import type { LightCounts, ProgramVariants } from './programs.js';
 import type { GpuGeometry, GpuResources } from './resources.js';
+import type { Skinning, SkinningPath } from './skinning.js';
 
 export interface DrawItem {
   node: Node;
   mesh: Mesh;
+  /** What is drawn: the mesh's geometry, or for a deformed mesh this frame's (render/skinning.ts). */
+  geometry: Geometry;
+  /** A skinned mesh's bone matrices, where the vertex shader skins it. */
+  bones?: DataTexture;
   submesh: Submesh;
   material: Material;
   gpu: GpuGeometry;
@@ -49,13 +56,19 @@ export function instanceKey(d: DrawItem): string {
 /** Opaque draws, with each group of INSTANCE_MIN or more identical ones folded into one instanced draw. */
 export function groupInstances(items: DrawItem[]): DrawItem[] {
   const groups = new Map<string, DrawItem[]>();
+  const alone: DrawItem[] = [];
   for (const d of items) {
+    // A skinned draw reads its own bone texture: never one instance of many.
+    if (d.bones) {
+      alone.push(d);
+      continue;
+    }
     const k = instanceKey(d);
     const list = groups.get(k);
     if (list) list.push(d);
     else groups.set(k, [d]);
   }
-  const out: DrawItem[] = [];
+  const out: DrawItem[] = alone;
   for (const list of groups.values()) {
     if (list.length < INSTANCE_MIN) out.push(...list);
     else out.push({ ...list[0]!, instances: list.map((d) => d.node) });
@@ -70,6 +83,9 @@ export interface CollectOptions {
   mergeInstances: boolean;
   resources: GpuResources;
   programs: ProgramVariants;
+  /** Deformed meshes, and the path skinned ones take. */
+  skinning: Skinning;
+  skinningPath: SkinningPath;
   /** Programs made for this list, compiled but not yet checked. */
   fresh: GPUProgram[];
 }
@@ -100,17 +116,32 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
     if (node.light) lights.push({ light: node.light, node });
     const mesh = node.mesh;
     if (!mesh) return;
-    transformBounds(mesh.geometry.bounds, node.worldMatrix, world);
+    // The wireframe overlay and the user's stages draw what the CPU deformed.
+    const deformed = mesh.base
+      ? o.skinning.prepare(node, mesh, o.wireframe || o.programs.stages ? 'cpu' : o.skinningPath)
+      : null;
+    const geometry = deformed?.geometry ?? mesh.geometry;
+    transformBounds(deformed?.bounds ?? geometry.bounds, node.worldMatrix, world);
     if (o.frustumCulling && !boundsInFrustum(frustum, world)) {
       culled += mesh.submeshes.length;
       return;
     }
-    const gpu = o.resources.geometry(mesh.geometry);
+    const gpu = o.resources.geometry(geometry);
     vec3.transformMat4(eye, vec3.lerp(eye, world.min, world.max, 0.5), camera.viewMatrix);
     const ccw = !(mat3.determinant(node.normalMatrix) < 0);
     for (const submesh of mesh.submeshes) {
       const material = mesh.materials[submesh.materialIndex]!;
-      const item = { node, mesh, submesh, material, gpu, depth: eye[2]!, ccw };
+      const item = {
+        node,
+        mesh,
+        geometry,
+        submesh,
+        material,
+        gpu,
+        depth: eye[2]!,
+        ccw,
+        ...(deformed?.bones ? { bones: deformed.bones } : {}),
+      };
       (material.transparent ? transparent : items).push(item as DrawItem);
     }
   });
@@ -128,10 +159,11 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
   const settings = { ...o, lights: counts, orthographic: camera.projection === 'orthographic' };
   for (const item of [...items, ...transparent]) {
     const d = {
-      geometry: item.mesh.geometry,
+      geometry: item.geometry,
       material: item.material,
       triangles: item.submesh.count / 3,
       instances: item.instances?.length ?? 0,
+      skinned: !!item.bones,
     };
     const e = o.programs.forDraw(d, settings, o.fresh);
     item.program = e.program;
@@ -175,9 +207,10 @@ export function cullOnCPU(
   const singleSample = v.target !== undefined || !v.canvasMultisampled;
   const { viewProjection } = v.camera;
   for (const item of items) {
-    const g = item.mesh.geometry;
-    // A deformed mesh's triangles face another way every frame: culling them would cost a rebuild each frame.
-    if (item.instances || item.material.doubleSided || item.mesh.base || g.indices.length < FACING_MIN_TRIANGLES * 3)
+    const g = item.geometry;
+    // What the vertex shader skins (bones) faces as only the GPU knows; a CPU-deformed mesh
+    // is culled from its positions this frame.
+    if (item.instances || item.material.doubleSided || item.bones || g.indices.length < FACING_MIN_TRIANGLES * 3)
       continue;
     const range = facing.range(
       item.node,

@@ -105,14 +105,7 @@ const single = (item: DrawItem): ProgramDraw => ({
 /** An item's instances merged into one index buffer, culled for this view where it is single-sided; made or reused. */
 export function mergedCopies(c: DrawContext, item: DrawItem): MergedDraw {
   const view = c.mergeView && !item.material.doubleSided ? { ...c.mergeView, frontCCW: item.ccw } : undefined;
-  return c.merged.prepare(
-    instanceKey(item),
-    item.mesh.geometry,
-    item.gpu.vertices,
-    item.submesh,
-    item.instances!,
-    view,
-  );
+  return c.merged.prepare(instanceKey(item), item.geometry, item.gpu.vertices, item.submesh, item.instances!, view);
 }
 
 /** Each path's draw; a path may bind what its program reads besides the material. */
@@ -120,12 +113,12 @@ export const DRAW_PATHS: Record<DrawPath, (c: DrawContext, item: DrawItem) => Pr
   // Emulated stages fetch their patches through the geometry's own indices.
   stages: (_, item) => ({
     ...single(item),
-    vertexCount: item.mesh.geometry.vertexCount,
-    indices: item.mesh.geometry.indices,
+    vertexCount: item.geometry.vertexCount,
+    indices: item.geometry.indices,
   }),
   // Expanded, unindexed copies with barycentrics (render/wireframe.ts).
   wireframe: (c, item) => ({
-    vertexArray: c.resources.wire(item.mesh.geometry, item.gpu).vao,
+    vertexArray: c.resources.wire(item.geometry, item.gpu).vao,
     start: item.submesh.start,
     count: item.submesh.count,
   }),
@@ -159,6 +152,7 @@ export function drawItem(c: DrawContext, item: DrawItem, path: DrawPath): void {
     item.program.setUniform('uModel', item.node.worldMatrix);
     item.program.setUniform('uNormalMatrix', item.node.normalMatrix);
   }
+  if (item.bones) item.program.bindTexture('uBones', item.bones.handle);
   item.program.draw(DRAW_PATHS[path](c, item));
 }
 

@@ -41,6 +41,8 @@ export interface FacingRange {
 
 interface Entry {
   geometry: Geometry;
+  /** The geometry's version the lists were made from: a CPU-deformed mesh changes every frame. */
+  version: number;
   submeshes: readonly Submesh[];
   key: Float64Array;
   buffer: Buffer;
@@ -92,7 +94,13 @@ export class FacingCuller {
     if (!packedPositions(geometry)) return null;
     let e = this.entries.get(node);
     const key = viewKey(model, viewProjection, width, height, frontCCW, centres, submeshes);
-    if (!e || e.geometry !== geometry || e.submeshes !== submeshes || !sameKey(e.key, key)) {
+    if (
+      !e ||
+      e.geometry !== geometry ||
+      e.version !== geometry.version ||
+      e.submeshes !== submeshes ||
+      !sameKey(e.key, key)
+    ) {
       e = this.build(
         node,
         e,
@@ -194,9 +202,10 @@ export class FacingCuller {
         indices: buffer,
         locations: this.locations,
       });
-      e = { geometry, submeshes, key, buffer, vao, ranges, used: -1, dropped };
+      e = { geometry, version: geometry.version, submeshes, key, buffer, vao, ranges, used: -1, dropped };
     } else {
       e.buffer.update(data);
+      e.version = geometry.version;
       e.submeshes = submeshes;
       e.ranges = ranges;
       e.key = key;

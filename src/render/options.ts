@@ -42,6 +42,16 @@ export interface RendererOptions extends ContextOptions {
    */
   compressTextures?: boolean;
   /**
+   * Where skinned meshes are deformed each frame: `gpu`, in the vertex shader from a bone
+   * texture (linear blending; dual-quaternion skins and the wireframe overlay take the CPU);
+   * `cpu`, valo's reference deformation (scene/deform.ts), uploaded each frame it changes.
+   * `auto` (default) is `cpu` where the device rasterises in software (SwiftShader, llvmpipe):
+   * the CPU's positions let `cpuCulling` drop what faces away or covers no pixel, which pays
+   * for the deformation several times over there, though the page's thread then does it;
+   * `gpu` elsewhere (docs/benchmarks.md, the animation rows).
+   */
+  skinning?: 'gpu' | 'cpu' | 'auto';
+  /**
    * Makes the renderer's programs. The default links vertex and fragment shaders only, so
    * setStages() with .tesc, .tese or .geom files throws STAGE_UNSUPPORTED; pass
    * `createProgram` from valo/stages to run those stages (by emulation on WebGL2).

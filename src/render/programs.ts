@@ -55,6 +55,8 @@ export interface ProgramVariant {
   orthographic: boolean;
   /** The frame's lights go to the fragments flat (LIGHT_VARYINGS; see lightVaryings). */
   flatLights: boolean;
+  /** Skinned in the vertex shader from a bone texture (SKINNED; render/skinning.ts). */
+  skinned: boolean;
 }
 
 /** A variant with the renderer-wide settings it was made under: the cache's key, field by field. */
@@ -86,6 +88,7 @@ function keyIndex(k: ProgramKey): string {
     k.doubleSided,
     k.orthographic,
     k.flatLights,
+    k.skinned,
     k.anisotropic,
     k.srgbOutput,
     k.flatMaterial,
@@ -96,7 +99,7 @@ function keyIndex(k: ProgramKey): string {
 function describe(k: ProgramKey): string {
   const flags = `${k.anisotropic ? '+aniso' : ''}${k.doubleSided ? '+2sided' : ''}${k.orthographic ? '+ortho' : ''}${k.srgbOutput ? '' : '+linear'}${k.flatMaterial ? '+flat' : ''}${k.flatLights ? '+flatlights' : ''}`;
   if (k.stages !== null) return `stages${k.stages}:${k.mode}/${k.lights.join(',')}/maps${k.maps}${flags}`;
-  return `${k.mode}${k.wire ? '+wire' : ''}/${k.lights.join(',')}/maps${k.maps}${flags}${k.instanced === 1 ? '+inst' : k.instanced === 2 ? '+merged' : ''}${k.colors ? '' : '+nocol'}`;
+  return `${k.mode}${k.wire ? '+wire' : ''}/${k.lights.join(',')}/maps${k.maps}${flags}${k.instanced === 1 ? '+inst' : k.instanced === 2 ? '+merged' : ''}${k.colors ? '' : '+nocol'}${k.skinned ? '+skin' : ''}`;
 }
 
 /** The largest submesh, in triangles, whose program carries the lights flat. */
@@ -224,6 +227,7 @@ export class ProgramVariants {
       doubleSided: false,
       orthographic: false,
       flatLights: false,
+      skinned: false,
     };
     v.flatLights = this.lightsFlat(v, 0);
     return v;
@@ -253,7 +257,7 @@ export class ProgramVariants {
    * the data textures allow, else instanced.
    */
   forDraw(
-    d: { geometry: Geometry; material: Material; triangles: number; instances: number },
+    d: { geometry: Geometry; material: Material; triangles: number; instances: number; skinned?: boolean },
     o: { mode: LightingMode; wireframe: boolean; lights: LightCounts; mergeInstances: boolean; orthographic: boolean },
     unchecked: GPUProgram[],
   ): { program: GPUProgram; id: number; instanced: Instancing } {
@@ -273,6 +277,7 @@ export class ProgramVariants {
       doubleSided: d.material.doubleSided,
       orthographic: o.orthographic,
       flatLights: false,
+      skinned: !!d.skinned && !instanced && !this.stageFiles,
     };
     v.flatLights = this.lightsFlat(v, d.triangles);
     return { ...this.get(v, unchecked), instanced };
@@ -346,6 +351,7 @@ export class ProgramVariants {
         MAPS: k.maps,
         HARDWARE_LOD: k.anisotropic,
         INSTANCED: k.instanced,
+        SKINNED: k.skinned,
         VERTEX_COLORS: k.colors,
         DOUBLE_SIDED: k.doubleSided,
         ORTHOGRAPHIC: k.orthographic,

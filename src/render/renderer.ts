@@ -23,6 +23,7 @@ import { LIGHTING_MODES, type LightingMode } from './modes.js';
 import type { RendererOptions, RenderStats } from './options.js';
 import { FRAME_BINDING, ProgramVariants, type LightCounts } from './programs.js';
 import { GpuResources, type Releasable } from './resources.js';
+import { Skinning, type SkinningPath } from './skinning.js';
 
 export type { DrawRecord } from './draw-paths.js';
 export type { LightCounts } from './programs.js';
@@ -51,6 +52,8 @@ export class Renderer {
   cpuCulling: boolean;
   /** Whether repeated meshes are merged into one index buffer rather than instanced (see RendererOptions). */
   mergeInstances: boolean;
+  /** Where skinned meshes are deformed (see RendererOptions). */
+  skinning: SkinningPath;
 
   private readonly programs: ProgramVariants;
   private readonly resources: GpuResources;
@@ -61,6 +64,7 @@ export class Renderer {
   private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
   private canvasMultisampled: boolean;
   private records: DrawRecord[] = [];
+  private readonly deformed: Skinning;
 
   constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
     const ctx = (this.ctx =
@@ -75,6 +79,12 @@ export class Renderer {
       (o ?? 'auto') === 'auto' ? ctx.caps.softwareRasterizer : o === true;
     this.cpuCulling = auto(options.cpuCulling);
     this.mergeInstances = auto(options.mergeInstances);
+    this.skinning =
+      (options.skinning ?? 'auto') === 'auto'
+        ? ctx.caps.softwareRasterizer
+          ? 'cpu'
+          : 'gpu'
+        : (options.skinning as SkinningPath);
     this.programs = new ProgramVariants(
       ctx,
       () => ({ anisotropy: this.anisotropy, srgbOutput: this.srgbOutput }),
@@ -83,6 +93,7 @@ export class Renderer {
     const compressTextures = options.compressTextures ?? false;
     this.resources = new GpuResources(ctx, { anisotropy: this.anisotropy, compressTextures });
     this.draws = createDrawContext(ctx, this.resources);
+    this.deformed = new Skinning(this.resources);
     this.frameBuffer = this.resources.track(new Buffer(ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
     // Unknown while the context is lost: taken as multisampled, which only culls less.
     this.canvasMultisampled = ctx.gl.getContextAttributes()?.antialias ?? true;
@@ -161,7 +172,8 @@ export class Renderer {
   /** The frame's draw list, each item with its program; programs made here go to `fresh` unchecked. */
   private collect(scene: Scene, camera: Camera, width: number, height: number, fresh: GPUProgram[]) {
     const { frustumCulling, mode, wireframe, mergeInstances, resources, programs } = this;
-    const o = { frustumCulling, mode, wireframe, mergeInstances, resources, programs, fresh };
+    const skinning = { skinning: this.deformed, skinningPath: this.skinning };
+    const o = { frustumCulling, mode, wireframe, mergeInstances, resources, programs, fresh, ...skinning };
     return collectDraws(scene, camera, width, height, o);
   }
 

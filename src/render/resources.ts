@@ -4,7 +4,7 @@
 // drops without releasing goes once the garbage collector has taken it.
 import { Buffer } from '../gl/buffer.js';
 import type { GLContext } from '../gl/context.js';
-import type { DataTexture } from '../gl/data-texture.js';
+import { DataTexture } from '../gl/data-texture.js';
 import { Texture, canCompress, type TextureBlocks } from '../gl/texture.js';
 import { encodeTexture, encodeTextureSync } from '../image/compress.js';
 import { VertexArray } from '../gl/vertex-array.js';
@@ -36,11 +36,14 @@ export interface TextureSettings {
 }
 
 /** The textures a subtree's meshes use, and their geometries. */
-function contents(target: Releasable): { geometries: Set<Geometry>; textures: Set<TextureSource> } {
+function contents(target: Releasable): { geometries: Set<Geometry>; textures: Set<TextureSource>; meshes: Set<Mesh> } {
   const geometries = new Set<Geometry>();
   const textures = new Set<TextureSource>();
+  const meshes = new Set<Mesh>();
   const addMesh = (m: Mesh) => {
+    meshes.add(m);
     geometries.add(m.geometry);
+    if (m.base) geometries.add(m.base);
     for (const mat of m.materials) for (const t of Object.values(mat.maps)) if (t) textures.add(t);
   };
   if (target instanceof Node) {
@@ -54,7 +57,7 @@ function contents(target: Releasable): { geometries: Set<Geometry>; textures: Se
   } else if ('submeshes' in target) addMesh(target);
   else if ('layout' in target) geometries.add(target);
   else textures.add(target);
-  return { geometries, textures };
+  return { geometries, textures, meshes };
 }
 
 export class GpuResources {
@@ -65,9 +68,11 @@ export class GpuResources {
   encoded = new WeakMap<TextureSource, TextureBlocks>();
   private nextGeometryId = 1;
   private heightMapTexture: Texture | null = null;
+  /** Each skinned mesh's bone matrices for the GPU (render/skinning.ts). */
+  private bones = new WeakMap<Mesh, DataTexture>();
   /** GL objects whose owner the garbage collector took; deleted at the next sweep(). */
-  private collected: (GpuGeometry | Texture)[] = [];
-  private registry = new FinalizationRegistry<GpuGeometry | Texture>((held) => this.collected.push(held));
+  private collected: (GpuGeometry | Texture | DataTexture)[] = [];
+  private registry = new FinalizationRegistry<GpuGeometry | Texture | DataTexture>((held) => this.collected.push(held));
 
   /** Called before a geometry's buffers go, so the caches built on them go first. */
   onGeometryReleased: (g: Geometry | null, gpu: GpuGeometry) => void = () => {};
@@ -158,6 +163,24 @@ export class GpuResources {
     return t;
   }
 
+  /** The mesh's bone texture holding `data` (four texels a bone), made or grown as needed. */
+  boneTexture(mesh: Mesh, data: Float32Array): DataTexture {
+    const texels = data.length / 4;
+    let t = this.bones.get(mesh);
+    if (t && t.texels >= texels) {
+      t.update(data);
+      return t;
+    }
+    if (t) {
+      this.registry.unregister(t);
+      this.forget(t);
+    }
+    t = this.track(new DataTexture(this.ctx, texels, data));
+    this.bones.set(mesh, t);
+    this.registry.register(mesh, t, t);
+    return t;
+  }
+
   hasTexture(source: TextureSource): boolean {
     return this.textures.has(source);
   }
@@ -218,7 +241,14 @@ export class GpuResources {
    */
   release(target: Releasable): number {
     const before = this.bytes();
-    const { geometries, textures } = contents(target);
+    const { geometries, textures, meshes } = contents(target);
+    for (const m of meshes) {
+      const t = this.bones.get(m);
+      if (!t) continue;
+      this.bones.delete(m);
+      this.registry.unregister(t);
+      this.forget(t);
+    }
     for (const g of geometries) {
       const gpu = this.geometries.get(g);
       if (!gpu) continue;
@@ -241,7 +271,7 @@ export class GpuResources {
   sweep(): void {
     if (!this.collected.length) return;
     for (const held of this.collected.splice(0)) {
-      if (held instanceof Texture) this.forget(held);
+      if (held instanceof Texture || held instanceof DataTexture) this.forget(held);
       else this.dropGeometry(null, held);
     }
   }
@@ -262,6 +292,7 @@ export class GpuResources {
     this.allocations.clear();
     this.geometries = new WeakMap();
     this.textures = new WeakMap();
+    this.bones = new WeakMap();
     this.encoded = new WeakMap();
     this.collected = [];
     this.heightMapTexture = null;

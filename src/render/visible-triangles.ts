@@ -20,15 +20,19 @@ const ROUNDING = 2 ** -20;
 /** Vertices closer to the eye than this (clip w) keep their triangles: the clipper decides. */
 const MIN_W = 1e-6;
 
-const positions = new WeakMap<Geometry, Float32Array | null>();
+const positions = new WeakMap<Geometry, { version: number; p: Float32Array | null }>();
 
-/** A geometry's positions as a packed float array, read once from its interleaved vertices; null unless they are plain floats. */
+/**
+ * A geometry's positions as a packed float array, read once from its interleaved vertices
+ * (again after a deformed geometry's changed()); null unless they are plain floats.
+ */
 export function packedPositions(g: Geometry): Float32Array | null {
-  let p = positions.get(g);
+  const cached = positions.get(g);
+  let p = cached?.version === g.version ? cached.p : undefined;
   if (p === undefined) {
     const at = g.layout.attributes.find((a) => a.name === 'aPosition');
     if (!at || at.type !== 'float' || at.size < 3 || at.normalized || at.offset % 4 || g.layout.stride % 4) {
-      positions.set(g, null);
+      positions.set(g, { version: g.version, p: null });
       return null;
     }
     const words = new Float32Array(g.vertices);
@@ -40,7 +44,7 @@ export function packedPositions(g: Geometry): Float32Array | null {
       p[v * 3 + 1] = words[v * stride + off + 1]!;
       p[v * 3 + 2] = words[v * stride + off + 2]!;
     }
-    positions.set(g, p);
+    positions.set(g, { version: g.version, p });
   }
   return p;
 }

@@ -19,6 +19,12 @@ export interface AnimationPlayerOptions {
    * to quaternions and slerps between them, as three.js's AnimationMixer does.
    */
   rotation?: RotationInterpolation;
+  /**
+   * Deform skinned and blend-shaped meshes on the CPU after each pose (scene/deform.ts), for
+   * their vertex positions and exact bounds without a renderer. Default false: a Renderer
+   * deforms what it draws, on the GPU where it can.
+   */
+  deform?: boolean;
 }
 
 interface Fade {
@@ -38,6 +44,8 @@ export class AnimationPlayer {
   speed = 1;
   loop: LoopMode = 'repeat';
   rotation: RotationInterpolation;
+  /** Whether apply() deforms the meshes on the CPU too (see AnimationPlayerOptions.deform). */
+  deform: boolean;
   /** Unbounded play position; `time` is it folded into the clip by the loop mode. */
   private cursor = 0;
   private fade: Fade | null = null;
@@ -48,6 +56,7 @@ export class AnimationPlayer {
     this.root = root;
     this.clips = clips;
     this.rotation = o.rotation ?? 'euler';
+    this.deform = o.deform ?? false;
     // The first clip that moves anything (Mixamo files lead with an empty "Take 001").
     this.clip = clips.find((c) => c.channels > 0) ?? clips[0] ?? null;
     for (const c of clips)
@@ -109,7 +118,7 @@ export class AnimationPlayer {
     this.restore();
     poseScene(this.root, null);
     this.root.updateWorldMatrix();
-    deformAll(this.root);
+    if (this.deform) deformAll(this.root);
     return this;
   }
 
@@ -159,7 +168,7 @@ export class AnimationPlayer {
       }
     } else poseScene(this.root, null);
     this.root.updateWorldMatrix();
-    deformAll(this.root);
+    if (this.deform) deformAll(this.root);
   }
 
   private fold(cursor: number, clip: Clip | null): number {

@@ -15,6 +15,12 @@ function floatOffset(g: Geometry, name: string): number {
   return a ? a.offset / 4 : -1;
 }
 
+/** Whether any blend shape's weight now differs from the one its base holds. */
+export function morphed(mesh: Mesh): boolean {
+  const w = mesh.morphWeights;
+  return !!w && !!mesh.morphTargets?.some((t, k) => t.relative && (w[k] ?? 0) !== (t.weight ?? 0));
+}
+
 /** Whether the mesh changes with its bones or its blend shape weights. */
 export function isDeformable(mesh: Mesh): boolean {
   return !!mesh.base && (!!mesh.skin || !!mesh.morphTargets?.length);
@@ -25,7 +31,7 @@ export function isDeformable(mesh: Mesh): boolean {
  * the skin from its bones' world matrices, in the space of the node that draws it (world
  * matrix `meshWorld`). Returns false where the mesh is not deformable.
  */
-export function deformMesh(mesh: Mesh, meshWorld: mat4): boolean {
+export function deformMesh(mesh: Mesh, meshWorld: mat4, o: { skin?: boolean } = {}): boolean {
   const base = mesh.base;
   if (!base || !isDeformable(mesh)) return false;
   const g = mesh.geometry;
@@ -51,7 +57,8 @@ export function deformMesh(mesh: Mesh, meshWorld: mat4): boolean {
         dst[o + 2] = dst[o + 2]! + dw * d[v * 3 + 2]!;
       }
     });
-  if (mesh.skin && pos >= 0) skinVertices(base, dst, mesh.skin, meshWorld, pos, nrm);
+  // Without `skin`, only the blend shapes: the vertex shader skins (render/skinning.ts).
+  if (mesh.skin && pos >= 0 && o.skin !== false) skinVertices(base, dst, mesh.skin, meshWorld, pos, nrm);
   const positions = new Float32Array(n * 3);
   if (pos >= 0)
     for (let v = 0; v < n; v++) positions.set(dst.subarray(v * strideF + pos, v * strideF + pos + 3), v * 3);

@@ -10,6 +10,9 @@ export const ATTRIBUTE_LOCATIONS = {
   aUv2: 3,
   aColor: 4,
   aBarycentric: 5,
+  // Past the instanced draws' matrices (6 to 12): skinned meshes are never instanced.
+  aSkinIndex: 13,
+  aSkinWeight: 14,
 } as const;
 
 export type AttributeName = keyof typeof ATTRIBUTE_LOCATIONS;

@@ -18,6 +18,8 @@ export interface RenderJob {
   clip?: string;
   /** Seconds from the clip's start: the scene posed by the player at that time. Without `clip` and `time`, the pose the file stores. */
   time?: number;
+  /** Where skinned meshes deform: the vertex shader, or valo's CPU reference path; the renderer's choice for the device without it. */
+  skinning?: 'gpu' | 'cpu';
   /** Stage-file URLs linked in place of the mode's shaders. */
   shaders?: string[];
 }

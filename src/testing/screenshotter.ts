@@ -24,6 +24,8 @@ export interface ShotOptions {
   grid?: boolean;
   /** Stage files on disk in place of the mode's shaders. */
   shaders?: string[];
+  /** Where skinned meshes deform: the vertex shader, or valo's CPU reference path; the renderer's choice for the device without it. */
+  skinning?: 'gpu' | 'cpu';
 }
 
 /** An FBX or .valo file's path, its bytes, or a scene built in code. */
@@ -67,6 +69,7 @@ export async function createScreenshotter(options: ScreenshotterOptions = {}): P
         ...(o.clip !== undefined ? { clip: o.clip } : {}),
         ...(o.time !== undefined ? { time: o.time } : {}),
         ...(o.shaders?.length ? { shaders: o.shaders } : {}),
+        ...(o.skinning ? { skinning: o.skinning } : {}),
       };
       if (typeof input === 'string') return session.render({ ...common, paths: [input] });
       if (input instanceof Uint8Array || input instanceof ArrayBuffer) {

@@ -45,7 +45,7 @@ export interface BenchConfig {
   height: number;
 }
 
-const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
+export const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
 
 /** GL calls that change state, counted the same way for both renderers during one frame. */
 const STATE_CALLS = [
@@ -124,7 +124,7 @@ function countCalls(gl: WebGL2RenderingContext, run: () => void): { draws: numbe
  * including the stretch still running when measuring stops (a synchronous parse never
  * yields, so the Long Tasks API would report it only later).
  */
-function longTasks(): { stop: () => number } {
+export function longTasks(): { stop: () => number } {
   let last = performance.now();
   let longest = 0;
   const timer = setInterval(() => {
@@ -140,7 +140,7 @@ function longTasks(): { stop: () => number } {
   };
 }
 
-function canvas(c: BenchConfig): HTMLCanvasElement {
+export function canvas(c: BenchConfig): HTMLCanvasElement {
   const el = document.createElement('canvas');
   el.width = c.width;
   el.height = c.height;
@@ -150,7 +150,7 @@ function canvas(c: BenchConfig): HTMLCanvasElement {
 }
 
 /** The same view for both: along (0.6, 0.45, 1) at the scene's bounding sphere, 45° vertical. */
-function view(center: number[], radius: number, aspect: number) {
+export function view(center: number[], radius: number, aspect: number) {
   const dir = [0.6, 0.45, 1];
   const len = Math.hypot(...dir);
   const dist =
@@ -159,7 +159,7 @@ function view(center: number[], radius: number, aspect: number) {
   return { eye, target: center, near: Math.max(dist - radius * 2, radius * 0.01), far: dist + radius * 4 };
 }
 
-function sync(gl: WebGL2RenderingContext): void {
+export function sync(gl: WebGL2RenderingContext): void {
   gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
 }
 
@@ -168,7 +168,7 @@ function sync(gl: WebGL2RenderingContext): void {
  * tasks. A readPixels here would hold the main thread while the GPU process compiles each
  * program on its first draw, which no page that only shows the frame has to wait for.
  */
-async function firstFrame(gl: WebGL2RenderingContext): Promise<void> {
+export async function firstFrame(gl: WebGL2RenderingContext): Promise<void> {
   const fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
   gl.flush();
   while (fence && gl.getSyncParameter(fence, gl.SYNC_STATUS) !== gl.SIGNALED && !gl.isContextLost())
@@ -178,7 +178,7 @@ async function firstFrame(gl: WebGL2RenderingContext): Promise<void> {
 }
 
 /** Frames of several draws in turn, one of each per round, each synchronised on its own context: each gets its own times. */
-async function alternating(
+export async function alternating(
   c: BenchConfig,
   draws: [WebGL2RenderingContext, (frame: number) => void][],
 ): Promise<number[][]> {

@@ -1,7 +1,7 @@
 // `npm run bench [-- --json FILE] [--markdown FILE] [--smoke] [--only TEXT] [--rounds N] [--frames N]`:
 // valo against three.js in one Chromium page, on the same FBX bytes, alternating runs. Prints a
 // table of figures and ratios (valo / three). --only keeps the scenes whose names start with
-// TEXT (and skips the tessellation section), for quick looks at one scene. --markdown FILE
+// TEXT (and skips the other sections; --only animation runs the animation one), for quick looks. --markdown FILE
 // writes what the run printed between FILE's `<!-- bench:start -->` and `<!-- bench:end -->`
 // (`npm run bench -- --markdown docs/benchmarks.md`, a full run: not with --smoke or --only).
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
@@ -15,6 +15,7 @@ import { chromium } from 'playwright';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
 import { stressScene } from './stress-scene.ts';
 import type { BenchConfig, Figures, SceneSpec, TessBenchConfig, TessFigure } from './bench.ts';
+import type { AnimationFigures as AnimFigures } from './animation.ts';
 import { NATIVE_BUILD, buildNative, run as runCommand } from '../native-build.ts';
 import { checkBenchFile, writeBenchRegion } from './markdown.ts';
 import { bundleTable, measureBundles } from './bundles.ts';
@@ -124,7 +125,9 @@ try {
   });
   page.on('pageerror', (e) => console.error('bench page error:', e.message));
   await page.goto(server.resolvedUrls!.local[0]!);
-  await page.waitForFunction(() => document.title === 'valo bench ready', undefined, { timeout: 60_000 });
+  await page.waitForFunction(() => document.title === 'valo bench ready' && 'benchAnimation' in window, undefined, {
+    timeout: 60_000,
+  });
   const report = (await page.evaluate(
     ({ specs, config }) =>
       (window as unknown as { bench: { run: (s: unknown, c: unknown) => Promise<unknown> } }).bench.run(specs, config),
@@ -178,6 +181,8 @@ try {
   );
   say(rows.join('\n'));
 
+  // --only animation runs this section alone.
+  const animation = only && only.toLowerCase() !== 'animation' ? undefined : await animationSection(page);
   const tess = only ? undefined : await tessellationSection(page);
   const bundles = only ? undefined : await measureBundles(ROOT);
   if (bundles) {
@@ -195,6 +200,7 @@ try {
       JSON.stringify(
         {
           scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })),
+          animation,
           tessellation: tess,
           bundles,
           cli,
@@ -212,6 +218,56 @@ try {
 } finally {
   await browser.close();
   await new Promise<void>((r) => server.httpServer.close(() => r()));
+}
+
+/**
+ * A clip playing: Samba Dancing's dance, one copy and 20 (each at its own time), valo's
+ * AnimationPlayer against three.js's AnimationMixer with SkinnedMesh in the same page; then
+ * each library's longest main-thread task while it plays on requestAnimationFrame.
+ */
+async function animationSection(page: import('playwright').Page) {
+  const path = 'threejs-via-cx20/Samba Dancing.fbx';
+  if (!existsSync(join(CORPUS, path))) {
+    say(`\nanimation: ${path} is not in ../shared/corpus; skipped.`);
+    return undefined;
+  }
+  const url = `/__corpus/${path.split('/').map(encodeURIComponent).join('/')}`;
+  const runs: { copies: number; target: number; valo: AnimFigures; valoCpu: AnimFigures; three: AnimFigures }[] = [];
+  for (const [copies, target] of smoke
+    ? [[1, 0.6]]
+    : [
+        [1, 0.6],
+        [20, 0.5],
+      ]) {
+    const c = { ...config, frames: smoke ? 1 : Math.max(6, Math.round(config.frames / 2)), rounds: 1 };
+    const r = (await page.evaluate(
+      ({ url, copies, c }) =>
+        (
+          window as unknown as {
+            benchAnimation: { playing: (u: string, k: string, n: number, c: unknown) => Promise<unknown> };
+          }
+        ).benchAnimation.playing(url, 'mixamo.com', copies, c),
+      { url, copies: copies!, c },
+    )) as { valo: AnimFigures; valoCpu: AnimFigures; three: AnimFigures };
+    runs.push({ copies: copies!, target: target!, ...r });
+  }
+  const rows = ['| scene | figure | valo | three.js | ratio | target |', '|---|---|---|---|---|---|'];
+  for (const r of runs) {
+    const name = r.copies === 1 ? 'Samba Dancing playing' : `${r.copies} copies of Samba Dancing, each at its own time`;
+    for (const v of [r.valo, r.valoCpu]) {
+      const ratio = v.frameMs / r.three.frameMs;
+      const path = v.skinning === 'cpu' ? 'CPU skinning' : 'GPU skinning';
+      rows.push(
+        `| ${name} | frameMs, ${path} (${v.frameMin.toFixed(1)}–${v.frameMax.toFixed(1)} \\| ${r.three.frameMin.toFixed(1)}–${r.three.frameMax.toFixed(1)}) | ${v.frameMs.toFixed(1)} ms | ${r.three.frameMs.toFixed(1)} ms | ${ratio.toFixed(2)} | at most ${r.target}: ${ratio <= r.target ? 'met' : `missed by ${(ratio - r.target).toFixed(2)}`} |`,
+        `| ${name} | longestTaskMs while playing, ${path} | ${v.longestTaskMs.toFixed(1)} ms | ${r.three.longestTaskMs.toFixed(1)} ms | ${(v.longestTaskMs / r.three.longestTaskMs).toFixed(2)} | under 16 ms: ${v.longestTaskMs < 16 ? 'met' : 'missed'} |`,
+      );
+    }
+  }
+  say(
+    `\nanimation: the clip "mixamo.com" playing, every copy advanced 1/30 s a frame, ${config.width}x${config.height}, Chromium on SwiftShader\n`,
+  );
+  say(rows.join('\n'));
+  return runs;
 }
 
 /**

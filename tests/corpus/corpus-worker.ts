@@ -52,7 +52,7 @@ async function run(job: CorpusJob): Promise<CorpusOutcome> {
     if (job.reference) out.reference = { path: job.reference, ...(await checkReference(f, job.reference)) };
     if (job.frames?.length) {
       // Each frame through the playback path: the player at the clip's time, as the viewer plays it.
-      const player = new AnimationPlayer(f.root, f.clips);
+      const player = new AnimationPlayer(f.root, f.clips, { deform: true });
       player.loop = 'once';
       out.frames = [];
       for (const fr of job.frames) {

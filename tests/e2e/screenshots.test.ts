@@ -118,6 +118,25 @@ describe.skipIf(!existsSync(CORPUS))('screenshots of animation', () => {
     expect(Buffer.compare(await at(1), first)).toBe(0);
   }, 180_000);
 
+  test('the vertex shader skins to the same pixels as the CPU reference path', async () => {
+    for (const time of [1, 2.5]) {
+      const gpu = PNG.sync.read(
+        await shots.render(SAMBA, { size: [320, 240], camera, clip: 'mixamo.com', time, skinning: 'gpu' }),
+      );
+      const cpu = PNG.sync.read(
+        await shots.render(SAMBA, { size: [320, 240], camera, clip: 'mixamo.com', time, skinning: 'cpu' }),
+      );
+      let within = 0;
+      for (let i = 0; i < gpu.data.length; i += 4) {
+        let d = 0;
+        for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(gpu.data[i + c]! - cpu.data[i + c]!));
+        if (d <= 1) within++;
+      }
+      // Float rounding of the blended matrices moves an edge pixel here and there, no more.
+      expect(within / (gpu.width * gpu.height), `at ${time} s`).toBeGreaterThan(0.999);
+    }
+  }, 180_000);
+
   test('a clip the file lacks is refused with the clips it has', async () => {
     const e = await shots.render(SAMBA, { size: [160, 120], clip: 'Walk', time: 0 }).catch((x: unknown) => x as Error);
     expect(String((e as Error).message)).toMatch(/no clip named "Walk".*"mixamo\.com"/);
