@@ -197,6 +197,11 @@ const lines = [
   '',
   `Reference geometry: ${refOk.length} of ${withRef.length} ok files with a reference .obj match within tolerance (${withRef.length ? ((100 * refOk.length) / withRef.length).toFixed(1) : '0'}%).`,
 ];
+/** A frame check's name in the baseline: the file, the reference and the time. */
+function frameId(f: { file: string; path: string; time: number }): string {
+  return `${f.file} @ ${f.path.split('/').pop()} @ ${f.time}`;
+}
+
 // Frame references through the playback path (AnimationPlayer), file by file.
 const frameChecks = rows.flatMap((r) => (r.frames ?? []).map((f) => ({ file: r.path, ...f })));
 const framesMissed = [...frameJobs].filter(([p]) => !rows.find((r) => r.path === p)?.frames);
@@ -238,7 +243,12 @@ lines.push('', `Slowest: ${slow.map((r) => `${r.path} ${r.ms} ms`).join(', ')}`)
 
 let regressions: string[] = [];
 if (baselinePath && existsSync(baselinePath) && !updateBaseline) {
-  const base = JSON.parse(readFileSync(baselinePath, 'utf8')) as { ok: string[]; referenceOk: string[] };
+  const base = JSON.parse(readFileSync(baselinePath, 'utf8')) as {
+    ok: string[];
+    referenceOk: string[];
+    framesOk?: string[];
+  };
+  const framesNow = new Set(frameChecks.filter((f) => f.ok).map(frameId));
   const now = new Map(rows.map((r) => [r.path, r]));
   regressions = [
     ...base.ok
@@ -247,6 +257,9 @@ if (baselinePath && existsSync(baselinePath) && !updateBaseline) {
     ...base.referenceOk
       .filter((p) => now.get(p) && !now.get(p)!.reference?.ok)
       .map((p) => `${p}: matched its reference before, not now`),
+    ...(base.framesOk ?? [])
+      .filter((id) => now.has(id.split(' @ ')[0]!) && !framesNow.has(id))
+      .map((id) => `${id}: matched its frame before, not now`),
   ];
   lines.push(
     '',
@@ -275,7 +288,11 @@ if (baselinePath && updateBaseline) {
   writeFileSync(
     baselinePath,
     JSON.stringify(
-      { ok: rows.filter((r) => r.status === 'ok').map((r) => r.path), referenceOk: refOk.map((r) => r.path) },
+      {
+        ok: rows.filter((r) => r.status === 'ok').map((r) => r.path),
+        referenceOk: refOk.map((r) => r.path),
+        framesOk: frameChecks.filter((f) => f.ok).map(frameId),
+      },
       null,
       1,
     ) + '\n',
