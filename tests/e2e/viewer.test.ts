@@ -472,6 +472,43 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
     expect(shots[0]).toBe(shots[1]);
   }, 240_000);
 
+  test('a clip keeps playing while another file loads, until that file replaces the scene', async () => {
+    const page = await h.open('model=/__corpus/threejs-via-cx20/Samba%20Dancing.fbx', 800, 600);
+    expect(await settled(page)).toBe('ready');
+    // Load Head_69 (3 MB) while Samba plays: sample the player's clock on every frame.
+    const samples = await page.evaluate(async () => {
+      const w = window as unknown as {
+        valo: {
+          load: (i: unknown, what: string) => Promise<void>;
+          viewer: { player: { time: number; clip: { name: string } } | null };
+        };
+      };
+      const res = await fetch('/__corpus/threejs-via-cx20/Head_69.fbx');
+      const data = await res.arrayBuffer();
+      const out: { at: number; time: number; clip: string }[] = [];
+      let going = true;
+      const tick = () => {
+        const p = w.valo.viewer.player;
+        out.push({ at: performance.now(), time: p?.time ?? -1, clip: p?.clip.name ?? '' });
+        if (going) requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+      await w.valo.load([{ name: 'Head_69.fbx', data }], 'Head_69.fbx');
+      going = false;
+      return { out, after: w.valo.viewer.player?.clip.name };
+    });
+    const during = samples.out.filter((s) => s.clip === 'mixamo.com');
+    // Frames kept coming and the dance advanced while the other file was read and parsed
+    // (on SwiftShader and 2 cores a frame of Samba at 800x600 takes 130-180 ms even alone).
+    expect(during.length).toBeGreaterThanOrEqual(3);
+    expect(during.at(-1)!.time - during[0]!.time).toBeGreaterThan(0.15);
+    const gaps = during.slice(1).map((s, i) => s.at - during[i]!.at);
+    expect(Math.max(...gaps)).toBeLessThan(1000);
+    // Then the new scene's own clips: Head_69's first.
+    expect(samples.after).toBe('_An');
+    await page.close();
+  }, 180_000);
+
   test('a context lost in the middle of a load ends, once it is back, in the loaded scene', async () => {
     const files = [
       { name: 'crate.fbx', data: crateModel() },
