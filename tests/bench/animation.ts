@@ -4,19 +4,19 @@
 import * as THREE from 'three';
 import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
 import { clone as cloneSkinned } from 'three/examples/jsm/utils/SkeletonUtils.js';
-import {
-  AnimationPlayer,
-  Camera,
-  DirectionalLight,
-  Node,
-  PointLight,
-  Renderer,
-  Scene,
-  boundsCenter,
-  boundsRadius,
-} from 'valo';
+import { AnimationPlayer, Node, Renderer, Scene, boundsCenter, boundsRadius } from 'valo';
 import { loadFBX } from 'valo/fbx';
-import { alternating, canvas, firstFrame, median, sync, view, type BenchConfig } from './bench.ts';
+import {
+  alternating,
+  canvas,
+  firstFrame,
+  median,
+  sync,
+  threeFirstFrame,
+  valoLitView,
+  view,
+  type BenchConfig,
+} from './bench.ts';
 
 export interface AnimationFigures {
   /** valo only: where the skins were deformed. */
@@ -65,15 +65,7 @@ async function playValo(
     return p;
   });
   const v = view(Array.from(boundsCenter(b)), boundsRadius(b) * Math.max(1, copies * 0.6), c.width / c.height);
-  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-45, 35, 0));
-  scene.add(new Node({ light: new PointLight({ intensity: 0.6 }), position: v.eye as [number, number, number] }));
-  const camera = new Camera({
-    fov: 45,
-    position: v.eye as [number, number, number],
-    target: v.target as [number, number, number],
-    near: v.near,
-    far: v.far,
-  });
+  const camera = valoLitView(scene, v);
   for (const p of players) p.apply();
   await renderer.prepare(scene, camera);
   renderer.render(scene, camera);
@@ -118,17 +110,7 @@ async function playThree(
     return mixer;
   });
   const v = view(sphere.center.toArray(), sphere.radius * Math.max(1, copies * 0.6), c.width / c.height);
-  const sun = new THREE.DirectionalLight(0xffffff, 0.8);
-  sun.position.set(Math.sin((35 * Math.PI) / 180), 1, Math.cos((35 * Math.PI) / 180));
-  scene.add(sun, new THREE.PointLight(0xffffff, 0.6, 0, 0));
-  scene.children.at(-1)!.position.fromArray(v.eye);
-  const camera = new THREE.PerspectiveCamera(45, c.width / c.height, v.near, v.far);
-  camera.position.fromArray(v.eye);
-  camera.lookAt(new THREE.Vector3().fromArray(v.target));
-  const gl = renderer.getContext() as WebGL2RenderingContext;
-  await renderer.compileAsync(scene, camera);
-  renderer.render(scene, camera);
-  await firstFrame(gl);
+  const { camera, gl } = await threeFirstFrame(renderer, scene, v, c);
   return {
     gl,
     step: (dt) => {

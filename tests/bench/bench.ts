@@ -238,6 +238,19 @@ interface Opened {
   close: () => void;
 }
 
+/** The bench's lights in a valo scene, and its camera for the view. */
+export function valoLitView(scene: Scene, v: ReturnType<typeof view>): Camera {
+  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-45, 35, 0));
+  scene.add(new Node({ light: new PointLight({ intensity: 0.6 }), position: v.eye as [number, number, number] }));
+  return new Camera({
+    fov: 45,
+    position: v.eye as [number, number, number],
+    target: v.target as [number, number, number],
+    near: v.near,
+    far: v.far,
+  });
+}
+
 async function openValo(bytes: ArrayBuffer, name: string, base: string, c: BenchConfig): Promise<Opened> {
   const el = canvas(c);
   const tasks = longTasks();
@@ -252,15 +265,7 @@ async function openValo(bytes: ArrayBuffer, name: string, base: string, c: Bench
   scene.add(result.scene);
   const b = result.scene.bounds();
   const v = view(Array.from(boundsCenter(b)), boundsRadius(b), c.width / c.height);
-  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-45, 35, 0));
-  scene.add(new Node({ light: new PointLight({ intensity: 0.6 }), position: v.eye as [number, number, number] }));
-  const camera = new Camera({
-    fov: 45,
-    position: v.eye as [number, number, number],
-    target: v.target as [number, number, number],
-    near: v.near,
-    far: v.far,
-  });
+  const camera = valoLitView(scene, v);
   const gl = renderer.ctx.gl;
   // Each library's own way of compiling a scene's programs without holding the page.
   await renderer.prepare(scene, camera);
@@ -366,6 +371,27 @@ function threeBytes(scene: THREE.Object3D): number {
   return n;
 }
 
+/** The bench's lights and camera in a three.js scene, its programs compiled and its first frame drawn. */
+export async function threeFirstFrame(
+  renderer: THREE.WebGLRenderer,
+  scene: THREE.Scene,
+  v: ReturnType<typeof view>,
+  c: BenchConfig,
+): Promise<{ camera: THREE.PerspectiveCamera; gl: WebGL2RenderingContext }> {
+  const sun = new THREE.DirectionalLight(0xffffff, 0.8);
+  sun.position.set(Math.sin((35 * Math.PI) / 180), 1, Math.cos((35 * Math.PI) / 180));
+  scene.add(sun, new THREE.PointLight(0xffffff, 0.6, 0, 0));
+  scene.children.at(-1)!.position.fromArray(v.eye);
+  const camera = new THREE.PerspectiveCamera(45, c.width / c.height, v.near, v.far);
+  camera.position.fromArray(v.eye);
+  camera.lookAt(new THREE.Vector3().fromArray(v.target));
+  const gl = renderer.getContext() as WebGL2RenderingContext;
+  await renderer.compileAsync(scene, camera);
+  renderer.render(scene, camera);
+  await firstFrame(gl);
+  return { camera, gl };
+}
+
 async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promise<Opened> {
   const el = canvas(c);
   const tasks = longTasks();
@@ -390,17 +416,7 @@ async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Prom
   const box = new THREE.Box3().setFromObject(group);
   const sphere = box.getBoundingSphere(new THREE.Sphere());
   const v = view(sphere.center.toArray(), sphere.radius, c.width / c.height);
-  const sun = new THREE.DirectionalLight(0xffffff, 0.8);
-  sun.position.set(Math.sin((35 * Math.PI) / 180), 1, Math.cos((35 * Math.PI) / 180));
-  scene.add(sun, new THREE.PointLight(0xffffff, 0.6, 0, 0));
-  scene.children.at(-1)!.position.fromArray(v.eye);
-  const camera = new THREE.PerspectiveCamera(45, c.width / c.height, v.near, v.far);
-  camera.position.fromArray(v.eye);
-  camera.lookAt(new THREE.Vector3().fromArray(v.target));
-  const gl = renderer.getContext() as WebGL2RenderingContext;
-  await renderer.compileAsync(scene, camera);
-  renderer.render(scene, camera);
-  await firstFrame(gl);
+  const { camera, gl } = await threeFirstFrame(renderer, scene, v, c);
   const loadMs = performance.now() - t0;
   const longestTaskMs = tasks.stop();
   const target = new THREE.Vector3().fromArray(v.target);
