@@ -211,7 +211,7 @@ if (frameChecks.length || framesMissed.length) {
     '',
     '## Animation frames (playback path)',
     '',
-    `${okFrames} of ${frameChecks.length + framesMissed.length} frame references match through the AnimationPlayer.`,
+    `${okFrames} of ${frameChecks.length + framesMissed.reduce((n, [, list]) => n + list.length, 0)} frame references match through the AnimationPlayer (${framesMissed.length} file(s) with frames did not load).`,
     '',
     '| file | clip | time (s) | reference | ok | aabb | max dist |',
     '|---|---|---|---|---|---|---|',
@@ -219,7 +219,7 @@ if (frameChecks.length || framesMissed.length) {
       (f) =>
         `| ${f.file} | ${f.clip ?? f.error ?? ''} | ${f.time} | ${f.path.split('/').pop()} | ${f.ok ? 'yes' : 'no'} | ${f.aabbRelErr?.toExponential(2) ?? ''} | ${f.maxDistRel?.toExponential(2) ?? ''} |`,
     ),
-    ...framesMissed.map(([p]) => `| ${p} | (did not load) | | | no | | |`),
+    ...framesMissed.map(([p, list]) => `| ${p} | (did not load) | ${list.map((f) => f.time).join(', ')} | | no | | |`),
   );
 }
 const crashes = rows.filter((r) => r.status === 'crash' || r.status === 'timeout');
