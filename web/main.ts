@@ -5,7 +5,6 @@ import {
   type Diagnostic,
   type DiagnosticLevel,
   type LoadInput,
-  type LoadOptions,
   type LoadResult,
 } from 'valo/fbx';
 import { STAGE_EXAMPLES } from 'valo/stages';
@@ -123,12 +122,7 @@ $('error-close').addEventListener('click', () => ($('error').hidden = true));
 let current: AbortController | null = null;
 let readyPending = false;
 
-async function load(
-  input: LoadInput,
-  what: string,
-  baseUrl?: string,
-  extra: Pick<LoadOptions, 'animation'> = {},
-): Promise<void> {
+async function load(input: LoadInput, what: string, baseUrl?: string): Promise<void> {
   current?.abort();
   const controller = new AbortController();
   current = controller;
@@ -139,7 +133,6 @@ async function load(
   $('progress-fill').style.width = '0%';
   try {
     const result = await loadFBX(input, {
-      ...extra,
       signal: controller.signal,
       ...(baseUrl ? { baseUrl } : {}),
       onProgress: (p) => ($('progress-fill').style.width = `${Math.round(p.fraction * 100)}%`),
@@ -170,7 +163,7 @@ async function load(
 $('cancel').addEventListener('click', () => current?.abort());
 
 /** `?model=URL` (repeatable): models on this page's own origin only. */
-async function loadUrls(urls: string[], extra: Pick<LoadOptions, 'animation'> = {}): Promise<void> {
+async function loadUrls(urls: string[]): Promise<void> {
   const parsed = urls.map((u) => [u, sameOrigin(u)] as const);
   const bad = parsed.find(([, u]) => !u);
   if (bad) {
@@ -188,7 +181,7 @@ async function loadUrls(urls: string[], extra: Pick<LoadOptions, 'animation'> = 
         return { name: decodeURIComponent(u!.pathname.split('/').pop() || 'model.fbx'), data: await res.arrayBuffer() };
       }),
     );
-    await load(files, files.map((f) => f.name).join(', '), new URL('.', parsed[0]![1]!).href, extra);
+    await load(files, files.map((f) => f.name).join(', '), new URL('.', parsed[0]![1]!).href);
   } catch (e) {
     setState('error');
     showError(e instanceof ValoError ? e.message : String(e), []);

@@ -248,17 +248,6 @@ export function readCurve(curve: FBXNode, ticks = TICKS): AnimationCurve | null 
   return new AnimationCurve(keys, { pre, post, defaultValue });
 }
 
-/** The curve's value at `ticks` (FBX time), as readCurve decodes it; the Default where it has no keys. */
-export function evaluateCurve(curve: FBXNode, ticks: number): number | undefined {
-  const c = readCurve(curve);
-  if (!c) return undefined;
-  if (!c.length) {
-    const d = Number(child(curve, 'Default')?.props[0]);
-    return Number.isFinite(d) ? d : undefined;
-  }
-  return c.evaluate(ticks / TICKS);
-}
-
 /** One animation stack of a file: a clip, as the viewer, `valo inspect` and playback name it. */
 export interface ClipInfo {
   name: string;

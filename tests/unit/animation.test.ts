@@ -1,11 +1,13 @@
 import { describe, expect, test } from 'vitest';
-import { evaluateCurve, frameRate, listClips } from '../../src/fbx/animation';
+import { frameRate, listClips, readCurve } from '../../src/fbx/animation';
 import { activeStack, buildClips, findClip } from '../../src/fbx/clips';
 import { sampleClip } from '../../src/scene/clip';
 import { Node } from '../../src/scene/node';
 import type { FBXDocument, FBXNode } from '../../src/fbx/fbx-tree';
 
 const TICKS = 46186158000;
+/** The curve's value at `ticks` (FBX time), as valo decodes and evaluates it. */
+const evaluateCurve = (c: FBXNode, ticks: number) => readCurve(c)!.evaluate(ticks / TICKS);
 const n = (name: string, props: FBXNode['props'] = [], children: FBXNode[] = []): FBXNode => ({
   name,
   props,
