@@ -52,6 +52,10 @@ add_library(valo_core
   src/scene/camera.cpp
   src/scene/orbit_controls.cpp
   src/scene/curve.cpp
+  src/scene/transform_rig.cpp
+  src/scene/clip.cpp
+  src/scene/deform.cpp
+  src/scene/animation_player.cpp
   src/render/frame_uniforms.cpp
   src/render/renderer.cpp
   src/render/modes.cpp

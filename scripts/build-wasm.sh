@@ -17,7 +17,8 @@ src=native/src
 sources=(
   gl/shader_source.cpp gl/program.cpp gl/buffer.cpp gl/vertex_array.cpp gl/framebuffer.cpp gl/state.cpp
   gl/texture.cpp image/bc.cpp image/etc.cpp image/mipmaps.cpp image/decode.cpp image/compress.cpp
-  scene/math.cpp scene/bounds.cpp scene/node.cpp scene/camera.cpp
+  scene/math.cpp scene/bounds.cpp scene/node.cpp scene/camera.cpp scene/curve.cpp scene/transform_rig.cpp
+  scene/clip.cpp scene/deform.cpp scene/animation_player.cpp
   render/frame_uniforms.cpp render/renderer.cpp render/modes.cpp render/frustum.cpp render/wireframe.cpp render/programs.cpp
   render/resources.cpp render/draw_list.cpp render/draw_paths.cpp render/height_map.cpp
   format/valo_file.cpp app/viewer.cpp app/options.cpp app/web_main.cpp
@@ -33,7 +34,7 @@ em++ -std=c++17 -O2 -fexceptions -Wall -Wextra -I"$src" -I"$inc" -DGLM_FORCE_PUR
   "${sources[@]/#/$src/}" \
   -fexceptions -sUSE_WEBGL2=1 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2 -sALLOW_MEMORY_GROWTH=1 \
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createValoNative -sENVIRONMENT=web \
-  -sEXPORTED_FUNCTIONS=_valo_create,_valo_load,_valo_error,_valo_set_camera,_valo_set_view,_valo_render,_valo_stat,_malloc,_free \
+  -sEXPORTED_FUNCTIONS=_valo_create,_valo_load,_valo_pose,_valo_error,_valo_set_camera,_valo_set_view,_valo_render,_valo_stat,_malloc,_free \
   -sEXPORTED_RUNTIME_METHODS=ccall,cwrap,HEAPU8,UTF8ToString,stringToUTF8,lengthBytesUTF8 \
   --embed-file shaders@/shaders \
   -o "$out/valo-native.js"

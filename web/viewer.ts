@@ -293,6 +293,10 @@ export class Viewer {
           keyAzimuth: this.keyAngles[0],
           keyElevation: this.keyAngles[1],
           fileLights: this.fileLightsOn,
+          pose:
+            this.player?.posed && this.player.clip
+              ? { clip: this.player.clips.indexOf(this.player.clip), time: this.player.time }
+              : null,
         },
         this.canvas.width,
         this.canvas.height,

@@ -26,6 +26,8 @@ export interface WasmFrame {
   keyAzimuth: number;
   keyElevation: number;
   fileLights: boolean;
+  /** The clip pose the page's scene shows (an index into its clips, seconds from its start), or null for the stored pose. */
+  pose: { clip: number; time: number } | null;
 }
 
 export class WasmCore {
@@ -77,6 +79,9 @@ export class WasmCore {
   }
 
   render(f: WasmFrame, width: number, height: number): void {
+    // The twin poses its own copy of the scene; it skips this when nothing changed.
+    if (this.m.ccall('valo_pose', 'number', ['number', 'number'], [f.pose?.clip ?? -1, f.pose?.time ?? 0]) !== 0)
+      throw this.error('WASM_POSE');
     const c = f.camera;
     this.m.ccall('valo_set_camera', null, Array(14).fill('number') as 'number'[], [
       ...c.position,

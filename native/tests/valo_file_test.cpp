@@ -3,6 +3,7 @@
 // src/format/valo-file.ts does. Each case mutates the default scene.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -11,6 +12,7 @@
 
 #include "errors.h"
 #include "format/valo_file.h"
+#include "scene/animation_player.h"
 
 using namespace valo;
 using json = nlohmann::json;
@@ -34,11 +36,11 @@ std::pair<std::string, std::vector<std::uint8_t>> parts() {
 }
 
 /** A .valo file of this JSON text (padded with spaces) and binary chunk, as writeValo lays it out. */
-std::vector<std::uint8_t> assemble(std::string text, const std::vector<std::uint8_t>& bin) {
+std::vector<std::uint8_t> assemble(std::string text, const std::vector<std::uint8_t>& bin, std::uint32_t version = 1) {
   text.resize((text.size() + 15) / 16 * 16, ' ');
   std::vector<std::uint8_t> out = {0x56, 0x41, 0x4c, 0x4f, 0x00, 0x0d, 0x0a, 0x1a};
   out.resize(32);
-  put32(out, 8, 1);
+  put32(out, 8, version);
   put32(out, 16, 32);
   put32(out, 20, static_cast<std::uint32_t>(text.size()));
   put32(out, 24, static_cast<std::uint32_t>(32 + text.size()));
@@ -140,8 +142,8 @@ TEST(ValoFile, Rule1TheHeaderIsCheckedInOrder) {
   expectError(overlap, "VALO_TRUNCATED", "truncated");
   // Version before sizes, sizes before the JSON limit.
   auto both = low;
-  both[8] = 2;
-  expectError(both, "VALO_VERSION", "version 2");
+  both[8] = 3;
+  expectError(both, "VALO_VERSION", "version 3");
   // 64 MiB and 16 bytes of JSON (spaces) in a file that holds them.
   std::vector<std::uint8_t> huge(good.begin(), good.begin() + 32);
   const std::uint32_t length = 64u * 1024 * 1024 + 16;
@@ -379,4 +381,115 @@ TEST(ValoFile, Rule9Nodes) {
   };
   expectReads(chain(1025));
   expectError(chain(1026), "VALO_LIMIT", "node 1025 (n1025) is 1025 levels below the root");
+}
+
+namespace {
+/** A linear curve's keys as FORMAT.md lays them out, appended to `bin` on a 16-byte boundary; its view. */
+json appendCurve(std::vector<std::uint8_t>& bin, const std::vector<std::pair<double, float>>& keys, std::uint8_t interpolation = 2) {
+  bin.resize((bin.size() + 15) / 16 * 16);
+  const size_t at = bin.size(), n = keys.size();
+  bin.resize(at + n * 29, 0);
+  for (size_t k = 0; k < n; ++k) {
+    std::memcpy(&bin[at + k * 8], &keys[k].first, 8);
+    std::memcpy(&bin[at + n * 8 + k * 4], &keys[k].second, 4);
+    bin[at + n * 28 + k] = interpolation;
+  }
+  return {{"keys", n}, {"data", {{"offset", at}, {"length", n * 29}}}, {"pre", {{"mode", "constant"}, {"repeat", -1}}}, {"post", {{"mode", "constant"}, {"repeat", -1}}}, {"default", 0}};
+}
+
+/** The default scene with a clip "turn" that turns node `node` about Y from 0 to 90 degrees over a second. */
+std::vector<std::uint8_t> withClip(int node, const std::function<void(json&, std::vector<std::uint8_t>&)>& edit = nullptr) {
+  auto [text, bin] = parts();
+  json doc = json::parse(text);
+  const json curve = appendCurve(bin, {{0.0, 0.0f}, {1.0, 90.0f}});
+  doc["clips"] = json::array({{{"name", "turn"}, {"start", 0}, {"duration", 1}, {"frameRate", 30}, {"transforms", json::array({{{"node", node}, {"rotation", json::array({nullptr, curve, nullptr})}}})},
+                               {"weights", json::array()}, {"lights", json::array()}, {"cameras", json::array()}}});
+  if (edit) edit(doc, bin);
+  return assemble(doc.dump(), bin, 2);
+}
+
+int riggedNode(const json& doc) {
+  for (size_t i = 0; i < doc["nodes"].size(); ++i)
+    if (doc["nodes"][i].contains("rig") && doc["nodes"][i].contains("mesh")) return static_cast<int>(i);
+  return -1;
+}
+}  // namespace
+
+TEST(ValoFile, Version2ClipsPoseRiggedNodesAsTheirRigWouldAtThatAngle) {
+  const int k = riggedNode(json::parse(parts().first));
+  ASSERT_GT(k, 0);
+  auto scene = readValo(withClip(k), "turn.valo");
+  ASSERT_EQ(scene->clips.size(), 1u);
+  EXPECT_EQ(scene->clips[0]->channels(), 1u);
+  // The same file with that node's stored rotation at 45 degrees, and no clip.
+  auto expected = readValo(edited([&](json& d) { d["nodes"][k]["rig"]["rotation"] = {0, 45, 0}; }), "still.valo");
+  poseScene(*expected, nullptr);
+  expected->updateWorldMatrix();
+  AnimationPlayer player(*scene, scene->clips);
+  player.setTime(0.5);
+  player.apply();
+  std::vector<glm::mat4> a, b;
+  scene->traverse([&](Node& n) { return a.push_back(n.worldMatrix), true; });
+  expected->traverse([&](Node& n) { return b.push_back(n.worldMatrix), true; });
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << "node " << i;
+  // At its start the clip gives the stored pose: the node's rotation is 0.
+  player.setTime(0);
+  player.apply();
+  auto rest = readValo(defaultScene(), "rest.valo");
+  poseScene(*rest, nullptr);
+  rest->updateWorldMatrix();
+  std::vector<glm::mat4> c;
+  rest->traverse([&](Node& n) { return c.push_back(n.worldMatrix), true; });
+  size_t i = 0;
+  scene->traverse([&](Node& n) {
+    EXPECT_EQ(n.worldMatrix, c[i++]);
+    return true;
+  });
+}
+
+TEST(ValoFile, PlayerFoldsTimeByItsLoopMode) {
+  const int k = riggedNode(json::parse(parts().first));
+  auto scene = readValo(withClip(k), "turn.valo");
+  AnimationPlayer player(*scene, scene->clips);
+  player.play();
+  player.update(2.25);
+  EXPECT_DOUBLE_EQ(player.time(), 0.25);
+  player.loop = LoopMode::PingPong;
+  EXPECT_DOUBLE_EQ(player.time(), 0.25);
+  player.setTime(1.75);
+  EXPECT_DOUBLE_EQ(player.time(), 0.25);
+  player.loop = LoopMode::Once;
+  player.setTime(0.5);
+  player.update(1);
+  EXPECT_DOUBLE_EQ(player.time(), 1);
+  EXPECT_FALSE(player.playing);
+  // Exactly the end of a first run of a repeating clip is its end, not its start.
+  player.loop = LoopMode::Repeat;
+  player.setTime(1);
+  EXPECT_DOUBLE_EQ(player.time(), 1);
+  EXPECT_EQ(player.find("tur"), scene->clips[0].get());
+  EXPECT_EQ(player.find("walk"), nullptr);
+}
+
+TEST(ValoFile, Version2RulesNameWhatIsWrong) {
+  const int k = riggedNode(json::parse(parts().first));
+  expectError(withClip(0), "VALO_RANGE", "clip 0 (turn) transform 0 node names node");
+  expectError(withClip(k, [](json& d, std::vector<std::uint8_t>&) { d["clips"][0]["frameRate"] = 0; }), "VALO_RANGE", "frameRate is 0");
+  expectError(withClip(k, [](json& d, std::vector<std::uint8_t>&) { d["clips"][0]["transforms"][0]["rotation"][1]["keys"] = 3; }), "VALO_RANGE", "bytes of keys");
+  expectError(withClip(k, [](json& d, std::vector<std::uint8_t>& bin) {
+                const size_t at = d["clips"][0]["transforms"][0]["rotation"][1]["data"]["offset"];
+                const double late = 5;
+                std::memcpy(&bin[at], &late, 8);  // key 0 after key 1
+              }),
+              "VALO_RANGE", "key 1 has a time out of order");
+  expectError(withClip(k, [](json& d, std::vector<std::uint8_t>&) { d["clips"][0]["transforms"][0]["rotation"] = json::array({nullptr}); }), "VALO_JSON", "not a list of 3 curves");
+  expectError(edited([&](json& d) { d["nodes"][k]["rig"]["inheritType"] = 7; }), "VALO_RANGE", "inheritType is 7");
+  expectError(edited([&](json& d) { d["nodes"][k]["rig"]["eulerOrder"] = "XXY"; }), "VALO_JSON", "eulerOrder");
+  expectError(edited([&](json& d) {
+                d["meshes"][0]["skin"] = {{"bones", json::array({0})}, {"bindTransforms", {{"offset", 0}, {"length", 64}}}, {"method", "linear"}};
+              }),
+              "VALO_RANGE", "has a skin but no aSkinIndex");
+  expectError(edited([&](json& d) { d["meshes"][0]["morphs"] = json::array({{{"name", "m"}, {"positions", {{"offset", 0}, {"length", 12}}}, {"relative", true}, {"weight", 0}}}); }), "VALO_RANGE",
+              "blend shape 0 (m) has 12 bytes of positions");
 }

@@ -11,8 +11,11 @@ import { isValoFile, readValo } from '../format/valo-file.js';
 /** A .valo file: already converted, so no preflight, parser or texture search. */
 export function loadValoFile(bytes: Uint8Array, file: string, d: Diagnostics): LoadedFile {
   let scene: Scene;
+  let version: number;
   try {
-    scene = readValo(bytes, file).scene;
+    const read = readValo(bytes, file);
+    scene = read.scene;
+    version = read.version;
   } catch (e) {
     throw new FBXLoadError(
       (e as ValoError).code ?? 'VALO_DAMAGED',
@@ -36,8 +39,23 @@ export function loadValoFile(bytes: Uint8Array, file: string, d: Diagnostics): L
     vertices += n.mesh.geometry.vertexCount;
   });
   d.info('VALO_FILE', file, `.valo scene: ${meshes} meshes, ${triangles} triangles.`);
-  const info: FileInfo = { file, format: 'valo', version: 1, exporter: 'valo', axes: Y_UP, unitScale: 1, clips: [] };
-  return { file, info, root, clips: [], meshes, triangles, vertices, textures: [], repaired: false };
+  const clips = scene.clips;
+  const info: FileInfo = {
+    file,
+    format: 'valo',
+    version,
+    exporter: 'valo',
+    axes: Y_UP,
+    unitScale: 1,
+    clips: clips.map((c) => ({
+      name: c.name,
+      start: c.start,
+      duration: c.duration,
+      frameRate: c.frameRate,
+      channels: c.channels,
+    })),
+  };
+  return { file, info, root, clips, meshes, triangles, vertices, textures: [], repaired: false };
 }
 
 /** Whether any of the inputs is a .valo file, from its first bytes. */

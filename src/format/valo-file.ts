@@ -9,16 +9,22 @@ import { buildMipChain } from '../image/mipmaps.js';
 import type { AttributeType, VertexAttribute } from '../gl/vertex-array.js';
 import type { Bounds } from '../scene/bounds.js';
 import { Camera } from '../scene/camera.js';
+import { Clip, type CurveTriple, type TransformTrack, type WeightTrack } from '../scene/clip.js';
+import { AnimationCurve, type CurveKeys, type Extrapolation, type ExtrapolationMode } from '../scene/curve.js';
+import { deformAll } from '../scene/deform.js';
+import type { TransformRig } from '../scene/transform-rig.js';
 import { Geometry } from '../scene/geometry.js';
 import { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light } from '../scene/light.js';
 import { Material, TextureSource, type MaterialMaps, type RGB } from '../scene/material.js';
-import { Mesh } from '../scene/mesh.js';
+import { Mesh, type MorphTarget } from '../scene/mesh.js';
 import { Node } from '../scene/node.js';
 import { Scene } from '../scene/scene.js';
 
 /** "VALO", NUL, CR, LF, SUB: like PNG's signature, it shows text-mode transfers that mangled the file. */
 export const VALO_MAGIC = [0x56, 0x41, 0x4c, 0x4f, 0x00, 0x0d, 0x0a, 0x1a] as const;
-export const VALO_VERSION = 1;
+export const VALO_VERSION = 2;
+/** The versions this reader reads: version 1 has no skins, blend shapes, rigs or clips. */
+export const VALO_READS = [1, 2] as const;
 const HEADER_BYTES = 32;
 const ALIGN = 16;
 
@@ -42,6 +48,45 @@ export interface ValoNode {
   mesh?: number;
   light?: number;
   camera?: number;
+  /** Version 2: the FBX transform the matrix was composed from, which clips recompose. */
+  rig?: ValoRig;
+}
+
+/** A node's FBX transform (scene/transform-rig.ts), each member optional. */
+export interface ValoRig {
+  translation?: number[];
+  rotation?: number[];
+  preRotation?: number[];
+  postRotation?: number[];
+  scale?: number[];
+  scalingOffset?: number[];
+  scalingPivot?: number[];
+  rotationOffset?: number[];
+  rotationPivot?: number[];
+  eulerOrder?: string;
+  inheritType?: number;
+}
+
+/** Version 2: one animated number; `data` holds its keys (FORMAT.md, "Curves"). */
+export interface ValoCurve {
+  keys: number;
+  data: ValoView;
+  pre: Extrapolation;
+  post: Extrapolation;
+  default: number;
+}
+
+export type ValoTriple = (ValoCurve | null)[];
+
+export interface ValoClip {
+  name: string;
+  start: number;
+  duration: number;
+  frameRate: number;
+  transforms: { node: number; translation?: ValoTriple; rotation?: ValoTriple; scale?: ValoTriple }[];
+  weights: { mesh: number; target: number; curve: ValoCurve }[];
+  lights: { node: number; intensity?: ValoCurve; color?: ValoTriple }[];
+  cameras: { node: number; fov: ValoCurve }[];
 }
 
 export interface ValoMesh {
@@ -58,6 +103,10 @@ export interface ValoMesh {
   submeshes: { start: number; count: number; material: number }[];
   /** Indices into the file's materials. */
   materials: number[];
+  /** Version 2: bones (node indices) and bind transforms (16 floats each); aSkinIndex counts the bones. */
+  skin?: { bones: number[]; bindTransforms: ValoView; method: 'linear' | 'dual-quaternion' };
+  /** Version 2: blend shapes, `positions` 3 floats per vertex. */
+  morphs?: { name: string; positions: ValoView; relative: boolean; weight: number }[];
 }
 
 export interface ValoMaterial {
@@ -116,6 +165,8 @@ export interface ValoDocument {
   textures: ValoTexture[];
   lights: ValoLight[];
   cameras: ValoCamera[];
+  /** Version 2; absent means none. */
+  clips?: ValoClip[];
 }
 
 export interface WriteValoOptions {
@@ -126,6 +177,8 @@ export interface WriteValoOptions {
    * Default: `imagePixels`, which reads them back through WebGL2 where there is one.
    */
   pixels?: (image: ImageSource) => RawImage | null;
+  /** The clips to write; default: the scene's own (`Scene.clips`). */
+  clips?: Clip[];
 }
 
 /** True when the bytes start with the .valo signature. */
@@ -185,6 +238,53 @@ function pixelReader(): { read: (image: ImageSource) => RawImage | null; dispose
       gl = null;
     },
   };
+}
+
+type SkinningMethodName = 'linear' | 'dual-quaternion';
+const RIG_VECTORS = [
+  'translation',
+  'rotation',
+  'preRotation',
+  'postRotation',
+  'scale',
+  'scalingOffset',
+  'scalingPivot',
+  'rotationOffset',
+  'rotationPivot',
+] as const;
+const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'] as const;
+const EXTRAPOLATIONS: readonly ExtrapolationMode[] = ['constant', 'repeat', 'repeat-relative', 'mirror', 'slope'];
+/** Bytes a curve's key takes in the binary chunk: time f64, value and four tangent steps f32, interpolation u8. */
+export const CURVE_KEY_BYTES = 29;
+
+function rigEntry(r: TransformRig): ValoRig {
+  const out: ValoRig = {};
+  for (const k of RIG_VECTORS) {
+    const v = r[k];
+    if (v) out[k] = [v[0] ?? 0, v[1] ?? 0, v[2] ?? 0];
+  }
+  if (r.eulerOrder) out.eulerOrder = r.eulerOrder;
+  if (r.inheritType !== undefined) out.inheritType = r.inheritType;
+  return out;
+}
+
+/** `count` floats of `a` (zeros past its end) as bytes. */
+function floatBytes(a: Float32Array, count: number): Uint8Array {
+  const f = new Float32Array(count);
+  f.set(a.subarray(0, count));
+  return new Uint8Array(f.buffer);
+}
+
+/** A curve's keys as FORMAT.md lays them out: times, values, the four tangent steps, interpolations. */
+function packKeys(k: CurveKeys): Uint8Array {
+  const n = k.times.length;
+  const out = new Uint8Array(n * CURVE_KEY_BYTES);
+  new Float64Array(out.buffer, 0, n).set(k.times);
+  [k.values, k.leftDx, k.leftDy, k.rightDx, k.rightDy].forEach((a, i) =>
+    new Float32Array(out.buffer, n * 8 + i * n * 4, n).set(a),
+  );
+  out.set(k.interpolation, n * 28);
+  return out;
 }
 
 /** Serialises a scene (world matrices as they are now) to .valo bytes. */
@@ -276,10 +376,12 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     materialIndex.set(m, i);
     return i;
   };
+  const skins: { entry: ValoMesh; bones: Node[]; bindTransforms: ValoView; method: SkinningMethodName }[] = [];
   const mesh = (m: Mesh): number => {
     let i = meshIndex.get(m);
     if (i !== undefined) return i;
-    const g = m.geometry;
+    // A deformed mesh is written undeformed: readers pose it again from its bones and weights.
+    const g = m.base ?? m.geometry;
     const materials = m.materials.map(material);
     i = doc.meshes.length;
     doc.meshes.push({
@@ -295,6 +397,21 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
       submeshes: m.submeshes.map((s) => ({ start: s.start, count: s.count, material: s.materialIndex })),
       materials,
     });
+    const entry = doc.meshes[i]!;
+    if (m.morphTargets?.length)
+      entry.morphs = m.morphTargets.map((t) => ({
+        name: t.name,
+        positions: addBytes(floatBytes(t.position, g.vertexCount * 3)),
+        relative: t.relative,
+        weight: t.weight ?? 0,
+      }));
+    if (m.skin)
+      skins.push({
+        entry,
+        bones: m.skin.bones,
+        bindTransforms: addBytes(floatBytes(m.skin.bindTransforms, m.skin.bones.length * 16)),
+        method: m.skin.method,
+      });
     meshIndex.set(m, i);
     return i;
   };
@@ -317,8 +434,15 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     return doc.lights.length - 1;
   };
 
+  const clips = options.clips ?? (scene instanceof Scene ? scene.clips : []);
+  // A node a clip moves needs its rig in the file; the track carries it where the node does not.
+  const trackRigs = new Map<Node, TransformRig>();
+  for (const c of clips) for (const t of c.transforms) if (!trackRigs.has(t.node)) trackRigs.set(t.node, t.rig);
+  const nodeIndex = new Map<Node, number>();
   const visit = (node: Node, parent: number): void => {
     const entry: ValoNode = { name: node.name, parent, matrix: Array.from(node.localMatrix), visible: node.visible };
+    const rig = node.rig ?? trackRigs.get(node);
+    if (rig) entry.rig = rigEntry(rig);
     if (node.mesh) entry.mesh = mesh(node.mesh);
     if (node.light) entry.light = light(node.light);
     if (node.camera) {
@@ -327,6 +451,7 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
       entry.camera = doc.cameras.length - 1;
     }
     const index = doc.nodes.length;
+    nodeIndex.set(node, index);
     doc.nodes.push(entry);
     for (const c of node.children) visit(c, index);
   };
@@ -335,6 +460,71 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
   } finally {
     reader.dispose();
   }
+  for (const k of skins) {
+    const bones = k.bones.map((b) => nodeIndex.get(b));
+    if (bones.some((b) => b === undefined))
+      throw new ValoError(
+        'VALO_SKIN',
+        `mesh ${k.entry.name}: a bone of its skin is not in the scene written, so the skin cannot be written to .valo.`,
+      );
+    k.entry.skin = { bones: bones as number[], bindTransforms: k.bindTransforms, method: k.method };
+  }
+  const curveEntry = (c: AnimationCurve): ValoCurve => ({
+    keys: c.keys.times.length,
+    data: addBytes(packKeys(c.keys)),
+    pre: { ...c.pre },
+    post: { ...c.post },
+    default: c.defaultValue,
+  });
+  const tripleEntry = (t: CurveTriple | null): ValoTriple | undefined =>
+    t ? t.map((c) => (c ? curveEntry(c) : null)) : undefined;
+  const holder = (has: (n: Node) => boolean): number | undefined => {
+    for (const [n, i] of nodeIndex) if (has(n)) return i;
+    return undefined;
+  };
+  const written: ValoClip[] = [];
+  for (const c of clips) {
+    const out: ValoClip = {
+      name: c.name,
+      start: c.start,
+      duration: c.duration,
+      frameRate: c.frameRate,
+      transforms: [],
+      weights: [],
+      lights: [],
+      cameras: [],
+    };
+    for (const t of c.transforms) {
+      const node = nodeIndex.get(t.node);
+      if (node === undefined) continue; // a track of a node outside the scene written
+      const e: ValoClip['transforms'][number] = { node };
+      const [tr, ro, sc] = [tripleEntry(t.translation), tripleEntry(t.rotation), tripleEntry(t.scale)];
+      if (tr) e.translation = tr;
+      if (ro) e.rotation = ro;
+      if (sc) e.scale = sc;
+      out.transforms.push(e);
+    }
+    for (const w of c.weights) {
+      const mesh = meshIndex.get(w.mesh);
+      if (mesh !== undefined && doc.meshes[mesh]!.morphs?.[w.target])
+        out.weights.push({ mesh, target: w.target, curve: curveEntry(w.curve) });
+    }
+    for (const l of c.lights) {
+      const node = holder((n) => n.light === l.light);
+      if (node === undefined) continue;
+      const e: ValoClip['lights'][number] = { node };
+      if (l.intensity) e.intensity = curveEntry(l.intensity);
+      const color = tripleEntry(l.color);
+      if (color) e.color = color;
+      out.lights.push(e);
+    }
+    for (const k of c.cameras) {
+      const node = holder((n) => n.camera === k.camera);
+      if (node !== undefined) out.cameras.push({ node, fov: curveEntry(k.fov) });
+    }
+    written.push(out);
+  }
+  if (written.length) doc.clips = written;
 
   const json = new TextEncoder().encode(JSON.stringify(doc));
   const jsonLength = align(json.byteLength);
@@ -356,6 +546,8 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
 
 export interface ReadValoResult {
   scene: Scene;
+  /** The header's format version. */
+  version: number;
   document: ValoDocument;
 }
 
@@ -429,10 +621,10 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
   }
   const header = new DataView(bytes.buffer, bytes.byteOffset, HEADER_BYTES);
   const version = header.getUint32(8, true);
-  if (version !== VALO_VERSION)
+  if (!(VALO_READS as readonly number[]).includes(version))
     fail(
       'VALO_VERSION',
-      `.valo version ${version}; this valo reads version ${VALO_VERSION}. Convert the model again with this version's \`npx valo convert\`.`,
+      `.valo version ${version}; this valo reads versions ${VALO_READS.join(' and ')}. Convert the model again with this version's \`npx valo convert\`.`,
     );
   const jsonOffset = header.getUint32(16, true);
   const jsonLength = header.getUint32(20, true);
@@ -521,6 +713,7 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     return { v: { offset, length }, data: bin.subarray(offset, offset + length) };
   };
   let budget = binLength;
+  let deformBudget = binLength;
   const spend = (n: number, what: string): void => {
     budget -= n;
     if (budget < 0)
@@ -550,6 +743,7 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     nodes: listOf('nodes'),
   };
   if (!lists.nodes.length) fail('VALO_JSON', 'the file has no nodes.');
+  const clipList = doc.clips === undefined ? [] : listOf('clips');
 
   // 4. Textures.
   const textures = lists.textures.map((entry, i) => {
@@ -624,6 +818,13 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     geometry: Geometry;
   }
   const shapes: Shape[] = [];
+  interface PendingSkin {
+    bones: unknown[];
+    bindTransforms: Float32Array;
+    method: 'linear' | 'dual-quaternion';
+    what: string;
+  }
+  const pendingSkins: { mesh: Mesh; skin: PendingSkin }[] = [];
   const sameView = (a: ValoView, b: ValoView) => a.offset === b.offset && a.length === b.length;
   const sameNumbers = (a: ArrayLike<number>, b: ArrayLike<number>) =>
     a.length === b.length && Array.prototype.every.call(a, (x: number, k: number) => x === b[k]);
@@ -760,7 +961,64 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
       };
       shapes.push(shape);
     }
-    return new Mesh(shape.geometry, mats, submeshes, name);
+    // 6.11 Blend shapes.
+    let morphTargets: MorphTarget[] | undefined;
+    if (m.morphs !== undefined) {
+      if (!Array.isArray(m.morphs)) fail('VALO_JSON', `${what} "morphs" is not a list.`);
+      const list = m.morphs as unknown[];
+      if (list.length > VALO_LIMITS.listEntries)
+        fail('VALO_LIMIT', `${what} has ${list.length} blend shapes; readers take at most ${VALO_LIMITS.listEntries}.`);
+      morphTargets = list.map((x, k) => {
+        const t = object(x, `${what} blend shape ${k}`);
+        const tname = str(t, 'name', `${what} blend shape ${k}`);
+        const at = `${what} blend shape ${k} (${tname})`;
+        const positions = view(t.positions, `${at} positions`);
+        if (positions.v.length !== vertexCount * 12)
+          fail(
+            'VALO_RANGE',
+            `${at} has ${positions.v.length} bytes of positions; ${vertexCount} vertices need ${vertexCount * 12}.`,
+          );
+        const relative = bool(t, 'relative', at);
+        const weight = num(t.weight, `${at} weight`);
+        spend(positions.v.length, at);
+        return { name: tname, position: new Float32Array(positions.data.slice().buffer), relative, weight };
+      });
+    }
+    // 6.12 The skin; its bones are checked with the nodes (rule 10).
+    let skin: PendingSkin | undefined;
+    if (m.skin !== undefined) {
+      const k = object(m.skin, `${what} skin`);
+      if (!Array.isArray(k.bones)) fail('VALO_JSON', `${what} skin has no "bones" list.`);
+      const bones = k.bones as unknown[];
+      if (bones.length > VALO_LIMITS.listEntries)
+        fail('VALO_LIMIT', `${what} skin has ${bones.length} bones; readers take at most ${VALO_LIMITS.listEntries}.`);
+      const bind = view(k.bindTransforms, `${what} skin bindTransforms`);
+      if (bind.v.length !== bones.length * 64)
+        fail(
+          'VALO_RANGE',
+          `${what} skin has ${bind.v.length} bytes of bind transforms; ${bones.length} bones need ${bones.length * 64}.`,
+        );
+      const method = oneOf(k.method, ['linear', 'dual-quaternion'] as const, `${what} skin method`);
+      const has = (n: string, type: AttributeType) =>
+        attributes.some((a) => a.name === n && a.type === type && a.size === 4);
+      if (!has('aSkinIndex', 'ushort') || !has('aSkinWeight', 'float'))
+        fail('VALO_RANGE', `${what} has a skin but no aSkinIndex (4 × ushort) and aSkinWeight (4 × float) attributes.`);
+      spend(bind.v.length, `${what} skin`);
+      skin = { bones, bindTransforms: new Float32Array(bind.data.slice().buffer), method, what };
+    }
+    if (!morphTargets && !skin) return new Mesh(shape.geometry, mats, submeshes, name);
+    // 6.13 The copy it deforms.
+    deformBudget -= vertices.v.length;
+    if (deformBudget < 0)
+      fail(
+        'VALO_LIMIT',
+        `${what}: the vertices of its skinned and blend-shaped meshes, each copied to deform, come to more than the ${binLength}-byte binary chunk.`,
+      );
+    const mesh = new Mesh(shape.geometry.copy(), mats, submeshes, name);
+    mesh.base = shape.geometry;
+    if (morphTargets) mesh.morphTargets = morphTargets;
+    if (skin) pendingSkins.push({ mesh, skin });
+    return mesh;
   });
 
   // 7. Lights.
@@ -829,6 +1087,18 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
         orthoHeight: c.orthoHeight,
       });
     }
+    if (n.rig !== undefined) {
+      const r = object(n.rig, `${what} rig`);
+      const rig: TransformRig = {};
+      for (const k of RIG_VECTORS) if (r[k] !== undefined) rig[k] = [...numbers(r[k], 3, `${what} rig ${k}`)];
+      if (r.eulerOrder !== undefined) rig.eulerOrder = oneOf(r.eulerOrder, EULER_ORDERS, `${what} rig eulerOrder`);
+      if (r.inheritType !== undefined) {
+        const t = num(r.inheritType, `${what} rig inheritType`);
+        if (t !== 0 && t !== 1 && t !== 2) fail('VALO_RANGE', `${what} rig inheritType is ${t}; it must be 0, 1 or 2.`);
+        rig.inheritType = t;
+      }
+      node.rig = rig;
+    }
     const depth = i === 0 ? 0 : depths[parent]! + 1;
     if (depth > VALO_LIMITS.nodeDepth)
       fail('VALO_LIMIT', `${what} lies ${depth} levels deep; readers take at most ${VALO_LIMITS.nodeDepth}.`);
@@ -836,6 +1106,137 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     nodes.push(node);
     depths.push(depth);
   }
+
+  // 10. Skins.
+  for (const { mesh, skin } of pendingSkins)
+    mesh.skin = {
+      bones: skin.bones.map((b, k) => nodes[index(b, nodes.length, `${skin.what} bone ${k}`, 'the file')]!),
+      bindTransforms: skin.bindTransforms,
+      method: skin.method,
+    };
+
+  // 11. Clips.
+  const curve = (x: unknown, what: string): AnimationCurve => {
+    const c = object(x, what);
+    const count = int(c.keys, `${what} keys`, 0);
+    const data = view(c.data, `${what} data`);
+    if (data.v.length !== count * CURVE_KEY_BYTES)
+      fail('VALO_RANGE', `${what} has ${data.v.length} bytes of keys; ${count} keys need ${count * CURVE_KEY_BYTES}.`);
+    const extrapolation = (key: string): Extrapolation => {
+      const e = object(c[key], `${what} ${key}`);
+      const mode = oneOf(e.mode, EXTRAPOLATIONS, `${what} ${key} mode`);
+      return { mode, repeat: int(e.repeat, `${what} ${key} repeat`, -1) };
+    };
+    const pre = extrapolation('pre');
+    const post = extrapolation('post');
+    const defaultValue = num(c.default, `${what} default`);
+    spend(data.v.length, what);
+    const bytes = data.data.slice();
+    const keys: CurveKeys = {
+      times: new Float64Array(bytes.buffer, 0, count),
+      values: new Float32Array(bytes.buffer, count * 8, count),
+      leftDx: new Float32Array(bytes.buffer, count * 12, count),
+      leftDy: new Float32Array(bytes.buffer, count * 16, count),
+      rightDx: new Float32Array(bytes.buffer, count * 20, count),
+      rightDy: new Float32Array(bytes.buffer, count * 24, count),
+      interpolation: new Uint8Array(bytes.buffer, count * 28, count),
+    };
+    for (let k = 0; k < count; k++) {
+      const finite = [keys.times, keys.values, keys.leftDx, keys.leftDy, keys.rightDx, keys.rightDy].every((a) =>
+        Number.isFinite(a[k]!),
+      );
+      if (!finite || (k > 0 && keys.times[k]! < keys.times[k - 1]!) || keys.interpolation[k]! > 3)
+        fail(
+          'VALO_RANGE',
+          `${what} key ${k} has a time out of order, a value that is not finite or an unknown interpolation.`,
+        );
+    }
+    return new AnimationCurve(keys, { pre, post, defaultValue });
+  };
+  const triple = (x: unknown, what: string): CurveTriple | null => {
+    if (x === undefined) return null;
+    if (!Array.isArray(x) || x.length !== 3) fail('VALO_JSON', `${what} is not a list of 3 curves.`);
+    return (x as unknown[]).map((c, k) =>
+      c === null ? null : curve(c, `${what} ${'XYZ'[k]}`),
+    ) as unknown as CurveTriple;
+  };
+  const trackList = (c: Json, key: string, what: string): Json[] => {
+    const x = c[key];
+    if (!Array.isArray(x)) fail('VALO_JSON', `${what} has no "${key}" list.`);
+    if ((x as unknown[]).length > VALO_LIMITS.listEntries)
+      fail(
+        'VALO_LIMIT',
+        `${what} "${key}" has ${(x as unknown[]).length} entries; readers take at most ${VALO_LIMITS.listEntries}.`,
+      );
+    return x as Json[];
+  };
+  const nodeWith = (x: unknown, what: string, has: (n: Node) => boolean, needs: string): Node => {
+    const node = nodes[index(x, nodes.length, what, 'the file')]!;
+    return has(node) ? node : fail('VALO_RANGE', `${what} names node ${node.name}, which has no ${needs}.`);
+  };
+  scene.clips = clipList.map((entry, i) => {
+    const c = object(entry, `clip ${i}`);
+    const name = str(c, 'name', `clip ${i}`);
+    const what = `clip ${i} (${name})`;
+    const start = num(c.start, `${what} start`);
+    const duration = num(c.duration, `${what} duration`);
+    if (duration < 0) fail('VALO_RANGE', `${what} duration is ${duration}; it must be at least 0.`);
+    const frameRate = num(c.frameRate, `${what} frameRate`);
+    if (!(frameRate > 0)) fail('VALO_RANGE', `${what} frameRate is ${frameRate}; it must be more than 0.`);
+    const transforms = trackList(c, 'transforms', what).map((x, k): TransformTrack => {
+      const t = object(x, `${what} transform ${k}`);
+      const at = `${what} transform ${k}`;
+      const node = nodeWith(t.node, `${at} node`, (n) => !!n.rig, 'rig');
+      return {
+        node,
+        rig: node.rig!,
+        translation: triple(t.translation, `${at} translation`),
+        rotation: triple(t.rotation, `${at} rotation`),
+        scale: triple(t.scale, `${at} scale`),
+      };
+    });
+    const weights = trackList(c, 'weights', what).map((x, k): WeightTrack => {
+      const w = object(x, `${what} weight ${k}`);
+      const at = `${what} weight ${k}`;
+      const mesh = meshes[index(w.mesh, meshes.length, `${at} mesh`, 'the file')]!;
+      const target = index(
+        w.target,
+        mesh.morphTargets?.length ?? 0,
+        `${at} target`,
+        `mesh ${mesh.name}'s blend shapes`,
+      );
+      return { mesh, target, curve: curve(w.curve, `${at} curve`) };
+    });
+    const lightTracks = trackList(c, 'lights', what).map((x, k) => {
+      const l = object(x, `${what} light ${k}`);
+      const at = `${what} light ${k}`;
+      const node = nodeWith(l.node, `${at} node`, (n) => !!n.light, 'light');
+      return {
+        light: node.light!,
+        intensity: l.intensity === undefined ? null : curve(l.intensity, `${at} intensity`),
+        color: triple(l.color, `${at} color`),
+      };
+    });
+    const cameraTracks = trackList(c, 'cameras', what).map((x, k) => {
+      const k2 = object(x, `${what} camera ${k}`);
+      const at = `${what} camera ${k}`;
+      const node = nodeWith(k2.node, `${at} node`, (n) => !!n.camera, 'camera');
+      return { camera: node.camera!, fov: curve(k2.fov, `${at} fov`) };
+    });
+    return new Clip({
+      name,
+      start,
+      duration,
+      frameRate,
+      transforms,
+      weights,
+      lights: lightTracks,
+      cameras: cameraTracks,
+    });
+  });
+
   scene.updateWorldMatrix();
-  return { scene, document: doc as unknown as ValoDocument };
+  // Deformed meshes in the pose the file's node matrices give.
+  deformAll(scene);
+  return { scene, version, document: doc as unknown as ValoDocument };
 }

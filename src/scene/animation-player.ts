@@ -49,6 +49,7 @@ export class AnimationPlayer {
   /** Unbounded play position; `time` is it folded into the clip by the loop mode. */
   private cursor = 0;
   private fade: Fade | null = null;
+  private shown = false;
   /** Each animated mesh's stored weights (node transforms come back from their rigs). */
   private readonly restWeights = new Map<Mesh, Float32Array | undefined>();
 
@@ -110,8 +111,14 @@ export class AnimationPlayer {
     return this;
   }
 
+  /** Whether the scene shows a pose of the clip: apply() or update() ran since the last stop(). */
+  get posed(): boolean {
+    return this.shown;
+  }
+
   /** Stops and puts the scene back in the pose the file stores. */
   stop(): this {
+    this.shown = false;
     this.playing = false;
     this.cursor = 0;
     this.fade = null;
@@ -157,6 +164,7 @@ export class AnimationPlayer {
   apply(): void {
     this.restore();
     const clip = this.clip;
+    this.shown = !!clip;
     if (clip) {
       const to = sampleClip(clip, this.time, this.rotation);
       if (this.fade) {

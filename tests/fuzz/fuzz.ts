@@ -270,6 +270,8 @@ export function corpusFBX(corpus: string, limit: number, maxBytes = 200_000): Fu
 export async function ownSources(): Promise<{ fbx: FuzzSource[]; valo: FuzzSource[] }> {
   const { readFBXTree, inflateAll } = await import('../../src/fbx/fbx-tree.ts');
   const { writeFBXAscii } = await import('./fbx-ascii.ts');
+  const { writeValo } = await import('../../src/format/valo-file.ts');
+  const { animatedScene } = await import('./animated-scene.ts');
   const binary = new Uint8Array(readFileSync(join(ROOT, 'public/default/valo-default.fbx')));
   const doc = readFBXTree(binary);
   inflateAll(doc.nodes);
@@ -283,18 +285,31 @@ export async function ownSources(): Promise<{ fbx: FuzzSource[]; valo: FuzzSourc
         name: 'valo-default.valo',
         bytes: new Uint8Array(readFileSync(join(ROOT, 'public/default/valo-default.valo'))),
       },
+      { name: 'animated.valo', bytes: new Uint8Array(writeValo(animatedScene(), { source: 'animated.fbx' })) },
     ],
   };
 }
 
 /** Corpus files converted to .valo by the TS bridge, in memory: they never enter the repository. */
 export async function corpusValo(corpus: string, limit: number): Promise<FuzzSource[]> {
+  return valoOf(corpus, corpusFBX(corpus, limit * 3, 400_000), limit);
+}
+
+/** These corpus files (paths under the corpus) converted to .valo, those the bridge reads. */
+export async function corpusValoOf(corpus: string, files: string[]): Promise<FuzzSource[]> {
+  const found = files
+    .filter((f) => existsSync(join(corpus, f)))
+    .map((f) => ({ name: `corpus/${f}`, bytes: new Uint8Array(readFileSync(join(corpus, f))) }));
+  return valoOf(corpus, found, found.length);
+}
+
+async function valoOf(corpus: string, files: FuzzSource[], limit: number): Promise<FuzzSource[]> {
   const { loadInProcess } = await import('../../src/fbx/parse.ts');
   const { writeValo } = await import('../../src/format/valo-file.ts');
   const { decodeImageNode } = await import('../../src/cli/node-images.ts');
   const { diskResolver } = await import('../../src/cli/inspect.ts');
   const out: FuzzSource[] = [];
-  for (const f of corpusFBX(corpus, limit * 3, 400_000)) {
+  for (const f of files) {
     if (out.length >= limit) break;
     try {
       const abs = join(corpus, f.name.slice('corpus/'.length));

@@ -6,17 +6,20 @@ import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { NATIVE_BUILD, ROOT, buildNative } from '../native-build';
-import { corpusValo, ownSources, tsValoVerdict } from '../fuzz/fuzz';
+import { corpusValo, corpusValoOf, ownSources, tsValoVerdict } from '../fuzz/fuzz';
 import { mutateValo } from '../fuzz/mutate';
 
 const CORPUS = join(ROOT, '../shared/corpus');
 const PER_SOURCE = 400;
+const ANIMATED = ['ufbx/max_transformed_skin_7500_binary.fbx', 'ufbx/blender440_shape_weight_anim_7400_binary.fbx'];
 
 test('both .valo readers give every mutant the same verdict', async () => {
   buildNative();
   const sources = [
     ...(await ownSources()).valo,
     ...(existsSync(join(CORPUS, 'MANIFEST.tsv')) ? await corpusValo(CORPUS, 6) : []),
+    // Version 2's parts from real files: a skin with its clip, blend-shape weights with theirs.
+    ...(await corpusValoOf(CORPUS, ANIMATED)),
   ];
   const dir = join(tmpdir(), `valo-contract-${process.pid}`);
   mkdirSync(dir, { recursive: true });

@@ -5,6 +5,8 @@ import { isValoFile, readValo, writeValo, VALO_MAGIC } from '../../src/format/va
 import { decodeImageNode } from '../../src/cli/node-images';
 import { Node } from '../../src/scene/node';
 import type { Scene } from '../../src/scene/scene';
+import { AnimationPlayer } from '../../src/scene/animation-player';
+import { animatedScene } from '../fuzz/animated-scene';
 
 async function defaultScene(): Promise<Scene> {
   const r = await loadInProcess(
@@ -157,6 +159,144 @@ describe('.valo scene files', () => {
       shifted.subarray(0, 32 + jsonLength + binLength),
       'VALO_RANGE',
       /mesh 0 \(Ground\) vertices points outside/,
+    );
+  });
+
+  test('version 2 keeps skins, blend shapes, rigs and clips: both scenes pose alike at any time', () => {
+    const scene = animatedScene();
+    const bytes = new Uint8Array(writeValo(scene));
+    expect(new DataView(bytes.buffer).getUint32(8, true)).toBe(2);
+    const { scene: back, document } = readValo(bytes, 'animated.valo');
+    expect(document.meshes[0]!.skin!.bones).toEqual([1, 2]);
+    expect(document.meshes[0]!.morphs!.map((m) => [m.name, m.weight])).toEqual([
+      ['bulge', 0],
+      ['flat', 0.25],
+    ]);
+    expect(back.clips.map((c) => [c.name, c.start, c.duration, c.frameRate, c.channels])).toEqual(
+      scene.clips.map((c) => [c.name, c.start, c.duration, c.frameRate, c.channels]),
+    );
+    const [a, b] = [flatten(scene), flatten(back)];
+    expect(b.map((n) => n.rig)).toEqual(a.map((n) => n.rig && { ...n.rig }));
+    // Past the ends too: extrapolation is in the file.
+    for (const time of [-0.5, 0, 0.3, 0.75, 1.2, 2, 3.7]) {
+      const pa = new AnimationPlayer(scene, scene.clips, { deform: true });
+      const pb = new AnimationPlayer(back, back.clips, { deform: true });
+      for (const p of [pa, pb]) {
+        p.loop = 'once';
+        p.time = time;
+        p.apply();
+      }
+      for (let i = 0; i < a.length; i++)
+        expect(Array.from(b[i]!.worldMatrix), `${a[i]!.name} at ${time}`).toEqual(Array.from(a[i]!.worldMatrix));
+      const [ga, gb] = [a.find((n) => n.mesh)!.mesh!, b.find((n) => n.mesh)!.mesh!];
+      expect(
+        Buffer.compare(Buffer.from(gb.geometry.vertices), Buffer.from(ga.geometry.vertices)),
+        `vertices at ${time}`,
+      ).toBe(0);
+      expect(b.find((n) => n.light)!.light).toEqual(a.find((n) => n.light)!.light);
+      expect(b.find((n) => n.camera)!.camera!.fov).toBe(a.find((n) => n.camera)!.camera!.fov);
+    }
+    // The pose moves: the strip's top is elsewhere at two times.
+    const top = (t: number) => {
+      const p = new AnimationPlayer(back, back.clips, { deform: true });
+      p.time = t;
+      p.apply();
+      return back.bounds().max[1];
+    };
+    expect(top(0.2)).not.toBe(top(1.1));
+  });
+
+  test('version 1 files still read; version 2 rules name what is wrong', () => {
+    const edit = (f: (doc: Record<string, any>) => void, version = 2): Uint8Array => {
+      const good = new Uint8Array(writeValo(animatedScene()));
+      const v = new DataView(good.buffer);
+      const [jsonLength, binOffset, binLength] = [v.getUint32(20, true), v.getUint32(24, true), v.getUint32(28, true)];
+      const doc = JSON.parse(new TextDecoder().decode(good.subarray(32, 32 + jsonLength)));
+      f(doc);
+      const text = new TextEncoder().encode(JSON.stringify(doc));
+      const padded = Math.ceil(text.byteLength / 16) * 16;
+      const out = new Uint8Array(32 + padded + binLength).fill(0x20, 32, 32 + padded);
+      out.set(good.subarray(0, 32));
+      out.set(text, 32);
+      out.set(good.subarray(binOffset, binOffset + binLength), 32 + padded);
+      const h = new DataView(out.buffer);
+      h.setUint32(8, version, true);
+      h.setUint32(20, padded, true);
+      h.setUint32(24, 32 + padded, true);
+      return out;
+    };
+    const v1 = readValo(
+      edit((d) => {
+        delete d.clips;
+        for (const m of d.meshes) delete m.skin, delete m.morphs;
+        for (const n of d.nodes) delete n.rig;
+      }, 1),
+      'old.valo',
+    );
+    expect([v1.version, v1.scene.clips.length, v1.scene.find('body')!.mesh!.skin]).toEqual([1, 0, undefined]);
+    const expectCode = (bytes: Uint8Array, code: string, text: RegExp) =>
+      expect(() => readValo(bytes, 'bad.valo')).toThrow(
+        expect.objectContaining({ code, message: expect.stringMatching(text) }),
+      );
+    expectCode(
+      edit((d) => void (d.meshes[0].skin.bones[1] = 99)),
+      'VALO_RANGE',
+      /mesh 0 \(strip\) bone 1 is 99/,
+    );
+    expectCode(
+      edit((d) => void (d.meshes[0].skin.method = 'blend')),
+      'VALO_JSON',
+      /skin method/,
+    );
+    expectCode(
+      edit((d) => void (d.meshes[0].morphs[0].positions.length -= 12)),
+      'VALO_RANGE',
+      /blend shape 0 \(bulge\)/,
+    );
+    expectCode(
+      edit((d) => void (d.nodes[1].rig.inheritType = 3)),
+      'VALO_RANGE',
+      /inheritType is 3/,
+    );
+    expectCode(
+      edit((d) => void delete d.nodes[1].rig),
+      'VALO_RANGE',
+      /names node hips, which has no rig/,
+    );
+    expectCode(
+      edit((d) => void (d.clips[0].weights[0].target = 2)),
+      'VALO_RANGE',
+      /target is 2/,
+    );
+    expectCode(
+      edit((d) => void (d.clips[0].transforms[0].translation[0].keys = 3)),
+      'VALO_RANGE',
+      /bytes of keys/,
+    );
+    expectCode(
+      edit((d) => void (d.clips[0].frameRate = 0)),
+      'VALO_RANGE',
+      /frameRate is 0/,
+    );
+    expectCode(
+      edit((d) => void (d.clips = {})),
+      'VALO_JSON',
+      /"clips"/,
+    );
+    // Many meshes naming one skinned geometry would each deform a copy: the deform budget stops them.
+    expectCode(
+      edit(
+        (d) =>
+          void d.meshes.push(
+            ...Array.from({ length: 50 }, () => ({
+              ...d.meshes[0],
+              morphs: undefined,
+              skin: { bones: [], bindTransforms: { offset: 0, length: 0 }, method: 'linear' },
+            })),
+          ),
+      ),
+      'VALO_LIMIT',
+      /each copied to deform/,
     );
   });
 });

@@ -1,5 +1,7 @@
 #include "app/options.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <regex>
 
 #include "errors.h"
@@ -41,6 +43,14 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
     } else if (a == "--grid") o.grid = true;
     else if (a == "--compress-textures") o.compressTextures = true;
     else if (a == "--triangle-ids") o.triangleIds = value(i, a);
+    else if (a == "--clip") o.clip = value(i, a);
+    else if (a == "--time") {
+      const std::string v = value(i, a);
+      char* end = nullptr;
+      const double t = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end || !std::isfinite(t)) throw UsageError("--time is seconds from the clip's start, for example 1.5");
+      o.time = t;
+    }
     else if (a == "--shaders") {
       const std::string v = value(i, a);
       o.shaders.clear();
@@ -97,6 +107,25 @@ std::unique_ptr<Scene> loadSceneFile(const std::string& path) {
 #else
   throw ValoError("FORMAT", path + ": the web build reads .valo scenes, which the page's TS bridge makes.");
 #endif
+}
+
+std::unique_ptr<Scene> loadContent(const std::vector<std::string>& files) {
+  auto content = std::make_unique<Scene>(files.size() == 1 ? files[0] : "scene");
+  for (const auto& f : files) {
+    auto scene = loadSceneFile(f);
+    for (auto& c : scene->clips) content->clips.push_back(std::move(c));
+    scene->clips.clear();
+    content->add(std::move(scene));
+  }
+  return content;
+}
+
+const Clip* chooseClip(const AnimationPlayer& player, const RenderOptions& o) {
+  if (!o.clip) return player.clip();
+  if (const Clip* c = player.find(*o.clip)) return c;
+  std::string names;
+  for (const auto& c : player.clips()) names += std::string(names.empty() ? "" : ", ") + "\"" + c->name + "\"";
+  throw ValoError("NO_CLIP", "no clip named \"" + *o.clip + "\"; " + (names.empty() ? "the scene has no clips." : "its clips are " + names + "."));
 }
 
 }  // namespace valo

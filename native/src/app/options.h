@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/viewer.h"
+#include "scene/animation_player.h"
 
 namespace valo {
 
@@ -25,6 +26,10 @@ struct RenderOptions {
   std::vector<std::string> shaders;
   /** valo-native-render: also write the coverage pass here. */
   std::string triangleIds;
+  /** --clip NAME: the clip to pose or play (exact name, else the first whose name contains it). */
+  std::optional<std::string> clip;
+  /** --time SECONDS from the clip's start: render (or start playing at) that pose. */
+  std::optional<double> time;
 };
 
 /** Thrown for bad flags: the programs print it with the usage and exit with status 2. */
@@ -44,5 +49,12 @@ std::vector<ShaderFile> loadStageFiles(const std::vector<std::string>& paths);
 void applyStages(Renderer& renderer, const RenderOptions& options);
 /** Loads `.valo` directly, and `.fbx` (and what else Assimp reads) through Assimp. */
 std::unique_ptr<Scene> loadSceneFile(const std::string& path);
+/** The files overlaid at their own origins, as in the viewer, with all their clips. */
+std::unique_ptr<Scene> loadContent(const std::vector<std::string>& files);
+/**
+ * The clip the options name (else the first that moves anything), from `content`'s clips;
+ * null where the content has none. Throws ValoError naming the clips where --clip matches none.
+ */
+const Clip* chooseClip(const AnimationPlayer& player, const RenderOptions& o);
 
 }  // namespace valo

@@ -7,6 +7,7 @@
 #include <SDL2/SDL.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -23,7 +24,9 @@ const char* kUsage =
     "usage: valo-native <file.fbx|file.valo>... [--size 1280x720] [--camera px,py,pz,tx,ty,tz,fov] [--mode phong|gouraud|...]\n"
     "                   [--background #rrggbb] [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag] [--frames N] [--screenshot out.png]\n"
     "                   [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy)\n"
-    "keys: left drag orbits, right/shift drag pans, wheel zooms, 1-7 modes, E edges, F fly (WASD Q/E), R reset, Esc quits\n";
+    "                   [--clip NAME] [--time SECONDS]   play that clip (else the first), or hold it at that time\n"
+    "keys: left drag orbits, right/shift drag pans, wheel zooms, 1-7 modes, E edges, F fly (WASD Q/E), R reset, Esc quits\n"
+    "      Space plays and pauses the clip, , and . step a frame, C the next clip, L the loop mode\n";
 
 const char* const kModes[] = {"phong", "gouraud", "blinn", "unlit", "normals", "uv", "wireframe"};
 
@@ -110,16 +113,28 @@ int main(int argc, char** argv) {
     viewer.fixed = o.camera;
     int width = o.width, height = o.height;
     SDL_GL_GetDrawableSize(w.window, &width, &height);
-    auto content = std::make_unique<Scene>(o.files.size() == 1 ? o.files[0] : "scene");
-    for (const auto& f : o.files) content->add(loadSceneFile(f));
+    auto content = loadContent(o.files);
+    Scene& scene = *content;
     viewer.setContent(std::move(content), width, height);
+    // The scene's clip plays as it opens, as on the page; --time holds a pose instead.
+    AnimationPlayer player(scene, scene.clips);
+    if (const Clip* clip = chooseClip(player, o)) {
+      player.play(clip);
+      if (o.time) {
+        player.pause();
+        player.setTime(*o.time);
+      }
+    }
+    const char* const kLoops[] = {"repeat", "once", "pingpong"};
+    double shownTime = std::nan("");
     OrbitControls orbit(viewer.camera);
     FlyControls fly(viewer.camera);
     std::string mode = o.mode;
     bool overlay = false;
     auto title = [&] {
-      const std::string t = "valo-native: " + (o.files.size() == 1 ? o.files[0] : std::to_string(o.files.size()) + " files") + " (" + mode + (overlay ? " + edges" : "") +
-                            (fly.enabled ? ", flying" : "") + ")";
+      std::string t = "valo-native: " + (o.files.size() == 1 ? o.files[0] : std::to_string(o.files.size()) + " files") + " (" + mode + (overlay ? " + edges" : "") +
+                      (fly.enabled ? ", flying" : "") + ")";
+      if (const Clip* c = player.clip()) t += " - " + c->name + (player.playing ? "" : ", paused") + ", " + kLoops[static_cast<int>(player.loop)];
       SDL_SetWindowTitle(w.window, t.c_str());
     };
     title();
@@ -167,6 +182,26 @@ int main(int argc, char** argv) {
               fly.speed = std::max(boundsRadius(viewer.content()->worldBounds()), 1e-3);
               title();
             } else if (k == SDLK_r) viewer.home(width, height);
+            else if (k == SDLK_SPACE && player.clip()) {
+              if (player.playing) player.pause();
+              else player.play();
+              title();
+            } else if ((k == SDLK_COMMA || k == SDLK_PERIOD) && player.clip()) {
+              player.pause();
+              const double fps = player.clip()->frameRate;
+              const double step = (k == SDLK_COMMA ? -1 : 1) / fps;
+              player.setTime(std::round(player.time() * fps) / fps + step);
+              title();
+            } else if (k == SDLK_c && player.clips().size() > 1) {
+              const auto& clips = player.clips();
+              size_t i = 0;
+              while (i < clips.size() && clips[i].get() != player.clip()) ++i;
+              player.play(clips[(i + 1) % clips.size()].get());
+              title();
+            } else if (k == SDLK_l && player.clip()) {
+              player.loop = static_cast<LoopMode>((static_cast<int>(player.loop) + 1) % 3);
+              title();
+            }
             else if (fly.enabled) fly.keyDown(keyName(k), shift);
             else orbit.key(keyName(k), shift, height);
             break;
@@ -181,6 +216,11 @@ int main(int argc, char** argv) {
       last = now;
       if (fly.enabled) fly.update(dt);
       else orbit.update();
+      // Posed again only when the pose changes: a held pose is not deformed every frame.
+      if (player.clip() && (player.playing || player.time() != shownTime)) {
+        player.update(dt);
+        shownTime = player.time();
+      }
       SDL_GL_GetDrawableSize(w.window, &width, &height);
       renderer.render(viewer.world, viewer.camera, nullptr, width, height);
       if (!screenshot.empty() && frames > 0 && frame == frames - 1) {

@@ -1,4 +1,5 @@
 // valo-native-render <file.valo|file.fbx>… -o out.png [--size WxH] [--camera …] [--mode …] [--shaders a.vert,…]
+//                    [--clip NAME] [--time SECONDS]
 // Headless: a surfaceless EGL context (Mesa llvmpipe without a GPU) and a framebuffer
 // object, with the framing and lights of `npx valo render`. Exit codes as there: 0 ok,
 // 1 the model or a stage file could not be loaded or drawn (a shader error names its file
@@ -17,7 +18,8 @@ static const char* kUsage =
     "                          [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   stage files in place of the mode's shaders\n"
     "                                                 (the extension picks the stage; --mode still sets MODE)\n"
     "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n"
-    "                          [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy)\n";
+    "                          [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy)\n"
+    "                          [--clip NAME] [--time SECONDS]   the pose of a clip at a time from its start\n";
 
 int main(int argc, char** argv) {
   using namespace valo;
@@ -38,9 +40,21 @@ int main(int argc, char** argv) {
     Viewer viewer;
     viewer.fixed = o.camera;
     // Several files overlay at their own origins, as in the viewer.
-    auto content = std::make_unique<Scene>(o.files.size() == 1 ? o.files[0] : "scene");
-    for (const auto& f : o.files) content->add(loadSceneFile(f));
+    auto content = loadContent(o.files);
+    Scene& scene = *content;
     viewer.setContent(std::move(content), o.width, o.height);
+    // Framed at rest, as the page frames a scene before it poses it.
+    if (o.clip || o.time) {
+      AnimationPlayer player(scene, scene.clips);
+      const Clip* clip = chooseClip(player, o);
+      if (!clip) throw ValoError("NO_CLIP", o.files[0] + ": --clip and --time pose a clip, and the scene has none.");
+      player.play(clip);
+      player.pause();
+      player.setTime(o.time.value_or(0));
+      player.apply();
+      viewer.world.updateWorldMatrix();
+      std::cerr << "clip \"" << clip->name << "\" at " << player.time() << " s\n";
+    }
     Framebuffer target(o.width, o.height);
     renderer.render(viewer.world, viewer.camera, &target);
     const auto pixels = target.readPixels();

@@ -79,9 +79,13 @@ void Viewer::setKeyLight(double azimuth, double elevation) { key_->setEuler(-ele
 
 void Viewer::setFileLights(bool on) {
   fileLightsOn_ = on;
+  // Lights are values here: one switched off is kept as it was then, a clip may have moved it.
   for (auto& [node, light] : fileLights_) {
-    if (on) node->light = light;
-    else node->light.reset();
+    if (on && !node->light) node->light = light;
+    else if (!on && node->light) {
+      light = *node->light;
+      node->light.reset();
+    }
   }
 }
 

@@ -15,6 +15,7 @@
 #include "errors.h"
 #include "format/valo_file.h"
 #include "render/renderer.h"
+#include "scene/animation_player.h"
 
 namespace {
 
@@ -22,6 +23,11 @@ struct WebCore {
   EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = 0;
   std::unique_ptr<valo::Renderer> renderer;
   std::unique_ptr<valo::Viewer> viewer;
+  /** Plays the content's clips as the page's player says (valo_pose). */
+  std::unique_ptr<valo::AnimationPlayer> player;
+  /** The clip and time the content shows: -1 for the stored pose. */
+  int posedClip = -1;
+  double posedTime = 0;
   std::string error;
 };
 
@@ -80,8 +86,34 @@ EMSCRIPTEN_KEEPALIVE int valo_load(const std::uint8_t* bytes, int length, const 
       emscripten_webgl_make_context_current(core.context);
       core.renderer->release(*core.viewer->content());
     }
+    core.player.reset();
+    valo::Scene& content = *scene;
     core.viewer = std::make_unique<valo::Viewer>();
     core.viewer->setContent(std::move(scene), width, height);
+    core.player = std::make_unique<valo::AnimationPlayer>(content, content.clips);
+    core.posedClip = -1;
+  });
+}
+
+/**
+ * Poses the content at `time` seconds of clip `clip` (an index into the scene's clips, in
+ * the order the page's scene has them), or in its stored pose for -1; only when they change.
+ */
+EMSCRIPTEN_KEEPALIVE int valo_pose(int clip, double time) {
+  return guarded([&] {
+    if (!core.player || (clip == core.posedClip && (clip < 0 || time == core.posedTime))) return;
+    const auto& clips = core.player->clips();
+    if (clip >= static_cast<int>(clips.size())) throw valo::ValoError("NO_CLIP", "the page asked for clip " + std::to_string(clip) + " of " + std::to_string(clips.size()) + ".");
+    if (clip < 0) core.player->stop();
+    else {
+      core.player->play(clips[static_cast<size_t>(clip)].get());
+      core.player->pause();
+      core.player->setTime(time);
+      core.player->apply();
+    }
+    core.viewer->world.updateWorldMatrix();
+    core.posedClip = clip;
+    core.posedTime = time;
   });
 }
 

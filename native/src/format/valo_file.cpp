@@ -18,6 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "errors.h"
+#include "scene/clip.h"
+#include "scene/deform.h"
 
 namespace valo {
 
@@ -25,7 +27,8 @@ namespace {
 
 using json = nlohmann::json;
 constexpr std::uint8_t kMagic[8] = {0x56, 0x41, 0x4c, 0x4f, 0x00, 0x0d, 0x0a, 0x1a};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // and version 1, which has no skins, blend shapes, rigs or clips
+constexpr double kCurveKeyBytes = 29;  // time f64, value and four tangent steps f32, interpolation u8
 constexpr std::uint32_t kHeader = 32;
 constexpr double kAlign = 16;
 constexpr double kMaxJsonBytes = 64.0 * 1024 * 1024;
@@ -259,8 +262,8 @@ std::array<std::uint64_t, 4> checkHeader(const Reader& r, const std::vector<std:
     r.fail("VALO_NOT_VALO", "not a .valo file (the signature is missing).");
   }
   const std::uint32_t version = u32(bytes, 8);
-  if (version != kVersion) {
-    r.fail("VALO_VERSION", ".valo version " + std::to_string(version) + "; this valo reads version 1. Convert the model again with this version's `npx valo convert`.");
+  if (version != 1 && version != kVersion) {
+    r.fail("VALO_VERSION", ".valo version " + std::to_string(version) + "; this valo reads versions 1 and 2. Convert the model again with this version's `npx valo convert`.");
   }
   // u32 sums fit a uint64 (and a double) exactly.
   const std::uint64_t jsonOffset = u32(bytes, 16), jsonLength = u32(bytes, 20), binOffset = u32(bytes, 24), binLength = u32(bytes, 28);
@@ -316,6 +319,13 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
     lists[key] = &l;
   }
   if (lists["nodes"]->empty()) r.fail(kJson, "the file has no nodes (node 0 is the root).");
+  static const json::array_t kNoClips;
+  const json::array_t* clipList = &kNoClips;
+  if (const json* v = Reader::member(doc, "clips")) {
+    if (!v->is_array()) r.wrongType(*v, "the scene description's \"clips\"", "a list");
+    clipList = &v->get_ref<const json::array_t&>();
+    if (static_cast<double>(clipList->size()) > kMaxListLength) r.fail(kLimit, "the file has " + std::to_string(clipList->size()) + " clips; readers take at most 1048576.");
+  }
 
   // 4. Textures.
   std::vector<std::shared_ptr<TextureSource>> textures;
@@ -394,6 +404,13 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
   // 6. Meshes.
   std::vector<std::shared_ptr<Mesh>> meshes;
   std::map<std::array<double, 4>, GeometrySpec> geometries;  // by vertex and index view
+  struct PendingSkin {
+    Mesh* mesh;
+    const json::array_t* bones;
+    std::string what;
+  };
+  std::vector<PendingSkin> pendingSkins;
+  double deformed = 0;  // the deform budget
   for (const json& entry : *lists["meshes"]) {
     std::string what = "mesh " + std::to_string(meshes.size());
     const json& m = r.entry(entry, what);
@@ -516,6 +533,58 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
       spec.geometry = mesh->geometry;
       geometries.emplace(key, std::move(spec));
     }
+
+    // 11. Blend shapes.
+    if (const json* v = Reader::member(m, "morphs")) {
+      if (!v->is_array()) r.wrongType(*v, what + " morphs", "a list");
+      const auto& list = v->get_ref<const json::array_t&>();
+      if (static_cast<double>(list.size()) > kMaxListLength) r.fail(kLimit, what + " has " + std::to_string(list.size()) + " blend shapes; readers take at most 1048576.");
+      for (size_t k = 0; k < list.size(); ++k) {
+        std::string at = what + " blend shape " + std::to_string(k);
+        const json& t = r.entry(list[k], at);
+        MorphTarget target;
+        target.name = r.string(t, "name", at);
+        at += " (" + shortName(target.name) + ")";
+        const View positions = r.view(t, "positions", at);
+        const double vertexCount = static_cast<double>(mesh->geometry->vertexCount);
+        if (positions.length != vertexCount * 12) r.fail(kRange, at + " has " + text(positions.length) + " bytes of positions; " + text(vertexCount) + " vertices need " + text(vertexCount * 12) + ".");
+        target.relative = r.boolean(t, "relative", at);
+        target.weight = r.number(t, "weight", at);
+        r.take(positions.length, at);
+        target.position.resize(static_cast<size_t>(positions.length / 4));
+        std::memcpy(target.position.data(), r.bin + static_cast<size_t>(positions.offset), static_cast<size_t>(positions.length));
+        mesh->morphTargets.push_back(std::move(target));
+      }
+    }
+    // 12. The skin; its bones are checked with the nodes (rule 10).
+    if (const json* v = Reader::member(m, "skin")) {
+      const std::string at = what + " skin";
+      const json& k = r.entry(*v, at);
+      const auto& bones = r.list(k, "bones", at);
+      if (static_cast<double>(bones.size()) > kMaxListLength) r.fail(kLimit, at + " has " + std::to_string(bones.size()) + " bones; readers take at most 1048576.");
+      const View bind = r.view(k, "bindTransforms", at);
+      const double want = static_cast<double>(bones.size()) * 64;
+      if (bind.length != want) r.fail(kRange, at + " has " + text(bind.length) + " bytes of bind transforms; " + std::to_string(bones.size()) + " bones need " + text(want) + ".");
+      Skin skin;
+      skin.method = r.oneOf(k, "method", {"linear", "dual-quaternion"}, at) == 1 ? SkinningMethod::DualQuaternion : SkinningMethod::Linear;
+      auto has = [&](const char* name, GLenum type) {
+        const VertexAttribute* a = mesh->geometry->attribute(name);
+        return a && a->type == type && a->size == 4;
+      };
+      if (!has("aSkinIndex", GL_UNSIGNED_SHORT) || !has("aSkinWeight", GL_FLOAT)) r.fail(kRange, what + " has a skin but no aSkinIndex (4 x ushort) and aSkinWeight (4 x float) attributes.");
+      r.take(bind.length, at);
+      skin.bindTransforms.resize(static_cast<size_t>(bind.length / 4));
+      if (bind.length > 0) std::memcpy(skin.bindTransforms.data(), r.bin + static_cast<size_t>(bind.offset), static_cast<size_t>(bind.length));
+      mesh->skin = std::move(skin);
+      pendingSkins.push_back({mesh.get(), &bones, what});
+    }
+    if (mesh->skin || !mesh->morphTargets.empty()) {
+      // 13. Drawn from its own copy, posed; the shared geometry stays the undeformed base.
+      deformed += vertices.length;
+      if (deformed > r.binLength) r.fail(kLimit, what + ": the vertices of its skinned and blend-shaped meshes, each copied to deform, come to more than the " + text(r.binLength) + "-byte binary chunk.");
+      mesh->base = mesh->geometry;
+      mesh->geometry = std::make_shared<Geometry>(*mesh->base);
+    }
     meshes.push_back(std::move(mesh));
   }
 
@@ -582,6 +651,25 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
     if (const json* v = Reader::member(n, "mesh")) mesh = meshes[r.index(*v, meshes.size(), what + " mesh", "the file", "meshes")];
     if (const json* v = Reader::member(n, "light")) light = lights[r.index(*v, lights.size(), what + " light", "the file", "lights")];
     if (const json* v = Reader::member(n, "camera")) camera = cameras[r.index(*v, cameras.size(), what + " camera", "the file", "cameras")];
+    std::optional<TransformRig> rig;
+    if (const json* v = Reader::member(n, "rig")) {
+      const std::string at = what + " rig";
+      const json& g = r.entry(*v, at);
+      rig.emplace();
+      std::optional<glm::dvec3>* vectors[] = {&rig->translation, &rig->rotation, &rig->preRotation, &rig->postRotation, &rig->scale, &rig->scalingOffset, &rig->scalingPivot, &rig->rotationOffset, &rig->rotationPivot};
+      int k = 0;
+      for (const char* key : {"translation", "rotation", "preRotation", "postRotation", "scale", "scalingOffset", "scalingPivot", "rotationOffset", "rotationPivot"}) {
+        if (Reader::member(g, key)) *vectors[k] = r.triple(g, key, at, "a vec3");
+        ++k;
+      }
+      static const char* const kOrders[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"};
+      if (Reader::member(g, "eulerOrder")) rig->eulerOrder = kOrders[r.oneOf(g, "eulerOrder", {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}, at)];
+      if (Reader::member(g, "inheritType")) {
+        const double t = r.number(g, "inheritType", at);
+        if (t != 0 && t != 1 && t != 2) r.fail(kRange, at + " inheritType is " + text(t) + "; it must be 0, 1 or 2.");
+        rig->inheritType = static_cast<int>(t);
+      }
+    }
     const auto p = static_cast<size_t>(i == 0 ? 0 : parent);
     depth.push_back(i == 0 ? 0 : depth[p] + 1);
     // The readers walk the tree recursively (world matrices, drawing, destruction).
@@ -595,9 +683,127 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
     node->mesh = std::move(mesh);
     node->light = light;
     node->camera = camera;
+    node->rig = std::move(rig);
     nodes.push_back(node);
   }
+
+  // 10. Skins.
+  for (const PendingSkin& k : pendingSkins) {
+    for (size_t b = 0; b < k.bones->size(); ++b) k.mesh->skin->bones.push_back(nodes[r.index((*k.bones)[b], nodes.size(), k.what + " bone " + std::to_string(b), "the file", "nodes")]);
+  }
+
+  // 11. Clips.
+  auto curve = [&](const json& v, const std::string& what) {
+    const json& c = r.entry(v, what);
+    const double count = r.number(c, "keys", what);
+    if (!isInteger(count) || count < 0) r.fail(kRange, what + " keys is " + text(count) + "; it must be a whole number of at least 0.");
+    const View data = r.view(c, "data", what);
+    if (data.length != count * kCurveKeyBytes) r.fail(kRange, what + " has " + text(data.length) + " bytes of keys; " + text(count) + " keys need " + text(count * kCurveKeyBytes) + ".");
+    auto extrapolation = [&](const char* key) {
+      const std::string at = what + " " + key;
+      const json& e = r.object(c, key, what);
+      Extrapolation out;
+      const ExtrapolationMode modes[] = {ExtrapolationMode::Constant, ExtrapolationMode::Repeat, ExtrapolationMode::RepeatRelative, ExtrapolationMode::Mirror, ExtrapolationMode::Slope};
+      out.mode = modes[r.oneOf(e, "mode", {"constant", "repeat", "repeat-relative", "mirror", "slope"}, at)];
+      const double repeat = r.number(e, "repeat", at);
+      if (!isInteger(repeat) || repeat < -1) r.fail(kRange, at + " repeat is " + text(repeat) + "; it must be a whole number of at least -1.");
+      out.repeat = repeat > 2147483647.0 ? 2147483647 : static_cast<int>(repeat);
+      return out;
+    };
+    const Extrapolation pre = extrapolation("pre"), post = extrapolation("post");
+    const double defaultValue = r.number(c, "default", what);
+    r.take(data.length, what);
+    const auto n = static_cast<size_t>(count);
+    const std::uint8_t* b = r.bin + static_cast<size_t>(data.offset);
+    CurveKeys keys;
+    keys.times.resize(n);
+    if (n) std::memcpy(keys.times.data(), b, n * 8);
+    std::vector<float>* floats[] = {&keys.values, &keys.leftDx, &keys.leftDy, &keys.rightDx, &keys.rightDy};
+    for (int a = 0; a < 5; ++a) {
+      floats[a]->resize(n);
+      if (n) std::memcpy(floats[a]->data(), b + n * 8 + static_cast<size_t>(a) * n * 4, n * 4);
+    }
+    keys.interpolation.resize(n);
+    for (size_t k = 0; k < n; ++k) {
+      const std::uint8_t mode = b[n * 28 + k];
+      bool finite = std::isfinite(keys.times[k]);
+      for (auto* a : floats) finite = finite && std::isfinite((*a)[k]);
+      if (!finite || (k > 0 && keys.times[k] < keys.times[k - 1]) || mode > 3) r.fail(kRange, what + " key " + std::to_string(k) + " has a time out of order, a value that is not finite or an unknown interpolation.");
+      keys.interpolation[k] = static_cast<Interpolation>(mode);
+    }
+    return AnimationCurve(std::move(keys), pre, post, defaultValue);
+  };
+  auto triple = [&](const json& o, const char* key, const std::string& what) -> std::optional<CurveTriple> {
+    const json* v = Reader::member(o, key);
+    if (!v) return std::nullopt;
+    const std::string at = what + " " + key;
+    if (!v->is_array() || v->size() != 3) r.fail(kJson, at + " is not a list of 3 curves.");
+    CurveTriple t;
+    for (size_t k = 0; k < 3; ++k)
+      if (!(*v)[k].is_null()) t[k] = curve((*v)[k], at + " " + "XYZ"[k]);
+    return t;
+  };
+  auto tracks = [&](const json& c, const char* key, const std::string& what) -> const json::array_t& {
+    const auto& l = r.list(c, key, what);
+    if (static_cast<double>(l.size()) > kMaxListLength) r.fail(kLimit, what + " \"" + key + "\" has " + std::to_string(l.size()) + " entries; readers take at most 1048576.");
+    return l;
+  };
+  auto nodeWith = [&](const json& o, const std::string& what, const char* needs, auto has) {
+    Node* node = nodes[r.index(r.present(o, "node", what, "a number"), nodes.size(), what + " node", "the file", "nodes")];
+    if (!has(*node)) r.fail(kRange, what + " node names node " + shortName(node->name) + ", which has no " + needs + ".");
+    return node;
+  };
+  for (size_t i = 0; i < clipList->size(); ++i) {
+    std::string what = "clip " + std::to_string(i);
+    const json& c = r.entry((*clipList)[i], what);
+    auto clip = std::make_shared<Clip>();
+    clip->name = r.string(c, "name", what);
+    what += " (" + shortName(clip->name) + ")";
+    clip->start = r.number(c, "start", what);
+    clip->duration = r.number(c, "duration", what);
+    if (clip->duration < 0) r.fail(kRange, what + " duration is " + text(clip->duration) + "; it must be at least 0.");
+    clip->frameRate = r.number(c, "frameRate", what);
+    if (!(clip->frameRate > 0)) r.fail(kRange, what + " frameRate is " + text(clip->frameRate) + "; it must be more than 0.");
+    const auto& transforms = tracks(c, "transforms", what);
+    for (size_t k = 0; k < transforms.size(); ++k) {
+      const std::string at = what + " transform " + std::to_string(k);
+      const json& t = r.entry(transforms[k], at);
+      TransformTrack track{nodeWith(t, at, "rig", [](const Node& n) { return n.rig.has_value(); }), {}, {}, {}};
+      track.translation = triple(t, "translation", at);
+      track.rotation = triple(t, "rotation", at);
+      track.scale = triple(t, "scale", at);
+      clip->transforms.push_back(std::move(track));
+    }
+    const auto& weights = tracks(c, "weights", what);
+    for (size_t k = 0; k < weights.size(); ++k) {
+      const std::string at = what + " weight " + std::to_string(k);
+      const json& w = r.entry(weights[k], at);
+      Mesh* mesh = meshes[r.index(r.present(w, "mesh", at, "a number"), meshes.size(), at + " mesh", "the file", "meshes")].get();
+      const size_t target = r.index(r.present(w, "target", at, "a number"), mesh->morphTargets.size(), at + " target", ("mesh " + shortName(mesh->name)).c_str(), "blend shapes");
+      clip->weights.push_back({mesh, target, curve(r.present(w, "curve", at, "a curve"), at + " curve")});
+    }
+    const auto& lightTracks = tracks(c, "lights", what);
+    for (size_t k = 0; k < lightTracks.size(); ++k) {
+      const std::string at = what + " light " + std::to_string(k);
+      const json& l = r.entry(lightTracks[k], at);
+      LightTrack track{nodeWith(l, at, "light", [](const Node& n) { return n.light.has_value(); }), {}, {}};
+      if (const json* v = Reader::member(l, "intensity")) track.intensity = curve(*v, at + " intensity");
+      track.color = triple(l, "color", at);
+      clip->lights.push_back(std::move(track));
+    }
+    const auto& cameraTracks = tracks(c, "cameras", what);
+    for (size_t k = 0; k < cameraTracks.size(); ++k) {
+      const std::string at = what + " camera " + std::to_string(k);
+      const json& e = r.entry(cameraTracks[k], at);
+      Node* node = nodeWith(e, at, "camera", [](const Node& n) { return n.camera.has_value(); });
+      clip->cameras.push_back({node, curve(r.present(e, "fov", at, "a curve"), at + " fov")});
+    }
+    scene->clips.push_back(std::move(clip));
+  }
+
   scene->updateWorldMatrix();
+  // Deformed meshes in the pose the file's node matrices give.
+  deformAll(*scene);
   return scene;
 }
 

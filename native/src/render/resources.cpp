@@ -41,7 +41,15 @@ GpuGeometry& GpuResources::geometry(const std::shared_ptr<Geometry>& geometry, b
     slot->vertices = std::make_unique<Buffer>(BufferKind::Vertex, g.vertices.data(), g.vertices.size());
     slot->indices = std::make_unique<Buffer>(BufferKind::Index, g.indices.data(), g.indices.size(), g.indexType);
     slot->vao = std::make_unique<VertexArray>(g.layout, *slot->vertices, slot->indices.get(), locations());
+    slot->version = g.version;
     state_.reset();  // uploads bound buffers and vertex arrays behind the cache
+  } else if (slot->version != g.version) {
+    // A deformed mesh's new pose: the same layout and size, new contents.
+    slot->vertices->update(g.vertices.data(), g.vertices.size());
+    slot->version = g.version;
+    slot->wireVertices.reset();
+    slot->wireVao.reset();
+    state_.reset();
   }
   if (wire && !slot->wireVao) {
     VertexLayout layout{0, {}};

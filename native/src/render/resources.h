@@ -19,6 +19,8 @@ namespace valo {
 struct GpuGeometry {
   int id;
   std::weak_ptr<const Geometry> source;
+  /** The geometry's version its vertex buffer holds (Geometry::changed). */
+  int version = 0;
   std::unique_ptr<Buffer> vertices, indices;
   std::unique_ptr<VertexArray> vao;
   /** The wireframe overlay's expanded copy (render/wireframe.h), made when first drawn. */

@@ -163,4 +163,87 @@ double distance(const glm::vec3& a, const glm::vec3& b) {
   return std::hypot(static_cast<double>(b.x) - a.x, static_cast<double>(b.y) - a.y, static_cast<double>(b.z) - a.z);
 }
 
+
+bool invert(const glm::mat4& m, glm::mat4& out) {
+  const double a00 = m[0][0], a01 = m[0][1], a02 = m[0][2], a03 = m[0][3];
+  const double a10 = m[1][0], a11 = m[1][1], a12 = m[1][2], a13 = m[1][3];
+  const double a20 = m[2][0], a21 = m[2][1], a22 = m[2][2], a23 = m[2][3];
+  const double a30 = m[3][0], a31 = m[3][1], a32 = m[3][2], a33 = m[3][3];
+  const double b00 = a00 * a11 - a01 * a10, b01 = a00 * a12 - a02 * a10, b02 = a00 * a13 - a03 * a10;
+  const double b03 = a01 * a12 - a02 * a11, b04 = a01 * a13 - a03 * a11, b05 = a02 * a13 - a03 * a12;
+  const double b06 = a20 * a31 - a21 * a30, b07 = a20 * a32 - a22 * a30, b08 = a20 * a33 - a23 * a30;
+  const double b09 = a21 * a32 - a22 * a31, b10 = a21 * a33 - a23 * a31, b11 = a22 * a33 - a23 * a32;
+  double det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
+  if (det == 0) return false;
+  det = 1.0 / det;
+  out[0][0] = f((a11 * b11 - a12 * b10 + a13 * b09) * det);
+  out[0][1] = f((a02 * b10 - a01 * b11 - a03 * b09) * det);
+  out[0][2] = f((a31 * b05 - a32 * b04 + a33 * b03) * det);
+  out[0][3] = f((a22 * b04 - a21 * b05 - a23 * b03) * det);
+  out[1][0] = f((a12 * b08 - a10 * b11 - a13 * b07) * det);
+  out[1][1] = f((a00 * b11 - a02 * b08 + a03 * b07) * det);
+  out[1][2] = f((a32 * b02 - a30 * b05 - a33 * b01) * det);
+  out[1][3] = f((a20 * b05 - a22 * b02 + a23 * b01) * det);
+  out[2][0] = f((a10 * b10 - a11 * b08 + a13 * b06) * det);
+  out[2][1] = f((a01 * b08 - a00 * b10 - a03 * b06) * det);
+  out[2][2] = f((a30 * b04 - a31 * b02 + a33 * b00) * det);
+  out[2][3] = f((a21 * b02 - a20 * b04 - a23 * b00) * det);
+  out[3][0] = f((a11 * b07 - a10 * b09 - a12 * b06) * det);
+  out[3][1] = f((a00 * b09 - a01 * b07 + a02 * b06) * det);
+  out[3][2] = f((a31 * b01 - a30 * b03 - a32 * b00) * det);
+  out[3][3] = f((a20 * b03 - a21 * b01 + a22 * b00) * det);
+  return true;
+}
+
+glm::mat4 rotateX(const glm::mat4& a, double rad) {
+  const double s = std::sin(rad), c = std::cos(rad);
+  glm::mat4 o = a;
+  for (int r = 0; r < 4; ++r) {
+    const double a1 = a[1][r], a2 = a[2][r];
+    o[1][r] = f(a1 * c + a2 * s);
+    o[2][r] = f(a2 * c - a1 * s);
+  }
+  return o;
+}
+
+glm::mat4 rotateY(const glm::mat4& a, double rad) {
+  const double s = std::sin(rad), c = std::cos(rad);
+  glm::mat4 o = a;
+  for (int r = 0; r < 4; ++r) {
+    const double a0 = a[0][r], a2 = a[2][r];
+    o[0][r] = f(a0 * c - a2 * s);
+    o[2][r] = f(a0 * s + a2 * c);
+  }
+  return o;
+}
+
+glm::mat4 rotateZ(const glm::mat4& a, double rad) {
+  const double s = std::sin(rad), c = std::cos(rad);
+  glm::mat4 o = a;
+  for (int r = 0; r < 4; ++r) {
+    const double a0 = a[0][r], a1 = a[1][r];
+    o[0][r] = f(a0 * c + a1 * s);
+    o[1][r] = f(a1 * c - a0 * s);
+  }
+  return o;
+}
+
+glm::vec3 getScaling(const glm::mat4& m) {
+  return {f(std::hypot(static_cast<double>(m[0][0]), static_cast<double>(m[0][1]), static_cast<double>(m[0][2]))),
+          f(std::hypot(static_cast<double>(m[1][0]), static_cast<double>(m[1][1]), static_cast<double>(m[1][2]))),
+          f(std::hypot(static_cast<double>(m[2][0]), static_cast<double>(m[2][1]), static_cast<double>(m[2][2])))};
+}
+
+glm::vec3 transformMat3(const glm::vec3& v, const glm::mat3& m) {
+  const double x = v.x, y = v.y, z = v.z;
+  return {f(x * m[0][0] + y * m[1][0] + z * m[2][0]), f(x * m[0][1] + y * m[1][1] + z * m[2][1]), f(x * m[0][2] + y * m[1][2] + z * m[2][2])};
+}
+
+bool normalMatrix(const glm::mat4& m, glm::mat3& out) {
+  glm::mat4 unused;
+  if (!invert(m, unused)) return false;  // the same determinant as normalFromMat4's
+  out = normalFromMat4(m);
+  return true;
+}
+
 }  // namespace valo::math

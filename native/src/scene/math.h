@@ -22,6 +22,18 @@ double determinant(const glm::mat3& m);
 /** The point `p` moved by `m`, divided by w (gl-matrix's vec3.transformMat4). */
 glm::vec3 transformPoint(const glm::vec3& p, const glm::mat4& m);
 glm::vec3 normalize(const glm::vec3& v);
+/** gl-matrix's mat4.invert; false (and `out` untouched) for a singular matrix. */
+bool invert(const glm::mat4& m, glm::mat4& out);
+/** gl-matrix's mat4.rotateX/Y/Z: `m` times a rotation about that axis (radians). */
+glm::mat4 rotateX(const glm::mat4& m, double rad);
+glm::mat4 rotateY(const glm::mat4& m, double rad);
+glm::mat4 rotateZ(const glm::mat4& m, double rad);
+/** gl-matrix's mat4.getScaling: the length of each of the first three columns. */
+glm::vec3 getScaling(const glm::mat4& m);
+/** gl-matrix's vec3.transformMat3. */
+glm::vec3 transformMat3(const glm::vec3& v, const glm::mat3& m);
+/** gl-matrix's mat3.normalFromMat4, or false where the matrix is singular (gl-matrix returns null). */
+bool normalMatrix(const glm::mat4& m, glm::mat3& out);
 double distance(const glm::vec3& a, const glm::vec3& b);
 
 }  // namespace valo::math

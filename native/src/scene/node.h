@@ -13,6 +13,7 @@
 #include "scene/bounds.h"
 #include "scene/light.h"
 #include "scene/mesh.h"
+#include "scene/transform_rig.h"
 
 namespace valo {
 
@@ -44,6 +45,8 @@ class Node {
   std::shared_ptr<Mesh> mesh;
   std::optional<Light> light;
   std::optional<CameraInfo> camera;
+  /** The FBX transform `matrix` was composed from, which clips recompose (scene/clip.h). */
+  std::optional<TransformRig> rig;
 
   glm::mat4 localMatrix{1.0f};
   glm::mat4 worldMatrix{1.0f};
@@ -69,9 +72,13 @@ class Node {
   std::vector<std::unique_ptr<Node>> children_;
 };
 
+struct Clip;
+
 class Scene : public Node {
  public:
   explicit Scene(std::string name = "scene") : Node(std::move(name)) {}
+  /** The animation clips of what was loaded into it (scene/clip.h); their tracks point at nodes below. */
+  std::vector<std::shared_ptr<const Clip>> clips;
   /** World box around every visible mesh; updates world matrices first. */
   Bounds bounds() {
     updateWorldMatrix();
