@@ -48,16 +48,35 @@ in vec3 aBarycentric;
 #define SKINNED 0
 #endif
 #if SKINNED
-// Linear blend skinning: each vertex moves by its (up to) four bones' matrices, weighted and
-// normalised, as src/scene/deform.ts does on the CPU. Each bone's matrix (geometry space to
-// the mesh node's, for this frame) is four texels of a float texture, in rows of 1024.
+// Skinning as src/scene/deform.ts does it on the CPU: each vertex moves by its (up to) four
+// bones, weighted and normalised. SKINNED 1 blends their matrices (geometry space to the mesh
+// node's, for this frame), each four texels of a float texture in rows of 1024. SKINNED 2
+// blends them as dual quaternions, each bone five texels: the rotation, the dual part, then
+// the 3x3 that the rotation leaves (scale), column by column.
 in uvec4 aSkinIndex;
 in vec4 aSkinWeight;
 uniform highp sampler2D uBones;
+vec4 boneTexel(int i) {
+  return texelFetch(uBones, ivec2(i & 1023, i >> 10), 0);
+}
 mat4 boneMatrix(uint bone) {
   int t = int(bone) * 4;
   return mat4(texelFetch(uBones, ivec2(t & 1023, t >> 10), 0), texelFetch(uBones, ivec2((t + 1) & 1023, (t + 1) >> 10), 0),
     texelFetch(uBones, ivec2((t + 2) & 1023, (t + 2) >> 10), 0), texelFetch(uBones, ivec2((t + 3) & 1023, (t + 3) >> 10), 0));
+}
+#endif
+
+#ifndef MORPHED
+#define MORPHED 0
+#endif
+#if MORPHED
+// Blend shapes, sparse: texel v (v = the vertex's index) holds where its entries start and
+// how many there are; each entry is two texels, the target and its position offset, then
+// its normal offset. uMorphWeights holds each target's weight change from the base's.
+uniform highp sampler2D uMorphs;
+uniform vec4 uMorphWeights[64];
+vec4 morphTexel(int i) {
+  return texelFetch(uMorphs, ivec2(i & 1023, i >> 10), 0);
 }
 #endif
 
@@ -153,16 +172,56 @@ void main() {
 #endif
   vec3 position = aPosition;
   vec3 normal = aNormal;
-#if SKINNED
+#if MORPHED
+  vec4 morphHead = morphTexel(gl_VertexID);
+  int morphFirst = int(morphHead.x);
+  for (int k = 0; k < int(morphHead.y); k++) {
+    vec4 a = morphTexel(morphFirst + k * 2);
+    int t = int(a.x);
+    float w = uMorphWeights[t >> 2][t & 3];
+    position += w * a.yzw;
+    normal += w * morphTexel(morphFirst + k * 2 + 1).xyz;
+  }
+#endif
+#if SKINNED == 1
   float total = aSkinWeight.x + aSkinWeight.y + aSkinWeight.z + aSkinWeight.w;
   if (total > 0.0) {
     mat4 skin = (aSkinWeight.x * boneMatrix(aSkinIndex.x) + aSkinWeight.y * boneMatrix(aSkinIndex.y) +
       aSkinWeight.z * boneMatrix(aSkinIndex.z) + aSkinWeight.w * boneMatrix(aSkinIndex.w)) / total;
-    position = (skin * vec4(aPosition, 1.0)).xyz;
+    position = (skin * vec4(position, 1.0)).xyz;
     // Normals by the inverse transpose, as the cofactors give it up to the determinant's sign.
     mat3 m = mat3(skin);
     mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
-    normal = cofactor * aNormal * sign(dot(m[0], cofactor[0]));
+    normal = cofactor * normal * sign(dot(m[0], cofactor[0]));
+  }
+#elif SKINNED == 2
+  float total = 0.0;
+  vec4 real = vec4(0.0), dual = vec4(0.0);
+  mat3 rest = mat3(0.0);
+  for (int k = 0; k < 4; k++) {
+    float w = aSkinWeight[k];
+    if (!(w > 0.0)) continue;
+    int t = int(aSkinIndex[k]) * 5;
+    vec4 r = boneTexel(t), a = boneTexel(t + 2), b = boneTexel(t + 3), c = boneTexel(t + 4);
+    total += w;
+    // Each rotation in the same hemisphere as the blend so far.
+    float s = dot(real, r) < 0.0 ? -w : w;
+    real += s * r;
+    dual += s * boneTexel(t + 1);
+    rest += w * mat3(a.xyz, vec3(a.w, b.xy), vec3(b.zw, c.x));
+  }
+  if (total > 0.0) {
+    float len = length(real);
+    vec4 q = real / len, d = dual / len;
+    vec3 translation = 2.0 * (q.w * d.xyz - d.w * q.xyz + cross(q.xyz, d.xyz));
+    vec3 x2 = q.xyz * 2.0;
+    mat3 rotation = mat3(1.0 - q.y * x2.y - q.z * x2.z, q.x * x2.y + q.w * x2.z, q.x * x2.z - q.w * x2.y,
+      q.x * x2.y - q.w * x2.z, 1.0 - q.x * x2.x - q.z * x2.z, q.y * x2.z + q.w * x2.x,
+      q.x * x2.z + q.w * x2.y, q.y * x2.z - q.w * x2.x, 1.0 - q.x * x2.x - q.y * x2.y);
+    mat3 m = rotation * (rest / total);
+    position = m * position + translation;
+    mat3 cofactor = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1]));
+    normal = cofactor * normal * sign(dot(m[0], cofactor[0]));
   }
 #endif
   vec4 world = MODEL_MATRIX * vec4(position, 1.0);

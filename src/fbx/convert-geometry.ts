@@ -3,6 +3,7 @@
 // surfaces and NURBS surfaces, which FBXLoader draws as their cages or not at all.
 import type { BufferAttribute, BufferGeometry, InterleavedBufferAttribute, Mesh as ThreeMesh } from 'three';
 import { mat3, mat4, vec3 } from 'gl-matrix';
+import { morphNormals } from '../scene/deform.js';
 import { Geometry } from '../scene/geometry.js';
 import { Material } from '../scene/material.js';
 import { Mesh, type MorphTarget } from '../scene/mesh.js';
@@ -354,7 +355,9 @@ export function convertGeometry(
     if (!src) return [];
     const out = new Float32Array(w.vertexCount * 3);
     for (let v = 0; v < w.vertexCount; v++) out.set(src.data.subarray(w.source[v]! * 3, w.source[v]! * 3 + 3), v * 3);
-    return [{ name: m.name, position: out, relative: g.morphTargetsRelative, weight: weights[i]! }];
+    const target: MorphTarget = { name: m.name, position: out, relative: g.morphTargetsRelative, weight: weights[i]! };
+    if (target.relative && geometry.hasAttribute('aNormal')) target.normal = morphNormals(geometry, target);
+    return [target];
   });
   return { geometry, morph, ranges };
 }

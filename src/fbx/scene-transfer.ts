@@ -69,6 +69,8 @@ export interface PackedNode {
     outerAngle?: number;
   };
   camera?: CameraOptions;
+  /** The FBX transform the matrix was composed from, which clips recompose (scene/transform-rig.ts). */
+  rig?: TransformRig;
 }
 
 export interface PackedMesh {
@@ -196,6 +198,7 @@ export function packScene(
         up: [...c.up] as [number, number, number],
       };
     }
+    if (n.rig) p.rig = n.rig;
     packed.nodes.push(p);
     for (const c of n.children) visit(c, index);
   };
@@ -307,6 +310,7 @@ export function unpackScene(p: PackedScene): { roots: Node[]; clips: Clip[][] } 
     node.visible = n.visible;
     if (n.light) node.light = makeLight(n.light);
     if (n.camera) node.camera = new Camera(n.camera);
+    if (n.rig) node.rig = n.rig;
     return node;
   });
   const meshes = p.meshes.map((m) => {

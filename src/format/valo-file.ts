@@ -106,7 +106,7 @@ export interface ValoMesh {
   /** Version 2: bones (node indices) and bind transforms (16 floats each); aSkinIndex counts the bones. */
   skin?: { bones: number[]; bindTransforms: ValoView; method: 'linear' | 'dual-quaternion' };
   /** Version 2: blend shapes, `positions` 3 floats per vertex. */
-  morphs?: { name: string; positions: ValoView; relative: boolean; weight: number }[];
+  morphs?: { name: string; positions: ValoView; relative: boolean; weight: number; normals?: ValoView }[];
 }
 
 export interface ValoMaterial {
@@ -404,6 +404,7 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
         positions: addBytes(floatBytes(t.position, g.vertexCount * 3)),
         relative: t.relative,
         weight: t.weight ?? 0,
+        ...(t.normal ? { normals: addBytes(floatBytes(t.normal, g.vertexCount * 3)) } : {}),
       }));
     if (m.skin)
       skins.push({
@@ -980,8 +981,21 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
           );
         const relative = bool(t, 'relative', at);
         const weight = num(t.weight, `${at} weight`);
-        spend(positions.v.length, at);
-        return { name: tname, position: new Float32Array(positions.data.slice().buffer), relative, weight };
+        const normals = t.normals === undefined ? undefined : view(t.normals, `${at} normals`);
+        if (normals && normals.v.length !== vertexCount * 12)
+          fail(
+            'VALO_RANGE',
+            `${at} has ${normals.v.length} bytes of normals; ${vertexCount} vertices need ${vertexCount * 12}.`,
+          );
+        spend(positions.v.length + (normals?.v.length ?? 0), at);
+        const target: MorphTarget = {
+          name: tname,
+          position: new Float32Array(positions.data.slice().buffer),
+          relative,
+          weight,
+        };
+        if (normals) target.normal = new Float32Array(normals.data.slice().buffer);
+        return target;
       });
     }
     // 6.12 The skin; its bones are checked with the nodes (rule 10).

@@ -21,7 +21,7 @@ import type { MergedBatches, MergedDraw, MergeView } from './merging.js';
 import type { LightingMode } from './modes.js';
 import type { LightCounts, ProgramVariants } from './programs.js';
 import type { GpuGeometry, GpuResources } from './resources.js';
-import type { Skinning, SkinningPath } from './skinning.js';
+import type { MorphDraw, Skinning, SkinningPath } from './skinning.js';
 
 export interface DrawItem {
   node: Node;
@@ -30,6 +30,8 @@ export interface DrawItem {
   geometry: Geometry;
   /** A skinned mesh's bone matrices, where the vertex shader skins it. */
   bones?: DataTexture;
+  /** A blend-shaped mesh's offsets and this frame's weights, where the vertex shader applies them. */
+  morphs?: MorphDraw;
   submesh: Submesh;
   material: Material;
   gpu: GpuGeometry;
@@ -58,8 +60,8 @@ export function groupInstances(items: DrawItem[]): DrawItem[] {
   const groups = new Map<string, DrawItem[]>();
   const alone: DrawItem[] = [];
   for (const d of items) {
-    // A skinned draw reads its own bone texture: never one instance of many.
-    if (d.bones) {
+    // A skinned or morphed draw reads its own textures: never one instance of many.
+    if (d.bones || d.morphs) {
       alone.push(d);
       continue;
     }
@@ -141,6 +143,7 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
         depth: eye[2]!,
         ccw,
         ...(deformed?.bones ? { bones: deformed.bones } : {}),
+        ...(deformed?.morphs ? { morphs: deformed.morphs } : {}),
       };
       (material.transparent ? transparent : items).push(item as DrawItem);
     }
@@ -163,7 +166,8 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
       material: item.material,
       triangles: item.submesh.count / 3,
       instances: item.instances?.length ?? 0,
-      skinned: !!item.bones,
+      skinned: (item.bones ? (item.mesh.skin?.method === 'dual-quaternion' ? 2 : 1) : 0) as 0 | 1 | 2,
+      morphed: !!item.morphs,
     };
     const e = o.programs.forDraw(d, settings, o.fresh);
     item.program = e.program;
@@ -208,9 +212,15 @@ export function cullOnCPU(
   const { viewProjection } = v.camera;
   for (const item of items) {
     const g = item.geometry;
-    // What the vertex shader skins (bones) faces as only the GPU knows; a CPU-deformed mesh
-    // is culled from its positions this frame.
-    if (item.instances || item.material.doubleSided || item.bones || g.indices.length < FACING_MIN_TRIANGLES * 3)
+    // What the vertex shader deforms faces as only the GPU knows; a CPU-deformed mesh is
+    // culled from its positions this frame.
+    if (
+      item.instances ||
+      item.material.doubleSided ||
+      item.bones ||
+      item.morphs ||
+      g.indices.length < FACING_MIN_TRIANGLES * 3
+    )
       continue;
     const range = facing.range(
       item.node,

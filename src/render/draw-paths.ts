@@ -153,6 +153,10 @@ export function drawItem(c: DrawContext, item: DrawItem, path: DrawPath): void {
     item.program.setUniform('uNormalMatrix', item.node.normalMatrix);
   }
   if (item.bones) item.program.bindTexture('uBones', item.bones.handle);
+  if (item.morphs) {
+    item.program.bindTexture('uMorphs', item.morphs.texture.handle);
+    item.program.setUniform('uMorphWeights', item.morphs.weights);
+  }
   item.program.draw(DRAW_PATHS[path](c, item));
 }
 

@@ -55,8 +55,10 @@ export interface ProgramVariant {
   orthographic: boolean;
   /** The frame's lights go to the fragments flat (LIGHT_VARYINGS; see lightVaryings). */
   flatLights: boolean;
-  /** Skinned in the vertex shader from a bone texture (SKINNED; render/skinning.ts). */
-  skinned: boolean;
+  /** Skinned in the vertex shader from a bone texture (SKINNED; render/skinning.ts): 0 not, 1 linear, 2 dual-quaternion. */
+  skinned: 0 | 1 | 2;
+  /** Blend shapes applied in the vertex shader from a morph texture (MORPHED; render/skinning.ts). */
+  morphed: boolean;
 }
 
 /** A variant with the renderer-wide settings it was made under: the cache's key, field by field. */
@@ -89,6 +91,7 @@ function keyIndex(k: ProgramKey): string {
     k.orthographic,
     k.flatLights,
     k.skinned,
+    k.morphed,
     k.anisotropic,
     k.srgbOutput,
     k.flatMaterial,
@@ -99,7 +102,7 @@ function keyIndex(k: ProgramKey): string {
 function describe(k: ProgramKey): string {
   const flags = `${k.anisotropic ? '+aniso' : ''}${k.doubleSided ? '+2sided' : ''}${k.orthographic ? '+ortho' : ''}${k.srgbOutput ? '' : '+linear'}${k.flatMaterial ? '+flat' : ''}${k.flatLights ? '+flatlights' : ''}`;
   if (k.stages !== null) return `stages${k.stages}:${k.mode}/${k.lights.join(',')}/maps${k.maps}${flags}`;
-  return `${k.mode}${k.wire ? '+wire' : ''}/${k.lights.join(',')}/maps${k.maps}${flags}${k.instanced === 1 ? '+inst' : k.instanced === 2 ? '+merged' : ''}${k.colors ? '' : '+nocol'}${k.skinned ? '+skin' : ''}`;
+  return `${k.mode}${k.wire ? '+wire' : ''}/${k.lights.join(',')}/maps${k.maps}${flags}${k.instanced === 1 ? '+inst' : k.instanced === 2 ? '+merged' : ''}${k.colors ? '' : '+nocol'}${k.skinned === 1 ? '+skin' : k.skinned === 2 ? '+dqskin' : ''}${k.morphed ? '+morph' : ''}`;
 }
 
 /** The largest submesh, in triangles, whose program carries the lights flat. */
@@ -227,7 +230,8 @@ export class ProgramVariants {
       doubleSided: false,
       orthographic: false,
       flatLights: false,
-      skinned: false,
+      skinned: 0,
+      morphed: false,
     };
     v.flatLights = this.lightsFlat(v, 0);
     return v;
@@ -257,7 +261,14 @@ export class ProgramVariants {
    * the data textures allow, else instanced.
    */
   forDraw(
-    d: { geometry: Geometry; material: Material; triangles: number; instances: number; skinned?: boolean },
+    d: {
+      geometry: Geometry;
+      material: Material;
+      triangles: number;
+      instances: number;
+      skinned?: 0 | 1 | 2;
+      morphed?: boolean;
+    },
     o: { mode: LightingMode; wireframe: boolean; lights: LightCounts; mergeInstances: boolean; orthographic: boolean },
     unchecked: GPUProgram[],
   ): { program: GPUProgram; id: number; instanced: Instancing } {
@@ -277,7 +288,8 @@ export class ProgramVariants {
       doubleSided: d.material.doubleSided,
       orthographic: o.orthographic,
       flatLights: false,
-      skinned: !!d.skinned && !instanced && !this.stageFiles,
+      skinned: !instanced && !this.stageFiles ? (d.skinned ?? 0) : 0,
+      morphed: !!d.morphed && !instanced && !this.stageFiles,
     };
     v.flatLights = this.lightsFlat(v, d.triangles);
     return { ...this.get(v, unchecked), instanced };
@@ -352,6 +364,7 @@ export class ProgramVariants {
         HARDWARE_LOD: k.anisotropic,
         INSTANCED: k.instanced,
         SKINNED: k.skinned,
+        MORPHED: k.morphed,
         VERTEX_COLORS: k.colors,
         DOUBLE_SIDED: k.doubleSided,
         ORTHOGRAPHIC: k.orthographic,

@@ -70,6 +70,8 @@ export class GpuResources {
   private heightMapTexture: Texture | null = null;
   /** Each skinned mesh's bone matrices for the GPU (render/skinning.ts). */
   private bones = new WeakMap<Mesh, DataTexture>();
+  /** Each blend-shaped mesh's offsets for the GPU, made once (render/skinning.ts). */
+  private morphs = new WeakMap<Mesh, DataTexture>();
   /** GL objects whose owner the garbage collector took; deleted at the next sweep(). */
   private collected: (GpuGeometry | Texture | DataTexture)[] = [];
   private registry = new FinalizationRegistry<GpuGeometry | Texture | DataTexture>((held) => this.collected.push(held));
@@ -181,6 +183,17 @@ export class GpuResources {
     return t;
   }
 
+  /** The mesh's blend-shape texture, made from `data()` the first time it is asked for. */
+  morphTexture(mesh: Mesh, data: () => Float32Array): DataTexture {
+    let t = this.morphs.get(mesh);
+    if (t) return t;
+    const d = data();
+    t = this.track(new DataTexture(this.ctx, d.length / 4, d));
+    this.morphs.set(mesh, t);
+    this.registry.register(mesh, t, t);
+    return t;
+  }
+
   hasTexture(source: TextureSource): boolean {
     return this.textures.has(source);
   }
@@ -242,13 +255,14 @@ export class GpuResources {
   release(target: Releasable): number {
     const before = this.bytes();
     const { geometries, textures, meshes } = contents(target);
-    for (const m of meshes) {
-      const t = this.bones.get(m);
-      if (!t) continue;
-      this.bones.delete(m);
-      this.registry.unregister(t);
-      this.forget(t);
-    }
+    for (const m of meshes)
+      for (const map of [this.bones, this.morphs]) {
+        const t = map.get(m);
+        if (!t) continue;
+        map.delete(m);
+        this.registry.unregister(t);
+        this.forget(t);
+      }
     for (const g of geometries) {
       const gpu = this.geometries.get(g);
       if (!gpu) continue;
@@ -293,6 +307,7 @@ export class GpuResources {
     this.geometries = new WeakMap();
     this.textures = new WeakMap();
     this.bones = new WeakMap();
+    this.morphs = new WeakMap();
     this.encoded = new WeakMap();
     this.collected = [];
     this.heightMapTexture = null;

@@ -7,7 +7,7 @@
 import { mat3, mat4, quat, vec3 } from 'gl-matrix';
 import { boundsOfPositions } from './bounds.js';
 import type { Geometry } from './geometry.js';
-import { Mesh, type Skin } from './mesh.js';
+import { Mesh, type MorphTarget, type Skin } from './mesh.js';
 
 /** Float offsets of an attribute in a vertex, or -1. */
 function floatOffset(g: Geometry, name: string): number {
@@ -55,6 +55,15 @@ export function deformMesh(mesh: Mesh, meshWorld: mat4, o: { skin?: boolean } = 
         dst[o] = dst[o]! + dw * d[v * 3]!;
         dst[o + 1] = dst[o + 1]! + dw * d[v * 3 + 1]!;
         dst[o + 2] = dst[o + 2]! + dw * d[v * 3 + 2]!;
+      }
+      // Normals turn with the shape; the shaders (and the skin below) normalise them.
+      const dn = t.normal;
+      if (nrm < 0 || !dn || dn.length < n * 3) return;
+      for (let v = 0; v < n; v++) {
+        const o = v * strideF + nrm;
+        dst[o] = dst[o]! + dw * dn[v * 3]!;
+        dst[o + 1] = dst[o + 1]! + dw * dn[v * 3 + 1]!;
+        dst[o + 2] = dst[o + 2]! + dw * dn[v * 3 + 2]!;
       }
     });
   // Without `skin`, only the blend shapes: the vertex shader skins (render/skinning.ts).
@@ -147,8 +156,8 @@ function skinVertices(base: Geometry, dst: Float32Array, skin: Skin, meshWorld: 
   }
 }
 
-/** A bone matrix as a unit dual quaternion [real xyzw, dual xyzw] for its rotation and translation, then its scale. */
-function dualQuaternion(m: mat4): number[] {
+/** A bone matrix as a unit dual quaternion [real xyzw, dual xyzw] for its rotation and translation, then its scale (3×3, column-major). */
+export function dualQuaternion(m: mat4): number[] {
   const r = mat4.getRotation(quat.create(), m);
   quat.normalize(r, r);
   const t = mat4.getTranslation(vec3.create(), m);
@@ -211,5 +220,53 @@ export function makeDeformable(mesh: Mesh): Mesh {
   if (mesh.skin) out.skin = mesh.skin;
   if (mesh.morphTargets) out.morphTargets = mesh.morphTargets;
   if (mesh.morphWeights) out.morphWeights = mesh.morphWeights;
+  return out;
+}
+
+/** Area-weighted vertex normals of triangles over `positions` (3 floats a vertex), unit length or zero. */
+function vertexNormals(positions: Float32Array, indices: ArrayLike<number>, n: number): Float64Array {
+  const out = new Float64Array(n * 3);
+  for (let i = 0; i + 2 < indices.length; i += 3) {
+    const a = indices[i]! * 3,
+      b = indices[i + 1]! * 3,
+      c = indices[i + 2]! * 3;
+    const ux = positions[b]! - positions[a]!,
+      uy = positions[b + 1]! - positions[a + 1]!,
+      uz = positions[b + 2]! - positions[a + 2]!;
+    const vx = positions[c]! - positions[a]!,
+      vy = positions[c + 1]! - positions[a + 1]!,
+      vz = positions[c + 2]! - positions[a + 2]!;
+    const nx = uy * vz - uz * vy,
+      ny = uz * vx - ux * vz,
+      nz = ux * vy - uy * vx;
+    for (const v of [a, b, c]) {
+      out[v] = out[v]! + nx;
+      out[v + 1] = out[v + 1]! + ny;
+      out[v + 2] = out[v + 2]! + nz;
+    }
+  }
+  for (let v = 0; v < n * 3; v += 3) {
+    const len = Math.hypot(out[v]!, out[v + 1]!, out[v + 2]!);
+    if (len > 0) for (let c = 0; c < 3; c++) out[v + c] = out[v + c]! / len;
+  }
+  return out;
+}
+
+/**
+ * How a relative blend shape turns the normals of `geometry` at full weight: the change in
+ * area-weighted vertex normals between the stored shape and the shape with the target's
+ * offsets added, per vertex. FBXLoader reads blend shapes' positions only, so valo derives
+ * their normals from their shape; the vertices' own normals (hard edges and all) are what
+ * this change is added to.
+ */
+export function morphNormals(geometry: Geometry, target: MorphTarget): Float32Array {
+  const n = geometry.vertexCount;
+  const base = geometry.attribute('aPosition') ?? new Float32Array(n * 3);
+  const moved = new Float32Array(n * 3);
+  for (let i = 0; i < n * 3; i++) moved[i] = base[i]! + (target.position[i] ?? 0);
+  const before = vertexNormals(base, geometry.indices, n);
+  const after = vertexNormals(moved, geometry.indices, n);
+  const out = new Float32Array(n * 3);
+  for (let i = 0; i < n * 3; i++) out[i] = after[i]! - before[i]!;
   return out;
 }

@@ -35,6 +35,11 @@ export interface MorphTarget {
   relative: boolean;
   /** The weight the file stores (0..1), already applied to the geometry's positions. */
   weight?: number;
+  /**
+   * Per-vertex normal offsets at full weight, for relative targets of meshes with normals:
+   * how the target's shape turns the normals (scene/deform.ts, morphNormals).
+   */
+  normal?: Float32Array;
 }
 
 /** One geometry, one vertex buffer, and a submesh per material: a mesh can carry many materials. */

@@ -8,6 +8,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { NATIVE_RENDER, ROOT, buildNative, run } from '../native-build';
+import { writeValo } from '../../src/format/valo-file';
+import { animatedScene } from '../fuzz/animated-scene';
 import { NATIVE_WITHIN1, compareImages } from '../parity/compare';
 
 const valo = (...args: string[]) =>
@@ -160,5 +162,37 @@ describe('valo-native', () => {
     expect(fbx.status, `through Assimp: ${fbx.stderr}`).toBe(0);
     const bad = spawnSync(join(ROOT, 'build/native/valo-native'), ['--frames'], { cwd: ROOT, encoding: 'utf8', env });
     expect(bad.status).toBe(2);
+  }, 120_000);
+
+  test("plays a .valo file's clip: --clip and --time hold the pose valo-native-render draws; a clip it lacks exits 1 naming its clips", () => {
+    const file = join(tmp, 'animated.valo');
+    writeFileSync(file, new Uint8Array(writeValo(animatedScene())));
+    const env = { ...process.env, SDL_VIDEODRIVER: 'offscreen' };
+    const native = (args: string[]) =>
+      spawnSync(join(ROOT, 'build/native/valo-native'), [file, '--size', '320x240', ...args], {
+        cwd: ROOT,
+        encoding: 'utf8',
+        timeout: 60_000,
+        env,
+      });
+    const shot = join(tmp, 'held.png');
+    const held = native(['--clip', 'wave', '--time', '1.2', '--frames', '3', '--screenshot', shot]);
+    expect(held.status, held.stderr).toBe(0);
+    const headless = join(tmp, 'pose.png');
+    const r = run(NATIVE_RENDER, [file, '-o', headless, '--size', '320x240', '--clip', 'wave', '--time', '1.2']);
+    expect(r.status, r.stderr).toBe(0);
+    const rest = join(tmp, 'rest.png');
+    expect(run(NATIVE_RENDER, [file, '-o', rest, '--size', '320x240']).status).toBe(0);
+    const p = compareImages(PNG.sync.read(readFileSync(headless)), PNG.sync.read(readFileSync(shot)));
+    expect(p.identical / p.pixels).toBeGreaterThan(0.999);
+    // The pose is not the stored one.
+    const moved = compareImages(PNG.sync.read(readFileSync(headless)), PNG.sync.read(readFileSync(rest)));
+    expect(moved.identical / moved.pixels).toBeLessThan(0.99);
+    expect(native(['--frames', '5']).status).toBe(0);
+    const missing = run(NATIVE_RENDER, [file, '-o', join(tmp, 'x.png'), '--clip', 'Walk', '--time', '0']);
+    expect(missing.status).toBe(1);
+    expect(missing.stderr).toMatch(/no clip named "Walk"; its clips are "wave", "still"/);
+    const usage = run(NATIVE_RENDER, [file, '-o', join(tmp, 'x.png'), '--time', 'soon']);
+    expect(usage.status).toBe(2);
   }, 120_000);
 });

@@ -6,6 +6,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { PNG } from 'pngjs';
 import { GoldenMismatchError, createScreenshotter, expectToMatchGolden, type Screenshotter } from 'valo/testing';
+import { writeValo } from '../../src/format/valo-file.ts';
+import { animatedScene } from '../fuzz/animated-scene.ts';
 import { CORPUS, ROOT } from './screenshot-harness.ts';
 
 const MODES = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'] as const;
@@ -136,6 +138,55 @@ describe.skipIf(!existsSync(CORPUS))('screenshots of animation', () => {
       expect(within / (gpu.width * gpu.height), `at ${time} s`).toBeGreaterThan(0.999);
     }
   }, 180_000);
+
+  test('the vertex shader applies blend shapes, their normals too, to the same pixels as the CPU path', async () => {
+    // valo's own skinned, blend-shaped strip, and a Blender file whose shape weights are animated.
+    const own = join(mkdtempSync(join(tmpdir(), 'valo-morph-')), 'animated.valo');
+    writeFileSync(own, new Uint8Array(writeValo(animatedScene())));
+    const cases = [
+      { file: own, clip: 'wave', times: [0.9, 1.5] },
+      { file: join(CORPUS, 'ufbx/blender440_shape_weight_anim_7400_binary.fbx'), clip: undefined, times: [0.5, 1] },
+    ];
+    for (const c of cases)
+      for (const time of c.times) {
+        const o = { size: [320, 240] as [number, number], ...(c.clip ? { clip: c.clip } : {}), time };
+        const gpu = PNG.sync.read(await shots.render(c.file, { ...o, skinning: 'gpu' }));
+        const cpu = PNG.sync.read(await shots.render(c.file, { ...o, skinning: 'cpu' }));
+        const still = PNG.sync.read(await shots.render(c.file, { ...o, time: 0, skinning: 'gpu' }));
+        let within = 0,
+          moved = 0;
+        for (let i = 0; i < gpu.data.length; i += 4) {
+          let d = 0,
+            m = 0;
+          for (let k = 0; k < 3; k++) {
+            d = Math.max(d, Math.abs(gpu.data[i + k]! - cpu.data[i + k]!));
+            m = Math.max(m, Math.abs(gpu.data[i + k]! - still.data[i + k]!));
+          }
+          if (d <= 1) within++;
+          if (m > 8) moved++;
+        }
+        const what = `${c.file} at ${time} s`;
+        expect(within / (gpu.width * gpu.height), what).toBeGreaterThan(0.999);
+        // The shapes really moved on the GPU path: the picture is not the one at the start.
+        expect(moved, what).toBeGreaterThan(200);
+      }
+  }, 240_000);
+
+  test('the vertex shader blends dual-quaternion skins to the same pixels as the CPU path', async () => {
+    // Maya's dual-quaternion skins, bent in the pose the files store, with and without scale.
+    for (const f of ['maya_dual_quaternion_7500_ascii.fbx', 'maya_dual_quaternion_scale_7500_ascii.fbx']) {
+      const file = join(CORPUS, 'ufbx', f);
+      const gpu = PNG.sync.read(await shots.render(file, { size: [320, 240], skinning: 'gpu' }));
+      const cpu = PNG.sync.read(await shots.render(file, { size: [320, 240], skinning: 'cpu' }));
+      let within = 0;
+      for (let i = 0; i < gpu.data.length; i += 4) {
+        let d = 0;
+        for (let k = 0; k < 3; k++) d = Math.max(d, Math.abs(gpu.data[i + k]! - cpu.data[i + k]!));
+        if (d <= 1) within++;
+      }
+      expect(within / (gpu.width * gpu.height), f).toBeGreaterThan(0.999);
+    }
+  }, 120_000);
 
   test('a clip the file lacks is refused with the clips it has', async () => {
     const e = await shots.render(SAMBA, { size: [160, 120], clip: 'Walk', time: 0 }).catch((x: unknown) => x as Error);

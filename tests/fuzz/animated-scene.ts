@@ -7,7 +7,7 @@ import { mat4 } from 'gl-matrix';
 import { Camera } from '../../src/scene/camera';
 import { Clip } from '../../src/scene/clip';
 import { AnimationCurve, INTERPOLATIONS, curveFromKeys, type Interpolation } from '../../src/scene/curve';
-import { deformAll, makeDeformable } from '../../src/scene/deform';
+import { deformAll, makeDeformable, morphNormals } from '../../src/scene/deform';
 import { Geometry } from '../../src/scene/geometry';
 import { PointLight } from '../../src/scene/light';
 import { Material } from '../../src/scene/material';
@@ -114,12 +114,17 @@ export function animatedScene(): Scene {
   bind.set(mat4.invert(mat4.create(), hips.worldMatrix) as Float32Array, 0);
   bind.set(mat4.invert(mat4.create(), spine.worldMatrix) as Float32Array, 16);
   mesh.skin = { bones: [hips, spine], bindTransforms: bind, method: 'linear' };
+  // A bulge out of the strip's plane, so that it turns the normals too.
   const bulge = new Float32Array(ROWS * 2 * 3);
-  for (let v = 0; v < ROWS * 2; v++) bulge[v * 3] = v % 2 ? 0.3 : -0.3;
+  for (let v = 0; v < ROWS * 2; v++) {
+    bulge[v * 3] = v % 2 ? 0.1 : -0.1;
+    bulge[v * 3 + 2] = 0.4 * Math.sin(Math.floor(v / 2) * 1.3) * (v % 2 ? 1 : 0.5);
+  }
   mesh.morphTargets = [
     { name: 'bulge', position: bulge, relative: true, weight: 0 },
     { name: 'flat', position: new Float32Array(ROWS * 2 * 3), relative: true, weight: 0.25 },
   ];
+  for (const t of mesh.morphTargets) t.normal = morphNormals(geometry, t);
   body.mesh = mesh;
   deformAll(scene);
 

@@ -550,9 +550,18 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
         if (positions.length != vertexCount * 12) r.fail(kRange, at + " has " + text(positions.length) + " bytes of positions; " + text(vertexCount) + " vertices need " + text(vertexCount * 12) + ".");
         target.relative = r.boolean(t, "relative", at);
         target.weight = r.number(t, "weight", at);
-        r.take(positions.length, at);
+        std::optional<View> normals;
+        if (Reader::member(t, "normals")) {
+          normals = r.view(t, "normals", at);
+          if (normals->length != vertexCount * 12) r.fail(kRange, at + " has " + text(normals->length) + " bytes of normals; " + text(vertexCount) + " vertices need " + text(vertexCount * 12) + ".");
+        }
+        r.take(positions.length + (normals ? normals->length : 0), at);
         target.position.resize(static_cast<size_t>(positions.length / 4));
         std::memcpy(target.position.data(), r.bin + static_cast<size_t>(positions.offset), static_cast<size_t>(positions.length));
+        if (normals) {
+          target.normal.resize(static_cast<size_t>(normals->length / 4));
+          std::memcpy(target.normal.data(), r.bin + static_cast<size_t>(normals->offset), static_cast<size_t>(normals->length));
+        }
         mesh->morphTargets.push_back(std::move(target));
       }
     }

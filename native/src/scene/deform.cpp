@@ -212,6 +212,12 @@ bool deformMesh(Mesh& mesh, const glm::mat4& meshWorld) {
         const size_t o = v * strideF + pos;
         for (int c = 0; c < 3; ++c) dst[o + c] = f(dst[o + c] + dw * t.position[v * 3 + c]);
       }
+      // Normals turn with the shape; the shaders (and the skin below) normalise them.
+      if (nrm < 0 || t.normal.size() < n * 3) continue;
+      for (size_t v = 0; v < n; ++v) {
+        const size_t o = v * strideF + nrm;
+        for (int c = 0; c < 3; ++c) dst[o + c] = f(dst[o + c] + dw * t.normal[v * 3 + c]);
+      }
     }
   if (mesh.skin && pos >= 0) skinVertices(base, dst, *mesh.skin, meshWorld, pos, nrm);
   Bounds b;

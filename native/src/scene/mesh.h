@@ -66,6 +66,8 @@ struct MorphTarget {
   bool relative = true;
   /** The weight the file stores (0..1), already in the base's positions. */
   double weight = 0;
+  /** Per-vertex normal offsets at full weight; empty where the file has none. */
+  std::vector<float> normal;
 };
 
 struct Mesh {
