@@ -68,10 +68,9 @@ export function deformMesh(mesh: Mesh, meshWorld: mat4, o: { skin?: boolean } = 
     });
   // Without `skin`, only the blend shapes: the vertex shader skins (render/skinning.ts).
   if (mesh.skin && pos >= 0 && o.skin !== false) skinVertices(base, dst, mesh.skin, meshWorld, pos, nrm);
-  const positions = new Float32Array(n * 3);
-  if (pos >= 0)
-    for (let v = 0; v < n; v++) positions.set(dst.subarray(v * strideF + pos, v * strideF + pos + 3), v * 3);
-  g.changed(boundsOfPositions(positions));
+  g.changed(
+    pos >= 0 ? boundsOfPositions(dst.subarray(0, n * strideF), strideF, pos) : boundsOfPositions(new Float32Array(0)),
+  );
   return true;
 }
 
@@ -98,7 +97,6 @@ function skinVertices(base: Geometry, dst: Float32Array, skin: Skin, meshWorld: 
   const dq = skin.method === 'dual-quaternion' ? bones.map((m) => m && dualQuaternion(m)) : null;
   const m = mat4.create(),
     nm = mat3.create();
-  const v = vec3.create();
   const lastBones = new Int32Array(4).fill(-1);
   const lastWeights = new Float32Array(4);
   let lastTotal = 0,
@@ -141,17 +139,27 @@ function skinVertices(base: Geometry, dst: Float32Array, skin: Skin, meshWorld: 
       }
     }
     if (lastTotal === 0) continue;
-    vec3.set(v, dst[o + pos]!, dst[o + pos + 1]!, dst[o + pos + 2]!);
-    vec3.transformMat4(v, v, m);
-    dst[o + pos] = v[0]!;
-    dst[o + pos + 1] = v[1]!;
-    dst[o + pos + 2] = v[2]!;
+    // gl-matrix's vec3.transformMat4, then transformMat3 and normalize, written out (they
+    // run for every vertex every frame) with the same operations and float32 roundings.
+    const x = dst[o + pos]!,
+      y = dst[o + pos + 1]!,
+      z = dst[o + pos + 2]!;
+    const w = m[3]! * x + m[7]! * y + m[11]! * z + m[15]! || 1.0;
+    dst[o + pos] = (m[0]! * x + m[4]! * y + m[8]! * z + m[12]!) / w;
+    dst[o + pos + 1] = (m[1]! * x + m[5]! * y + m[9]! * z + m[13]!) / w;
+    dst[o + pos + 2] = (m[2]! * x + m[6]! * y + m[10]! * z + m[14]!) / w;
     if (lastNormal) {
-      vec3.set(v, dst[o + nrm]!, dst[o + nrm + 1]!, dst[o + nrm + 2]!);
-      vec3.normalize(v, vec3.transformMat3(v, v, nm));
-      dst[o + nrm] = v[0]!;
-      dst[o + nrm + 1] = v[1]!;
-      dst[o + nrm + 2] = v[2]!;
+      const a = dst[o + nrm]!,
+        b = dst[o + nrm + 1]!,
+        c = dst[o + nrm + 2]!;
+      const nx = Math.fround(a * nm[0]! + b * nm[3]! + c * nm[6]!);
+      const ny = Math.fround(a * nm[1]! + b * nm[4]! + c * nm[7]!);
+      const nz = Math.fround(a * nm[2]! + b * nm[5]! + c * nm[8]!);
+      let len = nx * nx + ny * ny + nz * nz;
+      if (len > 0) len = 1 / Math.sqrt(len);
+      dst[o + nrm] = nx * len;
+      dst[o + nrm + 1] = ny * len;
+      dst[o + nrm + 2] = nz * len;
     }
   }
 }
