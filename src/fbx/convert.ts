@@ -7,7 +7,7 @@ import { Material } from '../scene/material.js';
 import { Mesh, type Submesh } from '../scene/mesh.js';
 import { Node } from '../scene/node.js';
 import { deformMesh, makeDeformable } from '../scene/deform.js';
-import { plainState, type RigState, type TransformRig } from '../scene/transform-rig.js';
+import { RIG_VECTORS, plainState, type RigState, type TransformRig } from '../scene/transform-rig.js';
 import type { ClipTargets } from './clips.js';
 import type { ConvertContext, TextureRequest } from './convert-context.js';
 import { IdenticalGeometries, SubdivisionSurfaces, convertGeometry, nurbsMesh } from './convert-geometry.js';
@@ -243,15 +243,3 @@ function rigOf(t: FBXTransformData, inheritType: number | undefined): TransformR
   if (inherit !== undefined) out.inheritType = inherit;
   return out;
 }
-
-const RIG_VECTORS = [
-  'translation',
-  'rotation',
-  'preRotation',
-  'postRotation',
-  'scale',
-  'scalingOffset',
-  'scalingPivot',
-  'rotationOffset',
-  'rotationPivot',
-] as const;

@@ -12,7 +12,7 @@ import { Camera } from '../scene/camera.js';
 import { Clip, type CurveTriple, type TransformTrack, type WeightTrack } from '../scene/clip.js';
 import { AnimationCurve, type CurveKeys, type Extrapolation, type ExtrapolationMode } from '../scene/curve.js';
 import { deformAll } from '../scene/deform.js';
-import type { TransformRig } from '../scene/transform-rig.js';
+import { RIG_VECTORS, type TransformRig } from '../scene/transform-rig.js';
 import { Geometry } from '../scene/geometry.js';
 import { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light } from '../scene/light.js';
 import { Material, TextureSource, type MaterialMaps, type RGB } from '../scene/material.js';
@@ -52,20 +52,8 @@ export interface ValoNode {
   rig?: ValoRig;
 }
 
-/** A node's FBX transform (scene/transform-rig.ts), each member optional. */
-export interface ValoRig {
-  translation?: number[];
-  rotation?: number[];
-  preRotation?: number[];
-  postRotation?: number[];
-  scale?: number[];
-  scalingOffset?: number[];
-  scalingPivot?: number[];
-  rotationOffset?: number[];
-  rotationPivot?: number[];
-  eulerOrder?: string;
-  inheritType?: number;
-}
+/** A node's FBX transform (scene/transform-rig.ts), each member optional; never a rotation matrix. */
+export type ValoRig = Omit<TransformRig, 'rotationMatrix'>;
 
 /** Version 2: one animated number; `data` holds its keys (FORMAT.md, "Curves"). */
 export interface ValoCurve {
@@ -241,17 +229,6 @@ function pixelReader(): { read: (image: ImageSource) => RawImage | null; dispose
 }
 
 type SkinningMethodName = 'linear' | 'dual-quaternion';
-const RIG_VECTORS = [
-  'translation',
-  'rotation',
-  'preRotation',
-  'postRotation',
-  'scale',
-  'scalingOffset',
-  'scalingPivot',
-  'rotationOffset',
-  'rotationPivot',
-] as const;
 const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'] as const;
 const EXTRAPOLATIONS: readonly ExtrapolationMode[] = ['constant', 'repeat', 'repeat-relative', 'mirror', 'slope'];
 /** Bytes a curve's key takes in the binary chunk: time f64, value and four tangent steps f32, interpolation u8. */

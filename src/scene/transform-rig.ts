@@ -26,6 +26,19 @@ export interface TransformRig {
   rotationMatrix?: mat4;
 }
 
+/** The rig's vector members, in the order .valo readers check them (native/FORMAT.md). */
+export const RIG_VECTORS = [
+  'translation',
+  'rotation',
+  'preRotation',
+  'postRotation',
+  'scale',
+  'scalingOffset',
+  'scalingPivot',
+  'rotationOffset',
+  'rotationPivot',
+] as const;
+
 const DEG = Math.PI / 180;
 
 /** Rotation from Euler angles in degrees, applied as three.js's intrinsic `order` (M = R1 · R2 · R3). */
