@@ -16,7 +16,7 @@ import { RIG_VECTORS, type TransformRig } from '../scene/transform-rig.js';
 import { Geometry } from '../scene/geometry.js';
 import { AmbientLight, DirectionalLight, PointLight, SpotLight, type Light } from '../scene/light.js';
 import { Material, TextureSource, type MaterialMaps, type RGB } from '../scene/material.js';
-import { Mesh, type MorphTarget } from '../scene/mesh.js';
+import { Mesh, type MorphTarget, type SkinningMethod } from '../scene/mesh.js';
 import { Node } from '../scene/node.js';
 import { Scene } from '../scene/scene.js';
 
@@ -92,7 +92,7 @@ export interface ValoMesh {
   /** Indices into the file's materials. */
   materials: number[];
   /** Version 2: bones (node indices) and bind transforms (16 floats each); aSkinIndex counts the bones. */
-  skin?: { bones: number[]; bindTransforms: ValoView; method: 'linear' | 'dual-quaternion' };
+  skin?: { bones: number[]; bindTransforms: ValoView; method: SkinningMethod };
   /** Version 2: blend shapes, `positions` 3 floats per vertex. */
   morphs?: { name: string; positions: ValoView; relative: boolean; weight: number; normals?: ValoView }[];
 }
@@ -228,7 +228,6 @@ function pixelReader(): { read: (image: ImageSource) => RawImage | null; dispose
   };
 }
 
-type SkinningMethodName = 'linear' | 'dual-quaternion';
 const EULER_ORDERS = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'] as const;
 const EXTRAPOLATIONS: readonly ExtrapolationMode[] = ['constant', 'repeat', 'repeat-relative', 'mirror', 'slope'];
 /** Bytes a curve's key takes in the binary chunk: time f64, value and four tangent steps f32, interpolation u8. */
@@ -353,7 +352,7 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     materialIndex.set(m, i);
     return i;
   };
-  const skins: { entry: ValoMesh; bones: Node[]; bindTransforms: ValoView; method: SkinningMethodName }[] = [];
+  const skins: { entry: ValoMesh; bones: Node[]; bindTransforms: ValoView; method: SkinningMethod }[] = [];
   const mesh = (m: Mesh): number => {
     let i = meshIndex.get(m);
     if (i !== undefined) return i;
@@ -702,16 +701,18 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
   };
 
   // 3. The lists.
-  const listOf = (key: string): Json[] => {
-    const x = doc[key];
-    if (!Array.isArray(x)) fail('VALO_JSON', `"${key}" is missing or not a list.`);
+  /** `o[key]`, a list of at most VALO_LIMITS.listEntries (rule 3's check, and that of every list below). */
+  const listIn = (o: Json, key: string, what: string): unknown[] => {
+    const x = o[key];
+    if (!Array.isArray(x)) fail('VALO_JSON', `${what} has no "${key}" list.`);
     if ((x as unknown[]).length > VALO_LIMITS.listEntries)
       fail(
         'VALO_LIMIT',
-        `"${key}" has ${(x as unknown[]).length} entries; readers take at most ${VALO_LIMITS.listEntries}.`,
+        `${what} "${key}" has ${(x as unknown[]).length} entries; readers take at most ${VALO_LIMITS.listEntries}.`,
       );
-    return x as Json[];
+    return x as unknown[];
   };
+  const listOf = (key: string): Json[] => listIn(doc, key, 'the scene description') as Json[];
   const lists = {
     textures: listOf('textures'),
     materials: listOf('materials'),
@@ -799,7 +800,7 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
   interface PendingSkin {
     bones: unknown[];
     bindTransforms: Float32Array;
-    method: 'linear' | 'dual-quaternion';
+    method: SkinningMethod;
     what: string;
   }
   const pendingSkins: { mesh: Mesh; skin: PendingSkin }[] = [];
@@ -942,11 +943,7 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     // 6.11 Blend shapes.
     let morphTargets: MorphTarget[] | undefined;
     if (m.morphs !== undefined) {
-      if (!Array.isArray(m.morphs)) fail('VALO_JSON', `${what} "morphs" is not a list.`);
-      const list = m.morphs as unknown[];
-      if (list.length > VALO_LIMITS.listEntries)
-        fail('VALO_LIMIT', `${what} has ${list.length} blend shapes; readers take at most ${VALO_LIMITS.listEntries}.`);
-      morphTargets = list.map((x, k) => {
+      morphTargets = listIn(m, 'morphs', what).map((x, k) => {
         const t = object(x, `${what} blend shape ${k}`);
         const tname = str(t, 'name', `${what} blend shape ${k}`);
         const at = `${what} blend shape ${k} (${tname})`;
@@ -979,10 +976,7 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     let skin: PendingSkin | undefined;
     if (m.skin !== undefined) {
       const k = object(m.skin, `${what} skin`);
-      if (!Array.isArray(k.bones)) fail('VALO_JSON', `${what} skin has no "bones" list.`);
-      const bones = k.bones as unknown[];
-      if (bones.length > VALO_LIMITS.listEntries)
-        fail('VALO_LIMIT', `${what} skin has ${bones.length} bones; readers take at most ${VALO_LIMITS.listEntries}.`);
+      const bones = listIn(k, 'bones', `${what} skin`);
       const bind = view(k.bindTransforms, `${what} skin bindTransforms`);
       if (bind.v.length !== bones.length * 64)
         fail(
@@ -1151,16 +1145,7 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
       c === null ? null : curve(c, `${what} ${'XYZ'[k]}`),
     ) as unknown as CurveTriple;
   };
-  const trackList = (c: Json, key: string, what: string): Json[] => {
-    const x = c[key];
-    if (!Array.isArray(x)) fail('VALO_JSON', `${what} has no "${key}" list.`);
-    if ((x as unknown[]).length > VALO_LIMITS.listEntries)
-      fail(
-        'VALO_LIMIT',
-        `${what} "${key}" has ${(x as unknown[]).length} entries; readers take at most ${VALO_LIMITS.listEntries}.`,
-      );
-    return x as Json[];
-  };
+  const trackList = (c: Json, key: string, what: string): Json[] => listIn(c, key, what) as Json[];
   const nodeWith = (x: unknown, what: string, has: (n: Node) => boolean, needs: string): Node => {
     const node = nodes[index(x, nodes.length, what, 'the file')]!;
     return has(node) ? node : fail('VALO_RANGE', `${what} names node ${node.name}, which has no ${needs}.`);

@@ -5,6 +5,7 @@
 // cameras their field of view. sampleClip() evaluates a clip at a time into a pose, and
 // applyPose() puts a pose on the scene: local matrices, weights, lights, then deformation.
 import { mat4, quat, vec3 } from 'gl-matrix';
+import { srgbToLinear } from '../image/mipmaps.js';
 import type { AnimationCurve } from './curve.js';
 import type { Camera } from './camera.js';
 import type { Light } from './light.js';
@@ -256,10 +257,6 @@ export function applyPoseValues(pose: ClipPose): void {
     const f = pose.fovs[i]!;
     if (f > 0 && f < 180) c.camera.fov = f;
   });
-}
-
-function srgbToLinear(c: number): number {
-  return c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4);
 }
 
 /** Translation, rotation and scale of a local matrix, for blending two poses. */

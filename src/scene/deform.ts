@@ -31,7 +31,7 @@ export function isDeformable(mesh: Mesh): boolean {
  * the skin from its bones' world matrices, in the space of the node that draws it (world
  * matrix `meshWorld`). Returns false where the mesh is not deformable.
  */
-export function deformMesh(mesh: Mesh, meshWorld: mat4, o: { skin?: boolean } = {}): boolean {
+export function deformMesh(mesh: Mesh, meshWorld: mat4): boolean {
   const base = mesh.base;
   if (!base || !isDeformable(mesh)) return false;
   const g = mesh.geometry;
@@ -66,8 +66,7 @@ export function deformMesh(mesh: Mesh, meshWorld: mat4, o: { skin?: boolean } = 
         dst[o + 2] = dst[o + 2]! + dw * dn[v * 3 + 2]!;
       }
     });
-  // Without `skin`, only the blend shapes: the vertex shader skins (render/skinning.ts).
-  if (mesh.skin && pos >= 0 && o.skin !== false) skinVertices(base, dst, mesh.skin, meshWorld, pos, nrm);
+  if (mesh.skin && pos >= 0) skinVertices(base, dst, mesh.skin, meshWorld, pos, nrm);
   g.changed(
     pos >= 0 ? boundsOfPositions(dst.subarray(0, n * strideF), strideF, pos) : boundsOfPositions(new Float32Array(0)),
   );

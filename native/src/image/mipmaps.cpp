@@ -6,14 +6,13 @@
 
 namespace valo {
 
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
 namespace {
 const std::array<double, 256>& toLinear() {
   static const auto table = [] {
     std::array<double, 256> t{};
-    for (int i = 0; i < 256; ++i) {
-      const double c = i / 255.0;
-      t[i] = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-    }
+    for (int i = 0; i < 256; ++i) t[i] = srgbToLinear(i / 255.0);
     return t;
   }();
   return table;

@@ -9,6 +9,9 @@
 
 namespace valo {
 
+/** An sRGB-encoded channel (0..1) in linear light. */
+double srgbToLinear(double c);
+
 /** Levels 1 and down to 1x1 of RGBA8 `pixels`; each is max(1, size / 2) of the one above. */
 std::vector<std::vector<std::uint8_t>> buildMipChain(const std::uint8_t* pixels, int width, int height, ColorSpace colorSpace);
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <map>
 
+#include "image/mipmaps.h"
 #include "scene/math.h"
 
 namespace valo {
@@ -35,8 +36,6 @@ glm::mat4 worldAbove(const Node& node) {
   }
   return m;
 }
-
-double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
 
 }  // namespace
 
