@@ -473,7 +473,8 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
   }, 240_000);
 
   test('a clip keeps playing while another file loads, until that file replaces the scene', async () => {
-    const page = await h.open('model=/__corpus/threejs-via-cx20/Samba%20Dancing.fbx', 800, 600);
+    // A small canvas, so that frames are short next to the load they must keep coming through.
+    const page = await h.open('model=/__corpus/threejs-via-cx20/Samba%20Dancing.fbx', 480, 360);
     expect(await settled(page)).toBe('ready');
     // Load Head_69 (3 MB) while Samba plays: sample the player's clock on every frame.
     const samples = await page.evaluate(async () => {
@@ -493,17 +494,23 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
         if (going) requestAnimationFrame(tick);
       };
       requestAnimationFrame(tick);
+      const start = performance.now();
       await w.valo.load([{ name: 'Head_69.fbx', data }], 'Head_69.fbx');
+      const end = performance.now();
       going = false;
-      return { out, after: w.valo.viewer.player?.clip.name };
+      return { out, start, end, after: w.valo.viewer.player?.clip.name };
     });
-    const during = samples.out.filter((s) => s.clip === 'mixamo.com');
-    // Frames kept coming and the dance advanced while the other file was read and parsed
-    // (on SwiftShader and 2 cores a frame of Samba at 800x600 takes 130-180 ms even alone).
-    expect(during.length).toBeGreaterThanOrEqual(3);
-    expect(during.at(-1)!.time - during[0]!.time).toBeGreaterThan(0.15);
-    const gaps = during.slice(1).map((s, i) => s.at - during[i]!.at);
+    // The frames drawn while the other file was read and parsed: how many depends on how long
+    // the load took on this machine, so what is held is that none of them waited a second.
+    const during = samples.out.filter((s) => s.clip === 'mixamo.com' && s.at >= samples.start);
+    expect(during.length).toBeGreaterThanOrEqual(2);
+    const times = [samples.start, ...during.map((s) => s.at)];
+    const gaps = times.slice(1).map((t, i) => t - times[i]!);
     expect(Math.max(...gaps)).toBeLessThan(1000);
+    // ... and the dance went on in them: its clock moved on every frame (a frame's step is
+    // capped at 0.1 s, so how far it moved is not the wall clock's measure).
+    const steps = during.slice(1).map((s, i) => s.time - during[i]!.time);
+    expect(Math.min(...steps)).toBeGreaterThan(0);
     // Then the new scene's own clips: Head_69's first.
     expect(samples.after).toBe('_An');
     await page.close();
