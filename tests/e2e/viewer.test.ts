@@ -496,9 +496,8 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
       requestAnimationFrame(tick);
       const start = performance.now();
       await w.valo.load([{ name: 'Head_69.fbx', data }], 'Head_69.fbx');
-      const end = performance.now();
       going = false;
-      return { out, start, end, after: w.valo.viewer.player?.clip.name };
+      return { out, start, after: w.valo.viewer.player?.clip.name };
     });
     // The frames drawn while the other file was read and parsed: how many depends on how long
     // the load took on this machine, so what is held is that none of them waited a second.
