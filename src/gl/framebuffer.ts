@@ -51,7 +51,7 @@ export class Framebuffer implements GLResource {
     const gl = this.ctx.gl;
     const state = this.ctx.state;
     this.color = gl.createTexture();
-    state.bindTextureForUpload(0, gl.TEXTURE_2D, this.color);
+    state.bindTextureForUpload(this.ctx.caps.maxTextureUnits - 1, gl.TEXTURE_2D, this.color);
     gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, this.width, this.height);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);

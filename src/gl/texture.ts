@@ -162,7 +162,9 @@ export class Texture implements GLResource {
     const state = this.ctx.state;
     const o = this.options;
     this.handle = gl.createTexture();
-    state.bindTextureForUpload(0, gl.TEXTURE_2D, this.handle);
+    // On the last unit, kept for uploads: a texture made in the middle of a draw's bindings
+    // (the renderer makes them when first drawn) must not take a unit a sampler reads.
+    state.bindTextureForUpload(this.ctx.caps.maxTextureUnits - 1, gl.TEXTURE_2D, this.handle);
     state.pixelStore(gl.UNPACK_ALIGNMENT, 1);
     state.pixelStore(gl.UNPACK_FLIP_Y_WEBGL, false);
     state.pixelStore(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
