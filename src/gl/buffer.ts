@@ -1,5 +1,5 @@
 import { ValoError } from '../errors.js';
-import type { GLContext, GLResource } from './context.js';
+import type { BlockBytes, GLContext, GLResource } from './context.js';
 
 export type BufferKind = 'vertex' | 'index' | 'uniform';
 export type BufferUsage = 'static' | 'dynamic' | 'stream';
@@ -16,15 +16,17 @@ const USAGE: Record<BufferUsage, number> = { static: 0x88e4, dynamic: 0x88e8, st
 
 /**
  * A GPU buffer that keeps its bytes on the CPU side, so it can be rebuilt after a context
- * loss without asking the caller for them again.
+ * loss without asking the caller for them again. A uniform buffer on a context without
+ * uniform blocks is those bytes alone: programs read their members from it (flat-blocks.ts).
  */
-export class Buffer implements GLResource {
+export class Buffer implements GLResource, BlockBytes {
   handle: WebGLBuffer | null = null;
   readonly kind: BufferKind;
   readonly usage: BufferUsage;
   /** For index buffers: UNSIGNED_SHORT or UNSIGNED_INT. */
   readonly indexType: number;
-  private bytes: Uint8Array;
+  private data: Uint8Array;
+  private changes = 0;
 
   constructor(
     private readonly ctx: GLContext,
@@ -33,7 +35,7 @@ export class Buffer implements GLResource {
     this.kind = options.kind;
     this.usage = options.usage ?? 'static';
     const d = options.data;
-    this.bytes =
+    this.data =
       typeof d === 'number'
         ? new Uint8Array(d)
         : d instanceof ArrayBuffer
@@ -41,7 +43,7 @@ export class Buffer implements GLResource {
           : new Uint8Array(d.buffer, d.byteOffset, d.byteLength);
     // Static data is kept by reference (no second copy); changing buffers get their own bytes
     // so callers may reuse their arrays.
-    if (this.usage !== 'static' && typeof d !== 'number') this.bytes = this.bytes.slice();
+    if (this.usage !== 'static' && typeof d !== 'number') this.data = this.data.slice();
     if (this.kind === 'index') {
       if (d instanceof Uint16Array) this.indexType = 0x1403;
       else if (d instanceof Uint32Array) this.indexType = 0x1405;
@@ -53,8 +55,22 @@ export class Buffer implements GLResource {
     this.restore();
   }
 
+  /** The bytes as the GPU has them (read-only: change them with update). */
+  get bytes(): Uint8Array {
+    return this.data;
+  }
+
+  get version(): number {
+    return this.changes;
+  }
+
+  /** A uniform buffer on a context without uniform buffers: no GL object, only the bytes. */
+  private get cpuOnly(): boolean {
+    return this.kind === 'uniform' && !this.ctx.caps.uniformBlocks;
+  }
+
   get byteLength(): number {
-    return this.bytes.byteLength;
+    return this.data.byteLength;
   }
 
   get target(): number {
@@ -66,17 +82,29 @@ export class Buffer implements GLResource {
     this.ctx.state.bindBuffer(this.target, this.handle);
   }
 
+  /** A uniform buffer: binds it to a block binding, where programs' blocks read it. */
+  bindBase(binding: number): void {
+    if (this.cpuOnly) {
+      if (this.ctx.blockBytes.get(binding) === this) return this.ctx.state.skip();
+      this.ctx.blockBytes.set(binding, this);
+      return;
+    }
+    this.ctx.state.bindBufferBase(this.target, binding, this.handle);
+  }
+
   /** Replaces bytes from `byteOffset`, keeping the CPU copy in step. */
   update(data: ArrayBufferView, byteOffset = 0): void {
     const src = new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
-    if (byteOffset + src.byteLength > this.bytes.byteLength) {
+    if (byteOffset + src.byteLength > this.data.byteLength) {
       throw new ValoError(
         'BUFFER_OVERFLOW',
-        `Buffer update of ${src.byteLength} bytes at ${byteOffset} exceeds its ${this.bytes.byteLength} bytes.`,
+        `Buffer update of ${src.byteLength} bytes at ${byteOffset} exceeds its ${this.data.byteLength} bytes.`,
       );
     }
-    const aliased = src.buffer === this.bytes.buffer && src.byteOffset === this.bytes.byteOffset + byteOffset;
-    if (!aliased) this.bytes.set(src, byteOffset);
+    const aliased = src.buffer === this.data.buffer && src.byteOffset === this.data.byteOffset + byteOffset;
+    if (!aliased) this.data.set(src, byteOffset);
+    this.changes++;
+    if (this.cpuOnly) return;
     this.bindForUpload();
     this.ctx.gl.bufferSubData(this.target, byteOffset, src);
     this.ctx.state.count('bufferUploads');
@@ -85,16 +113,16 @@ export class Buffer implements GLResource {
   /** Replaces bytes only where they differ from what the GPU has; returns whether it uploaded. */
   updateIfChanged(data: ArrayBufferView, byteOffset = 0): boolean {
     const n = data.byteLength;
-    const start = this.bytes.byteOffset + byteOffset;
-    let same = byteOffset + n <= this.bytes.byteLength;
+    const start = this.data.byteOffset + byteOffset;
+    let same = byteOffset + n <= this.data.byteLength;
     if (same && data.byteOffset % 4 === 0 && start % 4 === 0 && n % 4 === 0) {
       // Word by word: this runs every frame for the Frame block, mostly on a cold path.
       const a = new Int32Array(data.buffer, data.byteOffset, n / 4);
-      const b = new Int32Array(this.bytes.buffer, start, n / 4);
+      const b = new Int32Array(this.data.buffer, start, n / 4);
       for (let i = 0; same && i < a.length; i++) if (a[i] !== b[i]) same = false;
     } else if (same) {
       const a = new Uint8Array(data.buffer, data.byteOffset, n);
-      const b = this.bytes.subarray(byteOffset, byteOffset + n);
+      const b = this.data.subarray(byteOffset, byteOffset + n);
       for (let i = 0; same && i < n; i++) if (a[i] !== b[i]) same = false;
     }
     if (same) {
@@ -113,10 +141,12 @@ export class Buffer implements GLResource {
   }
 
   restore(): void {
+    this.changes++;
+    if (this.cpuOnly) return;
     const gl = this.ctx.gl;
     this.handle = gl.createBuffer();
     this.bindForUpload();
-    gl.bufferData(this.target, this.bytes, USAGE[this.usage]);
+    gl.bufferData(this.target, this.data, USAGE[this.usage]);
     this.ctx.state.count('bufferUploads');
   }
 
@@ -126,6 +156,7 @@ export class Buffer implements GLResource {
       this.ctx.gl.deleteBuffer(this.handle);
     }
     this.handle = null;
+    for (const [binding, b] of this.ctx.blockBytes) if (b === this) this.ctx.blockBytes.delete(binding);
     this.ctx.untrack(this);
   }
 }

@@ -23,6 +23,14 @@ export interface GLCapabilities {
   s3tc: boolean;
   s3tcSrgb: boolean;
   etc: boolean;
+  /**
+   * Uniform blocks and uniform buffers. Every conformant WebGL2 has them; headless-gl's
+   * flattens blocks into members without locations, and there programs set them as plain
+   * uniforms from the bound buffer's bytes (src/gl/flat-blocks.ts).
+   */
+  uniformBlocks: boolean;
+  /** Transform feedback buffers bind (not on headless-gl): the stage emulation captures through them. */
+  transformFeedback: boolean;
   /** Tessellation and geometry stages in hardware. Never on WebGL2. */
   tessellation: boolean;
   geometry: boolean;
@@ -38,7 +46,27 @@ export interface GLCapabilities {
 /** Renderer strings of rasterisers that run on the CPU. */
 const SOFTWARE_RENDERERS = /swiftshader|llvmpipe|softpipe|software|basic render|microsoft basic/i;
 
-export type CanvasLike = HTMLCanvasElement | OffscreenCanvas;
+/**
+ * What a context is made from: a canvas, or anything with its getContext and its two
+ * listener methods (valo/node wraps a headless-gl context so).
+ */
+export type CanvasLike =
+  | HTMLCanvasElement
+  | OffscreenCanvas
+  | {
+      width: number;
+      height: number;
+      getContext(kind: 'webgl2', attributes?: WebGLContextAttributes): WebGL2RenderingContext | null;
+      addEventListener(type: string, listener: EventListener): void;
+      removeEventListener(type: string, listener: EventListener): void;
+    };
+
+/** The CPU bytes a buffer holds, where the context has no uniform buffers to hold them. */
+export interface BlockBytes {
+  readonly bytes: Uint8Array;
+  /** Grows with every change, so a program sets its members again only after one. */
+  readonly version: number;
+}
 
 export interface ContextOptions {
   antialias?: boolean;
@@ -67,6 +95,8 @@ export class GLContext {
   private listeners = { lost: new Set<() => void>(), restored: new Set<() => void>() };
   private lost = false;
   private anisotropyExt: EXT_texture_filter_anisotropic | null = null;
+  /** Without uniform blocks: what is bound at each block binding (see GLCapabilities.uniformBlocks). */
+  readonly blockBytes = new Map<number, BlockBytes>();
   parallelExt: KHR_parallel_shader_compile | null = null;
   readonly warn: (message: string) => void;
 
@@ -116,6 +146,7 @@ export class GLContext {
     const etc = gl.getExtension('WEBGL_compressed_texture_etc') !== null;
     const info = gl.getExtension('WEBGL_debug_renderer_info');
     const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER) ?? '');
+    const uniformBlocks = bindsTo(gl, gl.UNIFORM_BUFFER);
     this.caps = {
       maxTextureSize: gl.getParameter(gl.MAX_TEXTURE_SIZE) as number,
       maxAnisotropy: this.anisotropyExt
@@ -129,6 +160,8 @@ export class GLContext {
       s3tc,
       s3tcSrgb,
       etc,
+      uniformBlocks,
+      transformFeedback: bindsTo(gl, gl.TRANSFORM_FEEDBACK_BUFFER),
       tessellation: false,
       geometry: false,
       renderer,
@@ -185,4 +218,16 @@ export class GLContext {
     this.canvas.removeEventListener('webglcontextlost', this.onLost as EventListener);
     this.canvas.removeEventListener('webglcontextrestored', this.onRestored as EventListener);
   }
+}
+
+/** Whether a buffer binds to `target` (headless-gl answers INVALID_ENUM for some). Leaves it unbound. */
+function bindsTo(gl: WebGL2RenderingContext, target: number): boolean {
+  while (gl.getError() !== gl.NO_ERROR && !gl.isContextLost());
+  const b = gl.createBuffer();
+  gl.bindBuffer(target, b);
+  const ok = gl.getError() === gl.NO_ERROR;
+  gl.bindBuffer(target, null);
+  gl.deleteBuffer(b);
+  while (gl.getError() !== gl.NO_ERROR && !gl.isContextLost());
+  return ok;
 }

@@ -1,5 +1,6 @@
 import { ShaderError, type ShaderStage } from '../errors.js';
 import type { GLContext, GLResource } from './context.js';
+import { flattenBlocks, memberValues, type FlatBlock, type FlatMember } from './flat-blocks.js';
 import type { VertexArray } from './vertex-array.js';
 import {
   assembleSource,
@@ -46,6 +47,7 @@ export interface UniformInfo {
 
 export interface UniformBlockInfo {
   name: string;
+  /** The block's index; -1 where the context has no blocks and its members are plain uniforms. */
   index: number;
   binding: number;
   size: number;
@@ -192,6 +194,10 @@ export class Program implements GPUProgram {
   private stages: CompiledStage[] = [];
   private cache = new Map<string, Float32Array | Int32Array | Uint32Array>();
   private checked = false;
+  /** Without uniform blocks: each block's members as plain uniforms, and the bytes last set. */
+  private flat: FlatBlock[] = [];
+  private flatSet: { binding: number; members: { m: FlatMember; u: UniformInfo }[]; from: unknown; version: number }[] =
+    [];
 
   constructor(
     private readonly ctx: GLContext,
@@ -248,16 +254,28 @@ export class Program implements GPUProgram {
         line: 0,
         log: '',
       });
+    if (this.options.transformFeedbackVaryings?.length && !this.ctx.caps.transformFeedback)
+      throw new ShaderError(
+        'FEATURE_UNSUPPORTED',
+        `${this.info.label}: this context links no program with transform feedback varyings (headless-gl's WebGL2 does not); render it with the chromium engine.`,
+        { stage: 'link', file: this.info.label, line: 0, log: '' },
+      );
     this.handle = handle;
+    const flat = new Map<string, FlatBlock>();
     this.stages = this.files.map((file, i) => {
       const stage = this.info.stages[i]!;
-      const assembled =
+      let assembled =
         file.emulated?.assembled ??
         assembleSource(file, {
           prologue: WEBGL2_PROLOGUE,
           defines: this.options.defines,
           includes: this.options.includes,
         });
+      if (!this.ctx.caps.uniformBlocks) {
+        const f = flattenBlocks(assembled, file.name);
+        assembled = f.source;
+        for (const b of f.blocks) flat.set(b.name, b);
+      }
       const shader = gl.createShader(GL_STAGE[file.emulated ? 'vertex' : stage]!)!;
       gl.shaderSource(shader, assembled.text);
       gl.compileShader(shader);
@@ -270,6 +288,7 @@ export class Program implements GPUProgram {
     if (this.options.transformFeedbackVaryings?.length)
       gl.transformFeedbackVaryings(handle, [...this.options.transformFeedbackVaryings], gl.INTERLEAVED_ATTRIBS);
     gl.linkProgram(handle);
+    this.flat = [...flat.values()];
     this.checked = false;
   }
 
@@ -331,7 +350,9 @@ export class Program implements GPUProgram {
       });
     }
 
-    const blockCount = gl.getProgramParameter(handle, gl.ACTIVE_UNIFORM_BLOCKS) as number;
+    const blockCount = this.ctx.caps.uniformBlocks
+      ? (gl.getProgramParameter(handle, gl.ACTIVE_UNIFORM_BLOCKS) as number)
+      : 0;
     const fixed = this.options.blockBindings ?? {};
     let nextBinding = Math.max(-1, ...Object.values(fixed)) + 1;
     const blockOf = new Map<number, string>();
@@ -354,6 +375,21 @@ export class Program implements GPUProgram {
       this.uniformBlocks.set(name, { name, index: i, binding, size, uniforms });
     }
 
+    // Flattened blocks: their members are plain uniforms, set from the bytes at their binding.
+    const flatNames = new Map<string, { block: number; m: FlatMember }>();
+    this.flatSet = this.flat.map((b, i) => {
+      const binding = fixed[b.name] ?? nextBinding++;
+      this.uniformBlocks.set(b.name, {
+        name: b.name,
+        index: -1,
+        binding,
+        size: b.size,
+        uniforms: b.members.map((m) => (m.count > 1 ? `${m.name}[0]` : m.name)),
+      });
+      for (const m of b.members) flatNames.set(m.name, { block: i, m });
+      return { binding, members: [], from: null, version: -1 };
+    });
+
     const uniformCount = gl.getProgramParameter(handle, gl.ACTIVE_UNIFORMS) as number;
     let unit = 0;
     const state = this.ctx.state;
@@ -364,6 +400,11 @@ export class Program implements GPUProgram {
       const location = gl.getUniformLocation(handle, u.name);
       if (!location) continue;
       const name = u.name.endsWith('[0]') ? u.name.slice(0, -3) : u.name;
+      const member = flatNames.get(name);
+      if (member) {
+        this.flatSet[member.block]!.members.push({ m: member.m, u: { name, location, type: u.type, size: u.size } });
+        continue;
+      }
       this.uniforms.set(name, { name, location, type: u.type, size: u.size });
       const target = GL_SAMPLER_TARGET[u.type];
       if (target !== undefined) {
@@ -379,7 +420,12 @@ export class Program implements GPUProgram {
   /** Sets a uniform, skipping the GL call if the cached value is the same. Unknown names are ignored. */
   setUniform(name: string, value: UniformValue): void {
     const u = this.uniforms.get(name);
-    if (!u) return;
+    if (u) this.send(u, value);
+  }
+
+  /** Sends a uniform's value unless the cache holds it already. */
+  private send(u: UniformInfo, value: UniformValue): void {
+    const name = u.name;
     const state = this.ctx.state;
     let cached = this.cache.get(name);
     const scalar = typeof value === 'number' || typeof value === 'boolean';
@@ -426,8 +472,20 @@ export class Program implements GPUProgram {
     this.ctx.state.useProgram(this.handle);
   }
 
+  /** Without uniform blocks: sets the flattened members from the bytes bound at each block's binding. */
+  private setBlockMembers(): void {
+    for (const b of this.flatSet) {
+      const from = this.ctx.blockBytes.get(b.binding);
+      if (!from || (from === b.from && from.version === b.version)) continue;
+      b.from = from;
+      b.version = from.version;
+      for (const { m, u } of b.members) this.send(u, memberValues(m, from.bytes, u.size));
+    }
+  }
+
   /** Draws triangles through the state cache; use() the program first, with its uniforms set. */
   draw(d: ProgramDraw): void {
+    if (this.flatSet.length) this.setBlockMembers();
     const state = this.ctx.state;
     const TRIANGLES = 0x0004;
     d.vertexArray.bind();

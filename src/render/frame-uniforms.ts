@@ -124,7 +124,7 @@ export function beginFrame(
 ): void {
   const gl = ctx.gl;
   const state = ctx.state;
-  state.bindBufferBase(gl.UNIFORM_BUFFER, binding, block.handle);
+  block.bindBase(binding);
   if (o.target) o.target.bind();
   else {
     state.bindFramebuffer(gl.FRAMEBUFFER, null);

@@ -5,7 +5,7 @@
 // GLSL parser.
 import type { GLCapabilities, GLContext } from '../gl/context.js';
 import { Program, checkStageFiles, fileStages, type GPUProgram, type ProgramOptions } from '../gl/program.js';
-import type { ShaderStage } from '../errors.js';
+import { ShaderError, type ShaderStage } from '../errors.js';
 import type { ShaderFile } from '../gl/shader-source.js';
 import { StagePipeline } from './pipeline.js';
 
@@ -23,8 +23,19 @@ export function needsEmulation(
 /** A program for the files, not yet compiled: a Program, or a StagePipeline where stages need emulation. */
 export function createProgram(ctx: GLContext, files: readonly ShaderFile[], options: ProgramOptions = {}): GPUProgram {
   const stages = fileStages(files);
-  checkStageFiles(options.label ?? files.map((f) => f.name).join('+'), stages);
-  return needsEmulation(ctx.caps, stages) ? new StagePipeline(ctx, files, options) : new Program(ctx, files, options);
+  const label = options.label ?? files.map((f) => f.name).join('+');
+  checkStageFiles(label, stages);
+  if (!needsEmulation(ctx.caps, stages)) return new Program(ctx, files, options);
+  if (!ctx.caps.transformFeedback) {
+    // The emulation captures each pass's outputs with transform feedback.
+    const i = stages.findIndex((s) => s !== 'vertex' && s !== 'fragment');
+    throw new ShaderError(
+      'FEATURE_UNSUPPORTED',
+      `${files[i]!.name}: ${stages[i]} stages run by emulation through transform feedback, which this context lacks (headless-gl's WebGL2 links no program that captures outputs); render stage files with the chromium engine (valo render --engine chromium).`,
+      { stage: stages[i]!, file: files[i]!.name, line: 0, log: '' },
+    );
+  }
+  return new StagePipeline(ctx, files, options);
 }
 
 /** Creates, compiles, links and checks at once. */
