@@ -1,4 +1,5 @@
 import { defineConfig, type Plugin } from 'vite';
+import { readFile } from 'node:fs/promises';
 import { fileURLToPath } from 'node:url';
 
 // The npm package's browser entry points, one per job, as ES modules with the shaders
@@ -30,9 +31,31 @@ export function loadParser() { return import(/* @vite-ignore */ url.href); }`;
   };
 }
 
+/**
+ * The core's shaders inlined without their comments: they are most of its text, and a
+ * browser compiles them, not reads them (the commented files ship in shaders/). Each
+ * comment leaves its line breaks, so compile errors keep the files' line numbers.
+ */
+function bareShaders(): Plugin {
+  const dir = fileURLToPath(new URL('./shaders/', import.meta.url));
+  return {
+    name: 'valo-bare-shaders',
+    enforce: 'pre',
+    async load(id) {
+      const [path, query] = id.split('?');
+      // The top of shaders/ only: the stage examples (shaders/stages/) are read as well as run.
+      if (query !== 'raw' || !path!.startsWith(dir) || path!.slice(dir.length).includes('/')) return null;
+      const text = (await readFile(path!, 'utf8'))
+        .replace(/\/\*[\s\S]*?\*\/|\/\/[^\n]*/g, (c) => c.replace(/[^\n]/g, ''))
+        .replace(/[ \t]+$/gm, '');
+      return `export default ${JSON.stringify(text)};`;
+    },
+  };
+}
+
 export default defineConfig({
   publicDir: false,
-  plugins: [packagedParser()],
+  plugins: [packagedParser(), bareShaders()],
   build: {
     outDir: fileURLToPath(new URL('./dist', import.meta.url)),
     emptyOutDir: false,
