@@ -2,7 +2,8 @@
 // @shaderfrog/glsl-parser, let the rewriters change the tree, and print it back, keeping a
 // table from every printed line to the user's file and line so that both our errors and
 // the driver's point into the file the user wrote.
-import { generate, parse } from '@shaderfrog/glsl-parser';
+// Its index file by name: the package has no main or exports field, and Node warns (DEP0151) on the bare name.
+import { generate, parse } from '@shaderfrog/glsl-parser/index.js';
 import type { AstNode, Program as GlslProgram } from '@shaderfrog/glsl-parser/ast/index.js';
 import { visit, type NodeVisitors, type Path } from '@shaderfrog/glsl-parser/ast/index.js';
 import { preprocess, preprocessComments } from '@shaderfrog/glsl-parser/preprocessor/index.js';

@@ -7,7 +7,8 @@
 import type { AstNode } from '@shaderfrog/glsl-parser/ast/index.js';
 import { ShaderError, type ShaderStage } from '../errors.js';
 import type { AssembledSource, SourceLine } from '../gl/shader-source.js';
-import { generate } from '@shaderfrog/glsl-parser';
+// Its index file by name: the package has no main or exports field, and Node warns (DEP0151) on the bare name.
+import { generate } from '@shaderfrog/glsl-parser/index.js';
 import {
   blankLines,
   emitStage,
