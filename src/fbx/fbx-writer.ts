@@ -11,12 +11,15 @@ import { BINARY_MAGIC, type FBXNode, type FBXValue } from './fbx-tree.js';
 export function writeFBXBinary(
   nodes: readonly FBXNode[],
   version = 7400,
-  { compress = true }: { compress?: boolean } = {},
+  { compress = true, bigEndian = false }: { compress?: boolean; bigEndian?: boolean } = {},
 ): Uint8Array<ArrayBuffer> {
   const w = new Writer();
   w.compress = compress;
+  // Big-endian as old PowerPC exporters wrote it (the tests' fixtures): every number swapped,
+  // and 1 after the 0x1A where little-endian files have 0.
+  w.le = !bigEndian;
   w.bytes(latin1Bytes(BINARY_MAGIC));
-  w.bytes(Uint8Array.of(0x1a, 0x00));
+  w.bytes(Uint8Array.of(0x1a, bigEndian ? 0x01 : 0x00));
   w.u32(version);
   const wide = version >= 7500;
   for (const n of nodes) writeNode(w, n, wide);
@@ -64,14 +67,14 @@ function writeNode(w: Writer, n: FBXNode, wide: boolean): void {
 
 function writeProp(w: Writer, v: FBXValue, type?: string): void {
   const t = type && type !== '\0' ? type : inferType(v);
+  const le = w.le;
   const arrays: Record<string, [number, (dv: DataView, i: number, x: number | bigint) => void]> = {
-    d: [8, (dv, i, x) => dv.setFloat64(i, Number(x), true)],
-    f: [4, (dv, i, x) => dv.setFloat32(i, Number(x), true)],
-    i: [4, (dv, i, x) => dv.setInt32(i, Number(x), true)],
+    d: [8, (dv, i, x) => dv.setFloat64(i, Number(x), le)],
+    f: [4, (dv, i, x) => dv.setFloat32(i, Number(x), le)],
+    i: [4, (dv, i, x) => dv.setInt32(i, Number(x), le)],
     l: [
       8,
-      (dv, i, x) =>
-        dv.setBigInt64(i, BigInt.asIntN(64, typeof x === 'bigint' ? x : BigInt(Math.trunc(Number(x)))), true),
+      (dv, i, x) => dv.setBigInt64(i, BigInt.asIntN(64, typeof x === 'bigint' ? x : BigInt(Math.trunc(Number(x)))), le),
     ],
     b: [1, (dv, i, x) => dv.setUint8(i, Number(x))],
     c: [1, (dv, i, x) => dv.setUint8(i, Number(x))],
@@ -142,6 +145,7 @@ function inferType(v: FBXValue): string {
 
 class Writer {
   compress = true;
+  le = true;
   private buf: Uint8Array<ArrayBuffer> = new Uint8Array(1 << 16);
   private dv = new DataView(this.buf.buffer);
   length = 0;
@@ -167,39 +171,39 @@ class Writer {
   }
   i16(v: number): void {
     this.grow(2);
-    this.dv.setInt16(this.length, v, true);
+    this.dv.setInt16(this.length, v, this.le);
     this.length += 2;
   }
   u32(v: number): void {
     this.grow(4);
-    this.dv.setUint32(this.length, v, true);
+    this.dv.setUint32(this.length, v, this.le);
     this.length += 4;
   }
   i32(v: number): void {
     this.grow(4);
-    this.dv.setInt32(this.length, v, true);
+    this.dv.setInt32(this.length, v, this.le);
     this.length += 4;
   }
   f32(v: number): void {
     this.grow(4);
-    this.dv.setFloat32(this.length, v, true);
+    this.dv.setFloat32(this.length, v, this.le);
     this.length += 4;
   }
   f64(v: number): void {
     this.grow(8);
-    this.dv.setFloat64(this.length, v, true);
+    this.dv.setFloat64(this.length, v, this.le);
     this.length += 8;
   }
   i64(v: bigint): void {
     this.grow(8);
-    this.dv.setBigInt64(this.length, BigInt.asIntN(64, v), true);
+    this.dv.setBigInt64(this.length, BigInt.asIntN(64, v), this.le);
     this.length += 8;
   }
   patchU32(at: number, v: number): void {
-    this.dv.setUint32(at, v, true);
+    this.dv.setUint32(at, v, this.le);
   }
   patchU64(at: number, v: number): void {
-    this.dv.setBigUint64(at, BigInt(v), true);
+    this.dv.setBigUint64(at, BigInt(v), this.le);
   }
   finish(): Uint8Array<ArrayBuffer> {
     return this.buf.slice(0, this.length);

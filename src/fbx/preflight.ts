@@ -146,7 +146,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     );
   }
   const plausible = kind.version >= 2000 && kind.version < 20000;
-  const what = `${kind.format === 'ascii' ? 'ASCII' : 'binary'} FBX ${plausible ? kind.version : '(unreadable version)'}`;
+  const what = `${kind.format === 'ascii' ? 'ASCII' : kind.format === 'binary-be' ? 'big-endian binary' : 'binary'} FBX ${plausible ? kind.version : '(unreadable version)'}`;
   if (kind.format !== 'ascii' && looksUtf8Mangled(bytes)) {
     throw new FBXLoadError(
       'FBX_TEXT_MANGLED',
@@ -156,13 +156,6 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   }
   const advice =
     're-export it as FBX 2011 or later, binary (FBX 7.x), from your modelling tool or the Autodesk FBX Converter.';
-  if (kind.format === 'binary-be') {
-    throw new FBXLoadError(
-      'FBX_BIG_ENDIAN',
-      file,
-      `big-endian binary FBX ${kind.version}; FBXLoader reads little-endian binary FBX from version 6400 and ASCII FBX from 7000. To open it, ${advice}`,
-    );
-  }
   const min = kind.format === 'ascii' ? FBXLOADER_MIN_ASCII : FBXLOADER_MIN_BINARY;
   if (kind.version < min) {
     throw new FBXLoadError(
@@ -223,8 +216,19 @@ function readTree(bytes: Uint8Array, doc: FBXDocument, file: string, what: strin
   const embedded = readEmbedded(doc);
   // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
   // ASCII files go to it as a binary rewrite of the tree we read.
+  // FBXLoader reads little-endian binary only: a big-endian file goes to it rewritten too.
+  if (doc.format === 'binary-be')
+    diagnostics.info(
+      'FBX_BIG_ENDIAN',
+      file,
+      `${what}: read big-endian, and handed to FBXLoader rewritten little-endian.`,
+    );
   const rewrite =
-    repaired || weighted || doc.format === 'ascii' || (upAxisEntry !== undefined && patchAt === undefined);
+    repaired ||
+    weighted ||
+    doc.format === 'ascii' ||
+    doc.format === 'binary-be' ||
+    (upAxisEntry !== undefined && patchAt === undefined);
   if (rewrite && doc.format === 'ascii') binaryNames(doc);
   let out = rewrite ? writeFBXBinary(doc.nodes, 7400, { compress: false }) : bytes;
   if (!rewrite && patchAt !== undefined) {

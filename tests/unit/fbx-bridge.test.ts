@@ -257,6 +257,22 @@ describe('FBX bridge', () => {
     );
   });
 
+  test('a big-endian binary file loads as its little-endian twin does, and says it was big-endian', async () => {
+    const little = buildFBX(scene());
+    const tree = readFBXTree(little);
+    for (const version of [7400, 7500]) {
+      const big = writeFBXBinary(tree.nodes, version, { bigEndian: true });
+      expect(readFBXTree(big).format).toBe('binary-be');
+      const [a, b] = await Promise.all([
+        loadFBX([{ name: 'le.fbx', data: little }], { decodeImages: false }),
+        loadFBX([{ name: 'be.fbx', data: big }], { decodeImages: false }),
+      ]);
+      expect(b.diagnostics.entries.find((e) => e.code === 'FBX_BIG_ENDIAN')).toMatchObject({ level: 'info' });
+      expect(b.files[0]!.triangles).toBe(a.files[0]!.triangles);
+      expect(b.scene.bounds()).toEqual(a.scene.bounds());
+    }
+  });
+
   test('a non-finite transform property takes its default, with a warning naming the model', async () => {
     const r = await load(
       scene({ nodes: [{ ...scene().nodes[0]!, rotation: [Infinity, 0, 0], translation: [1, 2, 3] }] }),
