@@ -3,9 +3,10 @@
 // (render and stages, fbx and format), the code orders them: the stage emulation builds on the
 // renderer's shader library and is handed to a Renderer (RendererOptions.createProgram), so the
 // core carries no GLSL parser; and the loader reads .valo files dropped with FBX ones.
-// valo/testing sits above fbx: it writes .valo files for scenes built in code, and the command
+// valo/node (the Renderer on headless-gl) sits above fbx and below valo/testing, whose gl engine
+// draws through it. valo/testing writes .valo files for scenes built in code, and the command
 // line renders through it. docs/architecture.md draws the same order.
-const LAYERS = ['errors', 'gl', 'image', 'scene', 'render', 'stages', 'format', 'fbx', 'testing', 'cli'];
+const LAYERS = ['errors', 'gl', 'image', 'scene', 'render', 'stages', 'format', 'fbx', 'node', 'testing', 'cli'];
 const layer = (names) => `^src/(${names.join('|')})(/|\\.ts$)`;
 
 module.exports = {

@@ -5,5 +5,5 @@ import { fileURLToPath } from 'node:url';
 const src = fileURLToPath(new URL('./src/', import.meta.url));
 export const VALO_ALIASES = [
   { find: /^valo$/, replacement: `${src}index.ts` },
-  { find: /^valo\/(fbx|stages|format|testing)$/, replacement: `${src}$1/index.ts` },
+  { find: /^valo\/(fbx|stages|format|testing|node)$/, replacement: `${src}$1/index.ts` },
 ];

@@ -3,8 +3,8 @@ import { readFileSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-// The package's Node modules: dist/cli.js (the `valo` command) and dist/testing.js
-// (valo/testing). They reach the library through its own entry points (`valo`, `valo/fbx`,
+// The package's Node modules: dist/cli.js (the `valo` command), dist/testing.js
+// (valo/testing) and dist/node.js (valo/node). They reach the library through its own entry points (`valo`, `valo/fbx`,
 // …), so a Scene a user builds with 'valo' is the class valo/testing writes, and the
 // library's code is in the package once.
 const src = (p: string) => fileURLToPath(new URL(`./src/${p}`, import.meta.url));
@@ -13,6 +13,7 @@ const ENTRIES: Record<string, string> = {
   'valo/fbx': src('fbx/index.ts'),
   'valo/stages': src('stages/index.ts'),
   'valo/format': src('format/index.ts'),
+  'valo/node': src('node/index.ts'),
 };
 
 /** Each library module an entry re-exports, mapped to that entry's name. */
@@ -36,6 +37,8 @@ function throughEntries(): Plugin {
       if (!importer || !source.startsWith('.')) return null;
       const file = resolve(dirname(importer), source.replace(/\.js$/, '.ts'));
       if (own.some((d) => file.startsWith(d))) return null;
+      // valo/node's own modules are bundled into dist/node.js; the others reach them through it.
+      if (file.startsWith(src('node/')) && importer.startsWith(src('node/'))) return null;
       const entry = map.get(file);
       if (!entry) throw new Error(`${importer}: ${source} is not re-exported by a package entry point`);
       return { id: entry, external: true };
@@ -54,7 +57,7 @@ export default defineConfig({
     sourcemap: 'hidden', // kept out of the package; no sourceMappingURL to a missing file
     minify: false,
     rollupOptions: {
-      input: { cli: src('cli/valo.ts'), testing: src('testing/index.ts') },
+      input: { cli: src('cli/valo.ts'), testing: src('testing/index.ts'), node: src('node/index.ts') },
       output: {
         format: 'es',
         entryFileNames: '[name].js',

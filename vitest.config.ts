@@ -10,8 +10,8 @@ export default defineConfig({
       {
         extends: true,
         test: {
-          // Runs in Node: pure maths and decoders, the command line, the native twin, and the
-          // served page driven through Playwright.
+          // Runs in Node: pure maths and decoders, the command line, the native twin, the GL
+          // layer on headless-gl, and the served page driven through puppeteer.
           name: 'node',
           include: [
             'tests/unit/**/*.test.ts',
@@ -19,8 +19,12 @@ export default defineConfig({
             'tests/corpus/**/*.test.ts',
             'tests/parity/**/*.test.ts',
             'tests/package/**/*.test.ts',
+            // The GL layer on headless-gl; the browser project runs the same files in Chromium.
+            'tests/gl/**/*.test.ts',
           ],
           environment: 'node',
+          // An X display for headless-gl, where none is set.
+          globalSetup: ['tests/xvfb.ts'],
           // One file at a time: the page tests each run a vite server and Chromium, and on two
           // cores they would starve one another (and share vite's dependency cache).
           fileParallelism: false,
@@ -32,7 +36,7 @@ export default defineConfig({
         optimizeDeps: { include: ['three', 'three/examples/jsm/loaders/FBXLoader.js', 'fflate', 'gl-matrix'] },
         test: {
           name: 'browser',
-          include: ['tests/browser/**/*.test.ts'],
+          include: ['tests/browser/**/*.test.ts', 'tests/gl/**/*.test.ts'],
           browser: {
             enabled: true,
             headless: true,

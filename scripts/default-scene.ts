@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { buildFBX, boxMesh, type BuildMesh, type BuildScene } from '../src/fbx/fbx-build.ts';
 import { loadInProcess } from '../src/fbx/parse.ts';
 import { writeValo } from '../src/format/valo-file.ts';
-import { decodeImageNode } from '../src/cli/node-images.ts';
+import { decodeImageNode } from '../src/node/images.ts';
 
 const out = fileURLToPath(new URL('../public/default/', import.meta.url));
 

@@ -5,7 +5,23 @@
  */
 export { ValoError, ShaderError, type ShaderStage, type ShaderErrorDetails } from './errors.js';
 
-export { GLContext, type GLCapabilities, type GLResource, type ContextOptions, type CanvasLike } from './gl/context.js';
+export {
+  GLContext,
+  type GLCapabilities,
+  type GLResource,
+  type ContextOptions,
+  type CanvasLike,
+  type BlockBytes,
+  useBlockFlattening,
+} from './gl/context.js';
+export {
+  blockFlattening,
+  flattenBlocks,
+  type BlockFlattening,
+  type FlatProgram,
+  type FlatBlock,
+  type FlatMember,
+} from './gl/flat-blocks.js';
 export { StateCache, type Capability } from './gl/state.js';
 export { type GLStats } from './gl/stats.js';
 export {
@@ -109,6 +125,18 @@ export { Camera, type CameraOptions, type Projection, type Ray } from './scene/c
 export { OrbitControls, pointOnTargetPlane, type OrbitOptions } from './scene/orbit-controls.js';
 export { FlyControls, type FlyOptions } from './scene/fly-controls.js';
 export { createSphere, createBox, createPlane } from './scene/primitives.js';
+export {
+  viewerLights,
+  withViewerLights,
+  aimKeyLight,
+  parseFixedView,
+  applyFixedView,
+  frameHome,
+  frameBounds,
+  createHelpers,
+  VIEWER_LIGHTS,
+  type FixedView,
+} from './scene/staging.js';
 export {
   type Bounds,
   emptyBounds,

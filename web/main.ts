@@ -1,4 +1,4 @@
-import { ValoError, type LoopMode, type Node } from 'valo';
+import { ValoError, parseFixedView, type LoopMode, type Node } from 'valo';
 import {
   FBXLoadError,
   loadFBX,
@@ -12,7 +12,7 @@ import type { RenderJob, RenderOutcome } from 'valo/testing';
 import { droppedFiles, sameOrigin } from './input';
 import { ShaderLab } from './lab';
 import { renderDiagnostics, renderTree, wireFolds } from './panels';
-import { VIEW_MODES, Viewer, type FixedView, type ViewMode } from './viewer';
+import { VIEW_MODES, Viewer, type ViewMode } from './viewer';
 
 const $ = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
 const canvas = $<HTMLCanvasElement>('view');
@@ -24,12 +24,6 @@ function setState(state: 'idle' | 'loading' | 'ready' | 'error'): void {
 }
 
 /** `?camera=px,py,pz,tx,ty,tz,fov` */
-function parseCamera(v: string | null): FixedView | null {
-  if (!v) return null;
-  const n = v.split(',').map(Number);
-  if (n.length !== 7 || !n.every(Number.isFinite)) return null;
-  return { position: [n[0]!, n[1]!, n[2]!], target: [n[3]!, n[4]!, n[5]!], fov: n[6]! };
-}
 
 /** `?size=WxH`: a fixed drawing size, for repeatable screenshots. */
 let size: [number, number] | null = null;
@@ -62,7 +56,7 @@ try {
   showError(e instanceof ValoError ? e.message : String(e), []);
   throw e;
 }
-viewer.fixed = parseCamera(params.get('camera'));
+viewer.fixed = parseFixedView(params.get('camera'));
 const initialBackground = [...viewer.renderer.background] as [number, number, number, number];
 const requestedMode = params.get('mode') as ViewMode | null;
 if (requestedMode && VIEW_MODES.includes(requestedMode)) viewer.setMode(requestedMode);
@@ -597,7 +591,7 @@ function renderJob(job: RenderJob): Promise<RenderOutcome> {
   const run = jobs.then(async (): Promise<RenderOutcome> => {
     setFixedSize(job.width, job.height);
     resize();
-    viewer.fixed = parseCamera(job.camera ?? null);
+    viewer.fixed = parseFixedView(job.camera ?? null);
     viewer.setMode(job.mode && VIEW_MODES.includes(job.mode as ViewMode) ? (job.mode as ViewMode) : 'phong');
     if (job.background && /^#[0-9a-f]{6}$/i.test(job.background)) setBackground(job.background);
     else viewer.renderer.background = [...initialBackground];

@@ -3,7 +3,6 @@ import {
   AnimationPlayer,
   AmbientLight,
   Camera,
-  DirectionalLight,
   FlyControls,
   Node,
   OrbitControls,
@@ -13,24 +12,27 @@ import {
   boundsRadius,
   isEmptyBounds,
   pick,
+  aimKeyLight,
+  applyFixedView,
+  createHelpers,
+  frameBounds,
+  frameHome,
+  viewerLights,
+  VIEWER_LIGHTS,
+  type FixedView,
   type LightingMode,
   type Light,
   type ShaderFile,
 } from 'valo';
 import { type LoadResult } from 'valo/fbx';
 import { createProgram } from 'valo/stages';
-import { createBoneLines, createHelpers, type BoneLines } from './helpers';
+import { createBoneLines, type BoneLines } from './helpers';
 import type { WasmCore } from './wasm-core';
 
 export type ViewMode = LightingMode | 'wireframe';
 export const VIEW_MODES: readonly ViewMode[] = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'];
 
-/** A fixed view from the URL or the command line: eye, target and vertical field of view. */
-export interface FixedView {
-  position: [number, number, number];
-  target: [number, number, number];
-  fov: number;
-}
+export type { FixedView };
 
 /**
  * The viewer's model of the page: one renderer, one camera with orbit and fly controls,
@@ -47,8 +49,8 @@ export class Viewer {
   player: AnimationPlayer | null = null;
   private content: Scene | null = null;
   private helpers: Node | null = null;
-  private readonly ambient = new Node({ name: 'viewer ambient', light: new AmbientLight({ intensity: 0.15 }) });
-  private readonly key = new Node({ name: 'viewer key light', light: new DirectionalLight({ intensity: 0.9 }) });
+  private readonly ambient: Node;
+  private readonly key: Node;
   private fileLights = new Map<Node, Light>();
   private mode: ViewMode = 'phong';
   private overlay = false;
@@ -56,8 +58,8 @@ export class Viewer {
 
   /** The C++ twin, when the page runs ?core=wasm: it draws `canvas`; the TS renderer then draws nothing. */
   private wasm: WasmCore | null = null;
-  private keyAngles: [number, number] = [40, 45];
-  private ambientLevel = 0.15;
+  private keyAngles: [number, number] = [VIEWER_LIGHTS.azimuth, VIEWER_LIGHTS.elevation];
+  private ambientLevel: number = VIEWER_LIGHTS.ambient;
   private fileLightsOn = true;
 
   constructor(
@@ -75,9 +77,9 @@ export class Viewer {
     this.orbit = new OrbitControls(this.camera, canvas, { keyTarget: window });
     this.fly = new FlyControls(this.camera, canvas, { keyTarget: window });
     this.fly.enabled = false;
+    ({ ambient: this.ambient, key: this.key } = viewerLights());
     this.world.add(this.ambient);
     this.world.add(this.key);
-    this.setKeyLight(40, 45);
   }
 
   /** Shows a loaded scene in place of the current one, and frames it. */
@@ -152,31 +154,25 @@ export class Viewer {
 
   /** The fixed view if one was given, else a fit of the whole scene. */
   home(): void {
-    if (this.fixed) {
-      this.camera.fov = this.fixed.fov;
-      this.camera.lookAt(this.fixed.position, this.fixed.target, [0, 1, 0]);
-      const b = this.content ? this.content.bounds() : null;
-      const r = b && !isEmptyBounds(b) ? boundsRadius(b) : 10;
-      const d = vec3.distance(this.fixed.position, this.fixed.target);
-      this.camera.near = Math.max((d + r) * 1e-4, Math.max(d - r * 2, r * 0.01));
-      this.camera.far = d + r * 4;
-      this.camera.update();
-      return;
-    }
-    this.camera.fov = 45;
-    vec3.set(this.camera.up, 0, 1, 0);
-    this.frameNode(this.content, [0.6, 0.45, 1]);
+    if (this.fixed) return applyFixedView(this.camera, this.fixed, this.content ? this.content.bounds() : null);
+    this.world.updateWorldMatrix();
+    const b = this.content ? this.content.worldBounds() : null;
+    // The fit depends on the aspect; take it from the canvas, not from the last frame drawn.
+    frameHome(this.camera, b, this.aspect);
+    if (b && !isEmptyBounds(b)) this.fly.speed = Math.max(boundsRadius(b), 1e-3);
+  }
+
+  private get aspect(): number {
+    return this.canvas.width / Math.max(this.canvas.height, 1);
   }
 
   /** Fits the camera to a node's world bounds. */
-  frameNode(node: Node | null, direction?: [number, number, number]): void {
+  frameNode(node: Node | null): void {
     if (!node) return;
     this.world.updateWorldMatrix();
     const b = node.worldBounds();
     if (isEmptyBounds(b)) return;
-    // The fit depends on the aspect; take it from the canvas, not from the last frame drawn.
-    this.camera.aspect = this.canvas.width / Math.max(this.canvas.height, 1);
-    this.camera.fitToBounds(b, { padding: 1.05, ...(direction ? { direction } : {}) });
+    frameBounds(this.camera, b, this.aspect);
     this.fly.speed = Math.max(boundsRadius(b), 1e-3);
   }
 
@@ -208,7 +204,7 @@ export class Viewer {
   /** Key light from an azimuth and elevation in degrees, in view of the camera's target. */
   setKeyLight(azimuth: number, elevation: number): void {
     this.keyAngles = [azimuth, elevation];
-    this.key.setEuler(-elevation, azimuth, 0);
+    aimKeyLight(this.key, azimuth, elevation);
   }
 
   /** Which core draws: `ts`, or `wasm` (the C++ twin). */

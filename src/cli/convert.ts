@@ -5,8 +5,8 @@ import { basename } from 'node:path';
 import { loadInProcess } from '../fbx/index.js';
 import type { LoadResult } from '../fbx/index.js';
 import { writeValo } from '../format/index.js';
-import { diskResolver } from './inspect.js';
-import { decodeImageNode } from './node-images.js';
+import { diskResolver } from '../node/files.js';
+import { decodeImageNode } from '../node/images.js';
 
 export async function convertFile(input: string, output: string): Promise<{ result: LoadResult; bytes: number }> {
   const data = await readFile(input);

@@ -1,10 +1,10 @@
-import { readFile, readdir } from 'node:fs/promises';
-import { existsSync } from 'node:fs';
-import { basename, dirname, join, resolve, sep } from 'node:path';
+import { readFile } from 'node:fs/promises';
+import { basename } from 'node:path';
 import { ValoError } from '../errors.js';
 import { AnimationPlayer } from '../scene/animation-player.js';
 import { loadInProcess } from '../fbx/index.js';
 import type { LoadResult } from '../fbx/index.js';
+import { diskResolver } from '../node/files.js';
 
 export interface InspectSummary {
   file: string;
@@ -26,20 +26,6 @@ export interface InspectSummary {
   /** The clip and time (seconds from its start) the scene was posed at, where one was asked for. */
   pose?: { clip: string; time: number; frame: number };
   diagnostics: { level: string; code: string; message: string }[];
-}
-
-/** Textures next to the model, looked up by path and then by name case-insensitively. */
-export function diskResolver(modelPath: string) {
-  // Absolute, so a model named without a folder (`hero.fbx`) finds what lies beside it.
-  const dir = resolve(dirname(modelPath));
-  return async (p: string): Promise<Uint8Array | null> => {
-    const direct = join(dir, p);
-    if (!direct.startsWith(dir + sep)) return null;
-    if (existsSync(direct)) return new Uint8Array(await readFile(direct));
-    const want = basename(p).toLowerCase();
-    const hit = (await readdir(dir)).find((f) => f.toLowerCase() === want);
-    return hit ? new Uint8Array(await readFile(join(dir, hit))) : null;
-  };
 }
 
 /** Which clip (a name or part of one; the file's active clip without one) at which time to pose before measuring. */

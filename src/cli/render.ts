@@ -3,7 +3,7 @@
 // its own PNG and the folder a summary.json.
 import { mkdir, writeFile } from 'node:fs/promises';
 import { basename, dirname, join, resolve } from 'node:path';
-import { RenderError, RenderSession, type SessionJob, type SessionOptions } from '../testing/index.js';
+import { RenderError, startEngine, type SessionJob, type SessionOptions } from '../testing/index.js';
 
 export interface RenderTask extends SessionJob {
   /** Where the PNG goes. */
@@ -22,7 +22,7 @@ export interface RenderSummary {
   renders: RenderSummaryEntry[];
   ok: number;
   failed: number;
-  /** Starting Chromium and the viewer page. */
+  /** Starting the engine: Chromium and the viewer page, or headless-gl. */
   startMs: number;
   totalMs: number;
 }
@@ -34,7 +34,7 @@ export async function renderAll(
   onDone: (e: RenderSummaryEntry) => void = () => {},
 ): Promise<RenderSummary> {
   const t0 = performance.now();
-  const session = await RenderSession.start(options);
+  const session = await startEngine(options);
   const startMs = performance.now() - t0;
   const renders: RenderSummaryEntry[] = [];
   try {

@@ -1,5 +1,5 @@
 // The `valo` command: `valo inspect` runs in Node; `valo render` drives the viewer page in
-// headless Chromium. Exit codes: 0 ok, 1 the model could not be loaded, 2 bad usage.
+// headless Chromium, or with --engine gl draws in this process on headless-gl. Exit codes: 0 ok, 1 the model could not be loaded, 2 bad usage.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { ValoError } from '../errors.js';
@@ -22,6 +22,8 @@ Usage:
     [--clip name] [--time seconds]   the scene posed by the animation player: that clip (the
                                file's active one by default) that many seconds from its start
     [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid]
+    [--engine chromium|gl]     gl: headless-gl in this process, no browser (npm install gl;
+                               under xvfb-run -a on Linux; no stage files; see docs/node.md)
     [--core ts|wasm] [--gpu]   the machine's GPU instead of SwiftShader (frames then vary by device)
     [--compress-textures]      colour maps block-compressed, S3TC or ETC2 (lossy; see docs/api.md)
     [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   your own stage files in place of the mode's
@@ -91,6 +93,7 @@ async function main(argv: string[]): Promise<number> {
         '--gpu': 'flag',
         '--compress-textures': 'flag',
         '--core': 'value',
+        '--engine': 'value',
         '--shaders': 'value',
         '--help': 'flag',
       },
@@ -125,6 +128,9 @@ async function main(argv: string[]): Promise<number> {
     const frames = str('--frames');
     const core = str('--core') ?? 'ts';
     if (core !== 'ts' && core !== 'wasm') throw new UsageError('--core is ts or wasm');
+    const engine = str('--engine') ?? 'chromium';
+    if (engine !== 'chromium' && engine !== 'gl') throw new UsageError('--engine is chromium or gl');
+    if (engine === 'gl' && core === 'wasm') throw new UsageError('--core wasm runs in the chromium engine, not in gl');
     const shaderFiles = stageFiles(str('--shaders'), core);
     const tasks: RenderTask[] = [];
     const base = { ...defaults, ...(shaderFiles.length ? { shaders: shaderFiles } : {}) };
@@ -140,7 +146,7 @@ async function main(argv: string[]): Promise<number> {
     if (jobsFile) tasks.push(...readJobs(jobsFile, base, outDir ?? dirname(jobsFile)));
     const summary = await renderAll(
       tasks,
-      { core, compressTextures: flags.has('--compress-textures'), gpu: flags.has('--gpu') },
+      { engine, core, compressTextures: flags.has('--compress-textures'), gpu: flags.has('--gpu') },
       (r) => (r.ok ? console.log(`${r.out}: ${r.ms} ms`) : console.error(`valo: ${r.error}`)),
     );
     const summaryFile = str('--summary') ?? (out ? undefined : join(outDir ?? dirname(jobsFile!), 'summary.json'));

@@ -1,4 +1,5 @@
 import { ValoError } from '../errors.js';
+import type { BlockFlattening } from './flat-blocks.js';
 import { StateCache } from './state.js';
 import type { GLStats } from './stats.js';
 
@@ -61,6 +62,17 @@ export type CanvasLike =
       removeEventListener(type: string, listener: EventListener): void;
     };
 
+let flattening: BlockFlattening | null = null;
+
+/**
+ * Lets contexts without uniform blocks run programs that declare them, by rewriting them as
+ * plain uniforms (`blockFlattening`, src/gl/flat-blocks.ts). valo/node calls it for its
+ * headless-gl contexts; a browser build never needs it.
+ */
+export function useBlockFlattening(f: BlockFlattening | null): void {
+  flattening = f;
+}
+
 /** The CPU bytes a buffer holds, where the context has no uniform buffers to hold them. */
 export interface BlockBytes {
   readonly bytes: Uint8Array;
@@ -97,6 +109,11 @@ export class GLContext {
   private anisotropyExt: EXT_texture_filter_anisotropic | null = null;
   /** Without uniform blocks: what is bound at each block binding (see GLCapabilities.uniformBlocks). */
   readonly blockBytes = new Map<number, BlockBytes>();
+
+  /** How programs flatten uniform blocks where the context has none; null where none was given (useBlockFlattening). */
+  get blockFlattening(): BlockFlattening | null {
+    return flattening;
+  }
   parallelExt: KHR_parallel_shader_compile | null = null;
   readonly warn: (message: string) => void;
 

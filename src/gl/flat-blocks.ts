@@ -1,8 +1,13 @@
 // Uniform blocks on a context that has none (headless-gl's WebGL2 flattens them and gives
 // their members no locations): each `uniform Block { … };` becomes plain uniforms in the
 // source, line for line, and the program sets them from the std140 bytes of the buffer bound
-// at the block's binding. The shader files stay as they are.
+// at the block's binding. The shader files stay as they are. Programs reach this through
+// the context (GLContext.blockFlattening, set by useBlockFlattening), which valo/node fills
+// in, so a browser bundle, whose contexts all have blocks, leaves it out. (The type-only
+// imports of context and program point back at what uses this.)
 import { ShaderError } from '../errors.js';
+import type { GLContext } from './context.js';
+import type { UniformBlockInfo, UniformInfo } from './program.js';
 import type { AssembledSource } from './shader-source.js';
 
 /** One member of a flattened block: where its values sit in the block's std140 bytes. */
@@ -178,3 +183,70 @@ export function memberValues(m: FlatMember, bytes: Uint8Array, count: number): F
       }
   return out;
 }
+
+/** A program's blocks as plain uniforms: its sources rewritten, its members found, and set before each draw. */
+export interface FlatProgram {
+  /** Rewrites one stage's source; its blocks join the program's. */
+  flatten(source: AssembledSource, fileName: string): AssembledSource;
+  /** After the link: gives each block its binding and lists it; returns the member names, which are not plain uniforms of the program. */
+  reflect(
+    handle: WebGLProgram,
+    bindingFor: (block: string) => number,
+    blocks: Map<string, UniformBlockInfo>,
+  ): Set<string>;
+  /** Before a draw: sends each member whose block's bound bytes changed since the last draw. */
+  sync(send: (u: UniformInfo, values: Float32Array | Int32Array | Uint32Array) => void): void;
+}
+
+/** What a context without uniform blocks flattens them with (GLContext.blockFlattening). */
+export interface BlockFlattening {
+  program(ctx: GLContext): FlatProgram;
+}
+
+class FlatBlocks implements FlatProgram {
+  private blocks = new Map<string, FlatBlock>();
+  private bound: { binding: number; members: { m: FlatMember; u: UniformInfo }[]; from: unknown; version: number }[] =
+    [];
+
+  constructor(private readonly ctx: GLContext) {}
+
+  flatten(source: AssembledSource, fileName: string): AssembledSource {
+    const f = flattenBlocks(source, fileName);
+    for (const b of f.blocks) this.blocks.set(b.name, b);
+    return f.source;
+  }
+
+  reflect(handle: WebGLProgram, bindingFor: (block: string) => number, blocks: Map<string, UniformBlockInfo>) {
+    const gl = this.ctx.gl;
+    const byName = new Map<string, { block: number; m: FlatMember }>();
+    this.bound = [...this.blocks.values()].map((b, i) => {
+      const binding = bindingFor(b.name);
+      const uniforms = b.members.map((m) => (m.count > 1 ? `${m.name}[0]` : m.name));
+      blocks.set(b.name, { name: b.name, index: -1, binding, size: b.size, uniforms });
+      for (const m of b.members) byName.set(m.name, { block: i, m });
+      return { binding, members: [], from: null, version: -1 };
+    });
+    const count = gl.getProgramParameter(handle, gl.ACTIVE_UNIFORMS) as number;
+    for (let i = 0; i < count; i++) {
+      const u = gl.getActiveUniform(handle, i)!;
+      const name = u.name.endsWith('[0]') ? u.name.slice(0, -3) : u.name;
+      const member = byName.get(name);
+      const location = member && gl.getUniformLocation(handle, u.name);
+      if (member && location)
+        this.bound[member.block]!.members.push({ m: member.m, u: { name, location, type: u.type, size: u.size } });
+    }
+    return new Set(byName.keys());
+  }
+
+  sync(send: (u: UniformInfo, values: Float32Array | Int32Array | Uint32Array) => void): void {
+    for (const b of this.bound) {
+      const from = this.ctx.blockBytes.get(b.binding);
+      if (!from || (from === b.from && from.version === b.version)) continue;
+      b.from = from;
+      b.version = from.version;
+      for (const { m, u } of b.members) send(u, memberValues(m, from.bytes, u.size));
+    }
+  }
+}
+
+export const blockFlattening: BlockFlattening = { program: (ctx) => new FlatBlocks(ctx) };

@@ -1,6 +1,6 @@
 import { ShaderError, type ShaderStage } from '../errors.js';
 import type { GLContext, GLResource } from './context.js';
-import { flattenBlocks, memberValues, type FlatBlock, type FlatMember } from './flat-blocks.js';
+import type { FlatProgram } from './flat-blocks.js';
 import type { VertexArray } from './vertex-array.js';
 import {
   assembleSource,
@@ -122,6 +122,18 @@ export interface GPUProgram extends GLResource {
   draw(d: ProgramDraw): void;
 }
 
+/** A program's flattened blocks, from the context's flattening; a ShaderError where it has none. */
+function flatProgram(ctx: GLContext, file: string): FlatProgram {
+  if (!ctx.blockFlattening)
+    throw new ShaderError('FEATURE_UNSUPPORTED', `${file}: no uniform blocks here; use valo/node`, {
+      stage: 'link',
+      file,
+      line: 0,
+      log: '',
+    });
+  return ctx.blockFlattening.program(ctx);
+}
+
 /** The stage of each file: its extension's, or the one an emulation pass assembled it for. */
 export function fileStages(files: readonly ShaderFile[]): ShaderStage[] {
   return files.map((f) => f.emulated?.stage ?? stageFromFileName(f.name));
@@ -194,11 +206,8 @@ export class Program implements GPUProgram {
   private stages: CompiledStage[] = [];
   private cache = new Map<string, Float32Array | Int32Array | Uint32Array>();
   private checked = false;
-  /** Without uniform blocks: each block's members as plain uniforms, and the bytes last set. */
-  private flat: FlatBlock[] = [];
-  private flatSet: { binding: number; members: { m: FlatMember; u: UniformInfo }[]; from: unknown; version: number }[] =
-    [];
-
+  /** Without uniform blocks: its blocks as plain uniforms (src/gl/flat-blocks.ts). */
+  private flat: FlatProgram | null = null;
   constructor(
     private readonly ctx: GLContext,
     readonly files: readonly ShaderFile[],
@@ -254,14 +263,8 @@ export class Program implements GPUProgram {
         line: 0,
         log: '',
       });
-    if (this.options.transformFeedbackVaryings?.length && !this.ctx.caps.transformFeedback)
-      throw new ShaderError(
-        'FEATURE_UNSUPPORTED',
-        `${this.info.label}: this context links no program with transform feedback varyings (headless-gl's WebGL2 does not); render it with the chromium engine.`,
-        { stage: 'link', file: this.info.label, line: 0, log: '' },
-      );
     this.handle = handle;
-    const flat = new Map<string, FlatBlock>();
+    this.flat = null;
     this.stages = this.files.map((file, i) => {
       const stage = this.info.stages[i]!;
       let assembled =
@@ -271,10 +274,10 @@ export class Program implements GPUProgram {
           defines: this.options.defines,
           includes: this.options.includes,
         });
-      if (!this.ctx.caps.uniformBlocks) {
-        const f = flattenBlocks(assembled, file.name);
-        assembled = f.source;
-        for (const b of f.blocks) flat.set(b.name, b);
+      if (!this.ctx.caps.uniformBlocks && /\buniform\s+\w+\s*\{/.test(assembled.text)) {
+        // headless-gl: blocks become plain uniforms, set from the bound buffer's bytes.
+        const flat = (this.flat ??= flatProgram(this.ctx, file.name));
+        assembled = flat.flatten(assembled, file.name);
       }
       const shader = gl.createShader(GL_STAGE[file.emulated ? 'vertex' : stage]!)!;
       gl.shaderSource(shader, assembled.text);
@@ -288,7 +291,6 @@ export class Program implements GPUProgram {
     if (this.options.transformFeedbackVaryings?.length)
       gl.transformFeedbackVaryings(handle, [...this.options.transformFeedbackVaryings], gl.INTERLEAVED_ATTRIBS);
     gl.linkProgram(handle);
-    this.flat = [...flat.values()];
     this.checked = false;
   }
 
@@ -375,21 +377,7 @@ export class Program implements GPUProgram {
       this.uniformBlocks.set(name, { name, index: i, binding, size, uniforms });
     }
 
-    // Flattened blocks: their members are plain uniforms, set from the bytes at their binding.
-    const flatNames = new Map<string, { block: number; m: FlatMember }>();
-    this.flatSet = this.flat.map((b, i) => {
-      const binding = fixed[b.name] ?? nextBinding++;
-      this.uniformBlocks.set(b.name, {
-        name: b.name,
-        index: -1,
-        binding,
-        size: b.size,
-        uniforms: b.members.map((m) => (m.count > 1 ? `${m.name}[0]` : m.name)),
-      });
-      for (const m of b.members) flatNames.set(m.name, { block: i, m });
-      return { binding, members: [], from: null, version: -1 };
-    });
-
+    const flatMembers = this.flat?.reflect(handle, (name) => fixed[name] ?? nextBinding++, this.uniformBlocks);
     const uniformCount = gl.getProgramParameter(handle, gl.ACTIVE_UNIFORMS) as number;
     let unit = 0;
     const state = this.ctx.state;
@@ -400,11 +388,7 @@ export class Program implements GPUProgram {
       const location = gl.getUniformLocation(handle, u.name);
       if (!location) continue;
       const name = u.name.endsWith('[0]') ? u.name.slice(0, -3) : u.name;
-      const member = flatNames.get(name);
-      if (member) {
-        this.flatSet[member.block]!.members.push({ m: member.m, u: { name, location, type: u.type, size: u.size } });
-        continue;
-      }
+      if (flatMembers?.has(name)) continue;
       this.uniforms.set(name, { name, location, type: u.type, size: u.size });
       const target = GL_SAMPLER_TARGET[u.type];
       if (target !== undefined) {
@@ -472,20 +456,9 @@ export class Program implements GPUProgram {
     this.ctx.state.useProgram(this.handle);
   }
 
-  /** Without uniform blocks: sets the flattened members from the bytes bound at each block's binding. */
-  private setBlockMembers(): void {
-    for (const b of this.flatSet) {
-      const from = this.ctx.blockBytes.get(b.binding);
-      if (!from || (from === b.from && from.version === b.version)) continue;
-      b.from = from;
-      b.version = from.version;
-      for (const { m, u } of b.members) this.send(u, memberValues(m, from.bytes, u.size));
-    }
-  }
-
   /** Draws triangles through the state cache; use() the program first, with its uniforms set. */
   draw(d: ProgramDraw): void {
-    if (this.flatSet.length) this.setBlockMembers();
+    this.flat?.sync((u, v) => this.send(u, v));
     const state = this.ctx.state;
     const TRIANGLES = 0x0004;
     d.vertexArray.bind();

@@ -18,7 +18,16 @@ export {
   type GoldenComparison,
   type GoldenMatchers,
 } from './golden.js';
-export { RenderSession, RenderError, type SessionOptions, type SessionJob } from './session.js';
+export {
+  RenderSession,
+  RenderError,
+  type SessionOptions,
+  type SessionJob,
+  type EngineName,
+  type RenderEngine,
+} from './session.js';
+export { GLSession } from './gl-session.js';
+export { startEngine } from './engines.js';
 export { findChromium, chromiumArgs, DETERMINISTIC_ARGS, NO_BROWSER_HINT } from './chromium.js';
 export { PageServer, viewerRoot } from './page-server.js';
 export type { RenderJob, RenderOutcome } from './protocol.js';

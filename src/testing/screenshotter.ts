@@ -1,8 +1,9 @@
-// createScreenshotter: screenshots for people's own tests, one browser per test file.
+// createScreenshotter: screenshots for people's own tests, one engine (a browser, or headless-gl) per test file.
 import { writeValo } from '../format/index.js';
 import type { Node } from '../scene/node.js';
 import { isValoFile } from '../format/index.js';
-import { RenderSession, type SessionOptions } from './session.js';
+import { startEngine } from './engines.js';
+import type { SessionOptions } from './session.js';
 
 export interface ScreenshotterOptions extends SessionOptions {
   /** The default size of each screenshot, `[width, height]` or `WIDTHxHEIGHT`. Default 640×480. */
@@ -50,9 +51,9 @@ function cameraString(c: ShotOptions['camera']): string | undefined {
   return [...c.position, ...c.target, c.fov ?? 45].join(',');
 }
 
-/** Starts Chromium with the viewer page; close() ends it. */
+/** Starts the engine (Chromium with the viewer page, or headless-gl with `engine: 'gl'`); close() ends it. */
 export async function createScreenshotter(options: ScreenshotterOptions = {}): Promise<Screenshotter> {
-  const session = await RenderSession.start(options);
+  const session = await startEngine(options);
   const size = parseSize(options.size, [640, 480]);
   return {
     async render(input, o = {}) {

@@ -7,7 +7,12 @@ import { chromiumArgs, findChromium } from './chromium.js';
 import { PageServer } from './page-server.js';
 import type { RenderJob, RenderOutcome } from './protocol.js';
 
+/** Who draws: Chromium with the viewer page (the default), or headless-gl in this process (valo/node). */
+export type EngineName = 'chromium' | 'gl';
+
 export interface SessionOptions {
+  /** `gl`: headless-gl in this Node process, with no browser (needs the gl package and an X display). Default `chromium`. */
+  engine?: EngineName;
   /** Chromium's path; found as findChromium() finds it when not given. */
   executablePath?: string;
   /** Render on the machine's GPU rather than SwiftShader (frames then depend on the device). */
@@ -39,7 +44,16 @@ export class RenderError extends ValoError {
   }
 }
 
-export class RenderSession {
+/** Renders jobs one at a time until closed: the Chromium session or the gl one. */
+export interface RenderEngine {
+  readonly engine: EngineName;
+  /** Renders one job; returns the PNG. Throws RenderError where the model cannot be shown. */
+  render(job: SessionJob): Promise<Buffer>;
+  close(): Promise<void>;
+}
+
+export class RenderSession implements RenderEngine {
+  readonly engine = 'chromium';
   private constructor(
     private readonly server: PageServer,
     private readonly browser: Browser,

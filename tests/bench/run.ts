@@ -19,7 +19,8 @@ import type { AnimationFigures as AnimFigures } from './animation.ts';
 import { NATIVE_BUILD, buildNative, run as runCommand } from '../native-build.ts';
 import { checkBenchFile, writeBenchRegion } from './markdown.ts';
 import { bundleTable, measureBundles } from './bundles.ts';
-import { cliTable, measureCli } from './cli.ts';
+import { cliTable, engineTable, measureCli } from './cli.ts';
+import { setup as startXvfb, teardown as stopXvfb } from '../xvfb.ts';
 import { VALO_ALIASES } from '../../aliases.ts';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
@@ -117,6 +118,8 @@ const server = await preview({
   preview: { host: '127.0.0.1', port: 0 },
   plugins: [{ name: 'bench-files', configurePreviewServer: files }],
 });
+// An X display for the gl engine's renders (headless-gl), where none is set.
+await startXvfb();
 const browser = await chromium.launch({ executablePath: CHROMIUM_PATH, args: CHROMIUM_ARGS });
 try {
   const page = await browser.newPage({
@@ -194,6 +197,13 @@ try {
     say(`\ncommand line: ${cli.renders} renders of the default scene at 640x480, Chromium on SwiftShader\n`);
     say(cliTable(cli));
   }
+  const gl = only ? undefined : measureCli(ROOT, smoke ? 2 : 8, 'gl');
+  if (cli && gl) {
+    say(
+      `\nengines: the default scene at 640x480 to a PNG, Chromium (SwiftShader) against headless-gl in the command's process (--engine gl), ${gl.renders} renders each\n`,
+    );
+    say(engineTable(cli, gl));
+  }
   if (jsonOut) {
     writeFileSync(
       jsonOut,
@@ -204,6 +214,7 @@ try {
           tessellation: tess,
           bundles,
           cli,
+          engines: gl ? { chromium: cli, gl } : undefined,
         },
         null,
         2,
@@ -218,6 +229,7 @@ try {
 } finally {
   await browser.close();
   await new Promise<void>((r) => server.httpServer.close(() => r()));
+  await stopXvfb();
 }
 
 /**

@@ -17,7 +17,7 @@ import {
   encodeTexture,
 } from 'valo';
 import { STAGE_EXAMPLES, createProgram, stageFile } from 'valo/stages';
-import { hash, makeCanvas } from './helpers';
+import { hash, makeCanvas } from '../gl/helpers';
 
 /** Resolves in a task after the event, once its dispatch is over: Chrome ignores restoreContext() during it. */
 function waitFor(target: EventTarget, type: string): Promise<void> {

@@ -12,7 +12,7 @@ import {
   Scene,
   createSphere,
 } from 'valo';
-import { hash, makeCanvas } from './helpers';
+import { hash, makeCanvas } from '../gl/helpers';
 
 /**
  * Dense spheres (9,216 triangles each): plain, mirrored, transparent, far away (most of its

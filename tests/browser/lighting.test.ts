@@ -13,7 +13,7 @@ import {
   createSphere,
   type LightingMode,
 } from 'valo';
-import { makeCanvas, pixel } from './helpers';
+import { makeCanvas, pixel } from '../gl/helpers';
 import { combine, interpolate, lightSums, raycast, srgb8, type RefScene } from './reference-lighting';
 
 const SIZE = 160;

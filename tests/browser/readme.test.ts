@@ -2,7 +2,7 @@ import { expect, test } from 'vitest';
 import readme from '../../README.md?raw';
 import exampleSource from '../../web/embed-example.ts?raw';
 import { embed } from '../../web/embed-example';
-import { makeCanvas, pixel } from './helpers';
+import { makeCanvas, pixel } from '../gl/helpers';
 
 test('the README shows the embedding example exactly as the file a test runs', () => {
   const block = /<!-- embed-example:start -->\n```ts\n([\s\S]*?)```\n<!-- embed-example:end -->/.exec(readme);

@@ -18,7 +18,7 @@ import {
   createSphere,
   type RenderStats,
 } from 'valo';
-import { hash, makeCanvas, pixel } from './helpers';
+import { hash, makeCanvas, pixel } from '../gl/helpers';
 
 function checker(): TextureSource {
   const data = new Uint8Array(8 * 8 * 4);

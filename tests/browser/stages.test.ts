@@ -4,7 +4,7 @@
 import { describe, expect, test } from 'vitest';
 import { GLContext, Program, ShaderError, type GPUProgram, type ShaderFile } from 'valo';
 import { StagePipeline, createProgram, linkProgram, tessellate } from 'valo/stages';
-import { FLAT_FILES, flatQuad, makeCanvas, pixel, quad } from './helpers';
+import { FLAT_FILES, flatQuad, makeCanvas, pixel, quad } from '../gl/helpers';
 
 const ctx = () => new GLContext(makeCanvas(64, 64));
 

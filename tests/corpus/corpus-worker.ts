@@ -4,7 +4,7 @@ import { readFile } from 'node:fs/promises';
 import { mat4, vec3 } from 'gl-matrix';
 import { ValoError } from '../../src/errors.ts';
 import { loadInProcess } from '../../src/fbx/parse.ts';
-import { diskResolver } from '../../src/cli/inspect.ts';
+import { diskResolver } from '../../src/node/files.ts';
 import { REFERENCE_FRAMES, compare, parseObj, type Comparison } from './reference.ts';
 import { AnimationPlayer } from '../../src/scene/animation-player.ts';
 import { findClip } from '../../src/fbx/clips.ts';

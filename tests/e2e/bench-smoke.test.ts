@@ -47,4 +47,8 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
   expect(r.stdout).toMatch(/command line: 2 renders of the default scene/);
   expect(report.cli.renders).toBe(2);
   expect(report.cli.afterFirstMedianMs).toBeGreaterThan(0);
+  // The gl engine beside Chromium: a process from start to file, and a warm render.
+  expect(r.stdout).toMatch(/\| `valo render --engine gl` \(headless-gl\) \| \d+ ms/);
+  expect(report.engines.gl.perProcessMs).toBeGreaterThan(0);
+  expect(report.engines.gl.afterFirstMedianMs).toBeGreaterThan(0);
 }, 300_000);

@@ -7,11 +7,13 @@ import { PNG } from 'pngjs';
 import { CORPUS, ROOT } from './screenshot-harness.ts';
 
 // The compiled command, as the package runs it (npm test builds dist/ first).
-const valo = (...args: string[]) =>
+const valo = (...args: string[]) => valoIn(process.env, ...args);
+const valoIn = (env: NodeJS.ProcessEnv, ...args: string[]) =>
   spawnSync(process.execPath, [join(ROOT, 'dist/cli.js'), ...args], {
     cwd: ROOT,
     encoding: 'utf8',
     timeout: 180_000,
+    env,
   });
 const tmp = mkdtempSync(join(tmpdir(), 'valo-cli-'));
 const DEFAULT = 'public/default/valo-default.fbx';
@@ -103,6 +105,44 @@ describe('valo command line', () => {
     const b = valo('render', broken, '-o', join(tmp, 'b.png'));
     expect(b.status).toBe(1);
     expect(b.stderr).toMatch(/^valo: broken\.fbx: this is not an FBX file/);
+  }, 180_000);
+
+  test('render --engine gl draws in this process what Chromium draws; without a display it says what to run', () => {
+    const shot = (engine: string) => {
+      const out = join(tmp, `engine-${engine}.png`);
+      const r = valo('render', DEFAULT, '-o', out, '--size', '320x240', '--engine', engine);
+      expect(r.status, r.stderr).toBe(0);
+      return PNG.sync.read(readFileSync(out));
+    };
+    const [gl, chromium] = [shot('gl'), shot('chromium')];
+    expect([gl.width, gl.height]).toEqual([320, 240]);
+    let within = 0;
+    for (let i = 0; i < gl.data.length; i += 4)
+      if ([0, 1, 2, 3].every((c) => Math.abs(gl.data[i + c]! - chromium.data[i + c]!) <= 1)) within++;
+    expect(within / (320 * 240)).toBeGreaterThan(0.99);
+    // No X display: one line that names the fix, exit 1.
+    const { DISPLAY: _, ...bare } = process.env;
+    const nd = valoIn(bare, 'render', DEFAULT, '-o', join(tmp, 'nd.png'), '--engine', 'gl');
+    expect(nd.status).toBe(1);
+    expect(nd.stderr).toMatch(/^valo: valo\/node needs an X display .*xvfb-run -a/);
+    // Stage files need transform feedback, which headless-gl lacks: refused at the file.
+    const S = 'shaders/stages';
+    const st = valo(
+      'render',
+      DEFAULT,
+      '-o',
+      join(tmp, 'st.png'),
+      '--engine',
+      'gl',
+      '--shaders',
+      `${S}/to-geometry.vert,${S}/explode.geom,shaders/mesh.frag`,
+    );
+    expect(st.status).toBe(1);
+    expect(st.stderr).toMatch(
+      /explode\.geom: geometry stages run by emulation through transform feedback.*--engine chromium/,
+    );
+    expect(valo('render', DEFAULT, '-o', join(tmp, 'x.png'), '--engine', 'webgpu').status).toBe(2);
+    expect(valo('render', DEFAULT, '-o', join(tmp, 'x.png'), '--engine', 'gl', '--core', 'wasm').status).toBe(2);
   }, 180_000);
 
   test('render --out-dir renders many files in one browser and writes a summary; a broken one fails alone', () => {

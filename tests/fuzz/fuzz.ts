@@ -306,8 +306,8 @@ export async function corpusValoOf(corpus: string, files: string[]): Promise<Fuz
 async function valoOf(corpus: string, files: FuzzSource[], limit: number): Promise<FuzzSource[]> {
   const { loadInProcess } = await import('../../src/fbx/parse.ts');
   const { writeValo } = await import('../../src/format/valo-file.ts');
-  const { decodeImageNode } = await import('../../src/cli/node-images.ts');
-  const { diskResolver } = await import('../../src/cli/inspect.ts');
+  const { decodeImageNode } = await import('../../src/node/images.ts');
+  const { diskResolver } = await import('../../src/node/files.ts');
   const out: FuzzSource[] = [];
   for (const f of files) {
     if (out.length >= limit) break;

@@ -1,9 +1,9 @@
 import { describe, expect, test } from 'vitest';
 import { Buffer, Framebuffer, GLContext, Program, VertexArray } from 'valo';
-import { FLAT_FILES, FLAT_LAYOUT, flatQuad, makeCanvas, pixel, quad } from './helpers';
+import { FLAT_FILES, FLAT_LAYOUT, flatQuad, makeSurface, pixel, quad } from './helpers';
 
 function setup(size = 32) {
-  const ctx = new GLContext(makeCanvas(size, size));
+  const ctx = new GLContext(makeSurface(size, size));
   const program = Program.createSync(ctx, FLAT_FILES);
   const fb = new Framebuffer(ctx, { width: size, height: size });
   fb.bind();
@@ -154,5 +154,76 @@ describe('framebuffer, depth, stencil and scissor', () => {
     expect(s.stats.stateChanges - before.stateChanges).toBe(2);
     expect(s.stats.skipped - before.skipped).toBeGreaterThanOrEqual(2);
     expect(gl.getParameter(gl.DEPTH_FUNC)).toBe(gl.GREATER);
+  });
+});
+
+describe('uniform blocks', () => {
+  test('a std140 block of every kind of member reads the same bytes, as a block or flattened (headless-gl)', () => {
+    const ctx = new GLContext(makeSurface(8, 1));
+    const frag = `layout(std140) uniform Mixed {
+  float a; vec2 b; vec3 c; float d;
+  mat3 m; float arr[3]; ivec4 i; vec4 last;
+};
+in vec4 vColor;
+out vec4 o;
+void main() {
+  int x = int(gl_FragCoord.x);
+  if (x == 0) o = vec4(a, b, 1.0);
+  else if (x == 1) o = vec4(c, d);
+  else if (x == 2) o = vec4(m[0], 1.0);
+  else if (x == 3) o = vec4(m[1], 1.0);
+  else if (x == 4) o = vec4(m[2], 1.0);
+  else if (x == 5) o = vec4(arr[0], arr[1], arr[2], 1.0);
+  else if (x == 6) o = vec4(i) / 255.0;
+  else o = last + 0.0 * vColor;
+}`;
+    const program = Program.createSync(ctx, [FLAT_FILES[0]!, { name: 'mixed.frag', source: frag }], {
+      blockBindings: { Mixed: 2 },
+    });
+    expect(program.uniformBlocks.get('Mixed')!.size).toBe(160);
+    // std140: a 0, b 8, c 16, d 28, m 32 (columns 16 apart), arr 80 (16 apart), i 128, last 144.
+    const f = new Float32Array(40);
+    const v = (at: number, ...x: number[]) =>
+      f.set(
+        x.map((n) => n / 255),
+        at,
+      );
+    v(0, 10);
+    v(2, 20, 30);
+    v(4, 40, 50, 60);
+    v(7, 70);
+    v(8, 80, 90, 100);
+    v(12, 110, 120, 130);
+    v(16, 140, 150, 160);
+    v(20, 170);
+    v(24, 180);
+    v(28, 190);
+    new Int32Array(f.buffer).set([200, 210, 220, 230], 32);
+    v(36, 240, 250, 5, 15);
+    const block = new Buffer(ctx, { kind: 'uniform', data: f, usage: 'dynamic' });
+    block.bindBase(2);
+    const fb = new Framebuffer(ctx, { width: 8, height: 1 });
+    fb.bind();
+    program.use();
+    program.setUniform('uOffset', [0, 0]);
+    const q = flatQuad(ctx, program, quad(-1, -1, 1, 1, 0, [1, 1, 1, 1]));
+    const draw = () => program.draw({ vertexArray: q.vao, indexType: q.index.indexType, start: 0, count: q.count });
+    draw();
+    const row = (img: Uint8Array) => Array.from({ length: 8 }, (_, x) => pixel(img, 8, x, 0));
+    expect(row(fb.readPixels())).toEqual([
+      [10, 20, 30, 255],
+      [40, 50, 60, 70],
+      [80, 90, 100, 255],
+      [110, 120, 130, 255],
+      [140, 150, 160, 255],
+      [170, 180, 190, 255],
+      [200, 210, 220, 230],
+      [240, 250, 5, 15],
+    ]);
+    // A change to the buffer reaches the next draw.
+    block.update(new Float32Array([1, 0, 0, 0]), 144);
+    draw();
+    expect(pixel(fb.readPixels(), 8, 7, 0)).toEqual([255, 0, 0, 0]);
+    expect(ctx.gl.getError()).toBe(ctx.gl.NO_ERROR);
   });
 });

@@ -1,6 +1,30 @@
-import { Buffer, GLContext, Program, VertexArray, type ShaderFile, type VertexLayout } from 'valo';
+// What the GL-layer tests share. They run twice: in Chromium (the browser project), and in
+// Node on headless-gl (the node project, which starts Xvfb: tests/xvfb.ts).
+import { Buffer, GLContext, Program, VertexArray, type CanvasLike, type ShaderFile, type VertexLayout } from 'valo';
 import flatVert from './fixtures/flat.vert?raw';
 import flatFrag from './fixtures/flat.frag?raw';
+
+/** Whether these tests run in Node, on headless-gl, rather than in the browser. */
+export const HEADLESS = typeof document === 'undefined';
+
+// In Node: headless-gl, and the surfaces this file made, freed once it ends. (In the page
+// the import is never run.)
+const node = HEADLESS ? await import('valo/node') : null;
+const surfaces: { destroy(): void }[] = [];
+if (HEADLESS) {
+  const { afterAll } = await import('vitest');
+  afterAll(() => {
+    for (const s of surfaces.splice(0)) s.destroy();
+  });
+}
+
+/** A canvas in the page, or in Node a headless-gl surface of that size. */
+export function makeSurface(width = 64, height = 64): CanvasLike {
+  if (!node) return makeCanvas(width, height);
+  const s = node.createHeadlessSurface(width, height);
+  surfaces.push(s);
+  return s.canvas;
+}
 
 export function makeCanvas(width = 64, height = 64): HTMLCanvasElement {
   const c = document.createElement('canvas');

@@ -1,15 +1,15 @@
 import { describe, expect, test } from 'vitest';
 import { GLContext, Program, ShaderError, ValoError, type ShaderFile } from 'valo';
-import { FLAT_FILES, makeCanvas } from './helpers';
+import { FLAT_FILES, HEADLESS, makeSurface } from './helpers';
 import brokenFrag from './fixtures/broken.frag?raw';
 import flatVert from './fixtures/flat.vert?raw';
 import texturedVert from './fixtures/textured.vert?raw';
 import texturedFrag from './fixtures/textured.frag?raw';
 
-const ctx = () => new GLContext(makeCanvas());
+const ctx = () => new GLContext(makeSurface());
 
 describe('program linker', () => {
-  test('captures the listed outputs with transform feedback, interleaved in order', () => {
+  test.skipIf(HEADLESS)('captures the listed outputs with transform feedback, interleaved in order', () => {
     const c = ctx();
     const gl = c.gl;
     const p = Program.createSync(
@@ -38,6 +38,34 @@ describe('program linker', () => {
     gl.getBufferSubData(gl.TRANSFORM_FEEDBACK_BUFFER, 0, out);
     expect(Array.from(out)).toEqual([0, 0, -0, 1, 1, -1, 4, 2, -2]);
   });
+
+  test.skipIf(!HEADLESS)(
+    'where transform feedback is missing (headless-gl), stages that need it are a ShaderError saying so',
+    async () => {
+      const c = ctx();
+      expect(c.caps.transformFeedback).toBe(false);
+      const { linkProgram } = await import('valo/stages');
+      const files = [
+        { name: 'a.vert', source: 'in vec3 aPosition;\nvoid main() { gl_Position = vec4(aPosition, 1.0); }\n' },
+        {
+          name: 'a.geom',
+          source:
+            'layout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;\nvoid main() { for (int i = 0; i < 3; i++) { gl_Position = gl_in[i].gl_Position; EmitVertex(); } EndPrimitive(); }\n',
+        },
+        { name: 'a.frag', source: 'out vec4 o;\nvoid main() { o = vec4(1.0); }\n' },
+      ];
+      let err: unknown;
+      try {
+        linkProgram(c, files);
+      } catch (e) {
+        err = e;
+      }
+      expect(err).toBeInstanceOf(ShaderError);
+      expect((err as ShaderError).code).toBe('FEATURE_UNSUPPORTED');
+      expect((err as ShaderError).file).toBe('a.geom');
+      expect((err as ShaderError).message).toMatch(/transform feedback.*chromium engine/);
+    },
+  );
 
   test('links files with the stage taken from each extension', () => {
     const p = Program.createSync(ctx(), FLAT_FILES);

@@ -12,7 +12,7 @@ import {
   createSphere,
 } from 'valo';
 import { countGLObjects, type GLObjectCounts } from '../gl-objects';
-import { hash, makeCanvas } from './helpers';
+import { hash, makeSurface } from './helpers';
 
 function checker(name: string): TextureSource {
   const data = new Uint8Array(16 * 16 * 4);
@@ -48,9 +48,10 @@ const resources = (c: GLObjectCounts) => ({ buffers: c.buffers, textures: c.text
 describe('resources follow the scene', () => {
   for (const mergeInstances of [true, false]) {
     test(`release() gives back every buffer, texture and vertex array a scene made (${mergeInstances ? 'merged' : 'instanced'} copies)`, () => {
-      const canvas = makeCanvas(96, 64);
+      const canvas = makeSurface(96, 64);
       const counts = countGLObjects(canvas.getContext('webgl2', { antialias: false })!);
-      const renderer = new Renderer(canvas, { mergeInstances, antialias: false });
+      // Culled on the CPU whatever the rasteriser (headless-gl's "ANGLE" is not named as software).
+      const renderer = new Renderer(canvas, { mergeInstances, cpuCulling: true, antialias: false });
       const camera = new Camera({ position: [0, 0, 6], target: [0, 0, 0] });
       renderer.render(new Scene(), camera);
       const baseline = { bytes: renderer.gpuBytes(), objects: resources(counts()) };
@@ -82,7 +83,7 @@ describe('resources follow the scene', () => {
   }
 
   test('a mesh, a geometry or a texture can be released alone; what is still drawn comes back', () => {
-    const canvas = makeCanvas(64, 64);
+    const canvas = makeSurface(64, 64);
     const counts = countGLObjects(canvas.getContext('webgl2', { antialias: false })!);
     const renderer = new Renderer(canvas, { antialias: false });
     const camera = new Camera({ position: [0, 0, 4], target: [0, 0, 0] });

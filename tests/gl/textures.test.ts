@@ -1,7 +1,15 @@
 import { describe, expect, test } from 'vitest';
 import {
   Buffer,
+  Camera,
   Framebuffer,
+  Material,
+  Mesh,
+  Node,
+  Renderer,
+  Scene,
+  TextureSource,
+  createPlane,
   GLContext,
   Program,
   Texture,
@@ -17,12 +25,26 @@ import {
   type TextureOptions,
 } from 'valo';
 import { decodeBlocks } from '../bc-decode';
-import { makeCanvas, pixel } from './helpers';
+import { HEADLESS, makeSurface, pixel } from './helpers';
 import texturedVert from './fixtures/textured.vert?raw';
 import texturedFrag from './fixtures/textured.frag?raw';
 
-/** 64×64 of 4-pixel red and blue squares. */
+/** 64×64 of 4-pixel red and blue squares, encoded by the browser, or in Node by pngjs and jpeg-js. */
 async function checkerBytes(type: 'image/png' | 'image/jpeg' | 'image/webp'): Promise<Uint8Array> {
+  if (HEADLESS) {
+    const data = new Uint8Array(64 * 64 * 4);
+    for (let y = 0; y < 64; y++)
+      for (let x = 0; x < 64; x++)
+        data.set((Math.floor(x / 4) + Math.floor(y / 4)) % 2 ? [0, 0, 255, 255] : [255, 0, 0, 255], (y * 64 + x) * 4);
+    if (type === 'image/png') {
+      const { PNG } = await import('pngjs');
+      const png = new PNG({ width: 64, height: 64 });
+      png.data.set(data);
+      return new Uint8Array(PNG.sync.write(png));
+    }
+    const jpeg = (await import('jpeg-js')).default;
+    return new Uint8Array(jpeg.encode({ width: 64, height: 64, data }, 100).data);
+  }
   const c = new OffscreenCanvas(64, 64);
   const g = c.getContext('2d')!;
   for (let y = 0; y < 64; y += 4)
@@ -34,12 +56,22 @@ async function checkerBytes(type: 'image/png' | 'image/jpeg' | 'image/webp'): Pr
   return new Uint8Array(await blob.arrayBuffer());
 }
 
+/** The browser decodes through createImageBitmap; Node through valo/node's decoders, as the command line does. */
+async function decode(bytes: Uint8Array, name: string): Promise<RawImage | ImageSource> {
+  if (!HEADLESS) return decodeImage(bytes, name);
+  const { decodeImageNode } = await import('valo/node');
+  return decodeImageNode(bytes, name);
+}
+
+/** What the context has: headless-gl has neither S3TC nor ETC2. */
+const CAPS = new GLContext(makeSurface(4, 4)).caps;
+
 /** Draws `source` (or an existing texture) over a `size`×`size` target and returns the pixels. */
 function drawTexture(
   source: ImageSource,
   size: number,
   options: Partial<TextureOptions> = {},
-  ctx = new GLContext(makeCanvas()),
+  ctx = new GLContext(makeSurface()),
   existing?: Texture,
 ) {
   const program = Program.createSync(ctx, [
@@ -85,7 +117,7 @@ describe('textures', () => {
   ] as const) {
     test(`${type} decodes, uploads and mipmaps`, async () => {
       const bytes = await checkerBytes(type);
-      const image = await decodeImage(bytes, `checker.${type.slice(6)}`);
+      const image = await decode(bytes, `checker.${type.slice(6)}`);
       expect(image.width).toBe(64);
       // Full size: the texels themselves.
       const full = drawTexture(image, 64, { mipmaps: true, minFilter: 'nearest', magFilter: 'nearest' }).img;
@@ -104,7 +136,7 @@ describe('textures', () => {
     });
   }
 
-  test('WebP, BMP and GIF decode through the browser', async () => {
+  test.skipIf(HEADLESS)('WebP, BMP and GIF decode through the browser', async () => {
     const webp = await decodeImage(await checkerBytes('image/webp'), 'a.webp');
     expect(
       near(
@@ -158,6 +190,23 @@ describe('textures', () => {
     ]);
   });
 
+  test("the first frame binds each of a material's maps where its sampler reads, though it makes them as it binds", () => {
+    // Diffuse red, emissive blue: unlit, the plane shows both. A map made while the draw bound
+    // the one before it once took that one's unit (valo/node draws a single frame).
+    const map = (name: string, rgba: number[]) =>
+      new TextureSource({ width: 1, height: 1, data: new Uint8Array(rgba) }, { name, colorSpace: 'linear' });
+    const material = new Material({ diffuse: [1, 1, 1], emissive: [1, 1, 1] });
+    material.maps.diffuse = map('red', [255, 0, 0, 255]);
+    material.maps.emissive = map('blue', [0, 0, 255, 255]);
+    const scene = new Scene();
+    scene.add(new Node({ mesh: new Mesh(createPlane(4, 4), [material]) }));
+    const renderer = new Renderer(makeSurface(8, 8), { mode: 'unlit', srgbOutput: false });
+    renderer.render(scene, new Camera({ position: [0, 0, 3], target: [0, 0, 0], aspect: 1 }));
+    const [r, g, b] = pixel(renderer.readPixels(), 8, 4, 4);
+    expect([r! > 200, g! < 20, b! > 200]).toEqual([true, true, true]);
+    renderer.dispose();
+  });
+
   test('sRGB textures are decoded to linear by the sampler', () => {
     const source = { width: 1, height: 1, data: new Uint8Array([128, 128, 128, 255]) };
     const linear = pixel(drawTexture(source, 1, { colorSpace: 'linear', mipmaps: false }).img, 1, 0, 0);
@@ -168,7 +217,7 @@ describe('textures', () => {
 
   test('textures above MAX_TEXTURE_SIZE are downscaled with a warning', () => {
     const warnings: string[] = [];
-    const ctx = new GLContext(makeCanvas(), { onWarning: (m) => warnings.push(m) });
+    const ctx = new GLContext(makeSurface(), { onWarning: (m) => warnings.push(m) });
     ctx.caps.maxTextureSize = 16; // as on a small device
     const data = new Uint8Array(64 * 32 * 4).fill(200);
     const { texture, img } = drawTexture({ width: 64, height: 32, data }, 4, { name: 'big.png' }, ctx);
@@ -218,7 +267,11 @@ const largest = (a: ArrayLike<number>, b: ArrayLike<number>) => {
 describe('compressed textures (S3TC)', () => {
   const texels = { minFilter: 'nearest', magFilter: 'nearest', mipmaps: false } as const;
 
-  test("the GPU decodes valo's BC1 and BC3 blocks as the specification does", () => {
+  test.skipIf(HEADLESS)('Chromium on SwiftShader has S3TC and ETC2, so none of these skip there', () => {
+    expect([CAPS.s3tc, CAPS.s3tcSrgb, CAPS.etc]).toEqual([true, true, true]);
+  });
+
+  test.skipIf(!CAPS.s3tc)("the GPU decodes valo's BC1 and BC3 blocks as the specification does", () => {
     for (const alpha of [false, true]) {
       const img = colourful(alpha);
       const format = alpha ? 'bc3' : 'bc1';
@@ -232,20 +285,23 @@ describe('compressed textures (S3TC)', () => {
     }
   });
 
-  test('sRGB maps take the sRGB formats: the same as the decoded blocks uploaded as SRGB8_ALPHA8', () => {
-    for (const alpha of [false, true]) {
-      const img = colourful(alpha);
-      const format = alpha ? 'bc3' : 'bc1';
-      const compressed = drawTexture(img, 64, { ...texels, colorSpace: 'srgb', compress: true });
-      expect(compressed.texture.compressed).toBe(true);
-      expect(compressed.texture.byteLength).toBe(blockByteLength(64, 64, format));
-      const decoded = decodeBlocks(encodeBlocks(img, format), 64, 64, format);
-      const plain = drawTexture(decoded, 64, { ...texels, colorSpace: 'srgb' }).img;
-      expect(largest(compressed.img, plain)).toBeLessThanOrEqual(2);
-    }
-  });
+  test.skipIf(!CAPS.s3tc)(
+    'sRGB maps take the sRGB formats: the same as the decoded blocks uploaded as SRGB8_ALPHA8',
+    () => {
+      for (const alpha of [false, true]) {
+        const img = colourful(alpha);
+        const format = alpha ? 'bc3' : 'bc1';
+        const compressed = drawTexture(img, 64, { ...texels, colorSpace: 'srgb', compress: true });
+        expect(compressed.texture.compressed).toBe(true);
+        expect(compressed.texture.byteLength).toBe(blockByteLength(64, 64, format));
+        const decoded = decodeBlocks(encodeBlocks(img, format), 64, 64, format);
+        const plain = drawTexture(decoded, 64, { ...texels, colorSpace: 'srgb' }).img;
+        expect(largest(compressed.img, plain)).toBeLessThanOrEqual(2);
+      }
+    },
+  );
 
-  test('non-square chains: each level its own blocks, down to 1×1', () => {
+  test.skipIf(!CAPS.s3tc)('non-square chains: each level its own blocks, down to 1×1', () => {
     const img: RawImage = {
       width: 64,
       height: 16,
@@ -258,20 +314,23 @@ describe('compressed textures (S3TC)', () => {
     expect(t.ctx.gl.getError()).toBe(t.ctx.gl.NO_ERROR);
   });
 
-  test('a context that comes back without the kept format gets the blocks made anew in one it has', () => {
-    const ctx = new GLContext(makeCanvas());
-    const img = colourful();
-    const { texture } = drawTexture(img, 64, { ...texels, compress: true }, ctx);
-    ctx.caps.s3tc = ctx.caps.s3tcSrgb = false; // the new device has ETC2 only
-    texture.restore();
-    expect(texture.compressed).toBe(true);
-    const reference = decodeBlocks(encodeBlocks(img, 'etc2'), 64, 64, 'etc2');
-    const restored = drawTexture(img, 64, {}, ctx, texture);
-    expect(largest(asTexture(restored.img, 64), reference.data)).toBe(0);
-    expect(ctx.gl.getError()).toBe(ctx.gl.NO_ERROR);
-  });
+  test.skipIf(!CAPS.s3tc)(
+    'a context that comes back without the kept format gets the blocks made anew in one it has',
+    () => {
+      const ctx = new GLContext(makeSurface());
+      const img = colourful();
+      const { texture } = drawTexture(img, 64, { ...texels, compress: true }, ctx);
+      ctx.caps.s3tc = ctx.caps.s3tcSrgb = false; // the new device has ETC2 only
+      texture.restore();
+      expect(texture.compressed).toBe(true);
+      const reference = decodeBlocks(encodeBlocks(img, 'etc2'), 64, 64, 'etc2');
+      const restored = drawTexture(img, 64, {}, ctx, texture);
+      expect(largest(asTexture(restored.img, 64), reference.data)).toBe(0);
+      expect(ctx.gl.getError()).toBe(ctx.gl.NO_ERROR);
+    },
+  );
 
-  test('the mip chain is compressed too, and minifies like the RGBA8 one', () => {
+  test.skipIf(!CAPS.s3tc)('the mip chain is compressed too, and minifies like the RGBA8 one', () => {
     // A ramp, whose colours lie on one line at every level, as BC1 stores a block.
     const img: RawImage = { width: 64, height: 64, data: new Uint8Array(64 * 64 * 4) };
     for (let i = 0; i < 64 * 64; i++) img.data.set([(i % 64) * 4, 100, 200 - (i % 64) * 2, 255], i * 4);
@@ -283,61 +342,66 @@ describe('compressed textures (S3TC)', () => {
     expect(largest(compressed.img, plain)).toBeLessThanOrEqual(8);
   });
 
-  test('blocks encoded beforehand are uploaded as they are; ones without the chain the texture needs are not', async () => {
-    const img = colourful();
-    const caps = new GLContext(makeCanvas()).caps;
-    const full = (await encodeTexture(caps, img, { colorSpace: 'linear' }))!;
-    expect(full.levels.map((l) => l.width)).toEqual([64, 32, 16, 8, 4, 2, 1]);
-    const own = drawTexture(img, 3, { compress: true });
-    // Another image's blocks show that image: the texture uploads what it is given.
-    const grey: RawImage = {
-      width: 64,
-      height: 64,
-      data: new Uint8Array(64 * 64 * 4).fill(128).map((v, i) => (i % 4 === 3 ? 255 : v)),
-    };
-    const marker = (await encodeTexture(caps, grey, { colorSpace: 'linear' }))!;
-    expect(pixel(drawTexture(img, 3, { compress: true, blocks: marker }).img, 3, 1, 1)).toEqual([128, 128, 128, 255]);
-    const given = drawTexture(img, 3, { compress: true, blocks: full });
-    expect(Array.from(given.img)).toEqual(Array.from(own.img));
-    // Level 0 alone cannot serve a mipmapped texture: it encodes its own chain.
-    const partial = (await encodeTexture(caps, grey, { colorSpace: 'linear', mipmaps: false }))!;
-    const fixed = drawTexture(img, 3, { compress: true, blocks: partial });
-    expect(fixed.texture.byteLength).toBe(own.texture.byteLength);
-    expect(Array.from(fixed.img)).toEqual(Array.from(own.img));
-    // And a mipmap-free texture takes level 0 of a full set.
-    expect(drawTexture(img, 3, { compress: true, mipmaps: false, blocks: full }).texture.byteLength).toBe(2048);
-    // With neither blocks nor an encoder there is nothing to upload compressed: RGBA8, and a warning says why.
-    const warnings: string[] = [];
-    const bare = drawTexture(
-      img,
-      3,
-      { compress: true, encoder: undefined, name: 'bare.png' },
-      new GLContext(makeCanvas(), { onWarning: (m) => warnings.push(m) }),
-    );
-    expect(bare.texture.compressed).toBe(false);
-    expect(warnings).toEqual([
-      'bare.png: compress needs its blocks (TextureOptions.blocks) or an encoder; it stays RGBA8.',
-    ]);
-  });
-
-  test('without S3TC, opaque maps take ETC2, decoded by the GPU as the specification does; maps with alpha stay RGBA8', () => {
-    for (const colorSpace of ['linear', 'srgb'] as const) {
-      const ctx = new GLContext(makeCanvas());
-      expect(ctx.caps.etc).toBe(true); // SwiftShader has WEBGL_compressed_texture_etc
-      ctx.caps.s3tc = ctx.caps.s3tcSrgb = false; // as on a phone
+  test.skipIf(!CAPS.s3tc)(
+    'blocks encoded beforehand are uploaded as they are; ones without the chain the texture needs are not',
+    async () => {
       const img = colourful();
-      const { img: drawn, texture } = drawTexture(img, 64, { ...texels, colorSpace, compress: true }, ctx);
-      expect(texture.compressed).toBe(true);
-      expect(texture.byteLength).toBe(blockByteLength(64, 64, 'etc2'));
-      const reference = decodeBlocks(encodeBlocks(img, 'etc2'), 64, 64, 'etc2');
-      if (colorSpace === 'linear') expect(largest(asTexture(drawn, 64), reference.data)).toBe(0);
-      else expect(largest(drawn, drawTexture(reference, 64, { ...texels, colorSpace }, ctx).img)).toBe(0);
-      expect(drawTexture(colourful(true), 64, { ...texels, colorSpace, compress: true }, ctx).texture.compressed).toBe(
-        false,
+      const caps = new GLContext(makeSurface()).caps;
+      const full = (await encodeTexture(caps, img, { colorSpace: 'linear' }))!;
+      expect(full.levels.map((l) => l.width)).toEqual([64, 32, 16, 8, 4, 2, 1]);
+      const own = drawTexture(img, 3, { compress: true });
+      // Another image's blocks show that image: the texture uploads what it is given.
+      const grey: RawImage = {
+        width: 64,
+        height: 64,
+        data: new Uint8Array(64 * 64 * 4).fill(128).map((v, i) => (i % 4 === 3 ? 255 : v)),
+      };
+      const marker = (await encodeTexture(caps, grey, { colorSpace: 'linear' }))!;
+      expect(pixel(drawTexture(img, 3, { compress: true, blocks: marker }).img, 3, 1, 1)).toEqual([128, 128, 128, 255]);
+      const given = drawTexture(img, 3, { compress: true, blocks: full });
+      expect(Array.from(given.img)).toEqual(Array.from(own.img));
+      // Level 0 alone cannot serve a mipmapped texture: it encodes its own chain.
+      const partial = (await encodeTexture(caps, grey, { colorSpace: 'linear', mipmaps: false }))!;
+      const fixed = drawTexture(img, 3, { compress: true, blocks: partial });
+      expect(fixed.texture.byteLength).toBe(own.texture.byteLength);
+      expect(Array.from(fixed.img)).toEqual(Array.from(own.img));
+      // And a mipmap-free texture takes level 0 of a full set.
+      expect(drawTexture(img, 3, { compress: true, mipmaps: false, blocks: full }).texture.byteLength).toBe(2048);
+      // With neither blocks nor an encoder there is nothing to upload compressed: RGBA8, and a warning says why.
+      const warnings: string[] = [];
+      const bare = drawTexture(
+        img,
+        3,
+        { compress: true, encoder: undefined, name: 'bare.png' },
+        new GLContext(makeSurface(), { onWarning: (m) => warnings.push(m) }),
       );
-      expect(ctx.gl.getError()).toBe(ctx.gl.NO_ERROR);
-    }
-  });
+      expect(bare.texture.compressed).toBe(false);
+      expect(warnings).toEqual([
+        'bare.png: compress needs its blocks (TextureOptions.blocks) or an encoder; it stays RGBA8.',
+      ]);
+    },
+  );
+
+  test.skipIf(!CAPS.etc)(
+    'without S3TC, opaque maps take ETC2, decoded by the GPU as the specification does; maps with alpha stay RGBA8',
+    () => {
+      for (const colorSpace of ['linear', 'srgb'] as const) {
+        const ctx = new GLContext(makeSurface());
+        ctx.caps.s3tc = ctx.caps.s3tcSrgb = false; // as on a phone
+        const img = colourful();
+        const { img: drawn, texture } = drawTexture(img, 64, { ...texels, colorSpace, compress: true }, ctx);
+        expect(texture.compressed).toBe(true);
+        expect(texture.byteLength).toBe(blockByteLength(64, 64, 'etc2'));
+        const reference = decodeBlocks(encodeBlocks(img, 'etc2'), 64, 64, 'etc2');
+        if (colorSpace === 'linear') expect(largest(asTexture(drawn, 64), reference.data)).toBe(0);
+        else expect(largest(drawn, drawTexture(reference, 64, { ...texels, colorSpace }, ctx).img)).toBe(0);
+        expect(
+          drawTexture(colourful(true), 64, { ...texels, colorSpace, compress: true }, ctx).texture.compressed,
+        ).toBe(false);
+        expect(ctx.gl.getError()).toBe(ctx.gl.NO_ERROR);
+      }
+    },
+  );
 
   test('sizes S3TC cannot take stay RGBA8', () => {
     const odd = { width: 6, height: 6, data: new Uint8Array(6 * 6 * 4).fill(90) };

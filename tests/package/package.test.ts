@@ -10,6 +10,9 @@ import { extname, join } from 'node:path';
 import type { AddressInfo } from 'node:net';
 import { PNG } from 'pngjs';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
+import { CAMERA } from '../e2e/golden-cases.ts';
+import { NATIVE_RENDER, buildNative } from '../native-build.ts';
+import { GAPS, compareImages, edgeMask, texelGaps } from '../parity/compare.ts';
 
 const ROOT = join(import.meta.dirname, '../..');
 const DIR = mkdtempSync(join(tmpdir(), 'valo-package-'));
@@ -50,6 +53,8 @@ beforeAll(() => {
         `vite@${lock.vite}`,
         `typescript@${lock.typescript}`,
         `vitest@${lock.vitest}`,
+        // valo/node's optional peer, as docs/node.md installs it.
+        `gl@${lock.gl}`,
       ],
       APP,
     ),
@@ -70,11 +75,13 @@ describe('the packed package, installed into an empty project', () => {
       'dist/stages.js',
       'dist/format.js',
       'dist/testing.js',
+      'dist/node.js',
       'dist/cli.js',
       'dist/web/index.html',
       'dist/web/wasm/valo-native.wasm',
       'dist/types/index.d.ts',
       'dist/types/testing/index.d.ts',
+      'dist/types/node/index.d.ts',
     ])
       expect(files).toContain(`package/${f}`);
     expect(files.filter((f) => /^package\/(src|tests|web|native|scripts)\//.test(f))).toEqual([]);
@@ -234,6 +241,78 @@ export async function shoot(): Promise<void> {
       npx(['valo', 'render', join(APP, 'scene.valo'), '-o', join(APP, 'valo.png'), '--size', '200x150']),
       'render .valo',
     );
+  }, 300_000);
+
+  test('xvfb-run -a node -e "…renderToPNG…" draws the default scene as the Chromium golden shows it; so do the gl engine of valo render and of createScreenshotter', async () => {
+    // The example of docs/node.md, with the golden's camera and size.
+    const script = `
+import { writeFileSync } from 'node:fs';
+import { Camera, applyFixedView, parseFixedView, withViewerLights } from 'valo';
+import { createNodeRenderer, loadFile } from 'valo/node';
+const { scene } = await loadFile('public/valo-default.fbx');
+const camera = new Camera();
+applyFixedView(camera, parseFixedView('${CAMERA}'), scene.bounds());
+const r = createNodeRenderer({ width: 480, height: 360 });
+writeFileSync('node.png', r.renderToPNG(withViewerLights(scene), camera));
+r.dispose();`;
+    ok(sh('xvfb-run', ['-a', 'node', '--input-type=module', '-e', script], APP), 'xvfb-run -a node -e');
+    ok(
+      sh(
+        'xvfb-run',
+        [
+          '-a',
+          'npx',
+          '--no-install',
+          'valo',
+          'render',
+          'public/valo-default.fbx',
+          '-o',
+          'cli-gl.png',
+          '--size',
+          '480x360',
+          '--camera',
+          CAMERA,
+          '--engine',
+          'gl',
+        ],
+        APP,
+      ),
+      'valo render --engine gl',
+    );
+    const shots = `
+import { writeFileSync } from 'node:fs';
+import { createScreenshotter } from 'valo/testing';
+const shots = await createScreenshotter({ engine: 'gl', size: [480, 360] });
+writeFileSync('shots-gl.png', await shots.render('public/valo-default.fbx', { camera: '${CAMERA}' }));
+await shots.close();`;
+    ok(sh('xvfb-run', ['-a', 'node', '--input-type=module', '-e', shots], APP), 'createScreenshotter({ engine: gl })');
+    // Held to the gl engine's bounds (docs/node.md), with triangle edges from the twin's coverage pass.
+    buildNative();
+    const valoFile = join(APP, 'scene-for-ids.valo');
+    ok(npx(['valo', 'convert', 'public/valo-default.fbx', '-o', valoFile]), 'valo convert');
+    const ids = join(APP, 'ids.png');
+    const r = sh(
+      NATIVE_RENDER,
+      [valoFile, '-o', join(APP, 'native.png'), '--size', '480x360', '--camera', CAMERA, '--triangle-ids', ids],
+      APP,
+    );
+    expect(r.status, r.stderr).toBe(0);
+    const golden = PNG.sync.read(readFileSync(join(ROOT, 'tests/goldens/default/phong.png')));
+    const triangles = edgeMask(PNG.sync.read(readFileSync(ids)));
+    const pictures = ['node.png', 'cli-gl.png', 'shots-gl.png'].map((f) => PNG.sync.read(readFileSync(join(APP, f))));
+    for (const [i, drawn] of pictures.entries()) {
+      const p = compareImages(golden, drawn, triangles);
+      const t = texelGaps(golden, drawn, triangles);
+      const what = ['renderToPNG', 'valo render --engine gl', 'createScreenshotter'][i];
+      expect(p.within1 / p.pixels, what).toBeGreaterThanOrEqual(0.99);
+      expect(t.unexplained, what).toBe(0);
+      expect(t.texel + t.byTwo, what).toBeLessThanOrEqual(p.pixels * GAPS);
+    }
+    // Without a display, one line that says what to run.
+    const { DISPLAY: _, ...bare } = process.env;
+    const nd = spawnSync('node', ['--input-type=module', '-e', script], { cwd: APP, encoding: 'utf8', env: bare });
+    expect(nd.status).not.toBe(0);
+    expect(nd.stderr).toMatch(/needs an X display .*xvfb-run -a/);
   }, 300_000);
 
   test('a vitest test written with valo/testing passes, then fails with the diff written once its golden is nudged', () => {

@@ -128,3 +128,41 @@ export function fixedCamera(valo: string, width: number, height: number, fov: nu
 export function percent(x: number, n: number): string {
   return `${((x / n) * 100).toFixed(3)}%`.padStart(9);
 }
+
+/**
+ * The gl engine's bound beyond the parity suite's (tests/parity/gl-engine.test.ts, named in
+ * docs/node.md). A pixel more than 1 off that lies inside a triangle may be on a texture's
+ * high-contrast texel edge (SwiftShader and ANGLE weight the texels on either side a step
+ * apart) or off by exactly 2 (a filtered, lit value rounded the other way): at most this share
+ * of a golden's pixels, the share the Chromium screenshot suite lets differ.
+ */
+export const GAPS = 0.0001;
+/** A texel edge: a 3×3 neighbourhood holding two pixels this far apart, in either image. */
+export const TEXEL_CONTRAST = 24;
+
+export interface Gaps {
+  /** Off by more than 1 inside a triangle, on a texel edge. */
+  texel: number;
+  /** Off by 2 inside a triangle, away from texel edges. */
+  byTwo: number;
+  /** Off by more than 2 inside a triangle, away from texel edges: none allowed. */
+  unexplained: number;
+  at: [number, number][];
+}
+
+export function texelGaps(a: Image, b: Image, triangles: Uint8Array): Gaps {
+  const texels = contrastEdgeMask(a, b, TEXEL_CONTRAST);
+  const g: Gaps = { texel: 0, byTwo: 0, unexplained: 0, at: [] };
+  for (let i = 0; i < a.width * a.height; i++) {
+    let d = 0;
+    for (let k = 0; k < 4; k++) d = Math.max(d, Math.abs(a.data[i * 4 + k]! - b.data[i * 4 + k]!));
+    if (d <= 1 || triangles[i]) continue;
+    if (texels[i]) g.texel++;
+    else if (d === 2) g.byTwo++;
+    else {
+      g.unexplained++;
+      if (g.at.length < 10) g.at.push([i % a.width, Math.floor(i / a.width)]);
+    }
+  }
+  return g;
+}

@@ -1,6 +1,6 @@
 // BC1/BC3 compression (src/image/bc.ts): the block layout against a decoder written from the
 // EXT_texture_compression_s3tc specification (tests/bc-decode.ts), and the error on the default scene's crate
-// and on the corpus's colour maps. tests/browser/textures.test.ts checks the
+// and on the corpus's colour maps. tests/gl/textures.test.ts checks the
 // same blocks as a GPU decodes them.
 import { existsSync, readFileSync } from 'node:fs';
 import { describe, expect, test } from 'vitest';
@@ -9,7 +9,7 @@ import type { RawImage } from '../../src/gl/image-source.ts';
 import { decodeBlocks, rgb565 } from '../bc-decode.ts';
 import { decodeTGA } from '../../src/image/tga.ts';
 import { buildMipChain } from '../../src/image/mipmaps.ts';
-import { decodeImageNode } from '../../src/cli/node-images.ts';
+import { decodeImageNode } from '../../src/node/images.ts';
 import { crateTGA } from '../../scripts/default-scene.ts';
 
 /** Peak signal-to-noise ratio over RGB (and alpha where asked), with the largest channel error. */

@@ -2,7 +2,7 @@ import { describe, expect, test } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { loadInProcess } from '../../src/fbx/parse';
 import { isValoFile, readValo, writeValo, VALO_MAGIC } from '../../src/format/valo-file';
-import { decodeImageNode } from '../../src/cli/node-images';
+import { decodeImageNode } from '../../src/node/images';
 import { Node } from '../../src/scene/node';
 import type { Scene } from '../../src/scene/scene';
 import { AnimationPlayer } from '../../src/scene/animation-player';

@@ -1,0 +1,16 @@
+/**
+ * valo/node (Node only): the Renderer on headless-gl, frames as PNG bytes without a browser,
+ * and the Node-side decoders and file lookups the command line uses.
+ *
+ * @module valo/node
+ */
+export { createNodeRenderer, encodePNG, type NodeRenderer, type NodeRendererOptions } from './node-renderer.js';
+export {
+  createHeadlessSurface,
+  HEADLESS_GL_VERSION,
+  type HeadlessSurface,
+  type SurfaceOptions,
+} from './headless-gl.js';
+export { decodeImageNode } from './images.js';
+export { diskResolver } from './files.js';
+export { loadFile } from './load-file.js';
