@@ -1,4 +1,4 @@
-// The same draws as tests/browser/draw.test.ts, on desktop GL: the twin must agree.
+// The same draws as tests/gl/draw.test.ts, on desktop GL: the twin must agree.
 #include <gtest/gtest.h>
 
 #include <array>
