@@ -157,13 +157,54 @@ async function forLoader(pre: PreflightResult): Promise<ArrayBuffer> {
   return prepared.bytes;
 }
 
+/** What FBXLoader was doing, by the innermost of its functions on the stack. */
+const LOADER_STAGES: [RegExp, string][] = [
+  [
+    /\bbuildSkeleton\b|\bbindSkeleton\b|\bparseSkeleton\b|\bparsePoseNodes\b/,
+    'building the skeleton of a skinned mesh',
+  ],
+  [/\bparseDeformers\b|\bparseMorphTargets\b|\bgenMorphGeometry\b/, 'reading the skins and blend shapes'],
+  [
+    /\bparseMeshGeometry\b|\bgenGeometry\b|\bgenBuffers\b|\bgenFace\b|\bparseNormals\b|\bparseUVs\b|\bparseVertexColors\b|\bparseMaterialIndices\b/,
+    "reading a mesh's geometry",
+  ],
+  [/\bparseNurbsGeometry\b|\bcreateCurve\b/, 'reading a NURBS curve'],
+  [/\bparseGeometry\b|\bparseGeoNode\b/, 'reading the geometries'],
+  [/\bparseMaterials?\b|\bparseTextures?\b|\bparseImages?\b/, 'reading the materials and textures'],
+  [
+    /\bcreateMesh\b|\bcreateLight\b|\bcreateCamera\b|\bparseModels\b|\bparseScene\b/,
+    'building the scene from its models',
+  ],
+  [/\bparseClips\b|\bparseAnim\w*|\bgenerate\w*Track\b/, 'reading the animation'],
+  [/\bparseConnections\b/, 'reading the connections'],
+  [/\bparseNode\w*|\bparseSubNode\b|\bparseProperty\b|\bparseParameters\b/, 'reading the file itself'],
+];
+
+function loaderStage(e: unknown): string {
+  const stack = e instanceof Error ? (e.stack ?? '') : '';
+  // The first stack line that names one of FBXLoader's stages: the innermost.
+  for (const line of stack.split('\n').slice(1))
+    for (const [re, stage] of LOADER_STAGES) if (re.test(line)) return stage;
+  return 'reading it';
+}
+
+/**
+ * FBXLoader threw: the message says what it was doing, not its own exception (which stays
+ * the error's cause, and an info diagnostic, for a bug report).
+ */
 function loaderError(file: string, e: unknown, diagnostics: Diagnostic[]): FBXLoadError {
-  const message = e instanceof Error ? e.message : String(e);
+  const raw = e instanceof Error ? e.message : String(e);
+  const detail: Diagnostic = {
+    level: 'info',
+    code: 'FBX_LOADER_EXCEPTION',
+    file,
+    message: `FBXLoader's exception: ${raw.replace(/^THREE\.FBXLoader: /, '')}`,
+  };
   return new FBXLoadError(
     'FBX_PARSE',
     file,
-    `FBXLoader could not read this file (${message.replace(/^THREE\.FBXLoader: /, '')}). It may be damaged or use a feature FBXLoader lacks; re-export it as binary FBX 7.x.`,
-    diagnostics,
+    `FBXLoader could not read this file: it stopped while ${loaderStage(e)}. The file may be damaged or use a feature FBXLoader lacks; re-export it as binary FBX 7.x.`,
+    [...diagnostics, detail],
     { cause: e },
   );
 }

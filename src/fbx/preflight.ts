@@ -13,10 +13,13 @@ import {
 } from './fbx-tree.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
+import { upgradeTree, type UpgradeSummary } from './upgrade.js';
 
 /** FBXLoader reads binary from 6400 and ASCII from 7000, little-endian only. */
 export const FBXLOADER_MIN_BINARY = 6400;
 export const FBXLOADER_MIN_ASCII = 7000;
+/** The oldest FBX valo upgrades to the 7.x structure: 6.0. (5.8 and older have no Objects or Connections sections.) */
+export const UPGRADE_MIN = 6000;
 
 export type Axis = 'x' | 'y' | 'z';
 
@@ -156,12 +159,13 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   }
   const advice =
     're-export it as FBX 2011 or later, binary (FBX 7.x), from your modelling tool or the Autodesk FBX Converter.';
-  const min = kind.format === 'ascii' ? FBXLOADER_MIN_ASCII : FBXLOADER_MIN_BINARY;
-  if (kind.version < min) {
+  // 6.x files go to FBXLoader upgraded to the 7.x structure (upgrade.ts).
+  const upgrade = kind.version >= UPGRADE_MIN && kind.version < 7000;
+  if (kind.version < UPGRADE_MIN) {
     throw new FBXLoadError(
       'FBX_VERSION',
       file,
-      `${what} is older than FBXLoader reads (binary from 6400, ASCII from 7000). To open it, ${advice}`,
+      `${what} is older than valo reads (FBX 6.0 and later). To open it, ${advice}`,
     );
   }
   let doc: FBXDocument;
@@ -169,6 +173,12 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     doc = readFBXTree(bytes);
   } catch (e) {
     throw damagedError(file, what, e);
+  }
+  let upgraded: UpgradeSummary | undefined;
+  if (upgrade) {
+    const u = upgradeTree(doc.nodes);
+    doc = { ...doc, nodes: u.nodes };
+    upgraded = u.summary;
   }
   if (!doc.nodes.some((n) => n.name === 'Objects' || n.name === 'FBXHeaderExtension' || n.name === 'GlobalSettings')) {
     throw new FBXLoadError(
@@ -178,7 +188,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
     );
   }
   try {
-    return readTree(bytes, doc, file, what);
+    return readTree(bytes, doc, file, what, upgraded);
   } catch (e) {
     // Arrays are inflated when first read: one damaged array surfaces here, where it is read.
     if (e instanceof FBXFormatError) throw damagedError(file, what, e);
@@ -187,10 +197,24 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
 }
 
 /** The preflight's reading and repairs of a tree the reader could parse. */
-function readTree(bytes: Uint8Array, doc: FBXDocument, file: string, what: string): PreflightResult {
+function readTree(
+  bytes: Uint8Array,
+  doc: FBXDocument,
+  file: string,
+  what: string,
+  upgraded?: UpgradeSummary,
+): PreflightResult {
   const diagnostics = new Diagnostics();
   const info = readInfo(doc, file);
   diagnostics.info('FBX_FILE', file, `${what}, exported by ${info.exporter || 'an unknown tool'}`);
+  if (upgraded) {
+    const u = upgraded;
+    diagnostics.info(
+      'FBX_UPGRADED',
+      file,
+      `${what} upgraded to the FBX 7 structure for FBXLoader: ${u.models} models, ${u.geometries} geometries, ${u.materials} materials, ${u.textures} textures, ${u.deformers} deformers, ${u.takes} take(s) as animation stacks.`,
+    );
+  }
   const { changed: repaired, graph: read } = repair(doc, file, diagnostics);
   // FBXLoader turns the whole scene when UpAxis is 2, and on a file with one top-level group
   // it does so by overwriting that group's own rotation. valo converts axes itself, so
@@ -226,10 +250,11 @@ function readTree(bytes: Uint8Array, doc: FBXDocument, file: string, what: strin
   const rewrite =
     repaired ||
     weighted ||
+    upgraded !== undefined ||
     doc.format === 'ascii' ||
     doc.format === 'binary-be' ||
     (upAxisEntry !== undefined && patchAt === undefined);
-  if (rewrite && doc.format === 'ascii') binaryNames(doc);
+  if (rewrite && (doc.format === 'ascii' || upgraded)) binaryNames(doc);
   let out = rewrite ? writeFBXBinary(doc.nodes, 7400, { compress: false }) : bytes;
   if (!rewrite && patchAt !== undefined) {
     out = bytes.slice();
@@ -409,6 +434,42 @@ function repair(doc: FBXDocument, file: string, d: Diagnostics): { changed: bool
   }
   const liveParents = (oid: string) => (g.parents.get(oid) ?? []).filter((p) => !removeConnections.has(p.node));
   const isClass = (oid: string, name: string) => g.byId.get(oid)?.name === name;
+
+  // A connection from an object to itself: FBXLoader would make the node its own parent.
+  for (const c of g.connections?.children ?? []) {
+    if (c.name === 'C' && id(c.props[1]) === id(c.props[2]) && !removeConnections.has(c)) {
+      removeConnections.add(c);
+      d.warn('FBX_REPAIR_CONNECTION', file, `removed a connection from ${id(c.props[1])} to itself.`);
+    }
+  }
+  // Objects that no connection names: FBXLoader looks every model and deformer up in its
+  // connections and throws on one it cannot find. A model goes under the scene's root, as the
+  // FBX SDK places it; a cluster without a skin, or anything else, is dropped.
+  const added: FBXNode[] = [];
+  for (const [oid, o] of g.byId) {
+    const named = liveParents(oid).length > 0 || (g.children.get(oid)?.length ?? 0) > 0;
+    if (o.name === 'Model' && !named) {
+      added.push({ name: 'C', props: ['OO', o.props[0]!, typeof o.props[0] === 'bigint' ? 0n : 0], children: [] });
+      d.warn(
+        'FBX_REPAIR_UNCONNECTED',
+        file,
+        'a model that no connection names was put under the scene root.',
+        objectName(o.props[1]) || oid,
+      );
+    } else if (
+      o.name === 'Deformer' &&
+      str(o.props[2]) === 'Cluster' &&
+      !liveParents(oid).some((p) => isClass(p.parent, 'Deformer'))
+    ) {
+      drop(oid, 'FBX_REPAIR_SKIN', 'removed a skin cluster that belongs to no skin.');
+    } else if (!named && (o.name === 'Deformer' || o.name === 'NodeAttribute' || o.name === 'Material')) {
+      drop(oid, 'FBX_REPAIR_UNCONNECTED', `removed a ${o.name.toLowerCase()} that no connection names.`);
+    }
+  }
+  if (added.length && g.connections) {
+    g.connections.children.push(...added);
+    changed = true;
+  }
 
   for (const [oid, o] of g.byId) {
     const kind = str(o.props[2]);
