@@ -9,8 +9,8 @@ import { FBXLoadError, loadInProcess, type LoadInput, type LoadResult } from '..
 import type { ShaderFile } from '../gl/shader-source.js';
 import { LIGHTING_MODES, type LightingMode } from '../render/modes.js';
 import { AnimationPlayer } from '../scene/animation-player.js';
-import { isEmptyBounds } from '../scene/bounds.js';
 import { Camera } from '../scene/camera.js';
+import type { Node } from '../scene/node.js';
 import type { Scene } from '../scene/scene.js';
 import { applyFixedView, createHelpers, frameHome, parseFixedView, withViewerLights } from '../scene/staging.js';
 import { createProgram } from '../stages/create-program.js';
@@ -22,6 +22,8 @@ interface Shown {
   key: string;
   result: LoadResult;
   world: Scene;
+  /** The grid and axes, shown where the job asks for them. */
+  helpers: Node;
   player: AnimationPlayer | null;
   camera: Camera;
 }
@@ -83,8 +85,7 @@ export class GLSession implements RenderEngine {
     } else if (renderer.stages) renderer.setStages(null);
 
     const shown = await this.show(job);
-    const grid = shown.world.find('helpers');
-    if (grid) grid.visible = job.grid ?? false;
+    shown.helpers.visible = job.grid ?? false;
     const fixed = parseFixedView(job.camera);
     if (fixed) applyFixedView(shown.camera, fixed, shown.result.scene.bounds());
     // A clip and a time pose the scene through the player; without them it shows the pose the file stores.
@@ -152,9 +153,8 @@ export class GLSession implements RenderEngine {
     world.add(helpers);
     const camera = new Camera({ fov: 45 });
     world.updateWorldMatrix();
-    const b = result.scene.worldBounds();
-    frameHome(camera, isEmptyBounds(b) ? null : b, job.width / Math.max(job.height, 1));
-    this.shown = { key, result, world, player, camera };
+    frameHome(camera, result.scene.worldBounds(), job.width / Math.max(job.height, 1));
+    this.shown = { key, result, world, helpers, player, camera };
     return this.shown;
   }
 
