@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(valo_native LANGUAGES CXX)
+project(valo_native LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +28,15 @@ find_package(SDL2 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 find_package(ZLIB REQUIRED)
+
+# ufbx reads FBX for the twin (docs/native.md says why it replaced Assimp there): one C file,
+# vendored as released (third_party/ufbx/README.md), built without the project's warnings.
+add_library(ufbx STATIC third_party/ufbx/ufbx.c)
+target_include_directories(ufbx SYSTEM PUBLIC third_party/ufbx)
+set_target_properties(ufbx PROPERTIES C_STANDARD 99 POSITION_INDEPENDENT_CODE ON)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_compile_options(ufbx PRIVATE -O1)
+endif()
 
 # The GLSL files are shared with the TypeScript core; the twin reads them from ../shaders.
 set(VALO_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shaders")
@@ -69,16 +78,19 @@ add_library(valo_core
   src/format/valo_file.cpp
   src/fbx/fbx_check.cpp
   src/fbx/assimp_scene.cpp
+  src/fbx/convert.cpp
   src/app/viewer.cpp
   src/app/options.cpp
 )
 target_include_directories(valo_core PUBLIC src)
-target_link_libraries(valo_core PUBLIC PkgConfig::EPOXY PkgConfig::EGL glm::glm PNG::PNG nlohmann_json::nlohmann_json PkgConfig::ASSIMP ZLIB::ZLIB)
+target_link_libraries(valo_core PUBLIC PkgConfig::EPOXY PkgConfig::EGL glm::glm PNG::PNG nlohmann_json::nlohmann_json PkgConfig::ASSIMP ZLIB::ZLIB ufbx)
 target_compile_options(valo_core PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(valo_core PUBLIC VALO_SHADER_DIR="${VALO_SHADER_DIR}" VALO_NATIVE_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 
 add_executable(valo-native-render src/app/valo_native_render.cpp)
 target_link_libraries(valo-native-render PRIVATE valo_core)
+add_executable(valo-native-info src/app/valo_native_info.cpp)
+target_link_libraries(valo-native-info PRIVATE valo_core)
 add_executable(valo-tess-capture src/app/valo_tess_capture.cpp)
 target_link_libraries(valo-tess-capture PRIVATE valo_core)
 add_executable(valo-tess-bench src/app/valo_tess_bench.cpp)

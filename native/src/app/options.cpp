@@ -7,7 +7,11 @@
 #include "errors.h"
 #include "format/valo_file.h"
 #ifndef __EMSCRIPTEN__
+#include <fstream>
+
 #include "fbx/assimp_scene.h"
+#include "fbx/convert.h"
+#include "fbx/fbx_check.h"
 #endif
 
 namespace valo {
@@ -103,6 +107,12 @@ std::unique_ptr<Scene> loadSceneFile(const std::string& path) {
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == "valo") return readValoFile(path);
 #ifndef __EMSCRIPTEN__
+  // FBX, by its extension or its first bytes, goes to ufbx (fbx/convert.h); other formats to Assimp.
+  std::ifstream in(path, std::ios::binary);
+  std::vector<std::uint8_t> head(4096);
+  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in ? head.size() : in.gcount()));
+  if (ext == "fbx" || sniffFbx(head.data(), head.size(), false) != FbxKind::Other) return loadFbxScene(path);
   return loadAssimpScene(path);
 #else
   throw ValoError("FORMAT", path + ": the web build reads .valo scenes, which the page's TS bridge makes.");

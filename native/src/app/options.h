@@ -47,7 +47,7 @@ void applyMode(Renderer& renderer, const std::string& mode);
 std::vector<ShaderFile> loadStageFiles(const std::vector<std::string>& paths);
 /** Sets the options' stage files, if any, on a renderer. */
 void applyStages(Renderer& renderer, const RenderOptions& options);
-/** Loads `.valo` directly, and `.fbx` (and what else Assimp reads) through Assimp. */
+/** Loads `.valo` directly, FBX through ufbx (fbx/convert.h), and what else Assimp reads through Assimp. */
 std::unique_ptr<Scene> loadSceneFile(const std::string& path);
 /** The files overlaid at their own origins, as in the viewer, with all their clips. */
 std::unique_ptr<Scene> loadContent(const std::vector<std::string>& files);

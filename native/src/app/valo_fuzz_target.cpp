@@ -1,6 +1,6 @@
 // valo-fuzz-target --target valo|fbx [--timeout-ms 5000] [--memory-mb 4096]
 // Reads file paths from stdin, one a line, and reads each in a forked child: `valo` with
-// readValo over the file's bytes, `fbx` with loadAssimpScene (what valo-native loads FBX
+// readValo over the file's bytes, `fbx` with loadFbxScene (ufbx; what valo-native loads FBX
 // with; no GL). Writes one line per input to stdout, flushed as it comes:
 //   <path> TAB <verdict> TAB <detail>
 // verdict: ok | error:<CODE> (a ValoError) | exception (any other C++ exception) | crash (the
@@ -27,6 +27,7 @@
 
 #include "errors.h"
 #include "fbx/assimp_scene.h"
+#include "fbx/convert.h"
 #ifdef VALO_FUZZ_SELF_TEST
 #include <assimp/scene.h>
 
@@ -233,7 +234,7 @@ std::string selfTest(const std::string& target) {
       detail = summary(*scene);
     } else if (o.target == "fbx") {
       close(openRegular(path));
-      auto scene = valo::loadAssimpScene(path);
+      auto scene = valo::loadFbxScene(path);
       detail = summary(*scene);
     } else {
 #ifdef VALO_FUZZ_SELF_TEST
