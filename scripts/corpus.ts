@@ -1,12 +1,14 @@
-// The corpus conformance runner: `npm run corpus -- [DIR] [--json FILE] [--baseline FILE] [--update-baseline]`.
+// The corpus conformance runner: `npm run corpus -- [DIR] [--json FILE] [--baseline FILE] [--update-baseline] [--native [--native-bin PATH]]`.
 // Loads every FBX below DIR, each in a worker thread with a time-out, compares with ufbx's
 // reference .obj files where there are any, prints a Markdown summary, and fails when a
-// file that passed in the baseline no longer does.
+// file that passed in the baseline no longer does. With --native, each file goes through the
+// C++ twin as well (valo-native-info) and the two scenes' triangles and bounds are compared.
 import { Worker } from 'node:worker_threads';
 import { existsSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';
 import { join, relative, resolve } from 'node:path';
 import { availableParallelism } from 'node:os';
 import type { CorpusJob, CorpusOutcome } from '../tests/corpus/corpus-worker.ts';
+import { BOUNDS_TOLERANCE, agreement, runNative, type NativeOutcome } from '../tests/corpus/native.ts';
 
 interface Row extends Omit<CorpusOutcome, 'status'> {
   status: CorpusOutcome['status'] | 'timeout';
@@ -28,7 +30,15 @@ const baselinePath = flag('--baseline');
 const updateBaseline = has('--update-baseline');
 const timeoutMs = Number(flag('--timeout') ?? 60_000);
 const jobs = Number(flag('--jobs') ?? Math.max(1, Math.min(availableParallelism(), 4)));
+const nativeBin = resolve(flag('--native-bin') ?? 'build/native/valo-native-info');
+const native = has('--native');
 const dir = resolve(args[0] ?? '../shared/corpus');
+if (native && !existsSync(nativeBin)) {
+  console.error(
+    `corpus: --native needs ${nativeBin}; build it with: cmake -S native -B build/native && cmake --build build/native --target valo-native-info`,
+  );
+  process.exit(2);
+}
 
 if (!existsSync(dir)) {
   console.log(`corpus: ${dir} does not exist; nothing to run.`);
@@ -144,6 +154,7 @@ async function pool(): Promise<void> {
         ...(ref ? { reference: ref } : {}),
         ...(anim ? { animation: anim } : {}),
         ...(frames ? { frames } : {}),
+        ...(native ? { bounds: true } : {}),
       };
       const t0 = Date.now();
       const outcome = await new Promise<CorpusOutcome | 'timeout' | Error>((res) => {
@@ -238,8 +249,86 @@ if (mismatches.length) {
       `| ${r.path} | ${r.reference!.aabbRelErr.toExponential(2)} | ${r.reference!.areaRelErr.toExponential(2)} | ${r.reference!.maxDistRel.toExponential(2)} |`,
     );
 }
+if (native) lines.push(...nativeSection());
 const slow = [...rows].sort((a, b) => b.ms - a.ms).slice(0, 5);
 lines.push('', `Slowest: ${slow.map((r) => `${r.path} ${r.ms} ms`).join(', ')}`);
+
+/** The twin beside the TS bridge: who loads what, and where both load, whether they agree. */
+function nativeSection(): string[] {
+  const t0 = Date.now();
+  const results = runNative(nativeBin, files);
+  const secs = ((Date.now() - t0) / 1000).toFixed(0);
+  const meta = new Map<string, { category: string; gate: string; version: string }>();
+  if (existsSync(manifest))
+    for (const line of readFileSync(manifest, 'utf8').trim().split('\n').slice(1)) {
+      const c = line.split('\t');
+      meta.set(c[0]!, { version: c[4]!, category: c[5]!, gate: c[6]! });
+    }
+  const table = (title: string, subset: Row[]) => {
+    const pairs = subset.map(
+      (r) => [r, results.get(join(dir, r.path)) ?? ({ ok: false, crash: 'no result' } as NativeOutcome)] as const,
+    );
+    const both = pairs.filter(([t, n]) => t.status === 'ok' && n.ok);
+    const agreements = both.map(([t, n]) => agreement(t, n));
+    const tri = agreements.filter((a) => a.triangles).length;
+    const box = agreements.filter((a) => a.bounds).length;
+    const all = agreements.filter((a) => a.triangles && a.bounds).length;
+    const pct = (n: number) => (both.length ? ((100 * n) / both.length).toFixed(1) : '0');
+    return [
+      '',
+      `### ${title}`,
+      '',
+      '| | files |',
+      '|---|---|',
+      `| load in both | ${both.length} |`,
+      `| TS only | ${pairs.filter(([t, n]) => t.status === 'ok' && !n.ok).length} |`,
+      `| native only | ${pairs.filter(([t, n]) => t.status !== 'ok' && n.ok).length} |`,
+      `| neither | ${pairs.filter(([t, n]) => t.status !== 'ok' && !n.ok).length} |`,
+      `| native crash or time-out | ${pairs.filter(([, n]) => n.crash).length} |`,
+      `| triangles agree | ${tri} (${pct(tri)}%) |`,
+      `| bounds agree | ${box} (${pct(box)}%) |`,
+      `| both agree | ${all} (${pct(all)}%) |`,
+    ];
+  };
+  const valid = rows.filter((r) => meta.get(r.path)?.category === 'valid');
+  const gate = valid.filter((r) => meta.get(r.path)?.gate === 'accept');
+  const out = [
+    '',
+    `## The C++ twin beside the TS bridge (--native, ${secs} s)`,
+    '',
+    `Triangles must be equal; bounds agree when each corner is within ${BOUNDS_TOLERANCE} of the TS box's diagonal.`,
+    ...table('All files', rows),
+    ...(valid.length ? table('Valid files', valid) : []),
+    ...(gate.length ? table("Valid files FBXLoader's version gate accepts", gate) : []),
+  ];
+  const disagree = rows.flatMap((r) => {
+    const n = results.get(join(dir, r.path));
+    if (r.status !== 'ok' || !n?.ok) return [];
+    const a = agreement(r, n);
+    return a.triangles && a.bounds ? [] : [{ r, n, a }];
+  });
+  if (disagree.length)
+    out.push(
+      '',
+      '### Where both load and disagree',
+      '',
+      '| file | version | TS triangles | native triangles | bounds error |',
+      '|---|---|---|---|---|',
+      ...disagree.map(
+        ({ r, n, a }) =>
+          `| ${r.path} | ${meta.get(r.path)?.version ?? ''} | ${r.triangles} | ${n.triangles} | ${Number.isFinite(a.boundsErr) ? a.boundsErr.toExponential(2) : 'one is empty'} |`,
+      ),
+    );
+  const crashed = rows.filter((r) => results.get(join(dir, r.path))?.crash);
+  if (crashed.length)
+    out.push(
+      '',
+      '### Native crashes and time-outs',
+      '',
+      ...crashed.map((r) => `- ${r.path}: ${results.get(join(dir, r.path))!.crash}`),
+    );
+  return out;
+}
 
 let regressions: string[] = [];
 if (baselinePath && existsSync(baselinePath) && !updateBaseline) {
@@ -299,4 +388,5 @@ if (baselinePath && updateBaseline) {
   );
   console.log(`\nBaseline written to ${baselinePath}.`);
 }
-process.exit(crashes.length || regressions.length ? 1 : 0);
+const nativeCrashes = native ? lines.some((l) => l === '### Native crashes and time-outs') : false;
+process.exit(crashes.length || regressions.length || nativeCrashes ? 1 : 0);

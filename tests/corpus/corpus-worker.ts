@@ -9,6 +9,8 @@ import { REFERENCE_FRAMES, compare, parseObj, type Comparison } from './referenc
 import { AnimationPlayer } from '../../src/scene/animation-player.ts';
 import { findClip } from '../../src/fbx/clips.ts';
 import type { LoadedFile } from '../../src/fbx/inputs.ts';
+import { emptyBounds, isEmptyBounds, transformBounds, unionBounds } from '../../src/scene/bounds.ts';
+import type { Node } from '../../src/scene/node.ts';
 
 export interface CorpusJob {
   path: string;
@@ -18,6 +20,8 @@ export interface CorpusJob {
   animation?: { stack?: string; time: number };
   /** Animation frames to check through the playback path: each reference .obj, its stack and time in seconds. */
   frames?: { reference: string; stack?: string; time: number }[];
+  /** Also the world bounds of the pose the file stores (for `--native`, which compares them with the twin's). */
+  bounds?: boolean;
 }
 
 export interface FrameOutcome extends Partial<Comparison> {
@@ -34,6 +38,8 @@ export interface CorpusOutcome {
   error?: string;
   code?: string;
   triangles?: number;
+  /** The stored pose's world bounds in valo's Y-up world; null when nothing is drawn. */
+  bounds?: { min: number[]; max: number[] } | null;
   reference?: { path: string; ok: boolean; aabbRelErr: number; areaRelErr: number; maxDistRel: number };
   frames?: FrameOutcome[];
 }
@@ -49,6 +55,19 @@ async function run(job: CorpusJob): Promise<CorpusOutcome> {
     });
     const f = result.files[0]!;
     const out: CorpusOutcome = { path: job.path, status: 'ok', triangles: f.triangles };
+    if (job.bounds) {
+      // A file loaded posed at its reference's time is loaded again as stored.
+      const stored = job.animation
+        ? (
+            await loadInProcess([{ name: job.path, data: bytes }], {
+              decodeImages: false,
+              resolveFile: diskResolver(job.abs),
+              timeoutMs: 60_000,
+            })
+          ).files[0]!
+        : f;
+      out.bounds = storedBounds(stored.root);
+    }
     if (job.reference) out.reference = { path: job.reference, ...(await checkReference(f, job.reference)) };
     if (job.frames?.length) {
       // Each frame through the playback path: the player at the clip's time, as the viewer plays it.
@@ -86,6 +105,15 @@ async function run(job: CorpusJob): Promise<CorpusOutcome> {
       error: e instanceof Error ? `${e.name}: ${e.message}\n${e.stack?.split('\n').slice(1, 4).join('\n')}` : String(e),
     };
   }
+}
+
+function storedBounds(root: Node): { min: number[]; max: number[] } | null {
+  root.updateWorldMatrix();
+  const b = emptyBounds();
+  root.traverse((n) => {
+    if (n.mesh) unionBounds(b, transformBounds(n.mesh.geometry.bounds, n.worldMatrix));
+  });
+  return isEmptyBounds(b) ? null : { min: [...b.min], max: [...b.max] };
 }
 
 async function checkReference(f: LoadedFile, reference: string): Promise<Comparison> {

@@ -44,6 +44,28 @@ describe('valo-native-render', () => {
     ).toBe(0);
   }, 180_000);
 
+  test('draws the default scene from its .fbx (read by ufbx) as `npx valo render` draws the .fbx (issue #22)', () => {
+    const n = join(tmp, 'nf.png');
+    const ids = join(tmp, 'nf-ids.png');
+    const t = join(tmp, 'tf.png');
+    const r = run(NATIVE_RENDER, ['public/default/valo-default.fbx', '-o', n, '--triangle-ids', ids]);
+    expect(r.status, r.stderr).toBe(0);
+    expect(r.stderr, 'no texture or other warning').not.toMatch(/warning/);
+    const v = valo('render', 'public/default/valo-default.fbx', '-o', t);
+    expect(v.status, v.stderr).toBe(0);
+    const p = compareImages(
+      PNG.sync.read(readFileSync(t)),
+      PNG.sync.read(readFileSync(n)),
+      PNG.sync.read(readFileSync(ids)),
+    );
+    process.stdout.write(
+      `default .fbx, native (ufbx) against npx valo render: ${((100 * p.within1) / p.pixels).toFixed(3)}% within 1\n`,
+    );
+    // The bound of issue #22. Edges are not compared: ufbx may split a quad along the other
+    // diagonal from FBXLoader's, so an edge of one core's triangles lies inside the other's.
+    expect(p.within1 / p.pixels).toBeGreaterThanOrEqual(NATIVE_WITHIN1);
+  }, 180_000);
+
   test('a fixed camera, a mode and a background, from a file that `valo convert` wrote', () => {
     const file = join(tmp, 'd.valo');
     const c = valo('convert', 'public/default/valo-default.fbx', '-o', file);
