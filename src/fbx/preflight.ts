@@ -13,13 +13,16 @@ import {
 } from './fbx-tree.js';
 import { writeFBXBinary } from './fbx-writer.js';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
+import { legacyTree } from './legacy.js';
 import { upgradeTree, type UpgradeSummary } from './upgrade.js';
 
 /** FBXLoader reads binary from 6400 and ASCII from 7000, little-endian only. */
 export const FBXLOADER_MIN_BINARY = 6400;
 export const FBXLOADER_MIN_ASCII = 7000;
 /** The oldest FBX valo upgrades to the 7.x structure: 6.0. (5.8 and older have no Objects or Connections sections.) */
-export const UPGRADE_MIN = 6000;
+export const UPGRADE_MIN = 3000;
+/** Below this, files have no Objects section: legacy.ts gives them 6.x's structure first. */
+export const LEGACY_BELOW = 6000;
 
 export type Axis = 'x' | 'y' | 'z';
 
@@ -159,13 +162,14 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   }
   const advice =
     're-export it as FBX 2011 or later, binary (FBX 7.x), from your modelling tool or the Autodesk FBX Converter.';
-  // 6.x files go to FBXLoader upgraded to the 7.x structure (upgrade.ts).
+  // 6.x files go to FBXLoader upgraded to the 7.x structure (upgrade.ts); 5.x and older
+  // (binary ones say 3000) are given the 6.x structure first (legacy.ts).
   const upgrade = kind.version >= UPGRADE_MIN && kind.version < 7000;
   if (kind.version < UPGRADE_MIN) {
     throw new FBXLoadError(
       'FBX_VERSION',
       file,
-      `${what} is older than valo reads (FBX 6.0 and later). To open it, ${advice}`,
+      `${what} is older than valo reads (FBX 3.0 and later). To open it, ${advice}`,
     );
   }
   let doc: FBXDocument;
@@ -176,7 +180,7 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   }
   let upgraded: UpgradeSummary | undefined;
   if (upgrade) {
-    const u = upgradeTree(doc.nodes);
+    const u = upgradeTree(kind.version < LEGACY_BELOW ? legacyTree(doc.nodes).nodes : doc.nodes);
     doc = { ...doc, nodes: u.nodes };
     upgraded = u.summary;
   }

@@ -250,7 +250,7 @@ describe('FBX bridge', () => {
       code: 'FBX_DAMAGED',
       file: 'cut.fbx',
     });
-    const old = new TextEncoder().encode('; FBX 5.0.0 project file\nFBXHeaderExtension:  {\n\tFBXVersion: 5000\n}\n');
+    const old = new TextEncoder().encode('; FBX 2.0.0 project file\nFBXHeaderExtension:  {\n\tFBXVersion: 2000\n}\n');
     await expect(loadFBX([{ name: 'old.fbx', data: old }])).rejects.toMatchObject({ code: 'FBX_VERSION' });
     await expect(loadFBX([{ name: 'old.fbx', data: old }])).rejects.toThrow(
       /re-export it as FBX 2011 or later, binary/,

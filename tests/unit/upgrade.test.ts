@@ -184,8 +184,8 @@ describe('FBX 6.x', () => {
     expect(outcomes.ok).toBeGreaterThan(0);
   });
 
-  test('older than 6.0 is refused with what to do', async () => {
-    const old = new TextEncoder().encode('; FBX 5.0.0 project file\nFBXHeaderExtension:  {\n\tFBXVersion: 5000\n}\n');
+  test('older than 3.0 is refused with what to do', async () => {
+    const old = new TextEncoder().encode('; FBX 2.0.0 project file\nFBXHeaderExtension:  {\n\tFBXVersion: 2000\n}\n');
     await expect(loadFBX([{ name: 'old.fbx', data: old }])).rejects.toMatchObject({ code: 'FBX_VERSION' });
   });
 });
