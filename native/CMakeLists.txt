@@ -34,7 +34,14 @@ find_package(ZLIB REQUIRED)
 add_library(ufbx STATIC third_party/ufbx/ufbx.c)
 target_include_directories(ufbx SYSTEM PUBLIC third_party/ufbx)
 set_target_properties(ufbx PROPERTIES C_STANDARD 99 POSITION_INDEPENDENT_CODE ON)
-if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+# The parts of ufbx valo does not call are left out (smaller and quicker to build).
+target_compile_definitions(ufbx PRIVATE UFBX_NO_GEOMETRY_CACHE UFBX_NO_ANIMATION_BAKING UFBX_NO_SCENE_EVALUATION UFBX_NO_FORMAT_OBJ UFBX_NO_INDEX_GENERATION)
+if(VALO_SANITIZE)
+  # ufbx's bit reader relies on x86-64 shifts wrapping; UFBX_UBSAN is its own switch that
+  # masks them, so UBSan reports only real faults. -O1 halves the sanitized compile.
+  target_compile_definitions(ufbx PRIVATE UFBX_UBSAN)
+  target_compile_options(ufbx PRIVATE -O1)
+elseif(CMAKE_BUILD_TYPE STREQUAL "Debug")
   target_compile_options(ufbx PRIVATE -O1)
 endif()
 
