@@ -39,46 +39,83 @@ export function writeFBXBinary(
 }
 
 function latin1Bytes(s: string): Uint8Array {
-  return Uint8Array.from(s, (c) => c.charCodeAt(0));
+  const out = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+  return out;
 }
 
 const encoder = new TextEncoder();
+/** Node names repeat throughout a file: each is encoded once. */
+const nameBytes = new Map<string, Uint8Array>();
+const stringBytes = new Map<string, Uint8Array>();
 
 function writeNode(w: Writer, n: FBXNode, wide: boolean): void {
   const start = w.length;
   const field = wide ? 8 : 4;
-  const put = (v: number) => (wide ? w.i64(BigInt(v)) : w.u32(v));
-  const patch = (at: number, v: number) => (wide ? w.patchU64(at, v) : w.patchU32(at, v));
-  put(0); // end offset, patched below
-  put(n.props.length);
-  put(0); // property list length, patched below
-  const name = latin1Bytes(n.name.slice(0, 255));
+  w.field(0, wide); // end offset, patched below
+  w.field(n.props.length, wide);
+  w.field(0, wide); // property list length, patched below
+  let name = nameBytes.get(n.name);
+  if (!name) {
+    name = latin1Bytes(n.name.slice(0, 255));
+    if (nameBytes.size < 4096) nameBytes.set(n.name, name);
+  }
   w.u8(name.length);
   w.bytes(name);
   const propsStart = w.length;
-  n.props.forEach((v, i) => writeProp(w, v, n.types?.[i]));
-  patch(start + 2 * field, w.length - propsStart);
+  for (let i = 0; i < n.props.length; i++) writeProp(w, n.props[i]!, n.types?.[i]);
+  w.patchField(start + 2 * field, w.length - propsStart, wide);
   if (n.children.length) {
     for (const c of n.children) writeNode(w, c, wide);
-    w.bytes(new Uint8Array(3 * field + 1));
+    w.zeros(3 * field + 1);
   }
-  patch(start, w.length);
+  w.patchField(start, w.length, wide);
+}
+
+/** Each array type's element size and the typed array that holds it in the file's order. */
+const ARRAY_TYPES: Record<
+  string,
+  { size: number; make: (n: number) => Float64Array | Float32Array | Int32Array | BigInt64Array | Uint8Array }
+> = {
+  d: { size: 8, make: (n) => new Float64Array(n) },
+  f: { size: 4, make: (n) => new Float32Array(n) },
+  i: { size: 4, make: (n) => new Int32Array(n) },
+  l: { size: 8, make: (n) => new BigInt64Array(n) },
+  b: { size: 1, make: (n) => new Uint8Array(n) },
+  c: { size: 1, make: (n) => new Uint8Array(n) },
+};
+
+/** An array's bytes, little-endian: a typed array of the file's type is copied as it is; other values are converted. */
+function arrayBytes(t: string, values: ArrayLike<number | bigint>, le: boolean): Uint8Array {
+  const spec = ARRAY_TYPES[t]!;
+  const same =
+    (t === 'd' && values instanceof Float64Array) ||
+    (t === 'f' && values instanceof Float32Array) ||
+    (t === 'i' && values instanceof Int32Array) ||
+    (t === 'l' && values instanceof BigInt64Array);
+  let typed: ArrayBufferView;
+  if (same) typed = values as unknown as ArrayBufferView;
+  else {
+    const out = spec.make(values.length);
+    if (out instanceof BigInt64Array)
+      for (let i = 0; i < values.length; i++) {
+        const x = values[i]!;
+        out[i] = BigInt.asIntN(64, typeof x === 'bigint' ? x : BigInt(Math.trunc(Number(x))));
+      }
+    else for (let i = 0; i < values.length; i++) out[i] = Number(values[i]);
+    typed = out;
+  }
+  const raw = new Uint8Array(typed.buffer, typed.byteOffset, typed.byteLength);
+  if (le || spec.size === 1) return raw;
+  // Big-endian (the tests' fixtures): each element's bytes reversed.
+  const swapped = new Uint8Array(raw.length);
+  for (let i = 0; i < raw.length; i += spec.size)
+    for (let k = 0; k < spec.size; k++) swapped[i + k] = raw[i + spec.size - 1 - k]!;
+  return swapped;
 }
 
 function writeProp(w: Writer, v: FBXValue, type?: string): void {
   const t = type && type !== '\0' ? type : inferType(v);
-  const le = w.le;
-  const arrays: Record<string, [number, (dv: DataView, i: number, x: number | bigint) => void]> = {
-    d: [8, (dv, i, x) => dv.setFloat64(i, Number(x), le)],
-    f: [4, (dv, i, x) => dv.setFloat32(i, Number(x), le)],
-    i: [4, (dv, i, x) => dv.setInt32(i, Number(x), le)],
-    l: [
-      8,
-      (dv, i, x) => dv.setBigInt64(i, BigInt.asIntN(64, typeof x === 'bigint' ? x : BigInt(Math.trunc(Number(x)))), le),
-    ],
-    b: [1, (dv, i, x) => dv.setUint8(i, Number(x))],
-    c: [1, (dv, i, x) => dv.setUint8(i, Number(x))],
-  };
   w.u8(t.charCodeAt(0));
   switch (t) {
     case 'Y':
@@ -97,7 +134,13 @@ function writeProp(w: Writer, v: FBXValue, type?: string): void {
     case 'L':
       return w.i64(typeof v === 'bigint' ? v : BigInt(Math.trunc(Number(v))));
     case 'S': {
-      const b = encoder.encode(String(v));
+      const str = String(v);
+      // Property names and types repeat in every Properties70: short strings are encoded once.
+      let b = str.length <= 64 ? stringBytes.get(str) : undefined;
+      if (!b) {
+        b = encoder.encode(str);
+        if (str.length <= 64 && stringBytes.size < 65536) stringBytes.set(str, b);
+      }
       w.u32(b.length);
       return w.bytes(b);
     }
@@ -107,13 +150,9 @@ function writeProp(w: Writer, v: FBXValue, type?: string): void {
       return w.bytes(b);
     }
     default: {
-      const spec = arrays[t];
       const values = v as ArrayLike<number | bigint>;
-      if (!spec || typeof values.length !== 'number') throw new Error(`cannot write FBX property type ${t}`);
-      const [size, set] = spec;
-      const raw = new Uint8Array(values.length * size);
-      const dv = new DataView(raw.buffer);
-      for (let i = 0; i < values.length; i++) set(dv, i * size, values[i]!);
+      if (!ARRAY_TYPES[t] || typeof values.length !== 'number') throw new Error(`cannot write FBX property type ${t}`);
+      const raw = arrayBytes(t, values, w.le);
       // Compress arrays worth it, as exporters do, at the fastest level: the file is read once.
       const packed = w.compress && raw.length > 128 ? zlibSync(raw, { level: 1 }) : null;
       w.u32(values.length);
@@ -198,6 +237,22 @@ class Writer {
     this.grow(8);
     this.dv.setBigInt64(this.length, BigInt.asIntN(64, v), this.le);
     this.length += 8;
+  }
+  /** A record header field: 32 bits, or 64 from version 7500. */
+  field(v: number, wide: boolean): void {
+    if (!wide) return this.u32(v);
+    this.grow(8);
+    this.dv.setBigUint64(this.length, BigInt(v), this.le);
+    this.length += 8;
+  }
+  patchField(at: number, v: number, wide: boolean): void {
+    if (wide) this.patchU64(at, v);
+    else this.patchU32(at, v);
+  }
+  zeros(n: number): void {
+    this.grow(n);
+    this.buf.fill(0, this.length, this.length + n);
+    this.length += n;
   }
   patchU32(at: number, v: number): void {
     this.dv.setUint32(at, v, this.le);
