@@ -11,10 +11,20 @@ import { BINARY_MAGIC, type FBXNode, type FBXValue } from './fbx-tree.js';
 export function writeFBXBinary(
   nodes: readonly FBXNode[],
   version = 7400,
-  { compress = true, bigEndian = false }: { compress?: boolean; bigEndian?: boolean } = {},
+  {
+    compress = true,
+    bigEndian = false,
+    leaveOut,
+  }: {
+    compress?: boolean;
+    bigEndian?: boolean;
+    /** Records not to write, by their ancestors' names (top-level first) and their own. */
+    leaveOut?: (ancestors: readonly string[], name: string) => boolean;
+  } = {},
 ): Uint8Array<ArrayBuffer> {
   const w = new Writer();
   w.compress = compress;
+  w.leaveOut = leaveOut;
   // Big-endian as old PowerPC exporters wrote it (the tests' fixtures): every number swapped,
   // and 1 after the 0x1A where little-endian files have 0.
   w.le = !bigEndian;
@@ -50,6 +60,7 @@ const nameBytes = new Map<string, Uint8Array>();
 const stringBytes = new Map<string, Uint8Array>();
 
 function writeNode(w: Writer, n: FBXNode, wide: boolean): void {
+  if (w.leaveOut?.(w.ancestors, n.name)) return;
   const start = w.length;
   const field = wide ? 8 : 4;
   w.field(0, wide); // end offset, patched below
@@ -66,7 +77,9 @@ function writeNode(w: Writer, n: FBXNode, wide: boolean): void {
   for (let i = 0; i < n.props.length; i++) writeProp(w, n.props[i]!, n.types?.[i]);
   w.patchField(start + 2 * field, w.length - propsStart, wide);
   if (n.children.length) {
+    w.ancestors.push(n.name);
     for (const c of n.children) writeNode(w, c, wide);
+    w.ancestors.pop();
     w.zeros(3 * field + 1);
   }
   w.patchField(start, w.length, wide);
@@ -185,6 +198,8 @@ function inferType(v: FBXValue): string {
 class Writer {
   compress = true;
   le = true;
+  leaveOut: ((ancestors: readonly string[], name: string) => boolean) | undefined;
+  readonly ancestors: string[] = [];
   private buf: Uint8Array<ArrayBuffer> = new Uint8Array(1 << 16);
   private dv = new DataView(this.buf.buffer);
   length = 0;
@@ -200,7 +215,9 @@ class Writer {
   }
   bytes(b: Uint8Array): void {
     this.grow(b.length);
-    this.buf.set(b, this.length);
+    // Names and short strings by hand: set() costs more than the copy for a few bytes.
+    if (b.length < 16) for (let i = 0; i < b.length; i++) this.buf[this.length + i] = b[i]!;
+    else this.buf.set(b, this.length);
     this.length += b.length;
   }
   u8(v: number): void {

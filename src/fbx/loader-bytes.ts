@@ -161,6 +161,22 @@ const UNREAD: Partial<Record<Place, readonly string[]>> = {
   [Place.InNormals]: ['NormalsW'],
 };
 
+/**
+ * Whether FBXLoader reads nothing from a record named `name` under `ancestors` (top-level
+ * first): what loaderBytes leaves out, for writers of a file only FBXLoader reads.
+ */
+export function unreadByFBXLoader(ancestors: readonly string[], name: string): boolean {
+  const place =
+    ancestors.length === 1 && ancestors[0] === 'Objects'
+      ? Place.Object
+      : ancestors.length === 2 && ancestors[0] === 'Objects' && ancestors[1] === 'Geometry'
+        ? Place.InGeometry
+        : ancestors.length === 3 && ancestors[1] === 'Geometry' && ancestors[2] === 'LayerElementNormal'
+          ? Place.InNormals
+          : Place.Other;
+  return UNREAD[place]?.includes(name) ?? false;
+}
+
 /** Every node record kept and every edit, in file order; null on anything unexpected. */
 function walk(b: Uint8Array): { nodes: NodeRecord[]; edits: Edit[]; contentEnd: number } | null {
   if (b.length < 27 + FOOTER || String.fromCharCode(...b.subarray(0, 20)) !== 'Kaydara FBX Binary  ') return null;

@@ -12,6 +12,7 @@ import {
   type FBXValue,
 } from './fbx-tree.js';
 import { writeFBXBinary } from './fbx-writer.js';
+import { unreadByFBXLoader } from './loader-bytes.js';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
 import { legacyTree } from './legacy.js';
 import { upgradeTree, type UpgradeSummary } from './upgrade.js';
@@ -259,7 +260,8 @@ function readTree(
     doc.format === 'binary-be' ||
     (upAxisEntry !== undefined && patchAt === undefined);
   if (rewrite && (doc.format === 'ascii' || upgraded)) binaryNames(doc);
-  let out = rewrite ? writeFBXBinary(doc.nodes, 7400, { compress: false }) : bytes;
+  // Only FBXLoader reads the rewrite: what it never reads is not written.
+  let out = rewrite ? writeFBXBinary(doc.nodes, 7400, { compress: false, leaveOut: unreadByFBXLoader }) : bytes;
   if (!rewrite && patchAt !== undefined) {
     out = bytes.slice();
     new DataView(out.buffer, out.byteOffset, out.byteLength).setInt32(patchAt + 1, 1, true);

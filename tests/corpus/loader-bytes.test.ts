@@ -6,6 +6,7 @@ import type { Object3D } from 'three';
 import { runFBXLoader } from '../../src/fbx/fbxloader';
 import { loaderBytes } from '../../src/fbx/loader-bytes';
 import { preflight } from '../../src/fbx/preflight';
+import { writeFBXBinary } from '../../src/fbx/fbx-writer';
 
 const corpus = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
 
@@ -75,7 +76,8 @@ function parse(bytes: ArrayBuffer): string {
 }
 
 // Every corpus file the preflight accepts: FBXLoader must make exactly the same of the
-// prepared file (arrays inflated, unread records left out) as of the file itself. A file it
+// prepared file (arrays inflated, unread records left out) as of the file itself, and of
+// the preflight's own rewrite as of the whole rewritten tree. A file it
 // could not read may read now, or fail elsewhere: its damage can have been in a record it
 // no longer parses. Either way valo goes on to its own rewrite (src/fbx/load.ts).
 test.skipIf(!existsSync(corpus))(
@@ -87,6 +89,7 @@ test.skipIf(!existsSync(corpus))(
       .map((l) => l.split('\t')[0]!)
       .filter(Boolean);
     let rewritten = 0;
+    let checked = 0;
     let mended = 0;
     const differ: string[] = [];
     for (const file of files) {
@@ -95,6 +98,15 @@ test.skipIf(!existsSync(corpus))(
         pre = preflight(readFileSync(`${corpus}/${file}`), file);
       } catch {
         continue; // refused with a message of its own: never reaches FBXLoader
+      }
+      if (!pre.layoutAsRead) {
+        // The preflight's own rewrite (upgraded, repaired or ASCII files) leaves out the same
+        // unread records as it writes: FBXLoader must read it as it reads the whole tree.
+        checked++;
+        const whole = writeFBXBinary(pre.tree.nodes, 7400, { compress: false });
+        const a = parse(whole.buffer);
+        const b = parse(pre.bytes);
+        if (!a.startsWith('error') && a !== b) differ.push(`${file} (preflight rewrite)`);
       }
       const prepared = await loaderBytes(pre.bytes);
       if (!prepared) continue;
@@ -105,10 +117,11 @@ test.skipIf(!existsSync(corpus))(
       else if (after !== before) differ.push(file);
     }
     console.log(
-      `loader bytes: ${rewritten} corpus files rewritten, ${differ.length} read differently, ${mended} read where FBXLoader failed before`,
+      `loader bytes: ${rewritten} corpus files rewritten, ${checked} preflight rewrites checked, ${differ.length} read differently, ${mended} read where FBXLoader failed before`,
     );
     expect(differ).toEqual([]);
-    expect(rewritten).toBeGreaterThan(400);
+    expect(rewritten).toBeGreaterThan(350);
+    expect(checked).toBeGreaterThan(300);
   },
   10 * 60_000,
 );
