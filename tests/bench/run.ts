@@ -20,6 +20,7 @@ import { NATIVE_BUILD, buildNative, run as runCommand } from '../native-build.ts
 import { checkBenchFile, writeBenchRegion } from './markdown.ts';
 import { bundleTable, measureBundles } from './bundles.ts';
 import { cliTable, engineTable, measureCli } from './cli.ts';
+import { measureUpgrade, upgradeTable, type Load, type TreeLib } from './upgrade.ts';
 import { setup as startXvfb, teardown as stopXvfb } from '../xvfb.ts';
 import { VALO_ALIASES } from '../../aliases.ts';
 
@@ -204,6 +205,7 @@ try {
     );
     say(engineTable(cli, gl));
   }
+  const upgrade = only || !existsSync(join(CORPUS, 'MANIFEST.tsv')) ? undefined : await upgradeSection();
   if (jsonOut) {
     writeFileSync(
       jsonOut,
@@ -215,6 +217,7 @@ try {
           bundles,
           cli,
           engines: gl ? { chromium: cli, gl } : undefined,
+          upgrade,
         },
         null,
         2,
@@ -230,6 +233,29 @@ try {
   await browser.close();
   await new Promise<void>((r) => server.httpServer.close(() => r()));
   await stopXvfb();
+}
+
+/** FBX 6.x files as they are, against the same scenes' 7.x rewrites, in this process (tests/bench/upgrade.ts). */
+async function upgradeSection() {
+  const { loadInProcess } = (await import(join(ROOT, 'dist/fbx.js'))) as { loadInProcess: Load };
+  const libDir = mkdtempSync(join(tmpdir(), 'valo-bench-upgrade-'));
+  await build({
+    configFile: false,
+    logLevel: 'silent',
+    resolve: { alias: VALO_ALIASES },
+    build: {
+      outDir: libDir,
+      emptyOutDir: true,
+      lib: { entry: join(ROOT, 'tests/bench/upgrade-entry.ts'), formats: ['es'], fileName: 'upgrade' },
+    },
+  });
+  const lib = (await import(join(libDir, 'upgrade.js'))) as TreeLib;
+  const rows = await measureUpgrade(CORPUS, smoke ? 1 : 3, loadInProcess, lib);
+  say(
+    '\nFBX 6.x: each valid 6.x corpus file loaded as it is (upgraded to 7.x structure by the preflight) against the same scene written as binary FBX 7.4, by the built loadInProcess in Node, medians of 3 alternating rounds\n',
+  );
+  say(upgradeTable(rows));
+  return rows;
 }
 
 /**
