@@ -86,6 +86,8 @@ add_library(valo_core
   src/fbx/fbx_check.cpp
   src/fbx/assimp_scene.cpp
   src/fbx/convert.cpp
+  src/fbx/textures.cpp
+  src/fbx/weld.cpp
   src/app/viewer.cpp
   src/app/options.cpp
 )

@@ -52,7 +52,9 @@ const valoSources = targets.some((t) => t.endsWith('valo'))
 console.log(
   `fuzz: seed ${seed}; ${fbxSources.length} FBX and ${valoSources.length} .valo sources${hasCorpus ? ` (corpus ${corpus})` : ' (no corpus: the default scene only)'}`,
 );
-const nativeBuild = targets.some((t) => t.startsWith('native')) ? buildNativeSanitized() : undefined;
+const nativeBuild = targets.some((t) => t.startsWith('native'))
+  ? buildNativeSanitized(['valo-fuzz-target'])
+  : undefined;
 
 const failures: FuzzFailure[] = [];
 for (const target of targets) {

@@ -21,8 +21,11 @@ export function buildNative(): void {
 
 export const NATIVE_SANITIZED = join(ROOT, 'build/native-asan');
 
-/** The twin built with AddressSanitizer and UBSan (VALO_SANITIZE=ON), for the fuzz harness and its ctest run. */
-export function buildNativeSanitized(): string {
+/**
+ * The twin built with AddressSanitizer and UBSan (VALO_SANITIZE=ON): `targets` only (the fuzz
+ * harness needs valo-fuzz-target alone), or every target, for its ctest run.
+ */
+export function buildNativeSanitized(targets: string[] = []): string {
   const configure = run(
     'cmake',
     ['-S', 'native', '-B', 'build/native-asan', '-DCMAKE_BUILD_TYPE=RelWithDebInfo', '-DVALO_SANITIZE=ON'],
@@ -30,7 +33,11 @@ export function buildNativeSanitized(): string {
   );
   if (configure.status !== 0)
     throw new Error(`cmake configure (sanitizers) failed:\n${configure.stderr}${configure.stdout}`);
-  const build = run('cmake', ['--build', 'build/native-asan', '-j2'], 1_800_000);
+  const build = run(
+    'cmake',
+    ['--build', 'build/native-asan', '-j2', ...(targets.length ? ['--target', ...targets] : [])],
+    1_800_000,
+  );
   if (build.status !== 0)
     throw new Error(`cmake build (sanitizers) failed:\n${build.stderr}${build.stdout.slice(-4000)}`);
   return NATIVE_SANITIZED;

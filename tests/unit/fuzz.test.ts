@@ -48,7 +48,7 @@ for (const target of FUZZ_TARGETS) {
       sources: target.endsWith('fbx') ? s.fbx : s.valo,
       seed: 1,
       count: COUNT,
-      ...(target.startsWith('native') ? { nativeBuild: buildNativeSanitized() } : {}),
+      ...(target.startsWith('native') ? { nativeBuild: buildNativeSanitized(['valo-fuzz-target']) } : {}),
     });
     console.log(formatReport(report));
     expect(

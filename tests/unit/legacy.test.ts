@@ -5,7 +5,7 @@
 import { describe, expect, test } from 'vitest';
 import { mat4, vec3 } from 'gl-matrix';
 import { loadFBX } from '../../src/fbx/index';
-import { ValoError } from '../../src/errors';
+import { loadMutants } from './mutants';
 import { readFBXTree } from '../../src/fbx/fbx-tree';
 import { writeFBXBinary } from '../../src/fbx/fbx-writer';
 
@@ -152,24 +152,9 @@ describe('FBX 5.x', () => {
   });
 
   test('damaged 5.0 files, ASCII and binary, each load or fail with a typed error', async () => {
-    let seed = 50;
-    const rand = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32;
     const ascii = new TextEncoder().encode(fbx50());
     const binary = writeFBXBinary(readFBXTree(ascii).nodes, 3000);
-    const outcomes = { ok: 0, typed: 0 };
-    for (const base of [ascii, binary])
-      for (let i = 0; i < 60; i++) {
-        const m = base.slice();
-        for (let k = 0; k < 1 + Math.floor(rand() * 4); k++)
-          m[Math.floor(rand() * m.length)] = Math.floor(rand() * 256);
-        try {
-          await loadFBX([{ name: 'mutant.fbx', data: m }], { decodeImages: false });
-          outcomes.ok++;
-        } catch (e) {
-          expect(e, String((e as Error).stack)).toBeInstanceOf(ValoError);
-          outcomes.typed++;
-        }
-      }
+    const outcomes = await loadMutants([ascii, binary], 50);
     expect(outcomes.ok + outcomes.typed).toBe(120);
     expect(outcomes.ok).toBeGreaterThan(0);
   });

@@ -2,7 +2,7 @@
 // The fixtures are written here, in the layout the FBX SDK's 6.1 writer uses.
 import { describe, expect, test } from 'vitest';
 import { loadFBX } from '../../src/fbx/index';
-import { ValoError } from '../../src/errors';
+import { loadMutants } from './mutants';
 import { readFBXTree } from '../../src/fbx/fbx-tree';
 import { writeFBXBinary } from '../../src/fbx/fbx-writer';
 import { sampleClip } from '../../src/scene/clip';
@@ -162,24 +162,9 @@ describe('FBX 6.x', () => {
   });
 
   test('damaged 6.1 files, ASCII and binary, each load or fail with a typed error', async () => {
-    let seed = 61;
-    const rand = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32;
     const ascii = new TextEncoder().encode(fbx61());
     const binary = writeFBXBinary(readFBXTree(ascii).nodes, 6100);
-    const outcomes = { ok: 0, typed: 0 };
-    for (const base of [ascii, binary])
-      for (let i = 0; i < 60; i++) {
-        const m = base.slice();
-        for (let k = 0; k < 1 + Math.floor(rand() * 4); k++)
-          m[Math.floor(rand() * m.length)] = Math.floor(rand() * 256);
-        try {
-          await loadFBX([{ name: 'mutant.fbx', data: m }], { decodeImages: false });
-          outcomes.ok++;
-        } catch (e) {
-          expect(e, String((e as Error).stack)).toBeInstanceOf(ValoError);
-          outcomes.typed++;
-        }
-      }
+    const outcomes = await loadMutants([ascii, binary], 61);
     expect(outcomes.ok + outcomes.typed).toBe(120);
     expect(outcomes.ok).toBeGreaterThan(0);
   });

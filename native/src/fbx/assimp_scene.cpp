@@ -15,21 +15,13 @@
 
 #include "errors.h"
 #include "fbx/fbx_check.h"
+#include "fbx/textures.h"
+#include "fbx/weld.h"
 #include "image/decode.h"
 
 namespace valo {
 
 namespace {
-
-std::string baseName(const std::string& p) {
-  const auto slash = p.find_last_of("/\\");
-  return slash == std::string::npos ? p : p.substr(slash + 1);
-}
-
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 /** FBX colours are sRGB; valo's materials and lights are linear, as the TS bridge makes them. */
 float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
@@ -103,30 +95,13 @@ struct Loader {
         }
       } else {
         // The path as written, relative to the model, then the base name beside it.
-        std::string normalized = p;
-        for (auto& c : normalized) if (c == '\\') c = '/';
-        std::vector<std::string> candidates;
-        if (!normalized.empty() && normalized[0] != '/' && normalized.find(':') == std::string::npos) candidates.push_back(dir + "/" + normalized);
-        candidates.push_back(dir + "/" + baseName(normalized));
-        candidates.push_back(dir + "/" + lower(baseName(normalized)));
-        bool found = false;
-        for (const auto& c : candidates) {
-          // A path that names a directory (an empty or "dir/" texture path) is no texture;
-          // reading one would throw from the stream.
-          std::error_code ec;
-          if (!std::filesystem::is_regular_file(c, ec)) continue;
-          std::ifstream in(c, std::ios::binary);
-          if (!in) continue;
-          std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-          image = decodeImage(bytes.data(), bytes.size(), baseName(c));
-          found = true;
-          break;
-        }
+        auto found = findTextureBeside(dir, p);
+        if (found) image = decodeImage(found->bytes.data(), found->bytes.size(), found->name);
         if (!found) throw ValoError("FBX_TEXTURE_MISSING", p + ": texture not found beside the model");
       }
     } catch (const std::exception& e) {  // ValoError, and I/O errors of the image file
       std::cerr << "valo: warning: " << file << ": " << e.what() << "; a checker is shown instead.\n";
-      image = checker();
+      image = missingTextureChecker();
     }
     auto s = std::make_shared<TextureSource>();
     s->name = baseName(p);
@@ -136,18 +111,6 @@ struct Loader {
     s->colorSpace = space;
     textures[key] = s;
     return s;
-  }
-
-  /** Magenta and black, as the TS bridge's missing-texture checker. */
-  static RawImage checker() {
-    RawImage img;
-    img.width = img.height = 64;
-    for (int y = 0; y < 64; ++y)
-      for (int x = 0; x < 64; ++x) {
-        const bool on = ((x / 8) + (y / 8)) % 2 == 0;
-        img.data.insert(img.data.end(), {static_cast<std::uint8_t>(on ? 255 : 0), 0, static_cast<std::uint8_t>(on ? 255 : 0), 255});
-      }
-    return img;
   }
 
   void loadMaterials() {
@@ -231,22 +194,7 @@ struct Loader {
       out->submeshes.push_back({start, static_cast<int>(indices.size()) - start, it->second});
     }
     if (indices.empty()) return nullptr;
-    g.vertexCount = static_cast<std::int64_t>(vertices.size() / (offset / 4));
-    g.vertices.resize(vertices.size() * 4);
-    std::memcpy(g.vertices.data(), vertices.data(), g.vertices.size());
-    g.indexCount = static_cast<std::int64_t>(indices.size());
-    if (g.vertexCount <= 0x10000) {
-      g.indexType = GL_UNSIGNED_SHORT;
-      g.indices.resize(indices.size() * 2);
-      for (size_t i = 0; i < indices.size(); ++i) {
-        const auto s = static_cast<std::uint16_t>(indices[i]);
-        std::memcpy(&g.indices[i * 2], &s, 2);
-      }
-    } else {
-      g.indexType = GL_UNSIGNED_INT;
-      g.indices.resize(indices.size() * 4);
-      std::memcpy(g.indices.data(), indices.data(), g.indices.size());
-    }
+    packGeometry(g, vertices, offset / 4, indices);
     return out;
   }
 
@@ -292,7 +240,7 @@ std::unique_ptr<Scene> loadAssimpScene(const std::string& path) {
   // bytes that were checked, from memory. Other formats go to Assimp by path: they may name
   // files beside them (an OBJ's .mtl, a glTF's .bin).
   const auto dot = path.find_last_of('.');
-  const bool namedFbx = dot != std::string::npos && path.find_first_of("/\\", dot) == std::string::npos && lower(path.substr(dot)) == ".fbx";
+  const bool namedFbx = dot != std::string::npos && path.find_first_of("/\\", dot) == std::string::npos && lowerCase(path.substr(dot)) == ".fbx";
   std::error_code ec;
   std::ifstream in(path, std::ios::binary);
   if (!in || !std::filesystem::is_regular_file(path, ec)) throw ValoError("FILE_READ", file + ": cannot open the file (" + path + ").");

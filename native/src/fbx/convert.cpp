@@ -18,21 +18,13 @@
 
 #include "errors.h"
 #include "fbx/fbx_check.h"
+#include "fbx/textures.h"
+#include "fbx/weld.h"
 #include "image/decode.h"
 
 namespace valo {
 
 namespace {
-
-std::string baseName(const std::string& p) {
-  const auto slash = p.find_last_of("/\\");
-  return slash == std::string::npos ? p : p.substr(slash + 1);
-}
-
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string str(const ufbx_string& s) { return std::string(s.data, s.length); }
 
@@ -137,18 +129,6 @@ glm::mat4 axisConversion(const ufbx_scene* s) {
   return m;
 }
 
-/** Magenta and black, as the TS bridge's missing-texture checker. */
-RawImage checker() {
-  RawImage img;
-  img.width = img.height = 64;
-  for (int y = 0; y < 64; ++y)
-    for (int x = 0; x < 64; ++x) {
-      const bool on = ((x / 8) + (y / 8)) % 2 == 0;
-      img.data.insert(img.data.end(), {static_cast<std::uint8_t>(on ? 255 : 0), 0, static_cast<std::uint8_t>(on ? 255 : 0), 255});
-    }
-  return img;
-}
-
 struct Converter {
   const ufbx_scene* scene;
   std::string dir;
@@ -164,31 +144,21 @@ struct Converter {
       const auto* b = static_cast<const std::uint8_t*>(embedded->data);
       return {b, b + embedded->size};
     }
-    // The relative path beside the model, then the path as written, then the base name.
-    std::vector<std::string> candidates;
+    // The relative path beside the model, then the path as written, then the absolute one.
     for (const ufbx_string* s : {&t->relative_filename, &t->filename, &t->absolute_filename}) {
-      std::string p = str(*s);
-      for (auto& c : p) if (c == '\\') c = '/';
-      if (p.empty()) continue;
-      if (p[0] != '/' && p.find(':') == std::string::npos) candidates.push_back(dir + "/" + p);
-      candidates.push_back(dir + "/" + baseName(p));
-      candidates.push_back(dir + "/" + lower(baseName(p)));
-      if (shownAs.empty()) shownAs = baseName(p);
-    }
-    for (const auto& c : candidates) {
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(c, ec)) continue;  // an empty or "dir/" path names no texture
-      std::ifstream in(c, std::ios::binary);
-      if (!in) continue;
-      shownAs = baseName(c);
-      return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      if (!s->length) continue;
+      if (shownAs.empty()) shownAs = baseName(str(*s));
+      if (auto found = findTextureBeside(dir, str(*s))) {
+        shownAs = found->name;
+        return std::move(found->bytes);
+      }
     }
     throw ValoError("FBX_TEXTURE_MISSING", (shownAs.empty() ? str(t->name) : shownAs) + ": texture not found beside the model");
   }
 
   std::shared_ptr<TextureSource> texture(const ufbx_texture* t, ColorSpace space) {
     // A layered texture draws its first layer, as FBXLoader takes it.
-    if (t->type == UFBX_TEXTURE_LAYERED && t->layers.count) t = t->layers.data[0].texture;
+    if (t && t->type == UFBX_TEXTURE_LAYERED && t->layers.count) t = t->layers.data[0].texture;
     if (!t) return nullptr;
     const std::string key = std::to_string(t->element_id) + (space == ColorSpace::Srgb ? "#srgb" : "#linear");
     if (auto it = textures.find(key); it != textures.end()) return it->second;
@@ -201,7 +171,7 @@ struct Converter {
       image = decodeImage(bytes.data(), bytes.size(), name.empty() ? str(t->name) : name);
     } catch (const std::exception& e) {  // ValoError, and I/O errors of the image file
       std::cerr << "valo: warning: " << file << ": " << e.what() << "; a checker is shown instead.\n";
-      image = checker();
+      image = missingTextureChecker();
     }
     auto s = std::make_shared<TextureSource>();
     s->name = name.empty() ? str(t->name) : name;
@@ -220,25 +190,24 @@ struct Converter {
   std::shared_ptr<Material> material(const ufbx_material* m) {
     if (auto it = materials.find(m); it != materials.end()) return it->second;
     const ufbx_props& p = m->props;
-    auto color = [&](const char* primary, const char* fallbackName, bool anyColorType, glm::vec3 def) {
+    auto color = [&](const char* primary, const char* fallbackName, glm::vec3 def) {
       if (const ufbx_prop* x = own(p, primary)) return linear(x->value_vec3);
-      if (const ufbx_prop* x = own(p, fallbackName)) {
-        // FBXLoader takes the *Color form only when it is typed as a colour (Blender writes it so).
-        if (x->type == UFBX_PROP_COLOR || (anyColorType && x->type == UFBX_PROP_COLOR_WITH_ALPHA)) return linear(x->value_vec3);
-      }
+      // FBXLoader takes the *Color form only when it is typed as a colour (Blender writes it
+      // so); ufbx gives Color and ColorRGB one type, which FBXLoader tells apart for Specular only.
+      if (const ufbx_prop* x = own(p, fallbackName); x && x->type == UFBX_PROP_COLOR) return linear(x->value_vec3);
       return def;
     };
-    const std::string shading = lower(str(m->shading_model_name));
+    const std::string shading = lowerCase(str(m->shading_model_name));
     const bool lambert = shading == "lambert";
     auto out = std::make_shared<Material>();
     out->name = m->name.length ? str(m->name) : "material";
     // three.js's MeshPhongMaterial defaults: white, specular 0x111111, shininess 30.
-    out->diffuse = color("Diffuse", "DiffuseColor", true, glm::vec3(1.0f));
+    out->diffuse = color("Diffuse", "DiffuseColor", glm::vec3(1.0f));
     out->ambient = out->diffuse;
     const glm::vec3 specularDefault(srgbToLinear(17.0 / 255.0));
-    out->specular = lambert ? glm::vec3(0.0f) : color("Specular", "SpecularColor", false, specularDefault);
+    out->specular = lambert ? glm::vec3(0.0f) : color("Specular", "SpecularColor", specularDefault);
     const ufbx_prop* ef = own(p, "EmissiveFactor");
-    out->emissive = color("Emissive", "EmissiveColor", true, glm::vec3(0.0f)) * (ef ? static_cast<float>(ef->value_real) : 1.0f);
+    out->emissive = color("Emissive", "EmissiveColor", glm::vec3(0.0f)) * (ef ? static_cast<float>(ef->value_real) : 1.0f);
     const ufbx_prop* sh = own(p, "Shininess");
     out->shininess = lambert ? 1.0f : (sh ? static_cast<float>(sh->value_real) : 30.0f);
     // Blender's rule, as FBXLoader has it: 1 - TransparencyFactor, else Opacity, else opaque.
@@ -408,22 +377,7 @@ struct Converter {
       if (found == out->materials.end()) out->materials.push_back(mat);
       out->submeshes.push_back({start, static_cast<std::int64_t>(indices.size()) - start, slot});
     }
-    g.vertexCount = static_cast<std::int64_t>(vertices.size() / floats);
-    g.vertices.resize(vertices.size() * 4);
-    std::memcpy(g.vertices.data(), vertices.data(), g.vertices.size());
-    g.indexCount = static_cast<std::int64_t>(indices.size());
-    if (g.vertexCount <= 0x10000) {
-      g.indexType = GL_UNSIGNED_SHORT;
-      g.indices.resize(indices.size() * 2);
-      for (size_t i = 0; i < indices.size(); ++i) {
-        const auto s = static_cast<std::uint16_t>(indices[i]);
-        std::memcpy(&g.indices[i * 2], &s, 2);
-      }
-    } else {
-      g.indexType = GL_UNSIGNED_INT;
-      g.indices.resize(indices.size() * 4);
-      std::memcpy(g.indices.data(), indices.data(), g.indices.size());
-    }
+    packGeometry(g, vertices, floats, indices);
     return out;
   }
 
@@ -576,7 +530,7 @@ std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, 
     if (error.type == UFBX_ERROR_NODE_DEPTH_LIMIT) {
       throw ValoError("FBX_DAMAGED", file + ": models nest more than " + std::to_string(kMaxFbxHierarchyDepth) + " deep (their parent links may form a chain through the whole file). Export the file again.");
     }
-    const bool damaged = error.type == UFBX_ERROR_TRUNCATED_FILE || error.type == UFBX_ERROR_BAD_INDEX || error.type == UFBX_ERROR_NODE_DEPTH_LIMIT;
+    const bool damaged = error.type == UFBX_ERROR_TRUNCATED_FILE || error.type == UFBX_ERROR_BAD_INDEX;
     if (error.type == UFBX_ERROR_UNRECOGNIZED_FILE_FORMAT) {
       throw ValoError("FBX_NOT_FBX", file + ": this is not an FBX file (" + what + "). Open an .fbx file exported by a 3D tool.");
     }

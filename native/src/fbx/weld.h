@@ -1,0 +1,15 @@
+// Vertices and indices into a Geometry's bytes, as src/fbx/weld.ts leaves them: 16-bit
+// indices while the vertices fit, 32-bit beyond.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "scene/mesh.h"
+
+namespace valo {
+
+/** `vertices` holds `floats` floats a vertex; the bounds are left to the caller. */
+void packGeometry(Geometry& g, const std::vector<float>& vertices, std::size_t floats, const std::vector<std::uint32_t>& indices);
+
+}  // namespace valo
