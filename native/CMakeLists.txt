@@ -85,6 +85,7 @@ add_library(valo_core
   src/format/valo_file.cpp
   src/fbx/fbx_check.cpp
   src/fbx/assimp_scene.cpp
+  src/fbx/axes.cpp
   src/fbx/convert.cpp
   src/fbx/textures.cpp
   src/fbx/weld.cpp

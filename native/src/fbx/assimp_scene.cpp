@@ -14,6 +14,7 @@
 #include <map>
 
 #include "errors.h"
+#include "fbx/axes.h"
 #include "fbx/fbx_check.h"
 #include "fbx/textures.h"
 #include "fbx/weld.h"
@@ -27,11 +28,8 @@ namespace {
 float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 glm::vec3 linear(const aiColor3D& c) { return {srgbToLinear(c.r), srgbToLinear(c.g), srgbToLinear(c.b)}; }
 
-/**
- * The file's axes to valo's Y-up world, as src/fbx/axes.ts: the file's right, up and front
- * axes become +X, +Y and +Z (a Z-up file turns -90° about X). Assimp leaves FBX axes alone.
- */
-glm::mat4 axisConversion(const aiScene* s) {
+/** The file's axes from Assimp's copy of GlobalSettings (fbx/axes.h); Assimp leaves FBX axes alone. */
+glm::mat4 fileAxes(const aiScene* s) {
   int up = 1, upSign = 1, front = 2, frontSign = 1, coord = 0, coordSign = 1;
   if (const aiMetadata* m = s->mMetaData) {
     m->Get("UpAxis", up);
@@ -41,15 +39,7 @@ glm::mat4 axisConversion(const aiScene* s) {
     m->Get("CoordAxis", coord);
     m->Get("CoordAxisSign", coordSign);
   }
-  auto valid = [](int a) { return a >= 0 && a <= 2; };
-  if (!valid(up) || !valid(front) || !valid(coord) || up == front || up == coord || front == coord) return glm::mat4(1.0f);
-  glm::mat4 m(0.0f);
-  // Row i of the matrix takes the file's axis: row 0 its right, row 1 its up, row 2 its front.
-  m[coord][0] = coordSign < 0 ? -1.0f : 1.0f;
-  m[up][1] = upSign < 0 ? -1.0f : 1.0f;
-  m[front][2] = frontSign < 0 ? -1.0f : 1.0f;
-  m[3][3] = 1;
-  return m;
+  return axisConversion(up, upSign, front, frontSign, coord, coordSign);
 }
 
 glm::mat4 toGlm(const aiMatrix4x4& m) {
@@ -152,14 +142,7 @@ struct Loader {
     auto out = std::make_shared<Mesh>();
     out->name = node->mName.C_Str();
     Geometry& g = *out->geometry;
-    GLuint offset = 0;
-    g.layout.attributes.push_back({"aPosition", 3, GL_FLOAT, false, offset});
-    offset += 12;
-    g.layout.attributes.push_back({"aNormal", 3, GL_FLOAT, false, offset});
-    offset += 12;
-    if (uv) g.layout.attributes.push_back({"aUv", 2, GL_FLOAT, false, offset}), offset += 8;
-    if (color) g.layout.attributes.push_back({"aColor", 4, GL_FLOAT, false, offset}), offset += 16;
-    g.layout.stride = static_cast<GLsizei>(offset);
+    const GLuint offset = static_cast<GLuint>(meshLayout(g, uv, color) * 4);
     std::vector<float> vertices;
     std::vector<std::uint32_t> indices;
     std::map<unsigned, int> materialSlot;
@@ -276,7 +259,7 @@ std::unique_ptr<Scene> loadAssimpScene(const std::string& path) {
   // The file's root goes under a node that carries the axis conversion, as in the TS bridge.
   auto root = std::make_unique<Node>(s->mRootNode->mName.C_Str());
   loader.fill(*root, s->mRootNode);
-  scene->matrix = axisConversion(s);
+  scene->matrix = fileAxes(s);
   scene->add(std::move(root));
   scene->updateWorldMatrix();
   return scene;

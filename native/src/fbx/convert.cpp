@@ -17,6 +17,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "errors.h"
+#include "fbx/axes.h"
 #include "fbx/fbx_check.h"
 #include "fbx/textures.h"
 #include "fbx/weld.h"
@@ -105,28 +106,14 @@ UfbxMesh subdivided(const ufbx_mesh* m) {
   return UfbxMesh(ufbx_subdivide_mesh(m, static_cast<size_t>(std::min(levels, 4.0)), &opts, &error));
 }
 
-/**
- * The file's axes to valo's Y-up world, as src/fbx/axes.ts reads them from GlobalSettings:
- * the file's right, up and front axes become +X, +Y and +Z.
- */
-glm::mat4 axisConversion(const ufbx_scene* s) {
+/** The file's axes from GlobalSettings, as src/fbx/axes.ts reads them (FBX's defaults where unstated). */
+glm::mat4 fileAxes(const ufbx_scene* s) {
   const ufbx_props& g = s->settings.props;
   auto get = [&](const char* name, int64_t def) {
     const ufbx_prop* p = own(g, name);
     return p ? p->value_int : def;
   };
-  const int64_t up = get("UpAxis", 1), upSign = get("UpAxisSign", 1);
-  const int64_t front = get("FrontAxis", 2), frontSign = get("FrontAxisSign", 1);
-  const int64_t coord = get("CoordAxis", 0), coordSign = get("CoordAxisSign", 1);
-  auto valid = [](int64_t a) { return a >= 0 && a <= 2; };
-  if (!valid(up) || !valid(front) || !valid(coord) || up == front || up == coord || front == coord) return glm::mat4(1.0f);
-  glm::mat4 m(0.0f);
-  // Row 0 takes the file's right axis, row 1 its up, row 2 its front.
-  m[coord][0] = coordSign < 0 ? -1.0f : 1.0f;
-  m[up][1] = upSign < 0 ? -1.0f : 1.0f;
-  m[front][2] = frontSign < 0 ? -1.0f : 1.0f;
-  m[3][3] = 1;
-  return m;
+  return axisConversion(get("UpAxis", 1), get("UpAxisSign", 1), get("FrontAxis", 2), get("FrontAxisSign", 1), get("CoordAxis", 0), get("CoordAxisSign", 1));
 }
 
 struct Converter {
@@ -264,14 +251,7 @@ struct Converter {
     auto out = std::make_shared<Mesh>();
     out->name = str(node->name);
     Geometry& g = *out->geometry;
-    GLuint offset = 0;
-    g.layout.attributes.push_back({"aPosition", 3, GL_FLOAT, false, offset});
-    offset += 12;
-    g.layout.attributes.push_back({"aNormal", 3, GL_FLOAT, false, offset});
-    offset += 12;
-    if (uv) g.layout.attributes.push_back({"aUv", 2, GL_FLOAT, false, offset}), offset += 8;
-    if (color) g.layout.attributes.push_back({"aColor", 4, GL_FLOAT, false, offset}), offset += 16;
-    g.layout.stride = static_cast<GLsizei>(offset);
+    meshLayout(g, uv, color);
 
     const ufbx_material_list& list = node->materials.count ? node->materials : m->materials;
     std::vector<std::shared_ptr<Material>> mats;
@@ -540,7 +520,7 @@ std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, 
   auto scene = std::make_unique<Scene>(file);
   // The file's root carries the axis conversion, as in the TS bridge; no unit scaling.
   auto root = std::make_unique<Node>(file);
-  root->matrix = axisConversion(s.get());
+  root->matrix = fileAxes(s.get());
   for (size_t i = 0; i < s->root_node->children.count; ++i) {
     const ufbx_node* n = s->root_node->children.data[i];
     auto child = std::make_unique<Node>(str(n->name));

@@ -4,6 +4,18 @@
 
 namespace valo {
 
+std::size_t meshLayout(Geometry& g, bool uv, bool color) {
+  GLuint offset = 0;
+  g.layout.attributes.push_back({"aPosition", 3, GL_FLOAT, false, offset});
+  offset += 12;
+  g.layout.attributes.push_back({"aNormal", 3, GL_FLOAT, false, offset});
+  offset += 12;
+  if (uv) g.layout.attributes.push_back({"aUv", 2, GL_FLOAT, false, offset}), offset += 8;
+  if (color) g.layout.attributes.push_back({"aColor", 4, GL_FLOAT, false, offset}), offset += 16;
+  g.layout.stride = static_cast<GLsizei>(offset);
+  return offset / 4;
+}
+
 void packGeometry(Geometry& g, const std::vector<float>& vertices, std::size_t floats, const std::vector<std::uint32_t>& indices) {
   g.vertexCount = static_cast<std::int64_t>(vertices.size() / floats);
   g.vertices.resize(vertices.size() * 4);

@@ -9,6 +9,9 @@
 
 namespace valo {
 
+/** Position and normal, then a UV and an RGBA colour where asked: the layout both readers write; returns the floats a vertex. */
+std::size_t meshLayout(Geometry& g, bool uv, bool color);
+
 /** `vertices` holds `floats` floats a vertex; the bounds are left to the caller. */
 void packGeometry(Geometry& g, const std::vector<float>& vertices, std::size_t floats, const std::vector<std::uint32_t>& indices);
 
