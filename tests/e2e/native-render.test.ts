@@ -22,20 +22,26 @@ const tmp = mkdtempSync(join(tmpdir(), 'valo-native-'));
 
 beforeAll(() => buildNative(), 600_000);
 
+/** `input` through valo-native-render beside the default .fbx through `npx valo render`, compared with the twin's coverage pass. */
+function againstCli(input: string, name: string) {
+  const n = join(tmp, `${name}.png`);
+  const ids = join(tmp, `${name}-ids.png`);
+  const t = join(tmp, `${name}-cli.png`);
+  const r = run(NATIVE_RENDER, [input, '-o', n, '--triangle-ids', ids]);
+  expect(r.status, r.stderr).toBe(0);
+  const v = valo('render', 'public/default/valo-default.fbx', '-o', t);
+  expect(v.status, v.stderr).toBe(0);
+  const p = compareImages(
+    PNG.sync.read(readFileSync(t)),
+    PNG.sync.read(readFileSync(n)),
+    PNG.sync.read(readFileSync(ids)),
+  );
+  return { p, stderr: r.stderr };
+}
+
 describe('valo-native-render', () => {
   test('draws the default scene as `npx valo render` does, with the same default size and framing', () => {
-    const n = join(tmp, 'n.png');
-    const ids = join(tmp, 'ids.png');
-    const t = join(tmp, 't.png');
-    const r = run(NATIVE_RENDER, ['public/default/valo-default.valo', '-o', n, '--triangle-ids', ids]);
-    expect(r.status, r.stderr).toBe(0);
-    const v = valo('render', 'public/default/valo-default.fbx', '-o', t);
-    expect(v.status, v.stderr).toBe(0);
-    const p = compareImages(
-      PNG.sync.read(readFileSync(t)),
-      PNG.sync.read(readFileSync(n)),
-      PNG.sync.read(readFileSync(ids)),
-    );
+    const { p } = againstCli('public/default/valo-default.valo', 'n');
     expect([p.pixels]).toEqual([800 * 600]);
     expect(p.within1 / p.pixels).toBeGreaterThanOrEqual(NATIVE_WITHIN1);
     expect(
@@ -45,19 +51,8 @@ describe('valo-native-render', () => {
   }, 180_000);
 
   test('draws the default scene from its .fbx (read by ufbx) as `npx valo render` draws the .fbx (issue #22)', () => {
-    const n = join(tmp, 'nf.png');
-    const ids = join(tmp, 'nf-ids.png');
-    const t = join(tmp, 'tf.png');
-    const r = run(NATIVE_RENDER, ['public/default/valo-default.fbx', '-o', n, '--triangle-ids', ids]);
-    expect(r.status, r.stderr).toBe(0);
-    expect(r.stderr, 'no texture or other warning').not.toMatch(/warning/);
-    const v = valo('render', 'public/default/valo-default.fbx', '-o', t);
-    expect(v.status, v.stderr).toBe(0);
-    const p = compareImages(
-      PNG.sync.read(readFileSync(t)),
-      PNG.sync.read(readFileSync(n)),
-      PNG.sync.read(readFileSync(ids)),
-    );
+    const { p, stderr } = againstCli('public/default/valo-default.fbx', 'nf');
+    expect(stderr, 'no texture or other warning').not.toMatch(/warning/);
     process.stdout.write(
       `default .fbx, native (ufbx) against npx valo render: ${((100 * p.within1) / p.pixels).toFixed(3)}% within 1\n`,
     );
