@@ -260,9 +260,14 @@ struct Converter {
     // The skinned pose: each corner's vertex through its bones, then back into the node's space.
     const glm::mat4 worldToNode = glm::inverse(toGlm(node->node_to_world));
     std::vector<glm::mat4> skinned;
+    std::vector<glm::mat3> skinnedNormals;  // once a vertex, not once a corner
     if (skin) {
       skinned.resize(m->num_vertices);
-      for (size_t v = 0; v < m->num_vertices; ++v) skinned[v] = worldToNode * toGlm(ufbx_get_skin_vertex_matrix(skin, v, &node->geometry_to_world));
+      skinnedNormals.resize(m->num_vertices);
+      for (size_t v = 0; v < m->num_vertices; ++v) {
+        skinned[v] = worldToNode * toGlm(ufbx_get_skin_vertex_matrix(skin, v, &node->geometry_to_world));
+        skinnedNormals[v] = glm::mat3(glm::transpose(glm::inverse(skinned[v])));
+      }
     }
 
     // Triangles grouped by their material slot, each slot's in the order the faces come.
@@ -306,9 +311,9 @@ struct Converter {
           nrm = glm::vec3(q.x, q.y, q.z);
         }
         if (skin) {
-          const glm::mat4& s = skinned[m->vertex_indices.data[ix]];
-          pos = glm::vec3(s * glm::vec4(pos, 1.0f));
-          const glm::vec3 sn = glm::mat3(glm::transpose(glm::inverse(s))) * nrm;
+          const std::uint32_t v = m->vertex_indices.data[ix];
+          pos = glm::vec3(skinned[v] * glm::vec4(pos, 1.0f));
+          const glm::vec3 sn = skinnedNormals[v] * nrm;
           if (glm::length(sn) > 0) nrm = glm::normalize(sn);
         }
         size_t o = 0;
