@@ -33,7 +33,15 @@ export default defineConfig({
       {
         extends: true,
         // Pre-bundled up front: discovering them mid-run makes vite reload the page.
-        optimizeDeps: { include: ['three', 'three/examples/jsm/loaders/FBXLoader.js', 'fflate', 'gl-matrix'] },
+        optimizeDeps: {
+          include: [
+            'three',
+            'three/examples/jsm/libs/fflate.module.js',
+            'three/examples/jsm/curves/NURBSCurve.js',
+            'fflate',
+            'gl-matrix',
+          ],
+        },
         test: {
           name: 'browser',
           include: ['tests/browser/**/*.test.ts', 'tests/gl/**/*.test.ts'],

@@ -8,6 +8,7 @@ import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import { join, relative, resolve } from 'node:path';
 import { AnimationMixer, Box3, LoopOnce } from 'three';
 import { runFBXLoader } from '../src/fbx/fbxloader.ts';
+import { loaderTree } from '../src/fbx/loader-tree.ts';
 import { loadInProcess } from '../src/fbx/parse.ts';
 import { preflight } from '../src/fbx/preflight.ts';
 import { AnimationPlayer } from '../src/scene/animation-player.ts';
@@ -60,7 +61,8 @@ for (const abs of walk(dir).sort()) {
     const f = result.files[0]!;
     f.root.matrix = null; // the file's own frame, as three.js shows it
     console.warn = () => {};
-    const run = runFBXLoader(pre.bytes);
+    // The file whole, curves included, for FBXLoader's own clips.
+    const run = runFBXLoader(pre.rewrite ? loaderTree(pre.tree.nodes, null) : pre.bytes);
     console.warn = quiet;
     const group = run.group;
     const mixer = new AnimationMixer(group);

@@ -127,8 +127,13 @@ function arrayBytes(t: string, values: ArrayLike<number | bigint>, le: boolean):
   return swapped;
 }
 
+/** The type code a property is written with: the one read with it, or else one inferred from its value. */
+export function propertyType(v: FBXValue, type: string | undefined): string {
+  return type && type !== '\0' ? type : inferType(v);
+}
+
 function writeProp(w: Writer, v: FBXValue, type?: string): void {
-  const t = type && type !== '\0' ? type : inferType(v);
+  const t = propertyType(v, type);
   w.u8(t.charCodeAt(0));
   switch (t) {
     case 'Y':

@@ -1,5 +1,5 @@
 import { LoadingManager, SkinnedMesh, Texture, type Object3D } from 'three';
-import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
+import { FBXLoader, type FBXTree } from './third_party/FBXLoader.js';
 
 export interface FBXLoaderRun {
   group: Object3D;
@@ -18,8 +18,9 @@ export interface FBXLoaderRun {
  * the length of the (synchronous) parse only. three.js normalises skin weights and binds
  * every vertex without any to bone 0; the file's own weights are kept instead, so a vertex
  * no cluster names stays with its mesh (src/fbx/skin.ts), as the FBX SDK leaves it.
+ * It parses the file's bytes, or a tree valo already read (src/fbx/loader-tree.ts).
  */
-export function runFBXLoader(bytes: ArrayBuffer): FBXLoaderRun {
+export function runFBXLoader(input: ArrayBuffer | FBXTree): FBXLoaderRun {
   const manager = new LoadingManager();
   const handler = {
     path: '',
@@ -50,7 +51,7 @@ export function runFBXLoader(bytes: ArrayBuffer): FBXLoaderRun {
     return url;
   };
   try {
-    const group = new FBXLoader(manager).parse(bytes, '');
+    const group = new FBXLoader(manager).parse(input, '');
     return {
       group,
       warnings,

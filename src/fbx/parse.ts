@@ -4,9 +4,10 @@ import { ValoError } from '../errors.js';
 import { axisConversion, describeAxes, effectiveAxes } from './axes.js';
 import { convertObject3D } from './convert.js';
 import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
-import { writeFBXBinary } from './fbx-writer.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { loaderBytes } from './loader-bytes.js';
+import { loaderTree } from './loader-tree.js';
+import type { FBXTree } from './third_party/FBXLoader.js';
 import { baseName, checkArrays, preflight, type FileInfo, type PreflightResult } from './preflight.js';
 import { buildClips, findClip } from './clips.js';
 import { applyPoseValues, poseScene, sampleClip } from '../scene/clip.js';
@@ -53,14 +54,13 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   } catch (first) {
     checkArrays(pre, file);
     if (pre.repaired || pre.info.format === 'ascii') throw loaderError(file, first, d.entries);
-    // FBXLoader misreads some valid binary layouts that our reader handles; hand it our rewrite.
+    // FBXLoader misreads some valid binary layouts that our reader handles; hand it our tree.
     try {
-      const rewritten = writeFBXBinary(pre.tree.nodes, 7400, { compress: false });
-      run = runFBXLoader(rewritten.buffer as ArrayBuffer);
+      run = runFBXLoader(loaderTree(pre.tree.nodes));
       d.info(
         'FBX_REWRITTEN',
         file,
-        `FBXLoader could not read the file as stored (${(first as Error).message}); it read valo's rewrite of it.`,
+        `FBXLoader could not read the file as stored (${(first as Error).message}); it read the tree valo read instead.`,
       );
     } catch (second) {
       throw loaderError(file, second, d.entries);
@@ -149,11 +149,16 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
   }
 }
 
-/** The bytes FBXLoader parses (src/fbx/loader-bytes.ts); the arrays inflated for it go to the preflight tree too, where its offsets are theirs. */
-async function forLoader(pre: PreflightResult): Promise<ArrayBuffer> {
+/**
+ * What FBXLoader parses: the tree valo read, for a file the preflight rewrote
+ * (src/fbx/loader-tree.ts); else the file's bytes, prepared (src/fbx/loader-bytes.ts), with
+ * the arrays inflated for it handed to the preflight's tree too, whose offsets are theirs.
+ */
+export async function forLoader(pre: PreflightResult): Promise<ArrayBuffer | FBXTree> {
+  if (pre.rewrite) return loaderTree(pre.tree.nodes);
   const prepared = await loaderBytes(pre.bytes);
   if (!prepared) return pre.bytes;
-  if (pre.layoutAsRead) for (const [at, raw] of prepared.arrays) pre.tree.inflated.set(at, raw);
+  for (const [at, raw] of prepared.arrays) pre.tree.inflated.set(at, raw);
   return prepared.bytes;
 }
 

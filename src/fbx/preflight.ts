@@ -11,8 +11,6 @@ import {
   type FBXNode,
   type FBXValue,
 } from './fbx-tree.js';
-import { writeFBXBinary } from './fbx-writer.js';
-import { unreadByFBXLoader } from './loader-bytes.js';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
 import { legacyTree } from './legacy.js';
 import { upgradeTree, type UpgradeSummary } from './upgrade.js';
@@ -70,10 +68,13 @@ export interface PreflightResult {
   info: FileInfo;
   /** The file as messages name it: `binary FBX 7400`. */
   what: string;
-  /** What FBXLoader should parse: the original bytes, or a repaired binary rewrite. */
+  /** The file's bytes (with UpAxis patched to Y where that is the only change). */
   bytes: ArrayBuffer;
-  /** Whether `bytes` has the layout `tree` was read from, so offsets in one name the same bytes in the other. */
-  layoutAsRead: boolean;
+  /**
+   * Whether FBXLoader is to read `tree` rather than `bytes` (src/fbx/loader-tree.ts): upgraded,
+   * repaired, ASCII and big-endian files, and those whose UpAxis could not be patched in place.
+   */
+  rewrite: boolean;
   repaired: boolean;
   /** The node tree as read (and repaired). */
   tree: FBXDocument;
@@ -244,13 +245,13 @@ function readTree(
   const geometries = readGeometries(repaired ? graph(doc) : read);
   const embedded = readEmbedded(doc);
   // FBXLoader's ASCII parser is the weaker one (comments, line breaks, non-finite values);
-  // ASCII files go to it as a binary rewrite of the tree we read.
-  // FBXLoader reads little-endian binary only: a big-endian file goes to it rewritten too.
+  // ASCII files go to it as the tree we read, shaped as its binary parser shapes one.
+  // FBXLoader reads little-endian binary only: a big-endian file goes to it as its tree too.
   if (doc.format === 'binary-be')
     diagnostics.info(
       'FBX_BIG_ENDIAN',
       file,
-      `${what}: read big-endian, and handed to FBXLoader rewritten little-endian.`,
+      `${what}: read big-endian, and handed to FBXLoader as the tree valo read.`,
     );
   const rewrite =
     repaired ||
@@ -260,8 +261,7 @@ function readTree(
     doc.format === 'binary-be' ||
     (upAxisEntry !== undefined && patchAt === undefined);
   if (rewrite && (doc.format === 'ascii' || upgraded)) binaryNames(doc);
-  // Only FBXLoader reads the rewrite: what it never reads is not written.
-  let out = rewrite ? writeFBXBinary(doc.nodes, 7400, { compress: false, leaveOut: unreadByFBXLoader }) : bytes;
+  let out = bytes;
   if (!rewrite && patchAt !== undefined) {
     out = bytes.slice();
     new DataView(out.buffer, out.byteOffset, out.byteLength).setInt32(patchAt + 1, 1, true);
@@ -269,8 +269,10 @@ function readTree(
   return {
     info,
     what,
-    bytes: out.buffer.slice(out.byteOffset, out.byteOffset + out.byteLength) as ArrayBuffer,
-    layoutAsRead: !rewrite,
+    bytes: (out.byteOffset === 0 && out.byteLength === out.buffer.byteLength
+      ? out.buffer
+      : out.buffer.slice(out.byteOffset, out.byteOffset + out.byteLength)) as ArrayBuffer,
+    rewrite,
     repaired,
     tree: doc,
     geometries,

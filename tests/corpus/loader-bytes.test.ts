@@ -4,9 +4,12 @@ import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import type { Object3D } from 'three';
 import { runFBXLoader } from '../../src/fbx/fbxloader';
-import { loaderBytes } from '../../src/fbx/loader-bytes';
+import { loaderBytes, unreadByFBXLoader } from '../../src/fbx/loader-bytes';
 import { preflight } from '../../src/fbx/preflight';
 import { writeFBXBinary } from '../../src/fbx/fbx-writer';
+import { loaderTree } from '../../src/fbx/loader-tree';
+import { BinaryParser, type FBXTree } from '../../src/fbx/third_party/FBXLoader.js';
+import { isDeepStrictEqual } from 'node:util';
 
 const corpus = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
 
@@ -67,9 +70,9 @@ function digest(group: Object3D): string {
   return h.digest('hex');
 }
 
-function parse(bytes: ArrayBuffer): string {
+function parse(input: ArrayBuffer | FBXTree): string {
   try {
-    return digest(runFBXLoader(bytes).group);
+    return digest(runFBXLoader(input).group);
   } catch (e) {
     return `error: ${(e as Error).message}`;
   }
@@ -99,14 +102,18 @@ test.skipIf(!existsSync(corpus))(
       } catch {
         continue; // refused with a message of its own: never reaches FBXLoader
       }
-      if (!pre.layoutAsRead) {
-        // The preflight's own rewrite (upgraded, repaired or ASCII files) leaves out the same
-        // unread records as it writes: FBXLoader must read it as it reads the whole tree.
+      if (pre.rewrite) {
+        // Files the preflight rewrites (upgraded, repaired, ASCII, big-endian) go to FBXLoader
+        // as valo's tree: it must be the very tree FBXLoader's binary parser reads from that
+        // tree written out, and, without the unread records, read as the whole tree reads.
         checked++;
+        const handed = loaderTree(pre.tree.nodes);
+        const written = writeFBXBinary(pre.tree.nodes, 7400, { compress: false, leaveOut: unreadByFBXLoader });
+        if (!isDeepStrictEqual(handed, new BinaryParser().parse(written.buffer))) differ.push(`${file} (tree)`);
         const whole = writeFBXBinary(pre.tree.nodes, 7400, { compress: false });
         const a = parse(whole.buffer);
-        const b = parse(pre.bytes);
-        if (!a.startsWith('error') && a !== b) differ.push(`${file} (preflight rewrite)`);
+        if (!a.startsWith('error') && a !== parse(handed)) differ.push(`${file} (preflight rewrite)`);
+        continue;
       }
       const prepared = await loaderBytes(pre.bytes);
       if (!prepared) continue;
