@@ -67,7 +67,14 @@ function objectName(v: FBXValue | undefined): string | null {
 
 function asArray(n: FBXNode): FBXNode {
   if (n.props.length === 1 && ArrayBuffer.isView(n.props[0])) return { name: n.name, props: n.props, children: [] };
-  return node(n.name, [Float64Array.from(n.props, (x) => Number(x))]);
+  // A plain loop: Float64Array.from with a map goes through the iterator, several times slower on long lists.
+  const props = n.props;
+  const a = new Float64Array(props.length);
+  for (let i = 0; i < props.length; i++) {
+    const x = props[i];
+    a[i] = typeof x === 'number' ? x : Number(x);
+  }
+  return node(n.name, [a]);
 }
 
 /** A node with its array values as arrays, recursively (layer elements hold them one level down). */
@@ -81,11 +88,18 @@ function properties70(p60: FBXNode | undefined, rename: Record<string, string> =
   const out: FBXNode[] = [];
   for (const p of p60?.children ?? []) {
     if (p.name !== 'Property' || typeof p.props[0] !== 'string') continue;
-    const [name, type, flags, ...values] = p.props;
-    const n = rename[name as string] ?? (name as string);
-    out.push(
-      node('P', [n, typeof type === 'string' ? type : '', '', typeof flags === 'string' ? flags : '', ...values]),
-    );
+    const v = p.props;
+    const name = v[0] as string;
+    const type = v[1];
+    const flags = v[2];
+    const props: FBXValue[] = [
+      Object.hasOwn(rename, name) ? rename[name]! : name,
+      typeof type === 'string' ? type : '',
+      '',
+      typeof flags === 'string' ? flags : '',
+    ];
+    for (let i = 3; i < v.length; i++) props.push(v[i]!);
+    out.push(node('P', props));
   }
   return node('Properties70', [], out);
 }
