@@ -1,11 +1,13 @@
 // FBX 6.x load times (issue #22): each valid 6.x corpus file loaded as it is, through the
 // preflight's upgrade (src/fbx/upgrade.ts), against the same scene's 7.x rewrite (the
-// upgraded tree written as binary FBX 7.4, which loads with no upgrade), by the package's
+// upgraded tree written as FBX 7.4 in the file's own format, binary or ASCII, which loads
+// with no upgrade), by the package's
 // built loadInProcess (dist/fbx.js, as users run it) in this Node process, alternating,
 // medians of the rounds. The upgrade pass is also timed alone on the parsed tree, from a
 // production build of upgrade-entry.ts.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { writeFBXAscii } from './fbx-ascii.ts';
 
 /** The tree functions, as a production build of upgrade-entry.ts exports them. */
 export type TreeLib = typeof import('./upgrade-entry.ts');
@@ -48,24 +50,28 @@ export async function measureUpgrade(
 ): Promise<UpgradeRow[]> {
   const loadMs = async (name: string, data: Uint8Array) => {
     const t = performance.now();
-    await load([{ name, data }], { decodeImages: false });
-    return performance.now() - t;
+    const result = (await load([{ name, data }], { decodeImages: false })) as { files: { triangles: number }[] };
+    return { ms: performance.now() - t, triangles: result.files[0]!.triangles };
   };
   const rows: UpgradeRow[] = [];
   for (const { path, format } of legacyFiles(corpus)) {
     const bytes = new Uint8Array(readFileSync(join(corpus, path)));
     const nodes = readFBXTree(bytes).nodes;
-    const rewrite = writeFBXBinary(upgradeTree(nodes).nodes, 7400);
+    const upgraded = upgradeTree(nodes).nodes;
+    const rewrite =
+      format === 'ascii' ? new TextEncoder().encode(writeFBXAscii(upgraded)) : writeFBXBinary(upgraded, 7400);
     const name = path.split('/').pop()!;
     const legacy: number[] = [];
     const seven: number[] = [];
     const pass: number[] = [];
-    // One warm-up of each, then the rounds, alternating.
-    await loadMs(name, bytes);
-    await loadMs(name, rewrite);
+    // One warm-up of each, which must make the same scene, then the rounds, alternating.
+    const a = await loadMs(name, bytes);
+    const b = await loadMs(name, rewrite);
+    if (a.triangles !== b.triangles)
+      throw new Error(`${path}: ${a.triangles} triangles as 6.x, ${b.triangles} as its 7.x rewrite`);
     for (let r = 0; r < rounds; r++) {
-      legacy.push(await loadMs(name, bytes));
-      seven.push(await loadMs(name, rewrite));
+      legacy.push((await loadMs(name, bytes)).ms);
+      seven.push((await loadMs(name, rewrite)).ms);
       const t = performance.now();
       upgradeTree(nodes);
       pass.push(performance.now() - t);
