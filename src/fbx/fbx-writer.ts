@@ -2,11 +2,11 @@ import { zlibSync } from 'fflate';
 import { BINARY_MAGIC, type FBXNode, type FBXValue } from './fbx-tree.js';
 
 /**
- * Writes a node tree as binary FBX: 32-bit offsets, or 64-bit ones from version 7500. The preflight uses it to
- * hand FBXLoader a repaired file; the default-scene generator uses it to write ours.
+ * Writes a node tree as binary FBX: 32-bit offsets, or 64-bit ones from version 7500. The
+ * default-scene generator writes ours with it; the tree the preflight hands FBXLoader is
+ * defined as what FBXLoader reads from this writer's output (src/fbx/loader-tree.ts).
  * Types recorded by the reader are kept; otherwise they are inferred from the JS value.
- * Arrays are compressed as exporters do unless `compress` is false: a rewrite that only
- * FBXLoader reads would have them inflated again at once (src/fbx/loader-bytes.ts).
+ * Arrays are compressed as exporters do unless `compress` is false.
  */
 export function writeFBXBinary(
   nodes: readonly FBXNode[],

@@ -163,7 +163,7 @@ const UNREAD: Partial<Record<Place, readonly string[]>> = {
 
 /**
  * Whether FBXLoader reads nothing from a record named `name` under `ancestors` (top-level
- * first): what loaderBytes leaves out, for writers of a file only FBXLoader reads.
+ * first): what loaderBytes leaves out, and loaderTree too (src/fbx/loader-tree.ts).
  */
 export function unreadByFBXLoader(ancestors: readonly string[], name: string): boolean {
   const place =

@@ -252,7 +252,7 @@ async function upgradeSection() {
   const lib = (await import(join(libDir, 'upgrade.js'))) as TreeLib;
   const rows = await measureUpgrade(CORPUS, smoke ? 1 : 3, loadInProcess, lib);
   say(
-    '\nFBX 6.x: each valid 6.x corpus file loaded as it is (upgraded to 7.x structure by the preflight) against the same scene written as binary FBX 7.4, by the built loadInProcess in Node, medians of 3 alternating rounds\n',
+    '\nFBX 6.x: each valid 6.x corpus file loaded as it is (upgraded to 7.x structure by the preflight) against the same scene written as FBX 7.4 in its own format (binary or ASCII), by the built loadInProcess in Node, medians of 3 alternating rounds\n',
   );
   say(upgradeTable(rows));
   return rows;

@@ -22,6 +22,9 @@ export interface UpgradeRow {
   rewriteMs: number;
   /** The upgrade pass alone, on the parsed tree. */
   upgradeMs: number;
+  /** valo's read of the file's node tree (readFBXTree), as 6.x and as its rewrite: the part of a load that is the file's text or bytes, not the upgrade. */
+  readMs: number;
+  rewriteReadMs: number;
 }
 
 const median = (v: number[]) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)]!;
@@ -64,6 +67,13 @@ export async function measureUpgrade(
     const legacy: number[] = [];
     const seven: number[] = [];
     const pass: number[] = [];
+    const read: number[] = [];
+    const rewriteRead: number[] = [];
+    const readMs = (data: Uint8Array) => {
+      const t = performance.now();
+      readFBXTree(data);
+      return performance.now() - t;
+    };
     // One warm-up of each, which must make the same scene, then the rounds, alternating.
     const a = await loadMs(name, bytes);
     const b = await loadMs(name, rewrite);
@@ -75,6 +85,8 @@ export async function measureUpgrade(
       const t = performance.now();
       upgradeTree(nodes);
       pass.push(performance.now() - t);
+      read.push(readMs(bytes));
+      rewriteRead.push(readMs(rewrite));
     }
     rows.push({
       path,
@@ -83,6 +95,8 @@ export async function measureUpgrade(
       legacyMs: median(legacy),
       rewriteMs: median(seven),
       upgradeMs: median(pass),
+      readMs: median(read),
+      rewriteReadMs: median(rewriteRead),
     });
   }
   return rows;
@@ -99,8 +113,8 @@ const BUCKETS: [string, number][] = [
 /** By size: medians of each bucket's files, and the largest share the upgrade pass takes. */
 export function upgradeTable(rows: UpgradeRow[]): string {
   const out = [
-    '| size | format | files | median size | load as 6.x | load of its 7.x rewrite | ratio | upgrade pass | pass / rewrite load (median, largest) |',
-    '|---|---|---|---|---|---|---|---|---|',
+    "| size | format | files | median size | load as 6.x | load of its 7.x rewrite | ratio | upgrade pass | pass / rewrite load (median, largest) | valo's read of the file, as 6.x / as rewrite |",
+    '|---|---|---|---|---|---|---|---|---|---|',
   ];
   let low = 0;
   for (const [label, high] of BUCKETS) {
@@ -109,7 +123,7 @@ export function upgradeTable(rows: UpgradeRow[]): string {
       if (!b.length) continue;
       const share = b.map((r) => r.upgradeMs / r.rewriteMs);
       out.push(
-        `| ${label} | ${format} | ${b.length} | ${(median(b.map((r) => r.bytes)) / 1024).toFixed(1)} KiB | ${median(b.map((r) => r.legacyMs)).toFixed(1)} ms | ${median(b.map((r) => r.rewriteMs)).toFixed(1)} ms | ${median(b.map((r) => r.legacyMs / r.rewriteMs)).toFixed(2)} | ${median(b.map((r) => r.upgradeMs)).toFixed(2)} ms | ${(100 * median(share)).toFixed(1)}%, ${(100 * Math.max(...share)).toFixed(1)}% |`,
+        `| ${label} | ${format} | ${b.length} | ${(median(b.map((r) => r.bytes)) / 1024).toFixed(1)} KiB | ${median(b.map((r) => r.legacyMs)).toFixed(1)} ms | ${median(b.map((r) => r.rewriteMs)).toFixed(1)} ms | ${median(b.map((r) => r.legacyMs / r.rewriteMs)).toFixed(2)} | ${median(b.map((r) => r.upgradeMs)).toFixed(2)} ms | ${(100 * median(share)).toFixed(1)}%, ${(100 * Math.max(...share)).toFixed(1)}% | ${median(b.map((r) => r.readMs)).toFixed(2)} ms / ${median(b.map((r) => r.rewriteReadMs)).toFixed(2)} ms |`,
       );
     }
     low = high;
@@ -118,7 +132,7 @@ export function upgradeTable(rows: UpgradeRow[]): string {
   const sum = (f: (r: UpgradeRow) => number) => rows.reduce((n, r) => n + f(r), 0);
   out.push(
     '',
-    `${rows.length} files. All of them: ${sum((r) => r.legacyMs).toFixed(0)} ms as 6.x, ${sum((r) => r.rewriteMs).toFixed(0)} ms as 7.x rewrites (ratio ${(sum((r) => r.legacyMs) / sum((r) => r.rewriteMs)).toFixed(2)}); the upgrade pass ${sum((r) => r.upgradeMs).toFixed(0)} ms, ${((100 * sum((r) => r.upgradeMs)) / sum((r) => r.rewriteMs)).toFixed(1)}% of the rewrites' load, at most ${(100 * Math.max(...all)).toFixed(1)}% for one file (${rows[all.indexOf(Math.max(...all))]!.path}).`,
+    `${rows.length} files. All of them: ${sum((r) => r.legacyMs).toFixed(0)} ms as 6.x, ${sum((r) => r.rewriteMs).toFixed(0)} ms as 7.x rewrites (ratio ${(sum((r) => r.legacyMs) / sum((r) => r.rewriteMs)).toFixed(2)}); the upgrade pass ${sum((r) => r.upgradeMs).toFixed(0)} ms, ${((100 * sum((r) => r.upgradeMs)) / sum((r) => r.rewriteMs)).toFixed(1)}% of the rewrites' load, at most ${(100 * Math.max(...all)).toFixed(1)}% for one file (${rows[all.indexOf(Math.max(...all))]!.path}); valo's read of the files ${sum((r) => r.readMs).toFixed(0)} ms as 6.x, ${sum((r) => r.rewriteReadMs).toFixed(0)} ms as rewrites.`,
   );
   return out.join('\n');
 }
