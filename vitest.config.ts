@@ -1,6 +1,6 @@
 import { defineConfig } from 'vitest/config';
 import { playwright } from '@vitest/browser-playwright';
-import { VALO_ALIASES } from './aliases.ts';
+import { PREBUNDLED, VALO_ALIASES } from './aliases.ts';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from './tests/chromium.ts';
 
 export default defineConfig({
@@ -32,16 +32,7 @@ export default defineConfig({
       },
       {
         extends: true,
-        // Pre-bundled up front: discovering them mid-run makes vite reload the page.
-        optimizeDeps: {
-          include: [
-            'three',
-            'three/examples/jsm/libs/fflate.module.js',
-            'three/examples/jsm/curves/NURBSCurve.js',
-            'fflate',
-            'gl-matrix',
-          ],
-        },
+        optimizeDeps: { include: PREBUNDLED },
         test: {
           name: 'browser',
           include: ['tests/browser/**/*.test.ts', 'tests/gl/**/*.test.ts'],
