@@ -7,7 +7,7 @@
 // Its imports are made package paths. Run it after updating three:
 //   npx tsx scripts/vendor-fbxloader.ts
 // tests/unit/vendored-fbxloader.test.ts fails while the copy differs from what this writes.
-import { readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync, realpathSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -45,7 +45,7 @@ export function vendoredFBXLoader(): string {
 ${text}`;
 }
 
-if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+if (process.argv[1] && realpathSync(fileURLToPath(import.meta.url)) === realpathSync(process.argv[1])) {
   writeFileSync(VENDORED, vendoredFBXLoader());
   writeFileSync(LICENCE, readFileSync(join(root, 'node_modules/three/LICENSE'), 'utf8'));
   console.log(`wrote ${VENDORED}`);

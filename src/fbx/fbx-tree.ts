@@ -248,8 +248,8 @@ class BinaryReader {
           // Deflate expands at most ~1032:1; a larger claim is a lie we need not allocate for.
           if (bytes > clen * 1032 + 1024)
             throw new FBXFormatError(`node ${owner}: compressed array at byte ${at} claims an impossible size`);
-          // Inflated when first read, small ones too: FBXLoader inflates every array again for
-          // itself, and valo reads few of them (skins, curves, blend shapes). Deferring the
+          // Inflated when first read, small ones too: FBXLoader reads a 7.x binary file's arrays
+          // from its own prepared bytes, and valo reads few of them (skins, curves, blend shapes). Deferring the
           // many small ones (an animated character's curves) costs less than inflating them
           // (docs/benchmarks.md, "Against the targets"). inflateAll() checks them all.
           const b = this.b;

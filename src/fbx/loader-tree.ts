@@ -25,6 +25,7 @@ export function loaderTree(
   const ancestors: string[] = [];
   const skip = leaveOut ?? (() => false);
   for (const n of nodes) {
+    if (skip(ancestors, n.name)) continue;
     const node = shape(n, ancestors, skip);
     tree.add(node.name as string, node);
   }

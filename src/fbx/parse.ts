@@ -6,6 +6,7 @@ import { convertObject3D } from './convert.js';
 import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { loaderBytes } from './loader-bytes.js';
+import { FBXFormatError } from './fbx-tree.js';
 import { loaderTree } from './loader-tree.js';
 import type { FBXTree } from './third_party/FBXLoader.js';
 import { baseName, checkArrays, preflight, type FileInfo, type PreflightResult } from './preflight.js';
@@ -53,10 +54,11 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
     run = runFBXLoader(await forLoader(pre));
   } catch (first) {
     checkArrays(pre, file);
-    if (pre.repaired || pre.info.format === 'ascii') throw loaderError(file, first, d.entries);
+    // A file the preflight rewrote was already handed as our tree: a second try would be the same.
+    if (pre.rewrite) throw loaderError(file, first, d.entries);
     // FBXLoader misreads some valid binary layouts that our reader handles; hand it our tree.
     try {
-      run = runFBXLoader(loaderTree(pre.tree.nodes));
+      run = runFBXLoader(handedTree(pre));
       d.info(
         'FBX_REWRITTEN',
         file,
@@ -155,11 +157,25 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
  * the arrays inflated for it handed to the preflight's tree too, whose offsets are theirs.
  */
 export async function forLoader(pre: PreflightResult): Promise<ArrayBuffer | FBXTree> {
-  if (pre.rewrite) return loaderTree(pre.tree.nodes);
+  if (pre.rewrite) return handedTree(pre);
   const prepared = await loaderBytes(pre.bytes);
   if (!prepared) return pre.bytes;
   for (const [at, raw] of prepared.arrays) pre.tree.inflated.set(at, raw);
   return prepared.bytes;
+}
+
+/**
+ * valo's tree for FBXLoader (src/fbx/loader-tree.ts). What stops the shaping stops
+ * FBXLoader's own parse of the same bytes: it is reported as that stage, since the stack
+ * names valo's functions, not FBXLoader's.
+ */
+function handedTree(pre: PreflightResult): FBXTree {
+  try {
+    return loaderTree(pre.tree.nodes);
+  } catch (e) {
+    if (e instanceof FBXFormatError) throw e;
+    throw Object.assign(new Error((e as Error).message, { cause: e }), { loaderStage: 'reading the file itself' });
+  }
 }
 
 /** What FBXLoader was doing, by the innermost of its functions on the stack. */
@@ -186,6 +202,8 @@ const LOADER_STAGES: [RegExp, string][] = [
 ];
 
 function loaderStage(e: unknown): string {
+  const given = (e as { loaderStage?: unknown } | null)?.loaderStage;
+  if (typeof given === 'string') return given;
   const stack = e instanceof Error ? (e.stack ?? '') : '';
   // The first stack line that names one of FBXLoader's stages: the innermost.
   for (const line of stack.split('\n').slice(1))

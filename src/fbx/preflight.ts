@@ -229,8 +229,8 @@ function readTree(
     doc.nodes.find((n) => n.name === 'GlobalSettings'),
     'Properties70',
   )?.children.find((p) => p.name === 'P' && p.props[0] === 'UpAxis' && num(p.props[4], 1) === 2);
-  // A binary file needs only its four bytes changed: rewriting a large Z-up file whole took
-  // longer than FBXLoader's own parse of it.
+  // A binary file needs only its four bytes changed, and FBXLoader reads it as it is, with
+  // the arrays inflated beforehand (loader-bytes.ts), which the handed tree would not give it.
   const patchAt =
     upAxisEntry && !repaired && doc.format === 'binary' && upAxisEntry.types?.[4] === 'I'
       ? upAxisEntry.at?.[4]
@@ -581,8 +581,8 @@ function repair(doc: FBXDocument, file: string, d: Diagnostics): { changed: bool
   if (g.connections && removeConnections.size)
     g.connections.children = g.connections.children.filter((c) => !removeConnections.has(c));
 
-  // Property types FBXLoader does not know; only matters if we rewrite anyway, but a
-  // file holding them cannot be parsed as it is.
+  // Property types FBXLoader does not know; they matter only where FBXLoader is handed our
+  // tree anyway, but a file holding them cannot be parsed as it is.
   const unknownTypes = fixPropertyTypes(doc.nodes);
   if (unknownTypes)
     d.info(

@@ -5,7 +5,7 @@ import { fileURLToPath } from 'node:url';
 import type { Object3D } from 'three';
 import { runFBXLoader } from '../../src/fbx/fbxloader';
 import { loaderBytes, unreadByFBXLoader } from '../../src/fbx/loader-bytes';
-import { preflight } from '../../src/fbx/preflight';
+import { checkArrays, preflight } from '../../src/fbx/preflight';
 import { writeFBXBinary } from '../../src/fbx/fbx-writer';
 import { loaderTree } from '../../src/fbx/loader-tree';
 import { BinaryParser, type FBXTree } from '../../src/fbx/third_party/FBXLoader.js';
@@ -80,9 +80,9 @@ function parse(input: ArrayBuffer | FBXTree): string {
 
 // Every corpus file the preflight accepts: FBXLoader must make exactly the same of the
 // prepared file (arrays inflated, unread records left out) as of the file itself, and of
-// the preflight's own rewrite as of the whole rewritten tree. A file it
-// could not read may read now, or fail elsewhere: its damage can have been in a record it
-// no longer parses. Either way valo goes on to its own rewrite (src/fbx/load.ts).
+// the tree valo hands it for a file the preflight rewrote as of the whole rewritten tree. A
+// file it could not read may read now, or fail elsewhere: its damage can have been in a
+// record it no longer parses. Either way valo goes on to hand it its tree (src/fbx/parse.ts).
 test.skipIf(!existsSync(corpus))(
   'FBXLoader reads every corpus file the same from the bytes valo prepares for it',
   async () => {
@@ -106,6 +106,11 @@ test.skipIf(!existsSync(corpus))(
         // Files the preflight rewrites (upgraded, repaired, ASCII, big-endian) go to FBXLoader
         // as valo's tree: it must be the very tree FBXLoader's binary parser reads from that
         // tree written out, and, without the unread records, read as the whole tree reads.
+        try {
+          checkArrays(pre, file);
+        } catch {
+          continue; // a damaged array: FBX_DAMAGED before FBXLoader reads anything
+        }
         checked++;
         const handed = loaderTree(pre.tree.nodes);
         const written = writeFBXBinary(pre.tree.nodes, 7400, { compress: false, leaveOut: unreadByFBXLoader });

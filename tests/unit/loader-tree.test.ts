@@ -9,6 +9,7 @@ import { writeFBXBinary } from '../../src/fbx/fbx-writer';
 import { unreadByFBXLoader } from '../../src/fbx/loader-bytes';
 import { loaderTree } from '../../src/fbx/loader-tree';
 import { runFBXLoader } from '../../src/fbx/fbxloader';
+import { loadFBX } from '../../src/fbx/index';
 import { BinaryParser } from '../../src/fbx/third_party/FBXLoader.js';
 
 const node = (name: string, props: FBXNode['props'], children: FBXNode[] = [], types?: string): FBXNode => ({
@@ -18,9 +19,12 @@ const node = (name: string, props: FBXNode['props'], children: FBXNode[] = [], t
   ...(types ? { types } : {}),
 });
 
+type LeaveOut = (ancestors: readonly string[], name: string) => boolean;
+
 /** What BinaryParser reads from the tree written with the records FBXLoader never reads left out. */
-function fromBytes(nodes: FBXNode[], leaveOut = true) {
-  const bytes = writeFBXBinary(nodes, 7400, { compress: false, ...(leaveOut ? { leaveOut: unreadByFBXLoader } : {}) });
+function fromBytes(nodes: FBXNode[], leaveOut: boolean | LeaveOut = true) {
+  const skip = leaveOut === true ? unreadByFBXLoader : leaveOut === false ? undefined : leaveOut;
+  const bytes = writeFBXBinary(nodes, 7400, { compress: false, ...(skip ? { leaveOut: skip } : {}) });
   return new BinaryParser().parse(bytes.buffer);
 }
 
@@ -121,6 +125,37 @@ describe('loaderTree', () => {
       [2, 123456789012345],
       [5, 2, 'DiffuseColor'],
     ]);
+  });
+
+  test('odd names and strings, and records left out at the top level', () => {
+    const nodes = [
+      node('Caf\u00e9', ['lone \ud800 surrogate', 'NUL\u0000after', '\u00fcber \u4e2d']),
+      node('N'.repeat(300), [1]),
+      node('Takes', [], [node('Take', ['Take 001'])]),
+      node('Objects', [], [node('Model', [1n, 'M\u0000\u0001Model', 'Null'])]),
+    ];
+    expect(isDeepStrictEqual(loaderTree(nodes), fromBytes(nodes))).toBe(true);
+    const noTakes: LeaveOut = (ancestors, name) => ancestors.length === 0 && name === 'Takes';
+    const handed = loaderTree(nodes, noTakes);
+    expect(isDeepStrictEqual(handed, fromBytes(nodes, noTakes))).toBe(true);
+    expect((handed as Record<string, unknown>).Takes).toBeUndefined();
+    const odd = (loaderTree(nodes) as unknown as Record<string, { propertyList: unknown[] }>)['Caf\ufffd']!;
+    expect(odd.propertyList).toEqual(['lone \ufffd surrogate', 'NUL', '\u00fcber \u4e2d']);
+  });
+
+  test('a damaged compressed array in a file handed as a tree is FBX_DAMAGED, with its byte', async () => {
+    // Big-endian, so the preflight hands FBXLoader the tree; its arrays are read as it is shaped.
+    const doc = readFBXTree(readFileSync(new URL('../../public/default/valo-default.fbx', import.meta.url)));
+    const bytes = writeFBXBinary(doc.nodes, 7400, { bigEndian: true });
+    // A compressed array: encoding 1 (big-endian), its length, then zlib's first byte.
+    let at = -1;
+    for (let i = 27; i < bytes.length - 48 && at < 0; i++)
+      if (bytes[i + 3] === 1 && !bytes[i] && !bytes[i + 1] && !bytes[i + 2] && bytes[i + 8] === 0x78) at = i + 8;
+    expect(at).toBeGreaterThan(0);
+    for (let i = at + 2; i < at + 34; i++) bytes[i] = bytes[i]! ^ 0x5a;
+    const load = loadFBX([{ name: 'damaged.fbx', data: bytes }], { decodeImages: false });
+    await expect(load).rejects.toMatchObject({ code: 'FBX_DAMAGED' });
+    await expect(load).rejects.toThrow(/damaged.fbx.*compressed array at byte \d+ is damaged/s);
   });
 
   test('a type FBXLoader cannot read throws as its parser does', () => {

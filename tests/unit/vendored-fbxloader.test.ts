@@ -10,6 +10,6 @@ test('the vendored FBXLoader is the installed one with valo’s marked changes',
   expect(readFileSync(LICENCE, 'utf8')).toBe(
     readFileSync(new URL('../../node_modules/three/LICENSE', import.meta.url), 'utf8'),
   );
-  // Exactly the two changes and the two import paths, each marked.
+  // The two changes, each marked once: a patch applied twice would show.
   expect(want.match(/\/\/ valo/g)?.length).toBe(2);
 });
