@@ -113,7 +113,7 @@ function arrayBytes(t: string, values: ArrayLike<number | bigint>, le: boolean):
     if (out instanceof BigInt64Array)
       for (let i = 0; i < values.length; i++) {
         const x = values[i]!;
-        out[i] = BigInt.asIntN(64, typeof x === 'bigint' ? x : BigInt(Math.trunc(Number(x))));
+        out[i] = BigInt.asIntN(64, int64Value(x));
       }
     else for (let i = 0; i < values.length; i++) out[i] = Number(values[i]);
     typed = out;
@@ -125,6 +125,11 @@ function arrayBytes(t: string, values: ArrayLike<number | bigint>, le: boolean):
   for (let i = 0; i < raw.length; i += spec.size)
     for (let k = 0; k < spec.size; k++) swapped[i + k] = raw[i + spec.size - 1 - k]!;
   return swapped;
+}
+
+/** A value written as a 64-bit integer (`L`, `l`): a bigint as it is, a number truncated; wrapped to 64 bits when stored. */
+export function int64Value(v: FBXValue | number | bigint): bigint {
+  return typeof v === 'bigint' ? v : BigInt(Math.trunc(Number(v)));
 }
 
 /** The type code a property is written with: the one read with it, or else one inferred from its value. */
@@ -150,7 +155,7 @@ function writeProp(w: Writer, v: FBXValue, type?: string): void {
     case 'D':
       return w.f64(Number(v));
     case 'L':
-      return w.i64(typeof v === 'bigint' ? v : BigInt(Math.trunc(Number(v))));
+      return w.i64(int64Value(v));
     case 'S': {
       const str = String(v);
       // Property names and types repeat in every Properties70: short strings are encoded once.

@@ -1,5 +1,5 @@
 import type { FBXNode, FBXValue } from './fbx-tree.js';
-import { propertyType } from './fbx-writer.js';
+import { int64Value, propertyType } from './fbx-writer.js';
 import { unreadByFBXLoader } from './loader-bytes.js';
 import { FBXTree } from './third_party/FBXLoader.js';
 
@@ -125,7 +125,7 @@ function asRead(s: string, latin1 = false): string {
 
 /** A signed 64-bit integer, as the writer wraps it, in its two 32-bit halves. */
 function int64(v: FBXValue | number | bigint): number {
-  const x = BigInt.asUintN(64, typeof v === 'bigint' ? v : BigInt(Math.trunc(Number(v))));
+  const x = BigInt.asUintN(64, int64Value(v));
   return fromHalves(Number(x & 0xffffffffn), Number(x >> 32n));
 }
 
