@@ -3,6 +3,17 @@
 // with dot products clamped at 0 and the sum clamped to [0, 1]. BLINN swaps (R·V) for
 // Blinn's half-vector term (N·H). The diffuse and specular sums are returned apart so
 // Gouraud can interpolate them and still apply texture maps per fragment.
+//
+// THREE is three.js's MeshPhongMaterial (its lights_phong_pars_fragment and BRDF_BlinnPhong):
+//   I = kd·ia + kd·(L·N)·id + F(ks, V·H)·¼·(α/2 + 1)·(N·H)^α·(L·N)·is
+// F is Schlick's Fresnel in three.js's spherical-Gaussian form. three.js divides its
+// Lambert and Blinn-Phong terms by π and takes lights in physical units; valo's lights are
+// its units times π (the FBX bridge divides FBXLoader's intensities by π), so π is gone here.
+
+#if MODE == MODE_THREE
+// ks, for the Fresnel term inside each light's specular; mesh.frag sets it first.
+vec3 threeSpecularColor = vec3(0.0);
+#endif
 
 float specularTerm(vec3 N, vec3 L, vec3 V, float shininess) {
   if (dot(N, L) <= 0.0) return 0.0;
@@ -16,8 +27,20 @@ float specularTerm(vec3 N, vec3 L, vec3 V, float shininess) {
 }
 
 void addLight(vec3 N, vec3 L, vec3 V, vec3 color, float shininess, inout vec3 diffuse, inout vec3 specular) {
+#if MODE == MODE_THREE
+  vec3 irradiance = max(dot(N, L), 0.0) * color;
+  diffuse += irradiance;
+  vec3 H = normalize(L + V);
+  float dotVH = max(dot(V, H), 0.0);
+  float fresnel = exp2((-5.55473 * dotVH - 6.98316) * dotVH);
+  vec3 F = threeSpecularColor * (1.0 - fresnel) + fresnel;
+  // three.js clamps the shininess at 1e-4, so 0 (Cheetah3D writes it) is a broad lobe.
+  float a = max(shininess, 1e-4);
+  specular += irradiance * F * (0.25 * (a * 0.5 + 1.0) * pow(max(dot(N, H), 0.0), a));
+#else
   diffuse += max(dot(N, L), 0.0) * color;
   specular += specularTerm(N, L, V, shininess) * color;
+#endif
 }
 
 float attenuation(vec4 att, float d) {
@@ -161,6 +184,12 @@ vec3 viewDirection(vec3 P) {
 
 vec3 combineLighting(vec3 ka, vec3 kd, vec3 ks, vec3 emissive, vec3 diffuse, vec3 specular) {
   return clamp(ka * AMBIENT_DATA.rgb + kd * diffuse + ks * specular + emissive, 0.0, 1.0);
+}
+
+// THREE's sum: the ambient light lights the textured diffuse as the key lights do, and the
+// specular sum already holds ks (Fresnel); `strength` is the specular map's red channel.
+vec3 combineThree(vec3 kd, float strength, vec3 emissive, vec3 diffuse, vec3 specular) {
+  return clamp(kd * (AMBIENT_DATA.rgb + diffuse) + specular * strength + emissive, 0.0, 1.0);
 }
 
 // The sRGB transfer function, for frames that encode their output. Above the linear toe,

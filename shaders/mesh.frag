@@ -136,23 +136,35 @@ void main() {
   // 16 opacity, 32 bump), so materials without a map pay nothing for it.
   vec4 base = vMaterialDiffuse * vColor;
 #if (MAPS & 1) != 0
-  base *= sampleMap(uDiffuseMap);
+  vec4 diffuseTexel = sampleMap(uDiffuseMap);
+  base *= diffuseTexel;
 #endif
 #if (MAPS & 16) != 0
   base.a *= sampleMap(uOpacityMap).g;
 #endif
   vec3 ks = vMaterialSpecular.rgb;
+  float specularStrength = 1.0;
 #if (MAPS & 4) != 0
+#if MODE == MODE_THREE
+  // three.js reads a specular map as a strength, from its red channel.
+  specularStrength = sampleMap(uSpecularMap).r;
+#else
   ks *= sampleMap(uSpecularMap).rgb;
+#endif
 #endif
   vec3 emissive = vMaterialEmissive;
 #if (MAPS & 8) != 0
   emissive *= sampleMap(uEmissiveMap).rgb;
 #endif
+  // The diffuse map modulates the ambient term too, as fixed-function GL's MODULATE did: a
+  // textured surface in shade is the texture in shade, not the map washed with flat grey.
   vec3 ka = vMaterialAmbient * vColor.rgb;
+#if (MAPS & 1) != 0
+  ka *= diffuseTexel.rgb;
+#endif
 
   vec3 color;
-#if MODE == MODE_PHONG || MODE == MODE_BLINN
+#if MODE == MODE_PHONG || MODE == MODE_BLINN || MODE == MODE_THREE
 #if (MAPS & 2) != 0
   N = perturbNormal(N, vWorldPosition);
 #elif (MAPS & 32) != 0
@@ -160,8 +172,14 @@ void main() {
 #endif
   vec3 diffuse;
   vec3 specular;
+#if MODE == MODE_THREE
+  threeSpecularColor = ks;
+  accumulateLights(vWorldPosition, N, viewDirection(vWorldPosition), vMaterialSpecular.a, diffuse, specular);
+  color = combineThree(base.rgb, specularStrength, emissive, diffuse, specular);
+#else
   accumulateLights(vWorldPosition, N, viewDirection(vWorldPosition), vMaterialSpecular.a, diffuse, specular);
   color = combineLighting(ka, base.rgb, ks, emissive, diffuse, specular);
+#endif
 #elif MODE == MODE_GOURAUD
   color = combineLighting(ka, base.rgb, ks, emissive, vDiffuseLight, vSpecularLight);
 #elif MODE == MODE_UNLIT

@@ -5,6 +5,9 @@
 #define MODE_UNLIT 3
 #define MODE_NORMALS 4
 #define MODE_UV 5
+// three.js's MeshPhongMaterial: ambient and Lambert diffuse times the textured diffuse, and
+// its energy-normalised Blinn-Phong specular with Schlick's Fresnel (lighting.glsl).
+#define MODE_THREE 6
 
 // What the mesh program carries from vertex to fragment: UVs only where a map or the UV
 // mode reads them, colours only for meshes that have them (the core defines

@@ -29,7 +29,13 @@ vec4 shadeSurface(vec3 P, vec3 N, vec2 uv, vec4 color) {
 #endif
   vec3 diffuse;
   vec3 specular;
+#if MODE == MODE_THREE
+  threeSpecularColor = uSpecularColor;
+  accumulateLights(P, N, viewDirection(P), uShininess, diffuse, specular);
+  vec3 c = combineThree(base.rgb, 1.0, uEmissiveColor, diffuse, specular);
+#else
   accumulateLights(P, N, viewDirection(P), max(uShininess, 1e-3), diffuse, specular);
   vec3 c = combineLighting(uAmbientColor * color.rgb, base.rgb, uSpecularColor, uEmissiveColor, diffuse, specular);
+#endif
   return vec4(SRGB_OUTPUT != 0 ? linearToSrgb(c) : c, base.a);
 }

@@ -157,7 +157,7 @@ export {
 } from './render/renderer.js';
 export { gpuSkinnable, type SkinningPath } from './render/skinning.js';
 export type { Releasable } from './render/resources.js';
-export { LIGHTING_MODES, type LightingMode } from './render/modes.js';
+export { DEFAULT_VIEW_MODE, LIGHTING_MODES, type LightingMode } from './render/modes.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
 export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';
 export { pick, type PickHit } from './scene/pick.js';

@@ -1,4 +1,4 @@
-import { ValoError, parseFixedView, type LoopMode, type Node } from 'valo';
+import { DEFAULT_VIEW_MODE, ValoError, parseFixedView, type LoopMode, type Node } from 'valo';
 import {
   FBXLoadError,
   loadFBX,
@@ -64,6 +64,9 @@ if (requestedMode && VIEW_MODES.includes(requestedMode)) viewer.setMode(requeste
 const skinningParam = params.get('skinning');
 if (skinningParam === 'cpu' || skinningParam === 'gpu') viewer.renderer.skinning = skinningParam;
 const defaultSkinning = viewer.renderer.skinning;
+// ?antialias=0: frames without multisampling (the default is 4× MSAA).
+if (params.get('antialias') === '0') viewer.renderer.antialias = false;
+const defaultAntialias = viewer.renderer.antialias;
 const bg = params.get('background');
 if (bg && /^#?[0-9a-f]{6}$/i.test(bg)) setBackground(bg.startsWith('#') ? bg : `#${bg}`);
 
@@ -388,7 +391,7 @@ window.addEventListener('keydown', (e) => {
     viewer.setBonesVisible(bonesBox.checked);
   } else if (k === 'p' || k === 'P') screenshot();
   else if (k === 'o' || k === 'O') picker.click();
-  else if (k >= '1' && k <= '7') chooseMode(VIEW_MODES[Number(k) - 1]!);
+  else if (k >= '1' && k <= '8') chooseMode(VIEW_MODES[Number(k) - 1]!);
 });
 
 // ---- the timeline -------------------------------------------------------------------
@@ -592,10 +595,11 @@ function renderJob(job: RenderJob): Promise<RenderOutcome> {
     setFixedSize(job.width, job.height);
     resize();
     viewer.fixed = parseFixedView(job.camera ?? null);
-    viewer.setMode(job.mode && VIEW_MODES.includes(job.mode as ViewMode) ? (job.mode as ViewMode) : 'phong');
+    viewer.setMode(job.mode && VIEW_MODES.includes(job.mode as ViewMode) ? (job.mode as ViewMode) : DEFAULT_VIEW_MODE);
     if (job.background && /^#[0-9a-f]{6}$/i.test(job.background)) setBackground(job.background);
     else viewer.renderer.background = [...initialBackground];
     viewer.renderer.skinning = job.skinning ?? defaultSkinning;
+    viewer.renderer.antialias = job.antialias ?? defaultAntialias;
     grid.checked = job.grid ?? false;
     viewer.setHelpersVisible(grid.checked);
     const errorOutcome = (): RenderOutcome => ({

@@ -15,6 +15,7 @@ import {
   aimKeyLight,
   applyFixedView,
   createHelpers,
+  DEFAULT_VIEW_MODE,
   frameBounds,
   frameHome,
   viewerLights,
@@ -30,7 +31,16 @@ import { createBoneLines, type BoneLines } from './helpers';
 import type { WasmCore } from './wasm-core';
 
 export type ViewMode = LightingMode | 'wireframe';
-export const VIEW_MODES: readonly ViewMode[] = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'];
+export const VIEW_MODES: readonly ViewMode[] = [
+  'three',
+  'phong',
+  'gouraud',
+  'blinn',
+  'unlit',
+  'normals',
+  'uv',
+  'wireframe',
+];
 
 export type { FixedView };
 
@@ -52,7 +62,7 @@ export class Viewer {
   private readonly ambient: Node;
   private readonly key: Node;
   private fileLights = new Map<Node, Light>();
-  private mode: ViewMode = 'phong';
+  private mode: ViewMode = DEFAULT_VIEW_MODE;
   private overlay = false;
   fixed: FixedView | null = null;
 
@@ -69,7 +79,9 @@ export class Viewer {
     this.wasm = o.wasm ?? null;
     this.renderer = new Renderer(o.renderCanvas ?? canvas, {
       preserveDrawingBuffer: true,
-      antialias: false,
+      // 4× MSAA, resolved into the canvas; ?antialias=0 and a job's antialias: false turn it off.
+      antialias: true,
+      mode: DEFAULT_VIEW_MODE,
       compressTextures: o.compressTextures ?? false,
       // The shader lab runs tessellation and geometry stages by emulation.
       createProgram,
@@ -178,7 +190,7 @@ export class Viewer {
 
   setMode(mode: ViewMode): void {
     this.mode = mode;
-    this.renderer.mode = mode === 'wireframe' ? 'phong' : mode;
+    this.renderer.mode = mode === 'wireframe' ? DEFAULT_VIEW_MODE : mode;
     this.renderer.wireframe = mode === 'wireframe' || this.overlay;
   }
 
@@ -289,6 +301,7 @@ export class Viewer {
           keyAzimuth: this.keyAngles[0],
           keyElevation: this.keyAngles[1],
           fileLights: this.fileLightsOn,
+          antialias: this.renderer.antialias,
           pose:
             this.player?.posed && this.player.clip
               ? { clip: this.player.clips.indexOf(this.player.clip), time: this.player.time }

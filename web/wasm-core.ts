@@ -26,6 +26,8 @@ export interface WasmFrame {
   keyAzimuth: number;
   keyElevation: number;
   fileLights: boolean;
+  /** 4× multisample antialiasing, as the TS renderer's `antialias`. */
+  antialias: boolean;
   /** The clip pose the page's scene shows (an index into its clips, seconds from its start), or null for the stored pose. */
   pose: { clip: number; time: number } | null;
 }
@@ -104,6 +106,7 @@ export class WasmCore {
       'number',
       'number',
       'number',
+      'number',
     ];
     if (
       this.m.ccall('valo_set_view', 'number', types, [
@@ -116,6 +119,7 @@ export class WasmCore {
         f.keyAzimuth,
         f.keyElevation,
         f.fileLights ? 1 : 0,
+        f.antialias ? 1 : 0,
       ]) !== 0
     ) {
       throw this.error('WASM_VIEW');

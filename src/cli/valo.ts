@@ -21,7 +21,8 @@ Usage:
     [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]
     [--clip name] [--time seconds]   the scene posed by the animation player: that clip (the
                                file's active one by default) that many seconds from its start
-    [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid]
+    [--mode three|phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid]
+    [--no-antialias]           frames without 4x multisample antialiasing (on by default)
     [--engine chromium|gl]     gl: headless-gl in this process, no browser (npm install gl;
                                under xvfb-run -a on Linux; no stage files; see docs/node.md)
     [--core ts|wasm] [--gpu]   the machine's GPU instead of SwiftShader (frames then vary by device)
@@ -42,7 +43,7 @@ Usage:
 
 Exit codes: 0 ok, 1 a model could not be loaded or rendered, 2 bad usage.`;
 
-const MODES = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'];
+const MODES = ['three', 'phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'];
 
 async function main(argv: string[]): Promise<number> {
   const [command, ...rest] = argv;
@@ -90,6 +91,7 @@ async function main(argv: string[]): Promise<number> {
         '--clip': 'value',
         '--frames': 'value',
         '--grid': 'flag',
+        '--no-antialias': 'flag',
         '--gpu': 'flag',
         '--compress-textures': 'flag',
         '--core': 'value',
@@ -122,6 +124,7 @@ async function main(argv: string[]): Promise<number> {
         time: str('--time'),
         clip: str('--clip'),
         grid: flags.has('--grid') || undefined,
+        antialias: flags.has('--no-antialias') ? false : undefined,
       },
       '',
     );
@@ -188,6 +191,7 @@ interface Settings {
   time?: string | number | undefined;
   clip?: string | undefined;
   grid?: boolean | undefined;
+  antialias?: boolean | undefined;
 }
 
 /** Checks a render's settings (flags, or a job of --jobs, named by `where`), as the page wants them. */
@@ -221,6 +225,7 @@ function jobSettings(s: Settings, where: string): Omit<RenderTask, 'out'> {
     ...(time !== undefined ? { time } : {}),
     ...(s.clip !== undefined ? { clip: s.clip } : {}),
     ...(s.grid ? { grid: true } : {}),
+    ...(s.antialias !== undefined ? { antialias: s.antialias } : {}),
   };
 }
 
@@ -317,6 +322,8 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
     if (j.time !== undefined && typeof j.time !== 'number')
       throw new UsageError(`${where}: "time" is a number of seconds`);
     if (j.grid !== undefined && typeof j.grid !== 'boolean') throw new UsageError(`${where}: "grid" is true or false`);
+    if (j.antialias !== undefined && typeof j.antialias !== 'boolean')
+      throw new UsageError(`${where}: "antialias" is true or false`);
     const settings = jobSettings(
       {
         size: (j.size as string | undefined) ?? `${defaults.width}x${defaults.height}`,
@@ -326,6 +333,7 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
         time: (j.time as number | undefined) ?? defaults.time,
         clip: (j.clip as string | undefined) ?? defaults.clip,
         grid: (j.grid as boolean | undefined) ?? defaults.grid,
+        antialias: (j.antialias as boolean | undefined) ?? defaults.antialias,
       },
       where,
     );

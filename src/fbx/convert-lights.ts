@@ -47,6 +47,18 @@ function localDirectionTo(o: Object3D, target: Object3D | undefined): [number, n
   return [dir[0]!, dir[1]!, dir[2]!];
 }
 
+/**
+ * three.js's lights are physical (its Lambert and Blinn-Phong terms divide by π); valo's are
+ * its units times π, the scale at which a white surface facing a light of 1 shows white. So
+ * FBXLoader's intensity is divided by π here, and every mode draws the file's lights as
+ * bright as three.js does. The C++ twin divides the same (native/src/fbx/convert.cpp).
+ */
+export const THREE_LIGHT_UNITS = Math.PI;
+
+/**
+ * FBXLoader's light as valo's. Point and spot lights fall off as 1/d, three.js's decay of 1
+ * that FBXLoader gives them; its window at FarAttenuationEnd is not kept.
+ */
 export function convertLight(o: Object3D): Light | null {
   const l = o as Object3D & {
     type: string;
@@ -58,19 +70,20 @@ export function convertLight(o: Object3D): Light | null {
     target?: Object3D;
   };
   const color = rgb(l.color) ?? [1, 1, 1];
-  const attenuation: [number, number, number] = l.distance ? [1, 1 / l.distance, 0] : [1, 0, 0];
+  const intensity = l.intensity / THREE_LIGHT_UNITS;
+  const attenuation: [number, number, number] = [0, 1, 0];
   switch (l.type) {
     case 'AmbientLight':
-      return new AmbientLight({ color, intensity: l.intensity });
+      return new AmbientLight({ color, intensity });
     case 'DirectionalLight':
-      return new DirectionalLight({ color, intensity: l.intensity, direction: localDirectionTo(o, l.target) });
+      return new DirectionalLight({ color, intensity, direction: localDirectionTo(o, l.target) });
     case 'PointLight':
-      return new PointLight({ color, intensity: l.intensity, attenuation });
+      return new PointLight({ color, intensity, attenuation });
     case 'SpotLight': {
       const outer = ((l.angle ?? Math.PI / 6) * 180) / Math.PI;
       return new SpotLight({
         color,
-        intensity: l.intensity,
+        intensity,
         attenuation,
         direction: localDirectionTo(o, l.target),
         outerAngle: outer,

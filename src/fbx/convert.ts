@@ -3,6 +3,8 @@
 // convert-materials.ts, convert-lights.ts), and skinned meshes in the pose the file stores.
 import type { BufferGeometry, Mesh as ThreeMesh, Object3D, SkinnedMesh } from 'three';
 import { mat4 } from 'gl-matrix';
+import { srgbToLinear } from '../image/mipmaps.js';
+import type { Geometry } from '../scene/geometry.js';
 import { Material } from '../scene/material.js';
 import { Mesh, type Submesh } from '../scene/mesh.js';
 import { Node } from '../scene/node.js';
@@ -73,11 +75,15 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const list = Array.isArray(o.material) ? o.material : [o.material];
     const mats = list.map((x) => materials.convert(x));
     const count = entry.geometry.indices.length;
-    // Never drop triangles: a group without a material, or triangles outside every group,
-    // draw with a default material.
+    // Never drop triangles, and colour them as FBXLoader does: a model with one material (or
+    // none, then FBXLoader's grey default) draws every polygon with it, whatever its index;
+    // with more, a group without a material gets a new MeshPhongMaterial.
+    const single = !Array.isArray(o.material);
     let fallback = -1;
-    const def = () => (fallback < 0 ? (fallback = mats.push(new Material({ name: 'default' })) - 1) : fallback);
-    const submeshes: Submesh[] = entry.ranges.map((r) => (mats[r.materialIndex] ? r : { ...r, materialIndex: def() }));
+    const def = () => (fallback < 0 ? (fallback = mats.push(threeDefaultMaterial()) - 1) : fallback);
+    const submeshes: Submesh[] = entry.ranges.map((r) =>
+      single ? { ...r, materialIndex: 0 } : mats[r.materialIndex] ? r : { ...r, materialIndex: def() },
+    );
     const mesh = new Mesh(entry.geometry, mats, submeshes, o.name || 'mesh');
     if (entry.morph?.length) mesh.morphTargets = entry.morph;
     stats.meshes++;
@@ -101,7 +107,7 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
       ctx.diagnostics.warn(
         'FBX_MATERIAL_INDEX',
         ctx.file,
-        `polygons use material index ${info.minMaterialIndex < 0 ? info.minMaterialIndex : info.maxMaterialIndex} but the model has ${info.modelMaterials} material(s); those polygons get a default material.`,
+        `polygons use material index ${info.minMaterialIndex < 0 ? info.minMaterialIndex : info.maxMaterialIndex} but the model has ${info.modelMaterials} material(s); ${single ? "those polygons are drawn with the model's one material, as FBXLoader draws them" : "those polygons get FBXLoader's default material"}.`,
         mesh.name,
       );
     }
@@ -130,6 +136,7 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     const special = o as Object3D & { isCamera?: boolean; isLight?: boolean };
     const rigged = td && !special.isCamera && !special.isLight ? composeRig(td, parent) : null;
     const local = rigged?.local ?? mat4.clone(o.matrix.elements as unknown as mat4);
+    if (rigged && !mat4.equals(local, o.matrix.elements as unknown as mat4)) placed.push(o.name);
     node.matrix = local;
     const state = rigged?.state ?? plainState(local, parent);
     if (rigged) {
@@ -164,6 +171,7 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
         mesh && (kind.isSkinnedMesh || (ctx.animatedMorphs && mesh.morphTargets?.length)) ? makeDeformable(mesh) : mesh;
       if (moving && id !== undefined) targets.meshes.set(String(id), moving);
       if (moving && fix && !mat4.equals(fix, mat4.create())) {
+        placed.push(o.name);
         const offset = new Node({ name: `${o.name} (geometric transform)` });
         offset.matrix = fix;
         offset.mesh = moving;
@@ -200,7 +208,16 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     return node;
   };
 
+  // Nodes valo places as the FBX SDK does where FBXLoader places them otherwise: a user
+  // comparing with three.js learns why the two pictures differ there.
+  const placed: string[] = [];
   const root = visit(group, rootState());
+  if (placed.length)
+    ctx.diagnostics.info(
+      'FBX_TRANSFORM_FIXED',
+      ctx.file,
+      `${placed.length} node(s) placed as the FBX SDK places them (rotation order, pivots, inheritance, geometric transforms), where three.js's FBXLoader places them otherwise: ${placed.slice(0, 5).join(', ')}${placed.length > 5 ? ', …' : ''}.`,
+    );
   if (skinned.length) root.updateWorldMatrix();
   for (const [three, mesh, holder] of skinned) {
     const bones = three.skeleton?.bones ?? [];
@@ -218,10 +235,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
     });
     mesh.skin = { bones: bones.map((b) => nodes.get(b) ?? own), bindTransforms, method: deformer.method };
     deformMesh(mesh, holder.worldMatrix);
+    const unweighted = unweightedVertices(mesh.base ?? mesh.geometry);
     ctx.diagnostics.info(
       'FBX_SKIN_POSE',
       ctx.file,
-      `skinned mesh drawn in the pose the file stores (${deformer.clusters.length} bone(s), ${deformer.method} skinning).`,
+      `skinned mesh drawn in the pose the file stores (${deformer.clusters.length} bone(s), ${deformer.method} skinning)${unweighted ? `; ${unweighted} vertex(es) no cluster weights stay with the mesh, as the FBX SDK leaves them (three.js binds them to the first bone)` : ''}.`,
       mesh.name,
     );
   }
@@ -242,4 +260,18 @@ function rigOf(t: FBXTransformData, inheritType: number | undefined): TransformR
   const inherit = inheritType ?? t.inheritType;
   if (inherit !== undefined) out.inheritType = inherit;
   return out;
+}
+
+/** Vertices whose skin weights are all zero. */
+function unweightedVertices(g: Geometry): number {
+  const w = g.attribute('aSkinWeight');
+  let n = 0;
+  if (w) for (let i = 0; i < w.length; i += 4) if (!(w[i]! + w[i + 1]! + w[i + 2]! + w[i + 3]! > 0)) n++;
+  return n;
+}
+
+/** three.js's `new MeshPhongMaterial()`: white, specular 0x111111, shininess 30. */
+function threeDefaultMaterial(): Material {
+  const ks = srgbToLinear(17 / 255);
+  return new Material({ name: 'default', diffuse: [1, 1, 1], specular: [ks, ks, ks], shininess: 30 });
 }

@@ -6,16 +6,24 @@ export interface FramebufferOptions {
   height: number;
   /** A DEPTH24_STENCIL8 attachment; on by default. */
   depthStencil?: boolean;
+  /**
+   * Samples a pixel, for multisample antialiasing: above 1 the colour is a multisampled
+   * renderbuffer rather than a texture (at most the device's MAX_SAMPLES), and the frame
+   * reaches a texture, another target or the canvas through `resolve`. Default 1.
+   */
+  samples?: number;
 }
 
-/** An offscreen target: an RGBA8 colour texture and a depth-stencil renderbuffer. */
+/** An offscreen target: an RGBA8 colour texture (or multisampled renderbuffer) and a depth-stencil renderbuffer. */
 export class Framebuffer implements GLResource {
   handle: WebGLFramebuffer | null = null;
   color: WebGLTexture | null = null;
   private depth: WebGLRenderbuffer | null = null;
+  private colorBuffer: WebGLRenderbuffer | null = null;
   width: number;
   height: number;
   readonly depthStencil: boolean;
+  readonly samples: number;
 
   constructor(
     private readonly ctx: GLContext,
@@ -24,13 +32,15 @@ export class Framebuffer implements GLResource {
     this.width = options.width;
     this.height = options.height;
     this.depthStencil = options.depthStencil ?? true;
+    const max = ctx.gl.getParameter(ctx.gl.MAX_SAMPLES) as number | null;
+    this.samples = Math.max(1, Math.min(Math.floor(options.samples ?? 1), max ?? 1));
     ctx.track(this);
     this.restore();
   }
 
   /** Bytes on the GPU. */
   get byteLength(): number {
-    return this.width * this.height * (this.depthStencil ? 8 : 4);
+    return this.width * this.height * this.samples * (this.depthStencil ? 8 : 4);
   }
 
   bind(): void {
@@ -50,19 +60,29 @@ export class Framebuffer implements GLResource {
   restore(): void {
     const gl = this.ctx.gl;
     const state = this.ctx.state;
-    this.color = gl.createTexture();
-    state.bindTextureForUpload(this.ctx.caps.maxTextureUnits - 1, gl.TEXTURE_2D, this.color);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, this.width, this.height);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
     this.handle = gl.createFramebuffer();
-    state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.color, 0);
+    if (this.samples > 1) {
+      this.colorBuffer = gl.createRenderbuffer();
+      state.bindRenderbuffer(this.colorBuffer);
+      gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.RGBA8, this.width, this.height);
+      state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, this.colorBuffer);
+    } else {
+      this.color = gl.createTexture();
+      state.bindTextureForUpload(this.ctx.caps.maxTextureUnits - 1, gl.TEXTURE_2D, this.color);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, this.width, this.height);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+      state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.color, 0);
+    }
     if (this.depthStencil) {
       this.depth = gl.createRenderbuffer();
       state.bindRenderbuffer(this.depth);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH24_STENCIL8, this.width, this.height);
+      if (this.samples > 1)
+        gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.DEPTH24_STENCIL8, this.width, this.height);
+      else gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH24_STENCIL8, this.width, this.height);
       gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_STENCIL_ATTACHMENT, gl.RENDERBUFFER, this.depth);
     }
     const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
@@ -79,8 +99,35 @@ export class Framebuffer implements GLResource {
    * PNG files; GL's own order is bottom row first.
    */
   readPixels(x = 0, y = 0, width = this.width, height = this.height, topDown = true): Uint8Array {
+    if (this.samples > 1) {
+      // A multisampled buffer is read through a single-sampled copy, resolved here.
+      const single = new Framebuffer(this.ctx, { width: this.width, height: this.height, depthStencil: false });
+      try {
+        this.resolve(single);
+        return single.readPixels(x, y, width, height, topDown);
+      } finally {
+        single.dispose();
+      }
+    }
     this.ctx.state.bindFramebuffer(this.ctx.gl.READ_FRAMEBUFFER, this.handle);
     return readPixels(this.ctx, x, y, width, height, topDown);
+  }
+
+  /**
+   * Copies the colour into `target`, or into the canvas with null, of the same size: for a
+   * multisampled buffer, its resolve, each pixel the mean of its samples.
+   */
+  resolve(target: Framebuffer | null): void {
+    const gl = this.ctx.gl;
+    const state = this.ctx.state;
+    state.bindFramebuffer(gl.READ_FRAMEBUFFER, this.handle);
+    state.bindFramebuffer(gl.DRAW_FRAMEBUFFER, target ? target.handle : null);
+    // Blits are clipped by the scissor test and written through the colour mask.
+    state.enable('scissorTest', false);
+    state.colorMask(true, true, true, true);
+    gl.blitFramebuffer(0, 0, this.width, this.height, 0, 0, this.width, this.height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    // The resolved frame is the one bound afterwards, for reading and drawing alike.
+    state.bindFramebuffer(gl.FRAMEBUFFER, target ? target.handle : null);
   }
 
   private release(): void {
@@ -94,7 +141,8 @@ export class Framebuffer implements GLResource {
       gl.deleteTexture(this.color);
     }
     if (this.depth) gl.deleteRenderbuffer(this.depth);
-    this.handle = this.color = this.depth = null;
+    if (this.colorBuffer) gl.deleteRenderbuffer(this.colorBuffer);
+    this.handle = this.color = this.depth = this.colorBuffer = null;
   }
 
   dispose(): void {

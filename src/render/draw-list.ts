@@ -188,9 +188,8 @@ export interface CullView {
   camera: Camera;
   width: number;
   height: number;
-  target: Framebuffer | undefined;
-  /** The canvas has more than one sample a pixel (valo's framebuffers have one). */
-  canvasMultisampled: boolean;
+  /** The frame is drawn with more than one sample a pixel (antialiased). */
+  multisampled: boolean;
 }
 
 /**
@@ -208,7 +207,7 @@ export function cullOnCPU(
   facing.beginFrame();
   merged.beginFrame();
   if (!enabled) return null;
-  const singleSample = v.target !== undefined || !v.canvasMultisampled;
+  const singleSample = !v.multisampled;
   const { viewProjection } = v.camera;
   for (const item of items) {
     const g = item.geometry;

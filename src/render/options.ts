@@ -5,6 +5,14 @@ import type { GLStats } from '../gl/stats.js';
 import type { LightingMode } from './modes.js';
 
 export interface RendererOptions extends ContextOptions {
+  /**
+   * 4× multisample antialiasing: each frame is drawn into a multisampled target and
+   * resolved into the canvas or the frame's target (the canvas itself is never asked for
+   * multisampling, so the pixels are the same on every engine). The viewer, `valo render`,
+   * valo/testing and the gl engine turn it on; off by default here. `Renderer.antialias`
+   * changes it between frames.
+   */
+  antialias?: boolean;
   mode?: LightingMode;
   /** Barycentric wireframe drawn over the shaded surface. */
   wireframe?: boolean;

@@ -110,7 +110,7 @@ const FLAT_LIGHTS_MAX_TRIANGLES = 32768;
 
 /**
  * Whether the mesh program copies the frame's lights flat to the fragments (LIGHT_VARYINGS
- * in shaders/modes.glsl): Phong and Blinn, a few lights, and room among the device's
+ * in shaders/modes.glsl): the per-fragment modes, a few lights, and room among the device's
  * varyings, counting each as a whole row of four, as the packing rules allow at worst.
  * Pixels are the same either way. Each triangle pays for the copies in its setup, so large
  * meshes, whose triangles are mostly small, read the block instead (docs/benchmarks.md).
@@ -118,7 +118,7 @@ const FLAT_LIGHTS_MAX_TRIANGLES = 32768;
 function lightVaryings(v: ProgramVariant, triangles: number, maxRows: number): boolean {
   const [directional, point, spot] = v.lights;
   if (
-    (v.mode !== 'phong' && v.mode !== 'blinn') ||
+    (v.mode !== 'phong' && v.mode !== 'blinn' && v.mode !== 'three') ||
     directional > 2 ||
     point > 2 ||
     spot > 1 ||

@@ -1,6 +1,6 @@
 import { Buffer } from '../gl/buffer.js';
 import { GLContext, type CanvasLike } from '../gl/context.js';
-import { readPixels, type Framebuffer } from '../gl/framebuffer.js';
+import { Framebuffer, readPixels } from '../gl/framebuffer.js';
 import { plainProgram, type GPUProgram } from '../gl/program.js';
 import type { ShaderFile } from '../gl/shader-source.js';
 import { createStats, resetStats } from '../gl/stats.js';
@@ -26,6 +26,9 @@ import { GpuResources, type Releasable } from './resources.js';
 import { Skinning, type SkinningPath } from './skinning.js';
 
 export type { DrawRecord } from './draw-paths.js';
+
+/** Samples a pixel of an antialiased frame: 4, the count WebGL2 and GL 4.5 devices all have. */
+export const MSAA_SAMPLES = 4;
 export type { LightCounts } from './programs.js';
 export type { RendererOptions, RenderStats } from './options.js';
 
@@ -54,6 +57,8 @@ export class Renderer {
   mergeInstances: boolean;
   /** Where skinned meshes are deformed (see RendererOptions). */
   skinning: SkinningPath;
+  /** 4× multisample antialiasing (see RendererOptions). */
+  antialias: boolean;
 
   private readonly programs: ProgramVariants;
   private readonly resources: GpuResources;
@@ -63,12 +68,20 @@ export class Renderer {
   private warnedLights = false;
   private last: { scene: Scene; camera: Camera; target?: Framebuffer } | null = null;
   private canvasMultisampled: boolean;
+  /** Where antialiased frames are drawn before their resolve, made on first use. */
+  private msaa: Framebuffer | null = null;
   private records: DrawRecord[] = [];
   private readonly deformed: Skinning;
 
   constructor(canvasOrContext: CanvasLike | GLContext, options: RendererOptions = {}) {
+    // The canvas is never multisampled by the renderer itself: antialiased frames are drawn
+    // into a multisampled target and resolved, the same way on every device and engine, and
+    // the switch can change between frames.
     const ctx = (this.ctx =
-      canvasOrContext instanceof GLContext ? canvasOrContext : new GLContext(canvasOrContext, options));
+      canvasOrContext instanceof GLContext
+        ? canvasOrContext
+        : new GLContext(canvasOrContext, { ...options, antialias: false }));
+    this.antialias = options.antialias ?? false;
     this.mode = options.mode ?? 'phong';
     this.wireframe = options.wireframe ?? false;
     this.background = options.background ?? [0.08, 0.09, 0.11, 1];
@@ -179,7 +192,8 @@ export class Renderer {
 
   private cull(items: readonly DrawItem[], camera: Camera, w: number, h: number, target?: Framebuffer): void {
     const enabled = this.cpuCulling && !this.wireframe && this.programs.stages === null;
-    const view = { camera, width: w, height: h, target, canvasMultisampled: this.canvasMultisampled };
+    const multisampled = this.antialias || (target ? target.samples > 1 : this.canvasMultisampled);
+    const view = { camera, width: w, height: h, multisampled };
     this.draws.mergeView = cullOnCPU(items, view, this.draws.facing, this.draws.merged, enabled);
   }
 
@@ -243,11 +257,18 @@ export class Renderer {
       );
     }
     this.frameBuffer.updateIfChanged(this.frameData);
-    beginFrame(ctx, this.frameBuffer, FRAME_BINDING, { target, width, height, background: this.background });
+    const drawTarget = this.drawTarget(target, width, height);
+    beginFrame(ctx, this.frameBuffer, FRAME_BINDING, {
+      target: drawTarget,
+      width,
+      height,
+      background: this.background,
+    });
     const paths = { stages: this.programs.stages !== null, wireframe: this.wireframe };
     for (const item of items) drawItem(this.draws, item, drawPathOf(item, paths));
     if (transparent.length)
       transparentDraws(ctx, () => transparent.forEach((item) => drawItem(this.draws, item, drawPathOf(item, paths))));
+    if (drawTarget !== target) drawTarget!.resolve(target ?? null);
     this.stats = {
       ...ctx.stats,
       objects: drawn.reduce((n, d) => n + (d.instances?.length ?? 1), 0),
@@ -255,6 +276,15 @@ export class Renderer {
       cpuCulled: this.draws.facing.dropped + this.draws.merged.dropped,
     };
     this.records = drawn.map((d) => drawRecord(d, ctx.gl.UNSIGNED_INT));
+  }
+
+  /** Where the frame is drawn: a multisampled target to resolve into `target` when antialiasing, else `target`. */
+  private drawTarget(target: Framebuffer | undefined, width: number, height: number): Framebuffer | undefined {
+    if (!this.antialias || (target ? target.samples > 1 : this.canvasMultisampled)) return target;
+    if (!this.msaa) this.msaa = new Framebuffer(this.ctx, { width, height, samples: MSAA_SAMPLES });
+    else this.msaa.resize(width, height);
+    // A device without multisampling (MAX_SAMPLES 1) draws the frame plainly.
+    return this.msaa.samples > 1 ? this.msaa : target;
   }
 
   /** The draws of the last frame, in the order they were issued. */
@@ -270,6 +300,8 @@ export class Renderer {
   }
 
   dispose(): void {
+    this.msaa?.dispose();
+    this.msaa = null;
     this.draws.batches.clear();
     this.draws.merged.clear();
     this.draws.facing.clear();

@@ -7,7 +7,7 @@ import { basename, join } from 'node:path';
 import { ShaderError, ValoError } from '../errors.js';
 import { FBXLoadError, loadInProcess, type LoadInput, type LoadResult } from '../fbx/index.js';
 import type { ShaderFile } from '../gl/shader-source.js';
-import { LIGHTING_MODES, type LightingMode } from '../render/modes.js';
+import { DEFAULT_VIEW_MODE, LIGHTING_MODES, type LightingMode } from '../render/modes.js';
 import { AnimationPlayer } from '../scene/animation-player.js';
 import { Camera } from '../scene/camera.js';
 import type { Node } from '../scene/node.js';
@@ -65,13 +65,15 @@ export class GLSession implements RenderEngine {
   async render(job: SessionJob): Promise<Buffer> {
     const { renderer } = this.node;
     this.node.setSize(job.width, job.height);
-    const mode = job.mode === 'wireframe' || LIGHTING_MODES.includes(job.mode as LightingMode) ? job.mode : 'phong';
-    renderer.mode = mode === 'wireframe' ? 'phong' : (mode as LightingMode);
+    const mode =
+      job.mode === 'wireframe' || LIGHTING_MODES.includes(job.mode as LightingMode) ? job.mode : DEFAULT_VIEW_MODE;
+    renderer.mode = mode === 'wireframe' ? DEFAULT_VIEW_MODE : (mode as LightingMode);
     renderer.wireframe = mode === 'wireframe';
     renderer.background = /^#[0-9a-f]{6}$/i.test(job.background ?? '')
       ? hexColor(job.background!)
       : [...this.background];
     renderer.skinning = job.skinning ?? this.skinning;
+    renderer.antialias = job.antialias ?? true;
     if (job.shaders?.length) {
       const files: ShaderFile[] = await Promise.all(
         job.shaders.map(async (p) => ({ name: basename(p), source: await readFile(p, 'utf8') })),

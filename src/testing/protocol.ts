@@ -22,6 +22,8 @@ export interface RenderJob {
   skinning?: 'gpu' | 'cpu';
   /** Stage-file URLs linked in place of the mode's shaders. */
   shaders?: string[];
+  /** 4× multisample antialiasing; default true. */
+  antialias?: boolean;
 }
 
 /** The frame as a PNG data URL, or why the model could not be shown. */

@@ -15,7 +15,8 @@ export interface ScreenshotterOptions extends SessionOptions {
 export interface ShotOptions {
   /** `px,py,pz,tx,ty,tz,fov`, or the same as an object; framed as the viewer frames it without one. */
   camera?: string | { position: [number, number, number]; target: [number, number, number]; fov?: number };
-  mode?: 'phong' | 'gouraud' | 'blinn' | 'unlit' | 'normals' | 'uv' | 'wireframe';
+  /** Default `three` (three.js's MeshPhongMaterial look); `wireframe` overlays edges on it. */
+  mode?: 'three' | 'phong' | 'gouraud' | 'blinn' | 'unlit' | 'normals' | 'uv' | 'wireframe';
   /** The animation clip to pose, by name or part of one; the file's active clip where only `time` is given. */
   clip?: string;
   /** Seconds from the clip's start: the pose the animation player gives then. Without `clip` or `time`, the pose the file stores. */
@@ -27,6 +28,8 @@ export interface ShotOptions {
   shaders?: string[];
   /** Where skinned meshes deform: the vertex shader, or valo's CPU reference path; the renderer's choice for the device without it. */
   skinning?: 'gpu' | 'cpu';
+  /** 4× multisample antialiasing; default true. */
+  antialias?: boolean;
 }
 
 /** An FBX or .valo file's path, its bytes, or a scene built in code. */
@@ -71,6 +74,7 @@ export async function createScreenshotter(options: ScreenshotterOptions = {}): P
         ...(o.time !== undefined ? { time: o.time } : {}),
         ...(o.shaders?.length ? { shaders: o.shaders } : {}),
         ...(o.skinning ? { skinning: o.skinning } : {}),
+        ...(o.antialias !== undefined ? { antialias: o.antialias } : {}),
       };
       if (typeof input === 'string') return session.render({ ...common, paths: [input] });
       if (input instanceof Uint8Array || input instanceof ArrayBuffer) {

@@ -10,11 +10,13 @@ import {
   PointLight,
   Renderer,
   Scene,
+  TextureSource,
+  createPlane,
   createSphere,
   type LightingMode,
 } from 'valo';
 import { makeCanvas, pixel } from '../gl/helpers';
-import { combine, interpolate, lightSums, raycast, srgb8, type RefScene } from './reference-lighting';
+import { combine, interpolate, lightSums, raycast, srgb8, threeLighting, type RefScene } from './reference-lighting';
 
 const SIZE = 160;
 const eye: [number, number, number] = [0, 0, 4];
@@ -183,6 +185,32 @@ describe('Phong and Gouraud on a sphere lit by one point light', () => {
     });
   }
 
+  test("three pixels match three.js's MeshPhongMaterial formula evaluated on the CPU", () => {
+    const { img, camera, geometry } = render('three');
+    const nrm = geometry.attribute('aNormal')!;
+    const at = (x: number, y: number) => {
+      const ray = camera.screenRay(x + 0.5, y + 0.5, SIZE, SIZE);
+      const hit = raycast(geometry, ray.origin, ray.direction);
+      if (!hit) return null;
+      const N = vec3.normalize(vec3.create(), interpolate(nrm, 3, hit) as unknown as vec3);
+      return srgb8(threeLighting(ref, hit.point, N));
+    };
+    let checked = 0;
+    let worst = 0;
+    for (let y = 4; y < SIZE; y += 6)
+      for (let x = 4; x < SIZE; x += 6) {
+        const e = at(x, y);
+        if (!e || ![at(x - 1, y), at(x + 1, y), at(x, y - 1), at(x, y + 1)].every(Boolean)) continue;
+        const got = pixel(img, SIZE, x, y);
+        for (let c = 0; c < 3; c++) worst = Math.max(worst, Math.abs(got[c]! - e[c]!));
+        checked++;
+      }
+    expect(checked).toBeGreaterThan(200);
+    expect(worst).toBeLessThanOrEqual(3);
+    // Not the classic model: the normalised lobe is broader and dimmer than (R·V)^α's.
+    expect(highlightBlob(img, 200).n).not.toBe(highlightBlob(phong.img, 200).n);
+  });
+
   test('background pixels stay the clear colour', () => {
     expect(pixel(phong.img, SIZE, 2, 2)).toEqual([0, 0, 0, 255]);
   });
@@ -225,6 +253,32 @@ describe('lights carried flat from vertex to fragment (LIGHT_VARYINGS)', () => {
       expect(three.flat).toBe(false);
       expect(Array.from(two.img)).toEqual(Array.from(three.img));
       expect(two.img.some((v, i) => i % 4 === 0 && v > 200)).toBe(true); // a lit highlight, not a blank frame
+    });
+  }
+});
+
+describe('the diffuse map modulates the ambient term', () => {
+  // A black-and-white map under ambient light alone: the black texels stay black in every
+  // lit mode, as fixed-function GL's MODULATE left them, and the white ones take ka·ia
+  // (the classic modes) or kd·ia (three), as in three.js.
+  const map = new TextureSource(
+    { width: 2, height: 1, data: new Uint8Array([0, 0, 0, 255, 255, 255, 255, 255]) },
+    { wrapS: 'clamp', wrapT: 'clamp' },
+  );
+  for (const mode of ['three', 'phong', 'blinn', 'gouraud'] as const) {
+    test(mode, () => {
+      const renderer = new Renderer(makeCanvas(32, 32), { mode, background: [0, 0, 1, 1] });
+      const scene = new Scene();
+      const material = new Material({ diffuse: [0.8, 0.8, 0.8], specular: [0, 0, 0], maps: { diffuse: map } });
+      scene.add(new Node({ mesh: new Mesh(createPlane(2, 2), [material]) }));
+      scene.add(new Node({ light: new AmbientLight({ intensity: 0.5 }) }));
+      const camera = new Camera({ fov: 40, position: [0, 0, 3], target: [0, 0, 0], near: 0.5, far: 10 });
+      const fb = new Framebuffer(renderer.ctx, { width: 32, height: 32 });
+      renderer.render(scene, camera, fb);
+      const img = fb.readPixels();
+      // The plane spans x 1–30; texel 0 (black) alone left of its centre, texel 1 (white) right of its.
+      expect(pixel(img, 32, 3, 16).slice(0, 3)).toEqual([0, 0, 0]);
+      expect(pixel(img, 32, 28, 16).slice(0, 3)).toEqual(srgb8([0.4, 0.4, 0.4]));
     });
   }
 });

@@ -54,6 +54,30 @@ export function combine(s: RefScene, diffuse: ReadonlyVec3, specular: ReadonlyVe
   );
 }
 
+/**
+ * three.js's MeshPhongMaterial (lights_phong_pars_fragment, BRDF_BlinnPhong) in valo's light
+ * units, three's times π: kd·(ia + Σ (N·L)·id) + Σ F(ks, V·H)·¼·(α/2 + 1)·(N·H)^α·(N·L)·is.
+ */
+export function threeLighting(s: RefScene, P: ReadonlyVec3, N: ReadonlyVec3): number[] {
+  const m = s.material;
+  const V = vec3.normalize(vec3.create(), vec3.subtract(vec3.create(), s.eye, P));
+  const out = [0, 1, 2].map((i) => m.kd[i]! * s.ambient[i]!);
+  for (const l of s.lights) {
+    const L = vec3.normalize(vec3.create(), vec3.subtract(vec3.create(), l.position, P));
+    const nl = Math.max(vec3.dot(N, L), 0);
+    const H = vec3.normalize(vec3.create(), vec3.add(vec3.create(), L, V));
+    const vh = Math.max(vec3.dot(V, H), 0);
+    const fresnel = 2 ** ((-5.55473 * vh - 6.98316) * vh);
+    const a = Math.max(m.shininess, 1e-4);
+    const d = 0.25 * (a * 0.5 + 1) * Math.max(vec3.dot(N, H), 0) ** a;
+    for (let i = 0; i < 3; i++) {
+      const F = m.ks[i]! * (1 - fresnel) + fresnel;
+      out[i]! += nl * l.color[i]! * (m.kd[i]! + F * d);
+    }
+  }
+  return out.map((c) => Math.min(1, Math.max(0, c)));
+}
+
 export function srgb8(linear: number[]): number[] {
   return linear.map((c) => Math.round(255 * (c <= 0.0031308 ? c * 12.92 : 1.055 * c ** (1 / 2.4) - 0.055)));
 }

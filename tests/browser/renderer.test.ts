@@ -164,6 +164,33 @@ describe('renderer', () => {
     expect(hash(fb.readPixels())).toBe(hash(onCanvas));
   });
 
+  test('antialiasing: 4x MSAA resolved into the canvas or a framebuffer, the same bytes every time, edges blended', () => {
+    const { scene, camera } = testScene();
+    const frame = (antialias: boolean, target?: 'fb') => {
+      const renderer = new Renderer(makeCanvas(96, 64), { antialias });
+      const fb = target ? new Framebuffer(renderer.ctx, { width: 96, height: 64 }) : undefined;
+      renderer.render(scene, camera, fb);
+      const px = renderer.readPixels(fb);
+      renderer.dispose();
+      return px;
+    };
+    const aa = frame(true);
+    expect(hash(frame(true))).toBe(hash(aa));
+    expect(hash(frame(true, 'fb'))).toBe(hash(aa));
+    const plain = frame(false);
+    let differ = 0;
+    for (let i = 0; i < aa.length; i += 4) if (aa[i] !== plain[i] || aa[i + 1] !== plain[i + 1]) differ++;
+    // Only edge pixels change, and some do.
+    expect(differ).toBeGreaterThan(50);
+    expect(differ).toBeLessThan((96 * 64) / 4);
+    // A multisampled target is drawn into and read through its resolve.
+    const renderer = new Renderer(makeCanvas(96, 64));
+    const msaa = new Framebuffer(renderer.ctx, { width: 96, height: 64, samples: 4 });
+    expect(msaa.samples).toBe(4);
+    renderer.render(scene, camera, msaa);
+    expect(hash(msaa.readPixels())).toBe(hash(aa));
+  });
+
   test('prepare() makes the programs a frame needs, side by side, and the frame is the same', async () => {
     const { scene, camera } = testScene();
     const plain = new Renderer(makeCanvas(48, 32));

@@ -2,7 +2,7 @@
 // files framed as the viewer frames them, and Samba Dancing posed at two times. The Chromium
 // suite (screenshots.test.ts) and the gl engine's (tests/parity/gl-engine.test.ts) share them.
 
-export const MODES = ['phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'] as const;
+export const MODES = ['three', 'phong', 'gouraud', 'blinn', 'unlit', 'normals', 'uv', 'wireframe'] as const;
 // A fixed camera, so goldens do not move if framing rules change.
 export const CAMERA = '7.4,5.6,8.8,0,0.4,0,40';
 

@@ -86,7 +86,8 @@ describe('valo-native-render', () => {
     expect(Array.from(png.data.subarray(0, 4))).toEqual([0x20, 0x30, 0x40, 255]);
     let lit = 0;
     for (let i = 0; i < png.data.length; i += 4) if (png.data[i]! > 100) lit++;
-    expect(lit).toBeGreaterThan(5000);
+    // The file's own Sun and Lamp are as bright as three.js draws them (a third of their old valo units).
+    expect(lit).toBeGreaterThan(4000);
   }, 180_000);
 
   test('bad flags exit 2 with the usage; a damaged file exits 1 with a message that names it', () => {

@@ -251,19 +251,19 @@ describe('stage sets and the shader lab', () => {
       await page.evaluate(() =>
         (window as unknown as { valo: { viewer: { getMode(): string } } }).valo.viewer.getMode(),
       ),
-    ).toBe('phong');
+    ).toBe('three');
     expect(differing(phong, frames['explode']!)).toBeGreaterThan(1000);
     expect(differing(phong, frames['quad-patch']!)).toBeGreaterThan(1000);
     expect(differing(phong, frames['points']!)).toBeGreaterThan(1000);
 
-    await page.selectOption('#mode', 'phong');
+    await page.selectOption('#mode', 'three');
     expect(await stageNames(page)).toBeNull();
     expect(differing(phong, await Harness.capture(page))).toBe(0);
-    // Keys 1-7 are the normal modes, from a stage set too.
+    // Keys 1-8 are the normal modes (1 the default, three), from a stage set too.
     await page.selectOption('#mode', 'stages:explode');
     await page.focus('#view');
     await page.keyboard.press('1');
-    expect(await page.inputValue('#mode')).toBe('phong');
+    expect(await page.inputValue('#mode')).toBe('three');
     expect(await stageNames(page)).toBeNull();
 
     const { page: fromUrl, seen: urlSeen } = await openWatched(`${STAGE_VIEW}&stages=explode`);
@@ -341,7 +341,7 @@ describe('stage sets and the shader lab', () => {
     expect(await page.textContent('#lab-emulation')).toContain('All stages in hardware');
     expect(pixelsOf(await Harness.capture(page))).toBeGreaterThan(2000);
     await page.click('#lab-reset');
-    expect(await page.inputValue('#mode')).toBe('phong');
+    expect(await page.inputValue('#mode')).toBe('three');
     expect(await stageNames(page)).toBeNull();
     expect(await editor(page).inputValue()).not.toContain('// mine');
 
@@ -365,7 +365,7 @@ describe('stage sets and the shader lab', () => {
       await page.$$eval('#lab-editors .editor:not([hidden]) .gutter .error-line', (ls) => ls.map((l) => l.textContent)),
     ).toEqual(['3']);
     expect(await stageNames(page)).toBeNull();
-    expect(await page.inputValue('#mode')).toBe('phong');
+    expect(await page.inputValue('#mode')).toBe('three');
     expect(differing(phong, await Harness.capture(page))).toBe(0);
 
     await page.setInputFiles('#lab-picker', [vert, frag('void main() { fragColor = vec4(1.0, 0.0, 0.0, 1.0); }')]);
@@ -373,7 +373,7 @@ describe('stage sets and the shader lab', () => {
     expect(await stageNames(page)).toEqual(['world.vert', 'solid.frag']);
     expect(await page.inputValue('#mode')).toBe('stages:custom');
     expect(pixelsOf(await Harness.capture(page), [255, 0, 0])).toBeGreaterThan(5000);
-    await page.selectOption('#mode', 'phong');
+    await page.selectOption('#mode', 'three');
     expect(differing(phong, await Harness.capture(page))).toBe(0);
     expect(seen.errors).toEqual([]);
     expect(seen.dialogs).toBe(0);

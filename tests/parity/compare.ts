@@ -56,6 +56,56 @@ export function edgeMask(ids: Image): Uint8Array {
   return mask;
 }
 
+/** valo-native-render's coverage pass drawn at this many times a frame's size for multisampleEdgeMask. */
+export const ID_SCALE = 4;
+
+/**
+ * The edges of an antialiased frame, from a coverage pass drawn at ID_SCALE times its size:
+ * a pixel is an edge where its 3×3 neighbourhood meets more than one triangle (or a triangle
+ * and nothing) at any of those sub-pixel positions. They include the sample positions of 4×
+ * MSAA, so a sliver too thin to cover any pixel's centre still marks the pixels it crosses,
+ * whose resolve blends it in.
+ */
+export function multisampleEdgeMask(ids: Image, width: number, height: number): Uint8Array {
+  const s = ID_SCALE;
+  if (ids.width !== width * s || ids.height !== height * s)
+    throw new Error(`the coverage pass is ${ids.width}x${ids.height}, not ${width * s}x${height * s}`);
+  const d = ids.data;
+  const fine = (x: number, y: number) => {
+    const i = (y * ids.width + x) * 4;
+    return d[i]! | (d[i + 1]! << 8) | (d[i + 2]! << 16) | (d[i + 3]! << 24);
+  };
+  // Each pixel's one triangle, or -2 where its samples meet more than one. (Ids are 0 for
+  // none, else positive.)
+  const one = new Float64Array(width * height);
+  for (let y = 0; y < height; y++)
+    for (let x = 0; x < width; x++) {
+      let id = fine(x * s, y * s);
+      for (let fy = 0; fy < s && id !== -2; fy++)
+        for (let fx = 0; fx < s; fx++)
+          if (fine(x * s + fx, y * s + fy) !== id) {
+            id = -2;
+            break;
+          }
+      one[y * width + x] = id;
+    }
+  const mask = new Uint8Array(width * height);
+  for (let y = 0; y < height; y++)
+    for (let x = 0; x < width; x++) {
+      const here = one[y * width + x]!;
+      let edge = here === -2;
+      for (let dy = -1; dy <= 1 && !edge; dy++)
+        for (let dx = -1; dx <= 1 && !edge; dx++) {
+          const nx = x + dx,
+            ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+          if (one[ny * width + nx] !== here) edge = true;
+        }
+      mask[y * width + x] = edge ? 1 : 0;
+    }
+  return mask;
+}
+
 export function compareImages(reference: Image, candidate: Image, ids?: Image | Uint8Array): Parity {
   if (reference.width !== candidate.width || reference.height !== candidate.height) {
     throw new Error(
@@ -137,6 +187,13 @@ export function percent(x: number, n: number): string {
  * of a golden's pixels, the share the Chromium screenshot suite lets differ.
  */
 export const GAPS = 0.0001;
+/**
+ * Pixels inside a triangle off by exactly 2, beyond GAPS: three.js's Blinn-Phong (the default
+ * `three` mode) runs exp2 and pow a fragment, which SwiftShader and llvmpipe round a step
+ * apart on a few lit, textured pixels. Far under any screenshot threshold, which is why they
+ * are counted apart from texel edges.
+ */
+export const BY_TWO = 0.0005;
 /** A texel edge: a 3×3 neighbourhood holding two pixels this far apart, in either image. */
 export const TEXEL_CONTRAST = 24;
 
@@ -157,8 +214,9 @@ export function texelGaps(a: Image, b: Image, triangles: Uint8Array): Gaps {
     let d = 0;
     for (let k = 0; k < 4; k++) d = Math.max(d, Math.abs(a.data[i * 4 + k]! - b.data[i * 4 + k]!));
     if (d <= 1 || triangles[i]) continue;
-    if (texels[i]) g.texel++;
-    else if (d === 2) g.byTwo++;
+    // Off by 2 is a rounding step, wherever it is; a texel edge explains more.
+    if (d === 2) g.byTwo++;
+    else if (texels[i]) g.texel++;
     else {
       g.unexplained++;
       if (g.at.length < 10) g.at.push([i % a.width, Math.floor(i / a.width)]);

@@ -14,7 +14,18 @@ import { convertFile } from '../../src/cli/convert';
 import { CAMERA, CORPUS_SCREENSHOTS, MODES, SAMBA_CAMERA, goldenName } from '../e2e/golden-cases';
 import { CORPUS, ROOT } from '../e2e/screenshot-harness';
 import { NATIVE_RENDER, buildNative, run } from '../native-build';
-import { GAPS, compareImages, edgeMask, fixedCamera, percent, texelGaps, type Gaps, type Parity } from './compare';
+import {
+  BY_TWO,
+  GAPS,
+  ID_SCALE,
+  compareImages,
+  fixedCamera,
+  multisampleEdgeMask,
+  percent,
+  texelGaps,
+  type Gaps,
+  type Parity,
+} from './compare';
 
 /** The issue's bound: within 1 on this share of pixels, the rest on triangle edges. */
 const GL_WITHIN1 = 0.99;
@@ -119,14 +130,17 @@ describe('the gl engine draws what the Chromium goldens show', () => {
       const v = await valo(c.file);
       const camera = c.camera ?? fixedCamera(v, w, h, 45);
       const ids = join(work, 'ids.png');
+      // The twin's coverage pass at ID_SCALE times the size: the goldens are antialiased, so
+      // an edge is wherever a sample position meets another triangle.
       const args = [
         v,
         '-o',
         join(work, 'native.png'),
         '--size',
-        `${w}x${h}`,
+        `${w * ID_SCALE}x${h * ID_SCALE}`,
         '--camera',
         camera,
+        '--no-antialias',
         '--triangle-ids',
         ids,
       ];
@@ -136,10 +150,14 @@ describe('the gl engine draws what the Chromium goldens show', () => {
       expect(r.status, `valo-native-render: ${r.stderr}`).toBe(0);
       const golden = PNG.sync.read(readFileSync(join(ROOT, 'tests/goldens', c.golden)));
       const drawn = PNG.sync.read(png);
-      const triangles = edgeMask(PNG.sync.read(readFileSync(ids)));
+      const triangles = multisampleEdgeMask(PNG.sync.read(readFileSync(ids)), w, h);
       const p = compareImages(golden, drawn, triangles);
       const t = texelGaps(golden, drawn, triangles);
-      const ok = p.within1 / p.pixels >= GL_WITHIN1 && t.unexplained === 0 && t.texel + t.byTwo <= p.pixels * GAPS;
+      const ok =
+        p.within1 / p.pixels >= GL_WITHIN1 &&
+        t.unexplained === 0 &&
+        t.texel <= p.pixels * GAPS &&
+        t.byTwo <= p.pixels * BY_TWO;
       rows.push({ name: c.name, p, t, ok });
       if (!ok) {
         mkdirSync(failures, { recursive: true });
@@ -150,9 +168,8 @@ describe('the gl engine draws what the Chromium goldens show', () => {
         t.unexplained,
         `pixels off by more than 2 away from triangle and texel edges, first at ${JSON.stringify(t.at)}`,
       ).toBe(0);
-      expect(t.texel + t.byTwo, 'pixels off a triangle edge on texel edges or by 2').toBeLessThanOrEqual(
-        p.pixels * GAPS,
-      );
+      expect(t.texel, 'pixels off a triangle edge on texel edges').toBeLessThanOrEqual(p.pixels * GAPS);
+      expect(t.byTwo, 'pixels off a triangle edge off by 2').toBeLessThanOrEqual(p.pixels * BY_TWO);
     }, 120_000);
   }
 });

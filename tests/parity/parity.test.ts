@@ -17,7 +17,7 @@ import { NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, fixedCamera, percent, ty
 const WIDTH = 320;
 const HEIGHT = 240;
 const FOV = 40;
-const MODES = ['phong', 'gouraud'] as const;
+const MODES = ['three', 'gouraud'] as const;
 
 /** Textures, many materials, vertex colours, mirroring, transparency, Z-up, big meshes. */
 export const PARITY_CORPUS = [

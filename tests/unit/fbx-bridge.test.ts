@@ -5,6 +5,7 @@ import { boxMesh, buildFBX, type BuildScene } from '../../src/fbx/fbx-build';
 import { readFBXTree } from '../../src/fbx/fbx-tree';
 import { writeFBXBinary } from '../../src/fbx/fbx-writer';
 import { axisConversion, Z_UP } from '../../src/fbx/axes';
+import type { PointLight } from '../../src/scene/light';
 
 const PNG_MAGIC = Uint8Array.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 0]);
 
@@ -152,8 +153,23 @@ describe('FBX bridge', () => {
     const d = r.diagnostics.entries.find((e) => e.code === 'FBX_MATERIAL_INDEX')!;
     expect(d.level).toBe('warning');
     expect(d.message).toMatch(/material index 5 but the model has 2/);
-    // The polygons still draw, with a default material.
-    expect(meshNodes(r)[0]!.mesh!.submeshes.reduce((n, x) => n + x.count, 0)).toBe(36);
+    // The polygons still draw, with the default FBXLoader gives them: a new MeshPhongMaterial.
+    const mesh = meshNodes(r)[0]!.mesh!;
+    expect(mesh.submeshes.reduce((n, x) => n + x.count, 0)).toBe(36);
+    const fallback = mesh.materials[mesh.submeshes.at(-1)!.materialIndex]!;
+    expect([fallback.diffuse, fallback.shininess]).toEqual([[1, 1, 1], 30]);
+  });
+
+  test('a model with one material draws every polygon with it, whatever its index, as FBXLoader does', async () => {
+    const s = scene();
+    s.nodes[0]!.materials = ['red'];
+    s.nodes[0]!.mesh!.materialIndices = [0, 0, 0, 1, 1, 5];
+    const r = await load(s);
+    expect(r.diagnostics.entries.find((e) => e.code === 'FBX_MATERIAL_INDEX')!.message).toMatch(
+      /drawn with the model's one material/,
+    );
+    const mesh = meshNodes(r)[0]!.mesh!;
+    expect(new Set(mesh.submeshes.map((x) => x.materialIndex))).toEqual(new Set([0]));
   });
 
   test('Z-up files are turned into the Y-up world; the override keeps them as they are', async () => {
@@ -205,7 +221,10 @@ describe('FBX bridge', () => {
     const child = r.scene.find('Child')!;
     expect(child.worldMatrix[12]).toBeCloseTo(12, 4); // z = 2 turned 90° about Y lands on +X
     expect(r.scene.find('Lamp')!.light!.kind).toBe('point');
-    expect(r.scene.find('Lamp')!.light!.intensity).toBeCloseTo(0.5);
+    // FBXLoader's 0.5 in three.js's physical units is 0.5/π in valo's, falling off as 1/d (its decay 1).
+    const lamp = r.scene.find('Lamp')!.light! as PointLight;
+    expect(lamp.intensity).toBeCloseTo(0.5 / Math.PI, 6);
+    expect(lamp.attenuation).toEqual([0, 1, 0]);
     expect(r.scene.find('Cam')!.camera!.projection).toBe('perspective');
   });
 

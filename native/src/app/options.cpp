@@ -45,6 +45,7 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
       const long c = std::stol(v, nullptr, 16);
       o.background = std::array<float, 4>{((c >> 16) & 255) / 255.0f, ((c >> 8) & 255) / 255.0f, (c & 255) / 255.0f, 1.0f};
     } else if (a == "--grid") o.grid = true;
+    else if (a == "--no-antialias") o.antialias = false;
     else if (a == "--compress-textures") o.compressTextures = true;
     else if (a == "--triangle-ids") o.triangleIds = value(i, a);
     else if (a == "--clip") o.clip = value(i, a);
@@ -78,7 +79,7 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
 
 void applyMode(Renderer& r, const std::string& mode) {
   r.wireframe = mode == "wireframe";
-  r.mode = mode == "wireframe" ? LightingMode::Phong : lightingModeFromName(mode);
+  r.mode = mode == "wireframe" ? LightingMode::Three : lightingModeFromName(mode);
 }
 
 std::vector<ShaderFile> loadStageFiles(const std::vector<std::string>& paths) {

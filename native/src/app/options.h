@@ -17,9 +17,11 @@ struct RenderOptions {
   int width = 800;
   int height = 600;
   std::optional<FixedView> camera;
-  std::string mode = "phong";
+  std::string mode = "three";  // as valo render: three.js's MeshPhongMaterial look
   std::optional<std::array<float, 4>> background;
   bool grid = false;
+  /** --no-antialias: frames without 4× multisample antialiasing (on by default, as in valo render). */
+  bool antialias = true;
   /** --compress-textures: colour maps block-compressed (Renderer::compressTextures). */
   bool compressTextures = false;
   /** --shaders a.vert,a.tesc,…: stage files that replace the render mode's mesh.vert + mesh.frag. */

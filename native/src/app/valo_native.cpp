@@ -21,14 +21,14 @@
 namespace {
 
 const char* kUsage =
-    "usage: valo-native <file.fbx|file.valo>... [--size 1280x720] [--camera px,py,pz,tx,ty,tz,fov] [--mode phong|gouraud|...]\n"
+    "usage: valo-native <file.fbx|file.valo>... [--size 1280x720] [--camera px,py,pz,tx,ty,tz,fov] [--mode three|phong|gouraud|...]\n"
     "                   [--background #rrggbb] [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag] [--frames N] [--screenshot out.png]\n"
     "                   [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy)\n"
     "                   [--clip NAME] [--time SECONDS]   play that clip (else the first), or hold it at that time\n"
-    "keys: left drag orbits, right/shift drag pans, wheel zooms, 1-7 modes, E edges, F fly (WASD Q/E), R reset, Esc quits\n"
+    "keys: left drag orbits, right/shift drag pans, wheel zooms, 1-8 modes, E edges, F fly (WASD Q/E), R reset, Esc quits\n"
     "      Space plays and pauses the clip, , and . step a frame, C the next clip, L the loop mode\n";
 
-const char* const kModes[] = {"phong", "gouraud", "blinn", "unlit", "normals", "uv", "wireframe"};
+const char* const kModes[] = {"three", "phong", "gouraud", "blinn", "unlit", "normals", "uv", "wireframe"};
 
 const char* keyName(SDL_Keycode k) {
   switch (k) {
@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
     applyStages(renderer, o);
     if (o.background) renderer.background = *o.background;
     renderer.compressTextures = o.compressTextures;
+    renderer.antialias = o.antialias;
     Viewer viewer;
     viewer.fixed = o.camera;
     int width = o.width, height = o.height;
@@ -167,7 +168,7 @@ int main(int argc, char** argv) {
           case SDL_KEYDOWN: {
             const SDL_Keycode k = e.key.keysym.sym;
             if (k == SDLK_ESCAPE) quit = true;
-            else if (k >= SDLK_1 && k <= SDLK_7) {
+            else if (k >= SDLK_1 && k <= SDLK_8) {
               mode = kModes[k - SDLK_1];
               applyMode(renderer, mode);
               if (overlay) renderer.wireframe = true;

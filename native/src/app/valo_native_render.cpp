@@ -14,7 +14,8 @@
 
 static const char* kUsage =
     "usage: valo-native-render <file.valo|file.fbx>... -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]\n"
-    "                          [--mode phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb]\n"
+    "                          [--mode three|phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb]\n"
+    "                          [--no-antialias]   without 4x multisample antialiasing (on by default)\n"
     "                          [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   stage files in place of the mode's shaders\n"
     "                                                 (the extension picks the stage; --mode still sets MODE)\n"
     "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     applyStages(renderer, o);
     if (o.background) renderer.background = *o.background;
     renderer.compressTextures = o.compressTextures;
+    renderer.antialias = o.antialias;
     Viewer viewer;
     viewer.fixed = o.camera;
     // Several files overlay at their own origins, as in the viewer.

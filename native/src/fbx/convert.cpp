@@ -353,8 +353,17 @@ struct Converter {
       std::shared_ptr<Material> mat;
       if (mi >= 0) mat = mats[mi];
       else if (mats.empty()) mat = defaultMaterial();
+      // FBXLoader draws a model with one material with it alone, whatever the polygons' indices.
+      else if (mats.size() == 1 && mats[0]) mat = mats[0];
       else {
-        if (!unassigned) unassigned = std::make_shared<Material>(), unassigned->name = "default";
+        // FBXLoader gives such polygons a new MeshPhongMaterial: white, specular 0x111111, shininess 30.
+        if (!unassigned) {
+          unassigned = std::make_shared<Material>();
+          unassigned->name = "default";
+          unassigned->diffuse = unassigned->ambient = glm::vec3(1.0f);
+          unassigned->specular = glm::vec3(srgbToLinear(17.0 / 255.0));
+          unassigned->shininess = 30;
+        }
         mat = unassigned;
       }
       auto found = std::find(out->materials.begin(), out->materials.end(), mat);
@@ -387,14 +396,11 @@ struct Converter {
     Light out;
     const ufbx_prop* c = own(p, "Color");
     out.color = c ? glm::dvec3(linear(c->value_vec3)) : glm::dvec3(1.0);
-    out.intensity = real("Intensity", 100) / 100;
+    // FBXLoader's intensity is in three.js's physical units; valo's are π times those (src/fbx/convert-lights.ts).
+    out.intensity = real("Intensity", 100) / 100 / M_PI;
     if (const ufbx_prop* on = own(p, "CastLightOnObject"); on && on->value_int == 0) out.intensity = 0;
-    double distance = 0;
-    if (own(p, "FarAttenuationEnd")) {
-      const ufbx_prop* enabled = own(p, "EnableFarAttenuation");
-      distance = enabled && enabled->value_int == 0 ? 0 : real("FarAttenuationEnd", 0);
-    }
-    out.attenuation = distance != 0 ? glm::vec3(1, static_cast<float>(1 / distance), 0) : glm::vec3(1, 0, 0);
+    // three.js's decay of 1, which FBXLoader gives point and spot lights; its window is not kept.
+    out.attenuation = glm::vec3(0, 1, 0);
     // three aims directional and spot lights at the origin; valo wants that direction in the node's space.
     const glm::mat4 world = toGlm(node->node_to_world) * aimedLightOffset(l);
     const glm::vec3 toOrigin = -glm::vec3(world[3]);
@@ -531,6 +537,12 @@ std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, 
     auto child = std::make_unique<Node>(str(n->name));
     c.fill(*child, n);
     root->add(std::move(child));
+  }
+  // FBXLoader lights the scene with the file's GlobalSettings AmbientColor where it is not black.
+  if (const ufbx_vec3 a = s->settings.ambient_color; a.x != 0 || a.y != 0 || a.z != 0) {
+    auto ambient = std::make_unique<Node>("");
+    ambient->light = Light{LightKind::Ambient, glm::dvec3(linear(a)), 1 / M_PI};
+    root->add(std::move(ambient));
   }
   scene->add(std::move(root));
   scene->updateWorldMatrix();

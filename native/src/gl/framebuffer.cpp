@@ -7,18 +7,31 @@
 
 namespace valo {
 
-Framebuffer::Framebuffer(int width, int height, bool depthStencil) : width_(width), height_(height) {
-  glGenTextures(1, &color_);
-  glBindTexture(GL_TEXTURE_2D, color_);
-  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width, height);
-  glBindTexture(GL_TEXTURE_2D, 0);
+Framebuffer::Framebuffer(int width, int height, bool depthStencil, int samples) : width_(width), height_(height) {
+  GLint most = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &most);
+  samples_ = std::max(1, std::min(samples, static_cast<int>(most)));
   glGenFramebuffers(1, &handle_);
-  glBindFramebuffer(GL_FRAMEBUFFER, handle_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_, 0);
+  if (samples_ > 1) {
+    glGenRenderbuffers(1, &colorBuffer_);
+    glBindRenderbuffer(GL_RENDERBUFFER, colorBuffer_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, handle_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colorBuffer_);
+  } else {
+    glGenTextures(1, &color_);
+    glBindTexture(GL_TEXTURE_2D, color_);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width, height);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, handle_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_, 0);
+  }
   if (depthStencil) {
     glGenRenderbuffers(1, &depth_);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
+    if (samples_ > 1) glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, width, height);
+    else glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
   }
@@ -32,7 +45,18 @@ Framebuffer::Framebuffer(int width, int height, bool depthStencil) : width_(widt
 Framebuffer::~Framebuffer() {
   if (handle_) glDeleteFramebuffers(1, &handle_);
   if (color_) glDeleteTextures(1, &color_);
+  if (colorBuffer_) glDeleteRenderbuffers(1, &colorBuffer_);
   if (depth_) glDeleteRenderbuffers(1, &depth_);
+}
+
+void Framebuffer::resolve(GLuint target) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, handle_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+  glDisable(GL_SCISSOR_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // The resolved frame is the one bound afterwards, for reading and drawing alike.
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 
 void Framebuffer::bind() const {
@@ -41,6 +65,11 @@ void Framebuffer::bind() const {
 }
 
 std::vector<std::uint8_t> Framebuffer::readPixels() const {
+  if (samples_ > 1) {
+    const Framebuffer single(width_, height_, false);
+    resolve(single.handle());
+    return single.readPixels();
+  }
   std::vector<std::uint8_t> raw(static_cast<size_t>(width_) * height_ * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, handle_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

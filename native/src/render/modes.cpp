@@ -12,14 +12,15 @@ const char* modeName(LightingMode m) {
     case LightingMode::Unlit: return "unlit";
     case LightingMode::Normals: return "normals";
     case LightingMode::Uv: return "uv";
+    case LightingMode::Three: return "three";
   }
   return "phong";
 }
 
 LightingMode lightingModeFromName(const std::string& name) {
-  for (auto m : {LightingMode::Phong, LightingMode::Gouraud, LightingMode::Blinn, LightingMode::Unlit, LightingMode::Normals, LightingMode::Uv})
+  for (auto m : {LightingMode::Three, LightingMode::Phong, LightingMode::Gouraud, LightingMode::Blinn, LightingMode::Unlit, LightingMode::Normals, LightingMode::Uv})
     if (name == modeName(m)) return m;
-  throw ValoError("MODE", "unknown render mode " + name + "; the modes are phong, gouraud, blinn, unlit, normals and uv (and wireframe, an overlay).");
+  throw ValoError("MODE", "unknown render mode " + name + "; the modes are three, phong, gouraud, blinn, unlit, normals and uv (and wireframe, an overlay).");
 }
 
 }  // namespace valo

@@ -4,7 +4,7 @@
 
 namespace valo {
 
-enum class LightingMode { Phong = 0, Gouraud = 1, Blinn = 2, Unlit = 3, Normals = 4, Uv = 5 };
+enum class LightingMode { Phong = 0, Gouraud = 1, Blinn = 2, Unlit = 3, Normals = 4, Uv = 5, Three = 6 };
 
 /** `phong`, `gouraud`, …, as the TS core names them. */
 const char* modeName(LightingMode m);

@@ -51,7 +51,7 @@ constexpr int FLAT_LIGHTS_MAX_TRIANGLES = 32768;
  */
 bool lightVaryings(const ProgramVariant& v, int triangles, int maxRows) {
   const auto& l = v.lights;
-  if ((v.mode != LightingMode::Phong && v.mode != LightingMode::Blinn) || l[0] > 2 || l[1] > 2 || l[2] > 1 || triangles > FLAT_LIGHTS_MAX_TRIANGLES) return false;
+  if ((v.mode != LightingMode::Phong && v.mode != LightingMode::Blinn && v.mode != LightingMode::Three) || l[0] > 2 || l[1] > 2 || l[2] > 1 || triangles > FLAT_LIGHTS_MAX_TRIANGLES) return false;
   const int rows = 2 + (v.maps != 0 ? 1 : 0) + (v.colors ? 1 : 0) + (v.wire ? 1 : 0) + 4 + l[0] * 2 + l[1] * 3 + l[2] * 5 + 2;
   return rows <= maxRows;
 }

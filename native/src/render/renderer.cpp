@@ -75,7 +75,17 @@ DrawList Renderer::startFrame(Scene& scene, Camera& camera, Framebuffer* target,
 
 void Renderer::render(Scene& scene, Camera& camera, Framebuffer* target, int width, int height) {
   const GLStats before = state.stats;
-  DrawList list = startFrame(scene, camera, target, width, height);
+  const int w = target ? target->width() : width, h = target ? target->height() : height;
+  Framebuffer* drawTarget = target;
+  if (antialias && (!target || target->samples() == 1)) {
+    if (!msaa_ || msaa_->width() != w || msaa_->height() != h) {
+      msaa_.reset();
+      msaa_ = std::make_unique<Framebuffer>(w, h, true, MSAA_SAMPLES);
+      state.reset();  // the constructor bound its own objects
+    }
+    if (msaa_->samples() > 1) drawTarget = msaa_.get();
+  }
+  DrawList list = startFrame(scene, camera, drawTarget, w, h);
   DrawContext c{state, resources_, textureSettings()};
   const DrawPath path = drawPathOf(!programs_.stages().empty(), wireframe && programs_.stages().empty());
   state.enable(Capability::Blend, false);
@@ -83,6 +93,10 @@ void Renderer::render(Scene& scene, Camera& camera, Framebuffer* target, int wid
   if (!list.transparent.empty()) transparentDraws(state, [&] {
       for (const auto& item : list.transparent) drawItem(c, item, path);
     });
+  if (drawTarget != target) {
+    drawTarget->resolve(target ? target->handle() : 0);
+    state.reset();  // the blit bound both framebuffers and changed the scissor and colour mask
+  }
 
   GLStats frame;
   const GLStats& now = state.stats;

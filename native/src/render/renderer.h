@@ -28,6 +28,9 @@ struct RenderStats : GLStats {
   int culled = 0;
 };
 
+/** Samples a pixel of an antialiased frame, as MSAA_SAMPLES in the TS core. */
+constexpr int MSAA_SAMPLES = 4;
+
 class Renderer {
  public:
   explicit Renderer(std::string shaderDir = VALO_SHADER_DIR);
@@ -49,6 +52,8 @@ class Renderer {
   glm::vec3 wireframeColor{0.05f};
   /** Edge width in pixels. */
   float wireframeWidth = 1.2f;
+  /** 4× multisample antialiasing: the frame drawn into a multisampled target and resolved into its own, as `antialias` in the TS core. */
+  bool antialias = false;
   /** Counters of the last rendered frame. */
   RenderStats stats;
   StateCache state;
@@ -105,6 +110,8 @@ class Renderer {
   std::array<float, FRAME_FLOATS> frameUploaded_{};
   bool frameValid_ = false;
   bool warnedLights_ = false;
+  /** Where antialiased frames are drawn before their resolve. */
+  std::unique_ptr<Framebuffer> msaa_;
 };
 
 }  // namespace valo
