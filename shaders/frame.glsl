@@ -24,6 +24,8 @@ layout(std140) uniform Frame {
   vec4 uSpot[MAX_LIGHTS * 5];        // position, unit direction, colour * intensity, attenuation, cone (cos inner, cos outer)
   vec4 uWireframe;               // rgb edge colour, a = edge width in pixels
   vec4 uViewport;                // width, height in pixels
+  mat4 uShadowMatrix;            // world to the shadow map's texture coordinates and depth, 0..1 (shadow.glsl)
+  vec4 uShadowParams;            // normal offset in world units, one texel in texture units, depth bias, unused
 };
 
 // Vertices land on a 1/16-pixel grid, the coarsest subpixel precision GL allows and the one

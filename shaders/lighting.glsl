@@ -86,9 +86,17 @@ void spotLight(vec3 position, vec3 direction, vec3 color, vec4 att, vec4 cone, v
 #define AMBIENT_DATA uAmbient
 #endif
 
-#define DIRECTIONAL_LIGHT(i) directionalLight(DIRECTIONAL_DATA((i) * 2).xyz, DIRECTIONAL_DATA((i) * 2 + 1).rgb, N, V, shininess, diffuse, specular)
+// The light a shadow map darkens (shadow.glsl defines these per fragment); 1 elsewhere.
+#ifndef DIRECTIONAL_SHADOW
+#define DIRECTIONAL_SHADOW(i) 1.0
+#endif
+#ifndef SPOT_SHADOW
+#define SPOT_SHADOW(i) 1.0
+#endif
+
+#define DIRECTIONAL_LIGHT(i) directionalLight(DIRECTIONAL_DATA((i) * 2).xyz, DIRECTIONAL_DATA((i) * 2 + 1).rgb * DIRECTIONAL_SHADOW(i), N, V, shininess, diffuse, specular)
 #define POINT_LIGHT(i) pointLight(POINT_DATA((i) * 3).xyz, POINT_DATA((i) * 3 + 1).rgb, POINT_DATA((i) * 3 + 2), P, N, V, shininess, diffuse, specular)
-#define SPOT_LIGHT(i) spotLight(SPOT_DATA((i) * 5).xyz, SPOT_DATA((i) * 5 + 1).xyz, SPOT_DATA((i) * 5 + 2).rgb, SPOT_DATA((i) * 5 + 3), SPOT_DATA((i) * 5 + 4), P, N, V, shininess, diffuse, specular)
+#define SPOT_LIGHT(i) spotLight(SPOT_DATA((i) * 5).xyz, SPOT_DATA((i) * 5 + 1).xyz, SPOT_DATA((i) * 5 + 2).rgb * SPOT_SHADOW(i), SPOT_DATA((i) * 5 + 3), SPOT_DATA((i) * 5 + 4), P, N, V, shininess, diffuse, specular)
 
 // P world position, N unit world normal, V unit vector towards the eye.
 void accumulateLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {

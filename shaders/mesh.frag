@@ -18,6 +18,7 @@ flat in vec4 vAmbientData;
 #define CAMERA_DATA vCameraData
 #define AMBIENT_DATA vAmbientData
 #endif
+#include "shadow.glsl"
 #include "lighting.glsl"
 
 in vec3 vWorldPosition;
@@ -131,6 +132,18 @@ void main() {
   vec3 N = normalize(vNormal);
 #if DOUBLE_SIDED
   if (!gl_FrontFacing) N = -N;
+#endif
+#if SHADOWS
+  shadowVisibility = computeShadow(vWorldPosition, N);
+#endif
+#if SHADOW_CATCHER
+  // Only the shadow: black, as opaque as the light it keeps off.
+#if SHADOWS
+  fragColor = vec4(0.0, 0.0, 0.0, (1.0 - shadowVisibility) * vMaterialDiffuse.a);
+#else
+  fragColor = vec4(0.0);
+#endif
+  return;
 #endif
   // MAPS is defined per program (bits: 1 diffuse, 2 normal, 4 specular, 8 emissive,
   // 16 opacity, 32 bump), so materials without a map pay nothing for it.

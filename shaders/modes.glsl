@@ -46,6 +46,15 @@
 #ifndef LIGHT_VARYINGS
 #define LIGHT_VARYINGS 0
 #endif
+// SHADOWS: the frame's shadowed light, whose map this program reads (shadow.glsl): 0 none,
+// 1 directional light 0, 2 spot light 0 (the renderer puts the casting light first).
+// SHADOW_CATCHER: the material shows only the shadow on it. Both per program.
+#ifndef SHADOWS
+#define SHADOWS 0
+#endif
+#ifndef SHADOW_CATCHER
+#define SHADOW_CATCHER 0
+#endif
 #if LIGHT_VARYINGS && (NUM_DIRECTIONAL > 2 || NUM_POINT > 2 || NUM_SPOT > 1)
 #error LIGHT_VARYINGS carries at most 2 directional, 2 point and 1 spot light
 #endif

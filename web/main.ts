@@ -290,6 +290,13 @@ const overlay = $<HTMLInputElement>('overlay');
 overlay.addEventListener('change', () => viewer.setOverlay(overlay.checked));
 const grid = $<HTMLInputElement>('grid');
 grid.addEventListener('change', () => viewer.setHelpersVisible(grid.checked));
+// The key light's shadows: on, unless ?shadows=0; the C++ core (?core=wasm) draws none yet.
+const shadows = $<HTMLInputElement>('shadows');
+shadows.checked = params.get('shadows') !== '0' && viewer.core === 'ts';
+shadows.disabled = viewer.core !== 'ts';
+if (shadows.disabled) shadows.parentElement!.title = 'The C++ core draws no shadows yet';
+viewer.renderer.shadows = shadows.checked;
+shadows.addEventListener('change', () => (viewer.renderer.shadows = shadows.checked));
 const fly = $<HTMLInputElement>('fly');
 fly.addEventListener('change', () => viewer.setFly(fly.checked));
 $('reset').addEventListener('click', () => viewer.home());
@@ -600,6 +607,7 @@ function renderJob(job: RenderJob): Promise<RenderOutcome> {
     else viewer.renderer.background = [...initialBackground];
     viewer.renderer.skinning = job.skinning ?? defaultSkinning;
     viewer.renderer.antialias = job.antialias ?? defaultAntialias;
+    viewer.renderer.shadows = job.shadows ?? false;
     grid.checked = job.grid ?? false;
     viewer.setHelpersVisible(grid.checked);
     const errorOutcome = (): RenderOutcome => ({

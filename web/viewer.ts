@@ -15,6 +15,7 @@ import {
   aimKeyLight,
   applyFixedView,
   createHelpers,
+  createShadowCatcher,
   DEFAULT_VIEW_MODE,
   frameBounds,
   frameHome,
@@ -131,12 +132,20 @@ export class Viewer {
     this.helpers = createHelpers(result.scene.bounds());
     this.helpers.visible = helpersOn;
     this.world.add(this.helpers);
+    // The ground for the key light's shadows, drawn while the renderer draws shadows.
+    if (this.catcher) {
+      this.world.remove(this.catcher);
+      this.renderer.release(this.catcher);
+    }
+    this.catcher = createShadowCatcher(result.scene.bounds());
+    this.world.add(this.catcher);
     // The bones of the scene this one replaced go with it; the new scene's show if wanted.
     this.setBonesVisible(this.bonesWanted);
     this.home();
   }
 
   private helpersWanted = true;
+  private catcher: Node | null = null;
   private bones: BoneLines | null = null;
   private bonesWanted = false;
 

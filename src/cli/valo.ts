@@ -23,6 +23,7 @@ Usage:
                                file's active one by default) that many seconds from its start
     [--mode three|phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb] [--grid]
     [--no-antialias]           frames without 4x multisample antialiasing (on by default)
+    [--shadows]                the key light casts shadows, onto the model and the ground
     [--engine chromium|gl]     gl: headless-gl in this process, no browser (npm install gl;
                                under xvfb-run -a on Linux; no stage files; see docs/node.md)
     [--core ts|wasm] [--gpu]   the machine's GPU instead of SwiftShader (frames then vary by device)
@@ -92,6 +93,7 @@ async function main(argv: string[]): Promise<number> {
         '--frames': 'value',
         '--grid': 'flag',
         '--no-antialias': 'flag',
+        '--shadows': 'flag',
         '--gpu': 'flag',
         '--compress-textures': 'flag',
         '--core': 'value',
@@ -125,6 +127,7 @@ async function main(argv: string[]): Promise<number> {
         clip: str('--clip'),
         grid: flags.has('--grid') || undefined,
         antialias: flags.has('--no-antialias') ? false : undefined,
+        shadows: flags.has('--shadows') || undefined,
       },
       '',
     );
@@ -192,6 +195,7 @@ interface Settings {
   clip?: string | undefined;
   grid?: boolean | undefined;
   antialias?: boolean | undefined;
+  shadows?: boolean | undefined;
 }
 
 /** Checks a render's settings (flags, or a job of --jobs, named by `where`), as the page wants them. */
@@ -226,6 +230,7 @@ function jobSettings(s: Settings, where: string): Omit<RenderTask, 'out'> {
     ...(s.clip !== undefined ? { clip: s.clip } : {}),
     ...(s.grid ? { grid: true } : {}),
     ...(s.antialias !== undefined ? { antialias: s.antialias } : {}),
+    ...(s.shadows !== undefined ? { shadows: s.shadows } : {}),
   };
 }
 
@@ -322,8 +327,8 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
     if (j.time !== undefined && typeof j.time !== 'number')
       throw new UsageError(`${where}: "time" is a number of seconds`);
     if (j.grid !== undefined && typeof j.grid !== 'boolean') throw new UsageError(`${where}: "grid" is true or false`);
-    if (j.antialias !== undefined && typeof j.antialias !== 'boolean')
-      throw new UsageError(`${where}: "antialias" is true or false`);
+    for (const k of ['antialias', 'shadows'])
+      if (j[k] !== undefined && typeof j[k] !== 'boolean') throw new UsageError(`${where}: "${k}" is true or false`);
     const settings = jobSettings(
       {
         size: (j.size as string | undefined) ?? `${defaults.width}x${defaults.height}`,
@@ -334,6 +339,7 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
         clip: (j.clip as string | undefined) ?? defaults.clip,
         grid: (j.grid as boolean | undefined) ?? defaults.grid,
         antialias: (j.antialias as boolean | undefined) ?? defaults.antialias,
+        shadows: (j.shadows as boolean | undefined) ?? defaults.shadows,
       },
       where,
     );

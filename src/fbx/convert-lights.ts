@@ -68,6 +68,7 @@ export function convertLight(o: Object3D): Light | null {
     angle?: number;
     penumbra?: number;
     target?: Object3D;
+    castShadow?: boolean;
   };
   const color = rgb(l.color) ?? [1, 1, 1];
   const intensity = l.intensity / THREE_LIGHT_UNITS;
@@ -76,7 +77,12 @@ export function convertLight(o: Object3D): Light | null {
     case 'AmbientLight':
       return new AmbientLight({ color, intensity });
     case 'DirectionalLight':
-      return new DirectionalLight({ color, intensity, direction: localDirectionTo(o, l.target) });
+      return new DirectionalLight({
+        color,
+        intensity,
+        direction: localDirectionTo(o, l.target),
+        castShadow: !!l.castShadow,
+      });
     case 'PointLight':
       return new PointLight({ color, intensity, attenuation });
     case 'SpotLight': {
@@ -88,6 +94,7 @@ export function convertLight(o: Object3D): Light | null {
         direction: localDirectionTo(o, l.target),
         outerAngle: outer,
         innerAngle: outer * (1 - (l.penumbra ?? 0)),
+        castShadow: !!l.castShadow,
       });
     }
     default:

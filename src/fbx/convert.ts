@@ -144,6 +144,10 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
       if (id !== undefined) targets.rigs.set(String(id), { node, rig: td! });
     }
     node.visible = o.visible;
+    if (info) {
+      node.castShadow = info.castsShadows;
+      node.receiveShadow = info.receivesShadows;
+    }
     nodes.set(o, node);
     const kind = o as Object3D & {
       isMesh?: boolean;

@@ -48,6 +48,9 @@ export interface ModelTransformInfo {
   /** The geometry the model draws, and the model whose geometric transform FBXLoader baked into it. */
   geometry?: string;
   bakedBy?: string;
+  /** The model's `Casts Shadows` and `Receive Shadows` (else its template's; the FBX SDK's default is true). */
+  castsShadows: boolean;
+  receivesShadows: boolean;
 }
 
 const LOADER_ORDERS = ['ZYX', 'YZX', 'XZY', 'ZXY', 'YXZ', 'XYZ'];
@@ -77,10 +80,13 @@ export function modelTransformInfo(doc: FBXDocument): Map<string, ModelTransform
     };
     const has = ['GeometricTranslation', 'GeometricRotation', 'GeometricScaling'].some((n) => p.has(n));
     const inherit = Number(p.get('InheritType')?.[0] ?? template.get('InheritType')?.[0]);
+    const shadowFlag = (name: string) => Number(p.get(name)?.[0] ?? template.get(name)?.[0] ?? 1) !== 0;
     out.set(key(o.props[0]), {
       flags: { active: flag('RotationActive'), limitOnly: flag('RotationSpaceForLimitOnly') },
       ...(Number.isInteger(inherit) ? { inheritType: inherit } : {}),
       loaderOrder: LOADER_ORDERS[Number(p.get('RotationOrder')?.[0] ?? 0)] ?? 'ZYX',
+      castsShadows: shadowFlag('Casts Shadows'),
+      receivesShadows: shadowFlag('Receive Shadows'),
       geometric: has
         ? {
             translation: vec('GeometricTranslation', 0),

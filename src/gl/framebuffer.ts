@@ -12,6 +12,11 @@ export interface FramebufferOptions {
    * reaches a texture, another target or the canvas through `resolve`. Default 1.
    */
   samples?: number;
+  /**
+   * Depth only, into a DEPTH_COMPONENT24 texture that shaders read as a `sampler2DShadow`
+   * (compared with GL_LEQUAL, nearest texel): a shadow map. No colour attachment.
+   */
+  depthTexture?: boolean;
 }
 
 /** An offscreen target: an RGBA8 colour texture (or multisampled renderbuffer) and a depth-stencil renderbuffer. */
@@ -20,6 +25,9 @@ export class Framebuffer implements GLResource {
   color: WebGLTexture | null = null;
   private depth: WebGLRenderbuffer | null = null;
   private colorBuffer: WebGLRenderbuffer | null = null;
+  /** The depth texture of a `depthTexture` target. */
+  depthMap: WebGLTexture | null = null;
+  readonly depthTexture: boolean;
   width: number;
   height: number;
   readonly depthStencil: boolean;
@@ -31,7 +39,8 @@ export class Framebuffer implements GLResource {
   ) {
     this.width = options.width;
     this.height = options.height;
-    this.depthStencil = options.depthStencil ?? true;
+    this.depthTexture = options.depthTexture ?? false;
+    this.depthStencil = !this.depthTexture && (options.depthStencil ?? true);
     const max = ctx.gl.getParameter(ctx.gl.MAX_SAMPLES) as number | null;
     this.samples = Math.max(1, Math.min(Math.floor(options.samples ?? 1), max ?? 1));
     ctx.track(this);
@@ -41,6 +50,24 @@ export class Framebuffer implements GLResource {
   /** Bytes on the GPU. */
   get byteLength(): number {
     return this.width * this.height * this.samples * (this.depthStencil ? 8 : 4);
+  }
+
+  private restoreDepthTexture(): void {
+    const gl = this.ctx.gl;
+    const state = this.ctx.state;
+    this.depthMap = gl.createTexture();
+    state.bindTextureForUpload(this.ctx.caps.maxTextureUnits - 1, gl.TEXTURE_2D, this.depthMap);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, this.width, this.height);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
+    state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, this.depthMap, 0);
+    gl.drawBuffers([gl.NONE]);
+    gl.readBuffer(gl.NONE);
   }
 
   bind(): void {
@@ -61,7 +88,8 @@ export class Framebuffer implements GLResource {
     const gl = this.ctx.gl;
     const state = this.ctx.state;
     this.handle = gl.createFramebuffer();
-    if (this.samples > 1) {
+    if (this.depthTexture) this.restoreDepthTexture();
+    else if (this.samples > 1) {
       this.colorBuffer = gl.createRenderbuffer();
       state.bindRenderbuffer(this.colorBuffer);
       gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.RGBA8, this.width, this.height);
@@ -142,7 +170,11 @@ export class Framebuffer implements GLResource {
     }
     if (this.depth) gl.deleteRenderbuffer(this.depth);
     if (this.colorBuffer) gl.deleteRenderbuffer(this.colorBuffer);
-    this.handle = this.color = this.depth = this.colorBuffer = null;
+    if (this.depthMap) {
+      this.ctx.state.forgetTexture(this.depthMap);
+      gl.deleteTexture(this.depthMap);
+    }
+    this.handle = this.color = this.depth = this.colorBuffer = this.depthMap = null;
   }
 
   dispose(): void {

@@ -2,6 +2,7 @@
 // bytes, with no browser.
 import { PNG } from 'pngjs';
 import { Renderer } from '../render/renderer.js';
+import { DEFAULT_VIEW_MODE } from '../render/modes.js';
 import type { RendererOptions } from '../render/options.js';
 import type { Camera } from '../scene/camera.js';
 import type { Scene } from '../scene/scene.js';
@@ -38,11 +39,14 @@ export function encodePNG(rgba: Uint8Array, width: number, height: number): Uint
 }
 
 /**
- * A Renderer on headless-gl (Node only). Needs the `gl` package and, on Linux, an X display:
+ * A Renderer on headless-gl (Node only), by default in the viewer's `three` mode and 4×
+ * antialiased, as the gl engine draws. Needs the `gl` package and, on Linux, an X display:
  * run under `xvfb-run -a`. Throws a ValoError saying which is missing.
  */
 export function createNodeRenderer(options: NodeRendererOptions): NodeRenderer {
-  const { width, height, ...rendererOptions } = options;
+  // Frames as the viewer and the gl engine draw them, unless told otherwise: three.js's look, antialiased.
+  const { width, height, ...given } = options;
+  const rendererOptions: RendererOptions = { mode: DEFAULT_VIEW_MODE, antialias: true, ...given };
   const surface: HeadlessSurface = createHeadlessSurface(width, height, rendererOptions);
   let renderer: Renderer;
   try {

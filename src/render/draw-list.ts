@@ -6,7 +6,7 @@ import type { GPUProgram } from '../gl/program.js';
 import type { DataTexture } from '../gl/data-texture.js';
 import type { Framebuffer } from '../gl/framebuffer.js';
 import type { VertexArray } from '../gl/vertex-array.js';
-import { emptyBounds, transformBounds } from '../scene/bounds.js';
+import { emptyBounds, transformBounds, unionBounds } from '../scene/bounds.js';
 import type { Camera } from '../scene/camera.js';
 import type { Geometry } from '../scene/geometry.js';
 import type { Material } from '../scene/material.js';
@@ -21,6 +21,7 @@ import type { MergedBatches, MergedDraw, MergeView } from './merging.js';
 import type { LightingMode } from './modes.js';
 import type { LightCounts, ProgramVariants } from './programs.js';
 import type { GpuGeometry, GpuResources } from './resources.js';
+import { planShadow, type ShadowPlan } from './shadows.js';
 import type { MorphDraw, Skinning, SkinningPath } from './skinning.js';
 
 export interface DrawItem {
@@ -90,6 +91,8 @@ export interface CollectOptions {
   skinningPath: SkinningPath;
   /** Programs made for this list, compiled but not yet checked. */
   fresh: GPUProgram[];
+  /** Draw the shadows of a casting light, with a map of this many texels a side; 0 for none. */
+  shadowMapSize: number;
 }
 
 export interface DrawList {
@@ -97,6 +100,10 @@ export interface DrawList {
   transparent: DrawItem[];
   lights: SceneLight[];
   culled: number;
+  /** The frame's shadow map, where a light casts onto something in view. */
+  shadow: ShadowPlan | null;
+  /** What the shadow pass draws: every casting submesh, in view or not, with its depth program. */
+  casters: DrawItem[];
 }
 
 /** The frame's draw items, each with its program: meshes in view, submesh by submesh, repeated ones grouped. */
@@ -110,6 +117,10 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
   const transparent: DrawItem[] = [];
   const frustum = frustumFromMatrix(camera.viewProjection);
   let culled = 0;
+  const shadows = o.shadowMapSize > 0;
+  let casters: DrawItem[] = [];
+  const casterBounds = emptyBounds();
+  const receiverBounds = emptyBounds();
   const eye = vec3.create();
   // Scratch: this runs for every mesh every frame.
   const world = emptyBounds();
@@ -124,30 +135,46 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
       : null;
     const geometry = deformed?.geometry ?? mesh.geometry;
     transformBounds(deformed?.bounds ?? geometry.bounds, node.worldMatrix, world);
+    const ccw = !(mat3.determinant(node.normalMatrix) < 0);
+    const placed = {
+      node,
+      mesh,
+      geometry,
+      ccw,
+      ...(deformed?.bones ? { bones: deformed.bones } : {}),
+      ...(deformed?.morphs ? { morphs: deformed.morphs } : {}),
+    };
+    // Casters outside the view still cast into it.
+    if (shadows && node.castShadow) {
+      let casts = false;
+      for (const submesh of mesh.submeshes) {
+        const material = mesh.materials[submesh.materialIndex]!;
+        if (material.shadowCatcher) continue;
+        casters.push({ ...placed, submesh, material, gpu: o.resources.geometry(geometry), depth: 0 } as DrawItem);
+        casts = true;
+      }
+      if (casts) unionBounds(casterBounds, world);
+    }
     if (o.frustumCulling && !boundsInFrustum(frustum, world)) {
       culled += mesh.submeshes.length;
       return;
     }
+    if (shadows && node.receiveShadow) unionBounds(receiverBounds, world);
     const gpu = o.resources.geometry(geometry);
     vec3.transformMat4(eye, vec3.lerp(eye, world.min, world.max, 0.5), camera.viewMatrix);
-    const ccw = !(mat3.determinant(node.normalMatrix) < 0);
     for (const submesh of mesh.submeshes) {
       const material = mesh.materials[submesh.materialIndex]!;
-      const item = {
-        node,
-        mesh,
-        geometry,
-        submesh,
-        material,
-        gpu,
-        depth: eye[2]!,
-        ccw,
-        ...(deformed?.bones ? { bones: deformed.bones } : {}),
-        ...(deformed?.morphs ? { morphs: deformed.morphs } : {}),
-      };
+      // A shadow catcher shows nothing but shadows.
+      if (material.shadowCatcher && !shadows) continue;
+      const item = { ...placed, submesh, material, gpu, depth: eye[2]! };
       (material.transparent ? transparent : items).push(item as DrawItem);
     }
   });
+  // The casting light becomes light 0 of its kind, before the programs count the lights.
+  const shadow = shadows
+    ? planShadow(lights, { receivers: receiverBounds, casters: casterBounds }, o.shadowMapSize)
+    : null;
+  if (!shadow) casters = [];
   // One program per light count: the shaders loop over exactly the lights there are.
   const counts: LightCounts = [0, 0, 0];
   for (const { light } of lights) {
@@ -160,7 +187,8 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
   const stages = o.programs.stages !== null;
   if (!o.wireframe && !stages) items = groupInstances(items);
   const settings = { ...o, lights: counts, orthographic: camera.projection === 'orthographic' };
-  for (const item of [...items, ...transparent]) {
+  const depthSettings = { ...settings, mergeInstances: false, depth: true };
+  const assign = (item: DrawItem, how: Parameters<ProgramVariants['forDraw']>[1]) => {
     const d = {
       geometry: item.geometry,
       material: item.material,
@@ -169,12 +197,15 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
       skinned: (item.bones ? (item.mesh.skin?.method === 'dual-quaternion' ? 2 : 1) : 0) as 0 | 1 | 2,
       morphed: !!item.morphs,
     };
-    const e = o.programs.forDraw(d, settings, o.fresh);
+    const e = o.programs.forDraw(d, how, o.fresh);
     item.program = e.program;
     item.programId = e.id;
     if (e.instanced === 2) item.merge = true;
-  }
-  return { items, transparent, lights, culled };
+  };
+  const receiving = { ...settings, shadows: shadow?.kind ?? 0 };
+  for (const item of [...items, ...transparent]) assign(item, item.node.receiveShadow ? receiving : settings);
+  for (const item of casters) assign(item, depthSettings);
+  return { items, transparent, lights, culled, shadow, casters };
 }
 
 /** Opaque draws by program, material and vertex array; transparent ones back to front. */

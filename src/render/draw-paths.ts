@@ -26,6 +26,8 @@ export interface DrawContext {
   facing: FacingCuller;
   /** What merged copies are culled for this frame, or null to draw them all. */
   mergeView: Omit<MergeView, 'frontCCW'> | null;
+  /** This frame's shadow map (render/shadows.ts), which receiving programs sample as uShadowMap. */
+  shadowMap: WebGLTexture | null;
 }
 
 /** The draw caches, their buffers counted by `resources`, and freed before a geometry's own buffers go. */
@@ -40,6 +42,7 @@ export function createDrawContext(ctx: GLContext, resources: GpuResources): Draw
     merged: new MergedBatches(ctx, (r) => resources.track(r), forget),
     facing: new FacingCuller(ctx, buffer('index'), forget, ATTRIBUTE_LOCATIONS),
     mergeView: null,
+    shadowMap: null,
   };
   resources.onGeometryReleased = (g, gpu) => {
     c.batches.releaseVertices(gpu.vertices);
@@ -81,6 +84,7 @@ export function setMaterial(c: DrawContext, item: DrawItem): void {
     // Samplers the program compiled out are not bound at all.
     if (source) program.bindTexture(sampler, c.resources.texture(source).handle);
   }
+  if (c.shadowMap && program.samplers.has('uShadowMap')) program.bindTexture('uShadowMap', c.shadowMap);
   // User stages may sample a height texture (render/height-map.ts).
   if (program.samplers.has('uHeightMap')) program.bindTexture('uHeightMap', c.resources.heightMap().handle);
 }
@@ -145,9 +149,8 @@ export const DRAW_PATHS: Record<DrawPath, (c: DrawContext, item: DrawItem) => Pr
   single: (_, item) => single(item),
 };
 
-/** Draws one item: its node's matrices (instances carry their own), its material, then its path. */
-export function drawItem(c: DrawContext, item: DrawItem, path: DrawPath): void {
-  setMaterial(c, item);
+/** What places an item's vertices: its node's matrices (instances carry their own), bones and blend shapes. */
+function setPlacement(item: DrawItem): void {
   if (!item.instances) {
     item.program.setUniform('uModel', item.node.worldMatrix);
     item.program.setUniform('uNormalMatrix', item.node.normalMatrix);
@@ -157,7 +160,20 @@ export function drawItem(c: DrawContext, item: DrawItem, path: DrawPath): void {
     item.program.bindTexture('uMorphs', item.morphs.texture.handle);
     item.program.setUniform('uMorphWeights', item.morphs.weights);
   }
+}
+
+/** Draws one item: its material, its placement, then its path. */
+export function drawItem(c: DrawContext, item: DrawItem, path: DrawPath): void {
+  setMaterial(c, item);
+  setPlacement(item);
   item.program.draw(DRAW_PATHS[path](c, item));
+}
+
+/** Draws a caster's depth in the shadow pass (render/shadows.ts): its depth program, placed, every triangle. */
+export function drawDepth(c: DrawContext, item: DrawItem): void {
+  item.program.use();
+  setPlacement(item);
+  item.program.draw(DRAW_PATHS[item.instances ? (item.merge ? 'merged' : 'instanced') : 'single'](c, item));
 }
 
 /** One draw of the last frame, as the renderer issued it (for benchmarks and debugging). */

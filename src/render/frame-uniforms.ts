@@ -22,7 +22,9 @@ const POINT = DIRECTIONAL + MAX_LIGHTS * 2 * 4;
 const SPOT = POINT + MAX_LIGHTS * 3 * 4;
 const WIREFRAME = SPOT + MAX_LIGHTS * 5 * 4;
 const VIEWPORT = WIREFRAME + 4;
-export const FRAME_FLOATS = VIEWPORT + 4;
+const SHADOW_MATRIX = VIEWPORT + 4;
+const SHADOW_PARAMS = SHADOW_MATRIX + 16;
+export const FRAME_FLOATS = SHADOW_PARAMS + 4;
 export const FRAME_BYTES = FRAME_FLOATS * 4;
 
 export interface FrameSettings {
@@ -32,6 +34,8 @@ export interface FrameSettings {
   wireframeWidth: number;
   /** The drawing size in pixels, for subpixel snapping. */
   viewport: [number, number];
+  /** The frame's shadow map: world to its texture coordinates and depth, and shadow.glsl's parameters. */
+  shadow?: { matrix: Float32Array | number[]; params: [number, number, number, number] };
 }
 
 export interface SceneLight {
@@ -107,6 +111,10 @@ export function packFrame(
   out[WIREFRAME + 3] = s.wireframeWidth;
   out[VIEWPORT] = s.viewport[0];
   out[VIEWPORT + 1] = s.viewport[1];
+  if (s.shadow) {
+    out.set(s.shadow.matrix, SHADOW_MATRIX);
+    out.set(s.shadow.params, SHADOW_PARAMS);
+  }
   return { dropped };
 }
 

@@ -13,6 +13,15 @@ export interface RendererOptions extends ContextOptions {
    * changes it between frames.
    */
   antialias?: boolean;
+  /**
+   * Shadow maps: the first directional light with `castShadow` (else the first spot light)
+   * darkens what its casters hide from it, in the per-fragment modes (three, phong, blinn),
+   * on the nodes that receive shadows; a `shadowCatcher` material shows them on the ground.
+   * PCF over 3×3 texels, the light's camera fitted to what the frame shows. Default false.
+   */
+  shadows?: boolean;
+  /** Texels a side of the shadow map; default 1024. */
+  shadowMapSize?: number;
   mode?: LightingMode;
   /** Barycentric wireframe drawn over the shaded surface. */
   wireframe?: boolean;

@@ -59,6 +59,12 @@ export interface ProgramVariant {
   skinned: 0 | 1 | 2;
   /** Blend shapes applied in the vertex shader from a morph texture (MORPHED; render/skinning.ts). */
   morphed: boolean;
+  /** The shadow map the fragments read (SHADOWS): 0 none, 1 of directional light 0, 2 of spot light 0. */
+  shadows: 0 | 1 | 2;
+  /** The material shows only the shadow on it (SHADOW_CATCHER). */
+  catcher: boolean;
+  /** The shadow pass's depth-only program: mesh.vert with depth.frag (render/shadows.ts). */
+  depth: boolean;
 }
 
 /** A variant with the renderer-wide settings it was made under: the cache's key, field by field. */
@@ -92,6 +98,9 @@ function keyIndex(k: ProgramKey): string {
     k.flatLights,
     k.skinned,
     k.morphed,
+    k.shadows,
+    k.catcher,
+    k.depth,
     k.anisotropic,
     k.srgbOutput,
     k.flatMaterial,
@@ -102,8 +111,13 @@ function keyIndex(k: ProgramKey): string {
 function describe(k: ProgramKey): string {
   const flags = `${k.anisotropic ? '+aniso' : ''}${k.doubleSided ? '+2sided' : ''}${k.orthographic ? '+ortho' : ''}${k.srgbOutput ? '' : '+linear'}${k.flatMaterial ? '+flat' : ''}${k.flatLights ? '+flatlights' : ''}`;
   if (k.stages !== null) return `stages${k.stages}:${k.mode}/${k.lights.join(',')}/maps${k.maps}${flags}`;
-  return `${k.mode}${k.wire ? '+wire' : ''}/${k.lights.join(',')}/maps${k.maps}${flags}${k.instanced === 1 ? '+inst' : k.instanced === 2 ? '+merged' : ''}${k.colors ? '' : '+nocol'}${k.skinned === 1 ? '+skin' : k.skinned === 2 ? '+dqskin' : ''}${k.morphed ? '+morph' : ''}`;
+  if (k.depth)
+    return `depth/${k.instanced === 1 ? 'inst' : 'single'}${k.skinned ? '+skin' : ''}${k.morphed ? '+morph' : ''}`;
+  return `${k.mode}${k.wire ? '+wire' : ''}${k.shadows ? `+shadow${k.shadows}` : ''}${k.catcher ? '+catcher' : ''}/${k.lights.join(',')}/maps${k.maps}${flags}${k.instanced === 1 ? '+inst' : k.instanced === 2 ? '+merged' : ''}${k.colors ? '' : '+nocol'}${k.skinned === 1 ? '+skin' : k.skinned === 2 ? '+dqskin' : ''}${k.morphed ? '+morph' : ''}`;
 }
+
+/** The modes that light each fragment, which shadows darken. */
+export const perFragment = (m: LightingMode) => m === 'three' || m === 'phong' || m === 'blinn';
 
 /** The largest submesh, in triangles, whose program carries the lights flat. */
 const FLAT_LIGHTS_MAX_TRIANGLES = 32768;
@@ -232,6 +246,9 @@ export class ProgramVariants {
       flatLights: false,
       skinned: 0,
       morphed: false,
+      shadows: 0,
+      catcher: false,
+      depth: false,
     };
     v.flatLights = this.lightsFlat(v, 0);
     return v;
@@ -245,10 +262,10 @@ export class ProgramVariants {
   private key(v: ProgramVariant): ProgramKey {
     const { anisotropy, srgbOutput } = this.settings();
     // User stages may read aColor whatever the mesh has, and draw whole meshes, one at a time.
-    const base = this.stageFiles ? { ...v, wire: false, instanced: 0 as const, colors: true } : v;
+    const base = this.stageFiles && !v.depth ? { ...v, wire: false, instanced: 0 as const, colors: true } : v;
     return {
       ...base,
-      stages: this.stageFiles ? this.stageSet : null,
+      stages: this.stageFiles && !v.depth ? this.stageSet : null,
       anisotropic: anisotropy > 1,
       srgbOutput,
       flatMaterial: this.flatVaryings,
@@ -269,7 +286,17 @@ export class ProgramVariants {
       skinned?: 0 | 1 | 2;
       morphed?: boolean;
     },
-    o: { mode: LightingMode; wireframe: boolean; lights: LightCounts; mergeInstances: boolean; orthographic: boolean },
+    o: {
+      mode: LightingMode;
+      wireframe: boolean;
+      lights: LightCounts;
+      mergeInstances: boolean;
+      orthographic: boolean;
+      /** The frame's shadow map, for a mesh that receives shadows (0: none). */
+      shadows?: 0 | 1 | 2;
+      /** The shadow pass's depth program. */
+      depth?: boolean;
+    },
     unchecked: GPUProgram[],
   ): { program: GPUProgram; id: number; instanced: Instancing } {
     const instanced: Instancing = !d.instances
@@ -290,7 +317,12 @@ export class ProgramVariants {
       flatLights: false,
       skinned: !instanced && !this.stageFiles ? (d.skinned ?? 0) : 0,
       morphed: !!d.morphed && !instanced && !this.stageFiles,
+      // Shadows darken the lights of the per-fragment modes, for the mode's own shaders.
+      shadows: !this.stageFiles && !o.depth && perFragment(o.mode) ? (o.shadows ?? 0) : 0,
+      catcher: !o.depth && d.material.shadowCatcher,
+      depth: !!o.depth,
     };
+    if (v.depth) Object.assign(v, { mode: 'unlit', wire: false, lights: [0, 0, 0], maps: 0, colors: false });
     v.flatLights = this.lightsFlat(v, d.triangles);
     return { ...this.get(v, unchecked), instanced };
   }
@@ -301,11 +333,10 @@ export class ProgramVariants {
     const index = keyIndex(key);
     let entry = this.entries.get(index);
     if (!entry) {
-      const p = this.createProgram(
-        this.ctx,
-        this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')],
-        this.options(key),
-      );
+      const files = key.depth
+        ? [shaderFile('mesh.vert'), shaderFile('depth.frag')]
+        : (this.stageFiles ?? [shaderFile('mesh.vert'), shaderFile('mesh.frag')]);
+      const p = this.createProgram(this.ctx, files, this.options(key));
       p.compile();
       entry = { key, program: p, id: this.nextId++ };
       this.entries.set(index, entry);
@@ -372,6 +403,8 @@ export class ProgramVariants {
         // The normal and UV views use no material; other stages need not write the varyings.
         MATERIAL_VARYINGS: !stages && k.flatMaterial && k.mode !== 'normals' && k.mode !== 'uv',
         LIGHT_VARYINGS: !stages && k.flatLights,
+        SHADOWS: k.shadows,
+        SHADOW_CATCHER: k.catcher,
       },
       includes: SHADER_FILES,
       attributeLocations: { ...ATTRIBUTE_LOCATIONS, ...INSTANCE_LOCATIONS },

@@ -10,6 +10,7 @@ import type { Scene } from '../scene/scene.js';
 import { collectDraws, cullOnCPU, sortDraws, type DrawItem } from './draw-list.js';
 import {
   createDrawContext,
+  drawDepth,
   drawItem,
   drawPathOf,
   drawRecord,
@@ -20,8 +21,9 @@ import {
 } from './draw-paths.js';
 import { beginFrame, FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, transparentDraws } from './frame-uniforms.js';
 import { LIGHTING_MODES, type LightingMode } from './modes.js';
+import { SHADOW_MAP_SIZE, drawShadowPass, shadowMap } from './shadows.js';
 import type { RendererOptions, RenderStats } from './options.js';
-import { FRAME_BINDING, ProgramVariants, type LightCounts } from './programs.js';
+import { FRAME_BINDING, ProgramVariants, perFragment, type LightCounts } from './programs.js';
 import { GpuResources, type Releasable } from './resources.js';
 import { Skinning, type SkinningPath } from './skinning.js';
 
@@ -59,6 +61,10 @@ export class Renderer {
   skinning: SkinningPath;
   /** 4× multisample antialiasing (see RendererOptions). */
   antialias: boolean;
+  /** Shadow maps for the first casting light (see RendererOptions). */
+  shadows: boolean;
+  /** Texels a side of the shadow map. */
+  shadowMapSize: number;
 
   private readonly programs: ProgramVariants;
   private readonly resources: GpuResources;
@@ -70,6 +76,10 @@ export class Renderer {
   private canvasMultisampled: boolean;
   /** Where antialiased frames are drawn before their resolve, made on first use. */
   private msaa: Framebuffer | null = null;
+  /** The shadow map, and the Frame block of the light's view it is drawn with. */
+  private shadowTarget: Framebuffer | null = null;
+  private readonly shadowData = new Float32Array(FRAME_FLOATS);
+  private readonly shadowBlock: Buffer;
   private records: DrawRecord[] = [];
   private readonly deformed: Skinning;
 
@@ -82,6 +92,8 @@ export class Renderer {
         ? canvasOrContext
         : new GLContext(canvasOrContext, { ...options, antialias: false }));
     this.antialias = options.antialias ?? false;
+    this.shadows = options.shadows ?? false;
+    this.shadowMapSize = options.shadowMapSize ?? SHADOW_MAP_SIZE;
     this.mode = options.mode ?? 'phong';
     this.wireframe = options.wireframe ?? false;
     this.background = options.background ?? [0.08, 0.09, 0.11, 1];
@@ -108,6 +120,7 @@ export class Renderer {
     this.draws = createDrawContext(ctx, this.resources);
     this.deformed = new Skinning(this.resources);
     this.frameBuffer = this.resources.track(new Buffer(ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
+    this.shadowBlock = this.resources.track(new Buffer(ctx, { kind: 'uniform', data: FRAME_BYTES, usage: 'dynamic' }));
     // Unknown while the context is lost: taken as multisampled, which only culls less.
     this.canvasMultisampled = ctx.gl.getContextAttributes()?.antialias ?? true;
     setGenericAttributes(ctx);
@@ -178,7 +191,12 @@ export class Renderer {
    * release() is freed once the garbage collector has taken it.
    */
   release(target: Releasable): number {
-    if (this.last && target instanceof Node && target === this.last.scene) this.last = null;
+    if (this.last && target instanceof Node && target === this.last.scene) {
+      this.last = null;
+      // The shadow map goes with the scene it was drawn for; the next one makes its own.
+      this.shadowTarget?.dispose();
+      this.shadowTarget = null;
+    }
     return this.resources.release(target);
   }
 
@@ -186,7 +204,19 @@ export class Renderer {
   private collect(scene: Scene, camera: Camera, width: number, height: number, fresh: GPUProgram[]) {
     const { frustumCulling, mode, wireframe, mergeInstances, resources, programs } = this;
     const skinning = { skinning: this.deformed, skinningPath: this.skinning };
-    const o = { frustumCulling, mode, wireframe, mergeInstances, resources, programs, fresh, ...skinning };
+    // Shadows darken the per-fragment modes' lights, drawn with the mode's own shaders.
+    const shadowMapSize = this.shadows && perFragment(mode) && programs.stages === null ? this.shadowMapSize : 0;
+    const o = {
+      frustumCulling,
+      mode,
+      wireframe,
+      mergeInstances,
+      resources,
+      programs,
+      fresh,
+      shadowMapSize,
+      ...skinning,
+    };
     return collectDraws(scene, camera, width, height, o);
   }
 
@@ -244,11 +274,26 @@ export class Renderer {
     const drawn = [...items, ...transparent];
     this.cull(drawn, camera, width, height, target);
 
+    const shadow = list.shadow;
+    if (shadow) {
+      const map = (this.shadowTarget = shadowMap(ctx, this.shadowTarget, this.shadowMapSize));
+      drawShadowPass(ctx, {
+        map,
+        block: this.shadowBlock,
+        data: this.shadowData,
+        binding: FRAME_BINDING,
+        plan: shadow,
+        casters: list.casters,
+        draw: (item) => drawDepth(this.draws, item),
+      });
+    }
+    this.draws.shadowMap = shadow ? this.shadowTarget!.depthMap : null;
     const { dropped } = packFrame(this.frameData, camera, list.lights, {
       srgbOutput: this.srgbOutput,
       wireframeColor: this.wireframeColor,
       wireframeWidth: this.wireframeWidth,
       viewport: [width, height],
+      ...(shadow ? { shadow: { matrix: shadow.matrix, params: shadow.params } } : {}),
     });
     if (dropped && !this.warnedLights) {
       this.warnedLights = true;
@@ -302,6 +347,8 @@ export class Renderer {
   dispose(): void {
     this.msaa?.dispose();
     this.msaa = null;
+    this.shadowTarget?.dispose();
+    this.shadowTarget = null;
     this.draws.batches.clear();
     this.draws.merged.clear();
     this.draws.facing.clear();

@@ -22,10 +22,13 @@ export class DirectionalLight implements LightBase {
   color: RGB;
   intensity: number;
   direction: [number, number, number];
-  constructor(o: Partial<LightBase> & { direction?: [number, number, number] } = {}) {
+  /** Casts shadows where the renderer draws them (`shadows`), as three.js's castShadow; default false. */
+  castShadow: boolean;
+  constructor(o: Partial<LightBase> & { direction?: [number, number, number]; castShadow?: boolean } = {}) {
     this.color = o.color ?? [1, 1, 1];
     this.intensity = o.intensity ?? 1;
     this.direction = o.direction ?? [0, 0, -1];
+    this.castShadow = o.castShadow ?? false;
   }
 }
 
@@ -54,12 +57,15 @@ export class SpotLight implements LightBase {
   direction: [number, number, number];
   innerAngle: number;
   outerAngle: number;
+  /** Casts shadows where the renderer draws them (`shadows`), as three.js's castShadow; default false. */
+  castShadow: boolean;
   constructor(
     o: Partial<LightBase> & {
       attenuation?: Attenuation;
       direction?: [number, number, number];
       innerAngle?: number;
       outerAngle?: number;
+      castShadow?: boolean;
     } = {},
   ) {
     this.color = o.color ?? [1, 1, 1];
@@ -68,6 +74,7 @@ export class SpotLight implements LightBase {
     this.direction = o.direction ?? [0, 0, -1];
     this.innerAngle = o.innerAngle ?? 20;
     this.outerAngle = o.outerAngle ?? 30;
+    this.castShadow = o.castShadow ?? false;
   }
 }
 

@@ -49,6 +49,12 @@ export interface MaterialOptions {
   opacity?: number;
   maps?: MaterialMaps;
   doubleSided?: boolean;
+  /**
+   * Shows only the shadows that fall on it, as black of this material's opacity where fully
+   * shadowed, and nothing elsewhere (three.js's ShadowMaterial): the ground under a model.
+   * Drawn only while the renderer draws shadows.
+   */
+  shadowCatcher?: boolean;
 }
 
 let nextId = 1;
@@ -66,6 +72,7 @@ export class Material {
   opacity: number;
   maps: MaterialMaps;
   doubleSided: boolean;
+  shadowCatcher: boolean;
 
   constructor(o: MaterialOptions = {}) {
     this.name = o.name ?? 'material';
@@ -77,10 +84,11 @@ export class Material {
     this.opacity = o.opacity ?? 1;
     this.maps = o.maps ?? {};
     this.doubleSided = o.doubleSided ?? false;
+    this.shadowCatcher = o.shadowCatcher ?? false;
   }
 
   /** Drawn after opaque objects, back to front, with blending. */
   get transparent(): boolean {
-    return this.opacity < 1 || this.maps.opacity !== undefined;
+    return this.opacity < 1 || this.maps.opacity !== undefined || this.shadowCatcher;
   }
 }

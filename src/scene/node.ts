@@ -31,6 +31,10 @@ export class Node {
    */
   rig?: TransformRig;
   visible = true;
+  /** Its mesh casts shadows, where the renderer draws them; default true, as the FBX SDK's `Casts Shadows`. */
+  castShadow = true;
+  /** Its mesh is darkened by shadows, where the renderer draws them; default true, as `Receive Shadows`. */
+  receiveShadow = true;
   mesh?: Mesh;
   light?: Light;
   camera?: Camera;

@@ -11,7 +11,7 @@ import { Material } from './material.js';
 import { Mesh } from './mesh.js';
 import { Node } from './node.js';
 import { Scene } from './scene.js';
-import { createBox } from './primitives.js';
+import { createBox, createPlane } from './primitives.js';
 
 /** The viewer's lights as it starts: ambient 0.15, and a key light of 0.9 at azimuth 40°, elevation 45°. */
 export const VIEWER_LIGHTS = { ambient: 0.15, key: 0.9, azimuth: 40, elevation: 45 } as const;
@@ -19,7 +19,11 @@ export const VIEWER_LIGHTS = { ambient: 0.15, key: 0.9, azimuth: 40, elevation: 
 /** The viewer's two lights, as nodes to add beside the content. */
 export function viewerLights(): { ambient: Node; key: Node } {
   const ambient = new Node({ name: 'viewer ambient', light: new AmbientLight({ intensity: VIEWER_LIGHTS.ambient }) });
-  const key = new Node({ name: 'viewer key light', light: new DirectionalLight({ intensity: VIEWER_LIGHTS.key }) });
+  // The key light casts the shadows a renderer with `shadows` draws.
+  const key = new Node({
+    name: 'viewer key light',
+    light: new DirectionalLight({ intensity: VIEWER_LIGHTS.key, castShadow: true }),
+  });
   aimKeyLight(key, VIEWER_LIGHTS.azimuth, VIEWER_LIGHTS.elevation);
   return { ambient, key };
 }
@@ -82,6 +86,27 @@ export function frameBounds(
   if (isEmptyBounds(bounds)) return;
   camera.aspect = aspect;
   camera.fitToBounds(bounds, { padding: 1.05, ...(direction ? { direction } : {}) });
+}
+
+/**
+ * The ground the key light's shadows fall on: a shadow catcher (it shows nothing but the
+ * shadows on it) under the bounds, four times their radius across. Drawn only while the
+ * renderer draws shadows.
+ */
+export function createShadowCatcher(bounds: Bounds): Node {
+  const empty = isEmptyBounds(bounds);
+  const r = empty ? 1 : Math.max(boundsRadius(bounds), 1e-3);
+  const c = empty
+    ? [0, 0, 0]
+    : [(bounds.min[0]! + bounds.max[0]!) / 2, bounds.min[1]!, (bounds.min[2]! + bounds.max[2]!) / 2];
+  const material = new Material({ name: 'shadow catcher', shadowCatcher: true, opacity: 0.5 });
+  const node = new Node({
+    name: 'shadow catcher',
+    mesh: new Mesh(createPlane(r * 4, r * 4), [material], undefined, 'shadow catcher'),
+    position: [c[0]!, c[1]!, c[2]!],
+  }).setEuler(-90, 0, 0);
+  node.castShadow = false;
+  return node;
 }
 
 /** Unlit-looking material: black diffuse and specular, colour from emission. */

@@ -12,7 +12,14 @@ import { AnimationPlayer } from '../scene/animation-player.js';
 import { Camera } from '../scene/camera.js';
 import type { Node } from '../scene/node.js';
 import type { Scene } from '../scene/scene.js';
-import { applyFixedView, createHelpers, frameHome, parseFixedView, withViewerLights } from '../scene/staging.js';
+import {
+  applyFixedView,
+  createHelpers,
+  createShadowCatcher,
+  frameHome,
+  parseFixedView,
+  withViewerLights,
+} from '../scene/staging.js';
 import { createProgram } from '../stages/create-program.js';
 import { createNodeRenderer, decodeImageNode, diskResolver, encodePNG, type NodeRenderer } from '../node/index.js';
 import { viewerRoot } from './page-server.js';
@@ -74,6 +81,7 @@ export class GLSession implements RenderEngine {
       : [...this.background];
     renderer.skinning = job.skinning ?? this.skinning;
     renderer.antialias = job.antialias ?? true;
+    renderer.shadows = job.shadows ?? false;
     if (job.shaders?.length) {
       const files: ShaderFile[] = await Promise.all(
         job.shaders.map(async (p) => ({ name: basename(p), source: await readFile(p, 'utf8') })),
@@ -153,6 +161,7 @@ export class GLSession implements RenderEngine {
     const helpers = createHelpers(result.scene.bounds());
     helpers.visible = false;
     world.add(helpers);
+    world.add(createShadowCatcher(result.scene.bounds()));
     const camera = new Camera({ fov: 45 });
     world.updateWorldMatrix();
     frameHome(camera, result.scene.worldBounds(), job.width / Math.max(job.height, 1));

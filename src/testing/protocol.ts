@@ -24,6 +24,8 @@ export interface RenderJob {
   shaders?: string[];
   /** 4× multisample antialiasing; default true. */
   antialias?: boolean;
+  /** The key light's shadows, on the model and the ground under it; default false. */
+  shadows?: boolean;
 }
 
 /** The frame as a PNG data URL, or why the model could not be shown. */

@@ -30,6 +30,8 @@ export interface ShotOptions {
   skinning?: 'gpu' | 'cpu';
   /** 4× multisample antialiasing; default true. */
   antialias?: boolean;
+  /** The key light's shadows, on the model and the ground under it; default false. */
+  shadows?: boolean;
 }
 
 /** An FBX or .valo file's path, its bytes, or a scene built in code. */
@@ -75,6 +77,7 @@ export async function createScreenshotter(options: ScreenshotterOptions = {}): P
         ...(o.shaders?.length ? { shaders: o.shaders } : {}),
         ...(o.skinning ? { skinning: o.skinning } : {}),
         ...(o.antialias !== undefined ? { antialias: o.antialias } : {}),
+        ...(o.shadows ? { shadows: true } : {}),
       };
       if (typeof input === 'string') return session.render({ ...common, paths: [input] });
       if (input instanceof Uint8Array || input instanceof ArrayBuffer) {

@@ -473,8 +473,9 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
   }, 240_000);
 
   test('a clip keeps playing while another file loads, until that file replaces the scene', async () => {
-    // A small canvas, so that frames are short next to the load they must keep coming through.
-    const page = await h.open('model=/__corpus/threejs-via-cx20/Samba%20Dancing.fbx', 480, 360);
+    // A small canvas and no shadow pass, so that frames are short next to the load they must
+    // keep coming through.
+    const page = await h.open('model=/__corpus/threejs-via-cx20/Samba%20Dancing.fbx&shadows=0', 480, 360);
     expect(await settled(page)).toBe('ready');
     // Load Head_69 (3 MB) while Samba plays: sample the player's clock on every frame.
     const samples = await page.evaluate(async () => {

@@ -12,7 +12,7 @@ import { PNG } from 'pngjs';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
 import { CAMERA } from '../e2e/golden-cases.ts';
 import { NATIVE_RENDER, buildNative } from '../native-build.ts';
-import { GAPS, compareImages, edgeMask, texelGaps } from '../parity/compare.ts';
+import { BY_TWO, GAPS, ID_SCALE, compareImages, multisampleEdgeMask, texelGaps } from '../parity/compare.ts';
 
 const ROOT = join(import.meta.dirname, '../..');
 const DIR = mkdtempSync(join(tmpdir(), 'valo-package-'));
@@ -291,14 +291,26 @@ await shots.close();`;
     const valoFile = join(APP, 'scene-for-ids.valo');
     ok(npx(['valo', 'convert', 'public/valo-default.fbx', '-o', valoFile]), 'valo convert');
     const ids = join(APP, 'ids.png');
+    // The coverage pass at ID_SCALE times the size: the frames are antialiased (tests/parity/compare.ts).
     const r = sh(
       NATIVE_RENDER,
-      [valoFile, '-o', join(APP, 'native.png'), '--size', '480x360', '--camera', CAMERA, '--triangle-ids', ids],
+      [
+        valoFile,
+        '-o',
+        join(APP, 'native.png'),
+        '--size',
+        `${480 * ID_SCALE}x${360 * ID_SCALE}`,
+        '--camera',
+        CAMERA,
+        '--no-antialias',
+        '--triangle-ids',
+        ids,
+      ],
       APP,
     );
     expect(r.status, r.stderr).toBe(0);
-    const golden = PNG.sync.read(readFileSync(join(ROOT, 'tests/goldens/default/phong.png')));
-    const triangles = edgeMask(PNG.sync.read(readFileSync(ids)));
+    const golden = PNG.sync.read(readFileSync(join(ROOT, 'tests/goldens/default/three.png')));
+    const triangles = multisampleEdgeMask(PNG.sync.read(readFileSync(ids)), 480, 360);
     const pictures = ['node.png', 'cli-gl.png', 'shots-gl.png'].map((f) => PNG.sync.read(readFileSync(join(APP, f))));
     for (const [i, drawn] of pictures.entries()) {
       const p = compareImages(golden, drawn, triangles);
@@ -306,7 +318,8 @@ await shots.close();`;
       const what = ['renderToPNG', 'valo render --engine gl', 'createScreenshotter'][i];
       expect(p.within1 / p.pixels, what).toBeGreaterThanOrEqual(0.99);
       expect(t.unexplained, what).toBe(0);
-      expect(t.texel + t.byTwo, what).toBeLessThanOrEqual(p.pixels * GAPS);
+      expect(t.texel, what).toBeLessThanOrEqual(p.pixels * GAPS);
+      expect(t.byTwo, what).toBeLessThanOrEqual(p.pixels * BY_TWO);
     }
     // Without a display, one line that says what to run.
     const { DISPLAY: _, ...bare } = process.env;

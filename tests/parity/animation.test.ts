@@ -72,7 +72,7 @@ afterAll(async () => {
 
 /** The page's render of a case at a time, drawn by the TS core or the web build of the twin. */
 async function shoot(c: (typeof cases)[number], time: number, core: 'ts' | 'wasm'): Promise<Buffer> {
-  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&clip=${encodeURIComponent(c.clip)}&time=${time}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
+  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&clip=${encodeURIComponent(c.clip)}&time=${time}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0&shadows=0${core === 'wasm' ? '&core=wasm' : ''}`;
   const page = await h.open(q, WIDTH, HEIGHT);
   try {
     const state = await page.evaluate(() => [

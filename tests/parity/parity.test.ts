@@ -86,7 +86,7 @@ afterAll(async () => {
 });
 
 async function renderInPage(c: SceneCase, mode: string, core: 'ts' | 'wasm', extra = ''): Promise<Buffer> {
-  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}${extra}`;
+  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0&shadows=0${core === 'wasm' ? '&core=wasm' : ''}${extra}`;
   const page = await h.open(q, WIDTH, HEIGHT);
   try {
     const state = await page.evaluate(() => [
@@ -231,7 +231,7 @@ describe('parity of the C++ twin with the TS core', () => {
   test('the wasm core follows the page: file lights off and a brighter ambient change both cores alike', async () => {
     const c = cases[0]!;
     const shot = async (core: 'ts' | 'wasm', change: boolean) => {
-      const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
+      const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0&shadows=0${core === 'wasm' ? '&core=wasm' : ''}`;
       const page = await h.open(q, WIDTH, HEIGHT);
       if (change) {
         await page.evaluate(() => {
@@ -257,7 +257,7 @@ describe('parity of the C++ twin with the TS core', () => {
     'the wasm core draws an FBX the page loaded itself, its browser-decoded texture read back into the .valo bytes',
     async () => {
       const shot = async (core: 'ts' | 'wasm') => {
-        const q = `model=${encodeURIComponent('/__corpus/assimp/models-nonbsd/FBX/2013_BINARY/duck.fbx')}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0${core === 'wasm' ? '&core=wasm' : ''}`;
+        const q = `model=${encodeURIComponent('/__corpus/assimp/models-nonbsd/FBX/2013_BINARY/duck.fbx')}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0&shadows=0${core === 'wasm' ? '&core=wasm' : ''}`;
         const page = await h.open(q, WIDTH, HEIGHT);
         expect(await page.evaluate(() => [document.body.dataset.state, document.body.dataset.core])).toEqual([
           'ready',

@@ -97,6 +97,12 @@ describe('example stages: the WebGL2 emulation against the desktop twin', () => 
         size: `${WIDTH}x${HEIGHT}`,
         grid: '0',
         ui: '0',
+        // The classic Phong and no antialiasing: the stages' emulation is what is compared, not
+        // three.js's exp2 and pow or the two rasterisers' resolves of edges the contrast mask
+        // cannot see; no shadows, which the twin does not draw yet.
+        mode: 'phong',
+        antialias: '0',
+        shadows: '0',
       });
       if (!plain) {
         const p0 = await renderPage(q);
@@ -113,7 +119,20 @@ describe('example stages: the WebGL2 emulation against the desktop twin', () => 
       const paths = example.files.map((f) => join(ROOT, 'shaders', f)).join(',');
       const r = run(
         NATIVE_RENDER,
-        [scene, '-o', out, '--size', `${WIDTH}x${HEIGHT}`, '--camera', camera, '--shaders', paths],
+        [
+          scene,
+          '-o',
+          out,
+          '--size',
+          `${WIDTH}x${HEIGHT}`,
+          '--camera',
+          camera,
+          '--mode',
+          'phong',
+          '--no-antialias',
+          '--shaders',
+          paths,
+        ],
         120_000,
       );
       expect(r.status, `valo-native-render failed: ${r.stderr}`).toBe(0);

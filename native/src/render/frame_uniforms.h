@@ -23,7 +23,10 @@ constexpr int FRAME_POINT = FRAME_DIRECTIONAL + MAX_LIGHTS * 2 * 4;
 constexpr int FRAME_SPOT = FRAME_POINT + MAX_LIGHTS * 3 * 4;
 constexpr int FRAME_WIREFRAME = FRAME_SPOT + MAX_LIGHTS * 5 * 4;
 constexpr int FRAME_VIEWPORT = FRAME_WIREFRAME + 4;
-constexpr int FRAME_FLOATS = FRAME_VIEWPORT + 4;
+// The shadow map's matrix and parameters (shaders/shadow.glsl); the twin draws no shadows yet, so they stay 0.
+constexpr int FRAME_SHADOW_MATRIX = FRAME_VIEWPORT + 4;
+constexpr int FRAME_SHADOW_PARAMS = FRAME_SHADOW_MATRIX + 16;
+constexpr int FRAME_FLOATS = FRAME_SHADOW_PARAMS + 4;
 constexpr int FRAME_BYTES = FRAME_FLOATS * 4;
 
 struct FrameSettings {
