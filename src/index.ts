@@ -159,7 +159,7 @@ export {
 export { gpuSkinnable, type SkinningPath } from './render/skinning.js';
 export type { Releasable } from './render/resources.js';
 export { DEFAULT_VIEW_MODE, LIGHTING_MODES, type LightingMode } from './render/modes.js';
-export { SHADOW_MAP_SIZE } from './render/shadows.js';
+export { SHADOW_MAP_SIZE, shadowMaps, type ShadowMaps } from './render/shadows.js';
 export { MAX_LIGHTS } from './render/frame-uniforms.js';
 export { frustumFromMatrix, boundsInFrustum } from './render/frustum.js';
 export { pick, type PickHit } from './scene/pick.js';

@@ -16,6 +16,7 @@ import {
   applyFixedView,
   createHelpers,
   createShadowCatcher,
+  shadowMaps,
   DEFAULT_VIEW_MODE,
   frameBounds,
   frameHome,
@@ -83,6 +84,7 @@ export class Viewer {
       // 4× MSAA, resolved into the canvas; ?antialias=0 and a job's antialias: false turn it off.
       antialias: true,
       mode: DEFAULT_VIEW_MODE,
+      shadowMaps,
       compressTextures: o.compressTextures ?? false,
       // The shader lab runs tessellation and geometry stages by emulation.
       createProgram,

@@ -52,22 +52,19 @@ export class Framebuffer implements GLResource {
     return this.width * this.height * this.samples * (this.depthStencil ? 8 : 4);
   }
 
-  private restoreDepthTexture(): void {
+  /** A texture of the target's size, clamped at its edges, attached to the bound framebuffer. */
+  private attachTexture(format: number, attachment: number, filter: number): WebGLTexture | null {
     const gl = this.ctx.gl;
-    const state = this.ctx.state;
-    this.depthMap = gl.createTexture();
-    state.bindTextureForUpload(this.ctx.caps.maxTextureUnits - 1, gl.TEXTURE_2D, this.depthMap);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT24, this.width, this.height);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    const texture = gl.createTexture();
+    this.ctx.state.bindTextureForUpload(this.ctx.caps.maxTextureUnits - 1, gl.TEXTURE_2D, texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, format, this.width, this.height);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
+    if (filter === gl.NEAREST) gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
-    state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, this.depthMap, 0);
-    gl.drawBuffers([gl.NONE]);
-    gl.readBuffer(gl.NONE);
+    this.ctx.state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, attachment, gl.TEXTURE_2D, texture, 0);
+    return texture;
   }
 
   bind(): void {
@@ -88,23 +85,20 @@ export class Framebuffer implements GLResource {
     const gl = this.ctx.gl;
     const state = this.ctx.state;
     this.handle = gl.createFramebuffer();
-    if (this.depthTexture) this.restoreDepthTexture();
-    else if (this.samples > 1) {
+    if (this.depthTexture) {
+      // Read as a sampler2DShadow: each texel compared with the reference, nearest.
+      this.depthMap = this.attachTexture(gl.DEPTH_COMPONENT24, gl.DEPTH_ATTACHMENT, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
+      gl.drawBuffers([gl.NONE]);
+      gl.readBuffer(gl.NONE);
+    } else if (this.samples > 1) {
       this.colorBuffer = gl.createRenderbuffer();
       state.bindRenderbuffer(this.colorBuffer);
       gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.RGBA8, this.width, this.height);
       state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
       gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, this.colorBuffer);
-    } else {
-      this.color = gl.createTexture();
-      state.bindTextureForUpload(this.ctx.caps.maxTextureUnits - 1, gl.TEXTURE_2D, this.color);
-      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, this.width, this.height);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-      state.bindFramebuffer(gl.FRAMEBUFFER, this.handle);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.color, 0);
-    }
+    } else this.color = this.attachTexture(gl.RGBA8, gl.COLOR_ATTACHMENT0, gl.LINEAR);
     if (this.depthStencil) {
       this.depth = gl.createRenderbuffer();
       state.bindRenderbuffer(this.depth);

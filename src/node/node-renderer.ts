@@ -3,6 +3,7 @@
 import { PNG } from 'pngjs';
 import { Renderer } from '../render/renderer.js';
 import { DEFAULT_VIEW_MODE } from '../render/modes.js';
+import { shadowMaps } from '../render/shadows.js';
 import type { RendererOptions } from '../render/options.js';
 import type { Camera } from '../scene/camera.js';
 import type { Scene } from '../scene/scene.js';
@@ -46,7 +47,7 @@ export function encodePNG(rgba: Uint8Array, width: number, height: number): Uint
 export function createNodeRenderer(options: NodeRendererOptions): NodeRenderer {
   // Frames as the viewer and the gl engine draw them, unless told otherwise: three.js's look, antialiased.
   const { width, height, ...given } = options;
-  const rendererOptions: RendererOptions = { mode: DEFAULT_VIEW_MODE, antialias: true, ...given };
+  const rendererOptions: RendererOptions = { mode: DEFAULT_VIEW_MODE, antialias: true, shadowMaps, ...given };
   const surface: HeadlessSurface = createHeadlessSurface(width, height, rendererOptions);
   let renderer: Renderer;
   try {

@@ -21,7 +21,7 @@ import type { MergedBatches, MergedDraw, MergeView } from './merging.js';
 import type { LightingMode } from './modes.js';
 import type { LightCounts, ProgramVariants } from './programs.js';
 import type { GpuGeometry, GpuResources } from './resources.js';
-import { planShadow, type ShadowPlan } from './shadows.js';
+import type { ShadowMaps, ShadowPlan } from './shadows.js';
 import type { MorphDraw, Skinning, SkinningPath } from './skinning.js';
 
 export interface DrawItem {
@@ -91,8 +91,8 @@ export interface CollectOptions {
   skinningPath: SkinningPath;
   /** Programs made for this list, compiled but not yet checked. */
   fresh: GPUProgram[];
-  /** Draw the shadows of a casting light, with a map of this many texels a side; 0 for none. */
-  shadowMapSize: number;
+  /** Draw the shadows of a casting light, with a map of this many texels a side; null for none. */
+  shadows: { size: number; plan: ShadowMaps['plan'] } | null;
 }
 
 export interface DrawList {
@@ -117,7 +117,7 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
   const transparent: DrawItem[] = [];
   const frustum = frustumFromMatrix(camera.viewProjection);
   let culled = 0;
-  const shadows = o.shadowMapSize > 0;
+  const shadows = o.shadows !== null;
   let casters: DrawItem[] = [];
   const casterBounds = emptyBounds();
   const receiverBounds = emptyBounds();
@@ -171,8 +171,8 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
     }
   });
   // The casting light becomes light 0 of its kind, before the programs count the lights.
-  const shadow = shadows
-    ? planShadow(lights, { receivers: receiverBounds, casters: casterBounds }, o.shadowMapSize)
+  const shadow = o.shadows
+    ? o.shadows.plan(lights, { receivers: receiverBounds, casters: casterBounds }, o.shadows.size)
     : null;
   if (!shadow) casters = [];
   // One program per light count: the shaders loop over exactly the lights there are.
@@ -186,7 +186,13 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
   // meshes: neither is instanced.
   const stages = o.programs.stages !== null;
   if (!o.wireframe && !stages) items = groupInstances(items);
-  const settings = { ...o, lights: counts, orthographic: camera.projection === 'orthographic' };
+  const settings = {
+    mode: o.mode,
+    wireframe: o.wireframe,
+    mergeInstances: o.mergeInstances,
+    lights: counts,
+    orthographic: camera.projection === 'orthographic',
+  };
   const depthSettings = { ...settings, mergeInstances: false, depth: true };
   const assign = (item: DrawItem, how: Parameters<ProgramVariants['forDraw']>[1]) => {
     const d = {

@@ -3,6 +3,7 @@ import type { ContextOptions } from '../gl/context.js';
 import type { ProgramFactory } from '../gl/program.js';
 import type { GLStats } from '../gl/stats.js';
 import type { LightingMode } from './modes.js';
+import type { ShadowMaps } from './shadows.js';
 
 export interface RendererOptions extends ContextOptions {
   /**
@@ -22,6 +23,11 @@ export interface RendererOptions extends ContextOptions {
   shadows?: boolean;
   /** Texels a side of the shadow map; default 1024. */
   shadowMapSize?: number;
+  /**
+   * What draws them: `shadowMaps` from valo. Without it `shadows` warns once and draws
+   * none, and an app that never draws shadows ships none of their code.
+   */
+  shadowMaps?: ShadowMaps;
   mode?: LightingMode;
   /** Barycentric wireframe drawn over the shaded surface. */
   wireframe?: boolean;

@@ -21,7 +21,7 @@ import {
 } from './draw-paths.js';
 import { beginFrame, FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, transparentDraws } from './frame-uniforms.js';
 import { LIGHTING_MODES, type LightingMode } from './modes.js';
-import { SHADOW_MAP_SIZE, drawShadowPass, shadowMap } from './shadows.js';
+import { SHADOW_MAP_SIZE, type ShadowMaps } from './shadows.js';
 import type { RendererOptions, RenderStats } from './options.js';
 import { FRAME_BINDING, ProgramVariants, perFragment, type LightCounts } from './programs.js';
 import { GpuResources, type Releasable } from './resources.js';
@@ -80,6 +80,8 @@ export class Renderer {
   private shadowTarget: Framebuffer | null = null;
   private readonly shadowData = new Float32Array(FRAME_FLOATS);
   private readonly shadowBlock: Buffer;
+  private readonly shadowMaps: ShadowMaps | null;
+  private warnedShadows = false;
   private records: DrawRecord[] = [];
   private readonly deformed: Skinning;
 
@@ -94,6 +96,7 @@ export class Renderer {
     this.antialias = options.antialias ?? false;
     this.shadows = options.shadows ?? false;
     this.shadowMapSize = options.shadowMapSize ?? SHADOW_MAP_SIZE;
+    this.shadowMaps = options.shadowMaps ?? null;
     this.mode = options.mode ?? 'phong';
     this.wireframe = options.wireframe ?? false;
     this.background = options.background ?? [0.08, 0.09, 0.11, 1];
@@ -205,18 +208,15 @@ export class Renderer {
     const { frustumCulling, mode, wireframe, mergeInstances, resources, programs } = this;
     const skinning = { skinning: this.deformed, skinningPath: this.skinning };
     // Shadows darken the per-fragment modes' lights, drawn with the mode's own shaders.
-    const shadowMapSize = this.shadows && perFragment(mode) && programs.stages === null ? this.shadowMapSize : 0;
-    const o = {
-      frustumCulling,
-      mode,
-      wireframe,
-      mergeInstances,
-      resources,
-      programs,
-      fresh,
-      shadowMapSize,
-      ...skinning,
-    };
+    if (this.shadows && !this.shadowMaps && !this.warnedShadows) {
+      this.warnedShadows = true;
+      this.ctx.warn("shadows need the shadowMaps option (import { shadowMaps } from 'valo'); drawn without them.");
+    }
+    const shadows =
+      this.shadows && this.shadowMaps && perFragment(mode) && programs.stages === null
+        ? { size: this.shadowMapSize, plan: this.shadowMaps.plan }
+        : null;
+    const o = { frustumCulling, mode, wireframe, mergeInstances, resources, programs, fresh, shadows, ...skinning };
     return collectDraws(scene, camera, width, height, o);
   }
 
@@ -275,9 +275,9 @@ export class Renderer {
     this.cull(drawn, camera, width, height, target);
 
     const shadow = list.shadow;
-    if (shadow) {
-      const map = (this.shadowTarget = shadowMap(ctx, this.shadowTarget, this.shadowMapSize));
-      drawShadowPass(ctx, {
+    if (shadow && this.shadowMaps) {
+      const map = (this.shadowTarget = this.shadowMaps.map(ctx, this.shadowTarget, this.shadowMapSize));
+      this.shadowMaps.draw(ctx, {
         map,
         block: this.shadowBlock,
         data: this.shadowData,

@@ -3,8 +3,11 @@
 // shaders/shadow.glsl reads. The renderer draws the casters into a depth texture from that
 // camera (drawShadowPass) before the frame.
 //
-//   const plan = planShadow(lights, { receivers, casters }, SHADOW_MAP_SIZE);
-//   if (plan) { drawShadowPass(...); packFrame(..., { shadow: plan }); }
+//   new Renderer(canvas, { shadows: true, shadowMaps });
+//
+// It is the renderer's only through `shadowMaps`, so an app that draws no shadows does not
+// ship this code (the lit box's bundle budget, docs/benchmarks.md), as valo/stages'
+// createProgram keeps the stage emulation out of apps without stages.
 import { mat4, vec3 } from 'gl-matrix';
 import type { Buffer } from '../gl/buffer.js';
 import type { GLContext } from '../gl/context.js';
@@ -214,3 +217,12 @@ export function shadowMap(ctx: GLContext, current: Framebuffer | null, size: num
   current?.dispose();
   return new Framebuffer(ctx, { width: size, height: size, depthTexture: true });
 }
+
+/** What a Renderer draws shadows with: pass `shadowMaps` as the option of that name. */
+export interface ShadowMaps {
+  plan: typeof planShadow;
+  draw: typeof drawShadowPass;
+  map: typeof shadowMap;
+}
+
+export const shadowMaps: ShadowMaps = { plan: planShadow, draw: drawShadowPass, map: shadowMap };

@@ -16,6 +16,7 @@ import {
   Scene,
   SpotLight,
   createPlane,
+  shadowMaps,
   type LightingMode,
 } from 'valo';
 import { hash, makeCanvas, pixel } from '../gl/helpers';
@@ -58,6 +59,7 @@ function draw(o: Parameters<typeof world>[0] & { shadows?: boolean; mode?: Light
   const renderer = new Renderer(makeCanvas(SIZE, SIZE), {
     mode: o.mode ?? 'three',
     shadows: o.shadows ?? true,
+    shadowMaps,
     background: [o.background ?? 0, 0, 1, 1],
   });
   const { scene, camera } = world(o);
@@ -156,7 +158,12 @@ describe('shadow maps', () => {
   });
 
   test('a spot light casts too', () => {
-    const renderer = new Renderer(makeCanvas(SIZE, SIZE), { mode: 'three', shadows: true, background: [0, 0, 0, 1] });
+    const renderer = new Renderer(makeCanvas(SIZE, SIZE), {
+      mode: 'three',
+      shadows: true,
+      shadowMaps,
+      background: [0, 0, 0, 1],
+    });
     const { scene, camera } = world({ lightCasts: false });
     const spot = new SpotLight({
       intensity: 3,

@@ -10,7 +10,7 @@ import { chromium } from 'playwright';
 import { createServer, type ViteDevServer } from 'vite';
 import { PREBUNDLED, VALO_ALIASES } from '../../aliases.ts';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
-import type { CompareJob, CompareOutcome } from './page.ts';
+import { noOutcome, type CompareJob, type CompareOutcome } from './outcome.ts';
 
 export const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 export const CORPUS = fileURLToPath(new URL('../../../shared/corpus', import.meta.url));
@@ -107,18 +107,7 @@ export async function runComparison(
         ]);
         row = { path, ...out };
       } catch (e) {
-        row = {
-          path,
-          skipped: 'error',
-          error: (e as Error).message.split('\n')[0]!,
-          foreground: 0,
-          within: 0,
-          coverageOnly: 0,
-          meanDiff: 0,
-          missingTextures: 0,
-          triangles: 0,
-          diagnostics: [],
-        };
+        row = { path, ...noOutcome(), skipped: 'error', error: (e as Error).message.split('\n')[0]! };
         // A page that threw or hung is replaced, so one file cannot spoil the next.
         await page.close().catch(() => undefined);
         page = await browser.newPage();

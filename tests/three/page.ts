@@ -7,37 +7,7 @@ import { FBXLoader } from 'three/examples/jsm/loaders/FBXLoader.js';
 import { TGALoader } from 'three/examples/jsm/loaders/TGALoader.js';
 import { Camera, Renderer, VIEWER_LIGHTS, frameHome, isEmptyBounds, viewerLights, withViewerLights } from 'valo';
 import { loadFBX } from 'valo/fbx';
-
-export interface CompareJob {
-  /** The file's URL on this server, and its folder's (textures are fetched from there). */
-  url: string;
-  width: number;
-  height: number;
-  /** Per-channel tolerance, out of 255. */
-  tolerance: number;
-  /** Hand both frames back, for a look at a file that differs. */
-  images?: boolean;
-}
-
-export interface CompareOutcome {
-  /** Why the file was not compared (no triangles, animated, a load error), or null. */
-  skipped: string | null;
-  /** Pixels either renderer covered. */
-  foreground: number;
-  /** Of those, within the tolerance in every channel. */
-  within: number;
-  /** Foreground pixels only one of the two covered. */
-  coverageOnly: number;
-  /** The mean absolute difference over the foreground, per channel, 0–255. */
-  meanDiff: number;
-  /** Textures valo could not find (both then draw its checker). */
-  missingTextures: number;
-  triangles: number;
-  /** valo's diagnostics for the file: where it departs from FBXLoader on purpose, it says so. */
-  diagnostics: { code: string; message: string }[];
-  /** The two frames, RGBA bottom row first, when asked for (base64). */
-  images?: { three: string; valo: string };
-}
+import { noOutcome, type CompareJob, type CompareOutcome } from './outcome.ts';
 
 /** valo's and three.js's background: magenta, which no corpus model is, so coverage is exact. */
 const BACKGROUND = [1, 0, 1] as const;
@@ -132,15 +102,7 @@ async function drawThree(
 
 export async function compare(job: CompareJob): Promise<CompareOutcome> {
   const { width: w, height: h } = job;
-  const none = {
-    foreground: 0,
-    within: 0,
-    coverageOnly: 0,
-    meanDiff: 0,
-    missingTextures: 0,
-    triangles: 0,
-    diagnostics: [] as CompareOutcome['diagnostics'],
-  };
+  const none = noOutcome();
   const bytes = await (await fetch(job.url)).arrayBuffer();
   const folder = job.url.slice(0, job.url.lastIndexOf('/') + 1);
   let result;
