@@ -21,7 +21,7 @@ import type { MergedBatches, MergedDraw, MergeView } from './merging.js';
 import type { LightingMode } from './modes.js';
 import type { LightCounts, ProgramVariants } from './programs.js';
 import type { GpuGeometry, GpuResources } from './resources.js';
-import type { ShadowMaps, ShadowPlan } from './shadows.js';
+import type { ShadowPass, ShadowPlan } from './shadows.js';
 import type { MorphDraw, Skinning, SkinningPath } from './skinning.js';
 
 export interface DrawItem {
@@ -92,7 +92,7 @@ export interface CollectOptions {
   /** Programs made for this list, compiled but not yet checked. */
   fresh: GPUProgram[];
   /** Draw the shadows of a casting light, with a map of this many texels a side; null for none. */
-  shadows: { size: number; plan: ShadowMaps['plan'] } | null;
+  shadows: { size: number; plan: ShadowPass['plan'] } | null;
 }
 
 export interface DrawList {

@@ -21,7 +21,7 @@ import {
 } from './draw-paths.js';
 import { beginFrame, FRAME_BYTES, FRAME_FLOATS, MAX_LIGHTS, packFrame, transparentDraws } from './frame-uniforms.js';
 import { LIGHTING_MODES, type LightingMode } from './modes.js';
-import { SHADOW_MAP_SIZE, type ShadowMaps } from './shadows.js';
+import { SHADOW_MAP_SIZE, type ShadowPass } from './shadows.js';
 import type { RendererOptions, RenderStats } from './options.js';
 import { FRAME_BINDING, ProgramVariants, perFragment, type LightCounts } from './programs.js';
 import { GpuResources, type Releasable } from './resources.js';
@@ -80,7 +80,7 @@ export class Renderer {
   private shadowTarget: Framebuffer | null = null;
   private readonly shadowData = new Float32Array(FRAME_FLOATS);
   private readonly shadowBlock: Buffer;
-  private readonly shadowMaps: ShadowMaps | null;
+  private readonly shadowMaps: ShadowPass | null;
   private warnedShadows = false;
   private records: DrawRecord[] = [];
   private readonly deformed: Skinning;
@@ -96,7 +96,8 @@ export class Renderer {
     this.antialias = options.antialias ?? false;
     this.shadows = options.shadows ?? false;
     this.shadowMapSize = options.shadowMapSize ?? SHADOW_MAP_SIZE;
-    this.shadowMaps = options.shadowMaps ?? null;
+    // The one ShadowMaps there is, with its parts.
+    this.shadowMaps = (options.shadowMaps as ShadowPass | undefined) ?? null;
     this.mode = options.mode ?? 'phong';
     this.wireframe = options.wireframe ?? false;
     this.background = options.background ?? [0.08, 0.09, 0.11, 1];

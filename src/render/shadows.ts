@@ -218,11 +218,19 @@ export function shadowMap(ctx: GLContext, current: Framebuffer | null, size: num
   return new Framebuffer(ctx, { width: size, height: size, depthTexture: true });
 }
 
-/** What a Renderer draws shadows with: pass `shadowMaps` as the option of that name. */
+/** What a Renderer draws shadows with: pass `shadowMaps` as the option of that name. Its parts are the renderer's own. */
 export interface ShadowMaps {
+  readonly kind: 'shadow maps';
+}
+
+/** The parts, for the renderer. */
+export interface ShadowPass extends ShadowMaps {
   plan: typeof planShadow;
   draw: typeof drawShadowPass;
   map: typeof shadowMap;
 }
 
-export const shadowMaps: ShadowMaps = { plan: planShadow, draw: drawShadowPass, map: shadowMap };
+const pass: ShadowPass = { kind: 'shadow maps', plan: planShadow, draw: drawShadowPass, map: shadowMap };
+
+/** Shadow maps for `new Renderer(canvas, { shadows: true, shadowMaps })`. */
+export const shadowMaps: ShadowMaps = pass;
