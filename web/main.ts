@@ -64,7 +64,7 @@ if (requestedMode && VIEW_MODES.includes(requestedMode)) viewer.setMode(requeste
 const skinningParam = params.get('skinning');
 if (skinningParam === 'cpu' || skinningParam === 'gpu') viewer.renderer.skinning = skinningParam;
 const defaultSkinning = viewer.renderer.skinning;
-// ?antialias=0: frames without multisampling (the default is 4× MSAA).
+// ?antialias=0: frames without multisampling (the default is multisampled, MSAA_SAMPLES a pixel).
 if (params.get('antialias') === '0') viewer.renderer.antialias = false;
 const defaultAntialias = viewer.renderer.antialias;
 const bg = params.get('background');

@@ -81,7 +81,7 @@ export class Viewer {
     this.wasm = o.wasm ?? null;
     this.renderer = new Renderer(o.renderCanvas ?? canvas, {
       preserveDrawingBuffer: true,
-      // 4× MSAA, resolved into the canvas; ?antialias=0 and a job's antialias: false turn it off.
+      // Multisampled (MSAA_SAMPLES), resolved into the canvas; ?antialias=0 and a job's antialias: false turn it off.
       antialias: true,
       mode: DEFAULT_VIEW_MODE,
       shadowMaps,

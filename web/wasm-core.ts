@@ -26,7 +26,7 @@ export interface WasmFrame {
   keyAzimuth: number;
   keyElevation: number;
   fileLights: boolean;
-  /** 4× multisample antialiasing, as the TS renderer's `antialias`. */
+  /** Multisample antialiasing (MSAA_SAMPLES a pixel), as the TS renderer's `antialias`. */
   antialias: boolean;
   /** The clip pose the page's scene shows (an index into its clips, seconds from its start), or null for the stored pose. */
   pose: { clip: number; time: number } | null;

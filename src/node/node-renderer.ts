@@ -40,7 +40,7 @@ export function encodePNG(rgba: Uint8Array, width: number, height: number): Uint
 }
 
 /**
- * A Renderer on headless-gl (Node only), by default in the viewer's `three` mode and 4×
+ * A Renderer on headless-gl (Node only), by default in the viewer's `three` mode and
  * antialiased, as the gl engine draws. Needs the `gl` package and, on Linux, an X display:
  * run under `xvfb-run -a`. Throws a ValoError saying which is missing.
  */

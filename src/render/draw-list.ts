@@ -144,13 +144,16 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
       ...(deformed?.bones ? { bones: deformed.bones } : {}),
       ...(deformed?.morphs ? { morphs: deformed.morphs } : {}),
     };
+    // Uploaded once, and only for a mesh that is drawn, in view or into the shadow map.
+    let uploaded: GpuGeometry | undefined;
+    const gpuOf = () => (uploaded ??= o.resources.geometry(geometry));
     // Casters outside the view still cast into it.
     if (shadows && node.castShadow) {
       let casts = false;
       for (const submesh of mesh.submeshes) {
         const material = mesh.materials[submesh.materialIndex]!;
         if (material.shadowCatcher) continue;
-        casters.push({ ...placed, submesh, material, gpu: o.resources.geometry(geometry), depth: 0 } as DrawItem);
+        casters.push({ ...placed, submesh, material, gpu: gpuOf(), depth: 0 } as DrawItem);
         casts = true;
       }
       if (casts) unionBounds(casterBounds, world);
@@ -160,7 +163,7 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
       return;
     }
     if (shadows && node.receiveShadow) unionBounds(receiverBounds, world);
-    const gpu = o.resources.geometry(geometry);
+    const gpu = gpuOf();
     vec3.transformMat4(eye, vec3.lerp(eye, world.min, world.max, 0.5), camera.viewMatrix);
     for (const submesh of mesh.submeshes) {
       const material = mesh.materials[submesh.materialIndex]!;

@@ -7,7 +7,7 @@ import type { ShadowMaps } from './shadows.js';
 
 export interface RendererOptions extends ContextOptions {
   /**
-   * 4× multisample antialiasing: each frame is drawn into a multisampled target and
+   * Multisample antialiasing (MSAA_SAMPLES a pixel): each frame is drawn into a multisampled target and
    * resolved into the canvas or the frame's target (the canvas itself is never asked for
    * multisampling, so the pixels are the same on every engine). The viewer, `valo render`,
    * valo/testing and the gl engine turn it on; off by default here. `Renderer.antialias`

@@ -59,7 +59,7 @@ export class Renderer {
   mergeInstances: boolean;
   /** Where skinned meshes are deformed (see RendererOptions). */
   skinning: SkinningPath;
-  /** 4× multisample antialiasing (see RendererOptions). */
+  /** Multisample antialiasing (MSAA_SAMPLES a pixel) (see RendererOptions). */
   antialias: boolean;
   /** Shadow maps for the first casting light (see RendererOptions). */
   shadows: boolean;

@@ -22,7 +22,7 @@ export interface RenderJob {
   skinning?: 'gpu' | 'cpu';
   /** Stage-file URLs linked in place of the mode's shaders. */
   shaders?: string[];
-  /** 4× multisample antialiasing; default true. */
+  /** Multisample antialiasing (MSAA_SAMPLES a pixel); default true. */
   antialias?: boolean;
   /** The key light's shadows, on the model and the ground under it; default false. */
   shadows?: boolean;

@@ -28,7 +28,7 @@ export interface ShotOptions {
   shaders?: string[];
   /** Where skinned meshes deform: the vertex shader, or valo's CPU reference path; the renderer's choice for the device without it. */
   skinning?: 'gpu' | 'cpu';
-  /** 4× multisample antialiasing; default true. */
+  /** Multisample antialiasing (MSAA_SAMPLES a pixel); default true. */
   antialias?: boolean;
   /** The key light's shadows, on the model and the ground under it; default false. */
   shadows?: boolean;

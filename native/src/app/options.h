@@ -20,7 +20,7 @@ struct RenderOptions {
   std::string mode = "three";  // as valo render: three.js's MeshPhongMaterial look
   std::optional<std::array<float, 4>> background;
   bool grid = false;
-  /** --no-antialias: frames without 4× multisample antialiasing (on by default, as in valo render). */
+  /** --no-antialias: frames without multisample antialiasing (on by default, as in valo render). */
   bool antialias = true;
   /** --compress-textures: colour maps block-compressed (Renderer::compressTextures). */
   bool compressTextures = false;

@@ -52,7 +52,7 @@ class Renderer {
   glm::vec3 wireframeColor{0.05f};
   /** Edge width in pixels. */
   float wireframeWidth = 1.2f;
-  /** 4× multisample antialiasing: the frame drawn into a multisampled target and resolved into its own, as `antialias` in the TS core. */
+  /** Multisample antialiasing (MSAA_SAMPLES a pixel): the frame drawn into a multisampled target and resolved into its own, as `antialias` in the TS core. */
   bool antialias = false;
   /** Counters of the last rendered frame. */
   RenderStats stats;
