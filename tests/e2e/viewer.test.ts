@@ -473,9 +473,9 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
   }, 240_000);
 
   test('a clip keeps playing while another file loads, until that file replaces the scene', async () => {
-    // A small canvas and no shadow pass, so that frames are short next to the load they must
-    // keep coming through.
-    const page = await h.open('model=/__corpus/threejs-via-cx20/Samba%20Dancing.fbx&shadows=0', 480, 360);
+    // A small canvas, no shadow pass and no multisampling, so that frames are short next to the
+    // load they must keep coming through.
+    const page = await h.open('model=/__corpus/threejs-via-cx20/Samba%20Dancing.fbx&shadows=0&antialias=0', 480, 360);
     expect(await settled(page)).toBe('ready');
     // Load Head_69 (3 MB) while Samba plays: sample the player's clock on every frame.
     const samples = await page.evaluate(async () => {
@@ -496,21 +496,26 @@ describe.skipIf(!existsSync(CORPUS))('the viewer with corpus files', () => {
       };
       requestAnimationFrame(tick);
       const start = performance.now();
+      const startTime = w.valo.viewer.player?.time ?? -1;
       await w.valo.load([{ name: 'Head_69.fbx', data }], 'Head_69.fbx');
+      const end = performance.now();
       going = false;
-      return { out, start, after: w.valo.viewer.player?.clip.name };
+      return { out, start, startTime, end, after: w.valo.viewer.player?.clip.name };
     });
     // The frames drawn while the other file was read and parsed: how many depends on how long
-    // the load took on this machine, so what is held is that none of them waited a second.
+    // the load took on this machine (one on a fast one), so what is held is that from the
+    // load's start to its end no second went by without one.
     const during = samples.out.filter((s) => s.clip === 'mixamo.com' && s.at >= samples.start);
-    expect(during.length).toBeGreaterThanOrEqual(2);
-    const times = [samples.start, ...during.map((s) => s.at)];
+    expect(during.length).toBeGreaterThanOrEqual(1);
+    const times = [samples.start, ...during.map((s) => s.at), samples.end];
     const gaps = times.slice(1).map((t, i) => t - times[i]!);
     expect(Math.max(...gaps)).toBeLessThan(1000);
     // ... and the dance went on in them: its clock moved on every frame (a frame's step is
-    // capped at 0.1 s, so how far it moved is not the wall clock's measure).
-    const steps = during.slice(1).map((s, i) => s.time - during[i]!.time);
-    expect(Math.min(...steps)).toBeGreaterThan(0);
+    // capped at 0.1 s, so how far it moved is not the wall clock's measure; it may wrap, as
+    // the clip loops).
+    const clock = [samples.startTime, ...during.map((s) => s.time)];
+    const steps = clock.slice(1).map((t, i) => t - clock[i]!);
+    expect(steps.filter((d) => d === 0)).toEqual([]);
     // Then the new scene's own clips: Head_69's first.
     expect(samples.after).toBe('_An');
     await page.close();
