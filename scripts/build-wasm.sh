@@ -18,9 +18,9 @@ sources=(
   gl/shader_source.cpp gl/program.cpp gl/buffer.cpp gl/vertex_array.cpp gl/framebuffer.cpp gl/state.cpp
   gl/texture.cpp image/bc.cpp image/etc.cpp image/mipmaps.cpp image/decode.cpp image/compress.cpp
   scene/math.cpp scene/bounds.cpp scene/node.cpp scene/camera.cpp scene/curve.cpp scene/transform_rig.cpp
-  scene/clip.cpp scene/deform.cpp scene/animation_player.cpp
+  scene/clip.cpp scene/deform.cpp scene/animation_player.cpp scene/primitives.cpp scene/staging.cpp
   render/frame_uniforms.cpp render/renderer.cpp render/modes.cpp render/frustum.cpp render/wireframe.cpp render/programs.cpp
-  render/resources.cpp render/draw_list.cpp render/draw_paths.cpp render/height_map.cpp
+  render/resources.cpp render/draw_list.cpp render/draw_paths.cpp render/height_map.cpp render/shadows.cpp
   format/valo_file.cpp app/viewer.cpp app/options.cpp app/web_main.cpp
 )
 # Rebuild only when a source, header or shader is newer than the module.

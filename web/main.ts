@@ -290,11 +290,9 @@ const overlay = $<HTMLInputElement>('overlay');
 overlay.addEventListener('change', () => viewer.setOverlay(overlay.checked));
 const grid = $<HTMLInputElement>('grid');
 grid.addEventListener('change', () => viewer.setHelpersVisible(grid.checked));
-// The key light's shadows: on, unless ?shadows=0; the C++ core (?core=wasm) draws none yet.
+// The key light's shadows: on, unless ?shadows=0, in either core.
 const shadows = $<HTMLInputElement>('shadows');
-shadows.checked = params.get('shadows') !== '0' && viewer.core === 'ts';
-shadows.disabled = viewer.core !== 'ts';
-if (shadows.disabled) shadows.parentElement!.title = 'The C++ core draws no shadows yet';
+shadows.checked = params.get('shadows') !== '0';
 viewer.renderer.shadows = shadows.checked;
 shadows.addEventListener('change', () => (viewer.renderer.shadows = shadows.checked));
 const fly = $<HTMLInputElement>('fly');

@@ -313,6 +313,7 @@ export class Viewer {
           keyElevation: this.keyAngles[1],
           fileLights: this.fileLightsOn,
           antialias: this.renderer.antialias,
+          shadows: this.renderer.shadows,
           pose:
             this.player?.posed && this.player.clip
               ? { clip: this.player.clips.indexOf(this.player.clip), time: this.player.time }

@@ -28,6 +28,8 @@ export interface WasmFrame {
   fileLights: boolean;
   /** Multisample antialiasing (MSAA_SAMPLES a pixel), as the TS renderer's `antialias`. */
   antialias: boolean;
+  /** The key light's shadows, as the TS renderer's `shadows`. */
+  shadows: boolean;
   /** The clip pose the page's scene shows (an index into its clips, seconds from its start), or null for the stored pose. */
   pose: { clip: number; time: number } | null;
 }
@@ -107,6 +109,7 @@ export class WasmCore {
       'number',
       'number',
       'number',
+      'number',
     ];
     if (
       this.m.ccall('valo_set_view', 'number', types, [
@@ -120,6 +123,7 @@ export class WasmCore {
         f.keyElevation,
         f.fileLights ? 1 : 0,
         f.antialias ? 1 : 0,
+        f.shadows ? 1 : 0,
       ]) !== 0
     ) {
       throw this.error('WASM_VIEW');

@@ -181,7 +181,7 @@ TEST_F(DefaultScene, AStageCompileErrorNamesTheFileAndLineAndKeepsThePreviousSta
 }
 
 TEST_F(DefaultScene, ReleaseGivesTheGpuMemoryBackAndTheSceneDrawsTheSameAgain) {
-  const std::size_t baseline = renderer.gpuBytes();  // the frame's uniform block
+  const std::size_t baseline = renderer.gpuBytes();  // the frame's uniform blocks, the view's and the shadow map's
   renderer.render(viewer.world, viewer.camera, &target);
   const auto pixels = target.readPixels();
   const std::size_t loaded = renderer.gpuBytes();
@@ -198,7 +198,8 @@ TEST_F(DefaultScene, ReleaseGivesTheGpuMemoryBackAndTheSceneDrawsTheSameAgain) {
   ASSERT_TRUE(crate && crate->mesh);
   std::size_t geometryBytes = 0;
   std::vector<const Geometry*> seen;
-  viewer.world.traverse([&](Node& n) {
+  // The content's: the shadow catcher beside it is drawn (and uploaded) only with shadows.
+  viewer.content()->traverse([&](Node& n) {
     if (n.mesh && std::find(seen.begin(), seen.end(), n.mesh->geometry.get()) == seen.end()) {
       seen.push_back(n.mesh->geometry.get());
       geometryBytes += n.mesh->geometry->vertices.size() + n.mesh->geometry->indices.size();

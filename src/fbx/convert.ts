@@ -179,6 +179,9 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
         const offset = new Node({ name: `${o.name} (geometric transform)` });
         offset.matrix = fix;
         offset.mesh = moving;
+        // The model's shadow switches are its mesh's.
+        offset.castShadow = node.castShadow;
+        offset.receiveShadow = node.receiveShadow;
         node.add(offset);
         if (kind.isSkinnedMesh) skinned.push([o as SkinnedMesh, moving, offset]);
       } else if (moving) {

@@ -45,6 +45,9 @@ export interface ValoNode {
   /** Local matrix, 16 numbers, column-major. */
   matrix: number[];
   visible: boolean;
+  /** Whether its mesh casts and receives shadows; absent for true. */
+  castShadow?: boolean;
+  receiveShadow?: boolean;
   mesh?: number;
   light?: number;
   camera?: number;
@@ -106,6 +109,8 @@ export interface ValoMaterial {
   shininess: number;
   opacity: number;
   doubleSided: boolean;
+  /** Shows only the shadows on it (Material.shadowCatcher); absent for false. */
+  shadowCatcher?: boolean;
   /** Map slot to texture index. */
   maps: Partial<Record<MapSlot, number>>;
 }
@@ -125,7 +130,7 @@ export interface ValoTexture {
 
 export type ValoLight =
   | { kind: 'ambient'; color: RGB; intensity: number }
-  | { kind: 'directional'; color: RGB; intensity: number; direction: number[] }
+  | { kind: 'directional'; color: RGB; intensity: number; direction: number[]; castShadow?: boolean }
   | { kind: 'point'; color: RGB; intensity: number; attenuation: number[] }
   | {
       kind: 'spot';
@@ -135,6 +140,8 @@ export type ValoLight =
       direction: number[];
       innerAngle: number;
       outerAngle: number;
+      /** Casts shadows where the renderer draws them; absent for false. */
+      castShadow?: boolean;
     };
 
 export interface ValoCamera {
@@ -347,6 +354,7 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
       shininess: m.shininess,
       opacity: m.opacity,
       doubleSided: m.doubleSided,
+      ...(m.shadowCatcher ? { shadowCatcher: true } : {}),
       maps,
     });
     materialIndex.set(m, i);
@@ -396,7 +404,13 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     const base = { color: [...l.color] as RGB, intensity: l.intensity };
     let out: ValoLight;
     if (l.kind === 'ambient') out = { kind: 'ambient', ...base };
-    else if (l.kind === 'directional') out = { kind: 'directional', ...base, direction: [...l.direction] };
+    else if (l.kind === 'directional')
+      out = {
+        kind: 'directional',
+        ...base,
+        direction: [...l.direction],
+        ...(l.castShadow ? { castShadow: true } : {}),
+      };
     else if (l.kind === 'point') out = { kind: 'point', ...base, attenuation: [...l.attenuation] };
     else
       out = {
@@ -406,6 +420,7 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
         direction: [...l.direction],
         innerAngle: l.innerAngle,
         outerAngle: l.outerAngle,
+        ...(l.castShadow ? { castShadow: true } : {}),
       };
     doc.lights.push(out);
     return doc.lights.length - 1;
@@ -418,6 +433,8 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
   const nodeIndex = new Map<Node, number>();
   const visit = (node: Node, parent: number): void => {
     const entry: ValoNode = { name: node.name, parent, matrix: Array.from(node.localMatrix), visible: node.visible };
+    if (!node.castShadow) entry.castShadow = false;
+    if (!node.receiveShadow) entry.receiveShadow = false;
     const rig = node.rig ?? trackRigs.get(node);
     if (rig) entry.rig = rigEntry(rig);
     if (node.mesh) entry.mesh = mesh(node.mesh);
@@ -775,13 +792,25 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     const shininess = num(m.shininess, `${what} shininess`);
     const opacity = num(m.opacity, `${what} opacity`);
     const doubleSided = bool(m, 'doubleSided', what);
+    const shadowCatcher = optBool(m, 'shadowCatcher', what) ?? false;
     const slots = object(m.maps, `${what} maps`);
     const maps: MaterialMaps = {};
     for (const slot of MAP_SLOTS) {
       if (slots[slot] === undefined) continue;
       maps[slot] = textures[index(slots[slot], textures.length, `${what}'s ${slot} map`, 'the file')]!;
     }
-    return new Material({ name, ambient, diffuse, specular, emissive, shininess, opacity, doubleSided, maps });
+    return new Material({
+      name,
+      ambient,
+      diffuse,
+      specular,
+      emissive,
+      shininess,
+      opacity,
+      doubleSided,
+      shadowCatcher,
+      maps,
+    });
   });
 
   // 6. Meshes. Meshes whose views name the same bytes share one Geometry, so one GPU buffer.
@@ -1015,18 +1044,17 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     const intensity = num(l.intensity, `${what} intensity`);
     const v3 = (key: string) => [...numbers(l[key], 3, `${what} ${key}`)] as [number, number, number];
     if (kind === 'ambient') return new AmbientLight({ color, intensity });
-    if (kind === 'directional') return new DirectionalLight({ color, intensity, direction: v3('direction') });
+    if (kind === 'directional') {
+      const direction = v3('direction');
+      return new DirectionalLight({ color, intensity, direction, castShadow: optBool(l, 'castShadow', what) ?? false });
+    }
     if (kind === 'point') return new PointLight({ color, intensity, attenuation: v3('attenuation') });
     const direction = v3('direction');
     const attenuation = v3('attenuation');
-    return new SpotLight({
-      color,
-      intensity,
-      direction,
-      attenuation,
-      innerAngle: num(l.innerAngle, `${what} innerAngle`),
-      outerAngle: num(l.outerAngle, `${what} outerAngle`),
-    });
+    const innerAngle = num(l.innerAngle, `${what} innerAngle`);
+    const outerAngle = num(l.outerAngle, `${what} outerAngle`);
+    const castShadow = optBool(l, 'castShadow', what) ?? false;
+    return new SpotLight({ color, intensity, direction, attenuation, innerAngle, outerAngle, castShadow });
   });
 
   // 8. Cameras.
@@ -1060,6 +1088,8 @@ export function readValo(input: ArrayBuffer | Uint8Array, file = 'scene.valo'): 
     node.name = name;
     node.matrix = mat4.clone(matrix as unknown as mat4);
     node.visible = bool(n, 'visible', what);
+    node.castShadow = optBool(n, 'castShadow', what) ?? true;
+    node.receiveShadow = optBool(n, 'receiveShadow', what) ?? true;
     if (n.mesh !== undefined) node.mesh = meshes[index(n.mesh, meshes.length, `${what} mesh`, 'the file')]!;
     if (n.light !== undefined) node.light = lights[index(n.light, lights.length, `${what} light`, 'the file')]!;
     if (n.camera !== undefined) {

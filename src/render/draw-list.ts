@@ -129,6 +129,8 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
     if (node.light) lights.push({ light: node.light, node });
     const mesh = node.mesh;
     if (!mesh) return;
+    // A shadow catcher shows nothing but shadows: without them it is neither uploaded nor counted.
+    if (!shadows && mesh.materials.every((m) => m.shadowCatcher)) return;
     // The wireframe overlay and the user's stages draw what the CPU deformed.
     const deformed = mesh.base
       ? o.skinning.prepare(node, mesh, o.wireframe || o.programs.stages ? 'cpu' : o.skinningPath)

@@ -272,6 +272,7 @@ export async function ownSources(): Promise<{ fbx: FuzzSource[]; valo: FuzzSourc
   const { writeFBXAscii } = await import('./fbx-ascii.ts');
   const { writeValo } = await import('../../src/format/valo-file.ts');
   const { animatedScene } = await import('./animated-scene.ts');
+  const { shadowScene } = await import('./shadow-scene.ts');
   const binary = new Uint8Array(readFileSync(join(ROOT, 'public/default/valo-default.fbx')));
   const doc = readFBXTree(binary);
   inflateAll(doc.nodes);
@@ -286,6 +287,7 @@ export async function ownSources(): Promise<{ fbx: FuzzSource[]; valo: FuzzSourc
         bytes: new Uint8Array(readFileSync(join(ROOT, 'public/default/valo-default.valo'))),
       },
       { name: 'animated.valo', bytes: new Uint8Array(writeValo(animatedScene(), { source: 'animated.fbx' })) },
+      { name: 'shadows.valo', bytes: new Uint8Array(writeValo(shadowScene(), { source: 'shadows.fbx' })) },
     ],
   };
 }

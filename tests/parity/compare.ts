@@ -164,6 +164,37 @@ export function contrastEdgeMask(a: Image, b: Image, contrast: number): Uint8Arr
   return mask;
 }
 
+/** How far, in pixels, a shadow's outline reaches for shadowEdgeMask: the 3×3 PCF's penumbra and a pixel each side. */
+export const SHADOW_EDGE = 2;
+
+/**
+ * The outlines of a frame's shadows, from the reference drawn with and without them: the
+ * shadow is where the two differ by more than 1, and an outline pixel has both shadowed and
+ * unshadowed pixels within SHADOW_EDGE of it. Two rasterisers fill the shadow map a depth
+ * step apart, so a PCF tap there may fall either side: a shadow's edge is to a shadow map
+ * what a triangle's edge is to a frame.
+ */
+export function shadowEdgeMask(lit: Image, shadowed: Image): Uint8Array {
+  const { width: w, height: h } = lit;
+  const inShadow = new Uint8Array(w * h);
+  for (let i = 0; i < w * h; i++)
+    for (let c = 0; c < 3; c++) if (Math.abs(lit.data[i * 4 + c]! - shadowed.data[i * 4 + c]!) > 1) inShadow[i] = 1;
+  const mask = new Uint8Array(w * h);
+  const r = SHADOW_EDGE;
+  for (let y = 0; y < h; y++)
+    for (let x = 0; x < w; x++) {
+      let seen = 0;
+      for (let dy = -r; dy <= r; dy++)
+        for (let dx = -r; dx <= r; dx++) {
+          const nx = x + dx,
+            ny = y + dy;
+          if (nx >= 0 && ny >= 0 && nx < w && ny < h) seen |= 1 << inShadow[ny * w + nx]!;
+        }
+      mask[y * w + x] = seen === 3 ? 1 : 0;
+    }
+  return mask;
+}
+
 /** A fixed camera for a .valo scene: its bounding sphere in view from one direction, as the viewer frames it. */
 export function fixedCamera(valo: string, width: number, height: number, fov: number): string {
   const { scene } = readValo(readFileSync(valo), basename(valo));

@@ -12,7 +12,16 @@ import { PNG } from 'pngjs';
 import { convertFile } from '../../src/cli/convert';
 import { CORPUS, Harness, ROOT } from '../e2e/screenshot-harness';
 import { NATIVE_RENDER, buildNative, run } from '../native-build';
-import { NATIVE_WITHIN1, WASM_IDENTICAL, compareImages, fixedCamera, percent, type Parity } from './compare';
+import {
+  NATIVE_WITHIN1,
+  WASM_IDENTICAL,
+  compareImages,
+  edgeMask,
+  fixedCamera,
+  percent,
+  shadowEdgeMask,
+  type Parity,
+} from './compare';
 
 const WIDTH = 320;
 const HEIGHT = 240;
@@ -85,8 +94,14 @@ afterAll(async () => {
   process.stdout.write(lines.join('\n') + '\n');
 });
 
-async function renderInPage(c: SceneCase, mode: string, core: 'ts' | 'wasm', extra = ''): Promise<Buffer> {
-  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0&shadows=0${core === 'wasm' ? '&core=wasm' : ''}${extra}`;
+async function renderInPage(
+  c: SceneCase,
+  mode: string,
+  core: 'ts' | 'wasm',
+  extra = '',
+  shadows = false,
+): Promise<Buffer> {
+  const q = `model=${encodeURIComponent(`/__parity/${basename(c.valo)}`)}&mode=${mode}&camera=${c.camera}&size=${WIDTH}x${HEIGHT}&grid=0&ui=0&shadows=${shadows ? 1 : 0}${core === 'wasm' ? '&core=wasm' : ''}${extra}`;
   const page = await h.open(q, WIDTH, HEIGHT);
   try {
     const state = await page.evaluate(() => [
@@ -181,6 +196,43 @@ describe('parity of the C++ twin with the TS core', () => {
       expect(problems, `images in ${failures}`).toEqual([]);
     }, 600_000);
   }
+
+  /** The scenes drawn shadowed too: the default scene, and two corpus files whose shadows fall on the catcher. */
+  const SHADOWED = ['default scene', 'assimp/models-nonbsd/FBX/2013_BINARY/duck.fbx', 'assimp/models/FBX/spider.fbx'];
+
+  test("shadows: the key light's shadows on the model and the ground, in both builds of the twin", async () => {
+    const problems: string[] = [];
+    for (const [i, c] of cases.entries()) {
+      if (!SHADOWED.includes(c.name)) continue;
+      const lit = PNG.sync.read(references.get(`${i}/three`) ?? (await renderInPage(c, 'three', 'ts')));
+      const shadowed = PNG.sync.read(await renderInPage(c, 'three', 'ts', '', true));
+      // The shadows are there (the default scene's are small at this size: about 240 pixels).
+      const drawn = compareImages(lit, shadowed);
+      expect(drawn.pixels - drawn.within1, c.name).toBeGreaterThan(WIDTH * HEIGHT * 0.002);
+      const out = join(work, `${i}-shadows-native.png`);
+      const ids = join(work, `${i}-shadows-ids.png`);
+      const args = [c.valo, '-o', out, '--size', `${WIDTH}x${HEIGHT}`, '--camera', c.camera, '--shadows'];
+      const r = run(NATIVE_RENDER, [...args, '--triangle-ids', ids], 120_000);
+      expect(r.status, r.stderr).toBe(0);
+      // Off by more than 1 only on a triangle's edge or a shadow's.
+      const triangles = edgeMask(PNG.sync.read(readFileSync(ids)));
+      const shadowEdges = shadowEdgeMask(lit, shadowed);
+      const edges = triangles.map((t, k) => t | shadowEdges[k]!);
+      const native = compareImages(shadowed, PNG.sync.read(readFileSync(out)), edges);
+      rows.push({ scene: `${c.name}, shadows`, mode: 'three', core: 'native', p: native });
+      const wasm = compareImages(shadowed, PNG.sync.read(await renderInPage(c, 'three', 'wasm', '', true)));
+      rows.push({ scene: `${c.name}, shadows`, mode: 'three', core: 'wasm', p: wasm });
+      if (native.within1 / native.pixels < NATIVE_WITHIN1 || native.offEdge)
+        problems.push(
+          `${c.name}: native ${percent(native.within1, native.pixels)} within 1, ${native.offEdge} off the edges, first at ${JSON.stringify(native.offEdgeAt)}`,
+        );
+      if (wasm.identical / wasm.pixels < WASM_IDENTICAL || wasm.maxDiff > 1)
+        problems.push(
+          `${c.name}: wasm ${percent(wasm.identical, wasm.pixels)} identical, largest difference ${wasm.maxDiff}`,
+        );
+    }
+    expect(problems).toEqual([]);
+  }, 300_000);
 
   test('compressed colour maps (S3TC): the three cores encode and draw them alike', async () => {
     const c = cases[0]!; // the default scene: the crate's 64×64 map

@@ -99,7 +99,7 @@ describe('example stages: the WebGL2 emulation against the desktop twin', () => 
         ui: '0',
         // The classic Phong and no antialiasing: the stages' emulation is what is compared, not
         // three.js's exp2 and pow or the two rasterisers' resolves of edges the contrast mask
-        // cannot see; no shadows, which the twin does not draw yet.
+        // cannot see; no shadows, which no core draws through stages.
         mode: 'phong',
         antialias: '0',
         shadows: '0',

@@ -7,6 +7,11 @@ import { Node } from '../../src/scene/node';
 import type { Scene } from '../../src/scene/scene';
 import { AnimationPlayer } from '../../src/scene/animation-player';
 import { animatedScene } from '../fuzz/animated-scene';
+import { shadowScene } from '../fuzz/shadow-scene';
+import { NATIVE_BUILD, buildNative, run } from '../native-build';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 
 async function defaultScene(): Promise<Scene> {
   const r = await loadInProcess(
@@ -205,6 +210,53 @@ describe('.valo scene files', () => {
     };
     expect(top(0.2)).not.toBe(top(1.1));
   });
+
+  test('shadows: which lights cast, which meshes cast and receive, and the catcher, through both readers', () => {
+    const bytes = new Uint8Array(writeValo(shadowScene(), { source: 'shadows.fbx' }));
+    const { scene, document } = readValo(bytes, 'shadows.valo');
+    // Written only where they differ from the defaults, so files without shadows are as they were.
+    expect(document.nodes.filter((n) => 'castShadow' in n || 'receiveShadow' in n).map((n) => n.name)).toEqual([
+      'casts only',
+      'receives only',
+      'shadow catcher',
+    ]);
+    const nodes = flatten(scene).filter((n) => n.mesh);
+    const ts = {
+      castNone: nodes.filter((n) => !n.castShadow).map((n) => n.name),
+      receiveNone: nodes.filter((n) => !n.receiveShadow).map((n) => n.name),
+      lights: flatten(scene)
+        .filter((n) => n.light)
+        .map((n) => [n.name, 'castShadow' in n.light! && n.light.castShadow]),
+      catchers: [...new Set(nodes.flatMap((n) => n.mesh!.materials))].filter((m) => m.shadowCatcher).map((m) => m.name),
+    };
+    expect(ts).toEqual({
+      castNone: ['receives only', 'shadow catcher'],
+      receiveNone: ['casts only'],
+      lights: [
+        ['sun', true],
+        ['spot', true],
+      ],
+      catchers: ['shadow catcher'],
+    });
+    // The twin reads the same.
+    buildNative();
+    const file = join(mkdtempSync(join(tmpdir(), 'valo-shadows-')), 'shadows.valo');
+    writeFileSync(file, bytes);
+    const r = run(join(NATIVE_BUILD, 'valo-native-info'), [file]);
+    expect(r.status, r.stderr).toBe(0);
+    const info = JSON.parse(r.stdout) as {
+      castNone: string[];
+      receiveNone: string[];
+      lights: { name: string; castShadow: boolean }[];
+      materials: { name: string; shadowCatcher: boolean }[];
+    };
+    expect({
+      castNone: info.castNone,
+      receiveNone: info.receiveNone,
+      lights: info.lights.map((l) => [l.name, l.castShadow]),
+      catchers: info.materials.filter((m) => m.shadowCatcher).map((m) => m.name),
+    }).toEqual(ts);
+  }, 300_000);
 
   test('version 1 files still read; version 2 rules name what is wrong', () => {
     const edit = (f: (doc: Record<string, any>) => void, version = 2): Uint8Array => {

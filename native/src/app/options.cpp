@@ -46,6 +46,8 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
       o.background = std::array<float, 4>{((c >> 16) & 255) / 255.0f, ((c >> 8) & 255) / 255.0f, (c & 255) / 255.0f, 1.0f};
     } else if (a == "--grid") o.grid = true;
     else if (a == "--no-antialias") o.antialias = false;
+    else if (a == "--shadows") o.shadows = true;
+    else if (a == "--no-shadows") o.shadows = false;
     else if (a == "--compress-textures") o.compressTextures = true;
     else if (a == "--triangle-ids") o.triangleIds = value(i, a);
     else if (a == "--clip") o.clip = value(i, a);

@@ -22,6 +22,8 @@ struct RenderOptions {
   bool grid = false;
   /** --no-antialias: frames without multisample antialiasing (on by default, as in valo render). */
   bool antialias = true;
+  /** --shadows / --no-shadows: the key light's shadow map, and the ground that catches it (off by default in valo-native-render, as in valo render; on in valo-native, as on the viewer page). */
+  std::optional<bool> shadows;
   /** --compress-textures: colour maps block-compressed (Renderer::compressTextures). */
   bool compressTextures = false;
   /** --shaders a.vert,a.tesc,…: stage files that replace the render mode's mesh.vert + mesh.frag. */

@@ -24,6 +24,7 @@ const char* kUsage =
     "usage: valo-native <file.fbx|file.valo>... [--size 1280x720] [--camera px,py,pz,tx,ty,tz,fov] [--mode three|phong|gouraud|...]\n"
     "                   [--background #rrggbb] [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag] [--frames N] [--screenshot out.png]\n"
     "                   [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy)\n"
+    "                   [--no-shadows]   without the key light's shadows (on by default, as on the viewer page)\n"
     "                   [--clip NAME] [--time SECONDS]   play that clip (else the first), or hold it at that time\n"
     "keys: left drag orbits, right/shift drag pans, wheel zooms, 1-8 modes, E edges, F fly (WASD Q/E), R reset, Esc quits\n"
     "      Space plays and pauses the clip, , and . step a frame, C the next clip, L the loop mode\n";
@@ -110,6 +111,7 @@ int main(int argc, char** argv) {
     if (o.background) renderer.background = *o.background;
     renderer.compressTextures = o.compressTextures;
     renderer.antialias = o.antialias;
+    renderer.shadows = o.shadows.value_or(true);
     Viewer viewer;
     viewer.fixed = o.camera;
     int width = o.width, height = o.height;

@@ -16,6 +16,7 @@ static const char* kUsage =
     "usage: valo-native-render <file.valo|file.fbx>... -o out.png [--size 800x600] [--camera px,py,pz,tx,ty,tz,fov]\n"
     "                          [--mode three|phong|gouraud|blinn|unlit|normals|uv|wireframe] [--background #rrggbb]\n"
     "                          [--no-antialias]   without 4x multisample antialiasing (on by default)\n"
+    "                          [--shadows]   the key light's shadows, on the model and the ground under it\n"
     "                          [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   stage files in place of the mode's shaders\n"
     "                                                 (the extension picks the stage; --mode still sets MODE)\n"
     "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     if (o.background) renderer.background = *o.background;
     renderer.compressTextures = o.compressTextures;
     renderer.antialias = o.antialias;
+    renderer.shadows = o.shadows.value_or(false);
     Viewer viewer;
     viewer.fixed = o.camera;
     // Several files overlay at their own origins, as in the viewer.

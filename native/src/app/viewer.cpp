@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scene/math.h"
+#include "scene/staging.h"
 
 namespace valo {
 
@@ -29,6 +30,8 @@ Viewer::Viewer() {
   ambient_ = &world.add(std::move(ambient));
   auto key = std::make_unique<Node>("viewer key light");
   key->light = Light{LightKind::Directional, glm::dvec3(1.0), 0.9};
+  // The key light casts the shadows a renderer with `shadows` draws.
+  key->light->castShadow = true;
   key_ = &world.add(std::move(key));
   setKeyLight(40, 45);
   camera.fov = 45;
@@ -48,6 +51,13 @@ void Viewer::setContent(std::unique_ptr<Scene> content, int width, int height, R
     return true;
   });
   setFileLights(fileLightsOn_);
+  // The ground for the key light's shadows, drawn while the renderer draws shadows.
+  if (catcher_) {
+    const std::unique_ptr<Node> old = world.remove(*catcher_);
+    if (renderer && old) renderer->release(*old);
+  }
+  world.updateWorldMatrix();
+  catcher_ = &world.add(createShadowCatcher(content_->worldBounds()));
   home(width, height);
 }
 

@@ -47,6 +47,8 @@ class Viewer {
 
  private:
   Node* content_ = nullptr;
+  /** The ground the key light's shadows fall on (scene/staging.h). */
+  Node* catcher_ = nullptr;
   /** The content's lights, kept while they are switched off. */
   std::vector<std::pair<Node*, Light>> fileLights_;
   bool fileLightsOn_ = true;

@@ -135,11 +135,12 @@ EMSCRIPTEN_KEEPALIVE void valo_set_camera(double px, double py, double pz, doubl
 
 /** Mode by name (`wireframe` is Phong with the overlay), background, and the viewer's lights. */
 EMSCRIPTEN_KEEPALIVE int valo_set_view(const char* mode, int overlay, double r, double g, double b, double ambient, double keyAzimuth, double keyElevation, int fileLights,
-                                        int antialias) {
+                                        int antialias, int shadows) {
   return guarded([&] {
     valo::applyMode(*core.renderer, mode);
     if (overlay) core.renderer->wireframe = true;
     core.renderer->antialias = antialias != 0;
+    core.renderer->shadows = shadows != 0;
     core.renderer->background = {static_cast<float>(r), static_cast<float>(g), static_cast<float>(b), 1.0f};
     core.viewer->setAmbient(ambient);
     core.viewer->setKeyLight(keyAzimuth, keyElevation);

@@ -427,6 +427,9 @@ struct Converter {
       }
       default: out.kind = LightKind::Point; break;
     }
+    // FBXLoader's castShadow: the attribute's own CastShadows of 1 (no template), directional and spot lights.
+    const ufbx_prop* shadows = own(p, "CastShadows");
+    out.castShadow = shadows && shadows->value_int == 1 && (out.kind == LightKind::Directional || out.kind == LightKind::Spot);
     return out;
   }
 
@@ -462,6 +465,9 @@ struct Converter {
     };
     const glm::dmat4 local = n->parent && !n->parent->is_root ? glm::inverse(toD(n->parent->node_to_world)) * toD(n->node_to_world) : toD(n->node_to_parent);
     out.matrix = glm::mat4(local) * (n->light ? aimedLightOffset(n->light) : glm::mat4(1.0f));
+    // The model's Casts Shadows and Receive Shadows, else its template's: the FBX SDK's default is true.
+    out.castShadow = ufbx_find_int(&n->props, "Casts Shadows", 1) != 0;
+    out.receiveShadow = ufbx_find_int(&n->props, "Receive Shadows", 1) != 0;
     if (n->mesh) {
       const bool skinned = n->mesh->skin_deformers.count > 0;
       UfbxMesh smooth = subdivided(n->mesh);
@@ -471,6 +477,8 @@ struct Converter {
         auto offset = std::make_unique<Node>(str(n->name) + " (geometric transform)");
         offset->matrix = toGlm(n->geometry_to_node);
         offset->mesh = m;
+        offset->castShadow = out.castShadow;
+        offset->receiveShadow = out.receiveShadow;
         out.add(std::move(offset));
       } else if (m) {
         out.mesh = m;
@@ -488,6 +496,8 @@ struct Converter {
           auto offset = std::make_unique<Node>(str(n->name) + " (geometric transform)");
           offset->matrix = toGlm(n->geometry_to_node);
           offset->mesh = m;
+          offset->castShadow = out.castShadow;
+          offset->receiveShadow = out.receiveShadow;
           out.add(std::move(offset));
         }
       }

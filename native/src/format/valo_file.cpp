@@ -181,9 +181,9 @@ struct Reader {
     return v.get<bool>();
   }
   /** Absent is false; present must be a boolean. */
-  bool optionalBoolean(const json& o, const char* key, const std::string& what) const {
+  bool optionalBoolean(const json& o, const char* key, const std::string& what, bool absent = false) const {
     const json* v = member(o, key);
-    if (!v) return false;
+    if (!v) return absent;
     if (!v->is_boolean()) wrongType(*v, what + " " + key, "true or false");
     return v->get<bool>();
   }
@@ -392,6 +392,7 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
     mat->shininess = toFloat(r.number(m, "shininess", what));
     mat->opacity = toFloat(r.number(m, "opacity", what));
     mat->doubleSided = r.boolean(m, "doubleSided", what);
+    mat->shadowCatcher = r.optionalBoolean(m, "shadowCatcher", what);
     const json& maps = r.object(m, "maps", what);
     for (const auto& [key, slot] : kSlots) {
       const json* ti = Reader::member(maps, key);
@@ -617,6 +618,7 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
       light.innerAngle = toFloat(r.number(l, "innerAngle", what));
       light.outerAngle = toFloat(r.number(l, "outerAngle", what));
     }
+    if (light.kind == LightKind::Directional || light.kind == LightKind::Spot) light.castShadow = r.optionalBoolean(l, "castShadow", what);
     lights.push_back(light);
   }
 
@@ -654,6 +656,8 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
     glm::mat4 local;
     for (size_t k = 0; k < 16; ++k) local[static_cast<int>(k / 4)][static_cast<int>(k % 4)] = toFloat(r.numberValue(matrix[k], what + " matrix[" + std::to_string(k) + "]"));
     const bool visible = r.boolean(n, "visible", what);
+    const bool castShadow = r.optionalBoolean(n, "castShadow", what, true);
+    const bool receiveShadow = r.optionalBoolean(n, "receiveShadow", what, true);
     std::shared_ptr<Mesh> mesh;
     std::optional<Light> light;
     std::optional<CameraInfo> camera;
@@ -689,6 +693,8 @@ std::unique_ptr<Scene> readValo(const std::vector<std::uint8_t>& bytes, const st
     else node = &nodes[p]->add(std::make_unique<Node>(name));
     node->matrix = local;
     node->visible = visible;
+    node->castShadow = castShadow;
+    node->receiveShadow = receiveShadow;
     node->mesh = std::move(mesh);
     node->light = light;
     node->camera = camera;

@@ -20,12 +20,7 @@ Framebuffer::Framebuffer(int width, int height, bool depthStencil, int samples) 
     glBindFramebuffer(GL_FRAMEBUFFER, handle_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colorBuffer_);
   } else {
-    glGenTextures(1, &color_);
-    glBindTexture(GL_TEXTURE_2D, color_);
-    glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width, height);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, handle_);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_, 0);
+    color_ = attachTexture(GL_RGBA8, GL_COLOR_ATTACHMENT0, GL_LINEAR);
   }
   if (depthStencil) {
     glGenRenderbuffers(1, &depth_);
@@ -35,10 +30,43 @@ Framebuffer::Framebuffer(int width, int height, bool depthStencil, int samples) 
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_);
   }
+  checkComplete();
+}
+
+Framebuffer::Framebuffer(int width, int height, DepthTexture) : width_(width), height_(height) {
+  glGenFramebuffers(1, &handle_);
+  depthMap_ = attachTexture(GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, depthMap_);
+  // Read as a sampler2DShadow: each texel compared with the reference, nearest.
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  const GLenum none = GL_NONE;
+  glDrawBuffers(1, &none);
+  glReadBuffer(GL_NONE);
+  checkComplete();
+}
+
+GLuint Framebuffer::attachTexture(GLenum format, GLenum attachment, GLenum filter) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexStorage2D(GL_TEXTURE_2D, 1, format, width_, height_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(filter));
+  if (filter == GL_NEAREST) glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(filter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, handle_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, texture, 0);
+  return texture;
+}
+
+void Framebuffer::checkComplete() const {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    throw ValoError("FRAMEBUFFER_INCOMPLETE", "offscreen framebuffer " + std::to_string(width) + "x" + std::to_string(height) + " is incomplete.");
+    throw ValoError("FRAMEBUFFER_INCOMPLETE", "offscreen framebuffer " + std::to_string(width_) + "x" + std::to_string(height_) + " is incomplete.");
   }
 }
 
@@ -47,6 +75,7 @@ Framebuffer::~Framebuffer() {
   if (color_) glDeleteTextures(1, &color_);
   if (colorBuffer_) glDeleteRenderbuffers(1, &colorBuffer_);
   if (depth_) glDeleteRenderbuffers(1, &depth_);
+  if (depthMap_) glDeleteTextures(1, &depthMap_);
 }
 
 void Framebuffer::resolve(GLuint target) const {

@@ -105,7 +105,7 @@ Program::Program(const std::vector<ShaderFile>& files, const ProgramOptions& o) 
   int unit = 0;
   glUseProgram(handle_);
   for (const auto& [name, u] : uniforms_) {
-    if (u.type != GL_SAMPLER_2D) continue;
+    if (u.type != GL_SAMPLER_2D && u.type != GL_SAMPLER_2D_SHADOW) continue;
     samplerUnits_[name] = unit;
     glUniform1i(u.location, unit++);
   }

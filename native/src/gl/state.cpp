@@ -20,7 +20,7 @@ GLenum capEnum(Capability c) {
 }
 
 // Keys for the plain-value state, like the TS cache's string keys.
-enum ValueKey { kDepthFunc, kDepthMask, kCullFace, kFrontFace, kViewport, kClearColor, kBlendFunc, kBlendEquation, kPatchVertices };
+enum ValueKey { kDepthFunc, kDepthMask, kCullFace, kFrontFace, kViewport, kClearColor, kBlendFunc, kBlendEquation, kPatchVertices, kPolygonOffset };
 
 }  // namespace
 
@@ -104,6 +104,10 @@ void StateCache::frontFace(GLenum mode) {
 
 void StateCache::viewport(GLint x, GLint y, GLsizei w, GLsizei h) {
   if (changed(values_, kViewport, {static_cast<float>(x), static_cast<float>(y), static_cast<float>(w), static_cast<float>(h)})) glViewport(x, y, w, h), real(stats.stateChanges);
+}
+
+void StateCache::polygonOffset(float factor, float units) {
+  if (changed(values_, kPolygonOffset, {factor, units, 0, 0})) glPolygonOffset(factor, units), real(stats.stateChanges);
 }
 
 void StateCache::clearColor(float r, float g, float b, float a) {

@@ -38,6 +38,7 @@ class StateCache {
   void frontFace(GLenum mode);
   void viewport(GLint x, GLint y, GLsizei w, GLsizei h);
   void clearColor(float r, float g, float b, float a);
+  void polygonOffset(float factor, float units);
   void blendFunc(GLenum srcRGB, GLenum dstRGB, GLenum srcA, GLenum dstA);
   void blendEquation(GLenum mode);
   void bindBufferBase(GLenum target, GLuint index, GLuint buffer);

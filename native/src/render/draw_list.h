@@ -8,6 +8,7 @@
 #include "render/modes.h"
 #include "render/programs.h"
 #include "render/resources.h"
+#include "render/shadows.h"
 #include "scene/camera.h"
 #include "scene/node.h"
 
@@ -29,6 +30,10 @@ struct DrawList {
   std::vector<SceneLight> lights;
   /** Submeshes outside the view. */
   int culled = 0;
+  /** The frame's shadow map, where a light casts onto something in view. */
+  std::optional<ShadowPlan> shadow;
+  /** What the shadow pass draws: every casting submesh, in view or not, with its depth program. */
+  std::vector<DrawItem> casters;
 };
 
 struct CollectOptions {
@@ -41,6 +46,8 @@ struct CollectOptions {
   ProgramVariants& programs;
   ProgramSettings programSettings;
   TextureSettings textureSettings;
+  /** Draw the shadows of a casting light, with a map of this many texels a side; 0 for none. */
+  int shadowMapSize = 0;
 };
 
 /** The draws of a frame of `width` × `height`, each with its program; their buffers and textures are uploaded here, before the draws. */

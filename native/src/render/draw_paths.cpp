@@ -38,6 +38,8 @@ void setMaterial(DrawContext& c, const DrawItem& item) {
     if (it == m.maps.end() || unit < 0) continue;
     state.bindTexture(static_cast<GLuint>(unit), GL_TEXTURE_2D, c.resources.texture(it->second, c.textures).handle());
   }
+  const int shadowUnit = p.samplerUnit("uShadowMap");
+  if (c.shadowMap && shadowUnit >= 0) state.bindTexture(static_cast<GLuint>(shadowUnit), GL_TEXTURE_2D, c.shadowMap);
 }
 
 namespace {
@@ -79,15 +81,30 @@ const std::array<PathFn, 3> DRAW_PATHS = {
 
 }  // namespace
 
-void drawItem(DrawContext& c, const DrawItem& item, DrawPath path) {
-  setMaterial(c, item);
+namespace {
+
+/** The node's matrices. */
+void setPlacement(StateCache& state, const DrawItem& item) {
   Program& p = *item.program;
   int uploads = 0;
   uploads += p.setUniform("uModel", &item.node->worldMatrix[0][0], 16);
   uploads += p.setUniform("uNormalMatrix", &item.node->normalMatrix[0][0], 9);
-  c.state.stats.uniformUploads += uploads;
-  c.state.stats.glCalls += uploads;
+  state.stats.uniformUploads += uploads;
+  state.stats.glCalls += uploads;
+}
+
+}  // namespace
+
+void drawItem(DrawContext& c, const DrawItem& item, DrawPath path) {
+  setMaterial(c, item);
+  setPlacement(c.state, item);
   DRAW_PATHS[static_cast<std::size_t>(path)](c, item);
+}
+
+void drawDepth(DrawContext& c, const DrawItem& item) {
+  c.state.useProgram(item.program->handle());
+  setPlacement(c.state, item);
+  drawElements(c.state, item, GL_TRIANGLES);
 }
 
 }  // namespace valo

@@ -16,11 +16,15 @@ struct DrawContext {
   StateCache& state;
   GpuResources& resources;
   TextureSettings textures;
+  /** This frame's shadow map (render/shadows.h), which receiving programs sample as uShadowMap; 0 for none. */
+  GLuint shadowMap = 0;
 };
 
 /** The program in use, faces culled and their winding, the material's colours and maps. */
 void setMaterial(DrawContext& c, const DrawItem& item);
 /** Its material, its node's matrices, then its path. */
 void drawItem(DrawContext& c, const DrawItem& item, DrawPath path);
+/** Draws a caster's depth in the shadow pass (render/shadows.h): its depth program, placed, every triangle. */
+void drawDepth(DrawContext& c, const DrawItem& item);
 
 }  // namespace valo

@@ -70,6 +70,10 @@ int packFrame(std::array<float, FRAME_FLOATS>& out, const Camera& camera, const 
   out[FRAME_WIREFRAME + 3] = s.wireframeWidth;
   out[FRAME_VIEWPORT] = static_cast<float>(s.viewport[0]);
   out[FRAME_VIEWPORT + 1] = static_cast<float>(s.viewport[1]);
+  if (s.shadowMatrix && s.shadowParams) {
+    std::memcpy(&out[FRAME_SHADOW_MATRIX], &(*s.shadowMatrix)[0][0], 64);
+    std::memcpy(&out[FRAME_SHADOW_PARAMS], s.shadowParams->data(), 16);
+  }
   return dropped;
 }
 

@@ -23,7 +23,7 @@ constexpr int FRAME_POINT = FRAME_DIRECTIONAL + MAX_LIGHTS * 2 * 4;
 constexpr int FRAME_SPOT = FRAME_POINT + MAX_LIGHTS * 3 * 4;
 constexpr int FRAME_WIREFRAME = FRAME_SPOT + MAX_LIGHTS * 5 * 4;
 constexpr int FRAME_VIEWPORT = FRAME_WIREFRAME + 4;
-// The shadow map's matrix and parameters (shaders/shadow.glsl); the twin draws no shadows yet, so they stay 0.
+// The shadow map's matrix and parameters (shaders/shadow.glsl, render/shadows.h); 0 without one.
 constexpr int FRAME_SHADOW_MATRIX = FRAME_VIEWPORT + 4;
 constexpr int FRAME_SHADOW_PARAMS = FRAME_SHADOW_MATRIX + 16;
 constexpr int FRAME_FLOATS = FRAME_SHADOW_PARAMS + 4;
@@ -35,6 +35,9 @@ struct FrameSettings {
   float wireframeWidth = 1.2f;
   /** The drawing size in pixels, for subpixel snapping. */
   int viewport[2] = {1, 1};
+  /** The frame's shadow map: world to its texture coordinates and depth, and shadow.glsl's parameters. */
+  const glm::mat4* shadowMatrix = nullptr;
+  const std::array<float, 4>* shadowParams = nullptr;
 };
 
 struct SceneLight {

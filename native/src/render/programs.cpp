@@ -58,8 +58,12 @@ bool lightVaryings(const ProgramVariant& v, int triangles, int maxRows) {
 
 }  // namespace
 
+bool perFragment(LightingMode m) { return m == LightingMode::Three || m == LightingMode::Phong || m == LightingMode::Blinn; }
+
 bool ProgramVariants::Key::operator<(const Key& o) const {
-  const auto t = [](const Key& k) { return std::tie(k.stages, k.mode, k.wire, k.lights, k.maps, k.colors, k.doubleSided, k.orthographic, k.flatLights, k.anisotropic, k.srgbOutput, k.flatMaterial); };
+  const auto t = [](const Key& k) {
+    return std::tie(k.stages, k.mode, k.wire, k.lights, k.maps, k.colors, k.doubleSided, k.orthographic, k.flatLights, k.shadows, k.catcher, k.depth, k.anisotropic, k.srgbOutput, k.flatMaterial);
+  };
   return t(*this) < t(o);
 }
 
@@ -68,12 +72,14 @@ std::string ProgramVariants::Key::describe() const {
                             (flatLights ? "+flatlights" : "");
   const std::string counts = std::to_string(lights[0]) + "," + std::to_string(lights[1]) + "," + std::to_string(lights[2]);
   if (stages >= 0) return "stages" + std::to_string(stages) + ":" + modeName(mode) + "/" + counts + "/maps" + std::to_string(maps) + flags;
-  return std::string(modeName(mode)) + (wire ? "+wire" : "") + "/" + counts + "/maps" + std::to_string(maps) + flags + (colors ? "" : "+nocol");
+  if (depth) return "depth/single";
+  return std::string(modeName(mode)) + (wire ? "+wire" : "") + (shadows ? "+shadow" + std::to_string(shadows) : "") + (catcher ? "+catcher" : "") + "/" + counts + "/maps" + std::to_string(maps) + flags + (colors ? "" : "+nocol");
 }
 
 ProgramVariants::ProgramVariants(std::string shaderDir, StateCache& state) : state_(state) {
   includes_ = loadIncludes(shaderDir);
   files_ = {{"mesh.vert", readTextFile(shaderDir + "/mesh.vert")}, {"mesh.frag", readTextFile(shaderDir + "/mesh.frag")}};
+  depthFiles_ = {files_[0], {"depth.frag", readTextFile(shaderDir + "/depth.frag")}};
   glGetIntegerv(GL_MAX_VARYING_VECTORS, &maxVaryingVectors_);
   flatVaryings_ = softwareRasterizer();
 }
@@ -89,9 +95,10 @@ bool ProgramVariants::lightsFlat(const ProgramVariant& v, int triangles) const {
 }
 
 ProgramVariants::Key ProgramVariants::key(const ProgramVariant& v, const ProgramSettings& s) const {
-  const bool staged = !stages_.empty();
+  const bool staged = !stages_.empty() && !v.depth;
   // User stages may read aColor whatever the mesh has.
-  return {staged ? stageSet_ : -1, v.mode, v.wire && !staged, v.lights, v.maps, v.colors || staged, v.doubleSided, v.orthographic, v.flatLights && !staged, s.anisotropy > 1, s.srgbOutput, flatVaryings_};
+  return {staged ? stageSet_ : -1, v.mode,           v.wire && !staged, v.lights,         v.maps,       v.colors || staged, v.doubleSided, v.orthographic, v.flatLights && !staged,
+          v.shadows,                v.catcher,        v.depth,           s.anisotropy > 1, s.srgbOutput, flatVaryings_};
 }
 
 void ProgramVariants::setStages(std::vector<ShaderFile> files, LightingMode mode, const ProgramSettings& s) {
@@ -128,12 +135,12 @@ ProgramVariants::Entry& ProgramVariants::get(const ProgramVariant& v, const Prog
                {"VERTEX_COLORS", flag(k.colors)}, {"DOUBLE_SIDED", flag(k.doubleSided)}, {"ORTHOGRAPHIC", flag(k.orthographic)}, {"SRGB_OUTPUT", flag(k.srgbOutput)},
                // The normal and UV views use no material; other stages need not write the varyings.
                {"MATERIAL_VARYINGS", flag(!staged && k.flatMaterial && k.mode != LightingMode::Normals && k.mode != LightingMode::Uv)},
-               {"LIGHT_VARYINGS", flag(!staged && k.flatLights)}};
+               {"LIGHT_VARYINGS", flag(!staged && k.flatLights)}, {"SHADOWS", std::to_string(k.shadows)}, {"SHADOW_CATCHER", flag(k.catcher)}};
   o.includes = includes_;
   o.label = (staged ? "stages (" : "mesh (") + k.describe() + ")";
   o.attributeLocations = ATTRIBUTE_LOCATIONS;
   o.blockBindings = {{"Frame", FRAME_BINDING}};
-  auto p = std::make_unique<Program>(staged ? stages_ : files_, o);
+  auto p = std::make_unique<Program>(k.depth ? depthFiles_ : staged ? stages_ : files_, o);
   const GLint size = p->uniformBlockSize("Frame");
   if (size >= 0 && size != FRAME_BYTES) {
     throw ValoError("FRAME_LAYOUT", "shaders/frame.glsl's Frame block is " + std::to_string(size) + " bytes but the renderer packs " + std::to_string(FRAME_BYTES) + "; keep them in step.");
@@ -142,10 +149,20 @@ ProgramVariants::Entry& ProgramVariants::get(const ProgramVariant& v, const Prog
   return entries_[k] = {std::move(p), nextId_++};
 }
 
-ProgramVariants::Entry& ProgramVariants::forDraw(const Geometry& g, const Material& m, int triangles, LightingMode mode, bool wireframe, const LightCounts& lights, bool orthographic,
-                                                 const ProgramSettings& s) {
+ProgramVariants::Entry& ProgramVariants::forDraw(const Geometry& g, const Material& m, int triangles, const DrawSettings& d, const ProgramSettings& s) {
   // Meshes without vertex colours do not carry the (white) colour to the fragments.
-  ProgramVariant v{mode, wireframe, lights, mapBits(m), g.hasAttribute("aColor"), m.doubleSided, orthographic};
+  ProgramVariant v{d.mode, d.wireframe, d.lights, mapBits(m), g.hasAttribute("aColor"), m.doubleSided, d.orthographic};
+  // Shadows darken the lights of the per-fragment modes, for the mode's own shaders.
+  v.shadows = stages_.empty() && !d.depth && perFragment(d.mode) ? d.shadows : 0;
+  v.catcher = !d.depth && m.shadowCatcher;
+  v.depth = d.depth;
+  if (v.depth) {
+    v.mode = LightingMode::Unlit;
+    v.wire = false;
+    v.lights = {0, 0, 0};
+    v.maps = 0;
+    v.colors = false;
+  }
   v.flatLights = lightsFlat(v, triangles);
   return get(v, s);
 }

@@ -47,6 +47,27 @@ struct ProgramVariant {
   bool orthographic = false;
   /** LIGHT_VARYINGS: the frame's lights go to the fragments flat (see lightVaryings in programs.cpp). */
   bool flatLights = false;
+  /** The shadow map the fragments read (SHADOWS): 0 none, 1 of directional light 0, 2 of spot light 0. */
+  int shadows = 0;
+  /** The material shows only the shadow on it (SHADOW_CATCHER). */
+  bool catcher = false;
+  /** The shadow pass's depth-only program: mesh.vert with depth.frag (render/shadows.h). */
+  bool depth = false;
+};
+
+/** The modes that light each fragment, which shadows darken. */
+bool perFragment(LightingMode m);
+
+/** How the frame draws a submesh, beside its geometry and material (forDraw). */
+struct DrawSettings {
+  LightingMode mode;
+  bool wireframe;
+  LightCounts lights;
+  bool orthographic;
+  /** The frame's shadow map, for a mesh that receives shadows (0: none). */
+  int shadows = 0;
+  /** The shadow pass's depth program. */
+  bool depth = false;
 };
 
 /** The renderer-wide settings a program is compiled under. */
@@ -75,7 +96,7 @@ class ProgramVariants {
   /** The program for a variant, linked on first use. */
   Entry& get(const ProgramVariant& v, const ProgramSettings& s);
   /** The program for a draw of `triangles` of a geometry with a material. */
-  Entry& forDraw(const Geometry& g, const Material& m, int triangles, LightingMode mode, bool wireframe, const LightCounts& lights, bool orthographic, const ProgramSettings& s);
+  Entry& forDraw(const Geometry& g, const Material& m, int triangles, const DrawSettings& d, const ProgramSettings& s);
 
   const std::map<std::string, std::string>& includes() const { return includes_; }
   /** mesh.vert and mesh.frag. */
@@ -89,7 +110,9 @@ class ProgramVariants {
     bool wire;
     LightCounts lights;
     int maps;
-    bool colors, doubleSided, orthographic, flatLights, anisotropic, srgbOutput, flatMaterial;
+    bool colors, doubleSided, orthographic, flatLights;
+    int shadows;
+    bool catcher, depth, anisotropic, srgbOutput, flatMaterial;
     bool operator<(const Key& o) const;
     /** A short name for the program's label and its errors. */
     std::string describe() const;
@@ -99,6 +122,8 @@ class ProgramVariants {
   StateCache& state_;
   std::map<std::string, std::string> includes_;
   std::vector<ShaderFile> files_;
+  /** mesh.vert and depth.frag: the shadow pass's program. */
+  std::vector<ShaderFile> depthFiles_;
   std::vector<ShaderFile> stages_;
   /** Bumped by setStages: part of the stage programs' keys. */
   int stageSet_ = 0;

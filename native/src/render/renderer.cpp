@@ -9,6 +9,7 @@ namespace valo {
 
 Renderer::Renderer(std::string shaderDir) : programs_(std::move(shaderDir), state), resources_(state) {
   frameBuffer_ = std::make_unique<Buffer>(BufferKind::Uniform, nullptr, FRAME_BYTES);
+  shadowBlock_ = std::make_unique<Buffer>(BufferKind::Uniform, nullptr, FRAME_BYTES);
   // What attributes read when a mesh lacks them: white colour, +Z normal, no edges.
   glVertexAttrib4f(ATTRIBUTE_LOCATIONS.at("aColor"), 1, 1, 1, 1);
   glVertexAttrib3f(ATTRIBUTE_LOCATIONS.at("aNormal"), 0, 0, 1);
@@ -31,7 +32,8 @@ void Renderer::setStages(std::vector<ShaderFile> files) {
 }
 
 std::size_t Renderer::gpuBytes() const {
-  return frameBuffer_->byteLength() + resources_.bytes();
+  // The two Frame blocks and the resources, as the TS core's resources count them.
+  return frameBuffer_->byteLength() + shadowBlock_->byteLength() + resources_.bytes();
 }
 
 void Renderer::release(const Node& node) { resources_.release(node); }
@@ -46,8 +48,11 @@ DrawList Renderer::startFrame(Scene& scene, Camera& camera, Framebuffer* target,
   }
   stats.culled = 0;
   const bool overlay = wireframe && programs_.stages().empty();
-  DrawList list = collectDraws(scene, camera, width, height, {frustumCulling, mode, wireframe, overlay, resources_, programs_, programSettings(), textureSettings()});
+  // Shadows darken the per-fragment modes' lights, drawn with the mode's own shaders.
+  const int shadowSize = shadows && perFragment(mode) && programs_.stages().empty() ? shadowMapSize : 0;
+  DrawList list = collectDraws(scene, camera, width, height, {frustumCulling, mode, wireframe, overlay, resources_, programs_, programSettings(), textureSettings(), shadowSize});
   sortDraws(list);
+  drawShadows(list);
 
   FrameSettings fs;
   fs.srgbOutput = srgbOutput;
@@ -55,6 +60,10 @@ DrawList Renderer::startFrame(Scene& scene, Camera& camera, Framebuffer* target,
   fs.wireframeWidth = wireframeWidth;
   fs.viewport[0] = width;
   fs.viewport[1] = height;
+  if (list.shadow) {
+    fs.shadowMatrix = &list.shadow->matrix;
+    fs.shadowParams = &list.shadow->params;
+  }
   const int dropped = packFrame(frameData_, camera, list.lights, fs);
   if (dropped && !warnedLights_) {
     warnedLights_ = true;
@@ -73,6 +82,16 @@ DrawList Renderer::startFrame(Scene& scene, Camera& camera, Framebuffer* target,
   return list;
 }
 
+void Renderer::drawShadows(const DrawList& list) {
+  if (!list.shadow) return;
+  shadowMap(shadowTarget_, shadowMapSize);
+  state.reset();  // a new map bound its own objects
+  DrawContext c{state, resources_, textureSettings()};
+  drawShadowPass(state, *shadowTarget_, *shadowBlock_, FRAME_BINDING, *list.shadow, [&] {
+    for (const auto& item : list.casters) drawDepth(c, item);
+  });
+}
+
 void Renderer::render(Scene& scene, Camera& camera, Framebuffer* target, int width, int height) {
   const GLStats before = state.stats;
   const int w = target ? target->width() : width, h = target ? target->height() : height;
@@ -86,7 +105,7 @@ void Renderer::render(Scene& scene, Camera& camera, Framebuffer* target, int wid
     if (msaa_->samples() > 1) drawTarget = msaa_.get();
   }
   DrawList list = startFrame(scene, camera, drawTarget, w, h);
-  DrawContext c{state, resources_, textureSettings()};
+  DrawContext c{state, resources_, textureSettings(), list.shadow ? shadowTarget_->depthMap() : 0u};
   const DrawPath path = drawPathOf(!programs_.stages().empty(), wireframe && programs_.stages().empty());
   state.enable(Capability::Blend, false);
   for (const auto& item : list.items) drawItem(c, item, path);

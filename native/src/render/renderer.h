@@ -54,6 +54,14 @@ class Renderer {
   float wireframeWidth = 1.2f;
   /** Multisample antialiasing (MSAA_SAMPLES a pixel): the frame drawn into a multisampled target and resolved into its own, as `antialias` in the TS core. */
   bool antialias = false;
+  /**
+   * Shadow maps for the first casting light (a directional light with castShadow, else a spot
+   * light), on meshes that receive them, in the per-fragment modes and without stage files,
+   * as `shadows` in the TS core (render/shadows.h).
+   */
+  bool shadows = false;
+  /** Texels a side of the shadow map. */
+  int shadowMapSize = SHADOW_MAP_SIZE;
   /** Counters of the last rendered frame. */
   RenderStats stats;
   StateCache state;
@@ -99,8 +107,10 @@ class Renderer {
  private:
   ProgramSettings programSettings() const { return {anisotropy, srgbOutput}; }
   TextureSettings textureSettings() const { return {anisotropy, compressTextures}; }
-  /** Collects and sorts the frame's draw list, uploads the Frame block, and binds and clears the target. */
+  /** Collects and sorts the frame's draw list, draws its shadow map, uploads the Frame block, and binds and clears the target. */
   DrawList startFrame(Scene& scene, Camera& camera, Framebuffer* target, int width, int height);
+  /** The casters' depth into the shadow map, where the list has one. */
+  void drawShadows(const DrawList& list);
 
   ProgramVariants programs_;
   GpuResources resources_;
@@ -112,6 +122,9 @@ class Renderer {
   bool warnedLights_ = false;
   /** Where antialiased frames are drawn before their resolve. */
   std::unique_ptr<Framebuffer> msaa_;
+  /** The shadow map, and the Frame block of the light's view it is drawn with. */
+  std::unique_ptr<Framebuffer> shadowTarget_;
+  std::unique_ptr<Buffer> shadowBlock_;
 };
 
 }  // namespace valo

@@ -17,6 +17,8 @@ struct Light {
   /** Spot cone half-angles in degrees, soft between inner and outer. */
   float innerAngle = 20;
   float outerAngle = 30;
+  /** Casts shadows where the renderer draws them (Renderer::shadows); directional and spot lights only. */
+  bool castShadow = false;
 };
 
 }  // namespace valo

@@ -39,9 +39,11 @@ struct Material {
   float shininess = 32;
   float opacity = 1;
   bool doubleSided = false;
+  /** Shows only the shadows on it, as black of this opacity, and only while the renderer draws shadows (SHADOW_CATCHER). */
+  bool shadowCatcher = false;
   std::map<MapSlot, std::shared_ptr<TextureSource>> maps;
   /** Drawn after opaque objects, back to front, with blending. */
-  bool transparent() const { return opacity < 1 || maps.count(MapSlot::Opacity) > 0; }
+  bool transparent() const { return opacity < 1 || maps.count(MapSlot::Opacity) > 0 || shadowCatcher; }
 
  private:
   static int nextId() {

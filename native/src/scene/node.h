@@ -42,6 +42,10 @@ class Node {
   /** When set, the local matrix instead of position, rotation and scale (keeps shear). */
   std::optional<glm::mat4> matrix;
   bool visible = true;
+  /** Its mesh casts shadows into the shadow map (render/shadows.h). */
+  bool castShadow = true;
+  /** Its mesh is darkened by the shadows on it. */
+  bool receiveShadow = true;
   std::shared_ptr<Mesh> mesh;
   std::optional<Light> light;
   std::optional<CameraInfo> camera;
