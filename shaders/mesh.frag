@@ -137,11 +137,12 @@ void main() {
   shadowVisibility = computeShadow(vWorldPosition, N);
 #endif
 #if SHADOW_CATCHER
-  // Only the shadow: black, as opaque as the light it keeps off.
+  // Only the shadow: black, as opaque as the light it keeps off (where none falls, its
+  // alpha of 0 leaves the pixel as it was; no discard, so depth tests may come first).
 #if SHADOWS
   fragColor = vec4(0.0, 0.0, 0.0, (1.0 - shadowVisibility) * vMaterialDiffuse.a);
 #else
-  fragColor = vec4(0.0);
+  discard;
 #endif
   return;
 #endif

@@ -134,6 +134,7 @@ export {
   frameHome,
   frameBounds,
   createHelpers,
+  CATCHER_DROP,
   createShadowCatcher,
   VIEWER_LIGHTS,
   type FixedView,

@@ -204,7 +204,8 @@ TEST_F(Shadows, TheViewersCatcherLiesUnderTheModelAndCastsNothing) {
   EXPECT_FALSE(c->castShadow);
   EXPECT_TRUE(c->mesh->materials[0]->shadowCatcher);
   EXPECT_TRUE(c->mesh->materials[0]->transparent());
-  EXPECT_EQ(c->position, glm::vec3(1, 2, -1));
+  // A little below the bounds' lowest point: 0.002 of the radius (3).
+  EXPECT_EQ(c->position, glm::vec3(1, static_cast<float>(2 - 3 * CATCHER_DROP), -1));
   // Four times the radius (half the diagonal, 3) across.
   EXPECT_FLOAT_EQ(c->mesh->geometry->bounds.max.x - c->mesh->geometry->bounds.min.x, 12);
 }

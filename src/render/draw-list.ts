@@ -191,6 +191,8 @@ export function collectDraws(scene: Scene, camera: Camera, width: number, height
   // meshes: neither is instanced.
   const stages = o.programs.stages !== null;
   if (!o.wireframe && !stages) items = groupInstances(items);
+  // The shadow pass draws repeated casters as instances too (it has no overlay, and no stages).
+  casters = groupInstances(casters);
   const settings = {
     mode: o.mode,
     wireframe: o.wireframe,
@@ -230,8 +232,8 @@ export interface CullView {
   camera: Camera;
   width: number;
   height: number;
-  /** The frame is drawn with more than one sample a pixel (antialiased). */
-  multisampled: boolean;
+  /** Samples a pixel of the frame's target: 1, or more where it is antialiased. */
+  samples: number;
 }
 
 /**
@@ -249,7 +251,6 @@ export function cullOnCPU(
   facing.beginFrame();
   merged.beginFrame();
   if (!enabled) return null;
-  const singleSample = !v.multisampled;
   const { viewProjection } = v.camera;
   for (const item of items) {
     const g = item.geometry;
@@ -274,9 +275,9 @@ export function cullOnCPU(
       v.width,
       v.height,
       item.ccw,
-      singleSample,
+      v.samples,
     );
     if (range) item.facing = range;
   }
-  return { viewProjection, width: v.width, height: v.height, centres: singleSample };
+  return { viewProjection, width: v.width, height: v.height, samples: v.samples };
 }

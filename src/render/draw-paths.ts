@@ -62,16 +62,23 @@ export function setGenericAttributes(ctx: GLContext): void {
   gl.vertexAttrib3f(ATTRIBUTE_LOCATIONS.aBarycentric, 1, 1, 1);
 }
 
+/** Back faces culled unless the material is double-sided, and which winding is in front. */
+function setFaces(c: DrawContext, item: DrawItem): void {
+  const gl = c.ctx.gl;
+  const state = c.ctx.state;
+  state.enable('cullFace', !item.material.doubleSided);
+  if (!item.material.doubleSided) state.cullFace(gl.BACK);
+  // A mirroring transform flips the winding of every triangle (instances share theirs).
+  state.frontFace(item.ccw ? gl.CCW : gl.CW);
+}
+
 /** A material's state on the program and the context: faces culled and their winding, colours, maps. */
 export function setMaterial(c: DrawContext, item: DrawItem): void {
   const gl = c.ctx.gl;
   const state = c.ctx.state;
   const { program, material: m } = item;
   program.use();
-  state.enable('cullFace', !m.doubleSided);
-  if (!m.doubleSided) state.cullFace(gl.BACK);
-  // A mirroring transform flips the winding of every triangle (instances share theirs).
-  state.frontFace(item.ccw ? gl.CCW : gl.CW);
+  setFaces(c, item);
   program.setUniform('uAmbientColor', m.ambient);
   program.setUniform('uDiffuseColor', m.diffuse);
   program.setUniform('uSpecularColor', m.specular);
@@ -169,9 +176,13 @@ export function drawItem(c: DrawContext, item: DrawItem, path: DrawPath): void {
   item.program.draw(DRAW_PATHS[path](c, item));
 }
 
-/** Draws a caster's depth in the shadow pass (render/shadows.ts): its depth program, placed, every triangle. */
+/**
+ * Draws a caster's depth in the shadow pass (render/shadows.ts): its depth program, placed,
+ * the faces the light sees (both of a double-sided material's), as the frame culls them.
+ */
 export function drawDepth(c: DrawContext, item: DrawItem): void {
   item.program.use();
+  setFaces(c, item);
   setPlacement(item);
   item.program.draw(DRAW_PATHS[item.instances ? (item.merge ? 'merged' : 'instanced') : 'single'](c, item));
 }

@@ -73,8 +73,8 @@ export class FacingCuller {
   /**
    * The range to draw for `submesh` of `node`'s geometry, the node at `model` and the
    * camera's `viewProjection`, in a `width` × `height` viewport. `frontCCW` is the winding
-   * GL keeps; `centres` says each pixel has one sample, at its centre (no multisampling), so
-   * a triangle that covers no pixel centre can go too. Recomputed only when the matrices,
+   * GL keeps; `samples` is the target's samples a pixel, and a triangle that covers none of
+   * them can go too (visible-triangles.ts, SAMPLE_PATTERNS). Recomputed only when the matrices,
    * viewport, winding or submesh ranges changed since the last frame. Null for a geometry
    * whose positions are not plain floats.
    */
@@ -89,11 +89,11 @@ export class FacingCuller {
     width: number,
     height: number,
     frontCCW: boolean,
-    centres: boolean,
+    samples: number,
   ): FacingRange | null {
     if (!packedPositions(geometry)) return null;
     let e = this.entries.get(node);
-    const key = viewKey(model, viewProjection, width, height, frontCCW, centres, submeshes);
+    const key = viewKey(model, viewProjection, width, height, frontCCW, samples, submeshes);
     if (
       !e ||
       e.geometry !== geometry ||
@@ -113,7 +113,7 @@ export class FacingCuller {
         width,
         height,
         frontCCW,
-        centres,
+        samples,
       );
     }
     if (e.used !== this.frame) {
@@ -156,7 +156,7 @@ export class FacingCuller {
     width: number,
     height: number,
     frontCCW: boolean,
-    centres: boolean,
+    samples: number,
   ): Entry {
     const src = geometry.indices;
     if (this.scratch.length < src.length) this.scratch = new Uint32Array(src.length);
@@ -170,7 +170,7 @@ export class FacingCuller {
       width,
       height,
       frontCCW,
-      centres,
+      samples,
     );
     const ranges = new Map<Submesh, FacingRange>();
     let written = 0;
@@ -230,7 +230,7 @@ function viewKey(
   width: number,
   height: number,
   frontCCW: boolean,
-  centres: boolean,
+  samples: number,
   submeshes: readonly Submesh[],
 ): Float64Array {
   const k = new Float64Array(36 + submeshes.length * 2);
@@ -239,7 +239,7 @@ function viewKey(
   k[32] = width;
   k[33] = height;
   k[34] = frontCCW ? 1 : 0;
-  k[35] = centres ? 1 : 0;
+  k[35] = samples;
   submeshes.forEach((sm, i) => {
     k[36 + i * 2] = sm.start;
     k[37 + i * 2] = sm.count;

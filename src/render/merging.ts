@@ -51,7 +51,8 @@ export interface MergeView {
   width: number;
   height: number;
   frontCCW: boolean;
-  centres: boolean;
+  /** Samples a pixel, for which triangles cover none (visible-triangles.ts, SAMPLE_PATTERNS). */
+  samples: number;
 }
 
 /**
@@ -215,7 +216,7 @@ export class MergedBatches {
         view.width,
         view.height,
         view.frontCCW,
-        view.centres,
+        view.samples,
       );
       written = this.visible.append(
         geometry.indices,
@@ -328,12 +329,12 @@ function viewKey(v: MergeView): Float64Array {
   k[16] = v.width;
   k[17] = v.height;
   k[18] = v.frontCCW ? 1 : 0;
-  k[19] = v.centres ? 1 : 0;
+  k[19] = v.samples;
   return k;
 }
 
 function sameView(k: Float64Array | null, v: MergeView): boolean {
   if (!k) return false;
   for (let i = 0; i < 16; i++) if (k[i] !== v.viewProjection[i]) return false;
-  return k[16] === v.width && k[17] === v.height && k[18] === (v.frontCCW ? 1 : 0) && k[19] === (v.centres ? 1 : 0);
+  return k[16] === v.width && k[17] === v.height && k[18] === (v.frontCCW ? 1 : 0) && k[19] === v.samples;
 }

@@ -223,8 +223,10 @@ export class Renderer {
 
   private cull(items: readonly DrawItem[], camera: Camera, w: number, h: number, target?: Framebuffer): void {
     const enabled = this.cpuCulling && !this.wireframe && this.programs.stages === null;
-    const multisampled = this.antialias || (target ? target.samples > 1 : this.canvasMultisampled);
-    const view = { camera, width: w, height: h, multisampled };
+    // Samples a pixel of where the frame is drawn; 0 for a multisampled canvas, whose count is the browser's.
+    const own = target ? target.samples : this.canvasMultisampled ? 0 : 1;
+    const samples = this.antialias && own === 1 ? (this.msaa?.samples ?? MSAA_SAMPLES) : own;
+    const view = { camera, width: w, height: h, samples };
     this.draws.mergeView = cullOnCPU(items, view, this.draws.facing, this.draws.merged, enabled);
   }
 
@@ -312,8 +314,21 @@ export class Renderer {
     });
     const paths = { stages: this.programs.stages !== null, wireframe: this.wireframe };
     for (const item of items) drawItem(this.draws, item, drawPathOf(item, paths));
+    // A flat shadow catcher is drawn only within its shadow's footprint (shadows.ts).
+    const footprint = (item: DrawItem) =>
+      shadow && this.shadowMaps && item.material.shadowCatcher
+        ? this.shadowMaps.footprint(shadow, camera.viewProjection, item.node, item.geometry, width, height)
+        : null;
     if (transparent.length)
-      transparentDraws(ctx, () => transparent.forEach((item) => drawItem(this.draws, item, drawPathOf(item, paths))));
+      transparentDraws(ctx, () =>
+        transparent.forEach((item) => {
+          const box = footprint(item);
+          ctx.state.enable('scissorTest', !!box);
+          if (box) ctx.state.scissor(box[0], box[1], box[2], box[3]);
+          drawItem(this.draws, item, drawPathOf(item, paths));
+        }),
+      );
+    ctx.state.enable('scissorTest', false);
     if (drawTarget !== target) drawTarget!.resolve(target ?? null);
     this.stats = {
       ...ctx.stats,

@@ -8,13 +8,15 @@
 // It is the renderer's only through `shadowMaps`, so an app that draws no shadows does not
 // ship this code (the lit box's bundle budget, docs/benchmarks.md), as valo/stages'
 // createProgram keeps the stage emulation out of apps without stages.
-import { mat4, vec3 } from 'gl-matrix';
+import { mat3, mat4, vec3, vec4 } from 'gl-matrix';
 import type { Buffer } from '../gl/buffer.js';
 import type { GLContext } from '../gl/context.js';
 import { Framebuffer } from '../gl/framebuffer.js';
 import { isEmptyBounds, type Bounds } from '../scene/bounds.js';
 import { Camera } from '../scene/camera.js';
+import type { Geometry } from '../scene/geometry.js';
 import type { DirectionalLight, SpotLight } from '../scene/light.js';
+import type { Node } from '../scene/node.js';
 import type { DrawItem } from './draw-list.js';
 import { packFrame, type SceneLight } from './frame-uniforms.js';
 
@@ -170,8 +172,9 @@ export function planShadow(
 
 /**
  * The shadow pass: the casters' depth as the light sees them, into `map`, through their
- * depth programs, with the light's Frame block. Both faces are drawn, pushed back by a
- * polygon offset, so thin and open meshes cast too.
+ * depth programs, with the light's Frame block, pushed back by a polygon offset. The faces
+ * drawn are those the light sees, as a frame culls them (both of a double-sided material):
+ * a closed mesh costs half its triangles, and an open surface casts from the side it shows.
  */
 export function drawShadowPass(
   ctx: GLContext,
@@ -204,11 +207,77 @@ export function drawShadowPass(
   state.clear(gl.DEPTH_BUFFER_BIT);
   state.enable('depthTest', true);
   state.depthFunc(gl.LEQUAL);
-  state.enable('cullFace', false);
   state.enable('polygonOffsetFill', true);
   state.polygonOffset(2, 2);
   for (const item of o.casters) o.draw(item);
   state.enable('polygonOffsetFill', false);
+}
+
+/**
+ * Where on screen a flat shadow catcher can show a shadow: the map's footprint on its plane
+ * (each of the light frustum's four side edges met with the plane), projected with the
+ * camera, as a scissor box [x, y, width, height] in pixels, a pixel wider each way. Outside
+ * it the catcher's alpha is 0 and leaves every pixel as it was, so the box changes no pixel
+ * and spares the rasteriser the rest of the ground. Null where it cannot be bounded (a
+ * catcher that is not flat, a plane along the light, a corner behind the camera): drawn whole.
+ */
+export function catcherFootprint(
+  plan: ShadowPlan,
+  viewProjection: mat4,
+  node: Node,
+  geometry: Geometry,
+  width: number,
+  height: number,
+): [number, number, number, number] | null {
+  const b = geometry.bounds;
+  if (isEmptyBounds(b)) return null;
+  const size = Math.max(b.max[0]! - b.min[0]!, b.max[1]! - b.min[1]!, b.max[2]! - b.min[2]!);
+  const axis = [0, 1, 2].find((k) => b.max[k]! - b.min[k]! <= size * 1e-6);
+  if (axis === undefined) return null;
+  const local = vec3.lerp(vec3.create(), b.min, b.max, 0.5);
+  const origin = vec3.transformMat4(vec3.create(), local, node.worldMatrix);
+  const n = vec3.create();
+  n[axis] = 1;
+  vec3.normalize(n, vec3.transformMat3(n, n, mat3.normalFromMat4(mat3.create(), node.worldMatrix) ?? mat3.create()));
+  const inverse = mat4.invert(mat4.create(), plan.camera.viewProjection);
+  if (!inverse) return null;
+  const unproject = (x: number, y: number, z: number) => {
+    const p = vec4.transformMat4(vec4.create(), [x, y, z, 1], inverse);
+    return vec3.fromValues(p[0]! / p[3]!, p[1]! / p[3]!, p[2]! / p[3]!);
+  };
+  let x0 = Infinity;
+  let y0 = Infinity;
+  let x1 = -Infinity;
+  let y1 = -Infinity;
+  for (const [sx, sy] of [
+    [-1, -1],
+    [1, -1],
+    [-1, 1],
+    [1, 1],
+  ] as const) {
+    const near = unproject(sx, sy, -1);
+    const along = vec3.sub(vec3.create(), unproject(sx, sy, 1), near);
+    const facing = vec3.dot(n, along);
+    if (Math.abs(facing) < 1e-9 * vec3.length(along)) return null;
+    const t = vec3.dot(n, vec3.sub(vec3.create(), origin, near)) / facing;
+    const q = vec4.transformMat4(
+      vec4.create(),
+      [near[0]! + along[0]! * t, near[1]! + along[1]! * t, near[2]! + along[2]! * t, 1],
+      viewProjection,
+    );
+    if (!(q[3]! > 1e-6)) return null;
+    const px = ((q[0]! / q[3]!) * 0.5 + 0.5) * width;
+    const py = ((q[1]! / q[3]!) * 0.5 + 0.5) * height;
+    x0 = Math.min(x0, px);
+    x1 = Math.max(x1, px);
+    y0 = Math.min(y0, py);
+    y1 = Math.max(y1, py);
+  }
+  const left = Math.max(0, Math.floor(x0) - 1);
+  const bottom = Math.max(0, Math.floor(y0) - 1);
+  const right = Math.min(width, Math.ceil(x1) + 1);
+  const top = Math.min(height, Math.ceil(y1) + 1);
+  return [left, bottom, Math.max(0, right - left), Math.max(0, top - bottom)];
 }
 
 /** A shadow map of SHADOW_MAP_SIZE texels a side, made on first use. */
@@ -228,9 +297,16 @@ export interface ShadowPass extends ShadowMaps {
   plan: typeof planShadow;
   draw: typeof drawShadowPass;
   map: typeof shadowMap;
+  footprint: typeof catcherFootprint;
 }
 
-const pass: ShadowPass = { kind: 'shadow maps', plan: planShadow, draw: drawShadowPass, map: shadowMap };
+const pass: ShadowPass = {
+  kind: 'shadow maps',
+  plan: planShadow,
+  draw: drawShadowPass,
+  map: shadowMap,
+  footprint: catcherFootprint,
+};
 
 /** Shadow maps for `new Renderer(canvas, { shadows: true, shadowMaps })`. */
 export const shadowMaps: ShadowMaps = pass;

@@ -1,8 +1,9 @@
 // The CPU visibility test of triangles (facing.ts and merging.ts use it): vertices
 // projected once, then each triangle kept unless the GPU would certainly draw nothing of it:
 // unclipped, its window-space area faces away by more than the vertex snapping in
-// frame.glsl (1/16 pixel) and float rounding could turn; or, with one sample a pixel, no
-// pixel centre can be inside it even with its corners moved that much.
+// frame.glsl (1/16 pixel) and float rounding could turn; or no sample of a pixel (its centre
+// with one sample a pixel, the standard positions of 4× multisampling) can be inside it even
+// with its corners moved that much.
 import type { mat4 } from 'gl-matrix';
 import type { Geometry } from '../scene/geometry.js';
 
@@ -16,6 +17,18 @@ const SNAP = 1 / 32;
  * viewport: 16 in all.
  */
 const ROUNDING = 2 ** -20;
+
+/**
+ * Where a pixel's samples lie, as x, y offsets from its lower-left corner, by the samples a
+ * pixel: one at the centre; four at the standard 4× positions (Vulkan's and Direct3D's,
+ * which SwiftShader and llvmpipe, where cpuCulling is on by default, use), given for both
+ * ways up, since a backend may flip y. Other counts have no entry: nothing is culled for
+ * covering no sample.
+ */
+export const SAMPLE_PATTERNS: Readonly<Record<number, readonly number[]>> = {
+  1: [0.5, 0.5],
+  4: [0.375, 0.125, 0.875, 0.375, 0.125, 0.625, 0.625, 0.875, 0.375, 0.875, 0.875, 0.625, 0.125, 0.375, 0.625, 0.125],
+};
 
 /** Vertices closer to the eye than this (clip w) keep their triangles: the clipper decides. */
 const MIN_W = 1e-6;
@@ -66,15 +79,16 @@ export class VisibleTriangles {
   private width = 0;
   private height = 0;
   private sign = 1;
-  private centres = true;
+  /** The pattern coverage is judged at (SAMPLE_PATTERNS), or null to judge none. */
+  private pattern: readonly number[] | null = SAMPLE_PATTERNS[1]!;
   /** Triangles dropped since this was made. */
   dropped = 0;
 
   /**
    * Puts `n` packed positions through `model`, then `viewProjection`, into window
    * coordinates of a `width` × `height` viewport. `frontCCW` is the winding GL keeps;
-   * `centres` says each pixel has one sample, at its centre, so a triangle whose box holds
-   * no pixel centre covers nothing.
+   * `samples` is the target's samples a pixel: a triangle whose box holds none of them
+   * (SAMPLE_PATTERNS) covers nothing.
    */
   project(
     pos: Float32Array,
@@ -84,7 +98,7 @@ export class VisibleTriangles {
     width: number,
     height: number,
     frontCCW: boolean,
-    centres: boolean,
+    samples: number,
   ): void {
     if (this.where.length < n) {
       this.win = new Float64Array(n * 2);
@@ -97,7 +111,7 @@ export class VisibleTriangles {
     this.width = width;
     this.height = height;
     this.sign = frontCCW ? 1 : -1;
-    this.centres = centres;
+    this.pattern = SAMPLE_PATTERNS[samples] ?? null;
     const hw = width / 2,
       hh = height / 2;
     const a = Math.abs;
@@ -157,7 +171,7 @@ export class VisibleTriangles {
     out: Uint16Array | Uint32Array,
     at: number,
   ): number {
-    const { win, err, where, width, height, sign, centres } = this;
+    const { win, err, where, width, height, sign, pattern } = this;
     let written = at;
     const end = start + count;
     for (let t = start; t + 2 < end; t += 3) {
@@ -194,30 +208,42 @@ export class VisibleTriangles {
           }
           front = area2 > slack;
         }
-        // No pixel centre inside its box (grown by the most a corner can move, and by what
+        // No sample inside its box (grown by the most a corner can move, and by what
         // clipping's new corners can add), or the box off screen: it would cover nothing.
-        if (centres) {
+        if (pattern) {
           const d = Math.max(da, db, dc) + (wa === 2 && wb === 2 && wc === 2 ? 0 : SNAP);
           const bx = ax + ux,
             by = ay + uy,
             cx = ax + vx,
             cy = ay + vy;
-          const x0 = Math.max(0, Math.ceil(Math.min(ax, bx, cx) - d - 0.5)),
-            x1 = Math.min(width - 1, Math.floor(Math.max(ax, bx, cx) + d - 0.5));
-          const y0 = Math.max(0, Math.ceil(Math.min(ay, by, cy) - d - 0.5)),
-            y1 = Math.min(height - 1, Math.floor(Math.max(ay, by, cy) + d - 0.5));
-          if (x0 > x1 || y0 > y1) {
-            this.dropped++;
-            continue;
+          const lx = Math.min(ax, bx, cx) - d,
+            hx = Math.max(ax, bx, cx) + d;
+          const ly = Math.min(ay, by, cy) - d,
+            hy = Math.max(ay, by, cy) + d;
+          let boxed = false;
+          let few = true;
+          for (let k = 0; k < pattern.length; k += 2) {
+            const ox = pattern[k]!,
+              oy = pattern[k + 1]!;
+            const x0 = Math.max(0, Math.ceil(lx - ox)),
+              x1 = Math.min(width - 1, Math.floor(hx - ox));
+            const y0 = Math.max(0, Math.ceil(ly - oy)),
+              y1 = Math.min(height - 1, Math.floor(hy - oy));
+            if (x0 > x1 || y0 > y1) continue;
+            boxed = true;
+            // A small front-facing triangle whose box holds a few samples may still hold
+            // none of them: it goes when no sample is inside all three edges, each edge
+            // given the room its corners' margins could move it.
+            if (
+              !front ||
+              (x1 - x0 + 1) * (y1 - y0 + 1) > 4 ||
+              coversASample(ax, ay, bx, by, cx, cy, da, db, dc, sign, x0, x1, y0, y1, ox, oy)
+            ) {
+              few = false;
+              break;
+            }
           }
-          // A small front-facing triangle whose box holds a few pixel centres may still
-          // hold none of them: it goes when no centre is inside all three edges, each edge
-          // given the room its corners' margins could move it.
-          if (
-            front &&
-            (x1 - x0 + 1) * (y1 - y0 + 1) <= 4 &&
-            !coversACentre(ax, ay, bx, by, cx, cy, da, db, dc, sign, x0, x1, y0, y1)
-          ) {
+          if (!boxed || few) {
             this.dropped++;
             continue;
           }
@@ -232,11 +258,12 @@ export class VisibleTriangles {
 }
 
 /**
- * Whether a pixel centre in [x0, x1] × [y0, y1] can lie inside the triangle a, b, c (front
- * facing for `sign`) once each corner has moved by up to its margin: for every edge p→q,
- * the edge function at the centre, less what the move can change it by, is not below 0.
+ * Whether the sample at (ox, oy) of a pixel in [x0, x1] × [y0, y1] can lie inside the
+ * triangle a, b, c (front facing for `sign`) once each corner has moved by up to its margin:
+ * for every edge p→q, the edge function at the sample, less what the move can change it by,
+ * is not below 0.
  */
-function coversACentre(
+function coversASample(
   ax: number,
   ay: number,
   bx: number,
@@ -251,6 +278,8 @@ function coversACentre(
   x1: number,
   y0: number,
   y1: number,
+  ox: number,
+  oy: number,
 ): boolean {
   const edge = (
     px: number,
@@ -271,8 +300,8 @@ function coversACentre(
   };
   for (let j = y0; j <= y1; j++) {
     for (let i = x0; i <= x1; i++) {
-      const X = i + 0.5,
-        Y = j + 0.5;
+      const X = i + ox,
+        Y = j + oy;
       if (
         edge(ax, ay, da, bx, by, db, X, Y) &&
         edge(bx, by, db, cx, cy, dc, X, Y) &&

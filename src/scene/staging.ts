@@ -88,6 +88,9 @@ export function frameBounds(
   camera.fitToBounds(bounds, { padding: 1.05, ...(direction ? { direction } : {}) });
 }
 
+/** How far below the model the shadow catcher lies, in radii of its bounds. */
+export const CATCHER_DROP = 0.002;
+
 /**
  * The ground the key light's shadows fall on: a shadow catcher (it shows nothing but the
  * shadows on it) under the bounds, four times their radius across. Drawn only while the
@@ -96,9 +99,11 @@ export function frameBounds(
 export function createShadowCatcher(bounds: Bounds): Node {
   const empty = isEmptyBounds(bounds);
   const r = empty ? 1 : Math.max(boundsRadius(bounds), 1e-3);
+  // A little below the model: a ground of its own at its lowest point hides the catcher
+  // there (no double shadow, no fight for the same depth, and no fragments to shade).
   const c = empty
     ? [0, 0, 0]
-    : [(bounds.min[0]! + bounds.max[0]!) / 2, bounds.min[1]!, (bounds.min[2]! + bounds.max[2]!) / 2];
+    : [(bounds.min[0]! + bounds.max[0]!) / 2, bounds.min[1]! - r * CATCHER_DROP, (bounds.min[2]! + bounds.max[2]!) / 2];
   const material = new Material({ name: 'shadow catcher', shadowCatcher: true, opacity: 0.5 });
   const node = new Node({
     name: 'shadow catcher',

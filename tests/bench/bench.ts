@@ -238,9 +238,9 @@ interface Opened {
   close: () => void;
 }
 
-/** The bench's lights in a valo scene, and its camera for the view. */
-export function valoLitView(scene: Scene, v: ReturnType<typeof view>): Camera {
-  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8 }) }).setEuler(-45, 35, 0));
+/** The bench's lights in a valo scene, and its camera for the view; `castShadow`: the key light casts. */
+export function valoLitView(scene: Scene, v: ReturnType<typeof view>, castShadow = false): Camera {
+  scene.add(new Node({ light: new DirectionalLight({ intensity: 0.8, castShadow }) }).setEuler(-45, 35, 0));
   scene.add(new Node({ light: new PointLight({ intensity: 0.6 }), position: v.eye as [number, number, number] }));
   return new Camera({
     fov: 45,
@@ -371,15 +371,23 @@ function threeBytes(scene: THREE.Object3D): number {
   return n;
 }
 
-/** The bench's lights and camera in a three.js scene, its programs compiled and its first frame drawn. */
+/** The bench's key light's direction towards the light, for three.js (valo's is its node's rotation). */
+export const SUN = new THREE.Vector3(Math.sin((35 * Math.PI) / 180), 1, Math.cos((35 * Math.PI) / 180));
+
+/**
+ * The bench's lights and camera in a three.js scene, its programs compiled and its first
+ * frame drawn; `shadow(sun)` sets up the key light's shadow first.
+ */
 export async function threeFirstFrame(
   renderer: THREE.WebGLRenderer,
   scene: THREE.Scene,
   v: ReturnType<typeof view>,
   c: BenchConfig,
+  shadow?: (sun: THREE.DirectionalLight) => void,
 ): Promise<{ camera: THREE.PerspectiveCamera; gl: WebGL2RenderingContext }> {
   const sun = new THREE.DirectionalLight(0xffffff, 0.8);
-  sun.position.set(Math.sin((35 * Math.PI) / 180), 1, Math.cos((35 * Math.PI) / 180));
+  sun.position.copy(SUN);
+  shadow?.(sun);
   scene.add(sun, new THREE.PointLight(0xffffff, 0.6, 0, 0));
   scene.children.at(-1)!.position.fromArray(v.eye);
   const camera = new THREE.PerspectiveCamera(45, c.width / c.height, v.near, v.far);
@@ -392,10 +400,8 @@ export async function threeFirstFrame(
   return { camera, gl };
 }
 
-async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promise<Opened> {
-  const el = canvas(c);
-  const tasks = longTasks();
-  const t0 = performance.now();
+/** FBXLoader's scene of the bytes, with its textures loaded (TGA through three's own loader, as valo reads them). */
+export async function loadThreeGroup(bytes: ArrayBuffer, base: string): Promise<THREE.Group> {
   const manager = new THREE.LoadingManager();
   // three.js draws TGA textures too (its own loader), as valo does: the same pixels to shade.
   manager.addHandler(/\.tga$/i, new TGALoader(manager));
@@ -407,6 +413,14 @@ async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Prom
   const group = new FBXLoader(manager).parse(bytes.slice(0), base);
   manager.itemEnd('fbx');
   await done; // textures too: the first complete frame
+  return group;
+}
+
+async function openThree(bytes: ArrayBuffer, base: string, c: BenchConfig): Promise<Opened> {
+  const el = canvas(c);
+  const tasks = longTasks();
+  const t0 = performance.now();
+  const group = await loadThreeGroup(bytes, base);
   const renderer = new THREE.WebGLRenderer({ canvas: el, antialias: false });
   renderer.setPixelRatio(1);
   renderer.setSize(c.width, c.height, false);
@@ -509,7 +523,7 @@ export interface SceneSpec {
   base64?: string;
 }
 
-async function bytesOf(s: SceneSpec): Promise<ArrayBuffer> {
+export async function bytesOf(s: SceneSpec): Promise<ArrayBuffer> {
   if (s.base64) return Uint8Array.from(atob(s.base64), (ch) => ch.charCodeAt(0)).buffer;
   const res = await fetch(s.url!);
   if (!res.ok) throw new Error(`${s.url}: ${res.status}`);

@@ -16,6 +16,7 @@ import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../chromium.ts';
 import { stressScene } from './stress-scene.ts';
 import type { BenchConfig, Figures, SceneSpec, TessBenchConfig, TessFigure } from './bench.ts';
 import type { AnimationFigures as AnimFigures } from './animation.ts';
+import type { PictureFigures } from './picture.ts';
 import { NATIVE_BUILD, buildNative, run as runCommand } from '../native-build.ts';
 import { checkBenchFile, writeBenchRegion } from './markdown.ts';
 import { bundleTable, measureBundles } from './bundles.ts';
@@ -60,6 +61,11 @@ if (args.includes('--markdown')) {
     process.exit(2);
   }
 }
+/** The 124k-triangle scene, whose vertex work dominates on SwiftShader: its target is its own plain frame ratio. */
+const VERTEX_BOUND = 'TranslucentTest';
+/** valo's antialiased, shadowed frame against three.js's doing the same: at most this ratio. */
+const PICTURE_TARGET = 0.6;
+
 /** What the run prints: to the console, and kept for --markdown. */
 const printed: string[] = [];
 const say = (text: string) => {
@@ -129,9 +135,13 @@ try {
   });
   page.on('pageerror', (e) => console.error('bench page error:', e.message));
   await page.goto(server.resolvedUrls!.local[0]!);
-  await page.waitForFunction(() => document.title === 'valo bench ready' && 'benchAnimation' in window, undefined, {
-    timeout: 60_000,
-  });
+  await page.waitForFunction(
+    () => document.title === 'valo bench ready' && 'benchAnimation' in window && 'benchPicture' in window,
+    undefined,
+    {
+      timeout: 60_000,
+    },
+  );
   const report = (await page.evaluate(
     ({ specs, config }) =>
       (window as unknown as { bench: { run: (s: unknown, c: unknown) => Promise<unknown> } }).bench.run(specs, config),
@@ -184,6 +194,7 @@ try {
     `valo vs three.js, ${config.width}x${config.height}, ${config.frames} frames x ${config.rounds} rounds after ${config.warmup} warm-up, Chromium on SwiftShader\n`,
   );
   say(rows.join('\n'));
+  const picture = await pictureSection(page, report.scenes);
 
   // --only animation runs this section alone.
   const animation = only && only.toLowerCase() !== 'animation' ? undefined : await animationSection(page);
@@ -211,7 +222,11 @@ try {
       jsonOut,
       JSON.stringify(
         {
-          scenes: report.scenes.map((s) => ({ name: s.name, figures: pick(s.figures), three: pick(s.three) })),
+          scenes: report.scenes.map((s, i) => ({
+            name: s.name,
+            figures: { ...pick(s.figures), ...picture[i]?.valo },
+            three: { ...pick(s.three), ...picture[i]?.three },
+          })),
           animation,
           tessellation: tess,
           bundles,
@@ -233,6 +248,42 @@ try {
   await browser.close();
   await new Promise<void>((r) => server.httpServer.close(() => r()));
   await stopXvfb();
+}
+
+/**
+ * What a viewer shows: each library 4× multisampled with the key light's shadows on the model
+ * and the ground (tests/bench/picture.ts), frames alternating, against the target.
+ */
+async function pictureSection(
+  page: import('playwright').Page,
+  plain: { name: string; figures: Figures; three: Figures }[],
+): Promise<{ name: string; valo: PictureFigures; three: PictureFigures }[]> {
+  const out = (await page.evaluate(
+    ({ specs, config }) =>
+      (window as unknown as { benchPicture: { run: (s: unknown, c: unknown) => Promise<unknown> } }).benchPicture.run(
+        specs,
+        config,
+      ),
+    { specs, config },
+  )) as { scenes: { name: string; valo: PictureFigures; three: PictureFigures }[] };
+  const rows = ['| scene | figure | valo | three.js | ratio | target |', '|---|---|---|---|---|---|'];
+  for (const [i, s] of out.scenes.entries()) {
+    const ratio = s.valo.pictureMs / s.three.pictureMs;
+    const p = plain[i]!;
+    const vertexBound = s.name.startsWith(VERTEX_BOUND);
+    const target = vertexBound ? p.figures.frameMs / p.three.frameMs : PICTURE_TARGET;
+    const label = vertexBound ? `at most its plain ${target.toFixed(2)}` : `at most ${target}`;
+    rows.push(
+      `| ${s.name} | frameMs, 4× MSAA and shadows (${s.valo.pictureMin.toFixed(1)}–${s.valo.pictureMax.toFixed(1)} \\| ${s.three.pictureMin.toFixed(1)}–${s.three.pictureMax.toFixed(1)}) | ${s.valo.pictureMs.toFixed(1)} ms | ${s.three.pictureMs.toFixed(1)} ms | ${ratio.toFixed(2)} | ${label}: ${ratio <= target ? 'met' : `missed by ${(ratio - target).toFixed(2)}`} |`,
+    );
+  }
+  say(
+    `
+the picture: valo (antialias, shadows, a shadow catcher) vs three.js (antialias: true, PCFShadowMap, a ShadowMaterial ground), 1024² shadow maps, ${config.width}x${config.height}, ${config.frames * config.rounds} frames alternating after ${config.warmup} warm-up
+`,
+  );
+  say(rows.join('\n'));
+  return out.scenes;
 }
 
 /** FBX 6.x files as they are, against the same scenes' 7.x rewrites, in this process (tests/bench/upgrade.ts). */

@@ -59,13 +59,15 @@ const views: [number, number, number][] = [
   [0.5, 6, 0.5],
 ];
 
-function frames(options: { cpuCulling: boolean; antialias?: boolean; target?: boolean }) {
+function frames(options: { cpuCulling: boolean; antialias?: boolean; target?: boolean; samples?: number }) {
   const renderer = new Renderer(makeCanvas(160, 96), {
     cpuCulling: options.cpuCulling,
     antialias: options.antialias ?? false,
   });
   const scene = denseScene();
-  const fb = options.target ? new Framebuffer(renderer.ctx, { width: 160, height: 96 }) : undefined;
+  const fb = options.target
+    ? new Framebuffer(renderer.ctx, { width: 160, height: 96, samples: options.samples ?? 1 })
+    : undefined;
   return views.map((position) => {
     const camera = new Camera({ fov: 50, position, target: [0, 0, 0], near: 0.05, far: 100 });
     renderer.render(scene, camera, fb);
@@ -139,14 +141,18 @@ describe('culling on the CPU', () => {
     }
   });
 
-  test('on a multisampled canvas it keeps triangles between pixel centres, and the picture', () => {
+  test('antialiased, it keeps triangles between pixel centres that cover a sample, and the picture', () => {
     const whole = frames({ cpuCulling: false, antialias: true });
     const culled = frames({ cpuCulling: true, antialias: true });
     const single = frames({ cpuCulling: true });
+    // Two samples a pixel have no known positions: only back faces go.
+    const backFaces = frames({ cpuCulling: true, target: true, samples: 2 });
     culled.forEach((f, i) => {
-      expect(f.image).toBe(whole[i]!.image);
-      expect(f.culled).toBeGreaterThan(0);
-      // Only back faces: fewer than with one sample a pixel, where empty triangles go too.
+      // The standard 4× positions are SwiftShader's: bit for bit the frame drawn whole.
+      expect(f.image, `view ${i}`).toBe(whole[i]!.image);
+      // More than the back faces, fewer than with one sample a pixel, where what covers no
+      // centre goes too.
+      expect(f.culled).toBeGreaterThan(backFaces[i]!.culled);
       expect(f.culled).toBeLessThan(single[i]!.culled);
     });
   });

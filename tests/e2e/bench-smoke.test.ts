@@ -16,6 +16,7 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
   });
   expect(r.status, r.stderr).toBe(0);
   expect(r.stdout).toMatch(/\| default scene \| frameMs/);
+  expect(r.stdout).toMatch(/\| default scene \| frameMs, 4× MSAA and shadows/);
   const report = JSON.parse(readFileSync(out, 'utf8'));
   expect(report.scenes.map((s: { name: string }) => s.name)).toEqual(['default scene', 'stress (default scene x4)']);
   for (const s of report.scenes) {
@@ -24,6 +25,9 @@ test('the benchmark runs a one-frame smoke pass and reports every figure', () =>
         expect(side[k], k).toBeGreaterThanOrEqual(0);
     }
     expect(s.figures.floorMs).toBeGreaterThan(0);
+    // The picture: antialiased and shadowed, both libraries.
+    expect(s.figures.pictureMs).toBeGreaterThan(0);
+    expect(s.three.pictureMs).toBeGreaterThan(0);
     // The crate's 64×64 map as BC1: 21,845 bytes as RGBA8 with mips, 2,744 compressed.
     expect(s.figures.gpuBytes - s.figures.gpuBytesCompressed).toBe(21845 - 2744);
     // valo draws each material once per mesh; three.js draws each group.

@@ -12,15 +12,24 @@ DrawPath drawPathOf(bool stages, bool overlay) {
   return overlay ? DrawPath::Wireframe : DrawPath::Single;
 }
 
+namespace {
+
+/** Back faces culled unless the material is double-sided, and which winding is in front. */
+void setFaces(StateCache& state, const DrawItem& item) {
+  state.enable(Capability::CullFace, !item.material->doubleSided);
+  if (!item.material->doubleSided) state.cullFace(GL_BACK);
+  // A mirroring transform flips the winding of every triangle.
+  state.frontFace(math::determinant(item.node->normalMatrix) < 0 ? GL_CW : GL_CCW);
+}
+
+}  // namespace
+
 void setMaterial(DrawContext& c, const DrawItem& item) {
   Program& p = *item.program;
   const Material& m = *item.material;
   auto& state = c.state;
   state.useProgram(p.handle());
-  state.enable(Capability::CullFace, !m.doubleSided);
-  if (!m.doubleSided) state.cullFace(GL_BACK);
-  // A mirroring transform flips the winding of every triangle.
-  state.frontFace(math::determinant(item.node->normalMatrix) < 0 ? GL_CW : GL_CCW);
+  setFaces(state, item);
   int uploads = 0;
   uploads += p.setUniform("uAmbientColor", &m.ambient[0], 3);
   uploads += p.setUniform("uDiffuseColor", &m.diffuse[0], 3);
@@ -103,6 +112,7 @@ void drawItem(DrawContext& c, const DrawItem& item, DrawPath path) {
 
 void drawDepth(DrawContext& c, const DrawItem& item) {
   c.state.useProgram(item.program->handle());
+  setFaces(c.state, item);
   setPlacement(c.state, item);
   drawElements(c.state, item, GL_TRIANGLES);
 }

@@ -24,7 +24,7 @@ struct DrawContext {
 void setMaterial(DrawContext& c, const DrawItem& item);
 /** Its material, its node's matrices, then its path. */
 void drawItem(DrawContext& c, const DrawItem& item, DrawPath path);
-/** Draws a caster's depth in the shadow pass (render/shadows.h): its depth program, placed, every triangle. */
+/** Draws a caster's depth in the shadow pass (render/shadows.h): its depth program, placed, the faces the light sees (both of a double-sided material's). */
 void drawDepth(DrawContext& c, const DrawItem& item);
 
 }  // namespace valo

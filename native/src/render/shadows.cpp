@@ -156,7 +156,6 @@ void drawShadowPass(StateCache& state, Framebuffer& map, Buffer& block, GLuint b
   state.clear(GL_DEPTH_BUFFER_BIT);
   state.enable(Capability::DepthTest, true);
   state.depthFunc(GL_LEQUAL);
-  state.enable(Capability::CullFace, false);
   state.enable(Capability::PolygonOffsetFill, true);
   state.polygonOffset(2, 2);
   draw();

@@ -53,8 +53,8 @@ std::optional<ShadowPlan> planShadow(std::vector<SceneLight>& lights, const Boun
 
 /**
  * The shadow pass: the casters' depth as the light sees them, into `map`, with the light's
- * Frame block in `block`; `draw` draws each caster's depth. Both faces, pushed back by a
- * polygon offset, so thin and open meshes cast too.
+ * Frame block in `block`; `draw` draws each caster's depth (draw_paths.h, drawDepth: the
+ * faces the light sees, both of a double-sided material), pushed back by a polygon offset.
  */
 void drawShadowPass(StateCache& state, Framebuffer& map, Buffer& block, GLuint binding, const ShadowPlan& plan, const std::function<void()>& draw);
 

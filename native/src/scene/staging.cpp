@@ -22,7 +22,8 @@ std::unique_ptr<Node> createShadowCatcher(const Bounds& bounds) {
   node->mesh = std::move(mesh);
   if (!empty) {
     const double cx = (static_cast<double>(bounds.min.x) + bounds.max.x) / 2, cz = (static_cast<double>(bounds.min.z) + bounds.max.z) / 2;
-    node->position = glm::vec3(static_cast<float>(cx), bounds.min.y, static_cast<float>(cz));
+    // A little below the model: a ground of its own at its lowest point hides the catcher there.
+    node->position = glm::vec3(static_cast<float>(cx), static_cast<float>(bounds.min.y - r * CATCHER_DROP), static_cast<float>(cz));
   }
   node->setEuler(-90, 0, 0);
   node->castShadow = false;

@@ -15,4 +15,7 @@ namespace valo {
  */
 std::unique_ptr<Node> createShadowCatcher(const Bounds& bounds);
 
+/** How far below the model the shadow catcher lies, in radii of its bounds (CATCHER_DROP in the TS core). */
+constexpr double CATCHER_DROP = 0.002;
+
 }  // namespace valo
