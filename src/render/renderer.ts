@@ -225,7 +225,8 @@ export class Renderer {
     const enabled = this.cpuCulling && !this.wireframe && this.programs.stages === null;
     // Samples a pixel of where the frame is drawn; 0 for a multisampled canvas, whose count is the browser's.
     const own = target ? target.samples : this.canvasMultisampled ? 0 : 1;
-    const samples = this.antialias && own === 1 ? (this.msaa?.samples ?? MSAA_SAMPLES) : own;
+    // WebGL2 devices all have MSAA_SAMPLES (MAX_SAMPLES is at least 4).
+    const samples = this.antialias && own === 1 ? MSAA_SAMPLES : own;
     const view = { camera, width: w, height: h, samples };
     this.draws.mergeView = cullOnCPU(items, view, this.draws.facing, this.draws.merged, enabled);
   }
@@ -314,17 +315,12 @@ export class Renderer {
     });
     const paths = { stages: this.programs.stages !== null, wireframe: this.wireframe };
     for (const item of items) drawItem(this.draws, item, drawPathOf(item, paths));
-    // A flat shadow catcher is drawn only within its shadow's footprint (shadows.ts).
-    const footprint = (item: DrawItem) =>
-      shadow && this.shadowMaps && item.material.shadowCatcher
-        ? this.shadowMaps.footprint(shadow, camera.viewProjection, item.node, item.geometry, width, height)
-        : null;
+    const clip = shadow && this.shadowMaps?.clip;
     if (transparent.length)
       transparentDraws(ctx, () =>
         transparent.forEach((item) => {
-          const box = footprint(item);
-          ctx.state.enable('scissorTest', !!box);
-          if (box) ctx.state.scissor(box[0], box[1], box[2], box[3]);
+          // A flat shadow catcher is drawn only within its shadow's footprint (shadows.ts).
+          if (clip) clip(ctx, shadow, camera.viewProjection, item, width, height);
           drawItem(this.draws, item, drawPathOf(item, paths));
         }),
       );

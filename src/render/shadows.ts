@@ -280,6 +280,22 @@ export function catcherFootprint(
   return [left, bottom, Math.max(0, right - left), Math.max(0, top - bottom)];
 }
 
+/** The scissor box of a transparent draw: a flat catcher's footprint, else none. */
+export function clipCatcher(
+  ctx: GLContext,
+  plan: ShadowPlan,
+  viewProjection: mat4,
+  item: DrawItem,
+  width: number,
+  height: number,
+): void {
+  const box = item.material.shadowCatcher
+    ? catcherFootprint(plan, viewProjection, item.node, item.geometry, width, height)
+    : null;
+  ctx.state.enable('scissorTest', !!box);
+  if (box) ctx.state.scissor(box[0], box[1], box[2], box[3]);
+}
+
 /** A shadow map of SHADOW_MAP_SIZE texels a side, made on first use. */
 export function shadowMap(ctx: GLContext, current: Framebuffer | null, size: number): Framebuffer {
   if (current && current.width === size) return current;
@@ -297,7 +313,7 @@ export interface ShadowPass extends ShadowMaps {
   plan: typeof planShadow;
   draw: typeof drawShadowPass;
   map: typeof shadowMap;
-  footprint: typeof catcherFootprint;
+  clip: typeof clipCatcher;
 }
 
 const pass: ShadowPass = {
@@ -305,7 +321,7 @@ const pass: ShadowPass = {
   plan: planShadow,
   draw: drawShadowPass,
   map: shadowMap,
-  footprint: catcherFootprint,
+  clip: clipCatcher,
 };
 
 /** Shadow maps for `new Renderer(canvas, { shadows: true, shadowMaps })`. */

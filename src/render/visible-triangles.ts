@@ -19,15 +19,15 @@ const SNAP = 1 / 32;
 const ROUNDING = 2 ** -20;
 
 /**
- * Where a pixel's samples lie, as x, y offsets from its lower-left corner, by the samples a
- * pixel: one at the centre; four at the standard 4× positions (Vulkan's and Direct3D's,
+ * Where a pixel's samples lie, as x, y offsets in eighths from its lower-left corner, by the
+ * samples a pixel: one at the centre; four at the standard 4× positions (Vulkan's and Direct3D's,
  * which SwiftShader and llvmpipe, where cpuCulling is on by default, use), given for both
  * ways up, since a backend may flip y. Other counts have no entry: nothing is culled for
  * covering no sample.
  */
 export const SAMPLE_PATTERNS: Readonly<Record<number, readonly number[]>> = {
-  1: [0.5, 0.5],
-  4: [0.375, 0.125, 0.875, 0.375, 0.125, 0.625, 0.625, 0.875, 0.375, 0.875, 0.875, 0.625, 0.125, 0.375, 0.625, 0.125],
+  1: [4, 4],
+  4: [3, 1, 7, 3, 1, 5, 5, 7, 3, 7, 7, 5, 1, 3, 5, 1],
 };
 
 /** Vertices closer to the eye than this (clip w) keep their triangles: the clipper decides. */
@@ -211,7 +211,7 @@ export class VisibleTriangles {
         // No sample inside its box (grown by the most a corner can move, and by what
         // clipping's new corners can add), or the box off screen: it would cover nothing.
         if (pattern) {
-          const d = Math.max(da, db, dc) + (wa === 2 && wb === 2 && wc === 2 ? 0 : SNAP);
+          const d = Math.max(da, db, dc) + (unclipped ? 0 : SNAP);
           const bx = ax + ux,
             by = ay + uy,
             cx = ax + vx,
@@ -220,30 +220,25 @@ export class VisibleTriangles {
             hx = Math.max(ax, bx, cx) + d;
           const ly = Math.min(ay, by, cy) - d,
             hy = Math.max(ay, by, cy) + d;
-          let boxed = false;
-          let few = true;
-          for (let k = 0; k < pattern.length; k += 2) {
-            const ox = pattern[k]!,
-              oy = pattern[k + 1]!;
+          let keep = false;
+          for (let k = 0; k < pattern.length && !keep; k += 2) {
+            const ox = pattern[k]! / 8,
+              oy = pattern[k + 1]! / 8;
             const x0 = Math.max(0, Math.ceil(lx - ox)),
               x1 = Math.min(width - 1, Math.floor(hx - ox));
             const y0 = Math.max(0, Math.ceil(ly - oy)),
               y1 = Math.min(height - 1, Math.floor(hy - oy));
-            if (x0 > x1 || y0 > y1) continue;
-            boxed = true;
             // A small front-facing triangle whose box holds a few samples may still hold
             // none of them: it goes when no sample is inside all three edges, each edge
             // given the room its corners' margins could move it.
-            if (
-              !front ||
-              (x1 - x0 + 1) * (y1 - y0 + 1) > 4 ||
-              coversASample(ax, ay, bx, by, cx, cy, da, db, dc, sign, x0, x1, y0, y1, ox, oy)
-            ) {
-              few = false;
-              break;
-            }
+            keep =
+              x0 <= x1 &&
+              y0 <= y1 &&
+              (!front ||
+                (x1 - x0 + 1) * (y1 - y0 + 1) > 4 ||
+                coversASample(ax, ay, bx, by, cx, cy, da, db, dc, sign, x0, x1, y0, y1, ox, oy));
           }
-          if (!boxed || few) {
+          if (!keep) {
             this.dropped++;
             continue;
           }
