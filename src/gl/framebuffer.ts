@@ -14,7 +14,8 @@ export interface FramebufferOptions {
   samples?: number;
   /**
    * Depth only, into a DEPTH_COMPONENT24 texture that shaders read as a `sampler2DShadow`
-   * (compared with GL_LEQUAL, nearest texel): a shadow map. No colour attachment.
+   * (compared with GL_LEQUAL, the four texels about a lookup filtered: hardware PCF): a shadow
+   * map. No colour attachment.
    */
   depthTexture?: boolean;
 }
@@ -86,8 +87,8 @@ export class Framebuffer implements GLResource {
     const state = this.ctx.state;
     this.handle = gl.createFramebuffer();
     if (this.depthTexture) {
-      // Read as a sampler2DShadow: each texel compared with the reference, nearest.
-      this.depthMap = this.attachTexture(gl.DEPTH_COMPONENT24, gl.DEPTH_ATTACHMENT, gl.NEAREST);
+      // Read as a sampler2DShadow: the four texels about a lookup compared with the reference, and filtered.
+      this.depthMap = this.attachTexture(gl.DEPTH_COMPONENT24, gl.DEPTH_ATTACHMENT, gl.LINEAR);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
       gl.drawBuffers([gl.NONE]);

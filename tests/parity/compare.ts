@@ -164,15 +164,15 @@ export function contrastEdgeMask(a: Image, b: Image, contrast: number): Uint8Arr
   return mask;
 }
 
-/** How far, in pixels, a shadow's outline reaches for shadowEdgeMask: the 3×3 PCF's penumbra and a pixel each side. */
+/** How far, in pixels, a shadow's outline reaches for shadowEdgeMask: its filtered edge and a pixel each side. */
 export const SHADOW_EDGE = 2;
 
 /**
  * The outlines of a frame's shadows, from the reference drawn with and without them: the
  * shadow is where the two differ by more than 1, and an outline pixel has both shadowed and
  * unshadowed pixels within SHADOW_EDGE of it. Two rasterisers fill the shadow map a depth
- * step apart, so a PCF tap there may fall either side: a shadow's edge is to a shadow map
- * what a triangle's edge is to a frame.
+ * step apart and weigh a filtered lookup's texels a rounding step apart: a shadow's edge is
+ * to a shadow map what a triangle's edge is to a frame.
  */
 export function shadowEdgeMask(lit: Image, shadowed: Image): Uint8Array {
   const { width: w, height: h } = lit;

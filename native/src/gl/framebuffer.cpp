@@ -35,9 +35,9 @@ Framebuffer::Framebuffer(int width, int height, bool depthStencil, int samples) 
 
 Framebuffer::Framebuffer(int width, int height, DepthTexture) : width_(width), height_(height) {
   glGenFramebuffers(1, &handle_);
-  depthMap_ = attachTexture(GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT, GL_NEAREST);
+  depthMap_ = attachTexture(GL_DEPTH_COMPONENT24, GL_DEPTH_ATTACHMENT, GL_LINEAR);
   glBindTexture(GL_TEXTURE_2D, depthMap_);
-  // Read as a sampler2DShadow: each texel compared with the reference, nearest.
+  // Read as a sampler2DShadow: the four texels about a lookup compared with the reference, and filtered.
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
   glBindTexture(GL_TEXTURE_2D, 0);

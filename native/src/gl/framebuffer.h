@@ -13,7 +13,7 @@ struct DepthTexture {};
 
 class Framebuffer {
  public:
-  /** A depth texture that shaders read as a sampler2DShadow (compared with GL_LEQUAL, nearest texel): a shadow map. */
+  /** A depth texture that shaders read as a sampler2DShadow (compared with GL_LEQUAL, the four texels about a lookup filtered): a shadow map. */
   Framebuffer(int width, int height, DepthTexture);
   /** `samples` above 1 makes the colour a multisampled renderbuffer (at most GL_MAX_SAMPLES), reached through resolve(). */
   Framebuffer(int width, int height, bool depthStencil = true, int samples = 1);
