@@ -166,10 +166,11 @@ describe('valo-native', () => {
       },
     );
     expect(r.status, r.stderr).toBe(0);
+    // The window shows the key light's shadows by default, as the viewer page does.
     const headless = join(tmp, 'headless.png');
-    expect(run(NATIVE_RENDER, ['public/default/valo-default.valo', '-o', headless, '--size', '320x240']).status).toBe(
-      0,
-    );
+    expect(
+      run(NATIVE_RENDER, ['public/default/valo-default.valo', '-o', headless, '--size', '320x240', '--shadows']).status,
+    ).toBe(0);
     const p = compareImages(PNG.sync.read(readFileSync(headless)), PNG.sync.read(readFileSync(shot)));
     expect(p.identical / p.pixels).toBeGreaterThan(0.999);
     const fbx = spawnSync(
@@ -197,7 +198,18 @@ describe('valo-native', () => {
     const held = native(['--clip', 'wave', '--time', '1.2', '--frames', '3', '--screenshot', shot]);
     expect(held.status, held.stderr).toBe(0);
     const headless = join(tmp, 'pose.png');
-    const r = run(NATIVE_RENDER, [file, '-o', headless, '--size', '320x240', '--clip', 'wave', '--time', '1.2']);
+    const r = run(NATIVE_RENDER, [
+      file,
+      '-o',
+      headless,
+      '--size',
+      '320x240',
+      '--clip',
+      'wave',
+      '--time',
+      '1.2',
+      '--shadows',
+    ]);
     expect(r.status, r.stderr).toBe(0);
     const rest = join(tmp, 'rest.png');
     expect(run(NATIVE_RENDER, [file, '-o', rest, '--size', '320x240']).status).toBe(0);
