@@ -123,7 +123,7 @@ target_include_directories(valo-fuzz-target PRIVATE "${CMAKE_CURRENT_BINARY_DIR}
 
 enable_testing()
 add_executable(valo_tests tests/shader_source_test.cpp tests/program_test.cpp tests/stages_test.cpp tests/draw_test.cpp tests/state_test.cpp
-  tests/scene_test.cpp tests/valo_file_test.cpp tests/renderer_test.cpp tests/bc_test.cpp tests/fbx_check_test.cpp tests/curve_test.cpp tests/shadows_test.cpp)
+  tests/scene_test.cpp tests/valo_file_test.cpp tests/renderer_test.cpp tests/bc_test.cpp tests/fbx_check_test.cpp tests/curve_test.cpp tests/shadows_test.cpp tests/textures_test.cpp)
 target_link_libraries(valo_tests PRIVATE valo_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(valo_tests PRIVATE VALO_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/../tests/gl/fixtures" VALO_PUBLIC="${CMAKE_CURRENT_SOURCE_DIR}/../public" VALO_VECTORS="${CMAKE_CURRENT_SOURCE_DIR}/../tests/vectors")
 include(GoogleTest)

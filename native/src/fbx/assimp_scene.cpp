@@ -85,8 +85,10 @@ struct Loader {
         }
       } else {
         // The path as written, relative to the model, then the base name beside it.
-        auto found = findTextureBeside(dir, p);
+        std::string refused;
+        auto found = findTextureBeside(dir, p, &refused);
         if (found) image = decodeImage(found->bytes.data(), found->bytes.size(), found->name);
+        if (!found && !refused.empty()) throw ValoError("FBX_TEXTURE_MISSING", p + ": " + refused + " was not read: " + TEXTURE_FOLDER_RULE);
         if (!found) throw ValoError("FBX_TEXTURE_MISSING", p + ": texture not found beside the model");
       }
     } catch (const std::exception& e) {  // ValoError, and I/O errors of the image file

@@ -132,15 +132,18 @@ struct Converter {
       return {b, b + embedded->size};
     }
     // The relative path beside the model, then the path as written, then the absolute one.
+    std::string refused;
     for (const ufbx_string* s : {&t->relative_filename, &t->filename, &t->absolute_filename}) {
       if (!s->length) continue;
       if (shownAs.empty()) shownAs = baseName(str(*s));
-      if (auto found = findTextureBeside(dir, str(*s))) {
+      if (auto found = findTextureBeside(dir, str(*s), &refused)) {
         shownAs = found->name;
         return std::move(found->bytes);
       }
     }
-    throw ValoError("FBX_TEXTURE_MISSING", (shownAs.empty() ? str(t->name) : shownAs) + ": texture not found beside the model");
+    const std::string what = shownAs.empty() ? str(t->name) : shownAs;
+    if (!refused.empty()) throw ValoError("FBX_TEXTURE_MISSING", what + ": " + refused + " was not read: " + TEXTURE_FOLDER_RULE);
+    throw ValoError("FBX_TEXTURE_MISSING", what + ": texture not found beside the model");
   }
 
   std::shared_ptr<TextureSource> texture(const ufbx_texture* t, ColorSpace space) {

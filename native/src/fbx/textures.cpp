@@ -17,7 +17,22 @@ std::string lowerCase(std::string s) {
   return s;
 }
 
-std::optional<FoundTexture> findTextureBeside(const std::string& dir, const std::string& written) {
+bool insideFolder(const std::string& dir, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root = fs::canonical(dir.empty() ? "." : dir, ec);
+  if (ec) return false;
+  const fs::path real = fs::canonical(path, ec);
+  if (ec || !fs::is_regular_file(real, ec)) return false;
+  // Component by component: /models/a is not inside /models/ab.
+  auto r = root.begin();
+  auto p = real.begin();
+  for (; r != root.end(); ++r, ++p)
+    if (p == real.end() || *r != *p) return false;
+  return p != real.end();
+}
+
+std::optional<FoundTexture> findTextureBeside(const std::string& dir, const std::string& written, std::string* refused) {
   std::string p = written;
   for (auto& c : p) if (c == '\\') c = '/';
   if (p.empty()) return std::nullopt;
@@ -30,6 +45,10 @@ std::optional<FoundTexture> findTextureBeside(const std::string& dir, const std:
     // reading one would throw from the stream.
     std::error_code ec;
     if (!std::filesystem::is_regular_file(c, ec)) continue;
+    if (!insideFolder(dir, c)) {
+      if (refused && refused->empty()) *refused = c;
+      continue;
+    }
     std::ifstream in(c, std::ios::binary);
     if (!in) continue;
     return FoundTexture{baseName(c), {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}};
