@@ -1,9 +1,9 @@
 // The CPU visibility test of triangles (facing.ts and merging.ts use it): vertices
 // projected once, then each triangle kept unless the GPU would certainly draw nothing of it:
 // unclipped, its window-space area faces away by more than the vertex snapping in
-// frame.glsl (1/16 pixel) and float rounding could turn; or no sample of a pixel (its centre
-// with one sample a pixel, the standard positions of 4× multisampling) can be inside it even
-// with its corners moved that much.
+// frame.glsl (1/16 pixel) and float rounding could turn; or no sample of a pixel (its
+// centre with one sample a pixel, else the standard positions of the renderer's
+// multisampling, SAMPLE_PATTERNS) can be inside it even with its corners moved that much.
 import type { mat4 } from 'gl-matrix';
 import type { Geometry } from '../scene/geometry.js';
 
@@ -20,8 +20,8 @@ const ROUNDING = 2 ** -20;
 
 /**
  * Where a pixel's samples lie, as x, y offsets in eighths from its lower-left corner, by the
- * samples a pixel: one at the centre; four at the standard 4× positions (Vulkan's and Direct3D's,
- * which SwiftShader and llvmpipe, where cpuCulling is on by default, use), given for both
+ * samples a pixel: one at the centre; for MSAA_SAMPLES, the standard positions (Vulkan's and
+ * Direct3D's, which SwiftShader and llvmpipe, where cpuCulling is on by default, use), given for both
  * ways up, since a backend may flip y. Other counts have no entry: nothing is culled for
  * covering no sample.
  */
