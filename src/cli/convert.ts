@@ -1,6 +1,7 @@
 // `valo convert in.fbx -o out.valo`: the FBX bridge in Node, written as a .valo scene that
 // both cores read without parsing (native/FORMAT.md).
-import { readFile, writeFile } from 'node:fs/promises';
+import { readFile } from 'node:fs/promises';
+import { writeFileAtomic } from '../node/write-file.js';
 import { basename } from 'node:path';
 import { loadInProcess } from '../fbx/index.js';
 import type { LoadResult } from '../fbx/index.js';
@@ -15,6 +16,6 @@ export async function convertFile(input: string, output: string): Promise<{ resu
     imageDecoder: decodeImageNode,
   });
   const out = writeValo(result.scene, { source: basename(input) });
-  await writeFile(output, new Uint8Array(out));
+  await writeFileAtomic(output, new Uint8Array(out));
   return { result, bytes: out.byteLength };
 }

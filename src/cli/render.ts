@@ -1,8 +1,10 @@
 // `valo render`: jobs through one browser session (src/testing/session.ts). With -o, the files
 // make one scene and one PNG; with --out-dir, each file (or each job of a --jobs list) gets
 // its own PNG and the folder a summary.json.
-import { mkdir, writeFile } from 'node:fs/promises';
+import { mkdir } from 'node:fs/promises';
+import { writeFileAtomic } from '../node/write-file.js';
 import { basename, dirname, join, resolve } from 'node:path';
+import { UsageError } from './args.js';
 import { RenderError, startEngine, type SessionJob, type SessionOptions } from '../testing/index.js';
 
 export interface RenderTask extends SessionJob {
@@ -44,7 +46,7 @@ export async function renderAll(
       try {
         const png = await session.render(job);
         await mkdir(dirname(resolve(out)), { recursive: true });
-        await writeFile(out, png);
+        await writeFileAtomic(out, png);
         renders.push({ files, out, ok: true, ms: Math.round(performance.now() - t) });
       } catch (e) {
         if (!(e instanceof RenderError)) throw e;
@@ -65,13 +67,30 @@ export async function renderAll(
   };
 }
 
-/** The PNG for a file in an output folder: its base name, numbered where two share one. */
-export function outNames(files: string[], dir: string): string[] {
-  const seen = new Map<string, number>();
-  return files.map((f) => {
-    const stem = basename(f).replace(/\.[^.]+$/, '') || 'render';
-    const n = (seen.get(stem) ?? 0) + 1;
-    seen.set(stem, n);
-    return join(dir, n === 1 ? `${stem}.png` : `${stem}-${n}.png`);
+/**
+ * Every task's PNG, named once over the whole batch: a task with no `out` of its own (a
+ * positional file with --out-dir, a job without "out") is named after its first file, numbered
+ * where two share a base name (hero.png, hero-2.png); two tasks that name the same `out`
+ * themselves are refused, since one would silently replace the other.
+ */
+export function nameOutputs(tasks: RenderTask[], dir: string): RenderTask[] {
+  const taken = new Map<string, number>();
+  for (const [i, t] of tasks.entries()) {
+    if (!t.out) continue;
+    const key = resolve(t.out);
+    const other = taken.get(key);
+    if (other !== undefined)
+      throw new UsageError(`renders ${other + 1} and ${i + 1} both write ${t.out}; give each its own "out"`);
+    taken.set(key, i);
+  }
+  const used = new Set(taken.keys());
+  return tasks.map((t) => {
+    if (t.out) return t;
+    const first = t.paths?.[0] ?? t.bytes?.[0]?.name ?? 'render';
+    const stem = basename(first).replace(/\.[^.]+$/, '') || 'render';
+    let out = join(dir, `${stem}.png`);
+    for (let n = 2; used.has(resolve(out)); n++) out = join(dir, `${stem}-${n}.png`);
+    used.add(resolve(out));
+    return { ...t, out };
   });
 }

@@ -1,12 +1,13 @@
 // The `valo` command: `valo inspect` runs in Node; `valo render` drives the viewer page in
 // headless Chromium, or with --engine gl draws in this process on headless-gl. Exit codes: 0 ok, 1 the model could not be loaded, 2 bad usage.
-import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { dirname, join, resolve } from 'node:path';
+import { existsSync, mkdirSync, readFileSync, statSync } from 'node:fs';
+import { isOneOf, writeFileAtomicSync } from '../node/write-file.js';
+import { dirname, isAbsolute, join, resolve, sep } from 'node:path';
 import { ValoError } from '../errors.js';
 import { UsageError, parseArgs } from './args.js';
 import { formatSummary, inspectFile } from './inspect.js';
 import { preflight } from '../fbx/preflight.js';
-import { outNames, renderAll, type RenderTask } from './render.js';
+import { nameOutputs, renderAll, type RenderTask } from './render.js';
 
 const HELP = `valo: a real-time renderer for FBX scenes
 
@@ -61,8 +62,7 @@ async function main(argv: string[]): Promise<number> {
     });
     if (flags.has('--help')) return (console.log(HELP), 0);
     if (positional.length !== 1) throw new UsageError('inspect takes one file: valo inspect <file.fbx> [--json]');
-    const file = positional[0]!;
-    if (!existsSync(file)) throw new UsageError(`${file}: no such file`);
+    const file = inputFile(positional[0]!);
     const clip = flags.get('--clip');
     const time = flags.get('--time');
     const seconds = typeof time === 'string' ? Number(time) : undefined;
@@ -111,7 +111,7 @@ async function main(argv: string[]): Promise<number> {
     const jobsFile = str('--jobs');
     if (!positional.length && !jobsFile)
       throw new UsageError('render needs at least one .fbx file, or --jobs jobs.json');
-    for (const f of positional) if (!existsSync(f)) throw new UsageError(`${f}: no such file`);
+    for (const f of positional) inputFile(f);
     const out = str('-o');
     const outDir = str('--out-dir');
     if (out && (outDir || jobsFile))
@@ -145,20 +145,23 @@ async function main(argv: string[]): Promise<number> {
         throw new UsageError('--frames writes a sequence: give -o a pattern such as out-%04d.png');
       tasks.push(...frameTasks(frames, positional, out, base));
     } else if (out) tasks.push({ ...base, paths: positional, out });
-    else if (outDir) {
-      const names = outNames(positional, outDir);
-      positional.forEach((f, i) => tasks.push({ ...base, paths: [f], out: names[i]! }));
-    }
-    if (jobsFile) tasks.push(...readJobs(jobsFile, base, outDir ?? dirname(jobsFile)));
+    else if (outDir) for (const f of positional) tasks.push({ ...base, paths: [f], out: '' });
+    const folder = outDir ?? (jobsFile ? dirname(jobsFile) : '.');
+    if (jobsFile) tasks.push(...readJobs(jobsFile, base, folder));
+    const named = nameOutputs(tasks, folder);
+    const summaryFile = str('--summary') ?? (out ? undefined : join(folder, 'summary.json'));
+    const inputs = [...named.flatMap((t) => t.paths ?? []), ...(jobsFile ? [jobsFile] : []), ...shaderFiles];
+    for (const o of [...named.map((t) => t.out), ...(summaryFile ? [summaryFile] : [])])
+      if (isOneOf(o, inputs))
+        throw new UsageError(`${o} is one of the render's own inputs; valo will not write over it`);
     const summary = await renderAll(
-      tasks,
+      named,
       { engine, core, compressTextures: flags.has('--compress-textures'), gpu: flags.has('--gpu') },
       (r) => (r.ok ? console.log(`${r.out}: ${r.ms} ms`) : console.error(`valo: ${r.error}`)),
     );
-    const summaryFile = str('--summary') ?? (out ? undefined : join(outDir ?? dirname(jobsFile!), 'summary.json'));
     if (summaryFile) {
       mkdirSync(dirname(resolve(summaryFile)), { recursive: true });
-      writeFileSync(summaryFile, `${JSON.stringify(summary, null, 2)}\n`);
+      writeFileAtomicSync(summaryFile, `${JSON.stringify(summary, null, 2)}\n`);
     }
     if (tasks.length > 1)
       console.log(
@@ -176,14 +179,35 @@ async function main(argv: string[]): Promise<number> {
     if (positional.length !== 1) throw new UsageError('convert takes one file: valo convert <file.fbx> -o out.valo');
     const out = flags.get('-o');
     if (typeof out !== 'string') throw new UsageError('convert needs -o out.valo');
-    if (!existsSync(positional[0]!)) throw new UsageError(`${positional[0]}: no such file`);
+    const input = inputFile(positional[0]!);
+    if (isOneOf(out, [input])) throw new UsageError(`${out} is the model being converted; valo will not write over it`);
     const { convertFile } = await import('./convert.js');
-    const { result, bytes } = await convertFile(positional[0]!, out);
+    const { result, bytes } = await convertFile(input, out);
     for (const e of result.diagnostics.entries) if (e.level !== 'info') console.error(`valo: ${e.level}: ${e.message}`);
     console.log(`${out}: ${(bytes / 1048576).toFixed(2)} MiB`);
     return 0;
   }
   throw new UsageError(`unknown command ${command}; try valo --help`);
+}
+
+/** A model named on the command line: an existing file, not a folder. */
+function inputFile(path: string): string {
+  if (!existsSync(path)) throw new UsageError(`${path}: no such file`);
+  if (!statSync(path).isFile())
+    throw new UsageError(`${path}: a folder, not a model file; name the .fbx or .valo file inside it`);
+  return path;
+}
+
+/**
+ * A job's "out", which an untrusted list must not aim outside the output folder: relative,
+ * and inside `dir` once resolved.
+ */
+function jobOut(out: string, dir: string, where: string): string {
+  const root = resolve(dir);
+  const path = resolve(root, out);
+  if (isAbsolute(out) || (path !== root && !path.startsWith(root + sep)) || path === root)
+    throw new UsageError(`${where}: "out" must be a file inside ${dir} (a relative path without ..), not ${out}`);
+  return path;
 }
 
 interface Settings {
@@ -308,7 +332,6 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
   if (!Array.isArray(list)) throw new UsageError(`${file}: a list of jobs, [{ "file": "a.fbx" }, …], was expected`);
   const here = dirname(resolve(file));
   const tasks: RenderTask[] = [];
-  const paths: string[] = [];
   list.forEach((job: unknown, i) => {
     const where = `${file} job ${i + 1}`;
     if (typeof job !== 'object' || job === null || Array.isArray(job)) throw new UsageError(`${where}: not an object`);
@@ -320,8 +343,10 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
     if (!Array.isArray(files) || !files.length || !files.every((f): f is string => typeof f === 'string' && f !== ''))
       throw new UsageError(`${where}: "file" (a path) or "files" (a list of paths) is needed`);
     const absolute = files.map((f) => resolve(here, f));
-    for (const [k, f] of absolute.entries())
+    for (const [k, f] of absolute.entries()) {
       if (!existsSync(f)) throw new UsageError(`${where}: ${files[k]}: no such file`);
+      if (!statSync(f).isFile()) throw new UsageError(`${where}: ${files[k]}: a folder, not a model file`);
+    }
     for (const k of ['out', 'size', 'camera', 'mode', 'clip', 'background'])
       if (j[k] !== undefined && typeof j[k] !== 'string') throw new UsageError(`${where}: "${k}" is a string`);
     if (j.time !== undefined && typeof j.time !== 'number')
@@ -343,18 +368,15 @@ function readJobs(file: string, defaults: Omit<RenderTask, 'out' | 'paths'>, out
       },
       where,
     );
-    if (typeof j.out !== 'string') paths.push(absolute[0]!);
     tasks.push({
       ...defaults,
       ...settings,
       paths: absolute,
-      out: typeof j.out === 'string' ? resolve(outDir, j.out) : '',
+      // Jobs without an "out" are named after their first file (nameOutputs).
+      out: typeof j.out === 'string' ? jobOut(j.out, outDir, where) : '',
     });
   });
-  // Jobs without an "out" are named after their first file.
-  const names = outNames(paths, outDir);
-  let k = 0;
-  return tasks.map((t) => (t.out ? t : { ...t, out: names[k++]! }));
+  return tasks;
 }
 
 /** A file's clips and its active one, from the preflight alone (no FBXLoader). */

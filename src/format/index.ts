@@ -10,7 +10,6 @@ export {
   imagePixels,
   VALO_VERSION,
   VALO_READS,
-  VALO_LIMITS,
   CURVE_KEY_BYTES,
   type ValoDocument,
   type ValoClip,
@@ -28,3 +27,4 @@ export {
   type WriteValoOptions,
   type ReadValoResult,
 } from './valo-file.js';
+export { VALO_LIMITS } from './valo-limits.js';

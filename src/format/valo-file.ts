@@ -4,6 +4,7 @@
 // file's own bytes, uploaded as they are.
 import { mat4 } from 'gl-matrix';
 import { ValoError } from '../errors.js';
+import { listsWritable, VALO_LIMITS, writableWithin } from './valo-limits.js';
 import { imageSize, isRawImage, type ImageSource, type RawImage } from '../gl/image-source.js';
 import { buildMipChain } from '../image/mipmaps.js';
 import type { AttributeType, VertexAttribute } from '../gl/vertex-array.js';
@@ -320,6 +321,8 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
       );
     if (raw.data.byteLength !== raw.width * raw.height * 4)
       throw new ValoError('VALO_TEXTURE', `texture ${t.name}: expected ${raw.width}×${raw.height} RGBA8 pixels.`);
+    writableWithin(`texture ${t.name}'s width`, raw.width, 'textureSide');
+    writableWithin(`texture ${t.name}'s height`, raw.height, 'textureSide');
     i = doc.textures.length;
     doc.textures.push({
       name: t.name,
@@ -367,6 +370,8 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     // A deformed mesh is written undeformed: readers pose it again from its bones and weights.
     const g = m.base ?? m.geometry;
     const materials = m.materials.map(material);
+    writableWithin(`mesh ${m.name}'s vertex stride`, g.layout.stride, 'stride');
+    writableWithin(`mesh ${m.name}'s attribute count`, g.layout.attributes.length, 'attributes');
     i = doc.meshes.length;
     doc.meshes.push({
       name: m.name,
@@ -431,7 +436,8 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
   const trackRigs = new Map<Node, TransformRig>();
   for (const c of clips) for (const t of c.transforms) if (!trackRigs.has(t.node)) trackRigs.set(t.node, t.rig);
   const nodeIndex = new Map<Node, number>();
-  const visit = (node: Node, parent: number): void => {
+  const visit = (node: Node, parent: number, depth = 0): void => {
+    writableWithin(`node ${node.name}'s depth in the hierarchy`, depth, 'nodeDepth');
     const entry: ValoNode = { name: node.name, parent, matrix: Array.from(node.localMatrix), visible: node.visible };
     if (!node.castShadow) entry.castShadow = false;
     if (!node.receiveShadow) entry.receiveShadow = false;
@@ -447,7 +453,7 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
     const index = doc.nodes.length;
     nodeIndex.set(node, index);
     doc.nodes.push(entry);
-    for (const c of node.children) visit(c, index);
+    for (const c of node.children) visit(c, index, depth + 1);
   };
   try {
     visit(scene, -1);
@@ -520,9 +526,12 @@ export function writeValo(scene: Node, options: WriteValoOptions = {}): ArrayBuf
   }
   if (written.length) doc.clips = written;
 
+  listsWritable(doc);
   const json = new TextEncoder().encode(JSON.stringify(doc));
   const jsonLength = align(json.byteLength);
+  writableWithin('the scene description, in bytes,', jsonLength, 'jsonBytes');
   const binOffset = HEADER_BYTES + jsonLength;
+  writableWithin('the file, in bytes,', binOffset + binLength, 'fileBytes');
   const out = new Uint8Array(binOffset + binLength);
   out.set(VALO_MAGIC, 0);
   const view = new DataView(out.buffer);
@@ -544,16 +553,6 @@ export interface ReadValoResult {
   version: number;
   document: ValoDocument;
 }
-
-/** The limits of native/FORMAT.md, "What a reader checks". */
-export const VALO_LIMITS = {
-  jsonBytes: 64 * 1024 * 1024,
-  listEntries: 1_048_576,
-  textureSide: 16384,
-  attributes: 16,
-  stride: 255,
-  nodeDepth: 1024,
-} as const;
 
 const TYPE_BYTES: Record<AttributeType, number> = {
   float: 4,

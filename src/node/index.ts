@@ -14,3 +14,4 @@ export {
 export { decodeImageNode } from './images.js';
 export { diskResolver } from './files.js';
 export { loadFile } from './load-file.js';
+export { writeFileAtomic, writeFileAtomicSync, isOneOf } from './write-file.js';

@@ -1,7 +1,8 @@
 // Screenshots against PNG goldens with pixelmatch. A mismatch leaves NAME.actual.png and
 // NAME.diff.png beside the golden and throws a message naming them; VALO_UPDATE_GOLDENS=1
 // writes the golden instead.
-import { existsSync, mkdirSync, rmSync, writeFileSync, readFileSync } from 'node:fs';
+import { existsSync, mkdirSync, rmSync, readFileSync } from 'node:fs';
+import { writeFileAtomicSync } from '../node/write-file.js';
 import { dirname, resolve } from 'node:path';
 import pixelmatch from 'pixelmatch';
 import { PNG } from 'pngjs';
@@ -58,7 +59,7 @@ export async function expectToMatchGolden(
   if (process.env.VALO_UPDATE_GOLDENS === '1' || !existsSync(path)) {
     const fresh = !existsSync(path);
     mkdirSync(dirname(path), { recursive: true });
-    writeFileSync(path, bytes);
+    writeFileAtomicSync(path, bytes);
     rmSync(actual, { force: true });
     rmSync(diff, { force: true });
     const comparison = { golden: path, differing: 0, total, written: true };
@@ -73,7 +74,7 @@ export async function expectToMatchGolden(
   }
   const expected = PNG.sync.read(readFileSync(path));
   if (expected.width !== image.width || expected.height !== image.height) {
-    writeFileSync(actual, bytes);
+    writeFileAtomicSync(actual, bytes);
     rmSync(diff, { force: true });
     throw new GoldenMismatchError(
       `${golden}: the screenshot is ${image.width}×${image.height}, the golden ${expected.width}×${expected.height}; wrote ${actual}. Run with VALO_UPDATE_GOLDENS=1 to take it as the golden.`,
@@ -88,8 +89,8 @@ export async function expectToMatchGolden(
   });
   const comparison = { golden: path, differing, total, written: false };
   if (differing > (options.maxDiffPixels ?? 0)) {
-    writeFileSync(actual, bytes);
-    writeFileSync(diff, PNG.sync.write(out));
+    writeFileAtomicSync(actual, bytes);
+    writeFileAtomicSync(diff, PNG.sync.write(out));
     throw new GoldenMismatchError(
       `${golden}: ${differing} of ${total} pixels differ (${((differing / total) * 100).toFixed(3)}%, ${options.maxDiffPixels ?? 0} allowed); wrote ${actual} and ${diff}. Run with VALO_UPDATE_GOLDENS=1 to take the screenshot as the golden.`,
       comparison,

@@ -82,6 +82,33 @@ describe('.valo scene files', () => {
     }
   });
 
+  test('the writer refuses, with VALO_LIMIT, what both readers would refuse: a texture side past 16384, a hierarchy past 1024 levels', async () => {
+    const { Mesh } = await import('../../src/scene/mesh');
+    const { Material, TextureSource } = await import('../../src/scene/material');
+    const { createBox } = await import('../../src/scene/primitives');
+    const { Scene } = await import('../../src/scene/scene');
+    const wide = { width: 16385, height: 1, data: new Uint8Array(16385 * 4) };
+    const s = new Scene();
+    const map = new TextureSource(wide, { name: 'wide.png', mipLevels: [] });
+    s.add(new Node({ name: 'b', mesh: new Mesh(createBox(1, 1, 1), [new Material({ maps: { diffuse: map } })]) }));
+    expect(() => writeValo(s)).toThrow(
+      expect.objectContaining({
+        code: 'VALO_LIMIT',
+        message: expect.stringMatching(/wide\.png's width is 16385.*16384/),
+      }),
+    );
+    const deep = new Scene();
+    let at: Node = deep;
+    for (let i = 0; i < 1025; i++) {
+      const n = new Node({ name: `n${i}` });
+      at.add(n);
+      at = n;
+    }
+    expect(() => writeValo(deep)).toThrow(
+      expect.objectContaining({ code: 'VALO_LIMIT', message: expect.stringMatching(/depth in the hierarchy is 1025/) }),
+    );
+  });
+
   test('meshes that share a geometry share its bytes in the file and one Geometry when read', async () => {
     const { Mesh } = await import('../../src/scene/mesh');
     const { Material } = await import('../../src/scene/material');

@@ -4,6 +4,8 @@
 // object, with the framing and lights of `npx valo render`. Exit codes as there: 0 ok,
 // 1 the model or a stage file could not be loaded or drawn (a shader error names its file
 // and line), 2 bad usage.
+#include <csignal>
+#include <filesystem>
 #include <iostream>
 
 #include "app/options.h"
@@ -32,6 +34,21 @@ int main(int argc, char** argv) {
     std::cerr << "valo-native-render: " << e.what() << "\n" << kUsage;
     return 2;
   }
+  // A file written over an input would destroy it: refuse, as `valo render` does.
+  for (const std::string& out : {o.out, o.triangleIds}) {
+    std::vector<std::string> inputs = o.files;
+    inputs.insert(inputs.end(), o.shaders.begin(), o.shaders.end());
+    for (const std::string& in : inputs) {
+      std::error_code ec;
+      if (!out.empty() && std::filesystem::equivalent(out, in, ec)) {
+        std::cerr << "valo-native-render: " << out << " is one of the render's own inputs; valo will not write over it\n";
+        return 2;
+      }
+    }
+  }
+  // Past a file-size limit, writes then fail with EFBIG (and writePng says so) instead of
+  // killing the process with a partial file left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     EglContext context;
     Renderer renderer;

@@ -6,6 +6,9 @@
 
 #ifndef __EMSCRIPTEN__
 #include <png.h>
+#include <unistd.h>
+
+#include <string>
 #endif
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -19,9 +22,9 @@
 namespace valo {
 
 #ifndef __EMSCRIPTEN__
-void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) throw ValoError("PNG_WRITE", path + ": cannot open the file for writing.");
+namespace {
+// libpng's failures jump here, out of the frames that hold the file; the caller cleans up.
+void writePngTo(FILE* file, const std::string& path, const std::uint8_t* rgba, int width, int height) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
@@ -30,15 +33,33 @@ void writePng(const std::string& path, const std::uint8_t* rgba, int width, int 
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw ValoError("PNG_WRITE", path + ": writing the PNG failed (disk full?).");
+    throw ValoError("PNG_WRITE", path + ": writing the PNG failed (disk full?); the file there, if any, is unchanged.");
   }
-  png_init_io(png, file.get());
+  png_init_io(png, file);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
   for (int y = 0; y < height; ++y) png_write_row(png, rgba + static_cast<size_t>(y) * width * 4);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+}
+}  // namespace
+
+// Written to a temporary name beside the target and renamed over it once complete, so a
+// crash, a full disk or a size limit leaves the old file (or none), never a partial one.
+void writePng(const std::string& path, const std::uint8_t* rgba, int width, int height) {
+  const std::string temp = path + ".tmp-" + std::to_string(static_cast<long>(getpid()));
+  try {
+    std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(temp.c_str(), "wb"), &std::fclose);
+    if (!file) throw ValoError("PNG_WRITE", path + ": cannot open a file beside it for writing; is the folder there and writable?");
+    writePngTo(file.get(), path, rgba, width, height);
+    if (std::fflush(file.get()) != 0 || std::fclose(file.release()) != 0)
+      throw ValoError("PNG_WRITE", path + ": writing the PNG failed (disk full?); the file there, if any, is unchanged.");
+    if (std::rename(temp.c_str(), path.c_str()) != 0) throw ValoError("PNG_WRITE", path + ": the finished PNG could not be moved into place; the file there, if any, is unchanged.");
+  } catch (...) {
+    std::remove(temp.c_str());
+    throw;
+  }
 }
 #endif
 
