@@ -1,3 +1,4 @@
+import { ValoError } from '../errors.js';
 import type { ImageSource, RawImage } from '../gl/image-source.js';
 import { decodeImage } from '../image/decode.js';
 import { TextureSource } from '../scene/material.js';
@@ -128,7 +129,15 @@ async function resolveOne(
     if (!bytes && r.resolveFile) {
       for (const c of candidates) {
         tried.push(`disk:${c}`);
-        bytes = await r.resolveFile(c);
+        try {
+          bytes = await r.resolveFile(c);
+        } catch (e) {
+          // A path the file rule refuses (src/node/files.ts): said once, with the rule; the search goes on by name.
+          if (!(e instanceof ValoError) || e.code !== 'FBX_TEXTURE_REFUSED') throw e;
+          tried[tried.length - 1] = `disk:${c} (refused)`;
+          d.warn('FBX_TEXTURE_REFUSED', file, e.message, name);
+          continue;
+        }
         if (bytes) {
           status = 'resolved';
           from = c;

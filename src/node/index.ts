@@ -12,6 +12,6 @@ export {
   type SurfaceOptions,
 } from './headless-gl.js';
 export { decodeImageNode } from './images.js';
-export { diskResolver } from './files.js';
+export { diskResolver, fileInside, TEXTURE_FOLDER_RULE } from './files.js';
 export { loadFile } from './load-file.js';
 export { writeFileAtomic, writeFileAtomicSync, isOneOf } from './write-file.js';

@@ -1,6 +1,5 @@
 // One Chromium, one viewer page, many renders: the page keeps its compiled programs and its
 // warm FBX worker from one render to the next. The command line and valo/testing share it.
-import { basename, dirname, resolve } from 'node:path';
 import type { Browser, Page } from 'puppeteer-core';
 import { ValoError } from '../errors.js';
 import { chromiumArgs, findChromium } from './chromium.js';
@@ -91,12 +90,10 @@ export class RenderSession implements RenderEngine {
   async render(job: SessionJob): Promise<Buffer> {
     const { paths, bytes, shaders, ...rest } = job;
     const wire: RenderJob = { ...rest };
-    if (paths?.length)
-      wire.models = paths.map((p) => `${this.server.serve(dirname(resolve(p)))}/${encodeURIComponent(basename(p))}`);
+    if (paths?.length) wire.models = paths.map((p) => this.server.serveModel(p));
     if (bytes?.length)
       wire.files = bytes.map((b) => ({ name: b.name, base64: Buffer.from(b.data).toString('base64') }));
-    if (shaders?.length)
-      wire.shaders = shaders.map((p) => `${this.server.serve(dirname(resolve(p)))}/${encodeURIComponent(basename(p))}`);
+    if (shaders?.length) wire.shaders = shaders.map((p) => this.server.serveModel(p));
     const viewport = this.page.viewport();
     if (!viewport || viewport.width < job.width || viewport.height < job.height)
       await this.page.setViewport({
