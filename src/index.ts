@@ -71,7 +71,7 @@ export {
   type RawImage,
   type ColorSpace,
 } from './gl/image-source.js';
-export { decodeImage, sniffImageFormat, type ImageFormat } from './image/decode.js';
+export { checkImageSize, declaredImageSize, decodeImage, sniffImageFormat, type ImageFormat } from './image/decode.js';
 export { decodeTGA } from './image/tga.js';
 export { blockFormatOn, encodeTexture, encodeTextureSync } from './image/compress.js';
 export { Framebuffer, readPixels, type FramebufferOptions } from './gl/framebuffer.js';
@@ -167,3 +167,4 @@ export { pick, type PickHit } from './scene/pick.js';
 export { buildMipChain } from './image/mipmaps.js';
 export { blockByteLength, blockFormatFor, encodeBlocks, encodeBlocksAsync } from './image/bc.js';
 export { SHADER_FILES, shaderFile } from './render/shader-library.js';
+export { DEFAULT_LIMITS, LIMIT_NAMES, LimitError, resolveLimits, type Limits } from './limits.js';

@@ -118,6 +118,8 @@ $('error-close').addEventListener('click', () => ($('error').hidden = true));
 // ---- loading ------------------------------------------------------------------------
 let current: AbortController | null = null;
 let readyPending = false;
+/** A render job's own budgets (valo render --limit), for the loads it makes. */
+let jobLimits: RenderJob['limits'];
 
 async function load(input: LoadInput, what: string, baseUrl?: string): Promise<void> {
   current?.abort();
@@ -132,6 +134,7 @@ async function load(input: LoadInput, what: string, baseUrl?: string): Promise<v
     const result = await loadFBX(input, {
       signal: controller.signal,
       ...(baseUrl ? { baseUrl } : {}),
+      ...(jobLimits ? { limits: jobLimits } : {}),
       onProgress: (p) => ($('progress-fill').style.width = `${Math.round(p.fraction * 100)}%`),
     });
     if (current !== controller) return;
@@ -619,7 +622,12 @@ function renderJob(job: RenderJob): Promise<RenderOutcome> {
       lab.useMode();
     }
     // A sequence of frames of one scene loads it once.
-    const key = JSON.stringify([job.models ?? null, job.files?.map((f) => [f.name, f.base64]) ?? null]);
+    jobLimits = job.limits;
+    const key = JSON.stringify([
+      job.models ?? null,
+      job.files?.map((f) => [f.name, f.base64]) ?? null,
+      job.limits ?? null,
+    ]);
     if (key === lastJobScene && viewer.result && document.body.dataset.state === 'ready') {
       // Already on screen.
     } else if (job.files?.length) {

@@ -6,14 +6,20 @@ import { basename } from 'node:path';
 import { loadInProcess } from '../fbx/index.js';
 import type { LoadResult } from '../fbx/index.js';
 import { writeValo } from '../format/index.js';
+import type { Limits } from '../limits.js';
 import { diskResolver } from '../node/files.js';
 import { decodeImageNode } from '../node/images.js';
 
-export async function convertFile(input: string, output: string): Promise<{ result: LoadResult; bytes: number }> {
+export async function convertFile(
+  input: string,
+  output: string,
+  limits?: Partial<Limits>,
+): Promise<{ result: LoadResult; bytes: number }> {
   const data = await readFile(input);
   const result = await loadInProcess([{ name: basename(input), data }], {
     resolveFile: diskResolver(input),
     imageDecoder: decodeImageNode,
+    ...(limits ? { limits } : {}),
   });
   const out = writeValo(result.scene, { source: basename(input) });
   await writeFileAtomic(output, new Uint8Array(out));

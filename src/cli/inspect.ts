@@ -1,6 +1,7 @@
 import { readFile } from 'node:fs/promises';
 import { basename } from 'node:path';
 import { ValoError } from '../errors.js';
+import type { Limits } from '../limits.js';
 import { AnimationPlayer } from '../scene/animation-player.js';
 import { loadInProcess } from '../fbx/index.js';
 import type { LoadResult } from '../fbx/index.js';
@@ -37,11 +38,13 @@ export interface InspectPose {
 export async function inspectFile(
   path: string,
   pose?: InspectPose,
+  limits?: Partial<Limits>,
 ): Promise<{ summary: InspectSummary; result: LoadResult }> {
   const bytes = await readFile(path);
   const result = await loadInProcess([{ name: basename(path), data: bytes }], {
     decodeImages: false,
     resolveFile: diskResolver(path),
+    ...(limits ? { limits } : {}),
   });
   const f = result.files[0]!;
   let posed: InspectSummary['pose'];

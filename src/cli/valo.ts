@@ -4,6 +4,7 @@ import { existsSync, mkdirSync, readFileSync, statSync } from 'node:fs';
 import { isOneOf, writeFileAtomicSync } from '../node/write-file.js';
 import { dirname, isAbsolute, join, resolve, sep } from 'node:path';
 import { ValoError } from '../errors.js';
+import { LIMIT_NAMES, type Limits } from '../limits.js';
 import { UsageError, parseArgs } from './args.js';
 import { formatSummary, inspectFile } from './inspect.js';
 import { preflight } from '../fbx/preflight.js';
@@ -31,6 +32,10 @@ Usage:
     [--compress-textures]      colour maps block-compressed, S3TC or ETC2 (lossy; see docs/api.md)
     [--shaders a.vert,a.tesc,a.tese,a.geom,a.frag]   your own stage files in place of the mode's
     [--summary file.json]
+    [--limit name=value,…]     raise (or lower) a budget on what a file may ask for: inputBytes,
+                               inflatedBytes, zipEntries, zipRatio, vertices, triangles,
+                               subdivisionFaces, nurbsSamples, texturePixels, textureBytes
+                               (docs/reliability.md); also for convert and inspect
       Renders through the viewer page in one headless Chromium session (textures beside the
       files are found). Chromium is VALO_CHROMIUM, else a Chrome or Chromium on this machine,
       else one from npx @puppeteer/browsers install chrome-headless-shell@stable. Without
@@ -58,6 +63,7 @@ async function main(argv: string[]): Promise<number> {
       '--json': 'flag',
       '--clip': 'value',
       '--time': 'value',
+      '--limit': 'value',
       '--help': 'flag',
     });
     if (flags.has('--help')) return (console.log(HELP), 0);
@@ -72,7 +78,7 @@ async function main(argv: string[]): Promise<number> {
       typeof clip === 'string' || seconds !== undefined
         ? { ...(typeof clip === 'string' ? { clip } : {}), ...(seconds !== undefined ? { time: seconds } : {}) }
         : undefined;
-    const { summary } = await inspectFile(file, pose);
+    const { summary } = await inspectFile(file, pose, limitFlags(flags.get('--limit')));
     console.log(flags.has('--json') ? JSON.stringify(summary, null, 2) : formatSummary(summary));
     return 0;
   }
@@ -99,6 +105,7 @@ async function main(argv: string[]): Promise<number> {
         '--core': 'value',
         '--engine': 'value',
         '--shaders': 'value',
+        '--limit': 'value',
         '--help': 'flag',
       },
       { '--out': '-o', '--output': '-o' },
@@ -139,7 +146,12 @@ async function main(argv: string[]): Promise<number> {
     if (engine === 'gl' && core === 'wasm') throw new UsageError('--core wasm runs in the chromium engine, not in gl');
     const shaderFiles = stageFiles(str('--shaders'), core);
     const tasks: RenderTask[] = [];
-    const base = { ...defaults, ...(shaderFiles.length ? { shaders: shaderFiles } : {}) };
+    const limits = limitFlags(flags.get('--limit'));
+    const base = {
+      ...defaults,
+      ...(shaderFiles.length ? { shaders: shaderFiles } : {}),
+      ...(limits ? { limits } : {}),
+    };
     if (frames !== undefined) {
       if (!out || !/%0?\d*d/.test(out))
         throw new UsageError('--frames writes a sequence: give -o a pattern such as out-%04d.png');
@@ -172,7 +184,7 @@ async function main(argv: string[]): Promise<number> {
   if (command === 'convert') {
     const { positional, flags } = parseArgs(
       rest,
-      { '-o': 'value', '--help': 'flag' },
+      { '-o': 'value', '--limit': 'value', '--help': 'flag' },
       { '--out': '-o', '--output': '-o' },
     );
     if (flags.has('--help')) return (console.log(HELP), 0);
@@ -182,12 +194,27 @@ async function main(argv: string[]): Promise<number> {
     const input = inputFile(positional[0]!);
     if (isOneOf(out, [input])) throw new UsageError(`${out} is the model being converted; valo will not write over it`);
     const { convertFile } = await import('./convert.js');
-    const { result, bytes } = await convertFile(input, out);
+    const { result, bytes } = await convertFile(input, out, limitFlags(flags.get('--limit')));
     for (const e of result.diagnostics.entries) if (e.level !== 'info') console.error(`valo: ${e.level}: ${e.message}`);
     console.log(`${out}: ${(bytes / 1048576).toFixed(2)} MiB`);
     return 0;
   }
   throw new UsageError(`unknown command ${command}; try valo --help`);
+}
+
+/** --limit name=value,…: budgets over the defaults (src/limits.ts). */
+function limitFlags(flag: string | true | undefined): Partial<Limits> | undefined {
+  if (typeof flag !== 'string') return undefined;
+  const out: Partial<Limits> = {};
+  for (const part of flag.split(',')) {
+    const [name, value] = part.split('=');
+    if (!name || !(LIMIT_NAMES as string[]).includes(name))
+      throw new UsageError(`--limit takes name=value, where name is one of ${LIMIT_NAMES.join(', ')}`);
+    const n = Number(value);
+    if (!(n > 0) || !Number.isFinite(n)) throw new UsageError(`--limit ${name}= needs a positive number`);
+    out[name as keyof Limits] = n;
+  }
+  return out;
 }
 
 /** A model named on the command line: an existing file, not a folder. */

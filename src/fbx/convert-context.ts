@@ -1,5 +1,6 @@
 // What a conversion of FBXLoader's output works with (convert.ts and the converters of its
 // geometry, materials, lights and cameras), and the texture requests it hands the loader.
+import type { Limits } from '../limits.js';
 import type { Material, MaterialMaps } from '../scene/material.js';
 import type { Diagnostics } from './diagnostics.js';
 import type { FBXNode } from './fbx-tree.js';
@@ -33,4 +34,6 @@ export interface ConvertContext {
   exporter?: string;
   /** The file animates blend shapes: meshes with them draw a copy their weights can deform. */
   animatedMorphs?: boolean;
+  /** The load's budgets (src/limits.ts); the defaults where absent. */
+  limits?: Limits;
 }

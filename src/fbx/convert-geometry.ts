@@ -32,7 +32,7 @@ export class SubdivisionSurfaces {
     const cage = settings ? readPolygonMesh(node) : null;
     if (settings && cage) {
       // Split the surface's quads as the authoring tool draws them.
-      const t = triangulate(subdivide(cage, settings), /blender/i.test(ctx.exporter ?? '') ? 1 : 0);
+      const t = triangulate(subdivide(cage, settings, ctx.limits), /blender/i.test(ctx.exporter ?? '') ? 1 : 0);
       // The geometric transform FBXLoader baked into its own geometry.
       const baked = info.bakedBy !== undefined ? ctx.models?.get(info.bakedBy) : undefined;
       const gm = geometricMatrix(baked?.geometric ?? null, baked?.loaderOrder);
@@ -81,7 +81,7 @@ export class SubdivisionSurfaces {
 /** A NURBS surface, which FBXLoader leaves out, tessellated as the file's Step says; null where it has none. */
 export function nurbsMesh(ctx: ConvertContext, geometryId: string, name: string, offset: mat4): Mesh | null {
   const gnode = ctx.geometryNode?.(geometryId);
-  const cage = gnode ? tessellateNurbsSurface(gnode) : null;
+  const cage = gnode ? tessellateNurbsSurface(gnode, ctx.limits) : null;
   if (!cage) return null;
   const t = triangulate(cage);
   // The model's geometric transform moves its surface, as it would a mesh.

@@ -1,4 +1,7 @@
-import { unzlibSync } from 'fflate';
+import { DEFAULT_LIMITS, within, type Limits } from '../limits.js';
+import { syncInflater } from './inflate.js';
+
+const inflateInto = syncInflater();
 
 /**
  * valo's own FBX reader: the node tree of a binary or ASCII file, read before FBXLoader so
@@ -65,17 +68,61 @@ export function sniffFormat(bytes: Uint8Array): { format: FBXFormat; version: nu
   return null;
 }
 
-export function readFBXTree(input: ArrayBuffer | Uint8Array): FBXDocument {
+/**
+ * Reads the node tree. The geometry's size is held to `limits` from what the arrays declare,
+ * before any is inflated (LimitError): a compressed gigabyte index costs nothing to refuse.
+ */
+export function readFBXTree(input: ArrayBuffer | Uint8Array, limits: Limits = DEFAULT_LIMITS): FBXDocument {
   const bytes = input instanceof Uint8Array ? input : new Uint8Array(input);
   const kind = sniffFormat(bytes);
   if (!kind) throw new FBXFormatError('not an FBX file: no binary FBX header and no ASCII FBX header');
   const inflated = new Map<number, Uint8Array>();
-  if (kind.format === 'ascii') return { ...kind, nodes: new AsciiReader(bytes).read(), inflated };
+  const budget = new ArrayBudget(limits);
+  if (kind.format === 'ascii') {
+    // Text arrays are as large as the text they come from: counted once they are read.
+    const nodes = new AsciiReader(bytes).read();
+    const stack = [...nodes];
+    while (stack.length) {
+      const n = stack.pop()!;
+      const v = n.props[0];
+      if (ArrayBuffer.isView(v) || Array.isArray(v)) budget.array(n.name, (v as ArrayLike<unknown>).length, 0);
+      stack.push(...n.children);
+    }
+    return { ...kind, nodes, inflated };
+  }
   return {
     ...kind,
-    nodes: new BinaryReader(bytes, kind.format === 'binary-be', kind.version, inflated).read(),
+    nodes: new BinaryReader(bytes, kind.format === 'binary-be', kind.version, inflated, budget).read(),
     inflated,
   };
+}
+
+/** What a file's arrays declare, summed as they are read and held to the limits. */
+class ArrayBudget {
+  private inflated = 0;
+  private vertices = 0;
+  private corners = 0;
+  constructor(private readonly limits: Limits) {}
+
+  /** An array of `n` elements in a node named `owner`, `inflates` bytes of it compressed. */
+  array(owner: string, n: number, inflates: number): void {
+    if (inflates) {
+      this.inflated += inflates;
+      within(this.limits, 'inflatedBytes', this.inflated, 'the bytes its compressed arrays inflate to');
+    }
+    if (owner === 'Vertices') {
+      this.vertices += Math.floor(n / 3);
+      within(this.limits, 'vertices', this.vertices, 'the control points its geometry declares');
+    } else if (owner === 'PolygonVertexIndex') {
+      this.corners += n;
+      within(
+        this.limits,
+        'triangles',
+        this.corners,
+        'the polygon corners its geometry declares (each gives at most one triangle)',
+      );
+    }
+  }
 }
 
 function latin1(b: Uint8Array, from: number, to: number): string {
@@ -111,6 +158,7 @@ class BinaryReader {
     bigEndian: boolean,
     version: number,
     private inflated: Map<number, Uint8Array>,
+    private budget: ArrayBudget,
   ) {
     this.dv = new DataView(b.buffer, b.byteOffset, b.byteLength);
     this.wide = version >= 7500;
@@ -239,6 +287,7 @@ class BinaryReader {
         if (dataAt + clen > limit) throw new FBXFormatError(`node ${owner}: array at byte ${at} runs past its node`);
         const bytes = n * elem;
         if (bytes > MAX_ARRAY_BYTES) throw new FBXFormatError(`node ${owner}: array of ${n} elements is too large`);
+        this.budget.array(owner, n, encoding === 1 ? bytes : 0);
         let raw: Uint8Array;
         if (encoding === 0) {
           if (clen !== bytes)
@@ -263,16 +312,14 @@ class BinaryReader {
               return typedArray(type, given, le);
             }
             try {
-              inflated = unzlibSync(b.subarray(dataAt, dataAt + clen), { out: new Uint8Array(bytes) });
+              // Exactly its stated size: a stream that runs on (a deflate bomb) or ends short throws.
+              inflated = new Uint8Array(bytes);
+              inflateInto(b.subarray(dataAt, dataAt + clen), inflated);
             } catch (e) {
               throw new FBXFormatError(
-                `node ${owner}: compressed array at byte ${at} is damaged (${(e as Error).message})`,
+                `node ${owner}: compressed array at byte ${at} is damaged (it ${(e as Error).message})`,
               );
             }
-            if (inflated.length !== bytes)
-              throw new FBXFormatError(
-                `node ${owner}: compressed array at byte ${at} inflates to ${inflated.length} bytes, expected ${bytes}`,
-              );
             return typedArray(type, inflated, le);
           };
           return { value: EMPTY[type]!, lazy, end: dataAt + clen };

@@ -8,42 +8,80 @@ import { unzlibSync } from 'fflate';
  */
 
 /**
- * Inflates one zlib stream into `target`, which it must fill; throws (or rejects) when the
- * stream ends short. One that runs past the target is refused too, except by fflate, which
- * stops at the end of the target, as FBXLoader's own read stops at the stated count.
+ * Inflates one zlib stream into `target`, which it must fill exactly; throws (or rejects)
+ * when the stream ends short or runs past it, without growing past the target.
  */
 export type Inflater = (compressed: Uint8Array, target: Uint8Array) => Promise<void> | void;
 
 /** Compressed arrays from this size go to DecompressionStream, smaller ones to fflate (see above). */
 const STREAM_FROM = 4096;
 
-/** Node's zlib in Node; elsewhere fflate for small arrays and DecompressionStream (where there is one) for large. */
-export function platformInflater(): Inflater {
+type NodeZlib = { inflateSync(b: Uint8Array, o?: { maxOutputLength?: number }): Uint8Array };
+
+/** Node's zlib, where this runs in Node. */
+function nodeZlib(): NodeZlib | undefined {
   const proc = (
     globalThis as { process?: { versions?: { node?: string }; getBuiltinModule?: (id: string) => unknown } }
   ).process;
-  const zlib =
-    proc?.versions?.node && proc.getBuiltinModule
-      ? (proc.getBuiltinModule('node:zlib') as
-          | { inflateSync(b: Uint8Array, o?: { maxOutputLength?: number }): Uint8Array }
-          | undefined)
-      : undefined;
-  if (zlib) {
-    return (compressed, target) => {
-      const out = zlib.inflateSync(compressed, { maxOutputLength: target.length + 1 });
-      if (out.length !== target.length) throw new Error(`inflates to ${out.length} bytes, expected ${target.length}`);
-      target.set(out);
-    };
+  return proc?.versions?.node && proc.getBuiltinModule
+    ? (proc.getBuiltinModule('node:zlib') as NodeZlib | undefined)
+    : undefined;
+}
+
+/** Node's zlib into the target, which stops as soon as the stream runs past it. */
+function zlibInflate(zlib: NodeZlib, compressed: Uint8Array, target: Uint8Array): void {
+  let out: Uint8Array;
+  try {
+    out = zlib.inflateSync(compressed, { maxOutputLength: target.length + 1 });
+  } catch (e) {
+    if ((e as { code?: string }).code === 'ERR_BUFFER_TOO_LARGE')
+      throw new Error(`inflates to more than ${target.length} bytes`);
+    throw new Error(`does not inflate: ${(e as Error).message}`);
   }
+  if (out.length !== target.length)
+    throw new Error(
+      out.length > target.length
+        ? `inflates to more than ${target.length} bytes`
+        : `inflates to ${out.length} bytes, expected ${target.length}`,
+    );
+  target.set(out);
+}
+
+/** Node's zlib in Node; elsewhere fflate for small arrays and DecompressionStream (where there is one) for large. */
+export function platformInflater(): Inflater {
+  const zlib = nodeZlib();
+  if (zlib) return (compressed, target) => zlibInflate(zlib, compressed, target);
   const stream = typeof DecompressionStream === 'function';
   return (compressed, target) =>
     stream && compressed.length >= STREAM_FROM ? streamInflate(compressed, target) : sizedInflate(compressed, target);
 }
 
+/**
+ * A synchronous inflater, for arrays inflated when first read (src/fbx/fbx-tree.ts): Node's
+ * zlib, which stops where a stream runs past its target; elsewhere fflate, which runs the
+ * stream to its end without growing (in the worker, whose time-out bounds it).
+ */
+export function syncInflater(): (compressed: Uint8Array, target: Uint8Array) => void {
+  const zlib = nodeZlib();
+  return zlib ? (compressed, target) => zlibInflate(zlib, compressed, target) : sizedInflate;
+}
+
 export function sizedInflate(compressed: Uint8Array, target: Uint8Array): void {
-  const out = unzlibSync(compressed, { out: target });
-  // fflate fills at most the buffer it is given, as FBXLoader reads at most the stated count; a stream that ends early comes back short.
-  if (out.length !== target.length) throw new Error(`inflates to ${out.length} bytes, expected ${target.length}`);
+  // fflate fills at most the buffer it is given: one byte more than the target tells a stream
+  // that runs past its stated size (a deflate bomb) from one that fits, without growing.
+  let out: Uint8Array;
+  try {
+    out = unzlibSync(compressed, { out: new Uint8Array(target.length + 1) });
+  } catch (e) {
+    throw new Error(`does not inflate: ${(e as Error).message}`);
+  }
+  if (out.length !== target.length)
+    throw new Error(
+      out.length > target.length
+        ? `inflates to more than ${target.length} bytes`
+        : `inflates to ${out.length} bytes, expected ${target.length}`,
+    );
+  target.set(out);
 }
 
 export async function streamInflate(compressed: Uint8Array, target: Uint8Array): Promise<void> {

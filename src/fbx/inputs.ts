@@ -1,8 +1,8 @@
 // What a load takes and gives: the inputs (files, buffers, a zip) read into named bytes,
 // the options, and the loaded files composed into one scene. The in-process load and the
 // worker's client both build on it.
-import { unzipSync } from 'fflate';
 import { ValoError } from '../errors.js';
+import { DEFAULT_LIMITS, resolveLimits, type Limits } from '../limits.js';
 import type { ImageSource } from '../gl/image-source.js';
 import {
   boundsRadius,
@@ -20,6 +20,7 @@ import type { UpAxisOption } from './axes.js';
 import { FBXLoadError, type Diagnostics } from './diagnostics.js';
 import type { FileInfo } from './preflight.js';
 import type { TextureReport } from './textures.js';
+import { isZip, readZip } from './zip.js';
 
 /** A file by name: what a drop, a picker, a zip or a caller in Node provides. */
 export interface NamedFile {
@@ -39,8 +40,10 @@ export interface LoadProgress {
 export interface LoadOptions {
   onProgress?: (p: LoadProgress) => void;
   signal?: AbortSignal;
-  /** Refuse inputs larger than this, in bytes (default 1 GiB). */
+  /** Refuse inputs larger than this, in bytes (default 1 GiB): limits.inputBytes, by its older name. */
   maxBytes?: number;
+  /** Budgets on the work the files may ask for (src/limits.ts); each passed one fails with `FBX_LIMIT`. */
+  limits?: Partial<Limits>;
   /** Give up after this long (default 120 s). In a worker the parse is stopped outright. */
   timeoutMs?: number;
   /** `auto` (default) converts from the file's own axis system to Y-up. */
@@ -56,7 +59,7 @@ export interface LoadOptions {
   /** Decode texture images (default: where createImageBitmap exists). */
   decodeImages?: boolean;
   /** Decodes texture images where the environment has no decoder of its own (Node). */
-  imageDecoder?: (bytes: Uint8Array, name: string) => Promise<ImageSource>;
+  imageDecoder?: (bytes: Uint8Array, name: string, limits?: Limits) => Promise<ImageSource>;
   /** Browser: parse in a Web Worker (default true). */
   worker?: boolean;
   /**
@@ -87,15 +90,25 @@ export interface LoadResult {
   files: LoadedFile[];
 }
 
-const DEFAULT_MAX_BYTES = 1 << 30;
 export function abortError(): ValoError {
   return new ValoError('ABORTED', 'Loading was cancelled.');
 }
 
-/** Reads every input into named byte arrays, unpacking zips. */
+/** The load's limits: the defaults, `maxBytes` as inputBytes, then `limits` over them. */
+export function loadLimits(options: LoadOptions): Limits {
+  return resolveLimits({
+    ...(options.maxBytes !== undefined ? { inputBytes: options.maxBytes } : {}),
+    ...options.limits,
+  });
+}
+
+/**
+ * Reads every input into named byte arrays, as given: zips stay packed, for the parser to
+ * open (unpackZips) where the load's time-out and cancel reach it, off the page's thread.
+ */
 export async function readInputs(
   input: LoadInput,
-  maxBytes = DEFAULT_MAX_BYTES,
+  limits: Limits = DEFAULT_LIMITS,
 ): Promise<{ name: string; bytes: Uint8Array }[]> {
   const list: (Blob | NamedFile | ArrayBuffer | Uint8Array)[] = Array.isArray(input)
     ? [...input]
@@ -115,11 +128,11 @@ export async function readInputs(
     }
     const size = data instanceof Blob ? data.size : data.byteLength;
     total += size;
-    if (total > maxBytes)
+    if (total > limits.inputBytes)
       throw new FBXLoadError(
         'FBX_TOO_LARGE',
         name,
-        `the input is larger than the ${Math.round(maxBytes / 1048576)} MiB limit. Raise maxBytes to load it.`,
+        `the input is larger than the ${Math.round(limits.inputBytes / 1048576)} MiB limit (inputBytes). Raise limits.inputBytes (or maxBytes) to load it.`,
       );
     const bytes =
       data instanceof Blob
@@ -127,32 +140,20 @@ export async function readInputs(
         : data instanceof Uint8Array
           ? data
           : new Uint8Array(data);
-    if (/\.zip$/i.test(name) || (bytes[0] === 0x50 && bytes[1] === 0x4b && bytes[2] === 0x03 && bytes[3] === 0x04)) {
-      let entries: Record<string, Uint8Array>;
-      try {
-        entries = unzipSync(bytes, {
-          filter: (f) => !f.name.endsWith('/') && !f.name.startsWith('__MACOSX/') && f.originalSize <= maxBytes,
-        });
-      } catch (e) {
-        throw new FBXLoadError(
-          'ZIP_DAMAGED',
-          name,
-          `the zip archive could not be read (${(e as Error).message}).`,
-          [],
-          { cause: e },
-        );
-      }
-      for (const [entry, content] of Object.entries(entries)) {
-        total += content.byteLength;
-        if (total > maxBytes)
-          throw new FBXLoadError(
-            'FBX_TOO_LARGE',
-            name,
-            `the zip unpacks to more than the ${Math.round(maxBytes / 1048576)} MiB limit.`,
-          );
-        out.push({ name: entry, bytes: content });
-      }
-    } else out.push({ name, bytes });
+    out.push({ name, bytes });
+  }
+  return out;
+}
+
+/** Each zip among the inputs replaced by its files (src/fbx/zip.ts), held to the limits. */
+export function unpackZips(
+  inputs: { name: string; bytes: Uint8Array }[],
+  limits: Limits,
+): { name: string; bytes: Uint8Array }[] {
+  const out: { name: string; bytes: Uint8Array }[] = [];
+  for (const f of inputs) {
+    if (/\.zip$/i.test(f.name) || isZip(f.bytes)) out.push(...readZip(f.bytes, f.name, limits));
+    else out.push(f);
   }
   return out;
 }

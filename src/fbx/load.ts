@@ -1,7 +1,15 @@
 // loadFBX: where a load runs. A .valo file is read here (no parser); FBX files go to the parser
 // (worker.ts), in a Web Worker on a page, else in this thread, imported only when first needed.
 import { Diagnostics } from './diagnostics.js';
-import { abortError, compose, readInputs, type LoadInput, type LoadOptions, type LoadResult } from './inputs.js';
+import {
+  abortError,
+  compose,
+  loadLimits,
+  readInputs,
+  type LoadInput,
+  type LoadOptions,
+  type LoadResult,
+} from './inputs.js';
 import { loadParser } from './parser.js';
 import { isValoInput, loadValoFile } from './valo-input.js';
 import { fromError, fromPacked, loadInWorker } from './worker-client.js';
@@ -28,7 +36,7 @@ export async function loadFBX(input: LoadInput, options: LoadOptions = {}): Prom
  */
 export async function loadInProcess(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
   if (options.signal?.aborted) throw abortError();
-  const inputs = await readInputs(input, options.maxBytes);
+  const inputs = await readInputs(input, loadLimits(options));
   if (inputs.some((f) => isValoFile(f.bytes))) return valoResult(inputs, options);
   const parser = await loadParser();
   let done: Awaited<ReturnType<typeof parser.loadPacked>>['message'];

@@ -1,3 +1,5 @@
+import { DEFAULT_LIMITS, within, type Limits } from '../limits.js';
+import { FBXFormatError } from './fbx-tree.js';
 import { platformInflater, type Inflater } from './inflate.js';
 
 /**
@@ -15,8 +17,8 @@ import { platformInflater, type Inflater } from './inflate.js';
  * Everything else is copied as it was: node records, properties and their order. Only the
  * lengths that change move (each array's, its node's property list, and the end offset of
  * every node after an edit). Anything unexpected in what is kept, an array that does not
- * inflate to its stated size above all, leaves the file as it was, so FBXLoader and the
- * preflight's damage report see the original bytes. Records left out are not read at all:
+ * inflate to its stated size aside (that is damage, and thrown as such), leaves the file as
+ * it was, so FBXLoader and the preflight's damage report see the original bytes. Records left out are not read at all:
  * damage confined to them no longer stops FBXLoader, which never read them anyway.
  */
 
@@ -52,11 +54,13 @@ interface Edit {
 /**
  * The file prepared for FBXLoader, or null when there is nothing to do or it cannot be
  * done: an ASCII or big-endian file, neither compressed arrays nor curves, or any array or
- * record that is not what the file says.
+ * record that is not what the file says. Throws FBXFormatError where a compressed array does
+ * not inflate to its stated size.
  */
 export async function loaderBytes(
   input: ArrayBuffer,
   inflate: Inflater = platformInflater(),
+  limits: Limits = DEFAULT_LIMITS,
 ): Promise<LoaderBytes | null> {
   const b = new Uint8Array(input);
   const walked = walk(b);
@@ -68,6 +72,7 @@ export async function loaderBytes(
   let grown = 0;
   for (const e of edits) growth.push((grown += e.size - (e.to - e.from)));
   const size = contentEnd + grown + FOOTER;
+  within(limits, 'inflatedBytes', grown, 'the bytes its compressed arrays inflate to');
   if (size > MAX_OUTPUT) return null;
   /** How far a position in the input moves: the growth of every edit that ends at or before it. */
   const shift = (pos: number): number => {
@@ -110,11 +115,17 @@ export async function loaderBytes(
   // The footer as it was (FBXLoader's stop test leaves at most 176 bytes after the content),
   // padded to that length, at which FBXLoader stops right there.
   out.set(b.subarray(contentEnd, Math.min(b.length, contentEnd + FOOTER)), to);
-  try {
-    for (const e of edits) if (e.array) await inflate(b.subarray(e.from, e.to), arrays.get(e.from)!);
-  } catch {
-    return null;
-  }
+  // An array that does not inflate to its stated size is damage, never handed on raw:
+  // FBXLoader's own inflate would grow without limit on a stream that runs on (a deflate bomb).
+  for (const e of edits)
+    if (e.array)
+      try {
+        await inflate(b.subarray(e.from, e.to), arrays.get(e.from)!);
+      } catch (err) {
+        throw new FBXFormatError(
+          `compressed array at byte ${e.from - 12} does not inflate to its stated ${e.size} bytes (${(err as Error).message})`,
+        );
+      }
 
   const wide = dv.getUint32(23, true) >= 7500;
   for (const n of nodes) {

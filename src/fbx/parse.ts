@@ -6,10 +6,11 @@ import { convertObject3D } from './convert.js';
 import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
 import { runFBXLoader, type FBXLoaderRun } from './fbxloader.js';
 import { loaderBytes } from './loader-bytes.js';
-import { FBXFormatError } from './fbx-tree.js';
+import { FBXFormatError, inflateAll } from './fbx-tree.js';
 import { loaderTree } from './loader-tree.js';
 import type { FBXTree } from './third_party/FBXLoader.js';
-import { baseName, checkArrays, preflight, type FileInfo, type PreflightResult } from './preflight.js';
+import { baseName, checkArrays, limitError, preflight, type FileInfo, type PreflightResult } from './preflight.js';
+import { DEFAULT_LIMITS, LimitError, type Limits } from '../limits.js';
 import { buildClips, findClip } from './clips.js';
 import { applyPoseValues, poseScene, sampleClip } from '../scene/clip.js';
 import { deformAll } from '../scene/deform.js';
@@ -17,7 +18,9 @@ import { Node } from '../scene/node.js';
 import {
   abortError,
   compose,
+  loadLimits,
   readInputs,
+  unpackZips,
   type LoadedFile,
   type LoadInput,
   type LoadOptions,
@@ -37,6 +40,8 @@ export interface ParseContext {
   /** Images given with the model, by lower-case base name. */
   files: Map<string, Uint8Array>;
   options: LoadOptions;
+  /** The load's budgets, resolved (src/limits.ts). */
+  limits: Limits;
   diagnostics: Diagnostics;
   /** Throws if the load was cancelled or ran out of time. */
   check: () => void;
@@ -45,14 +50,15 @@ export interface ParseContext {
 /** One FBX file: preflight, FBXLoader, conversion and textures. Runs in the worker or in Node. */
 export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseContext): Promise<LoadedFile> {
   const d = new Diagnostics();
-  const pre = preflight(bytes, file);
+  const pre = preflight(bytes, file, ctx.limits);
   d.merge(pre.diagnostics);
   ctx.check();
   const info = pre.info;
   let run: FBXLoaderRun;
   try {
-    run = runFBXLoader(await forLoader(pre));
+    run = runFBXLoader(await forLoader(pre, ctx.limits));
   } catch (first) {
+    if (first instanceof LimitError) throw limitError(file, first);
     checkArrays(pre, file);
     // A file the preflight rewrote was already handed as our tree: a second try would be the same.
     if (pre.rewrite) throw loaderError(file, first, d.entries);
@@ -81,6 +87,7 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
       geometryNode: geometryLookup(pre.tree),
       exporter: info.exporter,
       animatedMorphs: info.clips.length > 0,
+      limits: ctx.limits,
     });
     const { textures, stats, targets } = converted;
     // FBXLoader hands back a file's only top-level model as its scene: that model keeps its
@@ -136,6 +143,7 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
         ...(ctx.options.resolveFile ? { resolveFile: ctx.options.resolveFile } : {}),
         decode: ctx.options.decodeImages ?? (typeof createImageBitmap === 'function' || !!ctx.options.imageDecoder),
         ...(ctx.options.imageDecoder ? { decoder: ctx.options.imageDecoder } : {}),
+        limits: ctx.limits,
       },
       file,
       d,
@@ -156,10 +164,15 @@ export async function parseFBXFile(bytes: Uint8Array, file: string, ctx: ParseCo
  * (src/fbx/loader-tree.ts); else the file's bytes, prepared (src/fbx/loader-bytes.ts), with
  * the arrays inflated for it handed to the preflight's tree too, whose offsets are theirs.
  */
-export async function forLoader(pre: PreflightResult): Promise<ArrayBuffer | FBXTree> {
+export async function forLoader(pre: PreflightResult, limits: Limits = DEFAULT_LIMITS): Promise<ArrayBuffer | FBXTree> {
   if (pre.rewrite) return handedTree(pre);
-  const prepared = await loaderBytes(pre.bytes);
-  if (!prepared) return pre.bytes;
+  const prepared = await loaderBytes(pre.bytes, undefined, limits);
+  if (!prepared) {
+    // FBXLoader inflates the file's arrays itself, without a size: each is first held to its
+    // stated size here (inflateAll throws FBXFormatError), so none can run on without limit.
+    inflateAll(pre.tree.nodes);
+    return pre.bytes;
+  }
   for (const [at, raw] of prepared.arrays) pre.tree.inflated.set(at, raw);
   return prepared.bytes;
 }
@@ -265,7 +278,8 @@ export async function loadInProcess(input: LoadInput, options: LoadOptions = {})
   const progress = (p: LoadProgress) => options.onProgress?.(p);
   check();
   progress({ stage: 'read', fraction: 0 });
-  const inputs = await readInputs(input, options.maxBytes);
+  const limits = loadLimits(options);
+  const inputs = unpackZips(await readInputs(input, limits), limits);
   const valo = inputs.filter((f) => isValoFile(f.bytes));
   if (valo.length) {
     const loaded = valo.map((f) => loadValoFile(f.bytes, f.name, diagnostics));
@@ -285,7 +299,12 @@ export async function loadInProcess(input: LoadInput, options: LoadOptions = {})
   const loaded: LoadedFile[] = [];
   for (const [i, m] of models.entries()) {
     progress({ stage: 'parse', fraction: (i + 0.1) / models.length, file: m.name });
-    loaded.push(await parseFBXFile(m.bytes, m.name, { files, options, diagnostics, check }));
+    try {
+      loaded.push(await parseFBXFile(m.bytes, m.name, { files, options, limits, diagnostics, check }));
+    } catch (e) {
+      // A limit passed past the preflight (subdivision, NURBS) is named with the file too.
+      throw e instanceof LimitError ? limitError(m.name, e) : e;
+    }
     check();
   }
   progress({ stage: 'done', fraction: 1 });

@@ -1,4 +1,5 @@
 import { activeStack, listClips, type ClipInfo } from './animation.js';
+import { DEFAULT_LIMITS, LimitError, type Limits } from '../limits.js';
 import {
   FBXFormatError,
   child,
@@ -118,6 +119,11 @@ function objectName(v: FBXValue | undefined): string {
  * units; refuses what FBXLoader cannot read with a message saying what to do; and removes
  * what would make FBXLoader throw, recording each repair. Throws FBXLoadError.
  */
+/** A limit passed, as the load error that names the file. */
+export function limitError(file: string, e: LimitError): FBXLoadError {
+  return new FBXLoadError('FBX_LIMIT', file, e.message, [], { cause: e });
+}
+
 function damagedError(file: string, what: string, e: unknown): FBXLoadError {
   const why = e instanceof FBXFormatError ? e.message : String(e);
   return new FBXLoadError(
@@ -143,7 +149,11 @@ export function checkArrays(pre: PreflightResult, file: string): void {
   }
 }
 
-export function preflight(input: ArrayBuffer | Uint8Array, file: string): PreflightResult {
+export function preflight(
+  input: ArrayBuffer | Uint8Array,
+  file: string,
+  limits: Limits = DEFAULT_LIMITS,
+): PreflightResult {
   const bytes = input instanceof Uint8Array ? input : new Uint8Array(input);
   const kind = sniffFormat(bytes);
   if (!kind) {
@@ -176,8 +186,9 @@ export function preflight(input: ArrayBuffer | Uint8Array, file: string): Prefli
   }
   let doc: FBXDocument;
   try {
-    doc = readFBXTree(bytes);
+    doc = readFBXTree(bytes, limits);
   } catch (e) {
+    if (e instanceof LimitError) throw limitError(file, e);
     throw damagedError(file, what, e);
   }
   let upgraded: UpgradeSummary | undefined;

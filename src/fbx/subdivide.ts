@@ -5,6 +5,7 @@
 // interpolated linearly within each face. Edge and vertex creases are semi-sharp, as in
 // OpenSubdiv: sharpness falls by 1 a level, and a fractional sharpness blends the smooth and
 // the sharp rule.
+import { DEFAULT_LIMITS, within, type Limits } from '../limits.js';
 import { properties, type FBXNode } from './fbx-tree.js';
 
 export interface PolygonMesh {
@@ -282,9 +283,15 @@ export function subdivideOnce(m: PolygonMesh, sharpCorners: boolean): PolygonMes
   };
 }
 
-export function subdivide(m: PolygonMesh, s: SubdivisionSettings): PolygonMesh {
+export function subdivide(m: PolygonMesh, s: SubdivisionSettings, limits: Limits = DEFAULT_LIMITS): PolygonMesh {
+  // Each level makes one quad per face corner: the count is known before the level is built.
   let mesh = m;
-  for (let i = 0; i < s.levels; i++) mesh = subdivideOnce(mesh, s.sharpCorners);
+  for (let i = 0; i < s.levels; i++) {
+    let corners = 0;
+    for (const f of mesh.faces) corners += f.length;
+    within(limits, 'subdivisionFaces', corners, `level ${i + 1} of a subdivision surface`);
+    mesh = subdivideOnce(mesh, s.sharpCorners);
+  }
   return mesh;
 }
 

@@ -1,6 +1,7 @@
 import { ValoError } from '../errors.js';
 import type { ImageSource, RawImage } from '../gl/image-source.js';
-import { decodeImage } from '../image/decode.js';
+import { checkImageSize, declaredImageSize, decodeImage } from '../image/decode.js';
+import { DEFAULT_LIMITS, LimitError, within, type Limits } from '../limits.js';
 import { TextureSource } from '../scene/material.js';
 import type { Diagnostics } from './diagnostics.js';
 import type { TextureRequest } from './convert-context.js';
@@ -29,7 +30,11 @@ export interface TextureResolver {
   resolveFile?: (path: string) => Promise<Uint8Array | null>;
   decode: boolean;
   /** Replaces the browser decoder (Node has none). */
-  decoder?: (bytes: Uint8Array, name: string) => Promise<ImageSource>;
+  decoder?: (bytes: Uint8Array, name: string, limits?: Limits) => Promise<ImageSource>;
+  /** The load's budgets: each image's declared size is held to them before it is decoded. */
+  limits?: Limits;
+  /** Decoded bytes so far, across the load's textures (limits.textureBytes). */
+  decodedBytes?: number;
 }
 
 /** A magenta checker: unmistakably a missing texture, and still shows the UV layout. */
@@ -173,10 +178,19 @@ async function resolveOne(
 
   let image: ImageSource | null = null;
   if (bytes && r.decode) {
+    const limits = r.limits ?? DEFAULT_LIMITS;
     try {
-      image = await (r.decoder ?? decodeImage)(bytes, name);
+      // Held to the limits from its header, before a pixel is decoded: a small file can declare 20000×20000.
+      checkImageSize(bytes, name, limits);
+      const size = declaredImageSize(bytes, name);
+      if (size) {
+        r.decodedBytes = (r.decodedBytes ?? 0) + size.width * size.height * 4;
+        within(limits, 'textureBytes', r.decodedBytes, 'the decoded bytes of its textures');
+      }
+      image = await (r.decoder ?? decodeImage)(bytes, name, limits);
     } catch (e) {
-      d.warn('FBX_TEXTURE_DECODE', file, `${(e as Error).message} A checker is shown instead.`, name);
+      if (e instanceof LimitError) d.warn('FBX_LIMIT', file, `${e.message} A checker is shown instead.`, name);
+      else d.warn('FBX_TEXTURE_DECODE', file, `${(e as Error).message} A checker is shown instead.`, name);
       status = 'missing';
     }
   }

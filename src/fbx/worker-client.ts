@@ -3,6 +3,7 @@ import { Diagnostics, FBXLoadError } from './diagnostics.js';
 import {
   abortError,
   compose,
+  loadLimits,
   readInputs,
   type LoadedFile,
   type LoadInput,
@@ -46,7 +47,8 @@ function returnWorker(w: Worker): void {
 /** Runs the load in a Web Worker and rebuilds the scene on this thread from what it transfers. */
 export async function loadInWorker(input: LoadInput, options: LoadOptions): Promise<LoadResult> {
   if (options.signal?.aborted) throw abortError();
-  const inputs = await readInputs(input, options.maxBytes);
+  // Zips go to the worker packed: it opens them, where the time-out and cancel reach it.
+  const inputs = await readInputs(input, loadLimits(options));
   const worker: Worker = takeWorker();
   const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT;
   return new Promise<LoadResult>((resolve, reject) => {
@@ -89,6 +91,7 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
       inputs: inputs.map((i) => ({ name: i.name, bytes: i.bytes.slice().buffer as ArrayBuffer })),
       options: {
         ...(options.maxBytes !== undefined ? { maxBytes: options.maxBytes } : {}),
+        ...(options.limits ? { limits: options.limits } : {}),
         timeoutMs: timeout,
         ...(options.upAxis ? { upAxis: options.upAxis } : {}),
         ...(options.unitScale !== undefined ? { unitScale: options.unitScale } : {}),

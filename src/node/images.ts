@@ -4,10 +4,20 @@ import { PNG } from 'pngjs';
 import jpeg from 'jpeg-js';
 import { ValoError } from '../errors.js';
 import type { RawImage } from '../gl/image-source.js';
-import { sniffImageFormat } from '../image/decode.js';
+import { checkImageSize, sniffImageFormat } from '../image/decode.js';
+import { DEFAULT_LIMITS, type Limits } from '../limits.js';
 import { decodeTGA } from '../image/tga.js';
 
-export async function decodeImageNode(bytes: Uint8Array, name: string): Promise<RawImage> {
+/**
+ * Decodes a PNG, JPEG or TGA in Node. An image whose header declares more pixels than
+ * `limits.texturePixels` is refused (ValoError `FBX_LIMIT`) before a pixel is decoded.
+ */
+export async function decodeImageNode(
+  bytes: Uint8Array,
+  name: string,
+  limits: Limits = DEFAULT_LIMITS,
+): Promise<RawImage> {
+  checkImageSize(bytes, name, limits);
   const format = sniffImageFormat(bytes, name);
   try {
     if (format === 'png') {

@@ -118,7 +118,11 @@ export class GLSession implements RenderEngine {
   /** The job's scene: the one on show where it is the same, else loaded, staged and framed. */
   private async show(job: SessionJob): Promise<Shown> {
     const paths = job.paths?.length ? job.paths : job.bytes?.length ? [] : [defaultScene()];
-    const key = JSON.stringify([paths, job.bytes?.map((b) => [b.name, b.data.byteLength, hashBytes(b.data)]) ?? null]);
+    const key = JSON.stringify([
+      paths,
+      job.bytes?.map((b) => [b.name, b.data.byteLength, hashBytes(b.data)]) ?? null,
+      job.limits ?? null,
+    ]);
     if (this.shown?.key === key) return this.shown;
     const input: LoadInput = [
       ...(await Promise.all(paths.map(async (p) => ({ name: basename(p), data: new Uint8Array(await readFile(p)) })))),
@@ -130,6 +134,7 @@ export class GLSession implements RenderEngine {
       result = await loadInProcess(input, {
         imageDecoder: decodeImageNode,
         timeoutMs: this.timeoutMs,
+        ...(job.limits ? { limits: job.limits } : {}),
         resolveFile: async (name) => {
           for (const r of resolvers) {
             const found = await r(name);

@@ -1,3 +1,4 @@
+import type { Limits } from '../limits.js';
 // What crosses between Node and the viewer page (web/main.ts, window.valo.render): one render
 // at a time, as plain data.
 
@@ -26,6 +27,8 @@ export interface RenderJob {
   antialias?: boolean;
   /** The key light's shadows, on the model and the ground under it; default false. */
   shadows?: boolean;
+  /** Budgets for the load (src/limits.ts), over the defaults. */
+  limits?: Partial<Limits>;
 }
 
 /** The frame as a PNG data URL, or why the model could not be shown. */

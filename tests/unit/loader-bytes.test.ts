@@ -5,6 +5,7 @@ import { writeFBXBinary } from '../../src/fbx/fbx-writer';
 import { runFBXLoader } from '../../src/fbx/fbxloader';
 import { platformInflater, sizedInflate, streamInflate } from '../../src/fbx/inflate';
 import { loaderBytes } from '../../src/fbx/loader-bytes';
+import { FBXFormatError } from '../../src/fbx/fbx-tree';
 import { loadFBX } from '../../src/fbx/index';
 import { unzlibSync, zlibSync } from 'fflate';
 
@@ -103,21 +104,23 @@ describe('the file FBXLoader reads', () => {
     expect(doc.inflated.size).toBe(0);
   });
 
-  test('a damaged or mis-sized array leaves the file as it was', async () => {
+  test('a damaged or mis-sized array is refused as damage, never handed to FBXLoader raw', async () => {
     const input = buildFBX(scene());
     const doc = readFBXTree(input);
     // The first compressed array: corrupt its deflate data, then (separately) its stated count.
     const at = [...(await loaderBytes(input.slice().buffer))!.arrays.keys()][0]!;
     const damaged = input.slice();
     for (let i = at + 2; i < at + 12; i++) damaged[i] = 0xff;
-    expect(await loaderBytes(damaged.buffer)).toBeNull();
+    await expect(loaderBytes(damaged.buffer)).rejects.toThrow(
+      /compressed array at byte \d+ does not inflate to its stated/,
+    );
     const misSized = input.slice();
     new DataView(misSized.buffer).setUint32(
       at - 12,
       new DataView(input.buffer, input.byteOffset).getUint32(at - 12, true) + 1,
       true,
     );
-    expect(await loaderBytes(misSized.buffer)).toBeNull();
+    await expect(loaderBytes(misSized.buffer)).rejects.toThrow(/does not inflate to its stated/);
     expect(doc.nodes.length).toBeGreaterThan(0);
   });
 
@@ -154,13 +157,9 @@ describe('the file FBXLoader reads', () => {
       expect([...file.subarray(0, 4), ...file.subarray(4 + raw.length)].every((b) => b === 0xee)).toBe(true);
       await expect(async () => inflate(packed, new Uint8Array(raw.length + 1))).rejects.toThrow(/inflates to/);
     }
-    // A stream that goes on past the stated size: Node's zlib and DecompressionStream refuse it;
-    // fflate stops where FBXLoader's own read would.
-    await expect(async () => platformInflater()(packed, new Uint8Array(raw.length - 1))).rejects.toThrow();
-    await expect(async () => streamInflate(packed, new Uint8Array(raw.length - 1))).rejects.toThrow(/more than/);
-    const short = new Uint8Array(raw.length - 1);
-    sizedInflate(packed, short);
-    expect(Array.from(short)).toEqual(Array.from(raw.subarray(0, raw.length - 1)));
+    // A stream that goes on past the stated size (a deflate bomb, in small) is refused by all three.
+    for (const inflate of [platformInflater(), sizedInflate, streamInflate])
+      await expect(async () => inflate(packed, new Uint8Array(raw.length - 1))).rejects.toThrow(/more than/);
   });
 
   test('animation curves are left out for FBXLoader, and valo still poses from them', async () => {
@@ -261,7 +260,7 @@ describe('the file FBXLoader reads', () => {
     });
   }
 
-  test('damaged files never make it throw or hang: it prepares them or leaves them be', async () => {
+  test('damaged files never make it crash or hang: it prepares them, leaves them be, or refuses their damaged arrays', async () => {
     const good = buildFBX(scene());
     let seed = 7;
     const rnd = (n: number) => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) % n;
@@ -271,7 +270,14 @@ describe('the file FBXLoader reads', () => {
       // A few bytes changed, or the file cut short.
       if (k % 5 === 0) bad.fill(0, good.length - 1 - rnd(good.length - 30));
       else for (let j = 0, n = 1 + rnd(4); j < n; j++) bad[27 + rnd(bad.length - 27)] = rnd(256);
-      const out = await loaderBytes(bad.buffer);
+      let out: Awaited<ReturnType<typeof loaderBytes>>;
+      try {
+        out = await loaderBytes(bad.buffer);
+      } catch (e) {
+        // An array that does not inflate to its stated size: damage, named as such.
+        expect(e).toBeInstanceOf(FBXFormatError);
+        continue;
+      }
       if (!out) continue;
       prepared++;
       // What it made is a file our own reader reads end to end, as FBXLoader will.

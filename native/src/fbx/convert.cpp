@@ -17,6 +17,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "errors.h"
+#include "fbx/limits.h"
 #include "fbx/axes.h"
 #include "fbx/fbx_check.h"
 #include "fbx/textures.h"
@@ -527,6 +528,11 @@ std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, 
   opts.retain_dom = true;
   // Nodes nest at most as deep as the TS reader allows; deeper is a damaged file, not a stack overflow.
   opts.node_depth_limit = kMaxFbxHierarchyDepth;
+  // ufbx's own memory, held to the inflated-bytes budget each: a compressed gigabyte index
+  // or a deflate bomb ends in UFBX_ERROR_MEMORY_LIMIT, not in an exhausted machine.
+  const Limits limits;
+  opts.temp_allocator.memory_limit = static_cast<size_t>(limits.inflatedBytes / 2);
+  opts.result_allocator.memory_limit = static_cast<size_t>(limits.inflatedBytes / 2);
   ufbx_error error{};
   UfbxScene s(ufbx_load_memory(data, size, &opts, &error));
   if (!s) {
@@ -535,6 +541,10 @@ std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, 
       throw ValoError("FBX_DAMAGED", file + ": models nest more than " + std::to_string(kMaxFbxHierarchyDepth) + " deep (their parent links may form a chain through the whole file). Export the file again.");
     }
     const bool damaged = error.type == UFBX_ERROR_TRUNCATED_FILE || error.type == UFBX_ERROR_BAD_INDEX;
+    if (error.type == UFBX_ERROR_MEMORY_LIMIT || error.type == UFBX_ERROR_ALLOCATION_LIMIT) {
+      throw ValoError("FBX_LIMIT", file + ": reading it would take more than the inflatedBytes limit of " + std::to_string(limits.inflatedBytes) +
+                                       " bytes (" + what + "), so valo stopped before allocating for it. If the file is trusted, raise it in valo::Limits.");
+    }
     if (error.type == UFBX_ERROR_UNRECOGNIZED_FILE_FORMAT) {
       throw ValoError("FBX_NOT_FBX", file + ": this is not an FBX file (" + what + "). Open an .fbx file exported by a 3D tool.");
     }
