@@ -28,6 +28,17 @@ function nodeZlib(): NodeZlib | undefined {
     : undefined;
 }
 
+/** What an inflater made (up to one byte past the target) put in the target, which it must fit exactly. */
+function fill(out: Uint8Array, target: Uint8Array): void {
+  if (out.length !== target.length)
+    throw new Error(
+      out.length > target.length
+        ? `inflates to more than ${target.length} bytes`
+        : `inflates to ${out.length} bytes, expected ${target.length}`,
+    );
+  target.set(out);
+}
+
 /** Node's zlib into the target, which stops as soon as the stream runs past it. */
 function zlibInflate(zlib: NodeZlib, compressed: Uint8Array, target: Uint8Array): void {
   let out: Uint8Array;
@@ -38,13 +49,7 @@ function zlibInflate(zlib: NodeZlib, compressed: Uint8Array, target: Uint8Array)
       throw new Error(`inflates to more than ${target.length} bytes`);
     throw new Error(`does not inflate: ${(e as Error).message}`);
   }
-  if (out.length !== target.length)
-    throw new Error(
-      out.length > target.length
-        ? `inflates to more than ${target.length} bytes`
-        : `inflates to ${out.length} bytes, expected ${target.length}`,
-    );
-  target.set(out);
+  fill(out, target);
 }
 
 /** Node's zlib in Node; elsewhere fflate for small arrays and DecompressionStream (where there is one) for large. */
@@ -75,13 +80,7 @@ export function sizedInflate(compressed: Uint8Array, target: Uint8Array): void {
   } catch (e) {
     throw new Error(`does not inflate: ${(e as Error).message}`);
   }
-  if (out.length !== target.length)
-    throw new Error(
-      out.length > target.length
-        ? `inflates to more than ${target.length} bytes`
-        : `inflates to ${out.length} bytes, expected ${target.length}`,
-    );
-  target.set(out);
+  fill(out, target);
 }
 
 export async function streamInflate(compressed: Uint8Array, target: Uint8Array): Promise<void> {
