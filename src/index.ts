@@ -71,7 +71,8 @@ export {
   type RawImage,
   type ColorSpace,
 } from './gl/image-source.js';
-export { checkImageSize, declaredImageSize, decodeImage, sniffImageFormat, type ImageFormat } from './image/decode.js';
+export { decodeImage, sniffImageFormat, type ImageFormat } from './image/decode.js';
+export { checkImageSize, declaredImageSize } from './image/image-size.js';
 export { decodeTGA } from './image/tga.js';
 export { blockFormatOn, encodeTexture, encodeTextureSync } from './image/compress.js';
 export { Framebuffer, readPixels, type FramebufferOptions } from './gl/framebuffer.js';

@@ -16,7 +16,10 @@ export type Inflater = (compressed: Uint8Array, target: Uint8Array) => Promise<v
 /** Compressed arrays from this size go to DecompressionStream, smaller ones to fflate (see above). */
 const STREAM_FROM = 4096;
 
-type NodeZlib = { inflateSync(b: Uint8Array, o?: { maxOutputLength?: number }): Uint8Array };
+type NodeZlib = {
+  inflateSync(b: Uint8Array, o?: { maxOutputLength?: number }): Uint8Array;
+  inflateRawSync(b: Uint8Array, o?: { maxOutputLength?: number }): Uint8Array;
+};
 
 /** Node's zlib, where this runs in Node. */
 function nodeZlib(): NodeZlib | undefined {
@@ -43,7 +46,12 @@ function fill(out: Uint8Array, target: Uint8Array): void {
 function zlibInflate(zlib: NodeZlib, compressed: Uint8Array, target: Uint8Array): void {
   let out: Uint8Array;
   try {
-    out = zlib.inflateSync(compressed, { maxOutputLength: target.length + 1 });
+    // The deflate data inside the zlib wrapper, its checksum unchecked, as fflate and
+    // FBXLoader take it: a stream whose only fault is its Adler-32 still reads.
+    out =
+      compressed.length > 2 && (compressed[0]! & 0x0f) === 8 && !(compressed[1]! & 0x20)
+        ? zlib.inflateRawSync(compressed.subarray(2), { maxOutputLength: target.length + 1 })
+        : zlib.inflateSync(compressed, { maxOutputLength: target.length + 1 });
   } catch (e) {
     if ((e as { code?: string }).code === 'ERR_BUFFER_TOO_LARGE')
       throw new Error(`inflates to more than ${target.length} bytes`);

@@ -1,6 +1,7 @@
 import { ValoError } from '../errors.js';
 import type { ImageSource, RawImage } from '../gl/image-source.js';
-import { checkImageSize, declaredImageSize, decodeImage } from '../image/decode.js';
+import { decodeImage } from '../image/decode.js';
+import { checkImageSize, declaredImageSize } from '../image/image-size.js';
 import { DEFAULT_LIMITS, LimitError, within, type Limits } from '../limits.js';
 import { TextureSource } from '../scene/material.js';
 import type { Diagnostics } from './diagnostics.js';

@@ -4,7 +4,8 @@ import { PNG } from 'pngjs';
 import jpeg from 'jpeg-js';
 import { ValoError } from '../errors.js';
 import type { RawImage } from '../gl/image-source.js';
-import { checkImageSize, sniffImageFormat } from '../image/decode.js';
+import { sniffImageFormat } from '../image/decode.js';
+import { checkImageSize } from '../image/image-size.js';
 import { DEFAULT_LIMITS, type Limits } from '../limits.js';
 import { decodeTGA } from '../image/tga.js';
 

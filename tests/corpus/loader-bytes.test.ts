@@ -89,13 +89,15 @@ test.skipIf(!existsSync(corpus))(
     const files = readFileSync(`${corpus}/MANIFEST.tsv`, 'utf8')
       .split('\n')
       .slice(1)
-      .map((l) => l.split('\t')[0]!)
-      .filter(Boolean);
+      .map((l) => l.split('\t'))
+      .filter((c) => c[0]);
+    const valid = new Set(files.filter((c) => c[5] === 'valid').map((c) => c[0]!));
     let rewritten = 0;
     let checked = 0;
     let mended = 0;
     const differ: string[] = [];
-    for (const file of files) {
+    const refused: string[] = [];
+    for (const [file] of files as [string][]) {
       let pre;
       try {
         pre = preflight(readFileSync(`${corpus}/${file}`), file);
@@ -120,7 +122,14 @@ test.skipIf(!existsSync(corpus))(
         if (!a.startsWith('error') && a !== parse(handed)) differ.push(`${file} (preflight rewrite)`);
         continue;
       }
-      const prepared = await loaderBytes(pre.bytes);
+      let prepared: Awaited<ReturnType<typeof loaderBytes>>;
+      try {
+        prepared = await loaderBytes(pre.bytes);
+      } catch {
+        // An array that does not inflate to its stated size: damage, refused before FBXLoader.
+        refused.push(file);
+        continue;
+      }
       if (!prepared) continue;
       rewritten++;
       const before = parse(pre.bytes);
@@ -129,9 +138,11 @@ test.skipIf(!existsSync(corpus))(
       else if (after !== before) differ.push(file);
     }
     console.log(
-      `loader bytes: ${rewritten} corpus files rewritten, ${checked} preflight rewrites checked, ${differ.length} read differently, ${mended} read where FBXLoader failed before`,
+      `loader bytes: ${rewritten} corpus files rewritten, ${checked} preflight rewrites checked, ${differ.length} read differently, ${mended} read where FBXLoader failed before, ${refused.length} refused as damaged`,
     );
     expect(differ).toEqual([]);
+    // Only damaged files have arrays that do not inflate to their stated sizes.
+    expect(refused.filter((f) => valid.has(f))).toEqual([]);
     expect(rewritten).toBeGreaterThan(350);
     expect(checked).toBeGreaterThan(300);
   },

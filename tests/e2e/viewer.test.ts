@@ -8,6 +8,7 @@ import { STAGE_EXAMPLES } from '../../src/stages/examples.ts';
 import { boxMesh, buildFBX } from '../../src/fbx/fbx-build.ts';
 import { crateTGA } from '../../scripts/default-scene.ts';
 import { CORPUS, Harness, b64, drop, settled } from './screenshot-harness.ts';
+import { zipBomb } from '../fuzz/bombs.ts';
 
 const h = new Harness();
 beforeAll(() => h.start(), 60_000);
@@ -66,6 +67,29 @@ describe('the viewer page', () => {
     expect(await page.evaluate(() => document.getElementById('diagnostics')!.textContent)).toContain(
       'FBX_TEXTURE_RESOLVED',
     );
+    await page.close();
+  }, 120_000);
+
+  test('a dropped zip bomb ends in a typed error while the page keeps drawing frames', async () => {
+    const page = await h.open('', 1280, 720);
+    // A frame clock on the page: the longest gap between frames while the zip is refused.
+    await page.evaluate(() => {
+      const w = window as unknown as { longestGap: number };
+      w.longestGap = 0;
+      let last = performance.now();
+      const tick = (t: number) => {
+        w.longestGap = Math.max(w.longestGap, t - last);
+        last = t;
+        requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+    });
+    await drop(page, [{ name: 'bomb.zip', data: zipBomb() }]);
+    expect(await settled(page)).toBe('error');
+    expect(await page.evaluate(() => document.getElementById('error')!.textContent)).toMatch(
+      /bomb\.zip: the zip archive could not be read: bomb\/\d+\.fbx and bomb\/\d+\.fbx share their data/,
+    );
+    expect(await page.evaluate(() => (window as unknown as { longestGap: number }).longestGap)).toBeLessThan(1000);
     await page.close();
   }, 120_000);
 
