@@ -46,7 +46,8 @@ export const DEFAULT_LIMITS: Readonly<Limits> = {
   textureBytes: 1024 * MiB,
 };
 
-export const LIMIT_NAMES = Object.keys(DEFAULT_LIMITS) as (keyof Limits)[];
+/** The limits' names, in DEFAULT_LIMITS's order. */
+export const LIMIT_NAMES: readonly (keyof Limits)[] = /* @__PURE__ */ Object.keys(DEFAULT_LIMITS) as (keyof Limits)[];
 
 /** The defaults with the caller's own limits over them; a limit that is not a positive number is refused. */
 export function resolveLimits(given: Partial<Limits> = {}): Limits {

@@ -5,7 +5,7 @@ import { DEFAULT_LIMITS, within, type Limits } from '../limits.js';
 import type { FBXNode } from './fbx-tree.js';
 import type { PolygonMesh } from './subdivide.js';
 
-/** Orders past this are refused: each point evaluated costs the order squared, and real surfaces use 2 to 8 or so. */
+/** Orders past this are refused: each point evaluated costs the order squared, and real surfaces use low orders. */
 const MAX_ORDER = 64;
 
 const numbers = (v: unknown): number[] =>

@@ -1,7 +1,7 @@
 import { ValoError } from '../errors.js';
 import type { ImageSource, RawImage } from '../gl/image-source.js';
 import { decodeImage } from '../image/decode.js';
-import { checkImageSize, declaredImageSize } from '../image/image-size.js';
+import { checkImageSize } from '../image/image-size.js';
 import { DEFAULT_LIMITS, LimitError, within, type Limits } from '../limits.js';
 import { TextureSource } from '../scene/material.js';
 import type { Diagnostics } from './diagnostics.js';
@@ -182,8 +182,7 @@ async function resolveOne(
     const limits = r.limits ?? DEFAULT_LIMITS;
     try {
       // Held to the limits from its header, before a pixel is decoded: a small file can declare 20000×20000.
-      checkImageSize(bytes, name, limits);
-      const size = declaredImageSize(bytes, name);
+      const size = checkImageSize(bytes, name, limits);
       if (size) {
         r.decodedBytes = (r.decodedBytes ?? 0) + size.width * size.height * 4;
         within(limits, 'textureBytes', r.decodedBytes, 'the decoded bytes of its textures');

@@ -12,6 +12,9 @@ import { FBXLoadError } from './diagnostics.js';
 const EOCD = 0x06054b50;
 const CENTRAL = 0x02014b50;
 const LOCAL = 0x04034b50;
+/** The end record's fixed part, and the longest comment that may follow it (a 16-bit length). */
+const EOCD_BYTES = 22;
+const MAX_COMMENT = 0xffff;
 
 interface Entry {
   name: string;
@@ -36,9 +39,9 @@ export function readZip(bytes: Uint8Array, file: string, limits: Limits): { name
   const dv = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const u16 = (p: number) => dv.getUint16(p, true);
   const u32 = (p: number) => dv.getUint32(p, true);
-  // The end record sits in the last 64 KiB + 22 bytes (its comment is at most 65535).
+  // The end record is the archive's last, followed only by its comment.
   let eocd = -1;
-  for (let p = bytes.length - 22; p >= Math.max(0, bytes.length - 22 - 65535); p--)
+  for (let p = bytes.length - EOCD_BYTES; p >= Math.max(0, bytes.length - EOCD_BYTES - MAX_COMMENT); p--)
     if (u32(p) === EOCD) {
       eocd = p;
       break;

@@ -59,8 +59,15 @@ export function declaredImageSize(bytes: Uint8Array, name = ''): { width: number
   }
 }
 
-/** Throws LimitError where an image's declared size passes the texture limits: before its pixels are decoded. */
-export function checkImageSize(bytes: Uint8Array, name: string, limits: Limits = DEFAULT_LIMITS): void {
+/**
+ * Throws LimitError where an image's declared size passes the texture limits, before its
+ * pixels are decoded; returns that size (null where the header is not read).
+ */
+export function checkImageSize(
+  bytes: Uint8Array,
+  name: string,
+  limits: Limits = DEFAULT_LIMITS,
+): { width: number; height: number } | null {
   const size = declaredImageSize(bytes, name);
   if (size)
     within(
@@ -69,4 +76,5 @@ export function checkImageSize(bytes: Uint8Array, name: string, limits: Limits =
       size.width * size.height,
       `${name}'s pixels (${size.width}×${size.height}, as its header declares)`,
     );
+  return size;
 }

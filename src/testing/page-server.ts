@@ -114,12 +114,14 @@ export class PageServer {
    * relative paths (and their base names) of it: what a folder at the filesystem root gets.
    */
   serve(dir: string, only?: readonly string[]): string {
-    const clean = resolve(dir);
-    const names = only ? new Set(only.flatMap((n) => [n, n.split(/[\\/]/).at(-1)!]).map(normalName)) : null;
-    const key = names ? `${clean}\0${[...names].sort().join('\0')}` : clean;
+    const grant: Grant = {
+      dir: resolve(dir),
+      only: only ? new Set(only.flatMap((n) => [n, n.split(/[\\/]/).at(-1)!]).map(normalName)) : null,
+    };
+    const key = grantKey(grant);
     for (const [id, g] of this.grants) if (grantKey(g) === key) return `/__valo/files/${id}`;
     const id = randomBytes(16).toString('hex');
-    this.grants.set(id, { dir: clean, only: names });
+    this.grants.set(id, grant);
     return `/__valo/files/${id}`;
   }
 

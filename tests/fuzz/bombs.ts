@@ -50,7 +50,7 @@ export async function deflateBomb(): Promise<Uint8Array> {
   return boxWithIndex(await zeroStream(GiB), 1);
 }
 
-/** An honest compressed index of a gigabyte: 2^28 polygon corners, about a megabyte in the file. */
+/** An honest compressed index of a gigabyte: 2^28 polygon corners, as one small stream of zeros. */
 export async function indexBomb(): Promise<Uint8Array> {
   return boxWithIndex(await zeroStream(GiB), GiB / 4);
 }
