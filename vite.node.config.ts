@@ -29,6 +29,7 @@ function entryOf(): Map<string, string> {
 
 function throughEntries(): Plugin {
   const map = entryOf();
+  const parser = src('fbx/worker.ts');
   const own = [src('cli/'), src('testing/')];
   return {
     name: 'valo-through-entries',
@@ -37,6 +38,8 @@ function throughEntries(): Plugin {
       if (!importer || !source.startsWith('.')) return null;
       const file = resolve(dirname(importer), source.replace(/\.js$/, '.ts'));
       if (own.some((d) => file.startsWith(d))) return null;
+      // The load thread imports the parser as the page's worker does: the one self-contained file.
+      if (file === parser) return { id: './fbx-parser.js', external: true };
       // valo/node's own modules are bundled into dist/node.js; the others reach them through it.
       if (file.startsWith(src('node/')) && importer.startsWith(src('node/'))) return null;
       const entry = map.get(file);
@@ -46,9 +49,35 @@ function throughEntries(): Plugin {
   };
 }
 
+/**
+ * The load thread (src/node/load-thread.ts) is an entry of its own, dist/node-load-thread.js;
+ * src/node/thread.ts, which starts it from the sources through tsx, is swapped for one that
+ * starts that file. Its address is written after vite's own asset handling, which would
+ * otherwise take the file for an asset.
+ */
+function packagedThread(): Plugin {
+  const thread = src('node/thread.ts');
+  return {
+    name: 'valo-packaged-thread',
+    enforce: 'pre',
+    load(id) {
+      if (id !== thread) return null;
+      return `import { Worker } from 'node:worker_threads';
+export function startLoadThread(options) { return new Worker(__VALO_THREAD_URL__, options); }`;
+    },
+    renderChunk(code) {
+      if (!code.includes('__VALO_THREAD_URL__')) return null;
+      return {
+        code: code.replace('__VALO_THREAD_URL__', "new URL('./node-load-thread.js', import.meta.url)"),
+        map: null,
+      };
+    },
+  };
+}
+
 export default defineConfig({
   publicDir: false,
-  plugins: [throughEntries()],
+  plugins: [throughEntries(), packagedThread()],
   build: {
     outDir: fileURLToPath(new URL('./dist', import.meta.url)),
     emptyOutDir: false,
@@ -57,7 +86,12 @@ export default defineConfig({
     sourcemap: 'hidden', // kept out of the package; no sourceMappingURL to a missing file
     minify: false,
     rollupOptions: {
-      input: { cli: src('cli/valo.ts'), testing: src('testing/index.ts'), node: src('node/index.ts') },
+      input: {
+        cli: src('cli/valo.ts'),
+        testing: src('testing/index.ts'),
+        node: src('node/index.ts'),
+        'node-load-thread': src('node/load-thread.ts'),
+      },
       output: {
         format: 'es',
         entryFileNames: '[name].js',

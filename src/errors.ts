@@ -9,6 +9,15 @@ export class ValoError extends Error {
   }
 }
 
+/**
+ * Whether `e` is a ValoError with this code, from this copy of valo or another: the package's
+ * parser (dist/fbx-parser.js) holds its own classes, and a resolver or decoder from valo/node
+ * throws the entry's, so `instanceof` alone misses them.
+ */
+export function hasCode(e: unknown, code: string): e is ValoError {
+  return e instanceof Error && (e as { code?: unknown }).code === code;
+}
+
 export type ShaderStage = 'vertex' | 'fragment' | 'tess-control' | 'tess-evaluation' | 'geometry';
 
 export interface ShaderErrorDetails {

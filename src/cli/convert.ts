@@ -1,26 +1,17 @@
 // `valo convert in.fbx -o out.valo`: the FBX bridge in Node, written as a .valo scene that
 // both cores read without parsing (native/FORMAT.md).
-import { readFile } from 'node:fs/promises';
 import { writeFileAtomic } from '../node/write-file.js';
 import { basename } from 'node:path';
-import { loadInProcess } from '../fbx/index.js';
-import type { LoadResult } from '../fbx/index.js';
+import type { LoadOptions, LoadResult } from '../fbx/index.js';
 import { writeValo } from '../format/index.js';
-import type { Limits } from '../limits.js';
-import { diskResolver } from '../node/files.js';
-import { decodeImageNode } from '../node/images.js';
+import { loadFile } from '../node/load-file.js';
 
 export async function convertFile(
   input: string,
   output: string,
-  limits?: Partial<Limits>,
+  load: Pick<LoadOptions, 'limits' | 'timeoutMs'> = {},
 ): Promise<{ result: LoadResult; bytes: number }> {
-  const data = await readFile(input);
-  const result = await loadInProcess([{ name: basename(input), data }], {
-    resolveFile: diskResolver(input),
-    imageDecoder: decodeImageNode,
-    ...(limits ? { limits } : {}),
-  });
+  const result = await loadFile(input, load);
   const out = writeValo(result.scene, { source: basename(input) });
   await writeFileAtomic(output, new Uint8Array(out));
   return { result, bytes: out.byteLength };

@@ -1,11 +1,8 @@
-import { readFile } from 'node:fs/promises';
 import { basename } from 'node:path';
 import { ValoError } from '../errors.js';
-import type { Limits } from '../limits.js';
 import { AnimationPlayer } from '../scene/animation-player.js';
-import { loadInProcess } from '../fbx/index.js';
-import type { LoadResult } from '../fbx/index.js';
-import { diskResolver } from '../node/files.js';
+import type { LoadOptions, LoadResult } from '../fbx/index.js';
+import { loadFile } from '../node/load-file.js';
 
 export interface InspectSummary {
   file: string;
@@ -38,14 +35,9 @@ export interface InspectPose {
 export async function inspectFile(
   path: string,
   pose?: InspectPose,
-  limits?: Partial<Limits>,
+  load: Pick<LoadOptions, 'limits' | 'timeoutMs'> = {},
 ): Promise<{ summary: InspectSummary; result: LoadResult }> {
-  const bytes = await readFile(path);
-  const result = await loadInProcess([{ name: basename(path), data: bytes }], {
-    decodeImages: false,
-    resolveFile: diskResolver(path),
-    ...(limits ? { limits } : {}),
-  });
+  const result = await loadFile(path, { ...load, decodeImages: false });
   const f = result.files[0]!;
   let posed: InspectSummary['pose'];
   if (pose) {

@@ -36,6 +36,8 @@ Usage:
                                inflatedBytes, zipEntries, zipRatio, vertices, triangles,
                                subdivisionFaces, nurbsSamples, texturePixels, textureBytes
                                (docs/reliability.md); also for convert and inspect
+    [--timeout seconds]        stop a load that runs longer (default 120); also for convert
+                               and inspect
       Renders through the viewer page in one headless Chromium session (textures beside the
       files are found). Chromium is VALO_CHROMIUM, else a Chrome or Chromium on this machine,
       else one from npx @puppeteer/browsers install chrome-headless-shell@stable. Without
@@ -64,6 +66,7 @@ async function main(argv: string[]): Promise<number> {
       '--clip': 'value',
       '--time': 'value',
       '--limit': 'value',
+      '--timeout': 'value',
       '--help': 'flag',
     });
     if (flags.has('--help')) return (console.log(HELP), 0);
@@ -78,7 +81,7 @@ async function main(argv: string[]): Promise<number> {
       typeof clip === 'string' || seconds !== undefined
         ? { ...(typeof clip === 'string' ? { clip } : {}), ...(seconds !== undefined ? { time: seconds } : {}) }
         : undefined;
-    const { summary } = await inspectFile(file, pose, limitFlags(flags.get('--limit')));
+    const { summary } = await inspectFile(file, pose, loadFlags(flags));
     console.log(flags.has('--json') ? JSON.stringify(summary, null, 2) : formatSummary(summary));
     return 0;
   }
@@ -106,6 +109,7 @@ async function main(argv: string[]): Promise<number> {
         '--engine': 'value',
         '--shaders': 'value',
         '--limit': 'value',
+        '--timeout': 'value',
         '--help': 'flag',
       },
       { '--out': '-o', '--output': '-o' },
@@ -146,7 +150,7 @@ async function main(argv: string[]): Promise<number> {
     if (engine === 'gl' && core === 'wasm') throw new UsageError('--core wasm runs in the chromium engine, not in gl');
     const shaderFiles = stageFiles(str('--shaders'), core);
     const tasks: RenderTask[] = [];
-    const limits = limitFlags(flags.get('--limit'));
+    const { limits, timeoutMs } = loadFlags(flags);
     const base = {
       ...defaults,
       ...(shaderFiles.length ? { shaders: shaderFiles } : {}),
@@ -168,7 +172,13 @@ async function main(argv: string[]): Promise<number> {
         throw new UsageError(`${o} is one of the render's own inputs; valo will not write over it`);
     const summary = await renderAll(
       named,
-      { engine, core, compressTextures: flags.has('--compress-textures'), gpu: flags.has('--gpu') },
+      {
+        engine,
+        core,
+        compressTextures: flags.has('--compress-textures'),
+        gpu: flags.has('--gpu'),
+        ...(timeoutMs !== undefined ? { timeoutMs } : {}),
+      },
       (r) => (r.ok ? console.log(`${r.out}: ${r.ms} ms`) : console.error(`valo: ${r.error}`)),
     );
     if (summaryFile) {
@@ -184,7 +194,7 @@ async function main(argv: string[]): Promise<number> {
   if (command === 'convert') {
     const { positional, flags } = parseArgs(
       rest,
-      { '-o': 'value', '--limit': 'value', '--help': 'flag' },
+      { '-o': 'value', '--limit': 'value', '--timeout': 'value', '--help': 'flag' },
       { '--out': '-o', '--output': '-o' },
     );
     if (flags.has('--help')) return (console.log(HELP), 0);
@@ -194,12 +204,22 @@ async function main(argv: string[]): Promise<number> {
     const input = inputFile(positional[0]!);
     if (isOneOf(out, [input])) throw new UsageError(`${out} is the model being converted; valo will not write over it`);
     const { convertFile } = await import('./convert.js');
-    const { result, bytes } = await convertFile(input, out, limitFlags(flags.get('--limit')));
+    const { result, bytes } = await convertFile(input, out, loadFlags(flags));
     for (const e of result.diagnostics.entries) if (e.level !== 'info') console.error(`valo: ${e.level}: ${e.message}`);
     console.log(`${out}: ${(bytes / 1048576).toFixed(2)} MiB`);
     return 0;
   }
   throw new UsageError(`unknown command ${command}; try valo --help`);
+}
+
+/** --limit and --timeout: what a load may ask for, and for how long it may run. */
+function loadFlags(flags: Map<string, string | true>): { limits?: Partial<Limits>; timeoutMs?: number } {
+  const limits = limitFlags(flags.get('--limit'));
+  const timeout = flags.get('--timeout');
+  const seconds = typeof timeout === 'string' ? Number(timeout) : undefined;
+  if (seconds !== undefined && !(seconds > 0 && Number.isFinite(seconds)))
+    throw new UsageError('--timeout is the seconds a load may take, more than 0');
+  return { ...(limits ? { limits } : {}), ...(seconds !== undefined ? { timeoutMs: seconds * 1000 } : {}) };
 }
 
 /** --limit name=value,…: budgets over the defaults (src/limits.ts). */

@@ -4,6 +4,7 @@
  * @module valo/fbx
  */
 export { loadFBX, loadInProcess } from './load.js';
+export { DEFAULT_TIMEOUT_MS } from './inputs.js';
 export type { LoadInput, LoadOptions, LoadProgress, LoadResult, LoadedFile, NamedFile } from './inputs.js';
 export { Diagnostics, FBXLoadError, type Diagnostic, type DiagnosticLevel } from './diagnostics.js';
 export { preflight, type FileInfo, type AxisSystem, type PreflightResult } from './preflight.js';
@@ -11,3 +12,7 @@ export type { ClipInfo } from './animation.js';
 export { axisConversion, type UpAxisOption } from './axes.js';
 export type { TextureReport, TextureStatus } from './textures.js';
 export { buildFBX, boxMesh, type BuildScene, type BuildNode, type BuildMesh, type BuildMaterial } from './fbx-build.js';
+/** @internal For valo/node's load thread (src/node/load-file.ts): another thread's load, rebuilt here. */
+export { fromError, fromPacked } from './worker-client.js';
+export { abortError, timeoutError } from './inputs.js';
+export type { WorkerOptions, WorkerResponse } from './worker-protocol.js';

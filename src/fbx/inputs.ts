@@ -22,6 +22,9 @@ import type { FileInfo } from './preflight.js';
 import type { TextureReport } from './textures.js';
 import { isZip, readZip } from './zip.js';
 
+/** How long a load may take (LoadOptions.timeoutMs) before it is stopped. */
+export const DEFAULT_TIMEOUT_MS = 120_000;
+
 /** A file by name: what a drop, a picker, a zip or a caller in Node provides. */
 export interface NamedFile {
   name: string;
@@ -92,6 +95,15 @@ export interface LoadResult {
 
 export function abortError(): ValoError {
   return new ValoError('ABORTED', 'Loading was cancelled.');
+}
+
+/** A load stopped by its time-out: ValoError `FBX_TIMEOUT`, naming the files and how to allow more. */
+export function timeoutError(ms: number, names: readonly string[]): ValoError {
+  const seconds = ms < 10_000 ? String(Math.round(ms / 100) / 10) : String(Math.round(ms / 1000));
+  return new ValoError(
+    'FBX_TIMEOUT',
+    `${names.join(', ') || 'input'}: loading took longer than ${seconds} s and was stopped. If the file is trusted and only large, allow it longer: timeoutMs in the API, --timeout on the command line.`,
+  );
 }
 
 /** The load's limits: the defaults, `maxBytes` as inputBytes, then `limits` over them. */

@@ -1,6 +1,5 @@
 // The parse in this thread: each FBX file through preflight, FBXLoader and conversion, or a
 // .valo file read as it is. The worker runs it (worker.ts); Node and tests may call it directly.
-import { ValoError } from '../errors.js';
 import { axisConversion, describeAxes, effectiveAxes } from './axes.js';
 import { convertObject3D } from './convert.js';
 import { Diagnostics, FBXLoadError, type Diagnostic } from './diagnostics.js';
@@ -17,6 +16,8 @@ import { deformAll } from '../scene/deform.js';
 import { Node } from '../scene/node.js';
 import {
   abortError,
+  DEFAULT_TIMEOUT_MS,
+  timeoutError,
   compose,
   loadLimits,
   readInputs,
@@ -33,8 +34,6 @@ import { resolveTextures } from './textures.js';
 import { blendShapeWeights, geometryLookup, modelTransformInfo } from './transform.js';
 import { isValoFile } from '../format/valo-file.js';
 import { loadValoFile } from './valo-input.js';
-
-const DEFAULT_TIMEOUT = 120_000;
 
 export interface ParseContext {
   /** Images given with the model, by lower-case base name. */
@@ -268,18 +267,19 @@ function reportLoaderWarnings(warnings: string[], file: string, d: Diagnostics):
  */
 export async function loadInProcess(input: LoadInput, options: LoadOptions = {}): Promise<LoadResult> {
   const started = Date.now();
-  const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT;
+  const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT_MS;
   const diagnostics = new Diagnostics();
+  let names: string[] = [];
   const check = () => {
     if (options.signal?.aborted) throw abortError();
-    if (Date.now() - started > timeout)
-      throw new ValoError('FBX_TIMEOUT', `Loading took longer than ${Math.round(timeout / 1000)} s and was stopped.`);
+    if (Date.now() - started > timeout) throw timeoutError(timeout, names);
   };
   const progress = (p: LoadProgress) => options.onProgress?.(p);
   check();
   progress({ stage: 'read', fraction: 0 });
   const limits = loadLimits(options);
   const inputs = unpackZips(await readInputs(input, limits), limits);
+  names = inputs.filter((f) => /\.(fbx|valo)$/i.test(f.name)).map((f) => f.name);
   const valo = inputs.filter((f) => isValoFile(f.bytes));
   if (valo.length) {
     const loaded = valo.map((f) => loadValoFile(f.bytes, f.name, diagnostics));

@@ -1,8 +1,8 @@
-import { ValoError } from '../errors.js';
+import { hasCode } from '../errors.js';
 import type { ImageSource, RawImage } from '../gl/image-source.js';
 import { decodeImage } from '../image/decode.js';
 import { checkImageSize } from '../image/image-size.js';
-import { DEFAULT_LIMITS, LimitError, within, type Limits } from '../limits.js';
+import { DEFAULT_LIMITS, within, type Limits } from '../limits.js';
 import { TextureSource } from '../scene/material.js';
 import type { Diagnostics } from './diagnostics.js';
 import type { TextureRequest } from './convert-context.js';
@@ -139,7 +139,7 @@ async function resolveOne(
           bytes = await r.resolveFile(c);
         } catch (e) {
           // A path the file rule refuses (src/node/files.ts): said once, with the rule; the search goes on by name.
-          if (!(e instanceof ValoError) || e.code !== 'FBX_TEXTURE_REFUSED') throw e;
+          if (!hasCode(e, 'FBX_TEXTURE_REFUSED')) throw e;
           tried[tried.length - 1] = `disk:${c} (refused)`;
           d.warn('FBX_TEXTURE_REFUSED', file, e.message, name);
           continue;
@@ -189,7 +189,7 @@ async function resolveOne(
       }
       image = await (r.decoder ?? decodeImage)(bytes, name, limits);
     } catch (e) {
-      if (e instanceof LimitError) d.warn('FBX_LIMIT', file, `${e.message} A checker is shown instead.`, name);
+      if (hasCode(e, 'FBX_LIMIT')) d.warn('FBX_LIMIT', file, `${e.message} A checker is shown instead.`, name);
       else d.warn('FBX_TEXTURE_DECODE', file, `${(e as Error).message} A checker is shown instead.`, name);
       status = 'missing';
     }

@@ -2,6 +2,8 @@ import { ValoError } from '../errors.js';
 import { Diagnostics, FBXLoadError } from './diagnostics.js';
 import {
   abortError,
+  DEFAULT_TIMEOUT_MS,
+  timeoutError,
   compose,
   loadLimits,
   readInputs,
@@ -13,8 +15,6 @@ import {
 import { unpackScene } from './scene-transfer.js';
 import { startWorker } from './parser.js';
 import type { WorkerDone, WorkerError, WorkerRequest, WorkerResponse } from './worker-protocol.js';
-
-const DEFAULT_TIMEOUT = 120_000;
 
 /**
  * A worker that finished a load well waits for the next one: its compiled code (FBXLoader's
@@ -50,7 +50,7 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
   // Zips go to the worker packed: it opens them, where the time-out and cancel reach it.
   const inputs = await readInputs(input, loadLimits(options));
   const worker: Worker = takeWorker();
-  const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT;
+  const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT_MS;
   return new Promise<LoadResult>((resolve, reject) => {
     let timer: ReturnType<typeof setTimeout> | undefined;
     const finish = (ok = false) => {
@@ -67,7 +67,12 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
     options.signal?.addEventListener('abort', onAbort, { once: true });
     timer = setTimeout(() => {
       finish();
-      reject(new ValoError('FBX_TIMEOUT', `Loading took longer than ${Math.round(timeout / 1000)} s and was stopped.`));
+      reject(
+        timeoutError(
+          timeout,
+          inputs.map((i) => i.name),
+        ),
+      );
     }, timeout);
     worker.onerror = (e) => {
       finish();

@@ -7,7 +7,7 @@ import type { TextureReport } from './textures.js';
 /** The options that can cross into a worker (no callbacks, no signals). */
 export type WorkerOptions = Pick<
   LoadOptions,
-  'maxBytes' | 'timeoutMs' | 'upAxis' | 'unitScale' | 'arrange' | 'baseUrl' | 'decodeImages' | 'animation'
+  'maxBytes' | 'limits' | 'timeoutMs' | 'upAxis' | 'unitScale' | 'arrange' | 'baseUrl' | 'decodeImages' | 'animation'
 >;
 
 export interface WorkerRequest {

@@ -13,5 +13,5 @@ export {
 } from './headless-gl.js';
 export { decodeImageNode } from './images.js';
 export { diskResolver, fileInside, TEXTURE_FOLDER_RULE } from './files.js';
-export { loadFile } from './load-file.js';
+export { loadFile, type FileLoadOptions } from './load-file.js';
 export { writeFileAtomic, writeFileAtomicSync, isOneOf } from './write-file.js';

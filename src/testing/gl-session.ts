@@ -5,7 +5,7 @@
 import { readFile } from 'node:fs/promises';
 import { basename, join } from 'node:path';
 import { ShaderError, ValoError } from '../errors.js';
-import { FBXLoadError, loadInProcess, type LoadInput, type LoadResult } from '../fbx/index.js';
+import { FBXLoadError, type LoadResult } from '../fbx/index.js';
 import type { ShaderFile } from '../gl/shader-source.js';
 import { DEFAULT_VIEW_MODE, LIGHTING_MODES, type LightingMode } from '../render/modes.js';
 import { AnimationPlayer } from '../scene/animation-player.js';
@@ -21,7 +21,7 @@ import {
   withViewerLights,
 } from '../scene/staging.js';
 import { createProgram } from '../stages/create-program.js';
-import { createNodeRenderer, decodeImageNode, diskResolver, encodePNG, type NodeRenderer } from '../node/index.js';
+import { createNodeRenderer, encodePNG, loadFile, type NodeRenderer } from '../node/index.js';
 import { viewerRoot } from './page-server.js';
 import { RenderError, type RenderEngine, type SessionJob, type SessionOptions } from './session.js';
 
@@ -124,24 +124,12 @@ export class GLSession implements RenderEngine {
       job.limits ?? null,
     ]);
     if (this.shown?.key === key) return this.shown;
-    const input: LoadInput = [
-      ...(await Promise.all(paths.map(async (p) => ({ name: basename(p), data: new Uint8Array(await readFile(p)) })))),
-      ...(job.bytes ?? []).map((b) => ({ name: b.name, data: b.data })),
-    ];
-    const resolvers = paths.map(diskResolver);
     let result: LoadResult;
     try {
-      result = await loadInProcess(input, {
-        imageDecoder: decodeImageNode,
+      result = await loadFile(paths, {
+        files: job.bytes ?? [],
         timeoutMs: this.timeoutMs,
         ...(job.limits ? { limits: job.limits } : {}),
-        resolveFile: async (name) => {
-          for (const r of resolvers) {
-            const found = await r(name);
-            if (found) return found;
-          }
-          return null;
-        },
       });
     } catch (e) {
       if (e instanceof FBXLoadError)

@@ -136,3 +136,19 @@ export function zipBomb(entries = 1000, each = 256 << 20): Uint8Array {
   end.writeUInt32LE(head.length, 16);
   return new Uint8Array(Buffer.concat([head, central, end]));
 }
+
+/**
+ * A valid, plain grid of n × n quads: no bomb, only a file whose load takes a while, for
+ * the checks that a time-out or a cancel stops a load while it runs.
+ */
+export function gridModel(n = 600): Uint8Array {
+  const positions: number[] = [];
+  const polygons: number[][] = [];
+  for (let j = 0; j <= n; j++) for (let i = 0; i <= n; i++) positions.push(i, Math.sin(i * j), j);
+  for (let j = 0; j < n; j++)
+    for (let i = 0; i < n; i++) {
+      const a = j * (n + 1) + i;
+      polygons.push([a, a + 1, a + n + 2, a + n + 1]);
+    }
+  return buildFBX({ nodes: [{ name: 'grid', mesh: { positions, polygons } }] });
+}
