@@ -104,6 +104,14 @@ describe('one rule for file access', () => {
       expect.stringContaining(`../secret/private.tga was not read: ${TEXTURE_FOLDER_RULE}`),
     ]);
     expect(r.files[0]!.textures.map((t) => t.status)).toEqual(['missing', 'missing']);
+    // The same through the built command, whose parser (dist/fbx-parser.js) holds its own
+    // classes: the refusal is a warning there too, not the load's failure.
+    const cli = await promisify(execFile)(process.execPath, [join(ROOT, 'dist/cli.js'), 'inspect', out], {
+      timeout: 60_000,
+    });
+    expect(cli.stdout).toContain(
+      `FBX_TEXTURE_REFUSED: private.tga: ../secret/private.tga was not read: ${TEXTURE_FOLDER_RULE}`,
+    );
   });
 
   test('the screenshot server: no id, a wrong Host, .., an encoded .., a link out and a folder are refused; renders find their textures', async () => {
