@@ -6,20 +6,36 @@ import { ValoError } from '../errors.js';
 import type { RawImage } from '../gl/image-source.js';
 import { sniffImageFormat } from '../image/decode.js';
 import { checkImageSize } from '../image/image-size.js';
-import { DEFAULT_LIMITS, type Limits } from '../limits.js';
+import { DEFAULT_LIMITS, within, type Limits } from '../limits.js';
 import { decodeTGA } from '../image/tga.js';
 
 /**
+ * What jpeg-js holds while it decodes, per pixel: a typed array for every 8×8 block of each
+ * component, the component lines and the RGBA result. Its own count leaves out each array's
+ * overhead, so a JPEG is held to textureBytes by this estimate first (the fuzz harness found
+ * an 8192×8192 header, inside texturePixels, that took a 2 GiB process down).
+ */
+const JPEG_WORKING_BYTES = 32;
+
+/**
  * Decodes a PNG, JPEG or TGA in Node. An image whose header declares more pixels than
- * `limits.texturePixels` is refused (ValoError `FBX_LIMIT`) before a pixel is decoded.
+ * `limits.texturePixels`, or a JPEG whose decoding would take more than `limits.textureBytes`,
+ * is refused (ValoError `FBX_LIMIT`) before a pixel is decoded.
  */
 export async function decodeImageNode(
   bytes: Uint8Array,
   name: string,
   limits: Limits = DEFAULT_LIMITS,
 ): Promise<RawImage> {
-  checkImageSize(bytes, name, limits);
+  const size = checkImageSize(bytes, name, limits);
   const format = sniffImageFormat(bytes, name);
+  if (format === 'jpeg' && size)
+    within(
+      limits,
+      'textureBytes',
+      size.width * size.height * JPEG_WORKING_BYTES,
+      `the memory decoding ${name} takes (${size.width}×${size.height}, about ${JPEG_WORKING_BYTES} bytes a pixel in Node)`,
+    );
   try {
     if (format === 'png') {
       const png = PNG.sync.read(Buffer.from(bytes.buffer, bytes.byteOffset, bytes.byteLength));
@@ -30,7 +46,9 @@ export async function decodeImageNode(
       };
     }
     if (format === 'jpeg') {
-      const img = jpeg.decode(bytes, { useTArray: true, formatAsRGBA: true, maxMemoryUsageInMB: 1024 });
+      // jpeg-js's own count, about half of what it holds: the backstop where no header was read above.
+      const maxMemoryUsageInMB = Math.max(1, Math.floor(limits.textureBytes / 2 / 1048576));
+      const img = jpeg.decode(bytes, { useTArray: true, formatAsRGBA: true, maxMemoryUsageInMB });
       return { width: img.width, height: img.height, data: img.data };
     }
   } catch (e) {

@@ -1,6 +1,7 @@
 #include "image/decode.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 
@@ -70,9 +71,13 @@ RawImage decodeImage(const std::uint8_t* bytes, std::size_t length, const std::s
   if (length > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw ValoError("IMAGE_DECODE", name + ": the image is larger than 2 GiB.");
   // The size its header declares, held to the texture limit before a pixel is decoded: a
   // small file can declare 20000×20000.
-  if (stbi_info_from_memory(bytes, static_cast<int>(length), &w, &h, &channels))
-    within("texturePixels", static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h), Limits{}.texturePixels,
-           name + "'s pixels (" + std::to_string(w) + "x" + std::to_string(h) + ", as its header declares)");
+  if (stbi_info_from_memory(bytes, static_cast<int>(length), &w, &h, &channels)) {
+    // A top-down BMP declares a negative height, which stbi_info passes on as it is.
+    const std::uint64_t width = static_cast<std::uint64_t>(std::abs(static_cast<long long>(w)));
+    const std::uint64_t height = static_cast<std::uint64_t>(std::abs(static_cast<long long>(h)));
+    within("texturePixels", width * height, Limits{}.texturePixels,
+           name + "'s pixels (" + std::to_string(width) + "x" + std::to_string(height) + ", as its header declares)");
+  }
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_memory(bytes, static_cast<int>(length), &w, &h, &channels, 4), &stbi_image_free);
   if (!data) throw ValoError("IMAGE_DECODE", name + ": the image could not be decoded (" + stbi_failure_reason() + "). valo reads PNG, JPEG, BMP, GIF and TGA here.");
   RawImage out;
