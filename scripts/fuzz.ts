@@ -1,19 +1,12 @@
-// The fuzz harness: `npm run fuzz -- [--seconds N] [--count N] [--seed S] [--target fbx|valo|native-fbx|native-valo]
-//   [--corpus DIR] [--replay FILE]`. Every target by default, the seconds shared among them.
+// The fuzz harness: `npm run fuzz -- [--seconds N] [--count N] [--seed S] [--target a,b,…]
+//   [--corpus DIR] [--replay FILE]`. Every target by default (tests/fuzz/fuzz.ts,
+// FUZZ_TARGETS), the seconds shared among them.
 // Failures are written as recipes to build/fuzz/failures.json; `--replay` runs those again.
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { buildNativeSanitized, ROOT } from '../tests/native-build.ts';
-import {
-  FUZZ_TARGETS,
-  corpusFBX,
-  corpusValo,
-  formatReport,
-  fuzz,
-  ownSources,
-  type FuzzFailure,
-  type FuzzTarget,
-} from '../tests/fuzz/fuzz.ts';
+import { FUZZ_TARGETS, formatReport, fuzz, kindOf, type FuzzFailure, type FuzzTarget } from '../tests/fuzz/fuzz.ts';
+import { sourcesFor } from '../tests/fuzz/sources.ts';
 
 const args = process.argv.slice(2);
 const flag = (name: string) => {
@@ -28,7 +21,7 @@ const corpus = resolve(flag('--corpus') ?? join(ROOT, '../shared/corpus'));
 const replay = flag('--replay');
 if (args.length) {
   console.error(
-    `fuzz: unknown arguments ${args.join(' ')}\nusage: npm run fuzz -- [--seconds N] [--count N] [--seed S] [--target ${FUZZ_TARGETS.join('|')}] [--corpus DIR] [--replay FILE]`,
+    `fuzz: unknown arguments ${args.join(' ')}\nusage: npm run fuzz -- [--seconds N] [--count N] [--seed S] [--target ${FUZZ_TARGETS.join(',')}] [--corpus DIR] [--replay FILE]`,
   );
   process.exit(2);
 }
@@ -43,15 +36,8 @@ const targets: FuzzTarget[] = replay
 for (const t of targets)
   if (!FUZZ_TARGETS.includes(t)) throw new Error(`fuzz: unknown target ${t}; targets are ${FUZZ_TARGETS.join(', ')}`);
 
-const own = await ownSources();
 const hasCorpus = existsSync(join(corpus, 'MANIFEST.tsv'));
-const fbxSources = [...own.fbx, ...(hasCorpus ? corpusFBX(corpus, 24) : [])];
-const valoSources = targets.some((t) => t.endsWith('valo'))
-  ? [...own.valo, ...(hasCorpus ? await corpusValo(corpus, 8) : [])]
-  : [];
-console.log(
-  `fuzz: seed ${seed}; ${fbxSources.length} FBX and ${valoSources.length} .valo sources${hasCorpus ? ` (corpus ${corpus})` : ' (no corpus: the default scene only)'}`,
-);
+console.log(`fuzz: seed ${seed}${hasCorpus ? `; corpus ${corpus}` : '; no corpus: own sources only'}`);
 const nativeBuild = targets.some((t) => t.startsWith('native'))
   ? buildNativeSanitized(['valo-fuzz-target'])
   : undefined;
@@ -60,7 +46,7 @@ const failures: FuzzFailure[] = [];
 for (const target of targets) {
   const report = await fuzz({
     target,
-    sources: target.endsWith('fbx') ? fbxSources : valoSources,
+    sources: await sourcesFor(kindOf(target), hasCorpus ? corpus : null, 24),
     seed,
     ...(countFlag ? { count: Number(countFlag) } : { seconds: seconds / targets.length }),
     ...(nativeBuild ? { nativeBuild } : {}),
@@ -80,6 +66,6 @@ writeFileSync(out, JSON.stringify({ seed, failures }, null, 2));
 console.log(
   failures.length
     ? `fuzz: ${failures.length} failures, recipes in ${out} (replay: npm run fuzz -- --replay ${out})`
-    : 'fuzz: no crash, hang, untyped exception, sanitizer report or disagreement',
+    : 'fuzz: no crash, hang, untyped exception, memory-cap kill, sanitizer report, leak or disagreement',
 );
 process.exit(failures.length ? 1 : 0);

@@ -15,8 +15,8 @@ import { dirname, extname, join, parse, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { AddressInfo } from 'node:net';
 import { ValoError } from '../errors.js';
-import { preflight } from '../fbx/index.js';
-import { fileInside } from '../node/index.js';
+import { preflight } from '../fbx/preflight.js';
+import { fileInside } from '../node/files.js';
 
 const TYPES: Record<string, string> = {
   '.html': 'text/html',

@@ -7,22 +7,15 @@ import { expect, test } from 'vitest';
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { ROOT, buildNativeSanitized } from '../native-build';
-import { FUZZ_TARGETS, corpusFBX, corpusValo, formatReport, fuzz, ownSources, type FuzzSource } from '../fuzz/fuzz';
+import { FUZZ_TARGETS, formatReport, fuzz, kindOf, type FuzzSource } from '../fuzz/fuzz';
+import { imageSources, ownSources, sourcesFor } from '../fuzz/sources';
+import { ChildLane, NativeLane } from '../fuzz/lanes';
+import { runJob, serverSite } from '../fuzz/fuzz-child';
+import { decodeImageNode } from '../../src/node/images';
+import { mkdirSync, writeFileSync } from 'node:fs';
 
 const CORPUS = join(ROOT, '../shared/corpus');
 const COUNT = 300;
-
-let sources: { fbx: FuzzSource[]; valo: FuzzSource[] } | undefined;
-async function allSources() {
-  if (sources) return sources;
-  const own = await ownSources();
-  const corpus = existsSync(join(CORPUS, 'MANIFEST.tsv'));
-  sources = {
-    fbx: [...own.fbx, ...(corpus ? corpusFBX(CORPUS, 12) : [])],
-    valo: [...own.valo, ...(corpus ? await corpusValo(CORPUS, 4) : [])],
-  };
-  return sources;
-}
 
 test('the ASCII source is the default scene: the bridge reads the same meshes and triangles from both forms', async () => {
   const { loadFBX } = await import('../../src/fbx/index');
@@ -40,12 +33,58 @@ test('the ASCII source is the default scene: the bridge reads the same meshes an
   expect(ascii).toEqual({ ...binary, format: 'ascii' });
 });
 
+test('the TS lane records a crash, a hang and the memory cap as findings, and the run goes on', async () => {
+  const lane = new ChildLane(5_000, true);
+  try {
+    const job = (name: string) => ({ target: 'self' as const, name, bytes: new Uint8Array(0) });
+    expect((await lane.run(job('exit'))).verdict).toBe('crash');
+    expect((await lane.run(job('hang'))).verdict).toBe('hang');
+    const oom = await lane.run(job('oom'));
+    expect(oom.verdict, oom.detail).toBe('memory');
+    expect(await lane.run(job('fine'))).toEqual({ verdict: 'ok', detail: '' });
+  } finally {
+    lane.close();
+  }
+}, 120_000);
+
+test("the url target tells a leak: the server's answer with a file it was not given to share", async () => {
+  const s = await serverSite();
+  const req = (path: string) => ({
+    target: 'url' as const,
+    name: 'probe',
+    bytes: new TextEncoder().encode(JSON.stringify({ method: 'GET', path, host: '127.0.0.1:{port}' })),
+  });
+  expect(await runJob(req('/__valo/files/{id}/crate.tga'))).toEqual({ verdict: 'ok', detail: '' });
+  expect((await runJob(req('/__valo/files/{id}/../secret/private.tga'))).verdict).toBe('error:HTTP_404');
+  // Granted here on purpose, as a server that shared too much would: the harness must see it.
+  const secret = s.server.serve(join(s.top, 'secret'));
+  expect((await runJob(req(`${secret}/private.tga`))).verdict).toBe('leak');
+  await s.server.close();
+});
+
+test('every image the harness builds decodes in the twin, and in Node where Node decodes its format', async () => {
+  const dir = join(ROOT, 'build/fuzz/images');
+  mkdirSync(dir, { recursive: true });
+  const own = imageSources().filter((s) => !s.name.startsWith('bomb-'));
+  const lane = new NativeLane(join(buildNativeSanitized(['valo-fuzz-target']), 'valo-fuzz-target'), 'image', 10_000);
+  try {
+    for (const s of own) {
+      const ext = s.name.split('.').pop()!;
+      const native = await lane.run(s.bytes, ext);
+      expect(native.verdict, `${s.name}: ${native.detail}`).toBe('ok');
+      if (['png', 'jpg', 'tga'].includes(ext)) await expect(decodeImageNode(s.bytes, s.name)).resolves.toBeTruthy();
+    }
+  } finally {
+    lane.close();
+  }
+  writeFileSync(join(dir, 'checked'), own.map((s) => s.name).join('\n'));
+}, 600_000);
+
 for (const target of FUZZ_TARGETS) {
   test(`fuzz ${target}: ${COUNT} mutants, each ok or a typed error`, async () => {
-    const s = await allSources();
     const report = await fuzz({
       target,
-      sources: target.endsWith('fbx') ? s.fbx : s.valo,
+      sources: await sourcesFor(kindOf(target), existsSync(CORPUS) ? CORPUS : null, 12),
       seed: 1,
       count: COUNT,
       ...(target.startsWith('native') ? { nativeBuild: buildNativeSanitized(['valo-fuzz-target']) } : {}),

@@ -6,7 +6,8 @@ import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { NATIVE_BUILD, ROOT, buildNative } from '../native-build';
-import { corpusValo, corpusValoOf, ownSources, tsValoVerdict } from '../fuzz/fuzz';
+import { tsValoVerdict } from '../fuzz/fuzz';
+import { corpusValo, corpusValoOf, ownSources } from '../fuzz/sources';
 import { mutateValo } from '../fuzz/mutate';
 
 const CORPUS = join(ROOT, '../shared/corpus');

@@ -1,7 +1,8 @@
-// valo-fuzz-target --target valo|fbx [--timeout-ms 5000] [--memory-mb 4096]
+// valo-fuzz-target --target valo|fbx|image [--timeout-ms 5000] [--memory-mb 4096]
 // Reads file paths from stdin, one a line, and reads each in a forked child: `valo` with
 // readValo over the file's bytes, `fbx` with loadFbxScene (ufbx; what valo-native loads FBX
-// with; no GL). Writes one line per input to stdout, flushed as it comes:
+// with; no GL), `image` with decodeImage (stb_image behind the texture limits: PNG, JPEG,
+// BMP, GIF, TGA). Writes one line per input to stdout, flushed as it comes:
 //   <path> TAB <verdict> TAB <detail>
 // verdict: ok | error:<CODE> (a ValoError) | exception (any other C++ exception) | crash (the
 // child died of a signal) | hang (it ran past the timeout and was killed) | sanitizer (it
@@ -34,6 +35,7 @@
 #include <assimp/Importer.hpp>
 #endif
 #include "format/valo_file.h"
+#include "image/decode.h"
 #ifdef VALO_SANITIZE
 #include "lsan_suppressions.h"  // generated from native/sanitizer/lsan.supp
 #endif
@@ -59,7 +61,7 @@ constexpr int kUbsanExit = 87;
 constexpr size_t kDetailMax = 300;
 
 const char* kUsage =
-    "usage: valo-fuzz-target --target valo|fbx [--timeout-ms 5000] [--memory-mb 4096]   (paths on stdin, one a line)\n"
+    "usage: valo-fuzz-target --target valo|fbx|image [--timeout-ms 5000] [--memory-mb 4096]   (paths on stdin, one a line)\n"
     "       --memory-mb limits each child's address space (release build; the sanitizer build caps single allocations at 4 GiB)\n";
 
 struct Options {
@@ -236,6 +238,10 @@ std::string selfTest(const std::string& target) {
       close(openRegular(path));
       auto scene = valo::loadFbxScene(path);
       detail = summary(*scene);
+    } else if (o.target == "image") {
+      const auto bytes = readBytes(path);
+      const auto image = valo::decodeImage(bytes.data(), bytes.size(), base(path));
+      detail = std::to_string(image.width) + "x" + std::to_string(image.height);
     } else {
 #ifdef VALO_FUZZ_SELF_TEST
       detail = selfTest(o.target);
@@ -397,10 +403,10 @@ int main(int argc, char** argv) {
 #ifdef VALO_FUZZ_SELF_TEST
   const bool known = o.target.rfind("self-", 0) == 0;
 #else
-  const bool known = o.target == "valo" || o.target == "fbx";
+  const bool known = o.target == "valo" || o.target == "fbx" || o.target == "image";
 #endif
   if (!known) {
-    std::cerr << "valo-fuzz-target: --target is valo or fbx\n" << kUsage;
+    std::cerr << "valo-fuzz-target: --target is valo, fbx or image\n" << kUsage;
     return 2;
   }
   signal(SIGPIPE, SIG_IGN);
