@@ -262,7 +262,11 @@ export function convertObject3D(group: Object3D, ctx: ConvertContext): Converted
 /** The transform fields a rig keeps (FBXLoader's transformData carries three.js matrices too), with the inherit type valo read. */
 function rigOf(t: FBXTransformData, inheritType: number | undefined): TransformRig {
   const out: TransformRig = {};
-  for (const k of RIG_VECTORS) if (t[k]) out[k] = [...t[k]!];
+  // A damaged property line can leave FBXLoader a string or a number here: only vectors are kept.
+  for (const k of RIG_VECTORS) {
+    const v: unknown = t[k];
+    if (Array.isArray(v) && v.length >= 3 && v.every((x) => typeof x === 'number')) out[k] = [...(v as number[])];
+  }
   if (t.eulerOrder) out.eulerOrder = t.eulerOrder;
   const inherit = inheritType ?? t.inheritType;
   if (inherit !== undefined) out.inheritType = inherit;
