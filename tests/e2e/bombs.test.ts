@@ -104,4 +104,19 @@ describe('bombs in the twin end in typed errors, under 2 GiB', () => {
       /tall\.png's pixels \(12000x12000, as its header declares\) \(144000000\) is past the texturePixels limit/,
     );
   }, 300_000);
+
+  test('--limit sets the same budgets on the twin', () => {
+    const model = join(ROOT, 'public/default/valo-default.fbx');
+    const strict = capped(NATIVE_RENDER, [model, '-o', 'out.png', '--size', '64x64', '--limit', 'triangles=10']);
+    expect(strict.status, strict.stderr).toBe(1);
+    expect(strict.stderr).toMatch(/is past the triangles limit of 10, .*--limit triangles=/);
+    const texture = capped(NATIVE_RENDER, [model, '-o', 'out.png', '--size', '64x64', '--limit', 'texturePixels=100']);
+    expect(texture.status, texture.stderr).toBe(0);
+    expect(texture.stderr).toMatch(
+      /crate\.tga's pixels \(64x64, as its header declares\) \(4096\) is past the texturePixels limit of 100/,
+    );
+    const wrong = capped(NATIVE_RENDER, [model, '-o', 'out.png', '--limit', 'polygons=3']);
+    expect(wrong.status).toBe(2);
+    expect(wrong.stderr).toMatch(/--limit takes name=value/);
+  }, 300_000);
 });

@@ -80,6 +80,30 @@ test('every image the harness builds decodes in the twin, and in Node where Node
   writeFileSync(join(dir, 'checked'), own.map((s) => s.name).join('\n'));
 }, 600_000);
 
+test('what the harness found stays mended', async () => {
+  // stb_image (Debian's, before 2.28) wrote past its arrays for a Huffman table of more than 256 codes.
+  const jpg = imageSources()
+    .find((s) => s.name === 'small.jpg')!
+    .bytes.slice();
+  const dht = Buffer.from(jpg).indexOf(Buffer.from([0xff, 0xc4]));
+  jpg[dht + 5 + 14] = 45;
+  jpg[dht + 5 + 15] = 255; // counts now sum past 256
+  const lane = new NativeLane(join(buildNativeSanitized(['valo-fuzz-target']), 'valo-fuzz-target'), 'image', 10_000);
+  try {
+    const r = await lane.run(jpg, 'jpg');
+    expect(r.verdict, r.detail).toBe('error:IMAGE_DECODE');
+    expect(r.detail).toMatch(/a Huffman table of the JPEG declares \d+ codes, where 256 is the most/);
+  } finally {
+    lane.close();
+  }
+  // The TS bridge: a property line that lost its name left FBXLoader a string where a vector goes.
+  const ascii = new TextDecoder('latin1').decode((await ownSources()).fbx[1]!.bytes);
+  const damaged = ascii.replace('"Lcl Scaling"', '');
+  expect(damaged).not.toBe(ascii);
+  const job = { target: 'fbx' as const, name: 'damaged.fbx', bytes: new TextEncoder().encode(damaged) };
+  expect((await runJob(job)).verdict).toMatch(/^(ok|error:)/);
+}, 600_000);
+
 for (const target of FUZZ_TARGETS) {
   test(`fuzz ${target}: ${COUNT} mutants, each ok or a typed error`, async () => {
     const report = await fuzz({

@@ -51,6 +51,13 @@ RenderOptions parseRenderArgs(int argc, char** argv, bool needOutput) {
     else if (a == "--compress-textures") o.compressTextures = true;
     else if (a == "--triangle-ids") o.triangleIds = value(i, a);
     else if (a == "--clip") o.clip = value(i, a);
+    else if (a == "--limit") {
+      try {
+        setLimits(o.limits, value(i, a));
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
+    }
     else if (a == "--time") {
       const std::string v = value(i, a);
       char* end = nullptr;
@@ -104,7 +111,7 @@ void applyStages(Renderer& r, const RenderOptions& o) {
   if (!o.shaders.empty()) r.setStages(loadStageFiles(o.shaders));
 }
 
-std::unique_ptr<Scene> loadSceneFile(const std::string& path) {
+std::unique_ptr<Scene> loadSceneFile(const std::string& path, const Limits& limits) {
   const auto dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -115,17 +122,17 @@ std::unique_ptr<Scene> loadSceneFile(const std::string& path) {
   std::vector<std::uint8_t> head(4096);
   in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in ? head.size() : in.gcount()));
-  if (ext == "fbx" || sniffFbx(head.data(), head.size(), false) != FbxKind::Other) return loadFbxScene(path);
+  if (ext == "fbx" || sniffFbx(head.data(), head.size(), false) != FbxKind::Other) return loadFbxScene(path, limits);
   return loadAssimpScene(path);
 #else
   throw ValoError("FORMAT", path + ": the web build reads .valo scenes, which the page's TS bridge makes.");
 #endif
 }
 
-std::unique_ptr<Scene> loadContent(const std::vector<std::string>& files) {
+std::unique_ptr<Scene> loadContent(const std::vector<std::string>& files, const Limits& limits) {
   auto content = std::make_unique<Scene>(files.size() == 1 ? files[0] : "scene");
   for (const auto& f : files) {
-    auto scene = loadSceneFile(f);
+    auto scene = loadSceneFile(f, limits);
     for (auto& c : scene->clips) content->clips.push_back(std::move(c));
     scene->clips.clear();
     content->add(std::move(scene));

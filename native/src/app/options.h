@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/viewer.h"
+#include "fbx/limits.h"
 #include "scene/animation_player.h"
 
 namespace valo {
@@ -34,6 +35,8 @@ struct RenderOptions {
   std::optional<std::string> clip;
   /** --time SECONDS from the clip's start: render (or start playing at) that pose. */
   std::optional<double> time;
+  /** --limit name=value,…: budgets on what the files may ask for (fbx/limits.h). */
+  Limits limits;
 };
 
 /** Thrown for bad flags: the programs print it with the usage and exit with status 2. */
@@ -52,9 +55,9 @@ std::vector<ShaderFile> loadStageFiles(const std::vector<std::string>& paths);
 /** Sets the options' stage files, if any, on a renderer. */
 void applyStages(Renderer& renderer, const RenderOptions& options);
 /** Loads `.valo` directly, FBX through ufbx (fbx/convert.h), and what else Assimp reads through Assimp. */
-std::unique_ptr<Scene> loadSceneFile(const std::string& path);
+std::unique_ptr<Scene> loadSceneFile(const std::string& path, const Limits& limits = {});
 /** The files overlaid at their own origins, as in the viewer, with all their clips. */
-std::unique_ptr<Scene> loadContent(const std::vector<std::string>& files);
+std::unique_ptr<Scene> loadContent(const std::vector<std::string>& files, const Limits& limits = {});
 /**
  * The clip the options name (else the first that moves anything), from `content`'s clips;
  * null where the content has none. Throws ValoError naming the clips where --clip matches none.

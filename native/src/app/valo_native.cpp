@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
     viewer.fixed = o.camera;
     int width = o.width, height = o.height;
     SDL_GL_GetDrawableSize(w.window, &width, &height);
-    auto content = loadContent(o.files);
+    auto content = loadContent(o.files, o.limits);
     Scene& scene = *content;
     viewer.setContent(std::move(content), width, height);
     // The scene's clip plays as it opens, as on the page; --time holds a pose instead.

@@ -23,7 +23,9 @@ static const char* kUsage =
     "                                                 (the extension picks the stage; --mode still sets MODE)\n"
     "                          [--triangle-ids ids.png]   also writes which triangle covers each pixel\n"
     "                          [--compress-textures]   colour maps block-compressed, S3TC or ETC2 (lossy)\n"
-    "                          [--clip NAME] [--time SECONDS]   the pose of a clip at a time from its start\n";
+    "                          [--clip NAME] [--time SECONDS]   the pose of a clip at a time from its start\n"
+    "                          [--limit name=value,...]   budgets on what a file may ask for: inputBytes, inflatedBytes,\n"
+    "                                                     vertices, triangles, texturePixels, textureBytes (fbx/limits.h)\n";
 
 int main(int argc, char** argv) {
   using namespace valo;
@@ -61,7 +63,7 @@ int main(int argc, char** argv) {
     Viewer viewer;
     viewer.fixed = o.camera;
     // Several files overlay at their own origins, as in the viewer.
-    auto content = loadContent(o.files);
+    auto content = loadContent(o.files, o.limits);
     Scene& scene = *content;
     viewer.setContent(std::move(content), o.width, o.height);
     // Framed at rest, as the page frames a scene before it poses it.

@@ -125,6 +125,9 @@ struct Converter {
   std::map<std::string, std::shared_ptr<TextureSource>> textures;
   std::shared_ptr<Material> fallback;  // FBXLoader's material for a mesh that has none
   std::shared_ptr<Material> unassigned;  // valo's for polygons whose index names no material
+  Limits limits;
+  /** What the meshes and textures built so far hold, against the limits. */
+  std::uint64_t vertices = 0, triangles = 0, textureBytes = 0;
 
   std::vector<std::uint8_t> readTexture(const ufbx_texture* t, std::string& shownAs) {
     const ufbx_blob* embedded = t->content.size ? &t->content : (t->video && t->video->content.size ? &t->video->content : nullptr);
@@ -159,7 +162,11 @@ struct Converter {
       std::string shown;
       const auto bytes = readTexture(t, shown);
       if (name.empty()) name = shown;
-      image = decodeImage(bytes.data(), bytes.size(), name.empty() ? str(t->name) : name);
+      // The decoded bytes of all the textures, from each header before it is decoded.
+      const auto [w, h] = declaredImageSize(bytes.data(), bytes.size());
+      textureBytes += w * h * 4;
+      within("textureBytes", textureBytes, limits.textureBytes, file + ": the decoded bytes of its textures");
+      image = decodeImage(bytes.data(), bytes.size(), name.empty() ? str(t->name) : name, limits);
     } catch (const std::exception& e) {  // ValoError, and I/O errors of the image file
       std::cerr << "valo: warning: " << file << ": " << e.what() << "; a checker is shown instead.\n";
       image = missingTextureChecker();
@@ -252,6 +259,11 @@ struct Converter {
     const ufbx_skin_deformer* skin = deform && m->skin_deformers.count ? m->skin_deformers.data[0] : nullptr;
     const bool blend = deform && m->blend_deformers.count > 0;
     const size_t floats = 6 + (uv ? 2 : 0) + (color ? 4 : 0);
+    // Held to the limits from what ufbx read, before valo builds its buffers for them.
+    vertices += m->num_indices;
+    triangles += m->num_triangles;
+    within("vertices", vertices, limits.vertices, file + ": the polygon corners of its meshes (each may become a vertex)");
+    within("triangles", triangles, limits.triangles, file + ": the triangles of its meshes");
     auto out = std::make_shared<Mesh>();
     out->name = str(node->name);
     Geometry& g = *out->geometry;
@@ -519,7 +531,8 @@ struct Converter {
 
 }  // namespace
 
-std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, const std::string& file, const std::string& dir) {
+std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, const std::string& file, const std::string& dir,
+                                    const Limits& limits) {
   ufbx_load_opts opts{};
   // Textures are read by the converter, beside the model; nothing else outside the file.
   opts.load_external_files = false;
@@ -530,7 +543,7 @@ std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, 
   opts.node_depth_limit = kMaxFbxHierarchyDepth;
   // ufbx's own memory, held to the inflated-bytes budget each: a compressed gigabyte index
   // or a deflate bomb ends in UFBX_ERROR_MEMORY_LIMIT, not in an exhausted machine.
-  const Limits limits;
+  within("inputBytes", size, limits.inputBytes, file + ": the file's bytes");
   opts.temp_allocator.memory_limit = static_cast<size_t>(limits.inflatedBytes / 2);
   opts.result_allocator.memory_limit = static_cast<size_t>(limits.inflatedBytes / 2);
   ufbx_error error{};
@@ -543,14 +556,14 @@ std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, 
     const bool damaged = error.type == UFBX_ERROR_TRUNCATED_FILE || error.type == UFBX_ERROR_BAD_INDEX;
     if (error.type == UFBX_ERROR_MEMORY_LIMIT || error.type == UFBX_ERROR_ALLOCATION_LIMIT) {
       throw ValoError("FBX_LIMIT", file + ": reading it would take more than the inflatedBytes limit of " + std::to_string(limits.inflatedBytes) +
-                                       " bytes (" + what + "), so valo stopped before allocating for it. If the file is trusted, raise it in valo::Limits.");
+                                       " bytes (" + what + "), so valo stopped before allocating for it. " + raiseLimit("inflatedBytes"));
     }
     if (error.type == UFBX_ERROR_UNRECOGNIZED_FILE_FORMAT) {
       throw ValoError("FBX_NOT_FBX", file + ": this is not an FBX file (" + what + "). Open an .fbx file exported by a 3D tool.");
     }
     throw ValoError(damaged ? "FBX_DAMAGED" : "FBX_PARSE", file + ": the file could not be read: " + what + ". It may be damaged or cut short; export it again, or convert it with `npx valo convert`.");
   }
-  Converter c{s.get(), dir, file, {}, {}, nullptr, nullptr};
+  Converter c{s.get(), dir, file, {}, {}, nullptr, nullptr, limits};
   auto scene = std::make_unique<Scene>(file);
   // The file's root carries the axis conversion, as in the TS bridge; no unit scaling.
   auto root = std::make_unique<Node>(file);
@@ -572,15 +585,18 @@ std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, 
   return scene;
 }
 
-std::unique_ptr<Scene> loadFbxScene(const std::string& path) {
+std::unique_ptr<Scene> loadFbxScene(const std::string& path, const Limits& limits) {
   const std::string file = baseName(path);
   std::error_code ec;
   std::ifstream in(path, std::ios::binary);
   if (!in || !std::filesystem::is_regular_file(path, ec)) throw ValoError("FILE_READ", file + ": cannot open the file (" + path + ").");
+  // Held to the limit before it is read.
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) within("inputBytes", size, limits.inputBytes, file + ": the file's bytes");
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw ValoError("FILE_READ", file + ": cannot read the file (" + path + ").");
   const auto slash = path.find_last_of("/\\");
-  return loadFbxScene(bytes.data(), bytes.size(), file, slash == std::string::npos ? "." : path.substr(0, slash));
+  return loadFbxScene(bytes.data(), bytes.size(), file, slash == std::string::npos ? "." : path.substr(0, slash), limits);
 }
 
 }  // namespace valo

@@ -8,17 +8,20 @@
 #include <memory>
 #include <string>
 
+#include "fbx/limits.h"
 #include "scene/node.h"
 
 namespace valo {
 
 /**
  * Throws ValoError: FILE_READ when the file cannot be read, FBX_PARSE (or FBX_DAMAGED for a
- * truncated or corrupt file) naming the file and what ufbx found, with what to do.
+ * truncated or corrupt file) naming the file and what ufbx found, with what to do; FBX_LIMIT
+ * where the file passes one of `limits` (a texture past them is a checker and a warning).
  */
-std::unique_ptr<Scene> loadFbxScene(const std::string& path);
+std::unique_ptr<Scene> loadFbxScene(const std::string& path, const Limits& limits = {});
 
 /** FBX from bytes already read; `dir` is where the file's textures are looked for. */
-std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, const std::string& file, const std::string& dir);
+std::unique_ptr<Scene> loadFbxScene(const std::uint8_t* data, std::size_t size, const std::string& file, const std::string& dir,
+                                    const Limits& limits = {});
 
 }  // namespace valo

@@ -65,19 +65,72 @@ void writePng(const std::string& path, const std::uint8_t* rgba, int width, int 
 }
 #endif
 
-RawImage decodeImage(const std::uint8_t* bytes, std::size_t length, const std::string& name) {
+namespace {
+
+/**
+ * The count of codes the first JPEG Huffman table past its limit declares, or 0 where every
+ * table is sound. stb_image before 2.28 builds a table from its sixteen counts without
+ * checking that they sum to at most 256, and writes past its arrays where they do not (the
+ * fuzz harness found it, under UBSan): such a file is refused before stb reads it. The
+ * markers are walked as stb walks them, the entropy-coded data after each scan skipped.
+ */
+int badHuffmanTable(const std::uint8_t* b, std::size_t n) {
+  if (n < 4 || b[0] != 0xFF || b[1] != 0xD8) return 0;
+  std::size_t p = 2;
+  while (p + 4 <= n) {
+    if (b[p] != 0xFF) return 0;  // stb reports the damage itself
+    const std::uint8_t m = b[p + 1];
+    if (m == 0xFF) {
+      ++p;
+      continue;
+    }
+    if (m == 0xD8 || m == 0x01 || (m >= 0xD0 && m <= 0xD7)) {
+      p += 2;
+      continue;
+    }
+    if (m == 0xD9) return 0;
+    const std::size_t length = (static_cast<std::size_t>(b[p + 2]) << 8) | b[p + 3];
+    if (m == 0xC4) {
+      // As stb reads it: tables until the segment's length is spent, bytes past the file as 0.
+      long left = static_cast<long>(length) - 2;
+      std::size_t q = p + 4;
+      while (left > 0 && q + 17 <= n) {
+        int codes = 0;
+        for (std::size_t i = 1; i <= 16; ++i) codes += b[q + i];
+        if (codes > 256) return codes;
+        left -= 17 + codes;
+        q += 17 + static_cast<std::size_t>(codes);
+      }
+    }
+    p += 2 + length;
+    if (m == 0xDA)
+      while (p + 1 < n && !(b[p] == 0xFF && b[p + 1] != 0x00 && !(b[p + 1] >= 0xD0 && b[p + 1] <= 0xD7))) ++p;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::pair<std::uint64_t, std::uint64_t> declaredImageSize(const std::uint8_t* bytes, std::size_t length) {
+  int w = 0, h = 0, channels = 0;
+  if (length > static_cast<std::size_t>(std::numeric_limits<int>::max()) || badHuffmanTable(bytes, length) ||
+      !stbi_info_from_memory(bytes, static_cast<int>(length), &w, &h, &channels))
+    return {0, 0};
+  // A top-down BMP declares a negative height, which stbi_info passes on as it is.
+  return {static_cast<std::uint64_t>(std::abs(static_cast<long long>(w))), static_cast<std::uint64_t>(std::abs(static_cast<long long>(h)))};
+}
+
+RawImage decodeImage(const std::uint8_t* bytes, std::size_t length, const std::string& name, const Limits& limits) {
   int w = 0, h = 0, channels = 0;
   // stb_image takes an int length.
   if (length > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw ValoError("IMAGE_DECODE", name + ": the image is larger than 2 GiB.");
+  if (const int codes = badHuffmanTable(bytes, length))
+    throw ValoError("IMAGE_DECODE", name + ": a Huffman table of the JPEG declares " + std::to_string(codes) + " codes, where 256 is the most; the file is damaged.");
   // The size its header declares, held to the texture limit before a pixel is decoded: a
   // small file can declare 20000×20000.
-  if (stbi_info_from_memory(bytes, static_cast<int>(length), &w, &h, &channels)) {
-    // A top-down BMP declares a negative height, which stbi_info passes on as it is.
-    const std::uint64_t width = static_cast<std::uint64_t>(std::abs(static_cast<long long>(w)));
-    const std::uint64_t height = static_cast<std::uint64_t>(std::abs(static_cast<long long>(h)));
-    within("texturePixels", width * height, Limits{}.texturePixels,
-           name + "'s pixels (" + std::to_string(width) + "x" + std::to_string(height) + ", as its header declares)");
-  }
+  const auto [width, height] = declaredImageSize(bytes, length);
+  within("texturePixels", width * height, limits.texturePixels,
+         name + "'s pixels (" + std::to_string(width) + "x" + std::to_string(height) + ", as its header declares)");
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load_from_memory(bytes, static_cast<int>(length), &w, &h, &channels, 4), &stbi_image_free);
   if (!data) throw ValoError("IMAGE_DECODE", name + ": the image could not be decoded (" + stbi_failure_reason() + "). valo reads PNG, JPEG, BMP, GIF and TGA here.");
   RawImage out;
