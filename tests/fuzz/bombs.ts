@@ -60,7 +60,8 @@ const CRC = new Uint32Array(256).map((_, n) => {
   for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
   return c >>> 0;
 });
-function crc32(b: Uint8Array): number {
+/** CRC-32 as PNG chunks carry it. */
+export function crc32(b: Uint8Array): number {
   let c = 0xffffffff;
   for (const x of b) c = CRC[(c ^ x) & 0xff]! ^ (c >>> 8);
   return (c ^ 0xffffffff) >>> 0;

@@ -2,6 +2,7 @@
 // decoders size their work from (dimensions above all: a dimension bomb is a small file that
 // declares a huge image), chunk and segment lengths, the data after them, and truncation.
 // The same recipe always makes the same bytes (mutate.ts).
+import { crc32 } from './bombs.ts';
 import { recipeRng, type Mutant, type Recipe } from './mutate.ts';
 
 type Rand = () => number;
@@ -20,17 +21,6 @@ interface Field {
 /** Dimensions that make decoders allocate: past 16 and 32 bits, past the texture limit, zero. */
 const DIMENSIONS = [0, 1, 8191, 8192, 8193, 16384, 20000, 32767, 32768, 65535, 65536, 0x7fffffff, 0xffffffff];
 const VALUES = [0, 1, 2, 3, 4, 7, 8, 15, 16, 24, 32, 64, 127, 128, 255, 256, 0x7fff, 0xffff, 0x7fffffff, 0xffffffff];
-
-const CRC = new Uint32Array(256).map((_, n) => {
-  let c = n;
-  for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
-  return c >>> 0;
-});
-function crc32(b: Uint8Array): number {
-  let c = 0xffffffff;
-  for (const x of b) c = CRC[(c ^ x) & 0xff]! ^ (c >>> 8);
-  return (c ^ 0xffffffff) >>> 0;
-}
 
 export type ImageKind = 'png' | 'jpeg' | 'tga' | 'bmp' | 'gif';
 
