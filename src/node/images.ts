@@ -6,7 +6,7 @@ import { ValoError } from '../errors.js';
 import type { RawImage } from '../gl/image-source.js';
 import { sniffImageFormat } from '../image/decode.js';
 import { checkImageSize } from '../image/image-size.js';
-import { DEFAULT_LIMITS, within, type Limits } from '../limits.js';
+import { DEFAULT_LIMITS, LimitError, type Limits } from '../limits.js';
 import { decodeTGA } from '../image/tga.js';
 
 /**
@@ -29,11 +29,11 @@ export async function decodeImageNode(
 ): Promise<RawImage> {
   const size = checkImageSize(bytes, name, limits);
   const format = sniffImageFormat(bytes, name);
-  if (format === 'jpeg' && size)
-    within(
-      limits,
+  if (format === 'jpeg' && size && size.width * size.height * JPEG_WORKING_BYTES > limits.textureBytes)
+    throw new LimitError(
       'textureBytes',
       size.width * size.height * JPEG_WORKING_BYTES,
+      limits.textureBytes,
       `the memory decoding ${name} takes (${size.width}×${size.height}, about ${JPEG_WORKING_BYTES} bytes a pixel in Node)`,
     );
   try {
