@@ -15,4 +15,3 @@ export { buildFBX, boxMesh, type BuildScene, type BuildNode, type BuildMesh, typ
 /** @internal For valo/node's load thread (src/node/load-file.ts): another thread's load, rebuilt here. */
 export { fromError, fromPacked } from './worker-client.js';
 export { abortError, timeoutError } from './inputs.js';
-export type { WorkerOptions, WorkerResponse } from './worker-protocol.js';

@@ -19,8 +19,9 @@ import {
   type LoadResult,
   type NamedFile,
   timeoutError,
-  type WorkerResponse,
 } from '../fbx/index.js';
+// Types only, erased in the build: the protocol is the page worker's (src/fbx/worker-protocol.ts).
+import type { WorkerResponse } from '../fbx/worker-protocol.js';
 import { resolveLimits } from '../limits.js';
 import { diskResolver } from './files.js';
 import { decodeImageNode } from './images.js';

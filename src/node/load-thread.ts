@@ -4,7 +4,7 @@
 // (files.ts), and decoded here; the scene goes back packed, for load-file.ts to rebuild.
 import { parentPort } from 'node:worker_threads';
 import type { TransferListItem } from 'node:worker_threads';
-import type { WorkerOptions, WorkerResponse } from '../fbx/index.js';
+import type { WorkerOptions, WorkerResponse } from '../fbx/worker-protocol.js';
 import { errorInfo, loadPacked } from '../fbx/worker.js';
 import { diskResolver } from './files.js';
 import { decodeImageNode } from './images.js';
