@@ -13,5 +13,5 @@ export { axisConversion, type UpAxisOption } from './axes.js';
 export type { TextureReport, TextureStatus } from './textures.js';
 export { buildFBX, boxMesh, type BuildScene, type BuildNode, type BuildMesh, type BuildMaterial } from './fbx-build.js';
 /** @internal For valo/node's load thread (src/node/load-file.ts): another thread's load, rebuilt here. */
-export { fromError, fromPacked } from './worker-client.js';
-export { abortError, timeoutError } from './inputs.js';
+export { fromError, fromPacked, workerOptions } from './worker-client.js';
+export { abortError, loadLimits, readInputs, timeoutError } from './inputs.js';

@@ -14,7 +14,7 @@ import {
 } from './inputs.js';
 import { unpackScene } from './scene-transfer.js';
 import { startWorker } from './parser.js';
-import type { WorkerDone, WorkerError, WorkerRequest, WorkerResponse } from './worker-protocol.js';
+import type { WorkerDone, WorkerError, WorkerOptions, WorkerRequest, WorkerResponse } from './worker-protocol.js';
 
 /**
  * A worker that finished a load well waits for the next one: its compiled code (FBXLoader's
@@ -95,13 +95,7 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
       type: 'load',
       inputs: inputs.map((i) => ({ name: i.name, bytes: i.bytes.slice().buffer as ArrayBuffer })),
       options: {
-        ...(options.maxBytes !== undefined ? { maxBytes: options.maxBytes } : {}),
-        ...(options.limits ? { limits: options.limits } : {}),
-        timeoutMs: timeout,
-        ...(options.upAxis ? { upAxis: options.upAxis } : {}),
-        ...(options.unitScale !== undefined ? { unitScale: options.unitScale } : {}),
-        ...(options.decodeImages !== undefined ? { decodeImages: options.decodeImages } : {}),
-        ...(options.animation ? { animation: options.animation } : {}),
+        ...workerOptions(options, timeout),
         // The worker's own address is a blob: URL; relative textures resolve against the page.
         baseUrl: options.baseUrl ?? location.href,
       },
@@ -111,6 +105,19 @@ export async function loadInWorker(input: LoadInput, options: LoadOptions): Prom
       request.inputs.map((i) => i.bytes),
     );
   });
+}
+
+/** The options that cross into a worker or a thread: no callbacks, no signal, the time-out settled. */
+export function workerOptions(options: LoadOptions, timeoutMs: number): WorkerOptions {
+  return {
+    ...(options.maxBytes !== undefined ? { maxBytes: options.maxBytes } : {}),
+    ...(options.limits ? { limits: options.limits } : {}),
+    timeoutMs,
+    ...(options.upAxis ? { upAxis: options.upAxis } : {}),
+    ...(options.unitScale !== undefined ? { unitScale: options.unitScale } : {}),
+    ...(options.decodeImages !== undefined ? { decodeImages: options.decodeImages } : {}),
+    ...(options.animation ? { animation: options.animation } : {}),
+  };
 }
 
 /** The worker's error, thrown again as this copy of valo's class. */

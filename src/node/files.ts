@@ -58,3 +58,15 @@ export function diskResolver(modelPath: string) {
     return null;
   };
 }
+
+/** diskResolver over several models (one scene): the file from the first folder that has it. */
+export function diskResolvers(modelPaths: readonly string[]): (p: string) => Promise<Uint8Array | null> {
+  const each = modelPaths.map(diskResolver);
+  return async (p) => {
+    for (const r of each) {
+      const found = await r(p);
+      if (found) return found;
+    }
+    return null;
+  };
+}

@@ -15,15 +15,17 @@ import {
   fromError,
   fromPacked,
   loadInProcess,
+  loadLimits,
+  readInputs,
   type LoadOptions,
   type LoadResult,
   type NamedFile,
   timeoutError,
+  workerOptions,
 } from '../fbx/index.js';
 // Types only, erased in the build: the protocol is the page worker's (src/fbx/worker-protocol.ts).
 import type { WorkerResponse } from '../fbx/worker-protocol.js';
-import { resolveLimits } from '../limits.js';
-import { diskResolver } from './files.js';
+import { diskResolvers } from './files.js';
 import { decodeImageNode } from './images.js';
 import type { ThreadRequest } from './load-thread.js';
 import { startLoadThread } from './thread.js';
@@ -45,15 +47,8 @@ export async function loadFile(path: string | readonly string[], options: FileLo
   const { files = [], ...rest } = options;
   const inputs = [...(await Promise.all(paths.map((p) => openFile(p)))), ...files];
   if (options.worker === false || options.resolveFile || options.imageDecoder) {
-    const resolvers = paths.map(diskResolver);
     return loadInProcess(inputs, {
-      resolveFile: async (name) => {
-        for (const r of resolvers) {
-          const found = await r(name);
-          if (found) return found;
-        }
-        return null;
-      },
+      resolveFile: diskResolvers(paths),
       imageDecoder: decodeImageNode,
       ...rest,
     });
@@ -136,29 +131,12 @@ function returnThread(t: Worker): void {
 
 async function loadInThread(inputs: NamedFile[], paths: string[], options: LoadOptions): Promise<LoadResult> {
   if (options.signal?.aborted) throw abortError();
-  const limits = resolveLimits({
-    ...(options.maxBytes !== undefined ? { inputBytes: options.maxBytes } : {}),
-    ...options.limits,
-  });
-  // Read here, each size held to the limit first; the bytes then move to the thread.
-  let total = 0;
-  const read: ThreadRequest['inputs'] = [];
-  for (const f of inputs) {
-    total += f.data instanceof Blob ? f.data.size : f.data.byteLength;
-    if (total > limits.inputBytes)
-      throw new FBXLoadError(
-        'FBX_TOO_LARGE',
-        f.name,
-        `the input is larger than the ${Math.round(limits.inputBytes / 1048576)} MiB limit (inputBytes). Raise limits.inputBytes (or maxBytes) to load it.`,
-      );
-    const bytes =
-      f.data instanceof Blob
-        ? await f.data.arrayBuffer()
-        : f.data instanceof Uint8Array
-          ? (f.data.slice().buffer as ArrayBuffer)
-          : f.data.slice(0);
-    read.push({ name: f.name, bytes });
-  }
+  // Read here, each size held to the limit first (readInputs); the bytes then move to the thread,
+  // a file's read for it as they are, a caller's copied (a transfer would empty the caller's).
+  const read: ThreadRequest['inputs'] = (await readInputs(inputs, loadLimits(options))).map((f, k) => ({
+    name: f.name,
+    bytes: (inputs[k]!.data instanceof Blob ? f.bytes.buffer : f.bytes.slice().buffer) as ArrayBuffer,
+  }));
   const timeout = options.timeoutMs ?? DEFAULT_TIMEOUT_MS;
   const thread = takeThread();
   return new Promise<LoadResult>((resolve, reject) => {
@@ -198,15 +176,7 @@ async function loadInThread(inputs: NamedFile[], paths: string[], options: LoadO
     const request: ThreadRequest = {
       inputs: read,
       paths,
-      options: {
-        ...(options.limits ? { limits: options.limits } : {}),
-        ...(options.maxBytes !== undefined ? { maxBytes: options.maxBytes } : {}),
-        timeoutMs: timeout,
-        ...(options.upAxis ? { upAxis: options.upAxis } : {}),
-        ...(options.unitScale !== undefined ? { unitScale: options.unitScale } : {}),
-        ...(options.decodeImages !== undefined ? { decodeImages: options.decodeImages } : {}),
-        ...(options.animation ? { animation: options.animation } : {}),
-      },
+      options: workerOptions(options, timeout),
     };
     thread.postMessage(
       request,

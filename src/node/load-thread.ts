@@ -6,7 +6,7 @@ import { parentPort } from 'node:worker_threads';
 import type { TransferListItem } from 'node:worker_threads';
 import type { WorkerOptions, WorkerResponse } from '../fbx/worker-protocol.js';
 import { errorInfo, loadPacked } from '../fbx/worker.js';
-import { diskResolver } from './files.js';
+import { diskResolvers } from './files.js';
 import { decodeImageNode } from './images.js';
 
 export interface ThreadRequest {
@@ -20,18 +20,11 @@ const port = parentPort;
 if (port) {
   const post = (m: WorkerResponse, transfer: TransferListItem[] = []) => port.postMessage(m, transfer);
   port.on('message', async ({ inputs, paths, options }: ThreadRequest) => {
-    const resolvers = paths.map(diskResolver);
     try {
       const { message, transfer } = await loadPacked(inputs, {
         ...options,
         imageDecoder: decodeImageNode,
-        resolveFile: async (name) => {
-          for (const r of resolvers) {
-            const found = await r(name);
-            if (found) return found;
-          }
-          return null;
-        },
+        resolveFile: diskResolvers(paths),
         onProgress: (progress) => post({ type: 'progress', progress }),
       });
       post(message, transfer as TransferListItem[]);
